@@ -1,0 +1,56 @@
+# intgrl: an interpreter for IBM CSMP III and DSL/VS simulation listings.
+cmake_minimum_required(VERSION 3.25)
+project(intgrl VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(INTGRL_BUILD_TESTS "Build the unit and golden tests" ON)
+option(INTGRL_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" OFF)
+
+# Results must be bit-identical across CPUs and compilers: never fuse a
+# multiply and an add into an FMA, never reassociate.
+add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
+
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(intgrl_core STATIC
+  lang/source.cpp
+  lang/diagnostic.cpp
+  lang/card_reader.cpp
+  lang/lexer.cpp
+  lang/token_cursor.cpp
+  lang/expr_parser.cpp
+  lang/statement_parser.cpp
+  lang/control_cards.cpp
+  lang/parser.cpp
+  lang/sema.cpp
+  lang/sort.cpp
+  stdlib/intrinsics.cpp
+  runtime/compile.cpp
+  runtime/eval.cpp
+  runtime/tableau.cpp
+  runtime/rk.cpp
+  runtime/timer.cpp
+  runtime/number_format.cpp
+  runtime/output.cpp
+  runtime/print_table.cpp
+  runtime/csv_writer.cpp
+  runtime/run.cpp
+  runtime/intgrl.cpp
+)
+target_include_directories(intgrl_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(intgrl_core PUBLIC fmt::fmt)
+
+add_executable(intgrl runtime/main.cpp)
+target_link_libraries(intgrl PRIVATE intgrl_core CLI11::CLI11)
+
+if(INTGRL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

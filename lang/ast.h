@@ -1,0 +1,196 @@
+// The AST of a listing: what the parser hands to the checker.
+//
+// A Listing has the structure part (segments made of sections of statements)
+// and, for every run, the data and control cards in force (RunDeck): the
+// cards before the first END make run 1, the cards between END cards change
+// the data for the runs after it. Nodes own their children and carry the
+// source span of their text.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lang/source.h"
+#include "lang/token.h"
+
+namespace intgrl::lang {
+
+// ---- Expressions -----------------------------------------------------------
+
+enum class ExprKind {
+  Number,   // 10., 2 (integer if is_integer)
+  Logical,  // .TRUE. / .FALSE.
+  Name,     // a variable
+  Call,     // NAME(args): a function, a functional block or (later) an array element
+  Unary,    // op is Minus, Plus or Not
+  Binary,   // op is an arithmetic, relational or logical operator
+};
+
+struct Expr;
+using ExprPtr = std::unique_ptr<Expr>;
+
+struct Expr {
+  ExprKind kind = ExprKind::Number;
+  SourceSpan span;
+  double number = 0.0;
+  bool is_integer = false;
+  std::string name;
+  TokenKind op = TokenKind::End;
+  std::vector<ExprPtr> args;
+};
+
+// ---- Statements ------------------------------------------------------------
+
+enum class StmtKind {
+  Assign,      // targets = value
+  LogicalIf,   // IF (cond) body[0]
+  BlockIf,     // IF (c1) THEN ... ELSE IF (c2) THEN ... ELSE ... ENDIF
+  Goto,        // GO TO target
+  Continue,    // nn CONTINUE
+};
+
+struct Stmt;
+using StmtPtr = std::unique_ptr<Stmt>;
+
+struct Target {
+  std::string name;
+  SourceSpan span;
+};
+
+struct IfBranch {
+  ExprPtr condition;  // null for the ELSE branch
+  SourceSpan span;
+  std::vector<StmtPtr> body;
+};
+
+struct Stmt {
+  StmtKind kind = StmtKind::Assign;
+  SourceSpan span;
+  int label = 0;           // FORTRAN statement number, 0 if none
+  std::string text;        // the squeezed card text, for dumps and messages
+  std::vector<Target> targets;
+  ExprPtr value;           // Assign
+  ExprPtr condition;       // LogicalIf
+  std::vector<StmtPtr> body;       // LogicalIf: the one controlled statement
+  std::vector<IfBranch> branches;  // BlockIf
+  int goto_target = 0;     // Goto
+  SourceSpan target_span;  // Goto
+};
+
+// ---- Structure -------------------------------------------------------------
+
+enum class SegmentKind { Initial, Dynamic, Derivative, Terminal };
+constexpr int kSegmentCount = 4;
+const char* SegmentName(SegmentKind kind);
+
+// A run of statements between NOSORT/SORT cards: sorted (parallel) or in
+// written order (procedural).
+struct Section {
+  bool sorted = true;
+  SourceSpan span;
+  std::vector<StmtPtr> statements;
+};
+
+struct Segment {
+  SegmentKind kind = SegmentKind::Dynamic;
+  bool present = false;  // a card opened it
+  SourceSpan span;
+  std::vector<Section> sections;
+};
+
+// ---- Data and control cards ------------------------------------------------
+
+enum class DataKind { Const, Param, Incon };
+
+struct DataItem {
+  std::string name;
+  SourceSpan span;
+  std::vector<double> values;  // more than one makes a family of runs
+  bool is_integer = false;
+};
+
+struct DataCard {
+  DataKind kind = DataKind::Param;
+  SourceSpan span;
+  std::vector<DataItem> items;
+};
+
+// TIMER (CSMP) or CONTRL (DSL/VS): FINTIM=1.0, DELT=0.001, ...
+struct TimerCard {
+  SourceSpan span;
+  std::vector<DataItem> items;
+};
+
+struct MethodCard {
+  std::string name;
+  SourceSpan span;
+};
+
+enum class OutputKind { Print, Save, Output };
+
+struct NameRef {
+  std::string name;
+  SourceSpan span;
+};
+
+// PRINT [interval,] names; SAVE [interval,] names; OUTPUT names.
+struct OutputCard {
+  OutputKind kind = OutputKind::Print;
+  SourceSpan span;
+  std::optional<double> interval;
+  SourceSpan interval_span;
+  std::vector<NameRef> names;
+};
+
+// One KEY=value[,value...] or a bare flag inside GRAPH parentheses.
+struct GraphOption {
+  std::string key;                 // empty for a bare value
+  std::vector<std::string> values; // literal text of each value (strings unquoted)
+  SourceSpan span;
+};
+
+struct GraphAxis {
+  NameRef variable;
+  std::vector<GraphOption> options;
+};
+
+// GRAPH (id, options) X(options) Y1(options) Y2(options) ...
+struct GraphCard {
+  SourceSpan span;
+  std::string id;
+  std::vector<GraphOption> options;
+  std::vector<GraphAxis> axes;  // axes[0] is the X variable
+};
+
+// LABEL (ids) text, or LABEL text.
+struct LabelCard {
+  SourceSpan span;
+  std::vector<std::string> ids;
+  std::string text;
+};
+
+// The data and control cards read for one run, in card order.
+struct RunDeck {
+  SourceSpan end_span;  // the END card that closed it (invalid if none)
+  std::vector<DataCard> data;
+  std::vector<TimerCard> timers;
+  std::vector<MethodCard> methods;
+  std::vector<OutputCard> outputs;
+  std::vector<GraphCard> graphs;
+  std::vector<LabelCard> labels;
+  std::optional<std::string> title;
+};
+
+struct Listing {
+  std::uint32_t file_id = 0;
+  bool has_derivative = false;  // a DERIVATIVE card: the DSL/VS dialect
+  Segment segments[kSegmentCount];
+  std::vector<RunDeck> runs;    // at least one
+
+  Segment& segment(SegmentKind k) { return segments[static_cast<int>(k)]; }
+  const Segment& segment(SegmentKind k) const { return segments[static_cast<int>(k)]; }
+};
+
+}  // namespace intgrl::lang

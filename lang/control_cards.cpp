@@ -1,0 +1,246 @@
+// Data and control cards: `LABEL name=value, ...` and the output cards.
+//
+// Values on data cards are signed numeric literals; CSMP allows no
+// expressions there. A parenthesised list (`X=(1.,2.,3.)`) makes a family of
+// runs; it is parsed here and refused later until run families exist.
+#include "lang/control_cards.h"
+
+#include <cctype>
+
+#include "lang/parser_internal.h"
+
+namespace intgrl::lang {
+namespace {
+
+// value-list -> number | '(' number { ',' number } ')'
+void ParseDataValues(TokenCursor& cur, DataItem& item) {
+  double value = 0.0;
+  bool is_integer = false;
+  if (!cur.accept(TokenKind::LParen)) {
+    if (ParseSignedNumber(cur, value, is_integer)) item.values.push_back(value);
+    item.is_integer = is_integer;
+    return;
+  }
+  do {
+    if (cur.at(TokenKind::Integer) && cur.peek(1).kind == TokenKind::Star) {
+      cur.error(DiagCode::Unsupported, "the n*value form in a PARAM list is not supported yet");
+      return;
+    }
+    if (!ParseSignedNumber(cur, value, is_integer)) return;
+    item.values.push_back(value);
+  } while (cur.accept(TokenKind::Comma));
+  cur.expect(TokenKind::RParen, "')' after the list of values");
+}
+
+// items -> NAME '=' value-list { ',' NAME '=' value-list }
+std::vector<DataItem> ParseItems(TokenCursor& cur, const char* card_name) {
+  std::vector<DataItem> items;
+  if (cur.at_end()) {
+    cur.error(DiagCode::Syntax, std::string("expected NAME=value on the ") + card_name + " card");
+    return items;
+  }
+  do {
+    if (cur.at_end()) break;  // a trailing comma, as on many decks
+    const Token& name = cur.peek();
+    if (name.kind != TokenKind::Name) {
+      cur.error(DiagCode::Syntax, std::string("expected a name on the ") + card_name + " card");
+      return items;
+    }
+    cur.next();
+    DataItem item{std::string(name.text), cur.span(name), {}, false};
+    if (!cur.expect(TokenKind::Equals, "'=' after the name")) return items;
+    ParseDataValues(cur, item);
+    if (cur.failed()) return items;
+    items.push_back(std::move(item));
+  } while (cur.accept(TokenKind::Comma));
+  if (!cur.at_end()) cur.error(DiagCode::Syntax, "expected ',' between the items");
+  return items;
+}
+
+TokenCursor CursorAfter(const Card& card, std::size_t begin, DiagnosticSink& diags) {
+  return TokenCursor(card.Squeezed(begin), diags);
+}
+
+SourceSpan CardSpan(const Card& card) {
+  std::size_t i = 0;
+  while (i < card.raw.text.size() && card.raw.text[i] == ' ') ++i;
+  return card.raw.span(i, i + card.first_word.size());
+}
+
+// option-value -> ['+'|'-'] number | string | name
+bool ParseOptionValue(TokenCursor& cur, std::string& out) {
+  std::string sign;
+  if (cur.at(TokenKind::Minus) || cur.at(TokenKind::Plus)) sign = std::string(cur.next().text);
+  const Token& t = cur.peek();
+  if (t.kind == TokenKind::String) {
+    out = std::string(t.text.substr(1, t.text.size() - 2));
+  } else if (t.kind == TokenKind::Integer || t.kind == TokenKind::Real || t.kind == TokenKind::Name) {
+    out = sign + std::string(t.text);
+  } else {
+    cur.error(DiagCode::Syntax, "expected an option value");
+    return false;
+  }
+  cur.next();
+  return true;
+}
+
+// options -> '(' option { ',' option } ')' ; option -> KEY '=' value | value
+// A bare number after KEY=value adds a value to that key (PO=2,4).
+std::vector<GraphOption> ParseOptions(TokenCursor& cur) {
+  std::vector<GraphOption> options;
+  if (!cur.accept(TokenKind::LParen)) return options;
+  do {
+    SourceSpan span = cur.span(cur.peek());
+    if (cur.peek().kind == TokenKind::Name && cur.peek(1).kind == TokenKind::Equals) {
+      GraphOption option{std::string(cur.next().text), {}, span};
+      cur.next();
+      std::string value;
+      if (!ParseOptionValue(cur, value)) return options;
+      option.values.push_back(value);
+      options.push_back(std::move(option));
+      continue;
+    }
+    std::string value;
+    bool numeric = cur.at(TokenKind::Integer) || cur.at(TokenKind::Real) ||
+                   cur.at(TokenKind::Minus) || cur.at(TokenKind::Plus);
+    if (!ParseOptionValue(cur, value)) return options;
+    if (numeric && !options.empty() && !options.back().key.empty()) {
+      options.back().values.push_back(value);
+    } else {
+      options.push_back(GraphOption{"", {value}, span});
+    }
+  } while (cur.accept(TokenKind::Comma));
+  cur.expect(TokenKind::RParen, "')' after the options");
+  return options;
+}
+
+std::string Trim(const std::string& s) {
+  std::size_t b = s.find_first_not_of(' ');
+  if (b == std::string::npos) return "";
+  std::size_t e = s.find_last_not_of(' ');
+  return s.substr(b, e - b + 1);
+}
+
+}  // namespace
+
+DataCard ParseDataCard(DataKind kind, const Card& card, std::size_t begin, DiagnosticSink& diags) {
+  DataCard out{kind, CardSpan(card), {}};
+  TokenCursor cur = CursorAfter(card, begin, diags);
+  out.items = ParseItems(cur, card.first_word.c_str());
+  return out;
+}
+
+TimerCard ParseTimerCard(const Card& card, std::size_t begin, DiagnosticSink& diags) {
+  TimerCard out{CardSpan(card), {}};
+  TokenCursor cur = CursorAfter(card, begin, diags);
+  out.items = ParseItems(cur, card.first_word.c_str());
+  return out;
+}
+
+MethodCard ParseMethodCard(const Card& card, std::size_t begin, DiagnosticSink& diags) {
+  MethodCard out{"", CardSpan(card)};
+  TokenCursor cur = CursorAfter(card, begin, diags);
+  const Token& name = cur.peek();
+  if (name.kind != TokenKind::Name) {
+    cur.error(DiagCode::Syntax, "expected a method name after METHOD");
+    return out;
+  }
+  out.name = std::string(name.text);
+  out.span = cur.span(name);
+  cur.next();
+  if (!cur.at_end()) cur.error(DiagCode::Syntax, "expected only a method name after METHOD");
+  return out;
+}
+
+// output-card -> [ number ',' ] NAME { ',' NAME }
+OutputCard ParseOutputCard(OutputKind kind, const Card& card, std::size_t begin,
+                           DiagnosticSink& diags) {
+  OutputCard out{kind, CardSpan(card), std::nullopt, {}, {}};
+  TokenCursor cur = CursorAfter(card, begin, diags);
+  if (cur.at(TokenKind::Integer) || cur.at(TokenKind::Real)) {
+    const Token& t = cur.next();
+    out.interval = NumberValue(t.text);
+    out.interval_span = cur.span(t);
+    if (!cur.accept(TokenKind::Comma) && !cur.at_end()) {
+      cur.error(DiagCode::Syntax, "expected ',' after the interval");
+      return out;
+    }
+  }
+  while (!cur.at_end()) {
+    const Token& name = cur.peek();
+    if (name.kind != TokenKind::Name) {
+      cur.error(DiagCode::Syntax, "expected a variable name");
+      return out;
+    }
+    cur.next();
+    if (cur.at(TokenKind::LParen)) {
+      cur.error(DiagCode::Unsupported, "array element ranges are not supported yet");
+      return out;
+    }
+    out.names.push_back(NameRef{std::string(name.text), cur.span(name)});
+    if (!cur.accept(TokenKind::Comma) && !cur.at_end()) {
+      cur.error(DiagCode::Syntax, "expected ',' between the names");
+      return out;
+    }
+  }
+  if (out.names.empty()) cur.error(DiagCode::Syntax, "expected the names of the variables to output");
+  return out;
+}
+
+// graph-card -> '(' options ')' axis { [','] axis } ; axis -> NAME [ '(' options ')' ]
+GraphCard ParseGraphCard(const Card& card, std::size_t begin, DiagnosticSink& diags) {
+  GraphCard out;
+  out.span = CardSpan(card);
+  TokenCursor cur = CursorAfter(card, begin, diags);
+  out.options = ParseOptions(cur);
+  if (!out.options.empty() && out.options.front().key.empty()) {
+    out.id = out.options.front().values.front();
+    out.options.erase(out.options.begin());
+  }
+  while (!cur.at_end() && !cur.failed()) {
+    const Token& name = cur.peek();
+    if (name.kind != TokenKind::Name) {
+      cur.error(DiagCode::Syntax, "expected a variable name on the GRAPH card");
+      break;
+    }
+    cur.next();
+    GraphAxis axis{NameRef{std::string(name.text), cur.span(name)}, ParseOptions(cur)};
+    out.axes.push_back(std::move(axis));
+    cur.accept(TokenKind::Comma);
+  }
+  if (out.axes.size() < 2 && !cur.failed()) {
+    cur.error(DiagCode::Syntax, "a GRAPH card needs an X variable and at least one Y variable");
+  }
+  return out;
+}
+
+LabelCard ParseLabelCard(const Card& card, std::size_t begin) {
+  LabelCard out;
+  out.span = CardSpan(card);
+  std::string text = card.raw.text.substr(std::min(begin, card.raw.text.size()));
+  std::string trimmed = Trim(text);
+  if (!trimmed.empty() && trimmed.front() == '(') {
+    std::size_t close = trimmed.find(')');
+    if (close != std::string::npos) {
+      std::string ids = trimmed.substr(1, close - 1);
+      std::string id;
+      for (char c : ids + ",") {
+        if (c == ',') {
+          if (!Trim(id).empty()) out.ids.push_back(Trim(id));
+          id.clear();
+        } else {
+          id += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+        }
+      }
+      trimmed = Trim(trimmed.substr(close + 1));
+    }
+  }
+  out.text = trimmed;
+  return out;
+}
+
+std::string ParseTitleText(const Card& card, std::size_t begin) {
+  return Trim(card.raw.text.substr(std::min(begin, card.raw.text.size())));
+}
+
+}  // namespace intgrl::lang

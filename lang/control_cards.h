@@ -1,0 +1,21 @@
+// Internal to lang/: the data and control cards (CONST, PARAM, INCON, TIMER,
+// CONTRL, METHOD, PRINT, SAVE, OUTPUT, GRAPH, LABEL, TITLE).
+#pragma once
+
+#include "lang/ast.h"
+#include "lang/card_reader.h"
+#include "lang/diagnostic.h"
+
+namespace intgrl::lang {
+
+// `begin` is the offset in card.raw just after the card's keyword.
+DataCard ParseDataCard(DataKind kind, const Card& card, std::size_t begin, DiagnosticSink& diags);
+TimerCard ParseTimerCard(const Card& card, std::size_t begin, DiagnosticSink& diags);
+MethodCard ParseMethodCard(const Card& card, std::size_t begin, DiagnosticSink& diags);
+OutputCard ParseOutputCard(OutputKind kind, const Card& card, std::size_t begin,
+                           DiagnosticSink& diags);
+GraphCard ParseGraphCard(const Card& card, std::size_t begin, DiagnosticSink& diags);
+LabelCard ParseLabelCard(const Card& card, std::size_t begin);
+std::string ParseTitleText(const Card& card, std::size_t begin);
+
+}  // namespace intgrl::lang

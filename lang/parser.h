@@ -1,0 +1,21 @@
+// The parser: cards -> Listing.
+//
+// Recognises each card by its first word (TITLE, PARAM, DYNAMIC, ...); every
+// other card is a structure statement. It keeps going after an error and
+// resynchronises at the next card, so one pass reports every error in a
+// listing.
+#pragma once
+
+#include "lang/ast.h"
+#include "lang/card_reader.h"
+#include "lang/diagnostic.h"
+
+namespace intgrl::lang {
+
+struct ParseOptions {
+  CardReaderOptions cards;
+};
+
+Listing Parse(const SourceFile& file, const ParseOptions& options, DiagnosticSink& diags);
+
+}  // namespace intgrl::lang

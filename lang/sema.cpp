@@ -1,0 +1,407 @@
+// The checker: symbols, integrators, sort units and the translator's checks.
+#include "lang/sema.h"
+
+#include <algorithm>
+#include <array>
+
+#include "stdlib/functions.h"
+
+namespace intgrl::lang {
+namespace {
+
+constexpr std::array<const char*, 8> kSystemNames = {"TIME",   "DELT",  "DELMIN", "DELMAX",
+                                                     "FINTIM", "PRDEL", "OUTDEL", "KEEP"};
+
+void AddUnique(std::vector<int>& v, int id) {
+  if (std::find(v.begin(), v.end(), id) == v.end()) v.push_back(id);
+}
+
+class Checker {
+ public:
+  Checker(const Listing& listing, Dialect dialect, DiagnosticSink& diags)
+      : listing_(listing), diags_(diags) {
+    model_.listing = &listing;
+    if (dialect == Dialect::Auto) dialect = listing.has_derivative ? Dialect::DslVs : Dialect::Csmp3;
+    model_.dialect = dialect;
+  }
+
+  CheckedModel Run() {
+    DeclareFixedSymbols();
+    DeclareDataNames();
+    FindIntegrators();
+    for (int k = 0; k < kSegmentCount; ++k) CheckSegment(listing_.segments[k]);
+    CheckOutputNames();
+    ReportUndefined();
+    return std::move(model_);
+  }
+
+ private:
+  int Intern(const std::string& name, SymbolKind kind) {
+    auto it = model_.symbol_index.find(name);
+    if (it != model_.symbol_index.end()) return it->second;
+    int id = static_cast<int>(model_.symbols.size());
+    model_.symbols.push_back(Symbol{name, kind, false, false, {}, {}});
+    model_.symbol_index.emplace(name, id);
+    return id;
+  }
+
+  void DeclareFixedSymbols() {
+    for (const char* name : kSystemNames) Intern(name, SymbolKind::System);
+  }
+
+  void DeclareDataNames() {
+    for (const RunDeck& deck : listing_.runs) {
+      for (const DataCard& card : deck.data) {
+        for (const DataItem& item : card.items) {
+          int id = Intern(item.name, SymbolKind::Data);
+          Symbol& s = model_.symbols[id];
+          if (s.kind == SymbolKind::System) {
+            diags_.report(DiagCode::MisplacedStatement, item.span,
+                          item.name + " is a system variable; set it on the CONTRL or TIMER card");
+            continue;
+          }
+          s.kind = SymbolKind::Data;
+          if (!s.first_def.loc.valid()) s.first_def = item.span;
+          // A value written as an integer is still REAL: only FIXED makes integers.
+        }
+      }
+    }
+  }
+
+  // Which segment an INTGRL may stand in: the one evaluated at every
+  // derivative evaluation.
+  SegmentKind DerivativeSegment() const {
+    return model_.dialect == Dialect::DslVs ? SegmentKind::Derivative : SegmentKind::Dynamic;
+  }
+
+  void FindIntegrators() {
+    const Segment& seg = listing_.segment(DerivativeSegment());
+    for (const Section& section : seg.sections) {
+      for (const StmtPtr& s : section.statements) {
+        if (IsIntgrlStatement(*s)) AddIntegrator(*s);
+      }
+    }
+  }
+
+  static bool IsIntgrlStatement(const Stmt& s) {
+    if (s.kind != StmtKind::Assign || !s.value || s.value->kind != ExprKind::Call) return false;
+    const stdlib::Block* b = stdlib::FindBlock(s.value->name);
+    return b != nullptr && b->kind == stdlib::BlockKind::Intgrl;
+  }
+
+  void AddIntegrator(const Stmt& s) {
+    if (s.targets.size() != 1 || s.value->args.size() != 2) return;  // reported in CheckCall
+    int id = Intern(s.targets[0].name, SymbolKind::State);
+    Symbol& sym = model_.symbols[id];
+    for (const Integrator& other : model_.integrators) {
+      if (other.state == id) {
+        diags_.report(DiagCode::StateRedefined, s.targets[0].span,
+                      s.targets[0].name + " is the output of two INTGRL statements")
+            .notes.push_back(DiagNote{other.stmt->span, "the first INTGRL for it"});
+        return;
+      }
+    }
+    if (sym.kind == SymbolKind::System) return;  // reported when the assignment is checked
+    sym.kind = SymbolKind::State;
+    sym.assigned = true;
+    sym.first_def = s.targets[0].span;
+    model_.integrators.push_back(Integrator{id, s.value->args[0].get(), s.value->args[1].get(), &s});
+  }
+
+  Phase PhaseOf(SegmentKind kind) const {
+    switch (kind) {
+      case SegmentKind::Initial: return Phase::Initial;
+      case SegmentKind::Dynamic:
+        return model_.dialect == Dialect::DslVs ? Phase::StepStart : Phase::Derivative;
+      case SegmentKind::Derivative: return Phase::Derivative;
+      case SegmentKind::Terminal: return Phase::Terminal;
+    }
+    return Phase::Derivative;
+  }
+
+  // Which segments are sorted: CSMP III sorts INITIAL and DYNAMIC; DSL/VS
+  // (after ACSL) runs INITIAL and DYNAMIC in written order and sorts only
+  // DERIVATIVE. NOSORT makes any section procedural; TERMINAL always is.
+  bool SegmentSorts(SegmentKind kind) const {
+    if (kind == SegmentKind::Terminal) return false;
+    if (model_.dialect == Dialect::DslVs) return kind == SegmentKind::Derivative;
+    return true;
+  }
+
+  void CheckSegment(const Segment& seg) {
+    if (seg.kind == SegmentKind::Derivative && model_.dialect == Dialect::Csmp3 && seg.present) {
+      diags_.report(DiagCode::MisplacedStatement, seg.span,
+                    "DERIVATIVE belongs to the DSL/VS dialect, but --dialect csmp3 was asked for");
+      return;
+    }
+    segment_ = seg.kind;
+    for (const Section& section : seg.sections) {
+      CheckedSection out;
+      out.sorted = section.sorted && SegmentSorts(seg.kind);
+      if (out.sorted) {
+        for (const StmtPtr& s : section.statements) out.units.push_back(MakeUnit({s.get()}));
+      } else if (!section.statements.empty()) {
+        std::vector<const Stmt*> all;
+        for (const StmtPtr& s : section.statements) all.push_back(s.get());
+        out.units.push_back(MakeUnit(all));
+      }
+      if (out.sorted) CheckSortedSection(out);
+      CheckLabels(section, out.sorted);
+      if (!out.units.empty()) model_.phase(PhaseOf(seg.kind)).push_back(std::move(out));
+    }
+  }
+
+  SortUnit MakeUnit(const std::vector<const Stmt*>& statements) {
+    SortUnit unit;
+    unit.statements = statements;
+    unit.span = statements.front()->span;
+    unit.label = statements.size() == 1 ? statements.front()->text : "NOSORT block";
+    for (const Stmt* s : statements) CheckStatement(*s, unit, 0);
+    return unit;
+  }
+
+  void CheckStatement(const Stmt& s, SortUnit& unit, int if_depth) {
+    switch (s.kind) {
+      case StmtKind::Assign: CheckAssignment(s, unit, if_depth); break;
+      case StmtKind::LogicalIf:
+        UseExpr(*s.condition, unit);
+        for (const StmtPtr& b : s.body) CheckStatement(*b, unit, if_depth + 1);
+        break;
+      case StmtKind::BlockIf:
+        for (const IfBranch& br : s.branches) {
+          if (br.condition) UseExpr(*br.condition, unit);
+          for (const StmtPtr& b : br.body) CheckStatement(*b, unit, if_depth + 1);
+        }
+        break;
+      case StmtKind::Goto:
+      case StmtKind::Continue: break;
+    }
+  }
+
+  void CheckAssignment(const Stmt& s, SortUnit& unit, int if_depth) {
+    if (s.targets.size() != 1) {
+      diags_.report(DiagCode::Unsupported, s.targets[1].span,
+                    "statements with several outputs (macros, OUTSW) are not supported yet");
+      return;
+    }
+    const Target& target = s.targets[0];
+    if (IsIntgrlStatement(s)) {
+      CheckIntgrl(s, unit, if_depth);
+      return;
+    }
+    UseExpr(*s.value, unit);
+    int id = Intern(target.name, SymbolKind::Variable);
+    Symbol& sym = model_.symbols[id];
+    if (sym.kind == SymbolKind::System) {
+      diags_.report(DiagCode::MisplacedStatement, target.span,
+                    target.name + " is a system variable and cannot be assigned");
+      return;
+    }
+    if (sym.kind == SymbolKind::State && segment_ != SegmentKind::Initial) {
+      diags_.report(DiagCode::StateRedefined, target.span,
+                    target.name + " is an integrator output; only its INTGRL may set it here")
+          .notes.push_back(DiagNote{sym.first_def, "the INTGRL that sets it"});
+      return;
+    }
+    sym.assigned = true;
+    if (!sym.first_def.loc.valid()) sym.first_def = target.span;
+    AddUnique(unit.defs, id);
+  }
+
+  void CheckIntgrl(const Stmt& s, SortUnit& unit, int if_depth) {
+    const Expr& call = *s.value;
+    if (call.args.size() != 2) {
+      diags_.report(call.args.size() == 3 ? DiagCode::Unsupported : DiagCode::ArgumentCount,
+                    call.span,
+                    call.args.size() == 3 ? "the array form INTGRL(IC,X,N) is not supported yet"
+                                          : "INTGRL takes two arguments: Y=INTGRL(IC,X)");
+      return;
+    }
+    if (segment_ != DerivativeSegment()) {
+      diags_.report(DiagCode::BlockMisplaced, call.span,
+                    std::string("INTGRL must stand in ") + SegmentName(DerivativeSegment()));
+      return;
+    }
+    if (if_depth > 0) {
+      diags_.report(DiagCode::BlockMisplaced, call.span, "INTGRL cannot be controlled by an IF");
+      return;
+    }
+    // The IC is evaluated once when the run starts; the derivative at every
+    // evaluation. Only the derivative orders the sort.
+    SortUnit ic_uses;
+    UseExpr(*call.args[0], ic_uses);
+    UseExpr(*call.args[1], unit);
+  }
+
+  void UseExpr(const Expr& e, SortUnit& unit) {
+    switch (e.kind) {
+      case ExprKind::Number:
+      case ExprKind::Logical: return;
+      case ExprKind::Name: UseName(e.name, e.span, unit); return;
+      case ExprKind::Call: CheckCall(e, unit); return;
+      case ExprKind::Unary:
+      case ExprKind::Binary:
+        for (const ExprPtr& a : e.args) UseExpr(*a, unit);
+        return;
+    }
+  }
+
+  void UseName(const std::string& name, SourceSpan span, SortUnit& unit) {
+    int id = Intern(name, SymbolKind::Variable);
+    Symbol& s = model_.symbols[id];
+    if (!s.first_use.loc.valid()) s.first_use = span;
+    AddUnique(unit.uses, id);
+  }
+
+  void CheckCall(const Expr& e, SortUnit& unit) {
+    for (const ExprPtr& a : e.args) UseExpr(*a, unit);
+    if (const stdlib::Intrinsic* f = stdlib::FindIntrinsic(e.name)) {
+      int n = static_cast<int>(e.args.size());
+      if (n < f->min_args || (f->max_args >= 0 && n > f->max_args)) {
+        diags_.report(DiagCode::ArgumentCount, e.span,
+                      fmt_args(e.name, f->min_args, f->max_args, n));
+      }
+      return;
+    }
+    if (stdlib::FindBlock(e.name) != nullptr) {
+      diags_.report(DiagCode::BlockInExpression, e.span,
+                    e.name + " must be the whole right-hand side: Y=" + e.name + "(...)");
+      return;
+    }
+    diags_.report(DiagCode::UnknownFunction, e.span,
+                  "unknown function " + e.name + " (arrays are not supported yet)");
+  }
+
+  static std::string fmt_args(const std::string& name, int lo, int hi, int n) {
+    std::string want = lo == hi ? std::to_string(lo)
+                       : hi < 0 ? "at least " + std::to_string(lo)
+                                : std::to_string(lo) + " to " + std::to_string(hi);
+    return name + " takes " + want + " argument" + (lo == 1 && hi == 1 ? "" : "s") + ", not " +
+           std::to_string(n);
+  }
+
+  // Message 115 and the procedural statements a sorted section cannot hold.
+  void CheckSortedSection(const CheckedSection& section) {
+    for (const SortUnit& u : section.units) {
+      for (const Stmt* s : u.statements) {
+        if (s->kind == StmtKind::Goto || s->label != 0 || HasGoto(*s)) {
+          diags_.report(DiagCode::ProceduralInSorted, s->span,
+                        "GO TO and statement numbers belong in a NOSORT section");
+        }
+      }
+      for (int d : u.defs) {
+        if (std::find(u.uses.begin(), u.uses.end(), d) != u.uses.end()) {
+          diags_.report(DiagCode::InputSameAsOutput, u.span,
+                        model_.symbols[d].name +
+                            " is both set and read by this statement in a sorted section; "
+                            "put it in a NOSORT section if it is meant to keep its old value");
+        }
+      }
+    }
+  }
+
+  static bool HasGoto(const Stmt& s) {
+    for (const StmtPtr& b : s.body) {
+      if (b->kind == StmtKind::Goto) return true;
+    }
+    for (const IfBranch& br : s.branches) {
+      for (const StmtPtr& b : br.body) {
+        if (b->kind == StmtKind::Goto || HasGoto(*b)) return true;
+      }
+    }
+    return false;
+  }
+
+  // Every GO TO must name a statement number of its own procedural section.
+  void CheckLabels(const Section& section, bool sorted) {
+    if (sorted) return;
+    std::unordered_map<int, const Stmt*> labels;
+    CollectLabels(section.statements, labels);
+    CheckGotos(section.statements, labels);
+  }
+
+  void CollectLabels(const std::vector<StmtPtr>& body, std::unordered_map<int, const Stmt*>& labels) {
+    for (const StmtPtr& s : body) {
+      if (s->label != 0) {
+        auto [it, inserted] = labels.emplace(s->label, s.get());
+        if (!inserted) {
+          diags_.report(DiagCode::DuplicateLabel, s->span,
+                        "statement number " + std::to_string(s->label) + " is used twice")
+              .notes.push_back(DiagNote{it->second->span, "its first use"});
+        }
+      }
+      for (const IfBranch& br : s->branches) CollectLabels(br.body, labels);
+    }
+  }
+
+  void CheckGotos(const std::vector<StmtPtr>& body,
+                  const std::unordered_map<int, const Stmt*>& labels) {
+    for (const StmtPtr& s : body) {
+      if (s->kind == StmtKind::Goto && !labels.contains(s->goto_target)) {
+        diags_.report(DiagCode::BadLabel, s->target_span,
+                      "GO TO " + std::to_string(s->goto_target) +
+                          ": no statement with that number in this section");
+      }
+      CheckGotos(s->body, labels);
+      for (const IfBranch& br : s->branches) CheckGotos(br.body, labels);
+    }
+  }
+
+  void CheckOutputNames() {
+    SortUnit ignored;
+    for (const RunDeck& deck : listing_.runs) {
+      for (const OutputCard& card : deck.outputs) {
+        for (const NameRef& n : card.names) UseName(n.name, n.span, ignored);
+      }
+      for (const GraphCard& card : deck.graphs) {
+        for (const GraphAxis& axis : card.axes) UseName(axis.variable.name, axis.variable.span, ignored);
+      }
+    }
+  }
+
+  // Message 130: names read but never set are zero. PI is predefined.
+  void ReportUndefined() {
+    for (Symbol& s : model_.symbols) {
+      if (s.kind != SymbolKind::Variable || s.assigned) continue;
+      if (s.name == "PI") {
+        s.kind = SymbolKind::Predefined;
+        continue;
+      }
+      diags_.report(DiagCode::UndefinedName, s.first_use,
+                    s.name + " is used but never set; it is zero (CSMP message 130)");
+    }
+  }
+
+  const Listing& listing_;
+  DiagnosticSink& diags_;
+  CheckedModel model_;
+  SegmentKind segment_ = SegmentKind::Dynamic;
+};
+
+}  // namespace
+
+const char* PhaseName(Phase p) {
+  switch (p) {
+    case Phase::Initial: return "INITIAL";
+    case Phase::StepStart: return "DYNAMIC";
+    case Phase::Derivative: return "DERIVATIVE";
+    case Phase::Terminal: return "TERMINAL";
+  }
+  return "DYNAMIC";
+}
+
+int CheckedModel::find(const std::string& name) const {
+  auto it = symbol_index.find(name);
+  return it == symbol_index.end() ? -1 : it->second;
+}
+
+bool IsSystemName(const std::string& name) {
+  return std::find_if(kSystemNames.begin(), kSystemNames.end(),
+                      [&](const char* s) { return name == s; }) != kSystemNames.end();
+}
+
+CheckedModel Check(const Listing& listing, Dialect dialect, DiagnosticSink& diags) {
+  return Checker(listing, dialect, diags).Run();
+}
+
+}  // namespace intgrl::lang

@@ -1,0 +1,88 @@
+// The checker: Listing -> CheckedModel.
+//
+// Resolves every name to a symbol, classifies the statements of each
+// segment into sort units with the names they define and use, finds the
+// integrators, and reports what CSMP's translator would: unknown functions,
+// misplaced blocks, undefined names (set to zero, message 130), an
+// integrator output that another statement also sets.
+#pragma once
+
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "lang/ast.h"
+#include "lang/diagnostic.h"
+
+namespace intgrl::lang {
+
+enum class Dialect {
+  Auto,    // DSL/VS if the deck has a DERIVATIVE card, CSMP III otherwise
+  Csmp3,   // DYNAMIC sorted and evaluated at every derivative evaluation
+  DslVs,   // DYNAMIC procedural once per step; DERIVATIVE at every evaluation
+};
+
+enum class SymbolKind {
+  Variable,    // set by a statement (or never set: then zero, message 130)
+  State,       // the output of an INTGRL
+  Data,        // named on a CONST, PARAM or INCON card
+  System,      // TIME, DELT, FINTIM, ...
+  Predefined,  // PI
+};
+
+struct Symbol {
+  std::string name;
+  SymbolKind kind = SymbolKind::Variable;
+  bool assigned = false;      // some statement sets it
+  bool is_integer = false;
+  SourceSpan first_def;
+  SourceSpan first_use;
+};
+
+// One INTGRL: `output = INTGRL(ic, derivative)`.
+struct Integrator {
+  int state = -1;  // symbol id of the output
+  const Expr* ic = nullptr;
+  const Expr* derivative = nullptr;
+  const Stmt* stmt = nullptr;
+};
+
+// A unit of the sort: one statement of a sorted section (a block IF moves as
+// one), or a whole procedural section.
+struct SortUnit {
+  std::vector<const Stmt*> statements;
+  std::vector<int> defs;  // symbols it sets (an INTGRL sets none: its output is a state)
+  std::vector<int> uses;  // symbols it reads
+  SourceSpan span;
+  std::string label;      // for cycle messages and dumps
+};
+
+struct CheckedSection {
+  bool sorted = true;
+  std::vector<SortUnit> units;
+};
+
+// The roles the segments play at run time.
+enum class Phase { Initial, StepStart, Derivative, Terminal };
+constexpr int kPhaseCount = 4;
+const char* PhaseName(Phase p);
+
+struct CheckedModel {
+  const Listing* listing = nullptr;
+  Dialect dialect = Dialect::DslVs;
+  std::vector<Symbol> symbols;
+  std::unordered_map<std::string, int> symbol_index;
+  std::vector<Integrator> integrators;
+  std::vector<CheckedSection> phases[kPhaseCount];
+
+  int find(const std::string& name) const;
+  std::vector<CheckedSection>& phase(Phase p) { return phases[static_cast<int>(p)]; }
+  const std::vector<CheckedSection>& phase(Phase p) const { return phases[static_cast<int>(p)]; }
+};
+
+// The system variables a listing may read.
+bool IsSystemName(const std::string& name);
+
+CheckedModel Check(const Listing& listing, Dialect dialect, DiagnosticSink& diags);
+
+}  // namespace intgrl::lang

@@ -1,0 +1,153 @@
+// The stable topological sort and the algebraic-loop report.
+#include "lang/sort.h"
+
+#include <algorithm>
+#include <functional>
+#include <queue>
+#include <string>
+#include <unordered_map>
+
+namespace intgrl::lang {
+namespace {
+
+struct Graph {
+  std::vector<std::vector<int>> successors;
+  std::vector<int> in_degree;
+};
+
+// The name unit `from` sets that unit `to` reads: what the edge stands for.
+int LinkingSymbol(const SortUnit& from, const SortUnit& to) {
+  for (int d : from.defs) {
+    if (std::find(to.uses.begin(), to.uses.end(), d) != to.uses.end()) return d;
+  }
+  return from.defs.empty() ? -1 : from.defs.front();
+}
+
+void AddEdge(Graph& g, int from, int to) {
+  std::vector<int>& succ = g.successors[from];
+  if (std::find(succ.begin(), succ.end(), to) != succ.end()) return;
+  succ.push_back(to);
+  ++g.in_degree[to];
+}
+
+Graph BuildGraph(const std::vector<SortUnit>& units, const CheckedModel& model,
+                 DiagnosticSink& diags) {
+  int n = static_cast<int>(units.size());
+  Graph g{std::vector<std::vector<int>>(n), std::vector<int>(n, 0)};
+  std::unordered_map<int, std::vector<int>> definers;
+  for (int i = 0; i < n; ++i) {
+    for (int d : units[i].defs) definers[d].push_back(i);
+  }
+  for (auto& [symbol, who] : definers) {
+    // Message 129: a second definition is a warning; the definitions keep
+    // their written order and readers wait for all of them.
+    for (std::size_t k = 1; k < who.size(); ++k) {
+      diags.report(DiagCode::DuplicateOutput, units[who[k]].span,
+                   model.symbols[symbol].name + " is set by more than one statement of a sorted section")
+          .notes.push_back(DiagNote{units[who[0]].span, "it is first set here"});
+      AddEdge(g, who[k - 1], who[k]);
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    for (int u : units[j].uses) {
+      auto it = definers.find(u);
+      if (it == definers.end()) continue;
+      for (int i : it->second) {
+        if (i != j) AddEdge(g, i, j);
+      }
+    }
+  }
+  return g;
+}
+
+// Kahn's algorithm taking the earliest written ready unit first: stable.
+std::vector<int> StableOrder(Graph g) {
+  int n = static_cast<int>(g.in_degree.size());
+  std::priority_queue<int, std::vector<int>, std::greater<int>> ready;
+  for (int i = 0; i < n; ++i) {
+    if (g.in_degree[i] == 0) ready.push(i);
+  }
+  std::vector<int> order;
+  while (!ready.empty()) {
+    int i = ready.top();
+    ready.pop();
+    order.push_back(i);
+    for (int j : g.successors[i]) {
+      if (--g.in_degree[j] == 0) ready.push(j);
+    }
+  }
+  return order;
+}
+
+// Finds a cycle through unit `start` among the unplaced units (depth-first).
+bool FindCycle(const Graph& g, const std::vector<bool>& placed, int start, int at,
+               std::vector<bool>& seen, std::vector<int>& path) {
+  path.push_back(at);
+  seen[at] = true;
+  for (int next : g.successors[at]) {
+    if (placed[next]) continue;
+    if (next == start) return true;
+    if (!seen[next] && FindCycle(g, placed, start, next, seen, path)) return true;
+  }
+  path.pop_back();
+  return false;
+}
+
+void ReportCycle(const std::vector<int>& cycle, const std::vector<SortUnit>& units,
+                 const CheckedModel& model, DiagnosticSink& diags) {
+  std::string chain;
+  for (std::size_t k = 0; k < cycle.size(); ++k) {
+    const SortUnit& from = units[cycle[k]];
+    const SortUnit& to = units[cycle[(k + 1) % cycle.size()]];
+    int symbol = LinkingSymbol(from, to);
+    if (k == 0) {
+      chain = symbol >= 0 ? model.symbols[symbol].name : from.label;
+    }
+    int next_symbol = LinkingSymbol(to, units[cycle[(k + 2) % cycle.size()]]);
+    chain += " -> " + (next_symbol >= 0 ? model.symbols[next_symbol].name : to.label);
+  }
+  Diagnostic& d = diags.report(DiagCode::AlgebraicLoop, units[cycle.front()].span,
+                               "algebraic loop: " + chain +
+                                   " (no integrator or memory block breaks it)");
+  for (int u : cycle) d.notes.push_back(DiagNote{units[u].span, "in the loop: " + units[u].label});
+}
+
+bool SortSection(CheckedSection& section, const CheckedModel& model, DiagnosticSink& diags) {
+  Graph g = BuildGraph(section.units, model, diags);
+  std::vector<int> order = StableOrder(g);
+  int n = static_cast<int>(section.units.size());
+  bool ok = static_cast<int>(order.size()) == n;
+  if (!ok) {
+    std::vector<bool> placed(n, false);
+    for (int i : order) placed[i] = true;
+    std::vector<bool> in_reported_cycle(n, false);
+    for (int start = 0; start < n; ++start) {
+      if (placed[start] || in_reported_cycle[start]) continue;
+      std::vector<bool> seen(n, false);
+      std::vector<int> path;
+      if (!FindCycle(g, placed, start, start, seen, path)) continue;
+      ReportCycle(path, section.units, model, diags);
+      for (int u : path) in_reported_cycle[u] = true;
+    }
+    return false;
+  }
+  std::vector<SortUnit> sorted;
+  sorted.reserve(n);
+  for (int i : order) sorted.push_back(std::move(section.units[i]));
+  section.units = std::move(sorted);
+  return true;
+}
+
+}  // namespace
+
+bool SortModel(CheckedModel& model, DiagnosticSink& diags) {
+  bool ok = true;
+  for (auto& phase : model.phases) {
+    for (CheckedSection& section : phase) {
+      if (section.sorted && !SortSection(section, model, diags)) ok = false;
+    }
+  }
+  return ok;
+}
+
+}  // namespace intgrl::lang

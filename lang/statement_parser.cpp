@@ -1,0 +1,179 @@
+// The statement parser: assignments, IF forms, GO TO and CONTINUE.
+//
+// The card's text is squeezed first (blanks dropped, as FORTRAN does), so
+// `GO TO 10` arrives as the name GOTO10 and `END IF` as ENDIF. A leading
+// number is the FORTRAN statement label.
+#include "lang/statement_parser.h"
+
+#include <cctype>
+#include <string>
+
+namespace intgrl::lang {
+namespace {
+
+bool IsGotoName(std::string_view name) {
+  if (name.size() <= 4 || name.substr(0, 4) != "GOTO") return false;
+  for (char c : name.substr(4)) {
+    if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+  }
+  return true;
+}
+
+// Splits a leading statement label off the squeezed text.
+std::size_t SplitLabel(const LocatedText& text, int& label) {
+  std::size_t i = 0;
+  while (i < text.text.size() && std::isdigit(static_cast<unsigned char>(text.text[i]))) ++i;
+  if (i == 0 || i >= text.text.size() || !std::isalpha(static_cast<unsigned char>(text.text[i]))) {
+    return 0;
+  }
+  label = std::stoi(text.text.substr(0, std::min<std::size_t>(i, 9)));
+  return i;
+}
+
+// True when the tokens ahead form `targets =`: NAME { ',' NAME } '='.
+bool LooksLikeAssignment(const TokenCursor& cur) {
+  std::size_t k = 0;
+  while (cur.peek(k).kind == TokenKind::Name) {
+    TokenKind after = cur.peek(k + 1).kind;
+    if (after == TokenKind::Equals) return true;
+    if (after != TokenKind::Comma) return false;
+    k += 2;
+  }
+  return false;
+}
+
+StmtPtr NewStmt(StmtKind kind, SourceSpan span, const std::string& text) {
+  auto s = std::make_unique<Stmt>();
+  s->kind = kind;
+  s->span = span;
+  s->text = text;
+  return s;
+}
+
+// assignment -> NAME { ',' NAME } '=' expr
+StmtPtr ParseAssignment(TokenCursor& cur, SourceSpan span, const std::string& text) {
+  StmtPtr s = NewStmt(StmtKind::Assign, span, text);
+  do {
+    const Token& name = cur.next();
+    s->targets.push_back(Target{std::string(name.text), cur.span(name)});
+  } while (cur.accept(TokenKind::Comma));
+  cur.expect(TokenKind::Equals, "'='");
+  s->value = ParseExpression(cur);
+  if (!cur.at_end()) cur.error(DiagCode::Syntax, "unexpected '" + std::string(cur.peek().text) +
+                                                     "' after the expression");
+  return s;
+}
+
+StmtPtr ParseSimpleStatement(TokenCursor& cur, SourceSpan span, const std::string& text,
+                             bool has_label);
+
+// logical-if -> 'IF' '(' expr ')' simple-statement
+StmtPtr ParseLogicalIf(TokenCursor& cur, ExprPtr condition, SourceSpan span, const std::string& text) {
+  StmtPtr s = NewStmt(StmtKind::LogicalIf, span, text);
+  s->condition = std::move(condition);
+  SourceSpan inner_span = cur.span(cur.peek());
+  if (cur.peek().kind == TokenKind::Name && cur.peek().text == "IF") {
+    cur.error(DiagCode::Syntax, "a logical IF cannot control another IF");
+    return s;
+  }
+  StmtPtr inner = ParseSimpleStatement(cur, inner_span, text, false);
+  if (inner) s->body.push_back(std::move(inner));
+  return s;
+}
+
+// simple-statement -> assignment | 'GOTO' label | 'CONTINUE'
+StmtPtr ParseSimpleStatement(TokenCursor& cur, SourceSpan span, const std::string& text,
+                             bool has_label) {
+  const Token& t = cur.peek();
+  if (t.kind == TokenKind::Name && IsGotoName(t.text)) {
+    StmtPtr s = NewStmt(StmtKind::Goto, span, text);
+    s->goto_target = std::stoi(std::string(t.text.substr(4, 9)));
+    s->target_span = cur.span(t);
+    cur.next();
+    if (!cur.at_end()) cur.error(DiagCode::Syntax, "unexpected text after GO TO");
+    return s;
+  }
+  if (t.kind == TokenKind::Name && t.text == "CONTINUE" && cur.peek(1).kind == TokenKind::End) {
+    if (!has_label) {
+      cur.error(DiagCode::Unsupported,
+                "CONTINUE without a statement number is the CSMP run-continuation card, "
+                "which is not supported yet");
+      return nullptr;
+    }
+    cur.next();
+    return NewStmt(StmtKind::Continue, span, text);
+  }
+  if (LooksLikeAssignment(cur)) return ParseAssignment(cur, span, text);
+  if (t.kind == TokenKind::Name && (t.text == "DO" || t.text.starts_with("DO")) &&
+      text.find(',') != std::string::npos && text.find('=') != std::string::npos) {
+    cur.error(DiagCode::Unsupported, "DO loops are not supported yet");
+    return nullptr;
+  }
+  if (t.kind == TokenKind::Name && t.text.starts_with("CALL")) {
+    cur.error(DiagCode::Unsupported, "CALL statements are not supported yet");
+    return nullptr;
+  }
+  if (t.kind == TokenKind::Name && cur.peek(1).kind == TokenKind::LParen) {
+    cur.error(DiagCode::Unsupported,
+              "assignment to an array element is not supported yet, or this is not a statement");
+    return nullptr;
+  }
+  cur.error(DiagCode::UnknownStatement, "this is not a statement intgrl knows");
+  return nullptr;
+}
+
+}  // namespace
+
+ParsedStatement ParseStatementCard(const Card& card, DiagnosticSink& diags) {
+  ParsedStatement out;
+  LocatedText squeezed = card.Squeezed();
+  std::size_t body = SplitLabel(squeezed, out.label);
+  std::string text = squeezed.text;
+  TokenCursor cur(squeezed.substr(body), diags);
+  out.span = cur.span(cur.peek());
+  const Token& first = cur.peek();
+
+  if (first.kind == TokenKind::Name && first.text == "IF" && cur.peek(1).kind == TokenKind::LParen) {
+    cur.next();
+    cur.next();
+    ExprPtr condition = ParseExpression(cur);
+    cur.expect(TokenKind::RParen, "')' after the IF condition");
+    if (cur.peek().kind == TokenKind::Name && cur.peek().text == "THEN" &&
+        cur.peek(1).kind == TokenKind::End) {
+      out.kind = ParsedStatement::Kind::IfThen;
+      out.condition = std::move(condition);
+    } else if (cur.peek().kind == TokenKind::Integer) {
+      cur.error(DiagCode::Unsupported, "the arithmetic IF is not supported yet");
+    } else {
+      out.kind = ParsedStatement::Kind::Statement;
+      out.stmt = ParseLogicalIf(cur, std::move(condition), out.span, text);
+    }
+  } else if (first.kind == TokenKind::Name && first.text == "ELSEIF" &&
+             cur.peek(1).kind == TokenKind::LParen) {
+    cur.next();
+    cur.next();
+    out.condition = ParseExpression(cur);
+    cur.expect(TokenKind::RParen, "')' after the ELSE IF condition");
+    if (!(cur.peek().kind == TokenKind::Name && cur.peek().text == "THEN")) {
+      cur.error(DiagCode::Syntax, "expected THEN after ELSE IF (...)");
+    }
+    out.kind = ParsedStatement::Kind::ElseIf;
+  } else if (first.kind == TokenKind::Name && first.text == "ELSE" &&
+             cur.peek(1).kind == TokenKind::End) {
+    out.kind = ParsedStatement::Kind::Else;
+  } else if (first.kind == TokenKind::Name && first.text == "ENDIF" &&
+             cur.peek(1).kind == TokenKind::End) {
+    out.kind = ParsedStatement::Kind::EndIf;
+  } else {
+    out.stmt = ParseSimpleStatement(cur, out.span, text, out.label != 0);
+    out.kind = out.stmt ? ParsedStatement::Kind::Statement : ParsedStatement::Kind::Invalid;
+  }
+  if (cur.failed()) {
+    out.kind = ParsedStatement::Kind::Invalid;
+    out.stmt.reset();
+  }
+  if (out.stmt) out.stmt->label = out.label;
+  return out;
+}
+
+}  // namespace intgrl::lang

@@ -1,0 +1,50 @@
+// The compiled form of a model: flat instruction streams over one slot array.
+//
+// Every name, constant and temporary of a model is a slot in one array of
+// doubles, resolved once at compile time; instructions name slots by index,
+// so a run performs no name lookups. The integrator states come first and
+// their derivatives right after them, so an integrator works on the front of
+// the array directly. The same instruction stream can later drive several
+// parameter sets at once (one slot array per lane).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lang/source.h"
+#include "stdlib/functions.h"
+
+namespace intgrl::runtime {
+
+enum class Op : std::uint16_t {
+#define OP(name, effect) name,
+#include "runtime/opcodes.def"
+#undef OP
+};
+
+const char* OpName(Op op);
+
+struct Instr {
+  Op op;
+  std::uint16_t aux = 0;  // the intrinsic's index for Call
+  std::uint32_t d = 0;
+  std::uint32_t a = 0;
+  std::uint32_t b = 0;
+};
+
+// A statement the code came from, for run-time messages.
+struct StatementInfo {
+  lang::SourceSpan span;
+  std::string text;
+};
+
+// One instruction stream with its line table.
+struct Code {
+  std::vector<Instr> instrs;
+  std::vector<std::uint32_t> statement_of;  // parallel to instrs: index into statements
+
+  std::size_t size() const { return instrs.size(); }
+};
+
+}  // namespace intgrl::runtime

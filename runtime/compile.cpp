@@ -1,0 +1,461 @@
+// The compiler from checked statements to register code.
+#include "runtime/compile.h"
+
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <unordered_map>
+
+namespace intgrl::runtime {
+namespace {
+
+using lang::Expr;
+using lang::ExprKind;
+using lang::Stmt;
+using lang::StmtKind;
+using lang::TokenKind;
+
+enum class Type { Real, Integer, Logical };
+
+struct Operand {
+  std::uint32_t slot;
+  Type type;
+};
+
+struct Constant {
+  double value;
+  Type type;
+};
+
+// Temporaries are numbered apart while compiling and placed after the
+// constants at the end, when the number of constants is known.
+constexpr std::uint32_t kTempBit = 0x80000000u;
+
+constexpr double kPi = 3.14159265358979;
+
+bool IsArithmetic(TokenKind op) {
+  return op == TokenKind::Plus || op == TokenKind::Minus || op == TokenKind::Star ||
+         op == TokenKind::Slash || op == TokenKind::Power;
+}
+
+// FORTRAN integer ** integer: a negative exponent gives 0 unless the base is +-1.
+double IntegerPower(double base, double exponent) {
+  if (exponent >= 0) return stdlib::PowInteger(base, static_cast<long long>(exponent));
+  if (base == 1.0) return 1.0;
+  if (base == -1.0) return std::fmod(exponent, 2.0) == 0.0 ? 1.0 : -1.0;
+  return 0.0;
+}
+
+std::optional<Constant> FoldBinary(TokenKind op, Constant x, Constant y) {
+  bool ints = x.type == Type::Integer && y.type == Type::Integer;
+  Type arith = ints ? Type::Integer : Type::Real;
+  double a = x.value, b = y.value;
+  switch (op) {
+    case TokenKind::Plus: return Constant{a + b, arith};
+    case TokenKind::Minus: return Constant{a - b, arith};
+    case TokenKind::Star: return Constant{a * b, arith};
+    case TokenKind::Slash:
+      if (b == 0.0) return std::nullopt;  // left for run time to report
+      return Constant{ints ? std::trunc(a / b) : a / b, arith};
+    case TokenKind::Power:
+      if (ints) return Constant{IntegerPower(a, b), Type::Integer};
+      if (y.type == Type::Integer) return Constant{stdlib::PowInteger(a, static_cast<long long>(b)), Type::Real};
+      return Constant{std::pow(a, b), Type::Real};
+    case TokenKind::Lt: return Constant{a < b ? 1.0 : 0.0, Type::Logical};
+    case TokenKind::Le: return Constant{a <= b ? 1.0 : 0.0, Type::Logical};
+    case TokenKind::Eq: return Constant{a == b ? 1.0 : 0.0, Type::Logical};
+    case TokenKind::Ne: return Constant{a != b ? 1.0 : 0.0, Type::Logical};
+    case TokenKind::Gt: return Constant{a > b ? 1.0 : 0.0, Type::Logical};
+    case TokenKind::Ge: return Constant{a >= b ? 1.0 : 0.0, Type::Logical};
+    case TokenKind::And: return Constant{(a != 0.0 && b != 0.0) ? 1.0 : 0.0, Type::Logical};
+    case TokenKind::Or: return Constant{(a != 0.0 || b != 0.0) ? 1.0 : 0.0, Type::Logical};
+    default: return std::nullopt;
+  }
+}
+
+Op BinaryOp(TokenKind op, bool integer_division) {
+  switch (op) {
+    case TokenKind::Plus: return Op::Add;
+    case TokenKind::Minus: return Op::Sub;
+    case TokenKind::Star: return Op::Mul;
+    case TokenKind::Slash: return integer_division ? Op::IDiv : Op::Div;
+    case TokenKind::Power: return Op::Pow;
+    case TokenKind::Lt: return Op::Lt;
+    case TokenKind::Le: return Op::Le;
+    case TokenKind::Eq: return Op::Eq;
+    case TokenKind::Ne: return Op::Ne;
+    case TokenKind::Gt: return Op::Gt;
+    case TokenKind::Ge: return Op::Ge;
+    case TokenKind::And: return Op::And;
+    default: return Op::Or;
+  }
+}
+
+class Compiler {
+ public:
+  Compiler(const lang::CheckedModel& model, lang::DiagnosticSink& diags)
+      : model_(model), diags_(diags) {}
+
+  Program Run() {
+    LayOutSlots();
+    CompilePhase(lang::Phase::Initial, p_.initial);
+    CompileInitialConditions();
+    CompilePhase(lang::Phase::StepStart, p_.step_start);
+    CompilePhase(lang::Phase::Derivative, p_.derivative);
+    CompilePhase(lang::Phase::Terminal, p_.terminal);
+    PlaceTemporaries();
+    return std::move(p_);
+  }
+
+ private:
+  // ---- slots ----
+
+  std::uint32_t AddSlot(const std::string& name, lang::SymbolKind kind, double value = 0.0) {
+    auto slot = static_cast<std::uint32_t>(p_.slots.size());
+    p_.slots.push_back(SlotInfo{name, kind});
+    p_.initial_values.push_back(value);
+    if (!name.empty()) p_.slot_of.emplace(name, slot);
+    return slot;
+  }
+
+  void LayOutSlots() {
+    p_.state_count = static_cast<std::uint32_t>(model_.integrators.size());
+    for (const lang::Integrator& in : model_.integrators) {
+      AddSlot(model_.symbols[in.state].name, lang::SymbolKind::State);
+    }
+    for (const lang::Integrator& in : model_.integrators) {
+      AddSlot("", lang::SymbolKind::Variable);  // d(state)/dt
+      (void)in;
+    }
+    for (const char* name : {"TIME", "DELT", "DELMIN", "DELMAX", "FINTIM", "PRDEL", "OUTDEL", "KEEP"}) {
+      AddSlot(name, lang::SymbolKind::System);
+    }
+    for (const lang::Symbol& s : model_.symbols) {
+      if (p_.slot_of.contains(s.name)) continue;
+      AddSlot(s.name, s.kind, s.kind == lang::SymbolKind::Predefined ? kPi : 0.0);
+    }
+    for (std::size_t i = 0; i < model_.integrators.size(); ++i) {
+      p_.ic_slots.push_back(AddSlot("", lang::SymbolKind::Variable));
+    }
+  }
+
+  std::uint32_t SlotOf(const std::string& name) const { return p_.slot_of.at(name); }
+
+  std::uint32_t ConstantSlot(double value) {
+    std::uint64_t bits = std::bit_cast<std::uint64_t>(value);
+    auto it = constants_.find(bits);
+    if (it != constants_.end()) return it->second;
+    std::uint32_t slot = AddSlot("", lang::SymbolKind::Variable, value);
+    constants_.emplace(bits, slot);
+    return slot;
+  }
+
+  std::uint32_t NewTemp() {
+    std::uint32_t t = kTempBit | temp_top_++;
+    if (temp_top_ > temp_max_) temp_max_ = temp_top_;
+    return t;
+  }
+
+  void PlaceTemporaries() {
+    auto base = static_cast<std::uint32_t>(p_.slots.size());
+    for (std::uint32_t i = 0; i < temp_max_; ++i) AddSlot("", lang::SymbolKind::Variable);
+    auto fix = [base](std::uint32_t& s) {
+      if (s & kTempBit) s = base + (s & ~kTempBit);
+    };
+    for (Code* code : {&p_.initial, &p_.ic, &p_.step_start, &p_.derivative, &p_.terminal}) {
+      for (Instr& in : code->instrs) {
+        if (in.op == Op::Jump) continue;
+        fix(in.d);
+        if (in.op != Op::PowK) {
+          fix(in.a);
+          if (in.op != Op::JumpIfZero && in.op != Op::Call) fix(in.b);
+        }
+        if (in.op == Op::Call) fix(in.a);
+      }
+    }
+    p_.slot_count = static_cast<std::uint32_t>(p_.slots.size());
+  }
+
+  // ---- emission ----
+
+  void Emit(Instr in) {
+    code_->instrs.push_back(in);
+    code_->statement_of.push_back(statement_);
+  }
+
+  std::uint32_t Here() const { return static_cast<std::uint32_t>(code_->instrs.size()); }
+
+  void BeginStatement(const Stmt& s) {
+    statement_ = static_cast<std::uint32_t>(p_.statements.size());
+    p_.statements.push_back(StatementInfo{s.span, s.text});
+  }
+
+  // ---- expressions ----
+
+  std::optional<Constant> Fold(const Expr& e) {
+    switch (e.kind) {
+      case ExprKind::Number:
+        return Constant{e.number, e.is_integer ? Type::Integer : Type::Real};
+      case ExprKind::Logical: return Constant{e.number, Type::Logical};
+      case ExprKind::Name: return std::nullopt;
+      case ExprKind::Unary: {
+        auto x = Fold(*e.args[0]);
+        if (!x) return std::nullopt;
+        if (e.op == TokenKind::Minus) return Constant{-x->value, x->type};
+        if (e.op == TokenKind::Not) return Constant{x->value == 0.0 ? 1.0 : 0.0, Type::Logical};
+        return x;
+      }
+      case ExprKind::Binary: {
+        auto x = Fold(*e.args[0]);
+        auto y = Fold(*e.args[1]);
+        if (!x || !y) return std::nullopt;
+        return FoldBinary(e.op, *x, *y);
+      }
+      case ExprKind::Call: return FoldCall(e);
+    }
+    return std::nullopt;
+  }
+
+  std::optional<Constant> FoldCall(const Expr& e) {
+    const stdlib::Intrinsic* f = stdlib::FindIntrinsic(e.name);
+    if (f == nullptr) return std::nullopt;
+    std::vector<double> args;
+    bool all_int = true;
+    for (const auto& a : e.args) {
+      auto c = Fold(*a);
+      if (!c) return std::nullopt;
+      args.push_back(c->value);
+      all_int = all_int && c->type == Type::Integer;
+    }
+    double v = f->fn(args.data(), static_cast<int>(args.size()));
+    if (!std::isfinite(v)) return std::nullopt;  // left for run time to report
+    return Constant{v, ResultTypeOf(*f, all_int)};
+  }
+
+  static Type ResultTypeOf(const stdlib::Intrinsic& f, bool all_int) {
+    switch (f.result) {
+      case stdlib::ResultType::Real: return Type::Real;
+      case stdlib::ResultType::Integer: return Type::Integer;
+      case stdlib::ResultType::Generic: return all_int ? Type::Integer : Type::Real;
+    }
+    return Type::Real;
+  }
+
+  Type TypeOfSymbol(const std::string& name) const {
+    int id = model_.find(name);
+    return id >= 0 && model_.symbols[id].is_integer ? Type::Integer : Type::Real;
+  }
+
+  // Compiles `e`; the result goes to `dest` if given, else to a temporary or,
+  // for a plain name or constant, stays where it is.
+  Operand CompileExpr(const Expr& e, std::optional<std::uint32_t> dest) {
+    if (auto c = Fold(e)) return Place(Operand{ConstantSlot(c->value), c->type}, dest);
+    switch (e.kind) {
+      case ExprKind::Name: return Place(Operand{SlotOf(e.name), TypeOfSymbol(e.name)}, dest);
+      case ExprKind::Unary: return CompileUnary(e, dest);
+      case ExprKind::Binary: return CompileBinary(e, dest);
+      case ExprKind::Call: return CompileCall(e, dest);
+      default: return Place(Operand{ConstantSlot(e.number), Type::Real}, dest);
+    }
+  }
+
+  Operand Place(Operand x, std::optional<std::uint32_t> dest) {
+    if (!dest || *dest == x.slot) return x;
+    Emit(Instr{Op::Mov, 0, *dest, x.slot, 0});
+    return Operand{*dest, x.type};
+  }
+
+  std::uint32_t Target(std::optional<std::uint32_t> dest) { return dest ? *dest : NewTemp(); }
+
+  Operand CompileUnary(const Expr& e, std::optional<std::uint32_t> dest) {
+    Operand x = CompileExpr(*e.args[0], std::nullopt);
+    if (e.op == TokenKind::Plus) return Place(x, dest);
+    std::uint32_t d = Target(dest);
+    if (e.op == TokenKind::Not) {
+      Emit(Instr{Op::Not, 0, d, x.slot, 0});
+      return Operand{d, Type::Logical};
+    }
+    Emit(Instr{Op::Neg, 0, d, x.slot, 0});
+    return Operand{d, x.type};
+  }
+
+  Operand CompileBinary(const Expr& e, std::optional<std::uint32_t> dest) {
+    Operand x = CompileExpr(*e.args[0], std::nullopt);
+    if (e.op == TokenKind::Power) {
+      if (auto k = Fold(*e.args[1]); k && k->type == Type::Integer &&
+                                     std::fabs(k->value) < 2147483647.0) {
+        std::uint32_t d = Target(dest);
+        Emit(Instr{Op::PowK, 0, d, x.slot,
+                   static_cast<std::uint32_t>(static_cast<std::int32_t>(k->value))});
+        return Operand{d, x.type};
+      }
+    }
+    Operand y = CompileExpr(*e.args[1], std::nullopt);
+    bool ints = x.type == Type::Integer && y.type == Type::Integer;
+    std::uint32_t d = Target(dest);
+    Op op = BinaryOp(e.op, ints);
+    if (op == Op::Pow && y.type == Type::Integer) op = Op::PowI;
+    Emit(Instr{op, 0, d, x.slot, y.slot});
+    Type t = IsArithmetic(e.op) ? (ints ? Type::Integer : Type::Real) : Type::Logical;
+    return Operand{d, t};
+  }
+
+  std::uint32_t FunctionIndex(const stdlib::Intrinsic* f) {
+    auto it = function_index_.find(f);
+    if (it != function_index_.end()) return it->second;
+    auto index = static_cast<std::uint32_t>(p_.functions.size());
+    p_.functions.push_back(f->fn);
+    function_index_.emplace(f, index);
+    return index;
+  }
+
+  Operand CompileCall(const Expr& e, std::optional<std::uint32_t> dest) {
+    const stdlib::Intrinsic* f = stdlib::FindIntrinsic(e.name);
+    // The arguments go to consecutive temporaries: the intrinsic reads an array.
+    std::uint32_t first = 0;
+    std::vector<std::uint32_t> arg_slots;
+    for (std::size_t i = 0; i < e.args.size(); ++i) arg_slots.push_back(NewTemp());
+    if (!arg_slots.empty()) first = arg_slots.front();
+    bool all_int = true;
+    for (std::size_t i = 0; i < e.args.size(); ++i) {
+      Operand a = CompileExpr(*e.args[i], arg_slots[i]);
+      all_int = all_int && a.type == Type::Integer;
+    }
+    std::uint32_t d = Target(dest);
+    Emit(Instr{Op::Call, static_cast<std::uint16_t>(FunctionIndex(f)), d, first,
+               static_cast<std::uint32_t>(e.args.size())});
+    return Operand{d, ResultTypeOf(*f, all_int)};
+  }
+
+  // ---- statements ----
+
+  void CompileStatement(const Stmt& s) {
+    if (s.label != 0) labels_[s.label] = Here();
+    temp_top_ = 0;
+    switch (s.kind) {
+      case StmtKind::Assign: CompileAssignment(s); break;
+      case StmtKind::LogicalIf: CompileLogicalIf(s); break;
+      case StmtKind::BlockIf: CompileBlockIf(s); break;
+      case StmtKind::Goto:
+        gotos_.push_back(PendingGoto{Here(), s.goto_target});
+        Emit(Instr{Op::Jump, 0, 0, 0, 0});
+        break;
+      case StmtKind::Continue: break;
+    }
+  }
+
+  void CompileAssignment(const Stmt& s) {
+    BeginStatement(s);
+    if (s.value->kind == ExprKind::Call && stdlib::FindBlock(s.value->name) != nullptr) {
+      // Y = INTGRL(IC, X): the derivative slot of Y receives X.
+      std::uint32_t state = SlotOf(s.targets[0].name);
+      CompileExpr(*s.value->args[1], p_.derivative_slot(state));
+      return;
+    }
+    std::uint32_t target = SlotOf(s.targets[0].name);
+    Type want = TypeOfSymbol(s.targets[0].name);
+    if (want == Type::Integer) {
+      Operand v = CompileExpr(*s.value, std::nullopt);
+      Emit(Instr{v.type == Type::Integer ? Op::Mov : Op::Trunc, 0, target, v.slot, 0});
+      return;
+    }
+    CompileExpr(*s.value, target);
+  }
+
+  // Evaluates a condition and returns the index of its JumpIfZero, to patch.
+  std::uint32_t CompileCondition(const Expr& cond) {
+    temp_top_ = 0;
+    Operand c = CompileExpr(cond, std::nullopt);
+    std::uint32_t at = Here();
+    Emit(Instr{Op::JumpIfZero, 0, 0, c.slot, 0});
+    return at;
+  }
+
+  void CompileLogicalIf(const Stmt& s) {
+    BeginStatement(s);
+    std::uint32_t jump = CompileCondition(*s.condition);
+    for (const auto& b : s.body) CompileStatement(*b);
+    code_->instrs[jump].b = Here();
+  }
+
+  void CompileBlockIf(const Stmt& s) {
+    std::vector<std::uint32_t> to_end;
+    for (const lang::IfBranch& br : s.branches) {
+      statement_ = static_cast<std::uint32_t>(p_.statements.size());
+      p_.statements.push_back(StatementInfo{br.span, s.text});
+      std::optional<std::uint32_t> skip;
+      if (br.condition) skip = CompileCondition(*br.condition);
+      for (const auto& b : br.body) CompileStatement(*b);
+      if (skip) {
+        to_end.push_back(Here());
+        Emit(Instr{Op::Jump, 0, 0, 0, 0});
+        code_->instrs[*skip].b = Here();
+      }
+    }
+    for (std::uint32_t j : to_end) code_->instrs[j].a = Here();
+  }
+
+  void CompilePhase(lang::Phase phase, Code& code) {
+    code_ = &code;
+    for (const lang::CheckedSection& section : model_.phase(phase)) {
+      labels_.clear();
+      gotos_.clear();
+      for (const lang::SortUnit& unit : section.units) {
+        for (const Stmt* s : unit.statements) CompileStatement(*s);
+      }
+      for (const PendingGoto& g : gotos_) code.instrs[g.at].a = labels_.at(g.label);
+    }
+  }
+
+  void CompileInitialConditions() {
+    code_ = &p_.ic;
+    for (std::size_t i = 0; i < model_.integrators.size(); ++i) {
+      const lang::Integrator& in = model_.integrators[i];
+      BeginStatement(*in.stmt);
+      p_.state_statements.push_back(statement_);
+      temp_top_ = 0;
+      CompileExpr(*in.ic, p_.ic_slots[i]);
+    }
+  }
+
+  struct PendingGoto {
+    std::uint32_t at;
+    int label;
+  };
+
+  const lang::CheckedModel& model_;
+  lang::DiagnosticSink& diags_;
+  Program p_;
+  Code* code_ = nullptr;
+  std::uint32_t statement_ = 0;
+  std::uint32_t temp_top_ = 0;
+  std::uint32_t temp_max_ = 0;
+  std::unordered_map<std::uint64_t, std::uint32_t> constants_;
+  std::unordered_map<const stdlib::Intrinsic*, std::uint32_t> function_index_;
+  std::unordered_map<int, std::uint32_t> labels_;
+  std::vector<PendingGoto> gotos_;
+};
+
+}  // namespace
+
+std::uint32_t Program::find(const std::string& name) const {
+  auto it = slot_of.find(name);
+  return it == slot_of.end() ? std::numeric_limits<std::uint32_t>::max() : it->second;
+}
+
+const char* OpName(Op op) {
+  switch (op) {
+#define OP(name, effect) \
+  case Op::name: return #name;
+#include "runtime/opcodes.def"
+#undef OP
+  }
+  return "?";
+}
+
+Program Compile(const lang::CheckedModel& model, lang::DiagnosticSink& diags) {
+  return Compiler(model, diags).Run();
+}
+
+}  // namespace intgrl::runtime

@@ -1,0 +1,50 @@
+// The dispatch loop of the compiled evaluator.
+//
+// One switch over the opcodes, as in Lua's luaV_execute. Arithmetic is plain
+// IEEE double; the build uses -ffp-contract=off so no multiply-add is fused
+// and results are the same on every x86-64 and ARM machine.
+#include "runtime/eval.h"
+
+#include <cmath>
+
+namespace intgrl::runtime {
+
+void Execute(const Code& code, const Program& program, double* v) {
+  const Instr* instrs = code.instrs.data();
+  const std::size_t n = code.instrs.size();
+  const stdlib::IntrinsicFn* fns = program.functions.data();
+  for (std::size_t pc = 0; pc < n;) {
+    const Instr& in = instrs[pc++];
+    switch (in.op) {
+      case Op::Mov: v[in.d] = v[in.a]; break;
+      case Op::Add: v[in.d] = v[in.a] + v[in.b]; break;
+      case Op::Sub: v[in.d] = v[in.a] - v[in.b]; break;
+      case Op::Mul: v[in.d] = v[in.a] * v[in.b]; break;
+      case Op::Div: v[in.d] = v[in.a] / v[in.b]; break;
+      case Op::IDiv: v[in.d] = std::trunc(v[in.a] / v[in.b]); break;
+      case Op::Neg: v[in.d] = -v[in.a]; break;
+      case Op::Pow: v[in.d] = std::pow(v[in.a], v[in.b]); break;
+      case Op::PowK:
+        v[in.d] = stdlib::PowInteger(v[in.a], static_cast<std::int32_t>(in.b));
+        break;
+      case Op::PowI: v[in.d] = stdlib::PowInteger(v[in.a], static_cast<long long>(v[in.b])); break;
+      case Op::Lt: v[in.d] = v[in.a] < v[in.b] ? 1.0 : 0.0; break;
+      case Op::Le: v[in.d] = v[in.a] <= v[in.b] ? 1.0 : 0.0; break;
+      case Op::Eq: v[in.d] = v[in.a] == v[in.b] ? 1.0 : 0.0; break;
+      case Op::Ne: v[in.d] = v[in.a] != v[in.b] ? 1.0 : 0.0; break;
+      case Op::Gt: v[in.d] = v[in.a] > v[in.b] ? 1.0 : 0.0; break;
+      case Op::Ge: v[in.d] = v[in.a] >= v[in.b] ? 1.0 : 0.0; break;
+      case Op::And: v[in.d] = (v[in.a] != 0.0 && v[in.b] != 0.0) ? 1.0 : 0.0; break;
+      case Op::Or: v[in.d] = (v[in.a] != 0.0 || v[in.b] != 0.0) ? 1.0 : 0.0; break;
+      case Op::Not: v[in.d] = v[in.a] == 0.0 ? 1.0 : 0.0; break;
+      case Op::Trunc: v[in.d] = std::trunc(v[in.a]); break;
+      case Op::Call: v[in.d] = fns[in.aux](&v[in.a], static_cast<int>(in.b)); break;
+      case Op::Jump: pc = in.a; break;
+      case Op::JumpIfZero:
+        if (v[in.a] == 0.0) pc = in.b;
+        break;
+    }
+  }
+}
+
+}  // namespace intgrl::runtime

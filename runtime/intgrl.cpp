@@ -1,0 +1,104 @@
+// The Interpreter: the pipeline from source text to a runnable Program.
+//
+//   SourceFile -> cards -> Listing -> CheckedModel -> sorted -> Program -> runs
+// Each stage reports into the session's DiagnosticSink; the pipeline stops
+// after the first stage that reported an error, and a model with errors is
+// never run.
+#include "runtime/intgrl.h"
+
+#include <fmt/format.h>
+
+#include "lang/parser.h"
+#include "lang/sort.h"
+#include "runtime/compile.h"
+#include "runtime/timer.h"
+
+namespace intgrl {
+
+Interpreter::Interpreter(Options options) : options_(std::move(options)) {}
+Interpreter::~Interpreter() = default;
+
+bool Interpreter::LoadFile(const std::string& path) {
+  std::string error;
+  std::uint32_t id = sources_.load(path, error);
+  if (id == 0) {
+    file_unreadable_ = true;
+    diags_.report(lang::DiagCode::MisplacedStatement, {}, "cannot read " + path + ": " + error);
+    return false;
+  }
+  return Build(id);
+}
+
+bool Interpreter::LoadString(const std::string& name, const std::string& text) {
+  return Build(sources_.add(name, text));
+}
+
+bool Interpreter::Build(std::uint32_t file_id) {
+  lang::ParseOptions parse_options;
+  parse_options.cards.truncate_at_72 = options_.truncate_at_72;
+  listing_ = std::make_unique<lang::Listing>(lang::Parse(*sources_.file(file_id), parse_options, diags_));
+  if (diags_.has_errors()) return false;
+  model_ = std::make_unique<lang::CheckedModel>(lang::Check(*listing_, options_.dialect, diags_));
+  if (diags_.has_errors()) return false;
+  if (!lang::SortModel(*model_, diags_) || diags_.has_errors()) return false;
+  CheckOverrides();
+  if (diags_.has_errors()) return false;
+  program_ = std::make_unique<runtime::Program>(runtime::Compile(*model_, diags_));
+  return !diags_.has_errors();
+}
+
+// --set may name a data-card value, a timer value, or a name the listing
+// reads but never sets. Anything a statement computes would be overwritten.
+void Interpreter::CheckOverrides() {
+  for (const auto& [name, value] : options_.overrides) {
+    if (runtime::IsTimerName(name)) continue;
+    int id = model_->find(name);
+    if (id < 0) {
+      diags_.report(lang::DiagCode::UnknownOverride, {},
+                    "--set " + name + ": the listing has no variable of that name");
+      continue;
+    }
+    const lang::Symbol& s = model_->symbols[id];
+    bool settable = s.kind == lang::SymbolKind::Data || s.kind == lang::SymbolKind::Predefined ||
+                    (s.kind == lang::SymbolKind::Variable && !s.assigned);
+    if (settable) continue;
+    lang::Diagnostic& d = diags_.report(
+        lang::DiagCode::UnknownOverride, {},
+        "--set " + name + ": " + name +
+            (s.kind == lang::SymbolKind::State ? " is an integrator output; set its initial condition instead"
+                                               : " is computed by the listing, so a value set before the run would be overwritten"));
+    if (s.first_def.loc.valid()) d.notes.push_back(lang::DiagNote{s.first_def, name + " is set here"});
+  }
+}
+
+runtime::RunStatus Interpreter::Run(runtime::Observer& observer, runtime::RunStats* stats) {
+  runtime::RunRequest request{options_.overrides, options_.method};
+  return runtime::RunListing(*listing_, *program_, request, observer, diags_, stats);
+}
+
+std::string Interpreter::RenderDiagnostics() const {
+  std::string out;
+  for (const lang::Diagnostic& d : diags_.all()) out += lang::Render(d, sources_);
+  return out;
+}
+
+std::string Interpreter::DumpSorted() const {
+  std::string out;
+  for (int p = 0; p < lang::kPhaseCount; ++p) {
+    auto phase = static_cast<lang::Phase>(p);
+    const auto& sections = model_->phase(phase);
+    if (sections.empty()) continue;
+    out += fmt::format("{}\n", lang::PhaseName(phase));
+    for (const lang::CheckedSection& section : sections) {
+      out += section.sorted ? "  SORT\n" : "  NOSORT\n";
+      for (const lang::SortUnit& unit : section.units) {
+        for (const lang::Stmt* s : unit.statements) {
+          out += fmt::format("    {:>4}:{:<3} {}\n", s->span.loc.line, s->span.loc.col, s->text);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace intgrl

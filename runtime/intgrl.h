@@ -1,0 +1,77 @@
+// intgrl's public interface: load a listing, check it, run it.
+//
+// The CLI uses nothing else, and neither do the tests above the unit level.
+// An Interpreter owns one session: its source files, its diagnostics and the
+// compiled model. Nothing here prints or exits; diagnostics are rendered on
+// request.
+//
+//   intgrl::Interpreter in(options);
+//   if (!in.LoadFile("model.csmp")) { std::cerr << in.RenderDiagnostics(); }
+//   intgrl::runtime::SeriesRecorder series;
+//   in.Run(series);
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "lang/ast.h"
+#include "lang/diagnostic.h"
+#include "lang/sema.h"
+#include "lang/source.h"
+#include "runtime/output.h"
+#include "runtime/program.h"
+#include "runtime/run.h"
+
+namespace intgrl {
+
+struct Options {
+  lang::Dialect dialect = lang::Dialect::Auto;
+  bool truncate_at_72 = false;                // ignore columns 73-80
+  std::map<std::string, double> overrides;    // --set NAME=VALUE
+  std::string method;                         // --method NAME
+};
+
+class Interpreter {
+ public:
+  explicit Interpreter(Options options = {});
+  ~Interpreter();
+  Interpreter(const Interpreter&) = delete;
+  Interpreter& operator=(const Interpreter&) = delete;
+
+  // Parses, checks, sorts and compiles a listing. False if it has errors;
+  // warnings alone do not fail. A file that cannot be read is an error with
+  // no location.
+  bool LoadFile(const std::string& path);
+  bool LoadString(const std::string& name, const std::string& text);
+  bool file_unreadable() const { return file_unreadable_; }
+
+  // Runs every run of the loaded listing, handing output to `observer`.
+  runtime::RunStatus Run(runtime::Observer& observer, runtime::RunStats* stats = nullptr);
+
+  const lang::DiagnosticSink& diagnostics() const { return diags_; }
+  std::string RenderDiagnostics() const;
+  const lang::SourceManager& sources() const { return sources_; }
+
+  // Valid after a successful load.
+  const lang::Listing& listing() const { return *listing_; }
+  const lang::CheckedModel& model() const { return *model_; }
+  const runtime::Program& program() const { return *program_; }
+
+  // The statements of every phase in the order they run, one per line.
+  std::string DumpSorted() const;
+
+ private:
+  bool Build(std::uint32_t file_id);
+  void CheckOverrides();
+
+  Options options_;
+  lang::SourceManager sources_;
+  lang::DiagnosticSink diags_;
+  std::unique_ptr<lang::Listing> listing_;
+  std::unique_ptr<lang::CheckedModel> model_;
+  std::unique_ptr<runtime::Program> program_;
+  bool file_unreadable_ = false;
+};
+
+}  // namespace intgrl

@@ -1,0 +1,55 @@
+// The PRINT table in the CSMP III V1M3 layout A (columns).
+//
+// From Stenstrom's printouts (csmp-language.md 6.1): a title line, a blank
+// line, the TIMER VARIABLES banner, then a header of TIME and the PRINT names
+// and one row per PRINT time; TIME with 6 significant digits, variables
+// with 5, each column 14 characters wide.
+#include <fmt/format.h>
+
+#include "runtime/number_format.h"
+#include "runtime/output.h"
+
+namespace intgrl::runtime {
+namespace {
+
+constexpr int kColumnWidth = 14;
+
+// The banner prints the timer values FORTRAN D-style, as CSMP III does.
+std::string DFormat(double v) {
+  std::string s = fmt::format("{:.4E}", v);
+  std::size_t e = s.find('E');
+  if (e != std::string::npos) s[e] = 'D';
+  return s;
+}
+
+}  // namespace
+
+void PrintTableWriter::BeginRun(const RunHeader& run) {
+  if (run.run_number > 1) out_ << '\n';
+  if (!run.title.empty()) out_ << run.title << "\n\n";
+  if (run.run_count > 1) out_ << fmt::format("RUN {} OF {}\n\n", run.run_number, run.run_count);
+  const TimerValues& t = run.timer.values;
+  out_ << fmt::format("TIMER VARIABLES      {:<10}INTEGRATION      START TIME =  .0\n", run.method);
+  out_ << "   DELT        DELMIN       FINTIM      PRDEL       OUTDEL      DELMAX\n";
+  out_ << fmt::format(" {:<12}{:<12}{:<12}{:<12}{:<12}{:<12}\n\n", DFormat(t.delt),
+                      DFormat(t.delmin), FormatCsmp(t.fintim), FormatCsmp(t.prdel),
+                      FormatCsmp(t.outdel), FormatCsmp(t.delmax));
+  if (run.print.empty()) return;
+  std::string header = fmt::format("{:<{}}", "TIME", kColumnWidth);
+  for (const OutputVariable& v : run.print) header += fmt::format("{:<{}}", v.name, kColumnWidth);
+  while (!header.empty() && header.back() == ' ') header.pop_back();
+  out_ << header << '\n';
+}
+
+void PrintTableWriter::Sample(const RunHeader& run, double time, const double* slots,
+                              bool print_point, bool) {
+  if (!print_point || run.print.empty()) return;
+  std::string row = fmt::format("{:<{}}", FormatCsmp(time, 6), kColumnWidth);
+  for (const OutputVariable& v : run.print) {
+    row += fmt::format("{:<{}}", FormatCsmp(slots[v.slot]), kColumnWidth);
+  }
+  while (!row.empty() && row.back() == ' ') row.pop_back();
+  out_ << row << '\n';
+}
+
+}  // namespace intgrl::runtime

@@ -1,0 +1,50 @@
+// A Program: everything a run needs, produced by the compiler.
+#pragma once
+
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "lang/sema.h"
+#include "runtime/code.h"
+
+namespace intgrl::runtime {
+
+// Slots of the system variables, in this order after the derivatives.
+enum class SystemSlot { Time, Delt, Delmin, Delmax, Fintim, Prdel, Outdel, Keep, Count };
+
+struct SlotInfo {
+  std::string name;          // empty for constants and temporaries
+  lang::SymbolKind kind = lang::SymbolKind::Variable;
+};
+
+struct Program {
+  // Slot layout: [states][derivatives][system][variables...][constants][temporaries].
+  std::uint32_t state_count = 0;
+  std::uint32_t slot_count = 0;
+  std::vector<SlotInfo> slots;
+  std::vector<double> initial_values;   // constants and PI; everything else starts at 0
+  std::unordered_map<std::string, std::uint32_t> slot_of;  // by name
+
+  // Where each integrator's IC is computed before it is loaded into its state.
+  std::vector<std::uint32_t> ic_slots;
+
+  Code initial;      // INITIAL, once per run
+  Code ic;           // integrator initial conditions, after INITIAL
+  Code step_start;   // DSL/VS DYNAMIC outside DERIVATIVE, once per step
+  Code derivative;   // at every derivative evaluation
+  Code terminal;     // TERMINAL, once at the end of a run
+
+  std::vector<StatementInfo> statements;
+  std::vector<std::uint32_t> state_statements;  // the INTGRL statement of each state
+  std::vector<stdlib::IntrinsicFn> functions;  // indexed by Instr::aux
+
+  std::uint32_t system_slot(SystemSlot s) const {
+    return 2 * state_count + static_cast<std::uint32_t>(s);
+  }
+  std::uint32_t derivative_slot(std::uint32_t state) const { return state_count + state; }
+  // The slot of a name, or UINT32_MAX.
+  std::uint32_t find(const std::string& name) const;
+};
+
+}  // namespace intgrl::runtime

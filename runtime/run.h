@@ -1,0 +1,42 @@
+// Run control: data cards, the timer, the step loop, output points.
+//
+// One call runs every run of a listing in order: run 1 from the cards before
+// the first END, each later run after applying the data and control cards
+// that follow an END (values not changed carry over, as CSMP's FORTRAN
+// COMMON storage does).
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "lang/ast.h"
+#include "lang/diagnostic.h"
+#include "runtime/output.h"
+#include "runtime/program.h"
+
+namespace intgrl::runtime {
+
+struct RunRequest {
+  // --set NAME=VALUE: data values and timer values, applied after the cards.
+  std::map<std::string, double> overrides;
+  // --method NAME: replaces the METHOD card.
+  std::string method;
+};
+
+enum class RunStatus {
+  Ok,
+  InputError,    // the listing asks for something that cannot run (no FINTIM, unknown METHOD)
+  RuntimeError,  // a run started and failed (a state became Inf or NaN)
+};
+
+struct RunStats {
+  int runs = 0;
+  long long steps = 0;
+  long long evaluations = 0;
+};
+
+RunStatus RunListing(const lang::Listing& listing, const Program& program,
+                     const RunRequest& request, Observer& observer, lang::DiagnosticSink& diags,
+                     RunStats* stats = nullptr);
+
+}  // namespace intgrl::runtime

@@ -1,0 +1,45 @@
+// The timer: FINTIM, DELT, PRDEL, OUTDEL, DELMIN, DELMAX for one run.
+//
+// Collects the TIMER/CONTRL cards and the intervals on PRINT and SAVE cards,
+// fills in the CSMP defaults and makes the intervals fit each other
+// (csmp-language.md section 5.1), and turns them into whole step counts so
+// that TIME is always n*DELT and never drifts.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "lang/ast.h"
+#include "lang/diagnostic.h"
+
+namespace intgrl::runtime {
+
+struct TimerValues {
+  double fintim = 0.0;
+  double delt = 0.0;     // 0: not given
+  double delmin = 0.0;
+  double delmax = 0.0;
+  double prdel = 0.0;
+  double outdel = 0.0;
+};
+
+struct TimerPlan {
+  TimerValues values;       // after defaults and adjustment
+  long long steps = 0;      // FINTIM / DELT
+  long long print_every = 0;  // PRDEL / DELT
+  long long save_every = 0;   // OUTDEL / DELT
+};
+
+// Reads the timer values of one run deck, with command-line overrides
+// (FINTIM, DELT, ...) applied last. Unknown timer names warn (message 114).
+TimerValues ReadTimer(const std::vector<const lang::RunDeck*>& decks,
+                      const std::map<std::string, double>& overrides, lang::DiagnosticSink& diags);
+
+// Applies the defaults and adjustments; false (with a diagnostic) if the run
+// cannot be made, e.g. FINTIM missing or zero (message 110).
+bool PlanTimer(const TimerValues& in, lang::SourceSpan where, TimerPlan& plan,
+               lang::DiagnosticSink& diags);
+
+bool IsTimerName(const std::string& name);
+
+}  // namespace intgrl::runtime

@@ -1,0 +1,19 @@
+# Tests: GoogleTest unit, numeric and golden tests, all run by ctest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(intgrl_reference STATIC reference/gimbal_reference.cpp)
+target_include_directories(intgrl_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reference)
+
+file(GLOB INTGRL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(intgrl_tests ${INTGRL_TEST_SOURCES})
+target_link_libraries(intgrl_tests PRIVATE intgrl_core intgrl_reference GTest::gtest_main)
+target_compile_definitions(intgrl_tests PRIVATE
+  INTGRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  INTGRL_BINARY="$<TARGET_FILE:intgrl>")
+add_dependencies(intgrl_tests intgrl)
+gtest_discover_tests(intgrl_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+if(INTGRL_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
