@@ -59,8 +59,11 @@ StmtPtr ParseAssignment(TokenCursor& cur, SourceSpan span, const std::string& te
   } while (cur.accept(TokenKind::Comma));
   cur.expect(TokenKind::Equals, "'='");
   s->value = ParseExpression(cur);
-  if (!cur.at_end()) cur.error(DiagCode::Syntax, "unexpected '" + std::string(cur.peek().text) +
-                                                     "' after the expression");
+  if (cur.at(TokenKind::Error)) {
+    cur.error(DiagCode::IllegalCharacter, "illegal character '" + std::string(cur.peek().text) + "'");
+  } else if (!cur.at_end()) {
+    cur.error(DiagCode::Syntax, "unexpected '" + std::string(cur.peek().text) + "' after the expression");
+  }
   return s;
 }
 

@@ -31,9 +31,10 @@ void PrintTableWriter::BeginRun(const RunHeader& run) {
   const TimerValues& t = run.timer.values;
   out_ << fmt::format("TIMER VARIABLES      {:<10}INTEGRATION      START TIME =  .0\n", run.method);
   out_ << "   DELT        DELMIN       FINTIM      PRDEL       OUTDEL      DELMAX\n";
-  out_ << fmt::format(" {:<12}{:<12}{:<12}{:<12}{:<12}{:<12}\n\n", DFormat(t.delt),
-                      DFormat(t.delmin), FormatCsmp(t.fintim), FormatCsmp(t.prdel),
-                      FormatCsmp(t.outdel), FormatCsmp(t.delmax));
+  std::string values = fmt::format(" {:<12}{:<12}{:<12}{:<12}{:<12}{}", DFormat(t.delt),
+                                   DFormat(t.delmin), FormatCsmp(t.fintim), FormatCsmp(t.prdel),
+                                   FormatCsmp(t.outdel), FormatCsmp(t.delmax));
+  out_ << values << "\n\n";
   if (run.print.empty()) return;
   std::string header = fmt::format("{:<{}}", "TIME", kColumnWidth);
   for (const OutputVariable& v : run.print) header += fmt::format("{:<{}}", v.name, kColumnWidth);

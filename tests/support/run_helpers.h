@@ -1,0 +1,70 @@
+// Helpers for tests that run listings through intgrl's public API.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "runtime/intgrl.h"
+
+namespace intgrl::testing {
+
+inline std::string SourcePath(const std::string& relative) {
+  return std::string(INTGRL_SOURCE_DIR) + "/" + relative;
+}
+
+struct RunOutput {
+  bool loaded = false;
+  runtime::RunStatus status = runtime::RunStatus::InputError;
+  std::vector<runtime::Series> runs;
+  std::string diagnostics;
+};
+
+inline RunOutput RunInterpreter(Interpreter& in, bool loaded) {
+  RunOutput out;
+  out.loaded = loaded;
+  if (loaded) {
+    runtime::SeriesRecorder recorder;
+    out.status = in.Run(recorder);
+    out.runs = std::move(recorder.runs());
+  }
+  out.diagnostics = in.RenderDiagnostics();
+  return out;
+}
+
+// Runs a listing file with --set style overrides and an optional method.
+inline RunOutput RunFile(const std::string& relative, std::map<std::string, double> overrides = {},
+                         const std::string& method = "") {
+  Options options;
+  options.overrides = std::move(overrides);
+  options.method = method;
+  Interpreter in(options);
+  bool loaded = in.LoadFile(SourcePath(relative));
+  return RunInterpreter(in, loaded);
+}
+
+// Runs listing text.
+inline RunOutput RunText(const std::string& text, std::map<std::string, double> overrides = {},
+                         const std::string& method = "") {
+  Options options;
+  options.overrides = std::move(overrides);
+  options.method = method;
+  Interpreter in(options);
+  bool loaded = in.LoadString("test.csmp", text);
+  return RunInterpreter(in, loaded);
+}
+
+// The value of `name` at the sample whose time is closest to `t`.
+inline double ValueAt(const runtime::Series& s, const std::string& name, double t) {
+  int c = s.column(name);
+  EXPECT_GE(c, 0) << name << " is not recorded";
+  if (c < 0) return 0.0;
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < s.times.size(); ++k) {
+    if (std::abs(s.times[k] - t) < std::abs(s.times[best] - t)) best = k;
+  }
+  return s.rows[best][c];
+}
+
+}  // namespace intgrl::testing
