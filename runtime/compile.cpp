@@ -219,7 +219,7 @@ class Compiler {
 
   std::optional<Constant> FoldCall(const Expr& e) {
     const stdlib::Intrinsic* f = stdlib::FindIntrinsic(e.name);
-    if (f == nullptr) return std::nullopt;
+    if (f == nullptr || f->reads_time) return std::nullopt;
     std::vector<double> args;
     bool all_int = true;
     for (const auto& a : e.args) {
@@ -315,16 +315,20 @@ class Compiler {
     // The arguments go to consecutive temporaries: the intrinsic reads an array.
     std::uint32_t first = 0;
     std::vector<std::uint32_t> arg_slots;
-    for (std::size_t i = 0; i < e.args.size(); ++i) arg_slots.push_back(NewTemp());
+    std::size_t count = e.args.size() + (f->reads_time ? 1 : 0);
+    for (std::size_t i = 0; i < count; ++i) arg_slots.push_back(NewTemp());
     if (!arg_slots.empty()) first = arg_slots.front();
     bool all_int = true;
     for (std::size_t i = 0; i < e.args.size(); ++i) {
       Operand a = CompileExpr(*e.args[i], arg_slots[i]);
       all_int = all_int && a.type == Type::Integer;
     }
+    if (f->reads_time) {
+      Emit(Instr{Op::Mov, 0, arg_slots.back(), p_.system_slot(SystemSlot::Time), 0});
+    }
     std::uint32_t d = Target(dest);
     Emit(Instr{Op::Call, static_cast<std::uint16_t>(FunctionIndex(f)), d, first,
-               static_cast<std::uint32_t>(e.args.size())});
+               static_cast<std::uint32_t>(count)});
     return Operand{d, ResultTypeOf(*f, all_int)};
   }
 
@@ -338,6 +342,7 @@ class Compiler {
       case StmtKind::LogicalIf: CompileLogicalIf(s); break;
       case StmtKind::BlockIf: CompileBlockIf(s); break;
       case StmtKind::Goto:
+        BeginStatement(s);
         gotos_.push_back(PendingGoto{Here(), s.goto_target});
         Emit(Instr{Op::Jump, 0, 0, 0, 0});
         break;

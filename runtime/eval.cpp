@@ -9,7 +9,8 @@
 
 namespace intgrl::runtime {
 
-void Execute(const Code& code, const Program& program, double* v) {
+long long Execute(const Code& code, const Program& program, double* v) {
+  long long backward_jumps = 0;
   const Instr* instrs = code.instrs.data();
   const std::size_t n = code.instrs.size();
   const stdlib::IntrinsicFn* fns = program.functions.data();
@@ -39,12 +40,17 @@ void Execute(const Code& code, const Program& program, double* v) {
       case Op::Not: v[in.d] = v[in.a] == 0.0 ? 1.0 : 0.0; break;
       case Op::Trunc: v[in.d] = std::trunc(v[in.a]); break;
       case Op::Call: v[in.d] = fns[in.aux](&v[in.a], static_cast<int>(in.b)); break;
-      case Op::Jump: pc = in.a; break;
+      case Op::Jump:
+        // Only a backward GO TO can loop; count those.
+        if (in.a < pc && ++backward_jumps > kMaxBackwardJumps) return static_cast<long long>(pc - 1);
+        pc = in.a;
+        break;
       case Op::JumpIfZero:
         if (v[in.a] == 0.0) pc = in.b;
         break;
     }
   }
+  return -1;
 }
 
 }  // namespace intgrl::runtime

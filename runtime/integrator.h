@@ -31,23 +31,36 @@ class ModelState {
 
   // Evaluates the DERIVATIVE code at `time` with the current states.
   // `keep` is CSMP's KEEP flag: 1 at an accepted time point, 0 inside a step.
-  void Evaluate(double time, bool keep);
-  void Run(const Code& code) { Execute(code, program_, slots_.data()); }
+  // False if the code faulted (see fault()).
+  bool Evaluate(double time, bool keep);
+  // Runs one phase's code; false if it faulted.
+  bool Run(const Code& code);
 
   long long evaluations() const { return evaluations_; }
+
+  // The first fault of the run: a GO TO loop that did not end. `statement`
+  // indexes program().statements.
+  struct Fault {
+    bool active = false;
+    std::uint32_t statement = 0;
+    double time = 0.0;
+  };
+  const Fault& fault() const { return fault_; }
 
  private:
   const Program& program_;
   std::vector<double> slots_;
   long long evaluations_ = 0;
+  Fault fault_;
 };
 
 // A one-step method. Step() is called with the derivatives of (t, y) already
 // in the model's derivative slots and leaves y(t + h) in the state slots.
+// False if an evaluation faulted.
 class Integrator {
  public:
   virtual ~Integrator() = default;
-  virtual void Step(ModelState& model, double t, double h) = 0;
+  virtual bool Step(ModelState& model, double t, double h) = 0;
 };
 
 // An explicit Runge-Kutta method from its tableau; working memory is
@@ -55,7 +68,7 @@ class Integrator {
 class ExplicitRungeKutta : public Integrator {
  public:
   ExplicitRungeKutta(const Tableau& tableau, std::uint32_t state_count);
-  void Step(ModelState& model, double t, double h) override;
+  bool Step(ModelState& model, double t, double h) override;
 
  private:
   const Tableau& tableau_;

@@ -11,11 +11,20 @@ namespace intgrl::runtime {
 ModelState::ModelState(const Program& program)
     : program_(program), slots_(program.initial_values) {}
 
-void ModelState::Evaluate(double time, bool keep) {
+bool ModelState::Run(const Code& code) {
+  long long at = Execute(code, program_, slots_.data());
+  if (at < 0) return true;
+  if (!fault_.active) {
+    fault_ = Fault{true, code.statement_of[static_cast<std::size_t>(at)], system(SystemSlot::Time)};
+  }
+  return false;
+}
+
+bool ModelState::Evaluate(double time, bool keep) {
   system(SystemSlot::Time) = time;
   system(SystemSlot::Keep) = keep ? 1.0 : 0.0;
-  Execute(program_.derivative, program_, slots_.data());
   ++evaluations_;
+  return Run(program_.derivative);
 }
 
 ExplicitRungeKutta::ExplicitRungeKutta(const Tableau& tableau, std::uint32_t state_count)
@@ -24,7 +33,7 @@ ExplicitRungeKutta::ExplicitRungeKutta(const Tableau& tableau, std::uint32_t sta
       y0_(state_count),
       k_(tableau.stages(), std::vector<double>(state_count)) {}
 
-void ExplicitRungeKutta::Step(ModelState& model, double t, double h) {
+bool ExplicitRungeKutta::Step(ModelState& model, double t, double h) {
   double* y = model.states();
   const double* dydt = model.derivatives();
   for (std::uint32_t q = 0; q < n_; ++q) {
@@ -39,7 +48,7 @@ void ExplicitRungeKutta::Step(ModelState& model, double t, double h) {
       for (int j = 0; j < i; ++j) acc += a[j] * k_[j][q];
       y[q] = y0_[q] + h * acc;
     }
-    model.Evaluate(t + tableau_.c[i] * h, false);
+    if (!model.Evaluate(t + tableau_.c[i] * h, false)) return false;
     for (std::uint32_t q = 0; q < n_; ++q) k_[i][q] = dydt[q];
   }
   for (std::uint32_t q = 0; q < n_; ++q) {
@@ -47,6 +56,7 @@ void ExplicitRungeKutta::Step(ModelState& model, double t, double h) {
     for (int i = 0; i < stages; ++i) acc += tableau_.b[i] * k_[i][q];
     y[q] = y0_[q] + h * acc;
   }
+  return true;
 }
 
 std::unique_ptr<Integrator> MakeIntegrator(const std::string& method, std::uint32_t state_count) {

@@ -117,10 +117,11 @@ void SetSystemValues(ModelState& model, const TimerValues& t) {
   model.system(SystemSlot::Outdel) = t.outdel;
 }
 
-void LoadInitialConditions(ModelState& model) {
+bool LoadInitialConditions(ModelState& model) {
   const Program& p = model.program();
-  model.Run(p.ic);
+  if (!model.Run(p.ic)) return false;
   for (std::uint32_t i = 0; i < p.state_count; ++i) model.slots()[i] = model.slots()[p.ic_slots[i]];
+  return true;
 }
 
 // The first state that is not finite, or -1.
@@ -141,6 +142,15 @@ void ReportNonFinite(int state, double time, int run, const ModelState& model,
                            FormatRoundTrip(time), run));
 }
 
+void ReportFault(const ModelState& model, int run, lang::DiagnosticSink& diags) {
+  const ModelState::Fault& f = model.fault();
+  const StatementInfo& s = model.program().statements[f.statement];
+  diags.report(lang::DiagCode::NonFiniteValue, s.span,
+               fmt::format("a GO TO loop ran {} times without ending, at TIME = {} in run {}; "
+                           "the run stops",
+                           kMaxBackwardJumps, FormatRoundTrip(f.time), run));
+}
+
 // One run's step loop; false if it failed.
 bool Integrate(ModelState& model, Integrator& integrator, const TimerPlan& plan,
                const RunHeader& header, Observer& observer, lang::DiagnosticSink& diags,
@@ -151,20 +161,20 @@ bool Integrate(ModelState& model, Integrator& integrator, const TimerPlan& plan,
     const double t = static_cast<double>(n) * h;
     model.system(SystemSlot::Time) = t;
     model.system(SystemSlot::Keep) = 1.0;
-    model.Run(p.step_start);
-    model.Evaluate(t, true);
+    if (!model.Run(p.step_start) || !model.Evaluate(t, true)) break;
     bool print_point = n % plan.print_every == 0 || n == plan.steps;
     bool save_point = n % plan.save_every == 0 || n == plan.steps;
     if (print_point || save_point) observer.Sample(header, t, model.slots(), print_point, save_point);
-    if (n == plan.steps) break;
-    integrator.Step(model, t, h);
+    if (n == plan.steps) return true;
+    if (!integrator.Step(model, t, h)) break;
     ++stats.steps;
     if (int bad = NonFiniteState(model); bad >= 0) {
       ReportNonFinite(bad, static_cast<double>(n + 1) * h, header.run_number, model, diags);
       return false;
     }
   }
-  return true;
+  ReportFault(model, header.run_number, diags);
+  return false;
 }
 
 }  // namespace
@@ -191,13 +201,14 @@ RunStatus RunListing(const lang::Listing& listing, const Program& program,
     ApplyOverrides(request, program, model);
     SetSystemValues(model, header.timer.values);
     observer.BeginRun(header);
-    model.Run(program.initial);
-    LoadInitialConditions(model);
-    if (!Integrate(model, *integrator, header.timer, header, observer, diags, stats)) {
-      status = RunStatus::RuntimeError;
-    } else {
-      model.Run(program.terminal);
+    bool ok = model.Run(program.initial) && LoadInitialConditions(model);
+    if (!ok) ReportFault(model, header.run_number, diags);
+    ok = ok && Integrate(model, *integrator, header.timer, header, observer, diags, stats);
+    if (ok && !model.Run(program.terminal)) {
+      ReportFault(model, header.run_number, diags);
+      ok = false;
     }
+    if (!ok) status = RunStatus::RuntimeError;
     observer.EndRun(header);
     ++stats.runs;
   }

@@ -25,6 +25,7 @@ struct Intrinsic {
   ResultType result;
   IntrinsicFn fn;
   std::string_view doc;
+  bool reads_time = false;  // TIME is passed as the last argument (STEP, RAMP, SINE)
 };
 
 enum class BlockKind { Intgrl };

@@ -72,9 +72,16 @@ double Nand(const double* a, int) { return Truth(!(a[0] > 0.0 && a[1] > 0.0)); }
 double Nor(const double* a, int) { return Truth(a[0] <= 0.0 && a[1] <= 0.0); }
 double Equiv(const double* a, int) { return Truth((a[0] > 0.0) == (a[1] > 0.0)); }
 
+// Signal sources: the last argument is TIME.
+double Step(const double* a, int) { return a[1] < a[0] ? 0.0 : 1.0; }
+double Ramp(const double* a, int) { return a[1] < a[0] ? 0.0 : a[1] - a[0]; }
+double Sine(const double* a, int) { return a[3] < a[0] ? 0.0 : std::sin(a[1] * (a[3] - a[0]) + a[2]); }
+
 constexpr Intrinsic kIntrinsics[] = {
-#define FN(name, lo, hi, type, impl, doc) {#name, lo, hi, ResultType::type, impl, doc},
+#define FN(name, lo, hi, type, impl, doc) {#name, lo, hi, ResultType::type, impl, doc, false},
+#define TFN(name, lo, hi, type, impl, doc) {#name, lo, hi, ResultType::type, impl, doc, true},
 #include "stdlib/functions.def"
+#undef TFN
 #undef FN
 };
 

@@ -155,6 +155,14 @@ TEST(Cli, RuntimeFailureKeepsTheRowsWrittenAndExits70) {
   std::remove(csv.c_str());
 }
 
+TEST(Cli, AGoToLoopThatNeverEndsStopsTheRun) {
+  TempListing f("INITIAL\nNOSORT\n10 X = X + 1.0\n   GO TO 10\nDYNAMIC\nY = INTGRL(0.0, X)\n"
+                "METHOD RK5\nTIMER FINTIM=1\nEND\n");
+  ProcessResult r = RunIntgrl("run " + f.path());
+  EXPECT_EQ(r.exit_status, 70) << r.err;
+  EXPECT_NE(r.err.find(":4:4: error[E1014]"), std::string::npos) << r.err;
+}
+
 TEST(Cli, DumpSortedShowsTheOrder) {
   TempListing f("B = A/2.\nA = 10.0\nC = 2.*A\nY = INTGRL(0.0, C)\nMETHOD RK5\nTIMER FINTIM=1\nEND\n");
   ProcessResult r = RunIntgrl("dump --sorted " + f.path());
