@@ -29,12 +29,16 @@ add_library(intgrl_core STATIC
   lang/statement_parser.cpp
   lang/control_cards.cpp
   lang/parser.cpp
+  lang/ast_util.cpp
+  lang/expand_blocks.cpp
   lang/sema.cpp
   lang/sort.cpp
   stdlib/intrinsics.cpp
+  stdlib/blocks.cpp
   runtime/compile.cpp
   runtime/eval.cpp
   runtime/tableau.cpp
+  runtime/model_state.cpp
   runtime/rk.cpp
   runtime/timer.cpp
   runtime/number_format.cpp

@@ -77,6 +77,9 @@ struct Stmt {
   std::vector<IfBranch> branches;  // BlockIf
   int goto_target = 0;     // Goto
   SourceSpan target_span;  // Goto
+  // For a statement made by expanding a macro or a block (REALPL, ...): the
+  // call it came from; invalid for a statement written in the listing.
+  SourceSpan expanded_at;
 };
 
 // ---- Structure -------------------------------------------------------------
@@ -171,6 +174,15 @@ struct LabelCard {
   std::string text;
 };
 
+// FUNCTION NAME = x1,y1, x2,y2, ...  (or (x1,y1),(x2,y2),...): a table for
+// AFGEN and NLFGEN.
+struct FunctionTable {
+  std::string name;
+  SourceSpan span;
+  std::vector<double> x;
+  std::vector<double> y;
+};
+
 // The data and control cards read for one run, in card order.
 struct RunDeck {
   SourceSpan end_span;  // the END card that closed it (invalid if none)
@@ -180,6 +192,7 @@ struct RunDeck {
   std::vector<OutputCard> outputs;
   std::vector<GraphCard> graphs;
   std::vector<LabelCard> labels;
+  std::vector<FunctionTable> functions;
   std::optional<std::string> title;
 };
 
@@ -188,6 +201,7 @@ struct Listing {
   bool has_derivative = false;  // a DERIVATIVE card: the DSL/VS dialect
   Segment segments[kSegmentCount];
   std::vector<RunDeck> runs;    // at least one
+  std::vector<NameRef> fixed;   // FIXED: integer variables
 
   Segment& segment(SegmentKind k) { return segments[static_cast<int>(k)]; }
   const Segment& segment(SegmentKind k) const { return segments[static_cast<int>(k)]; }

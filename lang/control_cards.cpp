@@ -239,6 +239,76 @@ LabelCard ParseLabelCard(const Card& card, std::size_t begin) {
   return out;
 }
 
+// function-card -> NAME '=' pairs ; pairs -> x ',' y { ',' x ',' y }
+//                                       | '(' x ',' y ')' { ',' '(' x ',' y ')' }
+// Message 106: an odd number of entries, or x values not increasing.
+FunctionTable ParseFunctionCard(const Card& card, std::size_t begin, DiagnosticSink& diags) {
+  FunctionTable out;
+  out.span = CardSpan(card);
+  TokenCursor cur = CursorAfter(card, begin, diags);
+  const Token& name = cur.peek();
+  if (name.kind != TokenKind::Name) {
+    cur.error(DiagCode::Syntax, "expected the table's name after FUNCTION");
+    return out;
+  }
+  out.name = std::string(name.text);
+  out.span = cur.span(name);
+  cur.next();
+  if (!cur.expect(TokenKind::Equals, "'=' after the table's name")) return out;
+  std::vector<double> values;
+  SourceSpan first_value = cur.span(cur.peek());
+  while (!cur.at_end()) {
+    bool paren = cur.accept(TokenKind::LParen);
+    double v = 0.0;
+    bool is_integer = false;
+    if (!ParseSignedNumber(cur, v, is_integer)) return out;
+    values.push_back(v);
+    if (paren) {
+      if (!cur.expect(TokenKind::Comma, "',' inside the point")) return out;
+      if (!ParseSignedNumber(cur, v, is_integer)) return out;
+      values.push_back(v);
+      if (!cur.expect(TokenKind::RParen, "')' after the point")) return out;
+    }
+    if (!cur.accept(TokenKind::Comma) && !cur.at_end()) {
+      cur.error(DiagCode::Syntax, "expected ',' between the table's values");
+      return out;
+    }
+  }
+  if (values.size() < 4 || values.size() % 2 != 0) {
+    diags.report(DiagCode::BadTableEntries, first_value,
+                 "a FUNCTION table needs x,y pairs (at least two points); this one has " +
+                     std::to_string(values.size()) + " entries");
+    return out;
+  }
+  for (std::size_t i = 0; i < values.size(); i += 2) {
+    if (!out.x.empty() && !(values[i] > out.x.back())) {
+      diags.report(DiagCode::BadTableEntries, first_value,
+                   "the x values of FUNCTION " + out.name + " must increase (point " +
+                       std::to_string(i / 2 + 1) + ")");
+      return out;
+    }
+    out.x.push_back(values[i]);
+    out.y.push_back(values[i + 1]);
+  }
+  return out;
+}
+
+std::vector<NameRef> ParseNameList(const Card& card, std::size_t begin, DiagnosticSink& diags) {
+  std::vector<NameRef> out;
+  TokenCursor cur = CursorAfter(card, begin, diags);
+  do {
+    const Token& name = cur.peek();
+    if (name.kind != TokenKind::Name) {
+      cur.error(DiagCode::Syntax, "expected a name");
+      return out;
+    }
+    cur.next();
+    out.push_back(NameRef{std::string(name.text), cur.span(name)});
+  } while (cur.accept(TokenKind::Comma));
+  if (!cur.at_end()) cur.error(DiagCode::Syntax, "expected ',' between the names");
+  return out;
+}
+
 std::string ParseTitleText(const Card& card, std::size_t begin) {
   return Trim(card.raw.text.substr(std::min(begin, card.raw.text.size())));
 }

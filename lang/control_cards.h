@@ -16,6 +16,9 @@ OutputCard ParseOutputCard(OutputKind kind, const Card& card, std::size_t begin,
                            DiagnosticSink& diags);
 GraphCard ParseGraphCard(const Card& card, std::size_t begin, DiagnosticSink& diags);
 LabelCard ParseLabelCard(const Card& card, std::size_t begin);
+FunctionTable ParseFunctionCard(const Card& card, std::size_t begin, DiagnosticSink& diags);
+// FIXED I, J, M (also used for other name-list declarations).
+std::vector<NameRef> ParseNameList(const Card& card, std::size_t begin, DiagnosticSink& diags);
 std::string ParseTitleText(const Card& card, std::size_t begin);
 
 }  // namespace intgrl::lang

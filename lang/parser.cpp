@@ -24,6 +24,7 @@ namespace {
 enum class CardKind {
   Statement, Title, Const, Param, Incon, Initial, Dynamic, Derivative, Nosort, Sort,
   Terminal, Method, Timer, Print, Save, Output, Graph, Label, End, Stop, Endjob,
+  Function, Fixed,
   Later,  // a CSMP card of the full language that this version does not run yet
 };
 
@@ -43,8 +44,8 @@ constexpr std::array<CardKeyword, 46> kCardKeywords{{
     {"END", CardKind::End}, {"STOP", CardKind::Stop}, {"ENDJOB", CardKind::Endjob},
     {"MACRO", CardKind::Later}, {"ENDMAC", CardKind::Later}, {"PROCEDURE", CardKind::Later},
     {"PROCED", CardKind::Later}, {"ENDPRO", CardKind::Later}, {"ENDPROCEDURE", CardKind::Later},
-    {"FIXED", CardKind::Later}, {"STORAGE", CardKind::Later}, {"TABLE", CardKind::Later},
-    {"FUNCTION", CardKind::Later}, {"FINISH", CardKind::Later}, {"RELERR", CardKind::Later},
+    {"FIXED", CardKind::Fixed}, {"STORAGE", CardKind::Later}, {"TABLE", CardKind::Later},
+    {"FUNCTION", CardKind::Function}, {"FINISH", CardKind::Later}, {"RELERR", CardKind::Later},
     {"ABSERR", CardKind::Later}, {"RESET", CardKind::Later}, {"RENAME", CardKind::Later},
     {"PAGE", CardKind::Later}, {"PRTPLT", CardKind::Later}, {"PREPAR", CardKind::Later},
     {"PREPARE", CardKind::Later}, {"RANGE", CardKind::Later}, {"MEMORY", CardKind::Later},
@@ -138,6 +139,8 @@ class DeckParser {
       case CardKind::Output: deck().outputs.push_back(ParseOutputCard(OutputKind::Output, card, after, diags_)); break;
       case CardKind::Graph: deck().graphs.push_back(ParseGraphCard(card, after, diags_)); break;
       case CardKind::Label: deck().labels.push_back(ParseLabelCard(card, after)); break;
+      case CardKind::Function: deck().functions.push_back(ParseFunctionCard(card, after, diags_)); break;
+      case CardKind::Fixed: OnFixed(card); break;
       case CardKind::End: OnEnd(card); break;
       case CardKind::Stop:
       case CardKind::Endjob: CloseOpenIfs(); stopped_ = true; break;
@@ -146,6 +149,15 @@ class DeckParser {
                       "the " + card.first_word + " card is not supported yet");
         break;
     }
+  }
+
+  // FIXED is a declaration: it belongs to the structure, before END.
+  void OnFixed(const Card& card) {
+    if (after_end_) {
+      diags_.report(DiagCode::OutOfSequence, card.raw.span(0, 5), "FIXED cannot follow END");
+      return;
+    }
+    for (NameRef& n : ParseNameList(card, card.after_first_word, diags_)) listing_.fixed.push_back(std::move(n));
   }
 
   void OnEnd(const Card& card) {

@@ -28,6 +28,8 @@ class Checker {
   CheckedModel Run() {
     DeclareFixedSymbols();
     DeclareDataNames();
+    DeclareIntegers();
+    CollectTables();
     FindIntegrators();
     for (int k = 0; k < kSegmentCount; ++k) CheckSegment(listing_.segments[k]);
     CheckOutputNames();
@@ -68,6 +70,25 @@ class Checker {
     }
   }
 
+  // FIXED I, J: integer variables with FORTRAN integer arithmetic.
+  void DeclareIntegers() {
+    for (const NameRef& n : listing_.fixed) {
+      int id = Intern(n.name, SymbolKind::Variable);
+      model_.symbols[id].is_integer = true;
+    }
+  }
+
+  void CollectTables() {
+    for (const RunDeck& deck : listing_.runs) {
+      for (const FunctionTable& t : deck.functions) {
+        if (t.x.empty()) continue;  // reported by the parser
+        if (std::find(table_names_.begin(), table_names_.end(), t.name) == table_names_.end()) {
+          table_names_.push_back(t.name);
+        }
+      }
+    }
+  }
+
   // Which segment an INTGRL may stand in: the one evaluated at every
   // derivative evaluation.
   SegmentKind DerivativeSegment() const {
@@ -83,14 +104,25 @@ class Checker {
     }
   }
 
+  // The block a statement `Y = BLOCK(...)` calls, or null.
+  static const stdlib::Block* BlockOf(const Stmt& s) {
+    if (s.kind != StmtKind::Assign || !s.value || s.value->kind != ExprKind::Call) return nullptr;
+    return stdlib::FindBlock(s.value->name);
+  }
+
   static bool IsIntgrlStatement(const Stmt& s) {
-    if (s.kind != StmtKind::Assign || !s.value || s.value->kind != ExprKind::Call) return false;
-    const stdlib::Block* b = stdlib::FindBlock(s.value->name);
-    return b != nullptr && b->kind == stdlib::BlockKind::Intgrl;
+    const stdlib::Block* b = BlockOf(s);
+    return b != nullptr && (b->kind == stdlib::BlockKind::Integrator ||
+                            b->kind == stdlib::BlockKind::ModeIntegrator);
+  }
+
+  static bool ArityOk(const stdlib::Block& b, std::size_t n) {
+    return static_cast<int>(n) >= b.min_args && static_cast<int>(n) <= b.max_args;
   }
 
   void AddIntegrator(const Stmt& s) {
-    if (s.targets.size() != 1 || s.value->args.size() != 2) return;  // reported in CheckCall
+    const stdlib::Block& block = *BlockOf(s);
+    if (s.targets.size() != 1 || !ArityOk(block, s.value->args.size())) return;  // reported later
     int id = Intern(s.targets[0].name, SymbolKind::State);
     Symbol& sym = model_.symbols[id];
     for (const Integrator& other : model_.integrators) {
@@ -105,7 +137,9 @@ class Checker {
     sym.kind = SymbolKind::State;
     sym.assigned = true;
     sym.first_def = s.targets[0].span;
-    model_.integrators.push_back(Integrator{id, s.value->args[0].get(), s.value->args[1].get(), &s});
+    const Expr* derivative =
+        block.kind == stdlib::BlockKind::Integrator ? s.value->args[1].get() : nullptr;
+    model_.integrators.push_back(Integrator{id, s.value->args[0].get(), derivative, &s});
   }
 
   Phase PhaseOf(SegmentKind kind) const {
@@ -179,17 +213,22 @@ class Checker {
   }
 
   void CheckAssignment(const Stmt& s, SortUnit& unit, int if_depth) {
+    const stdlib::Block* block = BlockOf(s);
     if (s.targets.size() != 1) {
       diags_.report(DiagCode::Unsupported, s.targets[1].span,
-                    "statements with several outputs (macros, OUTSW) are not supported yet");
+                    "statements with several outputs need a macro, and macros are not supported yet");
       return;
     }
     const Target& target = s.targets[0];
     if (IsIntgrlStatement(s)) {
-      CheckIntgrl(s, unit, if_depth);
+      CheckIntgrl(s, *block, unit, if_depth);
       return;
     }
-    UseExpr(*s.value, unit);
+    if (block != nullptr) {
+      CheckBlockCall(s, *block, unit, if_depth);
+    } else {
+      UseExpr(*s.value, unit);
+    }
     int id = Intern(target.name, SymbolKind::Variable);
     Symbol& sym = model_.symbols[id];
     if (sym.kind == SymbolKind::System) {
@@ -208,29 +247,86 @@ class Checker {
     AddUnique(unit.defs, id);
   }
 
-  void CheckIntgrl(const Stmt& s, SortUnit& unit, int if_depth) {
+  // Y = block(...) for a memory or table block (the expansion blocks were
+  // rewritten before checking; one left here stood where it cannot).
+  void CheckBlockCall(const Stmt& s, const stdlib::Block& block, SortUnit& unit, int if_depth) {
     const Expr& call = *s.value;
-    if (call.args.size() != 2) {
-      diags_.report(call.args.size() == 3 ? DiagCode::Unsupported : DiagCode::ArgumentCount,
-                    call.span,
-                    call.args.size() == 3 ? "the array form INTGRL(IC,X,N) is not supported yet"
-                                          : "INTGRL takes two arguments: Y=INTGRL(IC,X)");
+    if (!ArityOk(block, call.args.size())) {
+      diags_.report(DiagCode::ArgumentCount, call.span,
+                    std::string(block.name) + " is used as " + std::string(block.signature));
+      return;
+    }
+    bool in_model = segment_ == SegmentKind::Dynamic || segment_ == SegmentKind::Derivative;
+    if (block.kind == stdlib::BlockKind::Expansion || if_depth > 0 || !in_model) {
+      diags_.report(DiagCode::BlockMisplaced, call.span,
+                    std::string(block.name) +
+                        (if_depth > 0 ? " cannot be controlled by an IF"
+                                      : " must stand in DYNAMIC or DERIVATIVE"));
+      return;
+    }
+    std::size_t first = 0;
+    if (block.kind == stdlib::BlockKind::Table) {
+      CheckTableName(*call.args[0]);
+      first = 1;
+    }
+    if (block.name == "DELAY") CheckDelayPoints(*call.args[0]);
+    for (std::size_t i = first; i < call.args.size(); ++i) UseExpr(*call.args[i], unit);
+    unit.breaks_cycles = block.kind == stdlib::BlockKind::Memory;
+  }
+
+  // Message 103: AFGEN and NLFGEN name a FUNCTION table.
+  void CheckTableName(const Expr& e) {
+    if (e.kind != ExprKind::Name) {
+      diags_.report(DiagCode::MissingTable, e.span, "the first argument must name a FUNCTION table");
+      return;
+    }
+    if (std::find(table_names_.begin(), table_names_.end(), e.name) == table_names_.end()) {
+      diags_.report(DiagCode::MissingTable, e.span, "no FUNCTION card gives the table " + e.name);
+      return;
+    }
+    if (std::find(model_.table_names.begin(), model_.table_names.end(), e.name) == model_.table_names.end()) {
+      model_.table_names.push_back(e.name);
+    }
+  }
+
+  // DELAY(N,P,X): N, the number of points kept, is a whole number.
+  void CheckDelayPoints(const Expr& e) {
+    bool ok = e.kind == ExprKind::Number && e.number >= 1.0 && e.number <= 100000.0 &&
+              e.number == static_cast<double>(static_cast<long>(e.number));
+    if (!ok) {
+      diags_.report(DiagCode::BadDataValue, e.span,
+                    "DELAY's first argument is the number of points kept, a whole number from 1 "
+                    "to 100000 written as a constant");
+    }
+  }
+
+  void CheckIntgrl(const Stmt& s, const stdlib::Block& block, SortUnit& unit, int if_depth) {
+    const Expr& call = *s.value;
+    if (!ArityOk(block, call.args.size())) {
+      bool array_form = block.name == "INTGRL" && call.args.size() == 3;
+      diags_.report(array_form ? DiagCode::Unsupported : DiagCode::ArgumentCount, call.span,
+                    array_form ? "the array form INTGRL(IC,X,N) is not supported yet"
+                               : std::string(block.name) + " is used as " + std::string(block.signature));
       return;
     }
     if (segment_ != DerivativeSegment()) {
       diags_.report(DiagCode::BlockMisplaced, call.span,
-                    std::string("INTGRL must stand in ") + SegmentName(DerivativeSegment()));
+                    std::string(block.name) + " must stand in " + SegmentName(DerivativeSegment()));
       return;
     }
     if (if_depth > 0) {
-      diags_.report(DiagCode::BlockMisplaced, call.span, "INTGRL cannot be controlled by an IF");
+      diags_.report(DiagCode::BlockMisplaced, call.span,
+                    std::string(block.name) + " cannot be controlled by an IF");
       return;
     }
-    // The IC is evaluated once when the run starts; the derivative at every
-    // evaluation. Only the derivative orders the sort.
+    // The IC is evaluated once when the run starts; the derivative (for
+    // MODINT, the mode and rate arguments) at every evaluation. Only those
+    // order the sort.
     SortUnit ic_uses;
     UseExpr(*call.args[0], ic_uses);
-    UseExpr(*call.args[1], unit);
+    for (std::size_t i = 1; i < call.args.size(); ++i) UseExpr(*call.args[i], unit);
+    // MODINT's reset reads its IC at run time too.
+    if (block.kind == stdlib::BlockKind::ModeIntegrator) UseExpr(*call.args[0], unit);
   }
 
   void UseExpr(const Expr& e, SortUnit& unit) {
@@ -265,7 +361,8 @@ class Checker {
     }
     if (stdlib::FindBlock(e.name) != nullptr) {
       diags_.report(DiagCode::BlockInExpression, e.span,
-                    e.name + " must be the whole right-hand side: Y=" + e.name + "(...)");
+                    e.name + " must be the whole right-hand side: " +
+                        std::string(stdlib::FindBlock(e.name)->signature));
       return;
     }
     diags_.report(DiagCode::UnknownFunction, e.span,
@@ -375,6 +472,7 @@ class Checker {
   const Listing& listing_;
   DiagnosticSink& diags_;
   CheckedModel model_;
+  std::vector<std::string> table_names_;  // every FUNCTION card's table
   SegmentKind segment_ = SegmentKind::Dynamic;
 };
 

@@ -39,11 +39,12 @@ struct Symbol {
   SourceSpan first_use;
 };
 
-// One INTGRL: `output = INTGRL(ic, derivative)`.
+// One integrator: `output = INTGRL(ic, derivative)`, or MODINT (whose
+// derivative the compiler builds from its mode arguments).
 struct Integrator {
   int state = -1;  // symbol id of the output
   const Expr* ic = nullptr;
-  const Expr* derivative = nullptr;
+  const Expr* derivative = nullptr;  // null for MODINT
   const Stmt* stmt = nullptr;
 };
 
@@ -55,6 +56,9 @@ struct SortUnit {
   std::vector<int> uses;  // symbols it reads
   SourceSpan span;
   std::string label;      // for cycle messages and dumps
+  // A memory block's output is known from its history: if the section has a
+  // cycle, edges into this unit are dropped to break it (CSMP message 115).
+  bool breaks_cycles = false;
 };
 
 struct CheckedSection {
@@ -74,6 +78,7 @@ struct CheckedModel {
   std::unordered_map<std::string, int> symbol_index;
   std::vector<Integrator> integrators;
   std::vector<CheckedSection> phases[kPhaseCount];
+  std::vector<std::string> table_names;  // FUNCTION tables named by AFGEN/NLFGEN
 
   int find(const std::string& name) const;
   std::vector<CheckedSection>& phase(Phase p) { return phases[static_cast<int>(p)]; }

@@ -30,8 +30,10 @@ void AddEdge(Graph& g, int from, int to) {
   ++g.in_degree[to];
 }
 
+// `cut_memory`: leave out the edges into memory-block units, whose output
+// is known from their history, to break the section's cycles.
 Graph BuildGraph(const std::vector<SortUnit>& units, const CheckedModel& model,
-                 DiagnosticSink& diags) {
+                 DiagnosticSink& diags, bool cut_memory) {
   int n = static_cast<int>(units.size());
   Graph g{std::vector<std::vector<int>>(n), std::vector<int>(n, 0)};
   std::unordered_map<int, std::vector<int>> definers;
@@ -49,6 +51,7 @@ Graph BuildGraph(const std::vector<SortUnit>& units, const CheckedModel& model,
     }
   }
   for (int j = 0; j < n; ++j) {
+    if (cut_memory && units[j].breaks_cycles) continue;
     for (int u : units[j].uses) {
       auto it = definers.find(u);
       if (it == definers.end()) continue;
@@ -113,10 +116,18 @@ void ReportCycle(const std::vector<int>& cycle, const std::vector<SortUnit>& uni
 }
 
 bool SortSection(CheckedSection& section, const CheckedModel& model, DiagnosticSink& diags) {
-  Graph g = BuildGraph(section.units, model, diags);
+  Graph g = BuildGraph(section.units, model, diags, false);
   std::vector<int> order = StableOrder(g);
   int n = static_cast<int>(section.units.size());
   bool ok = static_cast<int>(order.size()) == n;
+  bool has_memory = std::any_of(section.units.begin(), section.units.end(),
+                                [](const SortUnit& u) { return u.breaks_cycles; });
+  if (!ok && has_memory) {
+    DiagnosticSink quiet;  // message 129 was already reported by the first pass
+    g = BuildGraph(section.units, model, quiet, true);
+    order = StableOrder(g);
+    ok = static_cast<int>(order.size()) == n;
+  }
   if (!ok) {
     std::vector<bool> placed(n, false);
     for (int i : order) placed[i] = true;

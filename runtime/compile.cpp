@@ -1,6 +1,7 @@
 // The compiler from checked statements to register code.
 #include "runtime/compile.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -98,6 +99,7 @@ class Compiler {
       : model_(model), diags_(diags) {}
 
   Program Run() {
+    p_.table_names = model_.table_names;
     LayOutSlots();
     CompilePhase(lang::Phase::Initial, p_.initial);
     CompileInitialConditions();
@@ -167,11 +169,10 @@ class Compiler {
       for (Instr& in : code->instrs) {
         if (in.op == Op::Jump) continue;
         fix(in.d);
-        if (in.op != Op::PowK) {
-          fix(in.a);
-          if (in.op != Op::JumpIfZero && in.op != Op::Call) fix(in.b);
-        }
-        if (in.op == Op::Call) fix(in.a);
+        // a is a slot except in Jump; b is a slot except in PowK (an
+        // exponent), Call (a count) and JumpIfZero (a target).
+        fix(in.a);
+        if (in.op != Op::PowK && in.op != Op::JumpIfZero && in.op != Op::Call) fix(in.b);
       }
     }
     p_.slot_count = static_cast<std::uint32_t>(p_.slots.size());
@@ -352,10 +353,10 @@ class Compiler {
 
   void CompileAssignment(const Stmt& s) {
     BeginStatement(s);
-    if (s.value->kind == ExprKind::Call && stdlib::FindBlock(s.value->name) != nullptr) {
-      // Y = INTGRL(IC, X): the derivative slot of Y receives X.
-      std::uint32_t state = SlotOf(s.targets[0].name);
-      CompileExpr(*s.value->args[1], p_.derivative_slot(state));
+    const stdlib::Block* block =
+        s.value->kind == ExprKind::Call ? stdlib::FindBlock(s.value->name) : nullptr;
+    if (block != nullptr) {
+      CompileBlock(s, *block);
       return;
     }
     std::uint32_t target = SlotOf(s.targets[0].name);
@@ -366,6 +367,67 @@ class Compiler {
       return;
     }
     CompileExpr(*s.value, target);
+  }
+
+  std::uint32_t BlockIndex(stdlib::BlockFn fn) {
+    auto it = block_index_.find(fn);
+    if (it != block_index_.end()) return it->second;
+    auto index = static_cast<std::uint32_t>(p_.blocks.size());
+    p_.blocks.push_back(fn);
+    block_index_.emplace(fn, index);
+    return index;
+  }
+
+  // The block's arguments in consecutive temporaries; a table block's first
+  // argument (the table's name) is not compiled.
+  std::uint32_t CompileBlockArguments(const Expr& call, bool table) {
+    std::vector<std::uint32_t> slots;
+    for (std::size_t i = 0; i < call.args.size(); ++i) slots.push_back(NewTemp());
+    for (std::size_t i = table ? 1 : 0; i < call.args.size(); ++i) CompileExpr(*call.args[i], slots[i]);
+    return slots.front();
+  }
+
+  // Hidden slots for one use of a memory or table block, reset at each run.
+  std::uint32_t AllocateBlockState(const stdlib::Block& block, const Expr& call) {
+    int count = block.state_slots;
+    if (count < 0) count = stdlib::DelayStateSlots(static_cast<int>(call.args[0]->number));
+    auto first = static_cast<std::uint32_t>(p_.slots.size());
+    for (int i = 0; i < count; ++i) AddSlot("", lang::SymbolKind::Variable);
+    if (block.kind == stdlib::BlockKind::Table) {
+      const auto& names = p_.table_names;
+      auto index = std::find(names.begin(), names.end(), call.args[0]->name) - names.begin();
+      p_.initial_values[first] = static_cast<double>(index);
+    }
+    p_.block_state.emplace_back(first, first + static_cast<std::uint32_t>(count));
+    return first;
+  }
+
+  void CompileBlock(const Stmt& s, const stdlib::Block& block) {
+    const Expr& call = *s.value;
+    std::uint32_t target = SlotOf(s.targets[0].name);
+    switch (block.kind) {
+      case stdlib::BlockKind::Integrator:
+        // Y = INTGRL(IC, X): the derivative slot of Y receives X.
+        CompileExpr(*call.args[1], p_.derivative_slot(target));
+        return;
+      case stdlib::BlockKind::ModeIntegrator: {
+        // MODINT computes Y's derivative and may reset Y itself.
+        std::uint32_t args = CompileBlockArguments(call, false);
+        Emit(Instr{Op::Block, static_cast<std::uint16_t>(BlockIndex(block.fn)),
+                   p_.derivative_slot(target), args, target});
+        return;
+      }
+      case stdlib::BlockKind::Memory:
+      case stdlib::BlockKind::Table: {
+        bool table = block.kind == stdlib::BlockKind::Table;
+        std::uint32_t args = CompileBlockArguments(call, table);
+        std::uint32_t state = AllocateBlockState(block, call);
+        Emit(Instr{Op::Block, static_cast<std::uint16_t>(BlockIndex(block.fn)), target, args, state});
+        return;
+      }
+      case stdlib::BlockKind::Expansion:
+        return;  // rewritten before checking
+    }
   }
 
   // Evaluates a condition and returns the index of its JumpIfZero, to patch.
@@ -438,6 +500,7 @@ class Compiler {
   std::uint32_t temp_max_ = 0;
   std::unordered_map<std::uint64_t, std::uint32_t> constants_;
   std::unordered_map<const stdlib::Intrinsic*, std::uint32_t> function_index_;
+  std::unordered_map<stdlib::BlockFn, std::uint32_t> block_index_;
   std::unordered_map<int, std::uint32_t> labels_;
   std::vector<PendingGoto> gotos_;
 };

@@ -9,11 +9,14 @@
 
 namespace intgrl::runtime {
 
-long long Execute(const Code& code, const Program& program, double* v) {
+long long Execute(const Code& code, const Program& program, double* v, const ExecEnv& env) {
   long long backward_jumps = 0;
   const Instr* instrs = code.instrs.data();
   const std::size_t n = code.instrs.size();
   const stdlib::IntrinsicFn* fns = program.functions.data();
+  const stdlib::BlockFn* blocks = program.blocks.data();
+  const std::uint32_t time_slot = program.system_slot(SystemSlot::Time);
+  const std::uint32_t keep_slot = program.system_slot(SystemSlot::Keep);
   for (std::size_t pc = 0; pc < n;) {
     const Instr& in = instrs[pc++];
     switch (in.op) {
@@ -40,6 +43,13 @@ long long Execute(const Code& code, const Program& program, double* v) {
       case Op::Not: v[in.d] = v[in.a] == 0.0 ? 1.0 : 0.0; break;
       case Op::Trunc: v[in.d] = std::trunc(v[in.a]); break;
       case Op::Call: v[in.d] = fns[in.aux](&v[in.a], static_cast<int>(in.b)); break;
+      case Op::Block: {
+        stdlib::BlockContext context{v[time_slot], v[keep_slot] != 0.0, env.tables, env.events};
+        std::size_t events = env.events->size();
+        v[in.d] = blocks[in.aux](&v[in.a], &v[in.b], context);
+        if (env.events->size() != events) env.events->back().statement = code.statement_of[pc - 1];
+        break;
+      }
       case Op::Jump:
         // Only a backward GO TO can loop; count those.
         if (in.a < pc && ++backward_jumps > kMaxBackwardJumps) return static_cast<long long>(pc - 1);

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "lang/ast.h"
+#include "lang/ast_util.h"
 #include "lang/diagnostic.h"
 #include "lang/sema.h"
 #include "lang/source.h"
@@ -68,6 +69,7 @@ class Interpreter {
   Options options_;
   lang::SourceManager sources_;
   lang::DiagnosticSink diags_;
+  lang::NameGenerator names_;
   std::unique_ptr<lang::Listing> listing_;
   std::unique_ptr<lang::CheckedModel> model_;
   std::unique_ptr<runtime::Program> program_;

@@ -37,7 +37,12 @@ struct Program {
 
   std::vector<StatementInfo> statements;
   std::vector<std::uint32_t> state_statements;  // the INTGRL statement of each state
-  std::vector<stdlib::IntrinsicFn> functions;  // indexed by Instr::aux
+  std::vector<stdlib::IntrinsicFn> functions;  // indexed by Instr::aux of Call
+  std::vector<stdlib::BlockFn> blocks;         // indexed by Instr::aux of Block
+  // Hidden slots of the memory blocks, [begin, end): reset at every run.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> block_state;
+  // The FUNCTION tables the listing uses; a table's index is its position.
+  std::vector<std::string> table_names;
 
   std::uint32_t system_slot(SystemSlot s) const {
     return 2 * state_count + static_cast<std::uint32_t>(s);

@@ -8,25 +8,6 @@
 
 namespace intgrl::runtime {
 
-ModelState::ModelState(const Program& program)
-    : program_(program), slots_(program.initial_values) {}
-
-bool ModelState::Run(const Code& code) {
-  long long at = Execute(code, program_, slots_.data());
-  if (at < 0) return true;
-  if (!fault_.active) {
-    fault_ = Fault{true, code.statement_of[static_cast<std::size_t>(at)], system(SystemSlot::Time)};
-  }
-  return false;
-}
-
-bool ModelState::Evaluate(double time, bool keep) {
-  system(SystemSlot::Time) = time;
-  system(SystemSlot::Keep) = keep ? 1.0 : 0.0;
-  ++evaluations_;
-  return Run(program_.derivative);
-}
-
 ExplicitRungeKutta::ExplicitRungeKutta(const Tableau& tableau, std::uint32_t state_count)
     : tableau_(tableau),
       n_(state_count),

@@ -90,6 +90,29 @@ bool ChooseMethod(const std::vector<const lang::RunDeck*>& decks, const RunReque
   return true;
 }
 
+// The FUNCTION tables in force for a run: for each table the listing uses,
+// its last FUNCTION card up to this run.
+std::vector<stdlib::Table> TablesFor(const std::vector<const lang::RunDeck*>& decks,
+                                     const Program& program) {
+  std::vector<stdlib::Table> tables(program.table_names.size());
+  for (const lang::RunDeck* d : decks) {
+    for (const lang::FunctionTable& f : d->functions) {
+      for (std::size_t i = 0; i < program.table_names.size(); ++i) {
+        if (program.table_names[i] == f.name && !f.x.empty()) tables[i] = stdlib::Table{f.x, f.y};
+      }
+    }
+  }
+  return tables;
+}
+
+// Messages that blocks raised (AFGEN out of range): warnings, at the block's statement.
+void ReportBlockEvents(ModelState& model, lang::DiagnosticSink& diags) {
+  for (const stdlib::BlockEvent& e : model.block_events()) {
+    diags.report(lang::DiagCode::TableRange, model.program().statements[e.statement].span, e.message);
+  }
+  model.block_events().clear();
+}
+
 void ApplyData(const lang::RunDeck& deck, const Program& program, ModelState& model) {
   for (const lang::DataCard& card : deck.data) {
     for (const lang::DataItem& item : card.items) {
@@ -168,6 +191,7 @@ bool Integrate(ModelState& model, Integrator& integrator, const TimerPlan& plan,
     if (n == plan.steps) return true;
     if (!integrator.Step(model, t, h)) break;
     ++stats.steps;
+    if (!model.block_events().empty()) ReportBlockEvents(model, diags);
     if (int bad = NonFiniteState(model); bad >= 0) {
       ReportNonFinite(bad, static_cast<double>(n + 1) * h, header.run_number, model, diags);
       return false;
@@ -197,6 +221,7 @@ RunStatus RunListing(const lang::Listing& listing, const Program& program,
     if (!PlanTimer(timer, where, header.timer, diags)) return RunStatus::InputError;
     std::unique_ptr<Integrator> integrator = MakeIntegrator(header.method, program.state_count);
 
+    model.BeginRun(TablesFor(decks, program));
     ApplyData(listing.runs[r], program, model);
     ApplyOverrides(request, program, model);
     SetSystemValues(model, header.timer.values);

@@ -8,8 +8,11 @@
 // see the same list.
 #pragma once
 
+#include <cstdint>
 #include <span>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace intgrl::stdlib {
 
@@ -28,16 +31,46 @@ struct Intrinsic {
   bool reads_time = false;  // TIME is passed as the last argument (STEP, RAMP, SINE)
 };
 
-enum class BlockKind { Intgrl };
+enum class BlockKind { Integrator, ModeIntegrator, Expansion, Memory, Table };
+
+// A FUNCTION table as the run uses it.
+struct Table {
+  std::vector<double> x;
+  std::vector<double> y;
+};
+
+// Something a block reports while a run goes on (AFGEN out of range, ...).
+struct BlockEvent {
+  std::string_view block;
+  std::string message;
+  std::uint32_t statement = 0;  // filled in by the evaluator: where the block stands
+};
+
+// What a block sees besides its arguments and its own hidden slots.
+struct BlockContext {
+  double time = 0.0;
+  bool keep = false;                           // an accepted time point: update history
+  const std::vector<Table>* tables = nullptr;  // for AFGEN and NLFGEN
+  std::vector<BlockEvent>* events = nullptr;   // reported by the run loop
+};
+
+// A block's evaluation: its arguments, its hidden state, the context; returns
+// the output. Only called with the number of arguments the table allows.
+using BlockFn = double (*)(const double* args, double* state, const BlockContext& context);
 
 struct Block {
   std::string_view name;
-  BlockKind kind;
   int min_args;
   int max_args;
+  BlockKind kind;
+  int state_slots;  // hidden slots per use; -1: depends on the arguments (DELAY)
+  BlockFn fn;
   std::string_view signature;
   std::string_view doc;
 };
+
+// The hidden slots DELAY(N,P,X) needs for a given N.
+int DelayStateSlots(int points);
 
 const Intrinsic* FindIntrinsic(std::string_view name);
 const Block* FindBlock(std::string_view name);

@@ -85,11 +85,6 @@ constexpr Intrinsic kIntrinsics[] = {
 #undef FN
 };
 
-constexpr Block kBlocks[] = {
-    {"INTGRL", BlockKind::Intgrl, 2, 2, "Y=INTGRL(IC,X)",
-     "integrator: Y = IC + integral of X dt; its output is a state of the model"},
-};
-
 }  // namespace
 
 const Intrinsic* FindIntrinsic(std::string_view name) {
@@ -99,15 +94,7 @@ const Intrinsic* FindIntrinsic(std::string_view name) {
   return nullptr;
 }
 
-const Block* FindBlock(std::string_view name) {
-  for (const Block& b : kBlocks) {
-    if (b.name == name) return &b;
-  }
-  return nullptr;
-}
-
 std::span<const Intrinsic> AllIntrinsics() { return kIntrinsics; }
-std::span<const Block> AllBlocks() { return kBlocks; }
 
 double PowInteger(double base, long long exponent) {
   bool invert = exponent < 0;

@@ -1,0 +1,65 @@
+// The model's run-time state: the slot array and how to evaluate it.
+//
+// An integrator sees the model only through this: put the states in the
+// front slots, set TIME, run the DERIVATIVE code, read the derivatives from
+// the slots after the states.
+#pragma once
+
+#include <vector>
+
+#include "runtime/eval.h"
+#include "runtime/program.h"
+#include "stdlib/functions.h"
+
+namespace intgrl::runtime {
+
+// The model's slots and its derivative evaluation.
+class ModelState {
+ public:
+  explicit ModelState(const Program& program);
+
+  // Starts a run: block histories are cleared (variables keep their values,
+  // as FORTRAN COMMON does) and the FUNCTION tables of the run installed.
+  void BeginRun(std::vector<stdlib::Table> tables);
+
+  const Program& program() const { return program_; }
+  double* slots() { return slots_.data(); }
+  const double* slots() const { return slots_.data(); }
+  std::uint32_t state_count() const { return program_.state_count; }
+  double* states() { return slots_.data(); }
+  const double* derivatives() const { return slots_.data() + program_.state_count; }
+
+  double& system(SystemSlot s) { return slots_[program_.system_slot(s)]; }
+
+  // Evaluates the DERIVATIVE code at `time` with the current states.
+  // `keep` is CSMP's KEEP flag: 1 at an accepted time point, 0 inside a step.
+  // False if the code faulted (see fault()).
+  bool Evaluate(double time, bool keep);
+  // Runs one phase's code; false if it faulted.
+  bool Run(const Code& code);
+
+  long long evaluations() const { return evaluations_; }
+
+  // Messages blocks raised since the last call (AFGEN out of range, ...).
+  std::vector<stdlib::BlockEvent>& block_events() { return block_events_; }
+
+  // The first fault of the run: a GO TO loop that did not end. `statement`
+  // indexes program().statements.
+  struct Fault {
+    bool active = false;
+    std::uint32_t statement = 0;
+    double time = 0.0;
+  };
+  const Fault& fault() const { return fault_; }
+
+ private:
+  const Program& program_;
+  std::vector<double> slots_;
+  std::vector<stdlib::Table> tables_;
+  std::vector<stdlib::BlockEvent> block_events_;
+  ExecEnv env_;
+  long long evaluations_ = 0;
+  Fault fault_;
+};
+
+}  // namespace intgrl::runtime

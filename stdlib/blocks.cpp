@@ -1,0 +1,253 @@
+// The functional blocks with memory, and the block registry.
+//
+// A memory block keeps its history in hidden slots of the model's slot
+// array and changes it only at KEEP = 1 evaluations (an accepted time point:
+// the evaluation that starts each integration step); inside a step it
+// answers from the history, so a value decided at the start of a step holds
+// for all of the step's stages (csmp-language.md 2.4 and 10.3). Where the
+// notes leave a definition open, the reading chosen is said at the block.
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "stdlib/functions.h"
+
+namespace intgrl::stdlib {
+namespace {
+
+// Times are n*DELT; an event time computed another way may differ in the
+// last bits. Two times this close count as equal.
+bool Reached(double time, double event) {
+  return time >= event - 1e-12 * std::max(1.0, std::fabs(event));
+}
+
+// MODINT(IC,X1,X2,X3): `state` is the integrator's own state slot; the
+// result is its derivative. The reset takes effect at a KEEP point.
+double Modint(const double* a, double* state, const BlockContext& c) {
+  if (c.keep && a[1] <= 0.0 && a[2] > 0.0) state[0] = a[0];
+  return a[1] > 0.0 ? a[3] : 0.0;
+}
+
+// DERIV(IC,X): backward difference between the last two KEEP points (the
+// manual's formula is not known; csmp-language.md 11.8). Slots: samples
+// seen, last time, last X, output.
+double Deriv(const double* a, double* s, const BlockContext& c) {
+  if (s[0] == 0.0) s[3] = a[0];
+  if (!c.keep) return s[3];
+  if (s[0] > 0.0 && c.time > s[1]) s[3] = (a[1] - s[2]) / (c.time - s[1]);
+  s[0] = s[0] + 1.0;
+  s[1] = c.time;
+  s[2] = a[1];
+  return s[3];
+}
+
+double Zhold(const double* a, double* s, const BlockContext& c) {
+  if (c.keep && a[0] > 0.0) s[0] = a[1];
+  return s[0];
+}
+
+// HSTRSS(IC,P1,P2,X): Y follows X only when it has to: it stays within
+// [X-P2, X-P1]. Slots: started, Y at the last KEEP point.
+double Hstrss(const double* a, double* s, const BlockContext& c) {
+  if (s[0] == 0.0) {
+    s[0] = 1.0;
+    s[1] = a[0];
+  }
+  double y = std::min(std::max(s[1], a[3] - a[2]), a[3] - a[1]);
+  if (c.keep) s[1] = y;
+  return y;
+}
+
+// RST(X1,X2,X3): decided at each KEEP point; a toggle happens at every KEEP
+// point at which X3 > 0 (and X1, X2 are not).
+double Rst(const double* a, double* s, const BlockContext& c) {
+  if (!c.keep) return s[0];
+  if (a[0] > 0.0) {
+    s[0] = 0.0;
+  } else if (a[1] > 0.0) {
+    s[0] = 1.0;
+  } else if (a[2] > 0.0) {
+    s[0] = 1.0 - s[0];
+  }
+  return s[0];
+}
+
+// IMPULS(P1,P2): 1 during the step that starts at the first KEEP point at or
+// after P1 + k*P2. Slots: impulses given, output.
+double Impuls(const double* a, double* s, const BlockContext& c) {
+  if (!c.keep) return s[1];
+  double next = a[0] + s[0] * a[1];
+  bool once_only = a[1] <= 0.0;
+  s[1] = 0.0;
+  if ((!once_only || s[0] == 0.0) && Reached(c.time, next)) {
+    s[1] = 1.0;
+    // Skip impulse times that fell inside the step just taken.
+    do {
+      s[0] = s[0] + 1.0;
+    } while (!once_only && Reached(c.time, a[0] + s[0] * a[1]));
+  }
+  return s[1];
+}
+
+// PULSE(P,X): on from the KEEP point at which X > 0 (the trigger time T),
+// and on while TIME - T < P or X > 0. Decided at KEEP points, held between.
+// The width is exactly P when a KEEP point falls at T + P. Slots: on,
+// trigger time, output.
+double Pulse(const double* a, double* s, const BlockContext& c) {
+  if (!c.keep) return s[2];
+  if (s[0] != 0.0 && Reached(c.time, s[1] + a[0]) && !(a[1] > 0.0)) s[0] = 0.0;
+  if (s[0] == 0.0 && a[1] > 0.0) {
+    s[0] = 1.0;
+    s[1] = c.time;
+  }
+  s[2] = s[0];
+  return s[2];
+}
+
+// IBM's Scientific Subroutine Package RANDU: IY = IX*65539 modulo 2**31,
+// YFL = IY * 2**-31. The state is an integer below 2**31, exact in a double.
+double Randu(double& ix) {
+  auto x = static_cast<std::uint64_t>(ix);
+  x = (x * 65539ULL) & 0x7fffffffULL;
+  ix = static_cast<double>(x);
+  return static_cast<double>(x) * 0.4656613e-9;
+}
+
+// The seed: an odd positive integer below 2**31, as RANDU requires.
+double Seed(double p) {
+  auto x = static_cast<std::uint64_t>(std::fabs(std::trunc(p))) & 0x7fffffffULL;
+  return static_cast<double>(x | 1ULL);
+}
+
+// GAUSS(P1,P2,P3): SSP GAUSS, the sum of 12 RANDU numbers less 6, scaled; a
+// new value at every KEEP point. Slots: started, RANDU state, output.
+double Gauss(const double* a, double* s, const BlockContext& c) {
+  if (s[0] == 0.0) {
+    s[0] = 1.0;
+    s[1] = Seed(a[0]);
+  } else if (!c.keep) {
+    return s[2];
+  }
+  double sum = 0.0;
+  for (int i = 0; i < 12; ++i) sum += Randu(s[1]);
+  s[2] = (sum - 6.0) * a[2] + a[1];
+  return s[2];
+}
+
+// RNDGEN(P): SSP RANDU; a new value at every KEEP point. Slots: started,
+// RANDU state, output.
+double Rndgen(const double* a, double* s, const BlockContext& c) {
+  if (s[0] == 0.0) {
+    s[0] = 1.0;
+    s[1] = Seed(a[0]);
+  } else if (!c.keep) {
+    return s[2];
+  }
+  s[2] = Randu(s[1]);
+  return s[2];
+}
+
+// DELAY(N,P,X): X is sampled at KEEP points at the times k*P/N (the first
+// KEEP point at or after each) into a ring of N+2 samples, and the output
+// interpolates linearly at TIME-P; before TIME reaches P it is 0 (the
+// manual's reading per csmp-language.md 7.1). Slots: samples taken, ring.
+double Delay(const double* a, double* s, const BlockContext& c) {
+  int n = static_cast<int>(a[0]);
+  double p = a[1];
+  int ring = n + 2;
+  double interval = p / n;
+  if (c.keep) {
+    while (Reached(c.time, s[0] * interval)) {
+      s[1 + static_cast<int>(std::fmod(s[0], ring))] = a[2];
+      s[0] = s[0] + 1.0;
+    }
+  }
+  double delayed = c.time - p;
+  if (!Reached(delayed, 0.0)) return 0.0;
+  double u = std::max(0.0, delayed / interval);
+  double k0 = std::floor(u);
+  if (k0 + 1.0 >= s[0]) return s[1 + static_cast<int>(std::fmod(std::max(0.0, s[0] - 1.0), ring))];
+  double f = u - k0;
+  double y0 = s[1 + static_cast<int>(std::fmod(k0, ring))];
+  double y1 = s[1 + static_cast<int>(std::fmod(k0 + 1.0, ring))];
+  return y0 + f * (y1 - y0);
+}
+
+// Out-of-range input to a function generator: the end value is used and a
+// warning is given once per side (CSMP messages 116/117). Slots: table
+// index, warnings given (1 below, 2 above, 3 both).
+bool InRange(const char* block, const Table& t, double x, double* s, const BlockContext& c,
+             double& end_value) {
+  int warned = static_cast<int>(s[1]);
+  if (x < t.x.front() || x > t.x.back()) {
+    bool below = x < t.x.front();
+    end_value = below ? t.y.front() : t.y.back();
+    int bit = below ? 1 : 2;
+    if ((warned & bit) == 0 && c.events != nullptr) {
+      s[1] = warned | bit;
+      c.events->push_back(BlockEvent{block, fmt::format("input to {} {} its table's range: X = {} "
+                                                        "at TIME = {}; the {} value {} is used",
+                                                        block, below ? "is below" : "is above", x,
+                                                        c.time, below ? "first" : "last", end_value)});
+    }
+    return false;
+  }
+  return true;
+}
+
+// The interval index i with x[i-1] < x <= x[i] (i >= 1).
+std::size_t Interval(const Table& t, double x) {
+  auto it = std::lower_bound(t.x.begin(), t.x.end(), x);
+  auto i = static_cast<std::size_t>(it - t.x.begin());
+  return std::clamp<std::size_t>(i, 1, t.x.size() - 1);
+}
+
+double Afgen(const double* a, double* s, const BlockContext& c) {
+  const Table& t = (*c.tables)[static_cast<std::size_t>(s[0])];
+  double end_value = 0.0;
+  if (!InRange("AFGEN", t, a[1], s, c, end_value)) return end_value;
+  std::size_t i = Interval(t, a[1]);
+  double f = (a[1] - t.x[i - 1]) / (t.x[i] - t.x[i - 1]);
+  return t.y[i - 1] + f * (t.y[i] - t.y[i - 1]);
+}
+
+// NLFGEN: for x in (x[i-1], x[i]] the points x[i-2], x[i-1], x[i]; in the
+// first interval the first three points (csmp-language.md 7.2, found by
+// experiment against Stenstrom's example 8).
+double Nlfgen(const double* a, double* s, const BlockContext& c) {
+  const Table& t = (*c.tables)[static_cast<std::size_t>(s[0])];
+  double x = a[1];
+  double end_value = 0.0;
+  if (!InRange("NLFGEN", t, x, s, c, end_value)) return end_value;
+  if (t.x.size() < 3) return Afgen(a, s, c);
+  std::size_t i = Interval(t, x);
+  std::size_t k = i < 2 ? 0 : i - 2;
+  double x0 = t.x[k], x1 = t.x[k + 1], x2 = t.x[k + 2];
+  double l0 = (x - x1) * (x - x2) / ((x0 - x1) * (x0 - x2));
+  double l1 = (x - x0) * (x - x2) / ((x1 - x0) * (x1 - x2));
+  double l2 = (x - x0) * (x - x1) / ((x2 - x0) * (x2 - x1));
+  return t.y[k] * l0 + t.y[k + 1] * l1 + t.y[k + 2] * l2;
+}
+
+constexpr Block kBlocks[] = {
+#define BLOCK(name, lo, hi, kind, slots, impl, signature, doc) \
+  {#name, lo, hi, BlockKind::kind, slots, impl, signature, doc},
+#include "stdlib/blocks.def"
+#undef BLOCK
+};
+
+}  // namespace
+
+int DelayStateSlots(int points) { return 1 + points + 2; }
+
+const Block* FindBlock(std::string_view name) {
+  for (const Block& b : kBlocks) {
+    if (b.name == name) return &b;
+  }
+  return nullptr;
+}
+
+std::span<const Block> AllBlocks() { return kBlocks; }
+
+}  // namespace intgrl::stdlib
