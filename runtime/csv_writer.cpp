@@ -1,16 +1,24 @@
 // CSV output: one header row, then one row per output point.
+//
+// Every row is built whole, then written and flushed in one piece: a run that
+// fails part-way (or a process that is stopped) leaves a file whose rows are
+// all complete.
 #include "runtime/number_format.h"
 #include "runtime/output.h"
 
 namespace intgrl::runtime {
 
+const std::vector<OutputVariable>& CsvWriter::ColumnsOf(const RunHeader& run) const {
+  return columns_.empty() ? run.all : columns_;
+}
+
 void CsvWriter::BeginRun(const RunHeader& run) {
   if (header_written_) return;
   header_written_ = true;
-  if (run_column_) out_ << "RUN,";
-  out_ << "TIME";
-  for (const OutputVariable& v : run.all) out_ << ',' << v.name;
-  out_ << '\n';
+  std::string row = run_column_ ? "RUN,TIME" : "TIME";
+  for (const OutputVariable& v : ColumnsOf(run)) row += ',' + v.name;
+  row += '\n';
+  out_ << row;
   out_.flush();
 }
 
@@ -18,7 +26,7 @@ void CsvWriter::Sample(const RunHeader& run, double time, const double* slots, b
   std::string row;
   if (run_column_) row += std::to_string(run.run_number) + ",";
   row += FormatRoundTrip(time);
-  for (const OutputVariable& v : run.all) {
+  for (const OutputVariable& v : ColumnsOf(run)) {
     row += ',';
     row += FormatRoundTrip(slots[v.slot]);
   }

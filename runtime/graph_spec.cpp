@@ -37,7 +37,7 @@ constexpr OptionInfo kAxisOptions[] = {
     {"UN", OptionKind::Text, false},      // unit text
     {"UNIT", OptionKind::Text, false},    // the same
     {"LI", OptionKind::Integer, true},    // line style of the curve
-    {"AX", OptionKind::Axis, true},       // OMIT: share the previous axis; LIN: linear
+    {"AX", OptionKind::Axis, false},      // OMIT: share the previous axis; LIN: linear
     {"PO", OptionKind::Ignored, false},   // position on the Tektronix screen: ignored
     {"DRAW", OptionKind::Ignored, false}, // a flag of unknown meaning: ignored
 };
@@ -96,10 +96,12 @@ void ApplyNumber(const std::string& key, double v, VariableOptions& out) {
   if (key == "LI") out.line_style = static_cast<int>(v);
 }
 
-void ApplyAxisKind(const lang::GraphOption& o, const std::string& var, VariableOptions& out,
-                   lang::DiagnosticSink& diags) {
+void ApplyAxisKind(const lang::GraphOption& o, const std::string& var, bool is_x,
+                   VariableOptions& out, lang::DiagnosticSink& diags) {
   std::string v = o.values.empty() ? "" : Upper(o.values.front());
-  if (v == "OMIT") {
+  if (v == "OMIT" && is_x) {
+    Warn(diags, o, "AX=OMIT on the X variable " + var + " has no axis to share; it is ignored");
+  } else if (v == "OMIT") {
     out.omit_axis = true;
   } else if (v != "LIN") {
     Warn(diags, o, "AX=" + v + " on " + var + " is not known (OMIT shares the previous axis, "
@@ -131,7 +133,7 @@ VariableOptions ReadVariableOptions(const lang::GraphAxis& axis, bool is_x,
         if (NumberValue(o, var, info->kind == OptionKind::Integer, v, diags)) ApplyNumber(key, v, out);
         break;
       case OptionKind::Text: out.axis.unit = o.values.empty() ? "" : o.values.front(); break;
-      case OptionKind::Axis: ApplyAxisKind(o, var, out, diags); break;
+      case OptionKind::Axis: ApplyAxisKind(o, var, is_x, out, diags); break;
       case OptionKind::Device:
       case OptionKind::Ignored: break;
     }

@@ -15,7 +15,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "runtime/graph_spec.h"
 #include "runtime/intgrl.h"
+#include "runtime/plot_writer.h"
 
 namespace {
 
@@ -72,8 +74,107 @@ intgrl::Options MakeOptions(const CommonArgs& args) {
   return o;
 }
 
+// Output files besides the PRINT table: CSV, JSON and plots (docs/plotting.md).
+struct OutputArgs {
+  std::string csv_path;
+  std::string json_path;
+  std::vector<std::string> vars;        // --vars: CSV columns and JSON series
+  std::vector<std::string> plot_vars;   // --plot, or the VARs of `intgrl plot`
+  std::vector<std::string> labels;      // --label: caption of that graph
+  std::string outdir;                   // --outdir: where plots go
+  std::string plot_format;              // --plot-format png|svg|pdf
+  std::string plots;                    // --plots images: OUTPUT cards as images too
+  bool graph_cards = true;              // `intgrl plot` draws only its VARs
+  bool list_files = false;              // `intgrl plot` prints the files it wrote
+};
+
+void AddOutputOptions(CLI::App& cmd, OutputArgs& out) {
+  cmd.add_option("--outdir", out.outdir, "draw the plots into this directory (default: .); "
+                                         "for run, also turns on drawing the GRAPH cards");
+  cmd.add_option("--plot-format", out.plot_format, "png (default), svg or pdf")
+      ->check(CLI::IsMember({"png", "svg", "pdf"}));
+  cmd.add_option("--label", out.labels, "a caption line for the graph of chosen variables; repeatable");
+}
+
+// Splits "A,B" items into upper-case names.
+std::vector<std::string> Names(const std::vector<std::string>& items) {
+  std::vector<std::string> names;
+  for (const std::string& item : items) {
+    std::string name;
+    for (char c : item + ",") {
+      if (c == ',' || c == ' ') {
+        if (!name.empty()) names.push_back(name);
+        name.clear();
+      } else {
+        name += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      }
+    }
+  }
+  return names;
+}
+
+// --vars names -> output columns (TIME is always the first column and is
+// skipped here); false, with a message, if the listing lacks one.
+bool ResolveVars(const intgrl::Interpreter& in, const std::vector<std::string>& names,
+                 std::vector<intgrl::runtime::OutputVariable>& out) {
+  for (const std::string& n : names) {
+    if (n == "TIME") continue;
+    std::uint32_t slot = in.program().find(n);
+    if (slot >= in.program().slot_count) {
+      std::cerr << "intgrl: " << n << " is not a variable of the listing\n";
+      return false;
+    }
+    out.push_back(intgrl::runtime::OutputVariable{n, slot});
+  }
+  return true;
+}
+
+// The file name of the listing without directory and extension.
+std::string Stem(const std::string& path) {
+  std::string name = path.substr(path.find_last_of('/') + 1);
+  std::size_t dot = name.find_last_of('.');
+  return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
+}
+
+intgrl::runtime::PlotRequest MakePlotRequest(const CommonArgs& args, const OutputArgs& out) {
+  intgrl::runtime::PlotRequest r;
+  r.graph_cards = out.graph_cards;
+  r.output_cards = out.plots == "images";
+  r.variables = Names(out.plot_vars);
+  r.caption = out.labels;
+  r.outdir = out.outdir.empty() ? "." : out.outdir;
+  r.stem = Stem(args.file);
+  r.listing_name = args.file.substr(args.file.find_last_of('/') + 1);
+  if (!out.plot_format.empty()) intgrl::runtime::ParsePlotFormat(out.plot_format, r.format);
+  return r;
+}
+
+// Plots are drawn when asked for: GRAPH cards with --outdir, --plot-format
+// or --plots images, so that a plain `intgrl run` writes no files.
+bool WantsPlots(const OutputArgs& out) {
+  return !out.outdir.empty() || !out.plot_format.empty() || !out.plots.empty() ||
+         !out.plot_vars.empty();
+}
+
+// Reports the warnings about GRAPH cards (unknown options) of every run into
+// `sink` and prints them.
+void CheckGraphs(const intgrl::Interpreter& in, intgrl::lang::DiagnosticSink& sink) {
+  for (std::size_t r = 0; r < in.listing().runs.size(); ++r) intgrl::runtime::ReadGraphSpecs(in.listing(), r, sink);
+  for (const intgrl::lang::Diagnostic& d : sink.all()) std::cerr << intgrl::lang::Render(d, in.sources());
+}
+
+const char* StatusName(intgrl::runtime::RunStatus status) {
+  switch (status) {
+    case intgrl::runtime::RunStatus::Ok: return "ok";
+    case intgrl::runtime::RunStatus::InputError: return "input-error";
+    case intgrl::runtime::RunStatus::RuntimeError: return "runtime-error";
+  }
+  return "runtime-error";
+}
+
 int Run(const CommonArgs& args, const std::vector<std::string>& settings, const std::string& method,
-        const std::string& csv_path, bool quiet, bool stats) {
+        const OutputArgs& output, bool quiet, bool stats) {
+  const std::string& csv_path = output.csv_path;
   intgrl::Options options = MakeOptions(args);
   for (const std::string& s : settings) {
     std::string name;
@@ -97,11 +198,37 @@ int Run(const CommonArgs& args, const std::vector<std::string>& settings, const 
       return kExitIoError;
     }
   }
+  std::vector<intgrl::runtime::OutputVariable> columns;
+  if (!ResolveVars(in, Names(output.vars), columns)) return kExitUsage;
+  for (const std::string& n : Names(output.plot_vars)) {
+    if (n != "TIME" && in.program().find(n) >= in.program().slot_count) {
+      std::cerr << "intgrl: " << n << " is not a variable of the listing\n";
+      return kExitUsage;
+    }
+  }
+  std::ofstream json;
+  if (!output.json_path.empty()) {
+    json.open(output.json_path);
+    if (!json) {
+      std::cerr << "intgrl: cannot write " << output.json_path << "\n";
+      return kExitIoError;
+    }
+  }
+  intgrl::lang::DiagnosticSink plot_diags;  // the same warning twice is kept once
+  CheckGraphs(in, plot_diags);
+  std::size_t plot_before = plot_diags.all().size();
   intgrl::runtime::ObserverList observers;
   intgrl::runtime::PrintTableWriter table(std::cout);
-  intgrl::runtime::CsvWriter csv_writer(csv, in.listing().runs.size() > 1);
+  intgrl::runtime::CsvWriter csv_writer(csv, in.listing().runs.size() > 1, columns);
+  std::vector<std::string> set_names;
+  for (const auto& [name, value] : options.overrides) set_names.push_back(name);
+  intgrl::runtime::JsonWriter json_writer(intgrl::runtime::DataVariables(in.listing(), in.program(), set_names),
+                                          columns);
+  intgrl::runtime::PlotWriter plots(in.listing(), in.program(), MakePlotRequest(args, output), plot_diags);
   if (!quiet) observers.Add(&table);
   if (csv.is_open()) observers.Add(&csv_writer);
+  if (json.is_open()) observers.Add(&json_writer);
+  if (WantsPlots(output)) observers.Add(&plots);
 
   std::size_t before = in.diagnostics().all().size();
   intgrl::runtime::RunStats run_stats;
@@ -109,6 +236,24 @@ int Run(const CommonArgs& args, const std::vector<std::string>& settings, const 
   std::cout.flush();
   const auto& all = in.diagnostics().all();
   for (std::size_t i = before; i < all.size(); ++i) std::cerr << intgrl::lang::Render(all[i], in.sources());
+  for (std::size_t i = plot_before; i < plot_diags.all().size(); ++i) {
+    std::cerr << intgrl::lang::Render(plot_diags.all()[i], in.sources());
+  }
+  if (json.is_open()) {
+    intgrl::runtime::JsonSummary summary{args.file, StatusName(status), run_stats.runs, run_stats.steps,
+                                         run_stats.evaluations, {}};
+    for (std::size_t i = before; i < all.size(); ++i) summary.errors.push_back(all[i].message);
+    json_writer.Write(json, summary);
+    if (!json) {
+      std::cerr << "intgrl: error writing " << output.json_path << "\n";
+      return kExitIoError;
+    }
+  }
+  for (const std::string& f : plots.files()) {
+    if (output.list_files) std::cout << f << "\n";
+  }
+  for (const std::string& e : plots.errors()) std::cerr << "intgrl: " << e << "\n";
+  if (!plots.errors().empty()) return kExitIoError;
   if (stats) {
     std::cerr << "runs " << run_stats.runs << ", steps " << run_stats.steps
               << ", derivative evaluations " << run_stats.evaluations << "\n";
@@ -134,16 +279,36 @@ int main(int argc, char** argv) {
 
   CommonArgs run_args;
   std::vector<std::string> settings;
-  std::string method, csv_path;
+  std::string method;
+  OutputArgs run_output;
   bool quiet = false, stats = false;
   CLI::App* run = app.add_subcommand("run", "run a listing and print its PRINT table");
   AddCommon(*run, run_args);
   run->add_option("--set", settings, "NAME=VALUE: override a CONST/PARAM/INCON or timer value "
                                      "(FINTIM, DELT, PRDEL, OUTDEL, DELMIN, DELMAX); repeatable");
   run->add_option("--method", method, "integration method, replacing the METHOD card (RECT, RKSFX, RK5)");
-  run->add_option("--csv", csv_path, "write TIME and every PRINT/SAVE/OUTPUT variable to this CSV file");
+  run->add_option("--csv", run_output.csv_path, "write TIME and every PRINT/SAVE/OUTPUT variable to this CSV file");
+  run->add_option("--vars", run_output.vars, "A,B,...: the CSV columns and JSON series after TIME");
+  run->add_option("--json", run_output.json_path, "write each run's metadata and series to this JSON file");
+  run->add_option("--plot", run_output.plot_vars, "A,B,...: also draw these variables against TIME");
+  run->add_option("--plots", run_output.plots, "images: draw the OUTPUT cards as images too")
+      ->check(CLI::IsMember({"images"}));
+  AddOutputOptions(*run, run_output);
   run->add_flag("--quiet", quiet, "do not print the PRINT table");
   run->add_flag("--stats", stats, "print step and evaluation counts on stderr");
+
+  CommonArgs plot_args;
+  std::vector<std::string> plot_settings;
+  std::string plot_method;
+  OutputArgs plot_output;
+  plot_output.graph_cards = false;
+  plot_output.list_files = true;
+  CLI::App* plot = app.add_subcommand("plot", "run a listing and draw chosen variables against TIME");
+  AddCommon(*plot, plot_args);
+  plot->add_option("vars", plot_output.plot_vars, "the variables to draw (names, or A,B,...)")->required();
+  plot->add_option("--set", plot_settings, "NAME=VALUE: as for run; repeatable");
+  plot->add_option("--method", plot_method, "integration method, replacing the METHOD card");
+  AddOutputOptions(*plot, plot_output);
 
   CommonArgs check_args;
   CLI::App* check = app.add_subcommand("check", "parse and check a listing without running it");
@@ -162,10 +327,13 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kExitUsage;
   }
 
-  if (*run) return Run(run_args, settings, method, csv_path, quiet, stats);
+  if (*run) return Run(run_args, settings, method, run_output, quiet, stats);
+  if (*plot) return Run(plot_args, plot_settings, plot_method, plot_output, true, false);
   if (*check) {
     intgrl::Interpreter in(MakeOptions(check_args));
     int status = Load(in, check_args.file);
+    intgrl::lang::DiagnosticSink graph_diags;
+    if (status < 0) CheckGraphs(in, graph_diags);
     return status >= 0 ? status : 0;
   }
   intgrl::Interpreter in(MakeOptions(dump_args));

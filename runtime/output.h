@@ -69,19 +69,73 @@ class PrintTableWriter : public Observer {
 
 // CSV: TIME and every output variable at every PRINT and SAVE time, values in
 // shortest round-trip form; a RUN column first when the listing makes more
-// than one run. Rows are flushed as they are written, so a run that fails
-// part-way leaves a valid file.
+// than one run. `columns`, when given (--vars), replaces the output
+// variables. Each row is written whole and flushed, so a run that fails
+// part-way leaves a valid file holding every row before the failure.
 class CsvWriter : public Observer {
  public:
-  CsvWriter(std::ostream& out, bool run_column) : out_(out), run_column_(run_column) {}
+  CsvWriter(std::ostream& out, bool run_column, std::vector<OutputVariable> columns = {})
+      : out_(out), run_column_(run_column), columns_(std::move(columns)) {}
   void BeginRun(const RunHeader& run) override;
   void Sample(const RunHeader& run, double time, const double* slots, bool print_point,
               bool save_point) override;
 
  private:
+  const std::vector<OutputVariable>& ColumnsOf(const RunHeader& run) const;
+
   std::ostream& out_;
   bool run_column_;
+  std::vector<OutputVariable> columns_;
   bool header_written_ = false;
+};
+
+// What the JSON file says about the whole invocation, known once the runs
+// are over.
+struct JsonSummary {
+  std::string listing;
+  std::string status;               // "ok", "input-error" or "runtime-error"
+  int runs = 0;
+  long long steps = 0;
+  long long evaluations = 0;
+  std::vector<std::string> errors;  // the run-time diagnostics' messages
+};
+
+// JSON (--json): for every run its title, number, method, timer values,
+// the parameters in force and the series of TIME and the output variables
+// (or `columns`) at every PRINT and SAVE time. Values are kept in memory and
+// written by Write() after the runs, so the file is whole even when a run
+// fails part-way; numbers are written so that they read back bit for bit,
+// and a value that is not finite is written as null.
+struct Program;
+
+// The names on the listing's CONST, PARAM and INCON cards (every run's) and
+// the --set names that are not timer values, with their slots: the
+// parameters a JsonWriter reports.
+std::vector<OutputVariable> DataVariables(const lang::Listing& listing, const Program& program,
+                                          const std::vector<std::string>& set_names);
+
+class JsonWriter : public Observer {
+ public:
+  // `parameters`: the data values to report, read at each run's first sample.
+  JsonWriter(std::vector<OutputVariable> parameters, std::vector<OutputVariable> columns = {})
+      : parameters_(std::move(parameters)), columns_(std::move(columns)) {}
+  void BeginRun(const RunHeader& run) override;
+  void Sample(const RunHeader& run, double time, const double* slots, bool print_point,
+              bool save_point) override;
+  void Write(std::ostream& out, const JsonSummary& summary) const;
+
+ private:
+  struct RunRecord {
+    RunHeader header;
+    std::vector<OutputVariable> columns;
+    std::vector<double> parameter_values;
+    std::vector<double> times;
+    std::vector<std::vector<double>> values;  // values[j][k]: column j at times[k]
+    std::vector<bool> print_points;
+  };
+  std::vector<OutputVariable> parameters_;
+  std::vector<OutputVariable> columns_;
+  std::vector<RunRecord> runs_;
 };
 
 // Keeps every sample in memory: for tests and the embedding API.

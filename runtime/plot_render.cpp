@@ -3,9 +3,11 @@
 //
 // The page is measured in inches: the axes are as long as the card's LE
 // asks, and margins are added around them for numbers, titles, the legend
-// and the caption. PLplot works in millimetres on the page once spage has
-// been told the resolution (100 dots per inch for PNG, 72 points per inch
-// for SVG and PDF), so the same plot has the same proportions in all three.
+// and the caption. PNG pages have 100 pixels per inch, SVG and PDF pages 72
+// points per inch. PLplot's cairo drivers measure millimetres at 72 device
+// units per inch whatever spage says, so every length given to PLplot in mm
+// (viewports, characters, ticks) is multiplied by the page's dpi / 72: the
+// three formats then have the same proportions.
 //
 // Y axes: the first on the left, the second on the right, further ones
 // outside those, alternating. A curve on a shared axis (AX=OMIT) takes the
@@ -28,7 +30,14 @@ constexpr double kAxisBandIn = 0.95;   // numbers and title of one Y axis
 constexpr double kRightPadIn = 0.35;   // right edge when no axis is there
 constexpr double kTopPadIn = 0.25;
 constexpr double kCaptionLineIn = 0.3;
-constexpr double kBottomIn = 1.25;     // X numbers and title, legend, footer
+constexpr double kBottomIn = 1.25;     // X numbers and title, one legend row, footer
+constexpr double kLegendRowIn = 0.28;  // each further legend row
+constexpr int kLegendColumns = 5;
+// Character height and tick lengths, mm at 72 dpi.
+constexpr double kCharMm = 3.4;
+constexpr double kMajorTickMm = 2.2;
+constexpr double kMinorTickMm = 1.1;
+constexpr double kCurveWidth = 1.6;
 
 // cmap0: 0 background, 1 axes and text, 2 grid, then one colour per curve.
 struct Rgb {
@@ -74,27 +83,32 @@ std::string Escape(const std::string& text) {
 
 // Where everything goes on the page, inches from the bottom-left corner.
 struct Page {
+  double mm_per_in = kMmPerIn;  // PLplot millimetres per inch of this page
   double width_in = 0, height_in = 0;
   double left_in = 0, right_in = 0, bottom_in = 0, top_in = 0;  // the plot frame
   int left_axes = 1, right_axes = 0;
 };
 
-Page MeasurePage(const PlotSpec& p) {
+Page MeasurePage(const PlotSpec& p, double dpi) {
   Page g;
+  g.mm_per_in = kMmPerIn * dpi / 72.0;
   int n = static_cast<int>(std::max<std::size_t>(p.y_axes.size(), 1));
   g.left_axes = (n + 1) / 2;
   g.right_axes = n / 2;
   double y_len = p.y_axes.empty() ? kDefaultYLengthIn : p.y_axes.front().length_in;
   g.left_in = kAxisBandIn * g.left_axes;
   g.right_in = g.left_in + p.x_axis.length_in;
-  g.bottom_in = kBottomIn;
+  int rows = (static_cast<int>(p.curves.size()) + kLegendColumns - 1) / kLegendColumns;
+  g.bottom_in = kBottomIn + kLegendRowIn * std::max(rows - 1, 0);
   g.top_in = g.bottom_in + y_len;
   g.width_in = g.right_in + (g.right_axes > 0 ? kAxisBandIn * g.right_axes : kRightPadIn);
   g.height_in = g.top_in + kTopPadIn + kCaptionLineIn * static_cast<double>(p.caption.size());
   return g;
 }
 
-double Mm(double inches) { return inches * kMmPerIn; }
+
+// Device units per point: lengths PLplot takes in mm or pen widths are scaled by it.
+double Zoom(const Page& g) { return g.mm_per_in / kMmPerIn; }
 
 void SetPalette(plstream& pls) {
   pls.scmap0n(kCurveColourBase + kCurveColourCount);
@@ -110,7 +124,8 @@ void SetPalette(plstream& pls) {
 // the world coordinates to the X axis and the given Y axis.
 void Frame(plstream& pls, const Page& g, const PlotSpec& p, const PlotAxis& y, double left_in = 0,
            double right_in = 0) {
-  pls.svpa(Mm(g.left_in - left_in), Mm(g.right_in + right_in), Mm(g.bottom_in), Mm(g.top_in));
+  double k = g.mm_per_in;
+  pls.svpa(k * (g.left_in - left_in), k * (g.right_in + right_in), k * g.bottom_in, k * g.top_in);
   pls.wind(p.x_axis.low, p.x_axis.high(), y.low, y.high());
 }
 
@@ -166,7 +181,7 @@ std::vector<std::size_t> DrawCurve(plstream& pls, const Page& g, const PlotSpec&
   Frame(pls, g, p, p.y_axes[c.axis]);
   pls.col0(CurveColour(c.colour));
   pls.lsty(PlplotStyle(c.line_style));
-  pls.width(1.6);
+  pls.width(kCurveWidth * Zoom(g));
   std::vector<std::size_t> segments;
   std::size_t n = std::min(c.x.size(), c.y.size());
   std::size_t start = 0;
@@ -180,7 +195,7 @@ std::vector<std::size_t> DrawCurve(plstream& pls, const Page& g, const PlotSpec&
     start = k + 1;
   }
   pls.lsty(1);
-  pls.width(1.0);
+  pls.width(Zoom(g));
   return segments;
 }
 
@@ -189,7 +204,7 @@ void DrawLegend(plstream& pls, const Page& g, const PlotSpec& p) {
   if (n == 0) return;
   Frame(pls, g, p, p.y_axes.front());
   std::vector<PLINT> opts(n, PL_LEGEND_LINE), colours(n), styles(n), text_colours(n, 1);
-  std::vector<PLFLT> widths(n, 1.6);
+  std::vector<PLFLT> widths(n, kCurveWidth * Zoom(g));
   std::vector<std::string> names(n);
   std::vector<const char*> text(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -199,16 +214,19 @@ void DrawLegend(plstream& pls, const Page& g, const PlotSpec& p) {
     text[i] = names[i].c_str();
   }
   PLFLT w = 0, h = 0;
-  pls.legend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-             PL_POSITION_BOTTOM | PL_POSITION_OUTSIDE | PL_POSITION_VIEWPORT, 0.0, 0.13, 0.1, 0, 1, 1,
-             1, static_cast<PLINT>(n), opts.data(), 1.0, 0.9, 2.0, 0.0, text_colours.data(), text.data(),
+  PLINT columns = static_cast<PLINT>(std::min<std::size_t>(n, kLegendColumns));
+  PLINT rows = (static_cast<PLINT>(n) + columns - 1) / columns;
+  double below = 0.65 / (g.top_in - g.bottom_in);  // under the X numbers and title
+  pls.legend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX | PL_LEGEND_ROW_MAJOR,
+             PL_POSITION_BOTTOM | PL_POSITION_OUTSIDE | PL_POSITION_VIEWPORT, 0.0, below, 0.06, 0, 1, 1,
+             rows, columns, static_cast<PLINT>(n), opts.data(), 1.0, 0.9, 2.0, 0.0, text_colours.data(), text.data(),
              nullptr, nullptr, nullptr, nullptr, colours.data(), styles.data(), widths.data(), nullptr,
              nullptr, nullptr, nullptr);
 }
 
 void DrawCaptionAndFooter(plstream& pls, const Page& g, const PlotSpec& p) {
   pls.col0(1);
-  pls.svpa(0, Mm(g.width_in), 0, Mm(g.height_in));
+  pls.svpa(0, g.mm_per_in * g.width_in, 0, g.mm_per_in * g.height_in);
   pls.wind(0, 1, 0, 1);
   double line = kCaptionLineIn / g.height_in;
   for (std::size_t i = 0; i < p.caption.size(); ++i) {
@@ -252,8 +270,8 @@ bool RenderPlot(const PlotSpec& plot, PlotFormat format, const std::string& path
     error = "cannot write " + path;
     return false;
   }
-  Page g = MeasurePage(plot);
   double dpi = format == PlotFormat::Png ? 100.0 : 72.0;
+  Page g = MeasurePage(plot, dpi);
   int width = static_cast<int>(std::lround(g.width_in * dpi));
   int height = static_cast<int>(std::lround(g.height_in * dpi));
   RenderLog local;
@@ -267,6 +285,10 @@ bool RenderPlot(const PlotSpec& plot, PlotFormat format, const std::string& path
     SetPalette(pls);
     pls.init();
     pls.adv(0);
+    pls.schr(kCharMm * Zoom(g), 1.0);
+    pls.smaj(kMajorTickMm * Zoom(g), 1.0);
+    pls.smin(kMinorTickMm * Zoom(g), 1.0);
+    pls.width(Zoom(g));
     if (!plot.y_axes.empty()) {
       DrawAxes(pls, g, plot);
       for (const PlotCurve& c : plot.curves) local.curve_segments.push_back(DrawCurve(pls, g, plot, c));

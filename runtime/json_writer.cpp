@@ -1,0 +1,110 @@
+// JSON output (--json): metadata and series of every run, in one document.
+//
+//   {"listing": ..., "status": "ok", "statistics": {...},
+//    "runs": [{"run": 1, "title": ..., "method": ..., "timer": {...},
+//              "parameters": {...}, "variables": [...],
+//              "series": {"TIME": [...], "TH": [...], ...}, "print_point": [...]}],
+//    "errors": [...]}
+//
+// nlohmann-json writes a double in the shortest form that reads back as the
+// same double, so values round-trip bit for bit, as the CSV's do. Objects
+// keep their insertion order (ordered_json), so columns appear as listed.
+#include <algorithm>
+#include <ostream>
+
+#include <nlohmann/json.hpp>
+
+#include "runtime/output.h"
+#include "runtime/program.h"
+#include "runtime/timer.h"
+
+namespace intgrl::runtime {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json TimerJson(const TimerPlan& t) {
+  Json j;
+  j["FINTIM"] = t.values.fintim;
+  j["DELT"] = t.values.delt;
+  j["DELMIN"] = t.values.delmin;
+  j["DELMAX"] = t.values.delmax;
+  j["PRDEL"] = t.values.prdel;
+  j["OUTDEL"] = t.values.outdel;
+  j["steps"] = t.steps;
+  return j;
+}
+
+}  // namespace
+
+std::vector<OutputVariable> DataVariables(const lang::Listing& listing, const Program& program,
+                                          const std::vector<std::string>& set_names) {
+  std::vector<OutputVariable> out;
+  auto add = [&](const std::string& name) {
+    std::uint32_t slot = program.find(name);
+    if (slot >= program.slot_count || IsTimerName(name)) return;
+    bool seen = std::any_of(out.begin(), out.end(), [&](const OutputVariable& v) { return v.name == name; });
+    if (!seen) out.push_back(OutputVariable{name, slot});
+  };
+  for (const lang::RunDeck& deck : listing.runs) {
+    for (const lang::DataCard& card : deck.data) {
+      for (const lang::DataItem& item : card.items) add(item.name);
+    }
+  }
+  for (const std::string& n : set_names) add(n);
+  return out;
+}
+
+void JsonWriter::BeginRun(const RunHeader& run) {
+  RunRecord r;
+  r.header = run;
+  r.columns = columns_.empty() ? run.all : columns_;
+  r.values.assign(r.columns.size(), {});
+  runs_.push_back(std::move(r));
+}
+
+void JsonWriter::Sample(const RunHeader&, double time, const double* slots, bool print_point, bool) {
+  RunRecord& r = runs_.back();
+  if (r.times.empty()) {
+    for (const OutputVariable& p : parameters_) r.parameter_values.push_back(slots[p.slot]);
+  }
+  r.times.push_back(time);
+  for (std::size_t j = 0; j < r.columns.size(); ++j) r.values[j].push_back(slots[r.columns[j].slot]);
+  r.print_points.push_back(print_point);
+}
+
+void JsonWriter::Write(std::ostream& out, const JsonSummary& summary) const {
+  Json doc;
+  doc["listing"] = summary.listing;
+  doc["status"] = summary.status;
+  doc["statistics"] = {{"runs", summary.runs},
+                       {"steps", summary.steps},
+                       {"derivative_evaluations", summary.evaluations}};
+  Json runs = Json::array();
+  for (const RunRecord& r : runs_) {
+    Json j;
+    j["run"] = r.header.run_number;
+    j["title"] = r.header.title;
+    j["method"] = r.header.method;
+    j["timer"] = TimerJson(r.header.timer);
+    Json params = Json::object();
+    for (std::size_t i = 0; i < r.parameter_values.size(); ++i) params[parameters_[i].name] = r.parameter_values[i];
+    j["parameters"] = params;
+    Json names = Json::array();
+    for (const OutputVariable& v : r.columns) names.push_back(v.name);
+    j["variables"] = names;
+    j["samples"] = r.times.size();
+    Json series;
+    series["TIME"] = r.times;
+    for (std::size_t c = 0; c < r.columns.size(); ++c) series[r.columns[c].name] = r.values[c];
+    j["series"] = series;
+    j["print_point"] = r.print_points;
+    runs.push_back(std::move(j));
+  }
+  doc["runs"] = std::move(runs);
+  doc["errors"] = summary.errors;
+  out << doc.dump(-1, ' ', false, Json::error_handler_t::replace) << '\n';
+  out.flush();
+}
+
+}  // namespace intgrl::runtime
