@@ -49,6 +49,7 @@ enum class StmtKind {
   BlockIf,     // IF (c1) THEN ... ELSE IF (c2) THEN ... ELSE ... ENDIF
   Goto,        // GO TO target
   Continue,    // nn CONTINUE
+  Procedure,   // PROCEDURE outs=NAME(ins) ... ENDPRO: one sort unit, body in written order
 };
 
 struct Stmt;
@@ -77,6 +78,8 @@ struct Stmt {
   std::vector<IfBranch> branches;  // BlockIf
   int goto_target = 0;     // Goto
   SourceSpan target_span;  // Goto
+  std::string block_name;      // Procedure: the name after '=' (only a label)
+  std::vector<Target> inputs;  // Procedure: the declared inputs
   // For a statement made by expanding a macro or a block (REALPL, ...): the
   // call it came from; invalid for a statement written in the listing.
   SourceSpan expanded_at;
@@ -184,6 +187,32 @@ struct FunctionTable {
 };
 
 // The data and control cards read for one run, in card order.
+// FINISH name=limit, ...: the run stops when the variable reaches the limit,
+// a number or another variable (csmp-language.md 5.2).
+struct FinishItem {
+  NameRef variable;
+  double value = 0.0;
+  NameRef limit_name;  // an empty name: the limit is `value`
+};
+
+struct FinishCard {
+  SourceSpan span;
+  std::vector<FinishItem> items;
+};
+
+// RELERR / ABSERR [name=]value, ...: the error bounds of integrator outputs
+// for the variable-step methods; an item without a name sets the default.
+struct ErrorBoundItem {
+  NameRef name;  // empty: every integrator without a bound of its own
+  double value = 0.0;
+};
+
+struct ErrorBoundCard {
+  bool relative = true;  // RELERR; false for ABSERR
+  SourceSpan span;
+  std::vector<ErrorBoundItem> items;
+};
+
 struct RunDeck {
   SourceSpan end_span;  // the END card that closed it (invalid if none)
   std::vector<DataCard> data;
@@ -193,7 +222,18 @@ struct RunDeck {
   std::vector<GraphCard> graphs;
   std::vector<LabelCard> labels;
   std::vector<FunctionTable> functions;
+  std::vector<FinishCard> finishes;
+  std::vector<ErrorBoundCard> error_bounds;
   std::optional<std::string> title;
+};
+
+// MACRO outs=NAME(dummies) ... ENDMAC
+struct MacroDef {
+  std::string name;
+  SourceSpan span;
+  std::vector<Target> outputs;
+  std::vector<Target> dummies;
+  std::vector<StmtPtr> body;
 };
 
 struct Listing {
@@ -202,6 +242,7 @@ struct Listing {
   Segment segments[kSegmentCount];
   std::vector<RunDeck> runs;    // at least one
   std::vector<NameRef> fixed;   // FIXED: integer variables
+  std::vector<MacroDef> macros;
 
   Segment& segment(SegmentKind k) { return segments[static_cast<int>(k)]; }
   const Segment& segment(SegmentKind k) const { return segments[static_cast<int>(k)]; }

@@ -33,6 +33,8 @@ StmtPtr CloneStmt(const Stmt& s) {
   out->goto_target = s.goto_target;
   out->target_span = s.target_span;
   out->expanded_at = s.expanded_at;
+  out->block_name = s.block_name;
+  out->inputs = s.inputs;
   return out;
 }
 

@@ -27,6 +27,7 @@ void Append(LocatedText& out, std::string_view line, std::size_t end, std::uint3
     out.text += line[i] == '\t' ? ' ' : line[i];
     out.locs.push_back(SourceLoc{file_id, line_no, static_cast<std::uint32_t>(i + 1)});
   }
+  out.end_loc = SourceLoc{file_id, line_no, static_cast<std::uint32_t>(end + 1)};
 }
 
 void FindFirstWord(Card& card) {
@@ -45,8 +46,8 @@ void FindFirstWord(Card& card) {
 }  // namespace
 
 SourceLoc LocatedText::loc(std::size_t i) const {
-  if (locs.empty()) return {};
   if (i < locs.size()) return locs[i];
+  if (end_loc.valid() || locs.empty()) return end_loc;
   SourceLoc last = locs.back();
   last.col += 1;
   return last;
@@ -65,11 +66,13 @@ SourceSpan LocatedText::span(std::size_t begin, std::size_t end) const {
 
 LocatedText LocatedText::substr(std::size_t begin, std::size_t end) const {
   LocatedText out;
+  out.end_loc = loc(text.size());
   if (begin >= text.size()) return out;
   if (end > text.size()) end = text.size();
   out.text = text.substr(begin, end - begin);
   out.locs.assign(locs.begin() + static_cast<std::ptrdiff_t>(begin),
                   locs.begin() + static_cast<std::ptrdiff_t>(end));
+  out.end_loc = loc(end);
   return out;
 }
 
@@ -90,6 +93,7 @@ LocatedText Card::Squeezed(std::size_t begin) const {
     out.text += c;
     out.locs.push_back(raw.locs[i]);
   }
+  out.end_loc = raw.loc(raw.text.size());
   return out;
 }
 
@@ -114,7 +118,7 @@ std::vector<Card> ReadCards(const SourceFile& file, const CardReaderOptions& opt
     if (continues) end -= 3;
     Append(current.raw, line, end, file.id(), n);
     if (continues) {
-      if (!continuing) continued_at = SourceLoc{file.id(), n, static_cast<std::uint32_t>(end + 1)};
+      continued_at = SourceLoc{file.id(), n, static_cast<std::uint32_t>(end + 1)};
       continuing = true;
       continue;
     }

@@ -20,9 +20,11 @@ namespace intgrl::lang {
 struct LocatedText {
   std::string text;
   std::vector<SourceLoc> locs;  // locs.size() == text.size()
+  // Just after the last character: where a diagnostic at the end of the text
+  // points, even when the text is empty (a PARAM card with nothing after it).
+  SourceLoc end_loc;
 
-  // The location of character `i`; the end of the text maps to just after
-  // its last character.
+  // The location of character `i`; the end of the text maps to `end_loc`.
   SourceLoc loc(std::size_t i) const;
   SourceSpan span(std::size_t begin, std::size_t end) const;
   LocatedText substr(std::size_t begin, std::size_t end = std::string::npos) const;

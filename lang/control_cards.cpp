@@ -293,6 +293,47 @@ FunctionTable ParseFunctionCard(const Card& card, std::size_t begin, DiagnosticS
   return out;
 }
 
+// header -> NAME { ',' NAME } '=' NAME '(' [ NAME { ',' NAME } ] ')'
+bool ParseBlockHeader(const Card& card, std::size_t begin, BlockHeader& header, DiagnosticSink& diags) {
+  TokenCursor cur = CursorAfter(card, begin, diags);
+  do {
+    const Token& out = cur.peek();
+    if (out.kind != TokenKind::Name) {
+      cur.error(DiagCode::Syntax, "expected the output names, as in  Y1,Y2=NAME(X1,X2)");
+      return false;
+    }
+    cur.next();
+    header.outputs.push_back(Target{std::string(out.text), cur.span(out)});
+  } while (cur.accept(TokenKind::Comma));
+  if (!cur.expect(TokenKind::Equals, "'=' after the output names")) return false;
+  const Token& name = cur.peek();
+  if (name.kind != TokenKind::Name) {
+    cur.error(DiagCode::Syntax, "expected the name after '='");
+    return false;
+  }
+  cur.next();
+  header.name = std::string(name.text);
+  header.name_span = cur.span(name);
+  if (!cur.expect(TokenKind::LParen, "'(' before the inputs")) return false;
+  if (!cur.accept(TokenKind::RParen)) {
+    do {
+      const Token& in = cur.peek();
+      if (in.kind != TokenKind::Name) {
+        cur.error(DiagCode::Syntax, "expected an input name");
+        return false;
+      }
+      cur.next();
+      header.inputs.push_back(Target{std::string(in.text), cur.span(in)});
+    } while (cur.accept(TokenKind::Comma));
+    if (!cur.expect(TokenKind::RParen, "')' after the inputs")) return false;
+  }
+  if (!cur.at_end()) {
+    cur.error(DiagCode::Syntax, "unexpected text after the header");
+    return false;
+  }
+  return true;
+}
+
 std::vector<NameRef> ParseNameList(const Card& card, std::size_t begin, DiagnosticSink& diags) {
   std::vector<NameRef> out;
   TokenCursor cur = CursorAfter(card, begin, diags);

@@ -17,6 +17,15 @@ OutputCard ParseOutputCard(OutputKind kind, const Card& card, std::size_t begin,
 GraphCard ParseGraphCard(const Card& card, std::size_t begin, DiagnosticSink& diags);
 LabelCard ParseLabelCard(const Card& card, std::size_t begin);
 FunctionTable ParseFunctionCard(const Card& card, std::size_t begin, DiagnosticSink& diags);
+// The header of a MACRO or PROCEDURE card: outs = NAME(ins).
+struct BlockHeader {
+  std::vector<Target> outputs;
+  std::string name;
+  SourceSpan name_span;
+  std::vector<Target> inputs;
+};
+bool ParseBlockHeader(const Card& card, std::size_t begin, BlockHeader& header, DiagnosticSink& diags);
+
 // FIXED I, J, M (also used for other name-list declarations).
 std::vector<NameRef> ParseNameList(const Card& card, std::size_t begin, DiagnosticSink& diags);
 std::string ParseTitleText(const Card& card, std::size_t begin);

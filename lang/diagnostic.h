@@ -50,6 +50,11 @@ class DiagnosticSink {
   Diagnostic& report(Severity severity, DiagCode code, SourceSpan span, std::string message);
 
   const std::vector<Diagnostic>& all() const { return items_; }
+  // Adds `note` to every diagnostic raised from index `first` on (for
+  // example "in the expansion of the macro used here").
+  void AddNoteSince(std::size_t first, const DiagNote& note) {
+    for (std::size_t i = first; i < items_.size(); ++i) items_[i].notes.push_back(note);
+  }
   std::size_t error_count() const { return errors_; }
   bool has_errors() const { return errors_ > 0; }
 

@@ -2,6 +2,7 @@
 #include "lang/parser.h"
 
 #include <array>
+#include <optional>
 #include <string_view>
 
 #include "lang/control_cards.h"
@@ -24,7 +25,7 @@ namespace {
 enum class CardKind {
   Statement, Title, Const, Param, Incon, Initial, Dynamic, Derivative, Nosort, Sort,
   Terminal, Method, Timer, Print, Save, Output, Graph, Label, End, Stop, Endjob,
-  Function, Fixed,
+  Function, Fixed, Macro, Endmac, Procedure, Endpro,
   Later,  // a CSMP card of the full language that this version does not run yet
 };
 
@@ -42,8 +43,8 @@ constexpr std::array<CardKeyword, 46> kCardKeywords{{
     {"CONTRL", CardKind::Timer}, {"PRINT", CardKind::Print}, {"SAVE", CardKind::Save},
     {"OUTPUT", CardKind::Output}, {"GRAPH", CardKind::Graph}, {"LABEL", CardKind::Label},
     {"END", CardKind::End}, {"STOP", CardKind::Stop}, {"ENDJOB", CardKind::Endjob},
-    {"MACRO", CardKind::Later}, {"ENDMAC", CardKind::Later}, {"PROCEDURE", CardKind::Later},
-    {"PROCED", CardKind::Later}, {"ENDPRO", CardKind::Later}, {"ENDPROCEDURE", CardKind::Later},
+    {"MACRO", CardKind::Macro}, {"ENDMAC", CardKind::Endmac}, {"PROCEDURE", CardKind::Procedure},
+    {"PROCED", CardKind::Procedure}, {"ENDPRO", CardKind::Endpro}, {"ENDPROCEDURE", CardKind::Endpro},
     {"FIXED", CardKind::Fixed}, {"STORAGE", CardKind::Later}, {"TABLE", CardKind::Later},
     {"FUNCTION", CardKind::Function}, {"FINISH", CardKind::Later}, {"RELERR", CardKind::Later},
     {"ABSERR", CardKind::Later}, {"RESET", CardKind::Later}, {"RENAME", CardKind::Later},
@@ -52,10 +53,18 @@ constexpr std::array<CardKeyword, 46> kCardKeywords{{
     {"HISTORY", CardKind::Later}, {"DECK", CardKind::Later},
 }};
 
+// Where the card's first word stands: cards may be indented, and a caret
+// under the blanks before it would point at nothing.
+SourceSpan FirstWordSpan(const Card& card) {
+  std::size_t begin = card.after_first_word - card.first_word.size();
+  return card.raw.span(begin, card.after_first_word);
+}
+
 bool IsStructureKind(CardKind k) {
   return k == CardKind::Statement || k == CardKind::Initial || k == CardKind::Dynamic ||
          k == CardKind::Derivative || k == CardKind::Nosort || k == CardKind::Sort ||
-         k == CardKind::Terminal;
+         k == CardKind::Terminal || k == CardKind::Macro || k == CardKind::Endmac ||
+         k == CardKind::Procedure || k == CardKind::Endpro;
 }
 
 // The card's kind from its first word. A keyword followed by '=' is an
@@ -75,9 +84,9 @@ CardKind Classify(const Card& card) {
   return CardKind::Statement;
 }
 
-// One open IF ... ENDIF block while its statements are read.
-struct OpenIf {
-  StmtPtr stmt;
+// A block IF or a PROCEDURE whose statements are being read.
+struct OpenBlock {
+  StmtPtr stmt;  // StmtKind::BlockIf or StmtKind::Procedure
 };
 
 class DeckParser {
@@ -91,7 +100,7 @@ class DeckParser {
   Listing Run(const std::vector<Card>& cards) {
     for (const Card& card : cards) {
       if (stopped_) {
-        diags_.report(Severity::Warning, DiagCode::MisplacedStatement, card.raw.span(0, 1),
+        diags_.report(Severity::Warning, DiagCode::MisplacedStatement, FirstWordSpan(card),
                       "cards after STOP are ignored (FORTRAN subprograms are not supported)");
         break;
       }
@@ -115,7 +124,7 @@ class DeckParser {
     CardKind kind = Classify(card);
     std::size_t after = card.after_first_word;
     if (IsStructureKind(kind) && after_end_) {
-      diags_.report(DiagCode::OutOfSequence, card.raw.span(0, card.first_word.size()),
+      diags_.report(DiagCode::OutOfSequence, FirstWordSpan(card),
                     "the structure of a model cannot change after END; only data and control "
                     "cards may follow it");
       return;
@@ -141,11 +150,15 @@ class DeckParser {
       case CardKind::Label: deck().labels.push_back(ParseLabelCard(card, after)); break;
       case CardKind::Function: deck().functions.push_back(ParseFunctionCard(card, after, diags_)); break;
       case CardKind::Fixed: OnFixed(card); break;
+      case CardKind::Macro: OnMacro(card); break;
+      case CardKind::Endmac: OnEndmac(card); break;
+      case CardKind::Procedure: OnProcedure(card); break;
+      case CardKind::Endpro: OnEndpro(card); break;
       case CardKind::End: OnEnd(card); break;
       case CardKind::Stop:
       case CardKind::Endjob: CloseOpenIfs(); stopped_ = true; break;
       case CardKind::Later:
-        diags_.report(DiagCode::Unsupported, card.raw.span(0, card.first_word.size()),
+        diags_.report(DiagCode::Unsupported, FirstWordSpan(card),
                       "the " + card.first_word + " card is not supported yet");
         break;
     }
@@ -154,15 +167,78 @@ class DeckParser {
   // FIXED is a declaration: it belongs to the structure, before END.
   void OnFixed(const Card& card) {
     if (after_end_) {
-      diags_.report(DiagCode::OutOfSequence, card.raw.span(0, 5), "FIXED cannot follow END");
+      diags_.report(DiagCode::OutOfSequence, FirstWordSpan(card), "FIXED cannot follow END");
       return;
     }
     for (NameRef& n : ParseNameList(card, card.after_first_word, diags_)) listing_.fixed.push_back(std::move(n));
   }
 
+  // MACRO outs=NAME(dummies): the statements up to ENDMAC are its body.
+  // Macros must come before every other structure statement (message 102).
+  void OnMacro(const Card& card) {
+    SourceSpan span = FirstWordSpan(card);
+    if (macro_) {
+      diags_.report(DiagCode::OutOfSequence, span, "a MACRO definition cannot contain another one")
+          .notes.push_back(DiagNote{macro_->span, "the MACRO still open"});
+      return;
+    }
+    if (seen_structure_) {
+      diags_.report(DiagCode::OutOfSequence, span,
+                    "MACRO definitions must come before all other structure statements");
+    }
+    BlockHeader h;
+    if (!ParseBlockHeader(card, card.after_first_word, h, diags_)) return;
+    macro_.emplace();
+    macro_->name = h.name;
+    macro_->span = h.name_span;
+    macro_->outputs = std::move(h.outputs);
+    macro_->dummies = std::move(h.inputs);
+  }
+
+  void OnEndmac(const Card& card) {
+    CloseOpenIfs();
+    if (!macro_) {
+      diags_.report(DiagCode::OutOfSequence, FirstWordSpan(card), "ENDMAC without a MACRO");
+      return;
+    }
+    listing_.macros.push_back(std::move(*macro_));
+    macro_.reset();
+  }
+
+  // PROCEDURE outs=NAME(ins) ... ENDPRO: one unit for the sort.
+  void OnProcedure(const Card& card) {
+    BlockHeader h;
+    if (!ParseBlockHeader(card, card.after_first_word, h, diags_)) return;
+    auto s = std::make_unique<Stmt>();
+    s->kind = StmtKind::Procedure;
+    s->span = FirstWordSpan(card);
+    s->text = "PROCEDURE " + card.Squeezed(card.after_first_word).text;
+    s->targets = std::move(h.outputs);
+    s->block_name = h.name;
+    s->inputs = std::move(h.inputs);
+    open_.push_back(OpenBlock{std::move(s)});
+  }
+
+  void OnEndpro(const Card& card) {
+    SourceSpan span = FirstWordSpan(card);
+    if (open_.empty() || open_.back().stmt->kind != StmtKind::Procedure) {
+      diags_.report(DiagCode::UnbalancedIf, span,
+                    open_.empty() ? "ENDPRO without a PROCEDURE" : "ENDPRO inside an open IF block")
+          .notes.push_back(DiagNote{open_.empty() ? span : open_.back().stmt->span, "the open block"});
+      return;
+    }
+    StmtPtr s = std::move(open_.back().stmt);
+    open_.pop_back();
+    CurrentBody(card).push_back(std::move(s));
+  }
+
   void OnEnd(const Card& card) {
     CloseOpenIfs();
-    deck().end_span = card.raw.span(0, 3);
+    if (macro_) {
+      diags_.report(DiagCode::OutOfSequence, macro_->span, "MACRO " + macro_->name + " has no ENDMAC");
+      macro_.reset();
+    }
+    deck().end_span = FirstWordSpan(card);
     after_end_ = true;
     listing_.runs.emplace_back();
   }
@@ -170,7 +246,7 @@ class DeckParser {
   // Segment order is INITIAL, DYNAMIC (with DERIVATIVE inside it), TERMINAL.
   void OpenSegment(SegmentKind kind, const Card& card) {
     CloseOpenIfs();
-    SourceSpan span = card.raw.span(0, card.first_word.size());
+    SourceSpan span = FirstWordSpan(card);
     int order = static_cast<int>(kind);
     if (order < current_order_ || listing_.segment(kind).present) {
       diags_.report(DiagCode::OutOfSequence, span,
@@ -179,6 +255,7 @@ class DeckParser {
     }
     current_order_ = order;
     current_ = kind;
+    seen_structure_ = true;
     if (kind == SegmentKind::Derivative) listing_.has_derivative = true;
     Segment& seg = listing_.segment(kind);
     seg.present = true;
@@ -195,7 +272,7 @@ class DeckParser {
   void OpenSection(bool sorted, const Card& card) {
     CloseOpenIfs();
     Segment& seg = CurrentSegment(card);
-    seg.sections.push_back(Section{sorted, card.raw.span(0, card.first_word.size()), {}});
+    seg.sections.push_back(Section{sorted, FirstWordSpan(card), {}});
   }
 
   // Statements before any segment card belong to DYNAMIC (a deck with no
@@ -203,17 +280,19 @@ class DeckParser {
   Segment& CurrentSegment(const Card& card) {
     Segment& seg = listing_.segment(current_);
     if (seg.sections.empty()) {
-      seg.sections.push_back(Section{true, card.raw.span(0, 1), {}});
+      seg.sections.push_back(Section{true, FirstWordSpan(card), {}});
       if (current_order_ < static_cast<int>(current_)) current_order_ = static_cast<int>(current_);
     }
     return seg;
   }
 
   std::vector<StmtPtr>& CurrentBody(const Card& card) {
-    if (!open_ifs_.empty()) {
-      Stmt& s = *open_ifs_.back().stmt;
-      return s.branches.back().body;
+    seen_structure_ = seen_structure_ || !macro_;
+    if (!open_.empty()) {
+      Stmt& s = *open_.back().stmt;
+      return s.kind == StmtKind::Procedure ? s.body : s.branches.back().body;
     }
+    if (macro_) return macro_->body;
     return CurrentSegment(card).sections.back().statements;
   }
 
@@ -230,7 +309,7 @@ class DeckParser {
         s->label = ps.label;
         s->text = card.Squeezed().text;
         s->branches.push_back(IfBranch{std::move(ps.condition), ps.span, {}});
-        open_ifs_.push_back(OpenIf{std::move(s)});
+        open_.push_back(OpenBlock{std::move(s)});
         break;
       }
       case ParsedStatement::Kind::ElseIf:
@@ -245,36 +324,42 @@ class DeckParser {
     }
   }
 
+  // The innermost open block if it is a block IF, else null.
+  Stmt* OpenIf() { return open_.empty() || open_.back().stmt->kind != StmtKind::BlockIf ? nullptr : open_.back().stmt.get(); }
+
   void OnElse(ParsedStatement& ps) {
-    if (open_ifs_.empty()) {
+    Stmt* s = OpenIf();
+    if (s == nullptr) {
       diags_.report(DiagCode::UnbalancedIf, ps.span, "ELSE without a matching IF (...) THEN");
       return;
     }
-    Stmt& s = *open_ifs_.back().stmt;
-    if (!s.branches.back().condition) {
+    if (!s->branches.back().condition) {
       diags_.report(DiagCode::UnbalancedIf, ps.span, "a block IF has only one ELSE")
-          .notes.push_back(DiagNote{s.branches.back().span, "the first ELSE"});
+          .notes.push_back(DiagNote{s->branches.back().span, "the first ELSE"});
       return;
     }
-    s.branches.push_back(IfBranch{std::move(ps.condition), ps.span, {}});
+    s->branches.push_back(IfBranch{std::move(ps.condition), ps.span, {}});
   }
 
   void OnEndIf(const Card& card, SourceSpan span) {
-    if (open_ifs_.empty()) {
+    if (OpenIf() == nullptr) {
       diags_.report(DiagCode::UnbalancedIf, span, "ENDIF without a matching IF (...) THEN");
       return;
     }
-    StmtPtr s = std::move(open_ifs_.back().stmt);
-    open_ifs_.pop_back();
+    StmtPtr s = std::move(open_.back().stmt);
+    open_.pop_back();
     CurrentBody(card).push_back(std::move(s));
   }
 
-  // A segment, section or run ends every open block IF: report each one.
+  // A segment, section or run ends every open block IF and PROCEDURE:
+  // report each one.
   void CloseOpenIfs() {
-    while (!open_ifs_.empty()) {
-      StmtPtr s = std::move(open_ifs_.back().stmt);
-      open_ifs_.pop_back();
-      diags_.report(DiagCode::UnbalancedIf, s->span, "IF (...) THEN has no matching ENDIF");
+    while (!open_.empty()) {
+      StmtPtr s = std::move(open_.back().stmt);
+      open_.pop_back();
+      diags_.report(DiagCode::UnbalancedIf, s->span,
+                    s->kind == StmtKind::Procedure ? "PROCEDURE has no matching ENDPRO"
+                                                   : "IF (...) THEN has no matching ENDIF");
     }
   }
 
@@ -285,7 +370,9 @@ class DeckParser {
   int current_order_ = -1;
   bool after_end_ = false;
   bool stopped_ = false;
-  std::vector<OpenIf> open_ifs_;
+  std::vector<OpenBlock> open_;
+  std::optional<MacroDef> macro_;  // the MACRO being read
+  bool seen_structure_ = false;    // a structure statement outside a macro
 };
 
 }  // namespace

@@ -190,7 +190,15 @@ class Checker {
     unit.statements = statements;
     unit.span = statements.front()->span;
     unit.label = statements.size() == 1 ? statements.front()->text : "NOSORT block";
-    for (const Stmt* s : statements) CheckStatement(*s, unit, 0);
+    for (const Stmt* s : statements) {
+      std::size_t first = diags_.all().size();
+      CheckStatement(*s, unit, 0);
+      // A statement made by a macro: point at the use as well as the body.
+      if (s->expanded_at.loc.valid()) {
+        diags_.AddNoteSince(first, DiagNote{s->expanded_at, "in the expansion used here"});
+      }
+    }
+    if (statements.size() > 1) unit.label = "NOSORT block";
     return unit;
   }
 
@@ -207,9 +215,35 @@ class Checker {
           for (const StmtPtr& b : br.body) CheckStatement(*b, unit, if_depth + 1);
         }
         break;
+      case StmtKind::Procedure: CheckProcedure(s, unit); break;
       case StmtKind::Goto:
       case StmtKind::Continue: break;
     }
+  }
+
+  // A PROCEDURE is one unit: it sets its declared outputs and whatever it
+  // assigns, and reads its declared inputs and whatever it reads before
+  // setting it. Its statements run in written order, with their own labels.
+  void CheckProcedure(const Stmt& s, SortUnit& unit) {
+    bool was_in_procedure = in_procedure_;
+    in_procedure_ = true;
+    SortUnit inner;
+    for (const StmtPtr& b : s.body) CheckStatement(*b, inner, 0);
+    in_procedure_ = was_in_procedure;
+    for (int d : inner.defs) AddUnique(unit.defs, d);
+    for (int u : inner.uses) {
+      if (std::find(inner.defs.begin(), inner.defs.end(), u) == inner.defs.end()) AddUnique(unit.uses, u);
+    }
+    for (const Target& t : s.targets) {
+      int id = Intern(t.name, SymbolKind::Variable);
+      Symbol& sym = model_.symbols[id];
+      sym.assigned = true;
+      if (!sym.first_def.loc.valid()) sym.first_def = t.span;
+      AddUnique(unit.defs, id);
+    }
+    for (const Target& t : s.inputs) UseName(t.name, t.span, unit);
+    CheckLabelScope(s.body);
+    unit.label = "PROCEDURE " + s.block_name;
   }
 
   void CheckAssignment(const Stmt& s, SortUnit& unit, int if_depth) {
@@ -309,9 +343,10 @@ class Checker {
                                : std::string(block.name) + " is used as " + std::string(block.signature));
       return;
     }
-    if (segment_ != DerivativeSegment()) {
+    if (segment_ != DerivativeSegment() || in_procedure_) {
       diags_.report(DiagCode::BlockMisplaced, call.span,
-                    std::string(block.name) + " must stand in " + SegmentName(DerivativeSegment()));
+                    std::string(block.name) + " must stand in " + SegmentName(DerivativeSegment()) +
+                        (in_procedure_ ? ", outside any PROCEDURE" : ""));
       return;
     }
     if (if_depth > 0) {
@@ -398,6 +433,7 @@ class Checker {
   }
 
   static bool HasGoto(const Stmt& s) {
+    if (s.kind == StmtKind::Procedure) return false;  // a procedure is procedural inside
     for (const StmtPtr& b : s.body) {
       if (b->kind == StmtKind::Goto) return true;
     }
@@ -409,12 +445,16 @@ class Checker {
     return false;
   }
 
-  // Every GO TO must name a statement number of its own procedural section.
+  // Every GO TO must name a statement number of its own procedural section
+  // (a PROCEDURE is a scope of its own).
   void CheckLabels(const Section& section, bool sorted) {
-    if (sorted) return;
+    if (!sorted) CheckLabelScope(section.statements);
+  }
+
+  void CheckLabelScope(const std::vector<StmtPtr>& body) {
     std::unordered_map<int, const Stmt*> labels;
-    CollectLabels(section.statements, labels);
-    CheckGotos(section.statements, labels);
+    CollectLabels(body, labels);
+    CheckGotos(body, labels);
   }
 
   void CollectLabels(const std::vector<StmtPtr>& body, std::unordered_map<int, const Stmt*>& labels) {
@@ -434,6 +474,7 @@ class Checker {
   void CheckGotos(const std::vector<StmtPtr>& body,
                   const std::unordered_map<int, const Stmt*>& labels) {
     for (const StmtPtr& s : body) {
+      if (s->kind == StmtKind::Procedure) continue;
       if (s->kind == StmtKind::Goto && !labels.contains(s->goto_target)) {
         diags_.report(DiagCode::BadLabel, s->target_span,
                       "GO TO " + std::to_string(s->goto_target) +
@@ -474,6 +515,7 @@ class Checker {
   CheckedModel model_;
   std::vector<std::string> table_names_;  // every FUNCTION card's table
   SegmentKind segment_ = SegmentKind::Dynamic;
+  bool in_procedure_ = false;
 };
 
 }  // namespace

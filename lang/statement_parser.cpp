@@ -42,6 +42,25 @@ bool LooksLikeAssignment(const TokenCursor& cur) {
   return false;
 }
 
+// True for `DO 10 I=1,N`, which squeezes to the name DO10I, '=' and a list
+// with a comma outside parentheses. Without that comma, `DO10I=1.5` is an
+// assignment, as in FORTRAN.
+bool LooksLikeDo(const TokenCursor& cur) {
+  std::string_view name = cur.peek().text;
+  if (cur.peek().kind != TokenKind::Name || !name.starts_with("DO")) return false;
+  std::size_t i = 2;
+  while (i < name.size() && std::isdigit(static_cast<unsigned char>(name[i]))) ++i;
+  if (i == 2 || i == name.size() || cur.peek(1).kind != TokenKind::Equals) return false;
+  int depth = 0;
+  for (std::size_t k = 2; cur.peek(k).kind != TokenKind::End; ++k) {
+    TokenKind kind = cur.peek(k).kind;
+    if (kind == TokenKind::LParen) ++depth;
+    if (kind == TokenKind::RParen) --depth;
+    if (kind == TokenKind::Comma && depth == 0) return true;
+  }
+  return false;
+}
+
 StmtPtr NewStmt(StmtKind kind, SourceSpan span, const std::string& text) {
   auto s = std::make_unique<Stmt>();
   s->kind = kind;
@@ -106,12 +125,11 @@ StmtPtr ParseSimpleStatement(TokenCursor& cur, SourceSpan span, const std::strin
     cur.next();
     return NewStmt(StmtKind::Continue, span, text);
   }
-  if (LooksLikeAssignment(cur)) return ParseAssignment(cur, span, text);
-  if (t.kind == TokenKind::Name && (t.text == "DO" || t.text.starts_with("DO")) &&
-      text.find(',') != std::string::npos && text.find('=') != std::string::npos) {
+  if (LooksLikeDo(cur)) {
     cur.error(DiagCode::Unsupported, "DO loops are not supported yet");
     return nullptr;
   }
+  if (LooksLikeAssignment(cur)) return ParseAssignment(cur, span, text);
   if (t.kind == TokenKind::Name && t.text.starts_with("CALL")) {
     cur.error(DiagCode::Unsupported, "CALL statements are not supported yet");
     return nullptr;
@@ -159,6 +177,9 @@ ParsedStatement ParseStatementCard(const Card& card, DiagnosticSink& diags) {
     cur.expect(TokenKind::RParen, "')' after the ELSE IF condition");
     if (!(cur.peek().kind == TokenKind::Name && cur.peek().text == "THEN")) {
       cur.error(DiagCode::Syntax, "expected THEN after ELSE IF (...)");
+    } else {
+      cur.next();
+      if (!cur.at_end()) cur.error(DiagCode::Syntax, "unexpected text after THEN");
     }
     out.kind = ParsedStatement::Kind::ElseIf;
   } else if (first.kind == TokenKind::Name && first.text == "ELSE" &&

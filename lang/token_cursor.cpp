@@ -27,9 +27,15 @@ bool TokenCursor::accept(TokenKind kind) {
 
 bool TokenCursor::expect(TokenKind kind, const char* what) {
   if (accept(kind)) return true;
-  error(DiagCode::Syntax, std::string("expected ") + what + ", found " +
-                              (at_end() ? std::string("end of statement")
-                                        : "'" + std::string(peek().text) + "'"));
+  std::string message = std::string("expected ") + what + ", found ";
+  if (at_end()) {
+    message += "end of statement";
+  } else {
+    message += '\'';
+    message += peek().text;
+    message += '\'';
+  }
+  error(DiagCode::Syntax, message);
   return false;
 }
 

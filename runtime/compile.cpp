@@ -348,7 +348,20 @@ class Compiler {
         Emit(Instr{Op::Jump, 0, 0, 0, 0});
         break;
       case StmtKind::Continue: break;
+      case StmtKind::Procedure: CompileProcedure(s); break;
     }
+  }
+
+  // A procedure's statements in written order; its labels are its own.
+  void CompileProcedure(const Stmt& s) {
+    auto outer_labels = std::move(labels_);
+    auto outer_gotos = std::move(gotos_);
+    labels_.clear();
+    gotos_.clear();
+    for (const auto& b : s.body) CompileStatement(*b);
+    for (const PendingGoto& g : gotos_) code_->instrs[g.at].a = labels_.at(g.label);
+    labels_ = std::move(outer_labels);
+    gotos_ = std::move(outer_gotos);
   }
 
   void CompileAssignment(const Stmt& s) {

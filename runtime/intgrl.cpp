@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "lang/expand_blocks.h"
+#include "lang/macro.h"
 #include "lang/parser.h"
 #include "lang/sort.h"
 #include "runtime/compile.h"
@@ -38,6 +39,8 @@ bool Interpreter::Build(std::uint32_t file_id) {
   lang::ParseOptions parse_options;
   parse_options.cards.truncate_at_72 = options_.truncate_at_72;
   listing_ = std::make_unique<lang::Listing>(lang::Parse(*sources_.file(file_id), parse_options, diags_));
+  if (diags_.has_errors()) return false;
+  lang::ExpandMacros(*listing_, names_, diags_);
   if (diags_.has_errors()) return false;
   lang::ExpandBlocks(*listing_, names_, diags_);
   if (diags_.has_errors()) return false;
