@@ -52,6 +52,21 @@ add_library(intgrl_core STATIC
 target_include_directories(intgrl_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(intgrl_core PUBLIC fmt::fmt)
 
+# Plots and JSON output (docs/plotting.md): PLplot draws through its cairo
+# drivers (Debian libplplot-dev, plplot-driver-cairo); nlohmann-json writes
+# and, in the tests, reads the JSON.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
+find_package(nlohmann_json 3 REQUIRED)
+target_sources(intgrl_core PRIVATE
+  runtime/graph_spec.cpp
+  runtime/plot_spec.cpp
+  runtime/plot_render.cpp
+  runtime/plot_writer.cpp
+  runtime/json_writer.cpp
+)
+target_link_libraries(intgrl_core PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::PLPLOT)
+
 add_executable(intgrl runtime/main.cpp)
 target_link_libraries(intgrl PRIVATE intgrl_core CLI11::CLI11)
 
