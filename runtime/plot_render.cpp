@@ -54,10 +54,13 @@ constexpr int kCurveColourBase = 3;
 constexpr int kCurveColourCount = sizeof kCurveColours / sizeof kCurveColours[0];
 
 // LI on the card -> PLplot's predefined line style (pllsty): 1 solid,
-// 2 short dashes, 3 long dashes, 4 long dashes with short gaps, 5-8 mixed.
-// The thesis draws TH solid (LI=1), its error long-dashed (LI=2), the
-// torque in medium dashes (LI=3) and the command in short dashes (LI=4).
-constexpr int kLineStyles[] = {1, 3, 4, 2, 5, 6, 7, 8};
+// 2 short dashes, 3 long dashes, 4 long dashes with short gaps, 5 long and
+// short dashes alternating, 6-8 other mixtures. The thesis draws TH solid
+// (LI=1), its error long-dashed (LI=2), the torque in "medium length dash
+// lines" (LI=3) and the command in short dashes (LI=4). PLplot's eight
+// styles, the only ones its legend can show, have no medium dash; LI=3 gets
+// style 5, which cannot be mistaken for LI=2 or LI=4.
+constexpr int kLineStyles[] = {1, 3, 5, 2, 4, 6, 7, 8};
 
 int PlplotStyle(int li) { return kLineStyles[(std::max(li, 1) - 1) % 8]; }
 int CurveColour(int index) { return kCurveColourBase + index % kCurveColourCount; }

@@ -147,5 +147,29 @@ TEST(PlotCli, CheckWarnsAboutUnknownGraphOptions) {
   EXPECT_NE(r.err.find("w.csmp:4:31: warning[W1018]"), std::string::npos) << r.err;
 }
 
+// The one-command figure script (examples/thesis/figures.sh), on three of
+// its figures: the images, their data and the table of quoted numbers.
+TEST(PlotCli, ThesisFigureScriptMakesFiguresAndTheTable) {
+  TempDir dir;
+  std::string command = "FIGURES_ONLY='4.1 4.12 4.18' bash " + SourcePath("examples/thesis/figures.sh") + " " +
+                        INTGRL_BINARY + " " + dir.path() + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  char buffer[512];
+  while (fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
+  ASSERT_EQ(pclose(pipe), 0) << output;
+  EXPECT_TRUE(IsPng(dir.file("fig4_01.png")));
+  EXPECT_TRUE(IsPng(dir.file("fig4_18.png")));
+  EXPECT_NE(access(dir.file("fig4_12.png").c_str(), F_OK), 0);  // caption lost: table only
+  std::string table = ReadFile(dir.file("quantities.md"));
+  EXPECT_NE(table.find("| 4.1 | 95 % rise time | 0.12 s | 0.1207 s |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| 4.18 | max error | 0.12092 | 0.12092 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| 4.18 | time lag | 0.04 s | 0.041 s |"), std::string::npos) << table;
+  std::string csv = ReadFile(dir.file("quantities.csv"));
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "figure,quantity,thesis,intgrl");
+  EXPECT_EQ(ReadFile(dir.file("csv/fig4_18.csv")).substr(0, 20), "TIME,TH,THCOM,THE,TX");
+}
+
 }  // namespace
 }  // namespace intgrl::testing
