@@ -93,7 +93,8 @@ void AddOutputOptions(CLI::App& cmd, OutputArgs& out) {
                                          "for run, also turns on drawing the GRAPH cards");
   cmd.add_option("--plot-format", out.plot_format, "png (default), svg or pdf")
       ->check(CLI::IsMember({"png", "svg", "pdf"}));
-  cmd.add_option("--label", out.labels, "a caption line for the graph of chosen variables; repeatable");
+  cmd.add_option("--label", out.labels, "a caption line for the graph of chosen variables; repeatable")
+      ->allow_extra_args(false);
 }
 
 // Splits "A,B" items into upper-case names.
@@ -288,9 +289,11 @@ int main(int argc, char** argv) {
                                      "(FINTIM, DELT, PRDEL, OUTDEL, DELMIN, DELMAX); repeatable");
   run->add_option("--method", method, "integration method, replacing the METHOD card (RECT, RKSFX, RK5)");
   run->add_option("--csv", run_output.csv_path, "write TIME and every PRINT/SAVE/OUTPUT variable to this CSV file");
-  run->add_option("--vars", run_output.vars, "A,B,...: the CSV columns and JSON series after TIME");
+  run->add_option("--vars", run_output.vars, "A,B,...: the CSV columns and JSON series after TIME")
+      ->allow_extra_args(false);
   run->add_option("--json", run_output.json_path, "write each run's metadata and series to this JSON file");
-  run->add_option("--plot", run_output.plot_vars, "A,B,...: also draw these variables against TIME");
+  run->add_option("--plot", run_output.plot_vars, "A,B,...: also draw these variables against TIME")
+      ->allow_extra_args(false);
   run->add_option("--plots", run_output.plots, "images: draw the OUTPUT cards as images too")
       ->check(CLI::IsMember({"images"}));
   AddOutputOptions(*run, run_output);

@@ -31,8 +31,8 @@ struct RenderLog {
 };
 
 // Draws `plot` into `path`. False, with `error` set, if the file cannot be
-// written; nothing is left half-written by PLplot in that case because the
-// file is opened (and checked) before PLplot is started.
+// written: that is checked before PLplot starts, because PLplot's own answer
+// to a file it cannot open is to end the process.
 bool RenderPlot(const PlotSpec& plot, PlotFormat format, const std::string& path, std::string& error,
                 RenderLog* log = nullptr);
 

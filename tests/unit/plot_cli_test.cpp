@@ -86,6 +86,16 @@ TEST(PlotCli, PlotSubcommandDrawsVariablesAgainstTime) {
                       " TH --outdir /nonexistent-dir").exit_status, 74);
 }
 
+// A list option takes one value per occurrence, so it may come before FILE.
+TEST(PlotCli, ListOptionsDoNotSwallowTheFile) {
+  TempDir dir;
+  ProcessResult r = RunIntgrl("run --vars TH --plot TH,THCOM " + SourcePath("examples/thesis/appendix_a_pd_step.csmp") +
+                              " --vars K1 --label one --quiet --outdir " + dir.path() + " --csv " + dir.file("a.csv"));
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_EQ(ReadFile(dir.file("a.csv")).substr(0, 11), "TIME,TH,K1\n");
+  EXPECT_TRUE(IsPng(dir.file("appendix_a_pd_step_PLOT.png")));
+}
+
 TEST(PlotCli, PlotsImagesDrawsTheOutputCards) {
   TempDir dir;
   std::ofstream(dir.file("osc.csmp")) << kOutputCards;
