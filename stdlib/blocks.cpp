@@ -47,15 +47,31 @@ double Zhold(const double* a, double* s, const BlockContext& c) {
   return s[0];
 }
 
-// HSTRSS(IC,P1,P2,X): Y follows X only when it has to: it stays within
-// [X-P2, X-P1]. Slots: started, Y at the last KEEP point.
+// HSTRSS(IC,P1,P2,X) as csmp-language.md 7.2 defines it: if X is rising and
+// Y_prev <= X-P2, Y = X-P2; if X is falling and Y_prev >= X-P1, Y = X-P1;
+// otherwise Y = Y_prev; Y(0) = IC. Rising and falling compare X with its
+// value at the last KEEP point. (Clamping Y_prev into [X-P2, X-P1] agrees
+// with this only while Y is inside that band: it moved an IC outside the
+// band at once, even with X constant.) Slots: started, Y and X at the last
+// KEEP point.
 double Hstrss(const double* a, double* s, const BlockContext& c) {
+  const double x = a[3];
   if (s[0] == 0.0) {
     s[0] = 1.0;
     s[1] = a[0];
+    s[2] = x;
+    return s[1];
   }
-  double y = std::min(std::max(s[1], a[3] - a[2]), a[3] - a[1]);
-  if (c.keep) s[1] = y;
+  double y = s[1];
+  if (x > s[2] && y <= x - a[2]) {
+    y = x - a[2];
+  } else if (x < s[2] && y >= x - a[1]) {
+    y = x - a[1];
+  }
+  if (c.keep) {
+    s[1] = y;
+    s[2] = x;
+  }
   return y;
 }
 
@@ -107,11 +123,14 @@ double Pulse(const double* a, double* s, const BlockContext& c) {
 
 // IBM's Scientific Subroutine Package RANDU: IY = IX*65539 modulo 2**31,
 // YFL = IY * 2**-31. The state is an integer below 2**31, exact in a double.
+// SSP writes the factor as .4656613E-9, the single-precision spelling of
+// 2**-31; in double that constant is 2.7e-8 too large and would give values
+// >= 1 for IY near 2**31, so the exact 2**-31 is used: the result is in [0,1).
 double Randu(double& ix) {
   auto x = static_cast<std::uint64_t>(ix);
   x = (x * 65539ULL) & 0x7fffffffULL;
   ix = static_cast<double>(x);
-  return static_cast<double>(x) * 0.4656613e-9;
+  return std::ldexp(static_cast<double>(x), -31);
 }
 
 // The seed: an odd positive integer below 2**31, as RANDU requires.
@@ -148,29 +167,41 @@ double Rndgen(const double* a, double* s, const BlockContext& c) {
   return s[2];
 }
 
-// DELAY(N,P,X): X is sampled at KEEP points at the times k*P/N (the first
-// KEEP point at or after each) into a ring of N+2 samples, and the output
-// interpolates linearly at TIME-P; before TIME reaches P it is 0 (the
-// manual's reading per csmp-language.md 7.1). Slots: samples taken, ring.
+// DELAY(N,P,X): X is sampled at the times k*P/N into a ring of N+2 samples,
+// and the output interpolates linearly at TIME-P; before TIME reaches P it is
+// 0 (the manual's reading per csmp-language.md 7.1). Samples are taken at
+// KEEP points; one that fell due between two KEEP points gets X interpolated
+// to its time from the two KEEP points' values (not the later X, which made Y
+// lag X(TIME-P) by up to DELT when P/N is not a multiple of DELT). Slots:
+// samples taken, TIME and X at the last KEEP point, ring.
 double Delay(const double* a, double* s, const BlockContext& c) {
   int n = static_cast<int>(a[0]);
   double p = a[1];
   int ring = n + 2;
   double interval = p / n;
+  double* samples = s + 3;
   if (c.keep) {
     while (Reached(c.time, s[0] * interval)) {
-      s[1 + static_cast<int>(std::fmod(s[0], ring))] = a[2];
+      double due = s[0] * interval;
+      double value = a[2];
+      if (s[0] > 0.0 && due < c.time && c.time > s[1]) {
+        double f = std::clamp((due - s[1]) / (c.time - s[1]), 0.0, 1.0);
+        value = s[2] + f * (a[2] - s[2]);
+      }
+      samples[static_cast<int>(std::fmod(s[0], ring))] = value;
       s[0] = s[0] + 1.0;
     }
+    s[1] = c.time;
+    s[2] = a[2];
   }
   double delayed = c.time - p;
   if (!Reached(delayed, 0.0)) return 0.0;
   double u = std::max(0.0, delayed / interval);
   double k0 = std::floor(u);
-  if (k0 + 1.0 >= s[0]) return s[1 + static_cast<int>(std::fmod(std::max(0.0, s[0] - 1.0), ring))];
+  if (k0 + 1.0 >= s[0]) return samples[static_cast<int>(std::fmod(std::max(0.0, s[0] - 1.0), ring))];
   double f = u - k0;
-  double y0 = s[1 + static_cast<int>(std::fmod(k0, ring))];
-  double y1 = s[1 + static_cast<int>(std::fmod(k0 + 1.0, ring))];
+  double y0 = samples[static_cast<int>(std::fmod(k0, ring))];
+  double y1 = samples[static_cast<int>(std::fmod(k0 + 1.0, ring))];
   return y0 + f * (y1 - y0);
 }
 
@@ -239,7 +270,7 @@ constexpr Block kBlocks[] = {
 
 }  // namespace
 
-int DelayStateSlots(int points) { return 1 + points + 2; }
+int DelayStateSlots(int points) { return 3 + points + 2; }
 
 const Block* FindBlock(std::string_view name) {
   for (const Block& b : kBlocks) {

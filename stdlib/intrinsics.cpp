@@ -50,6 +50,12 @@ double Min(const double* a, int n) {
   return m;
 }
 
+// MAX1 / MIN1: REAL arguments, an INTEGER result, INT(AMAX1(...)) and
+// INT(AMIN1(...)). The result must be a whole number: the compiler treats it
+// as an integer (integer division, FIXED stores without truncation).
+double Max1(const double* a, int n) { return std::trunc(Max(a, n)); }
+double Min1(const double* a, int n) { return std::trunc(Min(a, n)); }
+
 double Limit(const double* a, int) { return a[2] < a[0] ? a[0] : (a[2] > a[1] ? a[1] : a[2]); }
 double Fcnsw(const double* a, int) { return a[0] < 0.0 ? a[1] : (a[0] == 0.0 ? a[2] : a[3]); }
 // INSW at X1 = 0 gives X3 (GD-PORT: "less than vs greater than or equal to zero").
