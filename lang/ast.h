@@ -50,6 +50,8 @@ enum class StmtKind {
   Goto,        // GO TO target
   Continue,    // nn CONTINUE
   Procedure,   // PROCEDURE outs=NAME(ins) ... ENDPRO: one sort unit, body in written order
+  Do,          // DO n I=start,end[,step]: targets[0] is I, args the range, goto_target n
+  ArithmeticIf,  // IF (e) n1,n2,n3: condition e, labels {n1,n2,n3}
 };
 
 struct Stmt;
@@ -78,6 +80,8 @@ struct Stmt {
   std::vector<IfBranch> branches;  // BlockIf
   int goto_target = 0;     // Goto
   SourceSpan target_span;  // Goto
+  std::vector<ExprPtr> args;   // Do: start, end [, step]
+  std::vector<int> labels;     // ArithmeticIf: the three statement numbers
   std::string block_name;      // Procedure: the name after '=' (only a label)
   std::vector<Target> inputs;  // Procedure: the declared inputs
   // For a statement made by expanding a macro or a block (REALPL, ...): the

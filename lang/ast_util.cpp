@@ -34,6 +34,8 @@ StmtPtr CloneStmt(const Stmt& s) {
   out->target_span = s.target_span;
   out->expanded_at = s.expanded_at;
   out->block_name = s.block_name;
+  for (const ExprPtr& a : s.args) out->args.push_back(CloneExpr(*a));
+  out->labels = s.labels;
   out->inputs = s.inputs;
   return out;
 }

@@ -216,9 +216,26 @@ class Checker {
         }
         break;
       case StmtKind::Procedure: CheckProcedure(s, unit); break;
+      case StmtKind::Do: CheckDo(s, unit); break;
+      case StmtKind::ArithmeticIf: UseExpr(*s.condition, unit); break;
       case StmtKind::Goto:
       case StmtKind::Continue: break;
     }
+  }
+
+  // DO n I=start,end[,step]: sets I, reads its limits.
+  void CheckDo(const Stmt& s, SortUnit& unit) {
+    for (const ExprPtr& a : s.args) UseExpr(*a, unit);
+    const Target& var = s.targets[0];
+    int id = Intern(var.name, SymbolKind::Variable);
+    Symbol& sym = model_.symbols[id];
+    if (sym.kind == SymbolKind::System || sym.kind == SymbolKind::State) {
+      diags_.report(DiagCode::MisplacedStatement, var.span, var.name + " cannot be a DO variable");
+      return;
+    }
+    sym.assigned = true;
+    if (!sym.first_def.loc.valid()) sym.first_def = var.span;
+    AddUnique(unit.defs, id);
   }
 
   // A PROCEDURE is one unit: it sets its declared outputs and whatever it
@@ -416,9 +433,12 @@ class Checker {
   void CheckSortedSection(const CheckedSection& section) {
     for (const SortUnit& u : section.units) {
       for (const Stmt* s : u.statements) {
-        if (s->kind == StmtKind::Goto || s->label != 0 || HasGoto(*s)) {
+        bool jumps = s->kind == StmtKind::Goto || s->kind == StmtKind::Do ||
+                     s->kind == StmtKind::ArithmeticIf;
+        if (jumps || s->label != 0 || HasGoto(*s)) {
           diags_.report(DiagCode::ProceduralInSorted, s->span,
-                        "GO TO and statement numbers belong in a NOSORT section");
+                        "GO TO, DO, the arithmetic IF and statement numbers belong in a NOSORT "
+                        "section or a PROCEDURE");
         }
       }
       for (int d : u.defs) {
@@ -435,7 +455,7 @@ class Checker {
   static bool HasGoto(const Stmt& s) {
     if (s.kind == StmtKind::Procedure) return false;  // a procedure is procedural inside
     for (const StmtPtr& b : s.body) {
-      if (b->kind == StmtKind::Goto) return true;
+      if (b->kind == StmtKind::Goto || b->kind == StmtKind::ArithmeticIf) return true;
     }
     for (const IfBranch& br : s.branches) {
       for (const StmtPtr& b : br.body) {
@@ -475,10 +495,17 @@ class Checker {
                   const std::unordered_map<int, const Stmt*>& labels) {
     for (const StmtPtr& s : body) {
       if (s->kind == StmtKind::Procedure) continue;
-      if (s->kind == StmtKind::Goto && !labels.contains(s->goto_target)) {
+      if ((s->kind == StmtKind::Goto || s->kind == StmtKind::Do) && !labels.contains(s->goto_target)) {
         diags_.report(DiagCode::BadLabel, s->target_span,
-                      "GO TO " + std::to_string(s->goto_target) +
+                      std::string(s->kind == StmtKind::Do ? "DO " : "GO TO ") +
+                          std::to_string(s->goto_target) +
                           ": no statement with that number in this section");
+      }
+      for (int label : s->labels) {
+        if (!labels.contains(label)) {
+          diags_.report(DiagCode::BadLabel, s->target_span,
+                        "IF: no statement numbered " + std::to_string(label) + " in this section");
+        }
       }
       CheckGotos(s->body, labels);
       for (const IfBranch& br : s->branches) CheckGotos(br.body, labels);

@@ -89,6 +89,44 @@ StmtPtr ParseAssignment(TokenCursor& cur, SourceSpan span, const std::string& te
 StmtPtr ParseSimpleStatement(TokenCursor& cur, SourceSpan span, const std::string& text,
                              bool has_label);
 
+// do -> 'DO' label NAME '=' expr ',' expr [ ',' expr ]   (squeezed: DO10I = ...)
+StmtPtr ParseDo(TokenCursor& cur, SourceSpan span, const std::string& text) {
+  const Token& head = cur.next();
+  std::string_view name = head.text;
+  std::size_t i = 2;
+  while (i < name.size() && std::isdigit(static_cast<unsigned char>(name[i]))) ++i;
+  StmtPtr s = NewStmt(StmtKind::Do, span, text);
+  s->goto_target = std::stoi(std::string(name.substr(2, std::min<std::size_t>(i - 2, 9))));
+  s->target_span = cur.span(head);
+  s->targets.push_back(Target{std::string(name.substr(i)), cur.span(head)});
+  cur.expect(TokenKind::Equals, "'=' in the DO statement");
+  s->args.push_back(ParseExpression(cur));
+  cur.expect(TokenKind::Comma, "',' between the DO limits");
+  s->args.push_back(ParseExpression(cur));
+  if (cur.accept(TokenKind::Comma)) s->args.push_back(ParseExpression(cur));
+  if (!cur.at_end()) cur.error(DiagCode::Syntax, "unexpected text after the DO limits");
+  return s;
+}
+
+// arithmetic-if -> 'IF' '(' expr ')' label ',' label ',' label   (after the condition)
+StmtPtr ParseArithmeticIf(TokenCursor& cur, ExprPtr condition, SourceSpan span, const std::string& text) {
+  StmtPtr s = NewStmt(StmtKind::ArithmeticIf, span, text);
+  s->condition = std::move(condition);
+  s->target_span = cur.span(cur.peek());
+  for (int k = 0; k < 3; ++k) {
+    if (k > 0 && !cur.expect(TokenKind::Comma, "',' between the statement numbers")) return s;
+    const Token& t = cur.peek();
+    if (t.kind != TokenKind::Integer) {
+      cur.error(DiagCode::Syntax, "expected a statement number");
+      return s;
+    }
+    s->labels.push_back(std::stoi(std::string(t.text.substr(0, 9))));
+    cur.next();
+  }
+  if (!cur.at_end()) cur.error(DiagCode::Syntax, "unexpected text after the arithmetic IF");
+  return s;
+}
+
 // logical-if -> 'IF' '(' expr ')' simple-statement
 StmtPtr ParseLogicalIf(TokenCursor& cur, ExprPtr condition, SourceSpan span, const std::string& text) {
   StmtPtr s = NewStmt(StmtKind::LogicalIf, span, text);
@@ -125,10 +163,7 @@ StmtPtr ParseSimpleStatement(TokenCursor& cur, SourceSpan span, const std::strin
     cur.next();
     return NewStmt(StmtKind::Continue, span, text);
   }
-  if (LooksLikeDo(cur)) {
-    cur.error(DiagCode::Unsupported, "DO loops are not supported yet");
-    return nullptr;
-  }
+  if (LooksLikeDo(cur)) return ParseDo(cur, span, text);
   if (LooksLikeAssignment(cur)) return ParseAssignment(cur, span, text);
   if (t.kind == TokenKind::Name && t.text.starts_with("CALL")) {
     cur.error(DiagCode::Unsupported, "CALL statements are not supported yet");
@@ -164,7 +199,8 @@ ParsedStatement ParseStatementCard(const Card& card, DiagnosticSink& diags) {
       out.kind = ParsedStatement::Kind::IfThen;
       out.condition = std::move(condition);
     } else if (cur.peek().kind == TokenKind::Integer) {
-      cur.error(DiagCode::Unsupported, "the arithmetic IF is not supported yet");
+      out.kind = ParsedStatement::Kind::Statement;
+      out.stmt = ParseArithmeticIf(cur, std::move(condition), out.span, text);
     } else {
       out.kind = ParsedStatement::Kind::Statement;
       out.stmt = ParseLogicalIf(cur, std::move(condition), out.span, text);

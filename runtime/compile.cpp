@@ -338,6 +338,11 @@ class Compiler {
   void CompileStatement(const Stmt& s) {
     if (s.label != 0) labels_[s.label] = Here();
     temp_top_ = 0;
+    CompileStatementBody(s);
+    if (s.label != 0) CloseLoops(s.label);
+  }
+
+  void CompileStatementBody(const Stmt& s) {
     switch (s.kind) {
       case StmtKind::Assign: CompileAssignment(s); break;
       case StmtKind::LogicalIf: CompileLogicalIf(s); break;
@@ -349,19 +354,73 @@ class Compiler {
         break;
       case StmtKind::Continue: break;
       case StmtKind::Procedure: CompileProcedure(s); break;
+      case StmtKind::Do: CompileDo(s); break;
+      case StmtKind::ArithmeticIf: CompileArithmeticIf(s); break;
     }
+  }
+
+  // DO n I=start,end,step as IBM FORTRAN IV compiles it: the limits are
+  // evaluated once, the body runs at least once, and after statement n the
+  // loop goes on while (end - I) * step >= 0.
+  void CompileDo(const Stmt& s) {
+    BeginStatement(s);
+    std::uint32_t var = SlotOf(s.targets[0].name);
+    Operand start = CompileExpr(*s.args[0], std::nullopt);
+    Emit(Instr{TypeOfSymbol(s.targets[0].name) == Type::Integer && start.type != Type::Integer
+                   ? Op::Trunc : Op::Mov, 0, var, start.slot, 0});
+    std::uint32_t end = AddSlot("", lang::SymbolKind::Variable);
+    CompileExpr(*s.args[1], end);
+    std::uint32_t step = AddSlot("", lang::SymbolKind::Variable, 1.0);
+    if (s.args.size() > 2) CompileExpr(*s.args[2], step);
+    loops_.push_back(OpenLoop{s.goto_target, var, end, step, Here(), statement_});
+  }
+
+  void CloseLoops(int label) {
+    while (!loops_.empty() && loops_.back().label == label) {
+      OpenLoop loop = loops_.back();
+      loops_.pop_back();
+      statement_ = loop.statement;
+      temp_top_ = 0;
+      std::uint32_t left = NewTemp(), signed_left = NewTemp(), go_on = NewTemp();
+      Emit(Instr{Op::Add, 0, loop.var, loop.var, loop.step});
+      Emit(Instr{Op::Sub, 0, left, loop.end, loop.var});
+      Emit(Instr{Op::Mul, 0, signed_left, left, loop.step});
+      Emit(Instr{Op::Ge, 0, go_on, signed_left, ConstantSlot(0.0)});
+      Emit(Instr{Op::JumpIfZero, 0, 0, go_on, Here() + 2});
+      Emit(Instr{Op::Jump, 0, 0, loop.body, 0});
+    }
+  }
+
+  // IF (e) n1,n2,n3: to n1 if e < 0, n2 if e = 0, n3 if e > 0.
+  void CompileArithmeticIf(const Stmt& s) {
+    BeginStatement(s);
+    Operand e = CompileExpr(*s.condition, std::nullopt);
+    std::uint32_t zero = ConstantSlot(0.0);
+    Op tests[2] = {Op::Lt, Op::Eq};
+    for (int k = 0; k < 2; ++k) {
+      std::uint32_t c = NewTemp();
+      Emit(Instr{tests[k], 0, c, e.slot, zero});
+      Emit(Instr{Op::JumpIfZero, 0, 0, c, Here() + 2});
+      gotos_.push_back(PendingGoto{Here(), s.labels[k]});
+      Emit(Instr{Op::Jump, 0, 0, 0, 0});
+    }
+    gotos_.push_back(PendingGoto{Here(), s.labels[2]});
+    Emit(Instr{Op::Jump, 0, 0, 0, 0});
   }
 
   // A procedure's statements in written order; its labels are its own.
   void CompileProcedure(const Stmt& s) {
     auto outer_labels = std::move(labels_);
     auto outer_gotos = std::move(gotos_);
+    auto outer_loops = std::move(loops_);
     labels_.clear();
     gotos_.clear();
+    loops_.clear();
     for (const auto& b : s.body) CompileStatement(*b);
     for (const PendingGoto& g : gotos_) code_->instrs[g.at].a = labels_.at(g.label);
     labels_ = std::move(outer_labels);
     gotos_ = std::move(outer_gotos);
+    loops_ = std::move(outer_loops);
   }
 
   void CompileAssignment(const Stmt& s) {
@@ -481,6 +540,7 @@ class Compiler {
     for (const lang::CheckedSection& section : model_.phase(phase)) {
       labels_.clear();
       gotos_.clear();
+      loops_.clear();
       for (const lang::SortUnit& unit : section.units) {
         for (const Stmt* s : unit.statements) CompileStatement(*s);
       }
@@ -504,6 +564,12 @@ class Compiler {
     int label;
   };
 
+  // A DO loop whose terminal statement has not been compiled yet.
+  struct OpenLoop {
+    int label;
+    std::uint32_t var, end, step, body, statement;
+  };
+
   const lang::CheckedModel& model_;
   lang::DiagnosticSink& diags_;
   Program p_;
@@ -516,6 +582,7 @@ class Compiler {
   std::unordered_map<stdlib::BlockFn, std::uint32_t> block_index_;
   std::unordered_map<int, std::uint32_t> labels_;
   std::vector<PendingGoto> gotos_;
+  std::vector<OpenLoop> loops_;
 };
 
 }  // namespace

@@ -152,3 +152,56 @@ TEST(Procedure, MissingEndproIsReported) {
 
 }  // namespace
 }  // namespace intgrl::testing
+
+namespace intgrl::testing {
+namespace {
+
+// FORTRAN DO loops and the arithmetic IF in procedural sections.
+TEST(Fortran, DoLoopsAndArithmeticIf) {
+  RunOutput out = RunText(R"(FIXED I, J, N
+INITIAL
+NOSORT
+  S = 0.0
+  DO 10 I = 1, 10
+    S = S + FLOAT(I)
+10 CONTINUE
+* nested loops sharing a terminal statement, a negative step
+  T = 0.0
+  DO 20 I = 3, 1, -1
+  DO 20 J = 1, I
+20 T = T + 1.0
+* F66 one-trip: the body runs once even when the limits are reversed
+  U = 0.0
+  DO 30 I = 5, 1
+30 U = U + 1.0
+  N = 7/2
+  IF (S - 55.0) 40, 50, 40
+40 V = -1.0
+  GO TO 60
+50 V = 1.0
+60 CONTINUE
+DYNAMIC
+Y = INTGRL(0.0, 1.0)
+METHOD RK5
+TIMER FINTIM=1.0, DELT=0.5
+PRINT S, T, U, V, N
+END
+)");
+  ASSERT_TRUE(out.loaded) << out.diagnostics;
+  ASSERT_EQ(out.status, runtime::RunStatus::Ok) << out.diagnostics;
+  const runtime::Series& s = out.runs.front();
+  EXPECT_EQ(Last(s, "S"), 55.0);
+  EXPECT_EQ(Last(s, "T"), 6.0);  // 3 + 2 + 1
+  EXPECT_EQ(Last(s, "U"), 1.0);
+  EXPECT_EQ(Last(s, "V"), 1.0);
+  EXPECT_EQ(Last(s, "N"), 3.0);  // integer division into a FIXED variable
+}
+
+TEST(Fortran, DoInASortedSectionIsAnError) {
+  Interpreter in;
+  EXPECT_FALSE(in.LoadString("d.csmp", "DO 10 I=1,2\n10 X = 1.0\nEND\n"));
+  EXPECT_EQ(in.diagnostics().all().front().code, lang::DiagCode::ProceduralInSorted);
+}
+
+}  // namespace
+}  // namespace intgrl::testing
