@@ -45,6 +45,10 @@ add_library(intgrl_core STATIC
   runtime/number_format.cpp
   runtime/output.cpp
   runtime/print_table.cpp
+  runtime/print_table_rows.cpp
+  runtime/print_plot.cpp
+  runtime/range_table.cpp
+  runtime/report.cpp
   runtime/csv_writer.cpp
   runtime/run.cpp
   runtime/intgrl.cpp

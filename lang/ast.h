@@ -217,6 +217,36 @@ struct ErrorBoundCard {
   std::vector<ErrorBoundItem> items;
 };
 
+// PAGE options for the OUTPUT card before it (csmp-language.md 6.2):
+// XYPLOT, GROUP, HEIGHT=h, WIDTH=w; other options are kept in `others`.
+struct PageCard {
+  SourceSpan span;
+  std::size_t output_count = 0;  // RunDeck::outputs.size() when the card was read
+  bool xyplot = false;
+  bool group = false;
+  std::optional<double> height;
+  std::optional<double> width;
+  std::vector<std::string> others;
+};
+
+// PRTPLT X(Y1,Y2), Z(3.0,4.0,Y3), W: print-plots of S/360 CSMP.
+struct PrtpltItem {
+  NameRef variable;
+  std::optional<double> low, high;  // fixed limits, both or neither
+  std::vector<NameRef> beside;      // printed beside the plot
+};
+
+struct PrtpltCard {
+  SourceSpan span;
+  std::vector<PrtpltItem> items;
+};
+
+// RANGE A, B / PREPAR A, B: a list of names.
+struct NameListCard {
+  SourceSpan span;
+  std::vector<NameRef> names;
+};
+
 struct RunDeck {
   SourceSpan end_span;  // the END card that closed it (invalid if none)
   std::vector<DataCard> data;
@@ -229,6 +259,10 @@ struct RunDeck {
   std::vector<FinishCard> finishes;
   std::vector<ErrorBoundCard> error_bounds;
   std::optional<std::string> title;
+  std::vector<PageCard> pages;          // PAGE
+  std::vector<PrtpltCard> prtplts;      // PRTPLT
+  std::vector<NameListCard> ranges;     // RANGE
+  std::vector<NameListCard> prepares;   // PREPAR / PREPARE
 };
 
 // MACRO outs=NAME(dummies) ... ENDMAC

@@ -354,4 +354,110 @@ std::string ParseTitleText(const Card& card, std::size_t begin) {
   return Trim(card.raw.text.substr(std::min(begin, card.raw.text.size())));
 }
 
+// page-card -> option { ',' option } ; option -> NAME [ '=' number ]
+PageCard ParsePageCard(const Card& card, std::size_t begin, std::size_t output_count,
+                       DiagnosticSink& diags) {
+  PageCard out;
+  out.span = CardSpan(card);
+  out.output_count = output_count;
+  TokenCursor cur = CursorAfter(card, begin, diags);
+  while (!cur.at_end()) {
+    const Token& name = cur.peek();
+    if (name.kind != TokenKind::Name) {
+      cur.error(DiagCode::Syntax, "expected a PAGE option");
+      return out;
+    }
+    cur.next();
+    std::string key(name.text);
+    std::optional<double> value;
+    if (cur.accept(TokenKind::Equals)) {
+      double v = 0.0;
+      bool is_integer = false;
+      if (!ParseSignedNumber(cur, v, is_integer)) return out;
+      value = v;
+    }
+    if (key == "XYPLOT") {
+      out.xyplot = true;
+    } else if (key == "GROUP") {
+      out.group = true;
+    } else if (key == "HEIGHT" && value) {
+      out.height = value;
+    } else if (key == "WIDTH" && value) {
+      out.width = value;
+    } else {
+      out.others.push_back(key);
+      diags.report(Severity::Warning, DiagCode::Unsupported, cur.span(name),
+                   "the PAGE option " + key + " is accepted but has no effect");
+    }
+    if (!cur.accept(TokenKind::Comma) && !cur.at_end()) {
+      cur.error(DiagCode::Syntax, "expected ',' between the PAGE options");
+      return out;
+    }
+  }
+  return out;
+}
+
+// prtplt-card -> item { ',' item } ; item -> NAME [ '(' [ lo ',' hi [ ',' ] ] { NAME [','] } ')' ]
+PrtpltCard ParsePrtpltCard(const Card& card, std::size_t begin, DiagnosticSink& diags) {
+  PrtpltCard out;
+  out.span = CardSpan(card);
+  TokenCursor cur = CursorAfter(card, begin, diags);
+  while (!cur.at_end()) {
+    const Token& name = cur.peek();
+    if (name.kind != TokenKind::Name) {
+      cur.error(DiagCode::Syntax, "expected a variable name on the PRTPLT card");
+      return out;
+    }
+    cur.next();
+    PrtpltItem item;
+    item.variable = NameRef{std::string(name.text), cur.span(name)};
+    if (cur.accept(TokenKind::LParen)) {
+      if (!cur.at(TokenKind::Name)) {
+        double lo = 0.0, hi = 0.0;
+        bool is_integer = false;
+        if (!ParseSignedNumber(cur, lo, is_integer)) return out;
+        if (!cur.expect(TokenKind::Comma, "',' between the PRTPLT limits")) return out;
+        if (!ParseSignedNumber(cur, hi, is_integer)) return out;
+        item.low = lo;
+        item.high = hi;
+        cur.accept(TokenKind::Comma);
+      }
+      while (cur.at(TokenKind::Name)) {
+        const Token& b = cur.next();
+        item.beside.push_back(NameRef{std::string(b.text), cur.span(b)});
+        if (!cur.accept(TokenKind::Comma)) break;
+      }
+      if (!cur.expect(TokenKind::RParen, "')' after the PRTPLT list")) return out;
+    }
+    out.items.push_back(std::move(item));
+    if (!cur.accept(TokenKind::Comma) && !cur.at_end()) {
+      cur.error(DiagCode::Syntax, "expected ',' between the PRTPLT items");
+      return out;
+    }
+  }
+  if (out.items.empty()) cur.error(DiagCode::Syntax, "expected the names of the variables to plot");
+  return out;
+}
+
+NameListCard ParseNameListCard(const Card& card, std::size_t begin, DiagnosticSink& diags) {
+  NameListCard out;
+  out.span = CardSpan(card);
+  TokenCursor cur = CursorAfter(card, begin, diags);
+  while (!cur.at_end()) {
+    const Token& name = cur.peek();
+    if (name.kind != TokenKind::Name) {
+      cur.error(DiagCode::Syntax, "expected a variable name");
+      return out;
+    }
+    cur.next();
+    out.names.push_back(NameRef{std::string(name.text), cur.span(name)});
+    if (!cur.accept(TokenKind::Comma) && !cur.at_end()) {
+      cur.error(DiagCode::Syntax, "expected ',' between the names");
+      return out;
+    }
+  }
+  if (out.names.empty()) cur.error(DiagCode::Syntax, "expected the names of the variables");
+  return out;
+}
+
 }  // namespace intgrl::lang

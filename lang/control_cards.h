@@ -30,4 +30,13 @@ bool ParseBlockHeader(const Card& card, std::size_t begin, BlockHeader& header, 
 std::vector<NameRef> ParseNameList(const Card& card, std::size_t begin, DiagnosticSink& diags);
 std::string ParseTitleText(const Card& card, std::size_t begin);
 
+// PAGE XYPLOT, GROUP, HEIGHT=h, WIDTH=w (others: a warning). `output_count`
+// is the number of output cards read so far in the deck.
+PageCard ParsePageCard(const Card& card, std::size_t begin, std::size_t output_count,
+                       DiagnosticSink& diags);
+// PRTPLT X(Y1,Y2), Z(lo,hi,Y3), W
+PrtpltCard ParsePrtpltCard(const Card& card, std::size_t begin, DiagnosticSink& diags);
+// RANGE / PREPAR: NAME { ',' NAME }
+NameListCard ParseNameListCard(const Card& card, std::size_t begin, DiagnosticSink& diags);
+
 }  // namespace intgrl::lang

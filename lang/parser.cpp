@@ -26,6 +26,7 @@ enum class CardKind {
   Statement, Title, Const, Param, Incon, Initial, Dynamic, Derivative, Nosort, Sort,
   Terminal, Method, Timer, Print, Save, Output, Graph, Label, End, Stop, Endjob,
   Function, Fixed, Macro, Endmac, Procedure, Endpro,
+  Page, Prtplt, Prepar, Range,  // print-plots and RANGE tables (runtime/print_plot.cpp)
   Later,  // a CSMP card of the full language that this version does not run yet
 };
 
@@ -48,8 +49,8 @@ constexpr std::array<CardKeyword, 46> kCardKeywords{{
     {"FIXED", CardKind::Fixed}, {"STORAGE", CardKind::Later}, {"TABLE", CardKind::Later},
     {"FUNCTION", CardKind::Function}, {"FINISH", CardKind::Later}, {"RELERR", CardKind::Later},
     {"ABSERR", CardKind::Later}, {"RESET", CardKind::Later}, {"RENAME", CardKind::Later},
-    {"PAGE", CardKind::Later}, {"PRTPLT", CardKind::Later}, {"PREPAR", CardKind::Later},
-    {"PREPARE", CardKind::Later}, {"RANGE", CardKind::Later}, {"MEMORY", CardKind::Later},
+    {"PAGE", CardKind::Page}, {"PRTPLT", CardKind::Prtplt}, {"PREPAR", CardKind::Prepar},
+    {"PREPARE", CardKind::Prepar}, {"RANGE", CardKind::Range}, {"MEMORY", CardKind::Later},
     {"HISTORY", CardKind::Later}, {"DECK", CardKind::Later},
 }};
 
@@ -149,6 +150,10 @@ class DeckParser {
       case CardKind::Graph: deck().graphs.push_back(ParseGraphCard(card, after, diags_)); break;
       case CardKind::Label: deck().labels.push_back(ParseLabelCard(card, after)); break;
       case CardKind::Function: deck().functions.push_back(ParseFunctionCard(card, after, diags_)); break;
+      case CardKind::Page: deck().pages.push_back(ParsePageCard(card, after, deck().outputs.size(), diags_)); break;
+      case CardKind::Prtplt: deck().prtplts.push_back(ParsePrtpltCard(card, after, diags_)); break;
+      case CardKind::Prepar: deck().prepares.push_back(ParseNameListCard(card, after, diags_)); break;
+      case CardKind::Range: deck().ranges.push_back(ParseNameListCard(card, after, diags_)); break;
       case CardKind::Fixed: OnFixed(card); break;
       case CardKind::Macro: OnMacro(card); break;
       case CardKind::Endmac: OnEndmac(card); break;

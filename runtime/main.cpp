@@ -18,6 +18,9 @@
 #include "runtime/graph_spec.h"
 #include "runtime/intgrl.h"
 #include "runtime/plot_writer.h"
+#include "runtime/print_plot.h"
+#include "runtime/range_table.h"
+#include "runtime/report.h"
 
 namespace {
 
@@ -227,6 +230,10 @@ int Run(const CommonArgs& args, const std::vector<std::string>& settings, const 
                                           columns);
   intgrl::runtime::PlotWriter plots(in.listing(), in.program(), MakePlotRequest(args, output), plot_diags);
   if (!quiet) observers.Add(&table);
+  intgrl::runtime::PrintPlotWriter print_plots(in.listing(), in.program(), std::cout);
+  intgrl::runtime::RangeTable ranges(in.listing(), in.program(), std::cout);
+  if (!quiet) observers.Add(&print_plots);  // OUTPUT, PRTPLT after each run
+  if (!quiet) observers.Add(&ranges);       // RANGE tables
   if (csv.is_open()) observers.Add(&csv_writer);
   if (json.is_open()) observers.Add(&json_writer);
   if (WantsPlots(output)) observers.Add(&plots);
@@ -322,6 +329,8 @@ int main(int argc, char** argv) {
   CLI::App* dump = app.add_subcommand("dump", "show a stage of the pipeline");
   AddCommon(*dump, dump_args);
   dump->add_flag("--sorted", sorted, "the statements of each segment in the order they run");
+  bool report = false;
+  dump->add_flag("--report", report, "the translator report: the OUTPUT VARIABLE SEQUENCE");
 
   try {
     app.parse(argc, argv);
@@ -341,10 +350,11 @@ int main(int argc, char** argv) {
   }
   intgrl::Interpreter in(MakeOptions(dump_args));
   if (int status = Load(in, dump_args.file); status >= 0) return status;
-  if (!sorted) {
-    std::cerr << "intgrl dump: say what to dump (--sorted)\n";
+  if (!sorted && !report) {
+    std::cerr << "intgrl dump: say what to dump (--sorted, --report)\n";
     return kExitUsage;
   }
-  std::cout << in.DumpSorted();
+  if (report) std::cout << intgrl::runtime::TranslatorReport(in.model());
+  if (sorted) std::cout << in.DumpSorted();
   return 0;
 }

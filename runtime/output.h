@@ -55,16 +55,25 @@ class ObserverList : public Observer {
 };
 
 // The PRINT table in the CSMP III layout: title, timer banner, a header of
-// TIME and the PRINT names, one row per PRINT time.
+// TIME and the PRINT names, one row per PRINT time (layout A, up to 9
+// variables); with 10 or more, blocks of 9 print times in rows (layout B,
+// runtime/print_layout.h).
 class PrintTableWriter : public Observer {
  public:
   explicit PrintTableWriter(std::ostream& out) : out_(out) {}
   void BeginRun(const RunHeader& run) override;
   void Sample(const RunHeader& run, double time, const double* slots, bool print_point,
               bool save_point) override;
+  void EndRun(const RunHeader& run) override;
 
  private:
+  void WriteRowBlock(const RunHeader& run);
+
   std::ostream& out_;
+  // Layout B (10 or more PRINT variables): the print times not written yet.
+  std::vector<double> block_times_;
+  std::vector<std::vector<double>> block_values_;
+  bool block_written_ = false;
 };
 
 // CSV: TIME and every output variable at every PRINT and SAVE time, values in

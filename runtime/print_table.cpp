@@ -8,11 +8,13 @@
 
 #include "runtime/number_format.h"
 #include "runtime/output.h"
+#include "runtime/print_layout.h"
 
 namespace intgrl::runtime {
 namespace {
 
 constexpr int kColumnWidth = 14;
+constexpr std::size_t kRowLayoutFrom = 10;  // PRINT variables for layout B
 
 // The banner prints the timer values FORTRAN D-style, as CSMP III does.
 std::string DFormat(double v) {
@@ -35,7 +37,10 @@ void PrintTableWriter::BeginRun(const RunHeader& run) {
                                    DFormat(t.delmin), FormatCsmp(t.fintim), FormatCsmp(t.prdel),
                                    FormatCsmp(t.outdel), FormatCsmp(t.delmax));
   out_ << values << "\n\n";
-  if (run.print.empty()) return;
+  block_times_.clear();
+  block_values_.clear();
+  block_written_ = false;
+  if (run.print.empty() || run.print.size() >= kRowLayoutFrom) return;
   std::string header = fmt::format("{:<{}}", "TIME", kColumnWidth);
   for (const OutputVariable& v : run.print) header += fmt::format("{:<{}}", v.name, kColumnWidth);
   while (!header.empty() && header.back() == ' ') header.pop_back();
@@ -45,12 +50,34 @@ void PrintTableWriter::BeginRun(const RunHeader& run) {
 void PrintTableWriter::Sample(const RunHeader& run, double time, const double* slots,
                               bool print_point, bool) {
   if (!print_point || run.print.empty()) return;
+  if (run.print.size() >= kRowLayoutFrom) {
+    block_times_.push_back(time);
+    std::vector<double> values;
+    for (const OutputVariable& v : run.print) values.push_back(slots[v.slot]);
+    block_values_.push_back(std::move(values));
+    if (block_times_.size() == static_cast<std::size_t>(kRowBlockTimes)) WriteRowBlock(run);
+    return;
+  }
   std::string row = fmt::format("{:<{}}", FormatCsmp(time, 6), kColumnWidth);
   for (const OutputVariable& v : run.print) {
     row += fmt::format("{:<{}}", FormatCsmp(slots[v.slot]), kColumnWidth);
   }
   while (!row.empty() && row.back() == ' ') row.pop_back();
   out_ << row << '\n';
+}
+
+void PrintTableWriter::EndRun(const RunHeader& run) {
+  if (!block_times_.empty()) WriteRowBlock(run);
+}
+
+void PrintTableWriter::WriteRowBlock(const RunHeader& run) {
+  std::vector<std::string> names;
+  for (const OutputVariable& v : run.print) names.push_back(v.name);
+  if (block_written_) out_ << '\n';
+  out_ << FormatRowBlock(names, block_times_, block_values_);
+  block_times_.clear();
+  block_values_.clear();
+  block_written_ = true;
 }
 
 }  // namespace intgrl::runtime

@@ -1,0 +1,95 @@
+// PRINT layout B (rows, 10 or more variables), the shared table layouts and
+// the translator report (csmp-language.md 6.1, 2.5).
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "runtime/intgrl.h"
+#include "runtime/print_layout.h"
+#include "runtime/report.h"
+
+namespace intgrl::testing {
+namespace {
+
+// The PRINT table of a listing, from the first line that starts with TIME.
+std::string PrintTable(const std::string& listing) {
+  Interpreter in;
+  EXPECT_TRUE(in.LoadString("t.csmp", listing)) << in.RenderDiagnostics();
+  std::ostringstream out;
+  runtime::PrintTableWriter table(out);
+  in.Run(table);
+  std::string text = out.str();
+  std::size_t at = text.find("\nTIME ");
+  return at == std::string::npos ? text : text.substr(at + 1);
+}
+
+const char* kTenConstants =
+    "X1 = 1.0\nX2 = 2.0\nX3 = 3.0\nX4 = 4.0\nX5 = 5.0\nX6 = 6.0\nX7 = 7.0\nX8 = 8.0\n"
+    "X9 = 9.0\nX10 = 10.0\n";
+
+TEST(PrintLayoutB, RowBlockByHand) {
+  // TIME in 10 columns, each value in 13, TIME with 5 digits.
+  std::string got = runtime::FormatRowBlock({"A", "B"}, {0.0, 0.25}, {{1.0, 2.0}, {1.5, -2.0}});
+  EXPECT_EQ(got,
+            "TIME      .0           .25000\n"
+            "\n"
+            "A         1.0000       1.5000\n"
+            "B         2.0000       -2.0000\n");
+}
+
+TEST(PrintLayoutB, TenVariablesPrintInRows) {
+  std::string got = PrintTable(std::string(kTenConstants) +
+                               "TIMER FINTIM=0.1, PRDEL=0.1\n"
+                               "PRINT X1,X2,X3,X4,X5,X6,X7,X8,X9,X10\nEND\n");
+  EXPECT_EQ(got,
+            "TIME      .0           .10000\n"
+            "\n"
+            "X1        1.0000       1.0000\n"
+            "X2        2.0000       2.0000\n"
+            "X3        3.0000       3.0000\n"
+            "X4        4.0000       4.0000\n"
+            "X5        5.0000       5.0000\n"
+            "X6        6.0000       6.0000\n"
+            "X7        7.0000       7.0000\n"
+            "X8        8.0000       8.0000\n"
+            "X9        9.0000       9.0000\n"
+            "X10       10.000       10.000\n");
+}
+
+TEST(PrintLayoutB, NinePrintTimesABlock) {
+  std::string got = PrintTable(std::string(kTenConstants) +
+                               "TIMER FINTIM=1.0, PRDEL=0.1\n"
+                               "PRINT X1,X2,X3,X4,X5,X6,X7,X8,X9,X10\nEND\n");
+  // 11 print times: a block of 9 and a block of 2, a blank line between.
+  EXPECT_EQ(got.find("TIME      .0           .10000       .20000       .30000       .40000       "
+                     ".50000       .60000       .70000       .80000\n\nX1        1.0000"),
+            0u)
+      << got;
+  EXPECT_NE(got.find("X10       10.000       10.000       10.000       10.000       10.000       "
+                     "10.000       10.000       10.000       10.000\n\nTIME      .90000       1.0000\n\n"
+                     "X1        1.0000       1.0000\n"),
+            std::string::npos)
+      << got;
+}
+
+TEST(PrintLayoutA, NineVariablesStayInColumns) {
+  std::string got = PrintTable("X1 = 1.0\nX2 = 2.0\nX3 = 3.0\nX4 = 4.0\nX5 = 5.0\nX6 = 6.0\n"
+                               "X7 = 7.0\nX8 = 8.0\nX9 = 9.0\nTIMER FINTIM=0.1, PRDEL=0.1\n"
+                               "PRINT X1,X2,X3,X4,X5,X6,X7,X8,X9\nEND\n");
+  EXPECT_EQ(got.substr(0, got.find('\n')),
+            "TIME          X1            X2            X3            X4            X5            "
+            "X6            X7            X8            X9");
+}
+
+TEST(TranslatorReport, StenstromSortExample) {
+  Interpreter in;
+  ASSERT_TRUE(in.LoadString("t.csmp", "B = A/2.\nA = 10.0\nC = 2.*A\nTIMER FINTIM=1.0\nEND\n"))
+      << in.RenderDiagnostics();
+  EXPECT_EQ(runtime::OutputVariableSequence(in.model()), (std::vector<std::string>{"A", "B", "C"}));
+  std::string report = runtime::TranslatorReport(in.model());
+  EXPECT_NE(report.find("OUTPUT VARIABLE SEQUENCE\nA B C\n"), std::string::npos) << report;
+}
+
+}  // namespace
+}  // namespace intgrl::testing
