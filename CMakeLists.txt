@@ -71,6 +71,28 @@ target_sources(intgrl_core PRIVATE
 )
 target_link_libraries(intgrl_core PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::PLPLOT)
 
+# Integration methods (docs/methods.md): STIFF solves its Newton systems with
+# Eigen; CVODE and CVODEADAMS are SUNDIALS CVODE (Debian libeigen3-dev,
+# libsundials-dev).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense
+             sunnonlinsolfixedpoint)
+target_sources(intgrl_core PRIVATE
+  runtime/methods.cpp
+  runtime/adams.cpp
+  runtime/rks.cpp
+  runtime/milne.cpp
+  runtime/stiff.cpp
+  runtime/cvode.cpp
+  runtime/memory_vars.cpp
+  runtime/switches.cpp
+  runtime/events.cpp
+  runtime/run_loop.cpp
+)
+target_link_libraries(intgrl_core PRIVATE Eigen3::Eigen SUNDIALS::cvode SUNDIALS::nvecserial
+                      SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+                      SUNDIALS::sunnonlinsolfixedpoint)
+
 add_executable(intgrl runtime/main.cpp)
 target_link_libraries(intgrl PRIVATE intgrl_core CLI11::CLI11)
 

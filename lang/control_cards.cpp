@@ -354,6 +354,61 @@ std::string ParseTitleText(const Card& card, std::size_t begin) {
   return Trim(card.raw.text.substr(std::min(begin, card.raw.text.size())));
 }
 
+// finish-card -> NAME '=' ( number | NAME ) { ',' NAME '=' ( number | NAME ) }
+FinishCard ParseFinishCard(const Card& card, std::size_t begin, DiagnosticSink& diags) {
+  FinishCard out{CardSpan(card), {}};
+  TokenCursor cur = CursorAfter(card, begin, diags);
+  do {
+    if (cur.at_end() && !out.items.empty()) break;  // a trailing comma
+    const Token& name = cur.peek();
+    if (name.kind != TokenKind::Name) {
+      cur.error(DiagCode::Syntax, "expected NAME=limit on the FINISH card");
+      return out;
+    }
+    cur.next();
+    FinishItem item;
+    item.variable = NameRef{std::string(name.text), cur.span(name)};
+    if (!cur.expect(TokenKind::Equals, "'=' after the name")) return out;
+    if (cur.at(TokenKind::Name)) {
+      const Token& limit = cur.next();
+      item.limit_name = NameRef{std::string(limit.text), cur.span(limit)};
+    } else {
+      bool is_integer = false;
+      if (!ParseSignedNumber(cur, item.value, is_integer)) return out;
+    }
+    out.items.push_back(std::move(item));
+  } while (cur.accept(TokenKind::Comma));
+  if (!cur.at_end()) cur.error(DiagCode::Syntax, "expected ',' between the FINISH conditions");
+  return out;
+}
+
+// error-card -> item { ',' item } ; item -> [ NAME '=' ] number
+ErrorBoundCard ParseErrorBoundCard(bool relative, const Card& card, std::size_t begin,
+                                   DiagnosticSink& diags) {
+  ErrorBoundCard out{relative, CardSpan(card), {}};
+  TokenCursor cur = CursorAfter(card, begin, diags);
+  const char* word = relative ? "RELERR" : "ABSERR";
+  do {
+    if (cur.at_end() && !out.items.empty()) break;
+    ErrorBoundItem item;
+    if (cur.at(TokenKind::Name)) {
+      const Token& name = cur.next();
+      item.name = NameRef{std::string(name.text), cur.span(name)};
+      if (!cur.expect(TokenKind::Equals, "'=' after the name")) return out;
+    }
+    bool is_integer = false;
+    const Token& number = cur.peek();
+    if (!ParseSignedNumber(cur, item.value, is_integer)) return out;
+    if (item.value < 0.0) {
+      diags.report(DiagCode::BadDataValue, cur.span(number),
+                   std::string(word) + " values must not be negative");
+    }
+    out.items.push_back(std::move(item));
+  } while (cur.accept(TokenKind::Comma));
+  if (!cur.at_end()) cur.error(DiagCode::Syntax, std::string("expected ',' between the ") + word + " items");
+  return out;
+}
+
 // page-card -> option { ',' option } ; option -> NAME [ '=' number ]
 PageCard ParsePageCard(const Card& card, std::size_t begin, std::size_t output_count,
                        DiagnosticSink& diags) {

@@ -29,6 +29,11 @@ bool ParseBlockHeader(const Card& card, std::size_t begin, BlockHeader& header, 
 // FIXED I, J, M (also used for other name-list declarations).
 std::vector<NameRef> ParseNameList(const Card& card, std::size_t begin, DiagnosticSink& diags);
 std::string ParseTitleText(const Card& card, std::size_t begin);
+// FINISH name=limit, ... (limit: a number or a name).
+FinishCard ParseFinishCard(const Card& card, std::size_t begin, DiagnosticSink& diags);
+// RELERR / ABSERR [name=]value, ...
+ErrorBoundCard ParseErrorBoundCard(bool relative, const Card& card, std::size_t begin,
+                                   DiagnosticSink& diags);
 
 // PAGE XYPLOT, GROUP, HEIGHT=h, WIDTH=w (others: a warning). `output_count`
 // is the number of output cards read so far in the deck.

@@ -26,6 +26,7 @@ enum class CardKind {
   Statement, Title, Const, Param, Incon, Initial, Dynamic, Derivative, Nosort, Sort,
   Terminal, Method, Timer, Print, Save, Output, Graph, Label, End, Stop, Endjob,
   Function, Fixed, Macro, Endmac, Procedure, Endpro,
+  Finish, Relerr, Abserr,  // integration control, read by runtime/run.cpp
   Page, Prtplt, Prepar, Range,  // print-plots and RANGE tables (runtime/print_plot.cpp)
   Later,  // a CSMP card of the full language that this version does not run yet
 };
@@ -47,8 +48,8 @@ constexpr std::array<CardKeyword, 46> kCardKeywords{{
     {"MACRO", CardKind::Macro}, {"ENDMAC", CardKind::Endmac}, {"PROCEDURE", CardKind::Procedure},
     {"PROCED", CardKind::Procedure}, {"ENDPRO", CardKind::Endpro}, {"ENDPROCEDURE", CardKind::Endpro},
     {"FIXED", CardKind::Fixed}, {"STORAGE", CardKind::Later}, {"TABLE", CardKind::Later},
-    {"FUNCTION", CardKind::Function}, {"FINISH", CardKind::Later}, {"RELERR", CardKind::Later},
-    {"ABSERR", CardKind::Later}, {"RESET", CardKind::Later}, {"RENAME", CardKind::Later},
+    {"FUNCTION", CardKind::Function}, {"FINISH", CardKind::Finish}, {"RELERR", CardKind::Relerr},
+    {"ABSERR", CardKind::Abserr}, {"RESET", CardKind::Later}, {"RENAME", CardKind::Later},
     {"PAGE", CardKind::Page}, {"PRTPLT", CardKind::Prtplt}, {"PREPAR", CardKind::Prepar},
     {"PREPARE", CardKind::Prepar}, {"RANGE", CardKind::Range}, {"MEMORY", CardKind::Later},
     {"HISTORY", CardKind::Later}, {"DECK", CardKind::Later},
@@ -116,7 +117,8 @@ class DeckParser {
  private:
   static bool IsEmpty(const RunDeck& d) {
     return d.data.empty() && d.timers.empty() && d.methods.empty() && d.outputs.empty() &&
-           d.graphs.empty() && d.labels.empty() && !d.title.has_value();
+           d.graphs.empty() && d.labels.empty() && !d.title.has_value() && d.finishes.empty() &&
+           d.error_bounds.empty();
   }
 
   RunDeck& deck() { return listing_.runs.back(); }
@@ -150,6 +152,9 @@ class DeckParser {
       case CardKind::Graph: deck().graphs.push_back(ParseGraphCard(card, after, diags_)); break;
       case CardKind::Label: deck().labels.push_back(ParseLabelCard(card, after)); break;
       case CardKind::Function: deck().functions.push_back(ParseFunctionCard(card, after, diags_)); break;
+      case CardKind::Finish: deck().finishes.push_back(ParseFinishCard(card, after, diags_)); break;
+      case CardKind::Relerr: deck().error_bounds.push_back(ParseErrorBoundCard(true, card, after, diags_)); break;
+      case CardKind::Abserr: deck().error_bounds.push_back(ParseErrorBoundCard(false, card, after, diags_)); break;
       case CardKind::Page: deck().pages.push_back(ParsePageCard(card, after, deck().outputs.size(), diags_)); break;
       case CardKind::Prtplt: deck().prtplts.push_back(ParsePrtpltCard(card, after, diags_)); break;
       case CardKind::Prepar: deck().prepares.push_back(ParseNameListCard(card, after, diags_)); break;

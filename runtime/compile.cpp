@@ -8,6 +8,8 @@
 #include <optional>
 #include <unordered_map>
 
+#include "runtime/events.h"
+
 namespace intgrl::runtime {
 namespace {
 
@@ -106,6 +108,7 @@ class Compiler {
     CompilePhase(lang::Phase::StepStart, p_.step_start);
     CompilePhase(lang::Phase::Derivative, p_.derivative);
     CompilePhase(lang::Phase::Terminal, p_.terminal);
+    CompileTimeEvents();
     PlaceTemporaries();
     return std::move(p_);
   }
@@ -165,7 +168,8 @@ class Compiler {
     auto fix = [base](std::uint32_t& s) {
       if (s & kTempBit) s = base + (s & ~kTempBit);
     };
-    for (Code* code : {&p_.initial, &p_.ic, &p_.step_start, &p_.derivative, &p_.terminal}) {
+    for (Code* code : {&p_.initial, &p_.ic, &p_.step_start, &p_.derivative, &p_.terminal,
+                       &p_.event_times}) {
       for (Instr& in : code->instrs) {
         if (in.op == Op::Jump) continue;
         fix(in.d);
@@ -505,10 +509,32 @@ class Compiler {
   // Evaluates a condition and returns the index of its JumpIfZero, to patch.
   std::uint32_t CompileCondition(const Expr& cond) {
     temp_top_ = 0;
-    Operand c = CompileExpr(cond, std::nullopt);
+    Operand c = CompileExpr(cond, SwitchSlot());
     std::uint32_t at = Here();
     Emit(Instr{Op::JumpIfZero, 0, 0, c.slot, 0});
     return at;
+  }
+
+  // A condition in DERIVATIVE keeps its value in a slot of its own: the
+  // variable-step methods watch these switches for chattering.
+  std::optional<std::uint32_t> SwitchSlot() {
+    if (code_ != &p_.derivative) return std::nullopt;
+    std::uint32_t slot = AddSlot("", lang::SymbolKind::Variable);
+    p_.switches.push_back(Program::Switch{slot, statement_});
+    return slot;
+  }
+
+  // The times of the model's time events (runtime/events.h), each into a
+  // slot of its own, computed once per run after INITIAL.
+  void CompileTimeEvents() {
+    code_ = &p_.event_times;
+    for (const TimeEventSource& e : FindTimeEvents(model_)) {
+      BeginStatement(*e.stmt);
+      temp_top_ = 0;
+      std::uint32_t slot = AddSlot("", lang::SymbolKind::Variable);
+      CompileExpr(*e.time, slot);
+      p_.event_slots.push_back(slot);
+    }
   }
 
   void CompileLogicalIf(const Stmt& s) {

@@ -263,8 +263,7 @@ int Run(const CommonArgs& args, const std::vector<std::string>& settings, const 
   for (const std::string& e : plots.errors()) std::cerr << "intgrl: " << e << "\n";
   if (!plots.errors().empty()) return kExitIoError;
   if (stats) {
-    std::cerr << "runs " << run_stats.runs << ", steps " << run_stats.steps
-              << ", derivative evaluations " << run_stats.evaluations << "\n";
+    std::cerr << intgrl::runtime::FormatStats(run_stats);
   }
   if (csv.is_open() && !csv) {
     std::cerr << "intgrl: error writing " << csv_path << "\n";
@@ -294,7 +293,10 @@ int main(int argc, char** argv) {
   AddCommon(*run, run_args);
   run->add_option("--set", settings, "NAME=VALUE: override a CONST/PARAM/INCON or timer value "
                                      "(FINTIM, DELT, PRDEL, OUTDEL, DELMIN, DELMAX); repeatable");
-  run->add_option("--method", method, "integration method, replacing the METHOD card (RECT, RKSFX, RK5)");
+  run->add_option("--method", method,
+                  "integration method, replacing the METHOD card: RKS (the default), RECT, TRAPZ, "
+                  "ADAMS, SIMP, RKSFX, RKSDP, RK5, MILNE, STIFF, CVODE, CVODEADAMS "
+                  "(docs/methods.md)");
   run->add_option("--csv", run_output.csv_path, "write TIME and every PRINT/SAVE/OUTPUT variable to this CSV file");
   run->add_option("--vars", run_output.vars, "A,B,...: the CSV columns and JSON series after TIME")
       ->allow_extra_args(false);
@@ -305,7 +307,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"images"}));
   AddOutputOptions(*run, run_output);
   run->add_flag("--quiet", quiet, "do not print the PRINT table");
-  run->add_flag("--stats", stats, "print step and evaluation counts on stderr");
+  run->add_flag("--stats", stats,
+                "print steps, rejected steps, evaluations, events and the method's own counters "
+                "(CVODE's) on stderr");
 
   CommonArgs plot_args;
   std::vector<std::string> plot_settings;

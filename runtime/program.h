@@ -44,6 +44,21 @@ struct Program {
   // The FUNCTION tables the listing uses; a table's index is its position.
   std::vector<std::string> table_names;
 
+  // Time events (runtime/events.h): slots holding times at which the model
+  // switches. `event_times` computes the static ones (STEP(P), RAMP(P),
+  // SINE's delay, IF (TIME.GT.T0) with T0 independent of TIME) after
+  // INITIAL; a memory block may add a slot of its own holding its next
+  // switching time. The run loop lands a step on every such time.
+  Code event_times;
+  std::vector<std::uint32_t> event_slots;
+  // The IF conditions of DERIVATIVE, each kept in a slot of its own: the
+  // switches whose chattering the variable-step methods watch for.
+  struct Switch {
+    std::uint32_t slot;
+    std::uint32_t statement;
+  };
+  std::vector<Switch> switches;
+
   std::uint32_t system_slot(SystemSlot s) const {
     return 2 * state_count + static_cast<std::uint32_t>(s);
   }

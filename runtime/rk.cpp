@@ -3,8 +3,10 @@
 // Stage i sets the states to y + h * sum_j a[i][j] k[j] (summed from zero
 // in j order, so a hand-written loop gives the same bits) and TIME to
 // t + c[i] h. Values set by DYNAMIC at the step's start stay as they are for
-// all stages; every other variable keeps whatever the last stage left in it.
-#include "runtime/integrator.h"
+// all stages; every other variable keeps whatever the last stage left in it
+// (CSMP's COMMON storage: a memory variable such as THS is updated by every
+// stage, in order).
+#include "runtime/rk.h"
 
 namespace intgrl::runtime {
 
@@ -14,9 +16,9 @@ ExplicitRungeKutta::ExplicitRungeKutta(const Tableau& tableau, std::uint32_t sta
       y0_(state_count),
       k_(tableau.stages(), std::vector<double>(state_count)) {}
 
-bool ExplicitRungeKutta::Step(ModelState& model, double t, double h) {
-  double* y = model.states();
-  const double* dydt = model.derivatives();
+bool ExplicitRungeKutta::Advance(StepModel& model, double t, double h, const EvalWindow& window) {
+  double* y = model.y();
+  const double* dydt = model.f();
   for (std::uint32_t q = 0; q < n_; ++q) {
     y0_[q] = y[q];
     k_[0][q] = dydt[q];
@@ -29,7 +31,7 @@ bool ExplicitRungeKutta::Step(ModelState& model, double t, double h) {
       for (int j = 0; j < i; ++j) acc += a[j] * k_[j][q];
       y[q] = y0_[q] + h * acc;
     }
-    if (!model.Evaluate(t + tableau_.c[i] * h, false)) return false;
+    if (!model.Eval(window.At(t + tableau_.c[i] * h))) return false;
     for (std::uint32_t q = 0; q < n_; ++q) k_[i][q] = dydt[q];
   }
   for (std::uint32_t q = 0; q < n_; ++q) {
@@ -40,20 +42,12 @@ bool ExplicitRungeKutta::Step(ModelState& model, double t, double h) {
   return true;
 }
 
-std::unique_ptr<Integrator> MakeIntegrator(const std::string& method, std::uint32_t state_count) {
-  if (const Tableau* t = FindTableau(method)) {
-    return std::make_unique<ExplicitRungeKutta>(*t, state_count);
-  }
-  return nullptr;
-}
-
-std::string KnownMethods() {
-  std::string names;
-  for (const Tableau& t : AllTableaux()) {
-    if (!names.empty()) names += ", ";
-    names += t.name;
-  }
-  return names;
+StepResult ExplicitRungeKutta::Step(StepModel& model, const StepRequest& request) {
+  StepResult r;
+  r.h = request.h_fixed;
+  r.t = request.t_end;
+  if (!Advance(model, request.t, request.h_fixed, request.window)) r.status = StepResult::Status::Fault;
+  return r;
 }
 
 }  // namespace intgrl::runtime

@@ -1,13 +1,9 @@
-// The run loop.
+// Run control: every run of a listing, from its cards to its TERMINAL.
 //
-// Each step of a run, at t = n*DELT:
-//   1. DYNAMIC (DSL/VS: the statements outside DERIVATIVE) runs at TIME = t;
-//      what it sets is held for the whole step;
-//   2. DERIVATIVE is evaluated at (t, y(t)) with KEEP = 1; if t is a PRINT or
-//      SAVE time, these values are the output at t;
-//   3. the integrator takes the step, evaluating DERIVATIVE at its stages.
-// At t = FINTIM steps 1 and 2 run once more for the last output, then
-// TERMINAL runs.
+// For each run: the data and control cards in force, the timer, the METHOD
+// (RKS, CSMP's default, when there is none), RELERR/ABSERR and FINISH; then
+// INITIAL, the initial conditions, the model's time events, and the step
+// loop (run_loop.cpp), then TERMINAL.
 #include "runtime/run.h"
 
 #include <cmath>
@@ -16,6 +12,7 @@
 
 #include "runtime/integrator.h"
 #include "runtime/number_format.h"
+#include "runtime/run_loop.h"
 
 namespace intgrl::runtime {
 namespace {
@@ -64,30 +61,77 @@ RunHeader MakeHeader(const std::vector<const lang::RunDeck*>& decks, const Progr
   return h;
 }
 
-// The METHOD for this run and where it was asked for.
-bool ChooseMethod(const std::vector<const lang::RunDeck*>& decks, const RunRequest& request,
-                  std::string& method, lang::SourceSpan& where, lang::DiagnosticSink& diags) {
-  method = request.method;
+// The METHOD for this run and where it was asked for: --method, else the
+// last METHOD card in force, else RKS, CSMP's default.
+const MethodInfo* ChooseMethod(const std::vector<const lang::RunDeck*>& decks,
+                               const RunRequest& request, std::string& method,
+                               lang::SourceSpan& where, lang::DiagnosticSink& diags) {
+  std::string asked = request.method;
   for (const lang::RunDeck* d : decks) {
     for (const lang::MethodCard& m : d->methods) {
       if (request.method.empty()) {
-        method = m.name;
+        asked = m.name;
         where = m.span;
       }
     }
   }
-  if (method.empty()) {
+  if (asked.empty()) asked = "RKS";
+  const MethodInfo* found = FindMethod(asked);
+  if (found == nullptr) {
+    std::string why = asked == "CENTRL" ? " (CENTRL calls a user-supplied FORTRAN integration "
+                                          "routine, which intgrl cannot run)"
+                                        : "";
     diags.report(lang::DiagCode::UnknownMethod, where,
-                 "no METHOD card: the CSMP default RKS is not implemented yet; give METHOD "
-                 "(or --method) " + KnownMethods());
-    return false;
+                 "METHOD " + asked + " is not implemented" + why + "; intgrl runs " + KnownMethods());
+    return nullptr;
   }
-  if (FindTableau(method) == nullptr) {
-    diags.report(lang::DiagCode::UnknownMethod, where,
-                 "METHOD " + method + " is not implemented; intgrl runs " + KnownMethods());
-    return false;
+  method = std::string(found->name);
+  return found;
+}
+
+// RELERR and ABSERR in force for every integrator: a named item sets that
+// integrator's bound, an item without a name the default for the others
+// (csmp-language.md 5.4). Later cards override earlier ones. False (with a
+// diagnostic) if a name is not an integrator output.
+bool ReadTolerances(const std::vector<const lang::RunDeck*>& decks, const Program& program,
+                    const StepControl& control, Tolerances& tol, lang::DiagnosticSink& diags) {
+  const std::uint32_t n = program.state_count;
+  double defaults[2] = {control.default_relerr, control.default_abserr};
+  std::vector<double> given[2] = {std::vector<double>(n, -1.0), std::vector<double>(n, -1.0)};
+  bool ok = true;
+  for (const lang::RunDeck* d : decks) {
+    for (const lang::ErrorBoundCard& card : d->error_bounds) {
+      const int kind = card.relative ? 0 : 1;
+      for (const lang::ErrorBoundItem& item : card.items) {
+        if (item.name.name.empty()) {
+          defaults[kind] = item.value;
+          continue;
+        }
+        std::uint32_t slot = program.find(item.name.name);
+        if (slot >= n) {
+          diags.report(lang::DiagCode::ErrorBoundName, item.name.span,
+                       std::string(card.relative ? "RELERR" : "ABSERR") + " names " +
+                           item.name.name + ", which is not an integrator output");
+          ok = false;
+          continue;
+        }
+        given[kind][slot] = item.value;
+      }
+    }
   }
-  return true;
+  tol.relerr.assign(n, defaults[0]);
+  tol.abserr.assign(n, defaults[1]);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (given[0][i] >= 0.0) tol.relerr[i] = given[0][i];
+    if (given[1][i] >= 0.0) tol.abserr[i] = given[1][i];
+    if (!(tol.relerr[i] > 0.0) && !(tol.abserr[i] > 0.0)) {
+      diags.report(lang::DiagCode::BadDataValue, {},
+                   "RELERR and ABSERR of " + program.slots[i].name +
+                       " are both zero: no step could be accepted");
+      ok = false;
+    }
+  }
+  return ok;
 }
 
 // The FUNCTION tables in force for a run: for each table the listing uses,
@@ -103,14 +147,6 @@ std::vector<stdlib::Table> TablesFor(const std::vector<const lang::RunDeck*>& de
     }
   }
   return tables;
-}
-
-// Messages that blocks raised (AFGEN out of range): warnings, at the block's statement.
-void ReportBlockEvents(ModelState& model, lang::DiagnosticSink& diags) {
-  for (const stdlib::BlockEvent& e : model.block_events()) {
-    diags.report(lang::DiagCode::TableRange, model.program().statements[e.statement].span, e.message);
-  }
-  model.block_events().clear();
 }
 
 void ApplyData(const lang::RunDeck& deck, const Program& program, ModelState& model) {
@@ -147,61 +183,40 @@ bool LoadInitialConditions(ModelState& model) {
   return true;
 }
 
-// The first state that is not finite, or -1.
-int NonFiniteState(const ModelState& model) {
-  for (std::uint32_t i = 0; i < model.state_count(); ++i) {
-    if (!std::isfinite(model.slots()[i])) return static_cast<int>(i);
-  }
-  return -1;
-}
-
-void ReportNonFinite(int state, double time, int run, const ModelState& model,
-                     lang::DiagnosticSink& diags) {
-  const Program& p = model.program();
-  lang::SourceSpan span = p.statements[p.state_statements[state]].span;
-  diags.report(lang::DiagCode::NonFiniteValue, span,
-               fmt::format("integrator output {} became {} at TIME = {} in run {}; the run stops",
-                           p.slots[state].name, FormatRoundTrip(model.slots()[state]),
-                           FormatRoundTrip(time), run));
-}
-
-void ReportFault(const ModelState& model, int run, lang::DiagnosticSink& diags) {
-  const ModelState::Fault& f = model.fault();
-  const StatementInfo& s = model.program().statements[f.statement];
-  diags.report(lang::DiagCode::NonFiniteValue, s.span,
-               fmt::format("a GO TO loop ran {} times without ending, at TIME = {} in run {}; "
-                           "the run stops",
-                           kMaxBackwardJumps, FormatRoundTrip(f.time), run));
-}
-
-// One run's step loop; false if it failed.
-bool Integrate(ModelState& model, Integrator& integrator, const TimerPlan& plan,
-               const RunHeader& header, Observer& observer, lang::DiagnosticSink& diags,
-               RunStats& stats) {
-  const Program& p = model.program();
-  const double h = plan.values.delt;
-  for (long long n = 0;; ++n) {
-    const double t = static_cast<double>(n) * h;
-    model.system(SystemSlot::Time) = t;
-    model.system(SystemSlot::Keep) = 1.0;
-    if (!model.Run(p.step_start) || !model.Evaluate(t, true)) break;
-    bool print_point = n % plan.print_every == 0 || n == plan.steps;
-    bool save_point = n % plan.save_every == 0 || n == plan.steps;
-    if (print_point || save_point) observer.Sample(header, t, model.slots(), print_point, save_point);
-    if (n == plan.steps) return true;
-    if (!integrator.Step(model, t, h)) break;
-    ++stats.steps;
-    if (!model.block_events().empty()) ReportBlockEvents(model, diags);
-    if (int bad = NonFiniteState(model); bad >= 0) {
-      ReportNonFinite(bad, static_cast<double>(n + 1) * h, header.run_number, model, diags);
-      return false;
-    }
-  }
-  ReportFault(model, header.run_number, diags);
-  return false;
+// What the method needs from the timer and the RELERR/ABSERR cards.
+bool PrepareMethod(const std::vector<const lang::RunDeck*>& decks, const Program& program,
+                   const TimerValues& given, const TimerPlan& plan, IntegratorSetup& setup,
+                   lang::DiagnosticSink& diags) {
+  setup.n = program.state_count;
+  setup.delt = plan.values.delt;
+  setup.delt_given = given.delt > 0.0;
+  setup.output_interval = std::min(plan.values.prdel, plan.values.outdel);
+  setup.delmin = plan.values.delmin;
+  setup.delmax = plan.values.delmax;
+  return ReadTolerances(decks, program, *setup.control, setup.tolerances, diags);
 }
 
 }  // namespace
+
+std::string FormatStats(const RunStats& s) {
+  const IntegratorStats& m = s.method;
+  std::string out = fmt::format("runs {}, steps {}, rejected {}, derivative evaluations {}, events {}",
+                                s.runs, s.steps, m.rejected, s.evaluations, s.events);
+  if (s.finish_stops > 0) out += fmt::format(", FINISH stops {}", s.finish_stops);
+  if (m.restarts > 0) out += fmt::format(", restarts {}", m.restarts);
+  if (m.jacobians > 0 || m.newton_iterations > 0) {
+    out += fmt::format(", Jacobians {}, factorizations {}, nonlinear iterations {} ({} failed to converge)",
+                       m.jacobians, m.factorizations, m.newton_iterations, m.newton_failures);
+  }
+  out += "\n";
+  if (m.cvode_steps > 0) {
+    out += fmt::format("CVODE: steps {}, RHS evaluations {}, error test failures {}, "
+                       "root function evaluations {}, last order {}\n",
+                       m.cvode_steps, m.cvode_rhs_evaluations, m.cvode_error_test_failures,
+                       m.cvode_root_evaluations, m.cvode_last_order);
+  }
+  return out;
+}
 
 RunStatus RunListing(const lang::Listing& listing, const Program& program,
                      const RunRequest& request, Observer& observer, lang::DiagnosticSink& diags,
@@ -216,19 +231,29 @@ RunStatus RunListing(const lang::Listing& listing, const Program& program,
     header.run_number = r + 1;
     header.run_count = run_count;
     lang::SourceSpan where = listing.runs[r].end_span;
-    if (!ChooseMethod(decks, request, header.method, where, diags)) return RunStatus::InputError;
+    RunSetup setup;
+    setup.method = ChooseMethod(decks, request, header.method, where, diags);
+    if (setup.method == nullptr) return RunStatus::InputError;
+    setup.method_span = where;
     TimerValues timer = ReadTimer(decks, request.overrides, diags);
     if (!PlanTimer(timer, where, header.timer, diags)) return RunStatus::InputError;
-    std::unique_ptr<Integrator> integrator = MakeIntegrator(header.method, program.state_count);
+    if (!PrepareMethod(decks, program, timer, header.timer, setup.integrator, diags)) {
+      return RunStatus::InputError;
+    }
+    FinishSet finish;
+    if (!finish.Read(decks, program, diags)) return RunStatus::InputError;
+    setup.finish = &finish;
+    setup.integrator.roots = finish.empty() ? nullptr : &finish;
 
     model.BeginRun(TablesFor(decks, program));
     ApplyData(listing.runs[r], program, model);
     ApplyOverrides(request, program, model);
     SetSystemValues(model, header.timer.values);
     observer.BeginRun(header);
-    bool ok = model.Run(program.initial) && LoadInitialConditions(model);
+    bool ok = model.Run(program.initial) && LoadInitialConditions(model) &&
+              model.Run(program.event_times);
     if (!ok) ReportFault(model, header.run_number, diags);
-    ok = ok && Integrate(model, *integrator, header.timer, header, observer, diags, stats);
+    ok = ok && RunSteps(model, setup, header, observer, diags, stats);
     if (ok && !model.Run(program.terminal)) {
       ReportFault(model, header.run_number, diags);
       ok = false;

@@ -13,6 +13,7 @@
 #include "lang/diagnostic.h"
 #include "runtime/output.h"
 #include "runtime/program.h"
+#include "runtime/stats.h"
 
 namespace intgrl::runtime {
 
@@ -31,9 +32,16 @@ enum class RunStatus {
 
 struct RunStats {
   int runs = 0;
-  long long steps = 0;
-  long long evaluations = 0;
+  long long steps = 0;        // accepted steps
+  long long evaluations = 0;  // evaluations of the DERIVATIVE code, of every kind
+  long long events = 0;       // time events landed on
+  long long finish_stops = 0; // runs ended by a FINISH condition
+  IntegratorStats method;     // the methods' own counters, summed over the runs
 };
+
+// The --stats report: one line, and a second one for CVODE's own counters
+// when CVODE ran.
+std::string FormatStats(const RunStats& stats);
 
 RunStatus RunListing(const lang::Listing& listing, const Program& program,
                      const RunRequest& request, Observer& observer, lang::DiagnosticSink& diags,

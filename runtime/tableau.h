@@ -1,6 +1,8 @@
-// Butcher tableaux of the fixed-step explicit Runge-Kutta methods, as data.
+// Butcher tableaux of the explicit Runge-Kutta formulas, as data.
 //
-// Adding a fixed-step method is adding a row to the table in tableau.cpp.
+// The fixed-step methods RECT, TRAPZ, SIMP, RKSFX, RKSDP and RK5 are rows of
+// the table in tableau.cpp; RKS and MILNE take their fourth-order steps from
+// the RKSFX row. Adding a fixed-step Runge-Kutta method is adding a row.
 #pragma once
 
 #include <span>
@@ -20,7 +22,8 @@ struct Tableau {
   int stages() const { return static_cast<int>(c.size()); }
 };
 
-// The tableau of a fixed-step method by METHOD name, or nullptr.
+// The tableau of a fixed-step method by METHOD name (exact, after aliases
+// are resolved), or nullptr.
 const Tableau* FindTableau(std::string_view name);
 std::span<const Tableau> AllTableaux();
 

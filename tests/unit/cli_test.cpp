@@ -119,7 +119,7 @@ TEST(Cli, MethodOptionReplacesTheMethodCard) {
 
 TEST(Cli, UnknownMethodIsAnError) {
   TempListing f(kDecay);
-  ProcessResult r = RunIntgrl("run " + f.path() + " --method milne");
+  ProcessResult r = RunIntgrl("run " + f.path() + " --method centrl");
   EXPECT_EQ(r.exit_status, 65);
   EXPECT_NE(r.err.find("E1010"), std::string::npos) << r.err;
 }

@@ -1,0 +1,32 @@
+// Internal to runtime/: the explicit Runge-Kutta stepper of the fixed-step
+// methods, also used as the RK4 engine of RKS and MILNE's starter.
+#pragma once
+
+#include "runtime/integrator.h"
+#include "runtime/tableau.h"
+
+namespace intgrl::runtime {
+
+// An explicit Runge-Kutta method from its tableau; working memory is
+// allocated once, here.
+class ExplicitRungeKutta : public Integrator {
+ public:
+  ExplicitRungeKutta(const Tableau& tableau, std::uint32_t state_count);
+  void Start(StepModel&, double, bool) override {}
+  StepResult Step(StepModel& model, const StepRequest& request) override;
+
+  // One step of length h from (t, y) with the derivatives of (t, y) in the
+  // derivative slots; leaves y(t + h) in the state slots. False on a fault.
+  bool Advance(StepModel& model, double t, double h, const EvalWindow& window);
+  // The stage derivatives of the last Advance(): stage(i)[q].
+  const std::vector<double>& stage(int i) const { return k_[i]; }
+  const std::vector<double>& start_state() const { return y0_; }
+
+ private:
+  const Tableau& tableau_;
+  std::uint32_t n_;
+  std::vector<double> y0_;
+  std::vector<std::vector<double>> k_;
+};
+
+}  // namespace intgrl::runtime

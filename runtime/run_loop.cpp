@@ -1,0 +1,503 @@
+// The step loop of one run: breakpoints, events, accepted points, FINISH.
+//
+// TIME at a point of the DELT grid is always n*DELT (never accumulated), and
+// a fixed-step method is handed exactly DELT for a step between two grid
+// points, so a fixed-step run without events is the same, bit for bit, as a
+// plain `for n: t = n*DELT` loop. Nothing here allocates once the loop runs.
+#include "runtime/run_loop.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "runtime/number_format.h"
+
+namespace intgrl::runtime {
+
+void ReportBlockEvents(ModelState& model, lang::DiagnosticSink& diags) {
+  for (const stdlib::BlockEvent& e : model.block_events()) {
+    diags.report(lang::DiagCode::TableRange, model.program().statements[e.statement].span, e.message);
+  }
+  model.block_events().clear();
+}
+
+void ReportFault(const ModelState& model, int run, lang::DiagnosticSink& diags) {
+  const ModelState::Fault& f = model.fault();
+  const StatementInfo& s = model.program().statements[f.statement];
+  diags.report(lang::DiagCode::NonFiniteValue, s.span,
+               fmt::format("a GO TO loop ran {} times without ending, at TIME = {} in run {}; "
+                           "the run stops",
+                           kMaxBackwardJumps, FormatRoundTrip(f.time), run));
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNoEvent = std::numeric_limits<double>::quiet_NaN();
+
+// The slots DYNAMIC writes: when their values change at a breakpoint, a
+// method with history (CVODE) starts again.
+std::vector<std::uint32_t> StepStartWrites(const Program& p) {
+  std::vector<std::uint32_t> out;
+  std::vector<bool> seen(p.slot_count, false);
+  for (const Instr& in : p.step_start.instrs) {
+    if (in.op == Op::Jump || in.op == Op::JumpIfZero || in.d >= p.slot_count || seen[in.d]) continue;
+    if (p.slots[in.d].name.empty()) continue;
+    seen[in.d] = true;
+    out.push_back(in.d);
+  }
+  return out;
+}
+
+// Whether a block may set a state itself (MODINT's reset).
+bool BlocksSetStates(const Program& p) {
+  for (const Instr& in : p.derivative.instrs) {
+    if (in.op == Op::Block && in.b < p.state_count) return true;
+  }
+  return false;
+}
+
+// The first state that is not finite, or -1.
+int NonFiniteState(const ModelState& model) {
+  for (std::uint32_t i = 0; i < model.state_count(); ++i) {
+    if (!std::isfinite(model.slots()[i])) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+class Loop {
+ public:
+  Loop(ModelState& model, const RunSetup& setup, const RunHeader& header, Observer& observer,
+       lang::DiagnosticSink& diags, RunStats& stats);
+  bool Run();
+  IntegratorStats method_stats() const { return integrator_->stats(); }
+
+ private:
+  double TickTime(long long n) const { return static_cast<double>(n) * delt_; }
+  double Tolerance(double t) const {
+    return control_.event_merge_tolerance * std::max(1.0, std::fabs(t));
+  }
+  bool PrintTick(long long n) const { return n % header_.timer.print_every == 0 || n == last_tick_; }
+  bool SaveTick(long long n) const { return n % header_.timer.save_every == 0 || n == last_tick_; }
+  // The first grid point after the last one reached that matters to the method.
+  long long NextTick() const { return std::min((tick_ / stride_ + 1) * stride_, last_tick_); }
+  // An event at t itself (within the merge tolerance), or NaN.
+  double EventAt(double t) const;
+
+  bool Evaluate(double t);
+  bool Breakpoint(double t, double event_time);
+  bool AfterEvent();
+  void NoteInputChange(bool watch_inputs);
+  bool TakeStep();
+  void SaveForFinish();
+  double Interpolate(std::uint32_t i, double s, double h) const;
+  void SetInterpolated(double t);
+  double LocateCrossing(int condition);
+  bool StopAt(double t, int condition, bool interpolate);
+  bool Fail(const StepResult& r);
+  bool ReportChattering(int which, int count, bool in_window, double h);
+
+  ModelState& model_;
+  const Program& program_;
+  const RunSetup& setup_;
+  const StepControl& control_;
+  const RunHeader& header_;
+  Observer& observer_;
+  lang::DiagnosticSink& diags_;
+  RunStats& stats_;
+  MemorySet memory_;
+  SwitchTracker switches_;
+  std::unique_ptr<Integrator> integrator_;
+  StepModel step_model_;
+  FinishSet* finish_;
+  std::vector<std::uint32_t> step_start_writes_;
+  std::vector<double> held_;           // DYNAMIC's values before a breakpoint
+  std::vector<double> states_before_;  // the states before a KEEP = 1 evaluation
+  bool blocks_set_states_;
+  // FINISH: all slots at the last accepted point, and the states and
+  // derivatives at the current one while a crossing is located.
+  std::vector<double> previous_;
+  std::vector<double> end_;
+  std::vector<char> met_;
+  double previous_t_ = 0.0;
+  EvalWindow step_window_;
+
+  double delt_ = 0.0;
+  long long last_tick_ = 0;
+  long long stride_ = 1;
+  long long tick_ = 0;   // the last grid point reached
+  double t_ = 0.0;
+  bool at_tick_ = true;  // t_ is the grid point tick_
+  double window_lo_ = -kInf;
+  double after_event_ = 0.0;  // where the next step's first evaluation is (t_, or just after an event)
+  bool input_changed_ = false;
+  bool state_reset_ = false;
+  bool stopped_ = false;  // a FINISH condition ended the run
+};
+
+Loop::Loop(ModelState& model, const RunSetup& setup, const RunHeader& header, Observer& observer,
+           lang::DiagnosticSink& diags, RunStats& stats)
+    : model_(model),
+      program_(model.program()),
+      setup_(setup),
+      control_(*setup.integrator.control),
+      header_(header),
+      observer_(observer),
+      diags_(diags),
+      stats_(stats),
+      memory_(FindMemorySet(model.program())),
+      switches_(model.program(), control_),
+      integrator_(MakeIntegrator(*setup.method, setup.integrator)),
+      step_model_(model, memory_,
+                  setup.method->variable_step && !switches_.empty() ? &switches_ : nullptr),
+      finish_(setup.finish != nullptr && !setup.finish->empty() ? setup.finish : nullptr),
+      step_start_writes_(StepStartWrites(model.program())),
+      held_(step_start_writes_.size()),
+      states_before_(model.state_count()),
+      blocks_set_states_(BlocksSetStates(model.program())) {
+  const TimerPlan& plan = header.timer;
+  delt_ = plan.values.delt;
+  last_tick_ = plan.steps;
+  if (setup.method->variable_step && !StepStartVaries(program_)) {
+    stride_ = std::max(1LL, std::min(plan.print_every, plan.save_every));
+  }
+  if (finish_ != nullptr) {
+    previous_.resize(program_.slot_count);
+    end_.resize(2 * static_cast<std::size_t>(model.state_count()));
+    met_.resize(static_cast<std::size_t>(finish_->count()));
+  }
+}
+
+double Loop::EventAt(double t) const {
+  for (std::uint32_t s : program_.event_slots) {
+    double e = model_.slots()[s];
+    if (std::fabs(e - t) <= Tolerance(t)) return e;
+  }
+  return kNoEvent;
+}
+
+// The KEEP = 1 evaluation at an accepted point; notes a state reset by a block.
+bool Loop::Evaluate(double t) {
+  const std::uint32_t n = model_.state_count();
+  if (blocks_set_states_) std::copy(model_.states(), model_.states() + n, states_before_.begin());
+  bool ok = model_.Evaluate(t, true);
+  if (step_model_.switches() != nullptr) switches_.AfterEvaluation(model_.slots());
+  if (blocks_set_states_) {
+    for (std::uint32_t i = 0; i < n; ++i) state_reset_ = state_reset_ || model_.states()[i] != states_before_[i];
+  }
+  return ok;
+}
+
+// A breakpoint at t, a grid point or the event at event_time: DYNAMIC runs,
+// then the KEEP = 1 evaluation, at t itself: that is the row printed at t
+// and the point FINISH is tested at. When the event is a switch at t, the
+// step that starts there needs the model just after it: AfterEvent() does
+// that evaluation once the row is out.
+bool Loop::Breakpoint(double t, double event_time) {
+  after_event_ = std::isnan(event_time) ? t : std::max(t, std::nextafter(event_time, kInf));
+  const bool watch_inputs = integrator_->restarts_on_input_change() && !held_.empty();
+  if (watch_inputs) {
+    for (std::size_t i = 0; i < held_.size(); ++i) held_[i] = model_.slots()[step_start_writes_[i]];
+  }
+  model_.system(SystemSlot::Time) = t;
+  model_.system(SystemSlot::Keep) = 1.0;
+  if (!model_.Run(program_.step_start) || !Evaluate(t)) return false;
+  if (after_event_ == t) {
+    window_lo_ = -kInf;
+    NoteInputChange(watch_inputs);
+  }
+  return true;
+}
+
+// DYNAMIC and the derivatives just after the event at the last breakpoint
+// (TIME the next double up, KEEP = 0: memory blocks decided at the KEEP = 1
+// evaluation at the event); the stages of the next step stay on that side.
+bool Loop::AfterEvent() {
+  if (after_event_ == t_) return true;
+  const bool watch_inputs = integrator_->restarts_on_input_change() && !held_.empty();
+  model_.system(SystemSlot::Time) = after_event_;
+  model_.system(SystemSlot::Keep) = 0.0;
+  if (!model_.Run(program_.step_start) || !model_.Evaluate(after_event_, false)) return false;
+  window_lo_ = after_event_;
+  NoteInputChange(watch_inputs);
+  after_event_ = t_;
+  return true;
+}
+
+void Loop::NoteInputChange(bool watch_inputs) {
+  if (!watch_inputs) return;
+  for (std::size_t i = 0; i < held_.size(); ++i) {
+    input_changed_ = input_changed_ || held_[i] != model_.slots()[step_start_writes_[i]];
+  }
+}
+
+void Loop::SaveForFinish() {
+  std::copy(model_.slots(), model_.slots() + program_.slot_count, previous_.begin());
+  previous_t_ = t_;
+}
+
+// State i on the cubic Hermite interpolant of the last step, at s in [0, 1].
+double Loop::Interpolate(std::uint32_t i, double s, double h) const {
+  const std::uint32_t n = model_.state_count();
+  const double y0 = previous_[i], f0 = previous_[n + i], y1 = end_[i], f1 = end_[n + i];
+  const double h00 = (1.0 + 2.0 * s) * (1.0 - s) * (1.0 - s), h10 = s * (1.0 - s) * (1.0 - s);
+  const double h01 = s * s * (3.0 - 2.0 * s), h11 = s * s * (s - 1.0);
+  return h00 * y0 + h10 * h * f0 + h01 * y1 + h11 * h * f1;
+}
+
+// Puts back the slots of the last accepted point, with the states
+// interpolated to t (in the step just taken).
+void Loop::SetInterpolated(double t) {
+  std::copy(previous_.begin(), previous_.end(), model_.slots());
+  const double h = t_ - previous_t_;
+  const double s = h > 0.0 ? (t - previous_t_) / h : 1.0;
+  for (std::uint32_t i = 0; i < model_.state_count(); ++i) model_.states()[i] = Interpolate(i, s, h);
+}
+
+// When condition i is first met in the step just taken: a bracketed search
+// (Illinois' regula falsi) on the step's interpolant, evaluating the model
+// (KEEP = 0) at the interpolated states.
+double Loop::LocateCrossing(int condition) {
+  const int side = finish_->at(condition).side;
+  auto met = [side](double g) { return g == 0.0 || (side > 0 && g < 0.0) || (side < 0 && g > 0.0); };
+  auto g_at = [&](double t) {
+    SetInterpolated(t);
+    model_.Evaluate(step_window_.At(t), false);
+    return finish_->Value(condition, model_.slots());
+  };
+  double a = previous_t_, b = t_;
+  double ga = finish_->Value(condition, previous_.data());
+  double gb = g_at(b);
+  int last = 0;
+  for (int k = 0; k < control_.finish_max_iterations; ++k) {
+    if (b - a <= control_.finish_time_tolerance * std::max(1.0, std::fabs(b))) break;
+    double c = gb != ga ? b - gb * (b - a) / (gb - ga) : 0.5 * (a + b);
+    if (!(c > a && c < b)) c = 0.5 * (a + b);
+    const double gc = g_at(c);
+    if (met(gc)) {
+      b = c;
+      gb = gc;
+      if (last > 0) ga *= 0.5;
+      last = 1;
+    } else {
+      a = c;
+      ga = gc;
+      if (last < 0) gb *= 0.5;
+      last = -1;
+    }
+  }
+  return b;
+}
+
+// Ends the run at t for FINISH condition i: the model at t (from the step's
+// interpolant, or as the method left it), a last row, the message.
+bool Loop::StopAt(double t, int condition, bool interpolate) {
+  const FinishCondition& c = finish_->at(condition);
+  if (interpolate) SetInterpolated(t);
+  model_.system(SystemSlot::Time) = t;
+  model_.system(SystemSlot::Keep) = 1.0;
+  if (!model_.Run(program_.step_start) || !model_.Evaluate(t, true)) {
+    ReportFault(model_, header_.run_number, diags_);
+    return false;
+  }
+  observer_.Sample(header_, t, model_.slots(), true, true);
+  diags_.report(lang::DiagCode::FinishHalt, c.span,
+                fmt::format("SIMULATION HALTED FOR FINISH CONDITION {} at TIME = {} in run {} "
+                            "({} = {})",
+                            c.text, FormatRoundTrip(t), header_.run_number,
+                            program_.slots[c.variable].name,
+                            FormatRoundTrip(model_.slots()[c.variable])));
+  ++stats_.finish_stops;
+  stopped_ = true;
+  return true;
+}
+
+bool Loop::ReportChattering(int which, int count, bool in_window, double h) {
+  const Program::Switch& sw = program_.switches[which];
+  const StatementInfo& s = program_.statements[sw.statement];
+  std::string target = SwitchTarget(s.text);
+  std::string what = target.empty() ? "the condition of " + s.text : target + " (" + s.text + ")";
+  std::string how =
+      in_window ? fmt::format("changed in {} of the last {} steps, which together covered less "
+                              "than {} of DELMAX",
+                              count, control_.chatter_window, control_.chatter_span_fraction)
+                : fmt::format("changed {} times within one step", count);
+  diags_.report(lang::DiagCode::Chattering, s.span,
+                fmt::format("chattering: the switch setting {} {} at TIME = {} in run {} (step "
+                            "{}); METHOD {} cannot get past it. A fixed-step method (e.g. METHOD "
+                            "RKSFX) steps through a chattering switch",
+                            what, how, FormatRoundTrip(t_), header_.run_number,
+                            FormatRoundTrip(h), header_.method));
+  return false;
+}
+
+bool Loop::Fail(const StepResult& r) {
+  if (r.status == StepResult::Status::Fault) {
+    ReportFault(model_, header_.run_number, diags_);
+    return false;
+  }
+  int count = 0;
+  int which = step_model_.switches() != nullptr ? switches_.Busiest(count) : -1;
+  if (which >= 0 && count >= control_.chatter_switches_per_step) {
+    return ReportChattering(which, count, false, r.h);
+  }
+  if (r.status == StepResult::Status::DelminReached) {
+    std::string message = fmt::format(
+        "VARIABLE STEP DELT LESS THAN DELMIN. SIMULATION HALT. METHOD {} needed a step below "
+        "DELMIN = {} at TIME = {} in run {}",
+        header_.method, FormatRoundTrip(setup_.integrator.delmin), FormatRoundTrip(r.t),
+        header_.run_number);
+    if (r.stiffness > control_.stiff_suggestion_h_rho) {
+      message += fmt::format(
+          ". The problem looks stiff (the spectral radius of its Jacobian times DELMIN is {}); "
+          "METHOD STIFF or METHOD CVODE integrate stiff problems",
+          std::isfinite(r.stiffness) ? fmt::format("{:.3g}", r.stiffness) : "beyond any bound");
+    }
+    diags_.report(lang::DiagCode::DelminReached, setup_.method_span, message);
+    return false;
+  }
+  diags_.report(lang::DiagCode::IntegrationFailed, setup_.method_span,
+                fmt::format("METHOD {} failed at TIME = {} in run {}: {}", header_.method,
+                            FormatRoundTrip(r.t), header_.run_number, r.message));
+  return false;
+}
+
+// One step of the method, the evaluation at its end, FINISH, output.
+bool Loop::TakeStep() {
+  const long long next = NextTick();
+  const double t_tick = TickTime(next);
+  const double te = NextEventTime(program_, model_.slots(), t_, control_.event_merge_tolerance);
+  bool is_tick = true;
+  double bp = t_tick;
+  double event_time = kNoEvent;
+  if (te < t_tick - Tolerance(t_tick)) {
+    bp = te;
+    is_tick = false;
+    event_time = te;
+  } else if (std::fabs(te - t_tick) <= Tolerance(t_tick)) {
+    event_time = te;
+  }
+  StepRequest request;
+  request.t = t_;
+  request.t_end = bp;
+  request.h_fixed = at_tick_ && is_tick && next == tick_ + 1 ? delt_ : bp - t_;
+  request.window.lo = window_lo_;
+  request.window.hi = std::isnan(event_time) ? kInf : std::min(bp, std::nextafter(event_time, -kInf));
+  if (finish_ != nullptr) SaveForFinish();
+  if (step_model_.switches() != nullptr) switches_.BeginStep();
+
+  StepResult r = integrator_->Step(step_model_, request);
+  if (r.status != StepResult::Status::Ok && r.status != StepResult::Status::Root) return Fail(r);
+  ++stats_.steps;
+  step_window_ = request.window;
+  if (!model_.block_events().empty()) ReportBlockEvents(model_, diags_);
+  if (int bad = NonFiniteState(model_); bad >= 0) {
+    lang::SourceSpan span = program_.statements[program_.state_statements[bad]].span;
+    diags_.report(lang::DiagCode::NonFiniteValue, span,
+                  fmt::format("integrator output {} became {} at TIME = {} in run {}; the run stops",
+                              program_.slots[bad].name, FormatRoundTrip(model_.slots()[bad]),
+                              FormatRoundTrip(r.t), header_.run_number));
+    return false;
+  }
+  if (r.status == StepResult::Status::Root) {
+    t_ = r.t;
+    return StopAt(r.t, r.root >= 0 ? r.root : 0, false);
+  }
+  const bool reached = r.t >= bp;
+  bool ok;
+  if (reached) {
+    t_ = bp;
+    at_tick_ = is_tick;
+    if (is_tick) tick_ = next;
+    ok = Breakpoint(bp, event_time);
+    if (!std::isnan(event_time)) ++stats_.events;
+  } else {
+    t_ = r.t;
+    at_tick_ = false;
+    window_lo_ = -kInf;
+    after_event_ = t_;
+    ok = Evaluate(t_);
+  }
+  if (!ok) {
+    ReportFault(model_, header_.run_number, diags_);
+    return false;
+  }
+  if (step_model_.switches() != nullptr && switches_.StepAccepted(r.h, setup_.integrator.delmax)) {
+    int steps = 0;
+    return ReportChattering(switches_.BusiestInWindow(steps), steps, true, r.h);
+  }
+  if (finish_ != nullptr && finish_->Met(model_.slots()) >= 0) {
+    // Of the conditions met at the end of the step, the one met first.
+    const std::uint32_t n = model_.state_count();
+    std::copy(model_.slots(), model_.slots() + 2 * n, end_.begin());
+    for (int i = 0; i < finish_->count(); ++i) met_[i] = finish_->MetAt(i, model_.slots()) ? 1 : 0;
+    int first = -1;
+    double when = t_;
+    for (int i = 0; i < finish_->count(); ++i) {
+      if (!met_[i]) continue;
+      double at = LocateCrossing(i);
+      if (first < 0 || at < when) {
+        when = at;
+        first = i;
+      }
+    }
+    return StopAt(when, first, true);
+  }
+  if (reached && is_tick && (PrintTick(tick_) || SaveTick(tick_))) {
+    observer_.Sample(header_, t_, model_.slots(), PrintTick(tick_), SaveTick(tick_));
+  }
+  if (!AfterEvent()) {
+    ReportFault(model_, header_.run_number, diags_);
+    return false;
+  }
+  const bool event = reached && !std::isnan(event_time);
+  if (event || state_reset_) {
+    integrator_->Start(step_model_, t_, false);
+  } else if (input_changed_) {
+    integrator_->Start(step_model_, t_, true);
+  }
+  input_changed_ = false;
+  state_reset_ = false;
+  return true;
+}
+
+bool Loop::Run() {
+  if (!Breakpoint(0.0, EventAt(0.0))) {
+    ReportFault(model_, header_.run_number, diags_);
+    return false;
+  }
+  if (finish_ != nullptr) {
+    if (int met = finish_->Begin(model_.slots()); met >= 0) {
+      SaveForFinish();
+      return StopAt(0.0, met, false);
+    }
+  }
+  observer_.Sample(header_, 0.0, model_.slots(), true, true);
+  if (!AfterEvent()) {
+    ReportFault(model_, header_.run_number, diags_);
+    return false;
+  }
+  if (step_model_.switches() != nullptr) switches_.Reset(model_.slots());
+  integrator_->Start(step_model_, 0.0, false);
+  input_changed_ = false;
+  state_reset_ = false;
+  while (!(at_tick_ && tick_ == last_tick_)) {
+    if (!TakeStep()) return false;
+    if (stopped_) return true;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool RunSteps(ModelState& model, const RunSetup& setup, const RunHeader& header,
+              Observer& observer, lang::DiagnosticSink& diags, RunStats& stats) {
+  Loop loop(model, setup, header, observer, diags, stats);
+  bool ok = loop.Run();
+  stats.method += loop.method_stats();
+  return ok;
+}
+
+}  // namespace intgrl::runtime
