@@ -31,10 +31,14 @@ struct Rewriter {
     ExprPtr rate = MakeBinary(K::Slash, MakeBinary(K::Minus, CloneExpr(*a[2]), MakeName(z, at)),
                               CloneExpr(*a[1]));
     out.push_back(Integrator(z, MakeNumber(0.0, at), std::move(rate), s));
-    ExprPtr ratio = MakeBinary(K::Slash, CloneExpr(*a[0]), CloneExpr(*a[1]));
+    // P1/P2 in REAL arithmetic even when both are written as integers
+    // (1.0*P1 is P1 exactly, so real arguments give the same bits).
+    ExprPtr ratio = MakeBinary(K::Slash, MakeBinary(K::Star, MakeNumber(1.0, at), CloneExpr(*a[0])),
+                               CloneExpr(*a[1]));
     ExprPtr direct = MakeBinary(K::Star, std::move(ratio), std::move(a[2]));
     ExprPtr rest = MakeBinary(K::Minus, MakeNumber(1.0, at),
-                              MakeBinary(K::Slash, std::move(a[0]), std::move(a[1])));
+                              MakeBinary(K::Slash, MakeBinary(K::Star, MakeNumber(1.0, at), std::move(a[0])),
+                                         std::move(a[1])));
     ExprPtr value = MakeBinary(K::Plus, std::move(direct), MakeBinary(K::Star, std::move(rest), MakeName(z, at)));
     out.push_back(Derived(s.targets[0].name, std::move(value), s));
   }

@@ -288,8 +288,12 @@ class Compiler {
   Operand CompileBinary(const Expr& e, std::optional<std::uint32_t> dest) {
     Operand x = CompileExpr(*e.args[0], std::nullopt);
     if (e.op == TokenKind::Power) {
+      // An integer base to a negative power is FORTRAN integer arithmetic
+      // (2**(-1) is 0), which PowK does not do: leave it to PowI below.
+      bool integer_reciprocal = x.type == Type::Integer;
       if (auto k = Fold(*e.args[1]); k && k->type == Type::Integer &&
-                                     std::fabs(k->value) < 2147483647.0) {
+                                     std::fabs(k->value) < 2147483647.0 &&
+                                     !(integer_reciprocal && k->value < 0)) {
         std::uint32_t d = Target(dest);
         Emit(Instr{Op::PowK, 0, d, x.slot,
                    static_cast<std::uint32_t>(static_cast<std::int32_t>(k->value))});
@@ -302,6 +306,8 @@ class Compiler {
     Op op = BinaryOp(e.op, ints);
     if (op == Op::Pow && y.type == Type::Integer) op = Op::PowI;
     Emit(Instr{op, 0, d, x.slot, y.slot});
+    // INTEGER ** INTEGER is an integer: 2**(-1) is 0.
+    if (op == Op::PowI && ints) Emit(Instr{Op::Trunc, 0, d, d, 0});
     Type t = IsArithmetic(e.op) ? (ints ? Type::Integer : Type::Real) : Type::Logical;
     return Operand{d, t};
   }

@@ -205,3 +205,33 @@ TEST(Fortran, DoInASortedSectionIsAnError) {
 
 }  // namespace
 }  // namespace intgrl::testing
+
+namespace intgrl::testing {
+namespace {
+
+TEST(Fortran, IntegerPowersAndLinearBlocksWithIntegerArguments) {
+  RunOutput out = RunText(R"(FIXED N, M
+INITIAL
+NOSORT
+  N = 2
+  M = N**(-1)
+  K = N**(-1)
+  J = 2.0**(-1)
+DYNAMIC
+Y = LEDLAG(1, 2, 1.0)
+METHOD RK5
+TIMER FINTIM=1.0, DELT=0.01, PRDEL=0.5
+PRINT M, K, J, Y
+END
+)");
+  ASSERT_TRUE(out.loaded) << out.diagnostics;
+  const runtime::Series& s = out.runs.front();
+  EXPECT_EQ(Last(s, "M"), 0.0);  // INTEGER ** negative INTEGER
+  EXPECT_EQ(Last(s, "K"), 0.0);  // the same value stored in a REAL
+  EXPECT_EQ(Last(s, "J"), 0.5);
+  // (s+1)/(2s+1) on a unit step from rest: 1/2 + (1 - 1/2)(1 - exp(-t/2)).
+  EXPECT_NEAR(Last(s, "Y"), 0.5 + 0.5 * (1.0 - std::exp(-0.5)), 1e-9);
+}
+
+}  // namespace
+}  // namespace intgrl::testing
