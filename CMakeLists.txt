@@ -38,6 +38,7 @@ add_library(intgrl_core STATIC
   stdlib/blocks.cpp
   runtime/compile.cpp
   runtime/eval.cpp
+  runtime/optimize.cpp
   runtime/tableau.cpp
   runtime/model_state.cpp
   runtime/rk.cpp

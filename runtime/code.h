@@ -43,6 +43,14 @@ struct StatementInfo {
 struct Code {
   std::vector<Instr> instrs;
   std::vector<std::uint32_t> statement_of;  // parallel to instrs: index into statements
+  // The stream Execute runs, made from instrs by runtime::Optimize
+  // (optimize.h): superinstructions, dead temporaries dropped, values that
+  // cannot change within a run or a step hoisted out of DERIVATIVE, a Halt
+  // at the end. Empty until Optimize runs; Execute then runs instrs. instrs
+  // stays the form every analysis of the code reads. run_origin[i] is the
+  // index in instrs that run[i] came from (for faults and block messages).
+  std::vector<Instr> run;
+  std::vector<std::uint32_t> run_origin;
 
   std::size_t size() const { return instrs.size(); }
 };

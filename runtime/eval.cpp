@@ -1,22 +1,35 @@
-// The dispatch loop of the compiled evaluator.
+// The dispatch loops of the compiled evaluator.
 //
-// One switch over the opcodes, as in Lua's luaV_execute. Arithmetic is plain
-// IEEE double; the build uses -ffp-contract=off so no multiply-add is fused
-// and results are the same on every x86-64 and ARM machine.
+// Two loops over the same slot array. ExecuteInstrs runs the compiler's own
+// stream (Code::instrs) with one switch over the opcodes, as Lua's
+// luaV_execute does: it is the reference tier, and the one that runs a Code
+// that was never optimized. ExecuteRun runs the stream runtime::Optimize
+// makes (Code::run): direct threading with computed goto (a GCC and Clang
+// extension), one indirect jump per instruction replicated at the end of
+// every handler so the branch predictor sees each transition, no bounds
+// test (the stream ends with Halt), and the superinstructions of
+// opcodes.def. Arithmetic is plain IEEE double in the written order; the
+// build uses -ffp-contract=off so no multiply-add is fused, and both loops
+// give the same bits on every x86-64 and ARM machine.
 #include "runtime/eval.h"
 
 #include <cmath>
 
 namespace intgrl::runtime {
+namespace {
 
-long long Execute(const Code& code, const Program& program, double* v, const ExecEnv& env) {
+stdlib::BlockContext ContextOf(const Program& program, const double* v, const ExecEnv& env) {
+  return stdlib::BlockContext{v[program.system_slot(SystemSlot::Time)],
+                              v[program.system_slot(SystemSlot::Keep)] != 0.0, env.tables,
+                              env.events};
+}
+
+long long ExecuteInstrs(const Code& code, const Program& program, double* v, const ExecEnv& env) {
   long long backward_jumps = 0;
   const Instr* instrs = code.instrs.data();
   const std::size_t n = code.instrs.size();
   const stdlib::IntrinsicFn* fns = program.functions.data();
   const stdlib::BlockFn* blocks = program.blocks.data();
-  const std::uint32_t time_slot = program.system_slot(SystemSlot::Time);
-  const std::uint32_t keep_slot = program.system_slot(SystemSlot::Keep);
   for (std::size_t pc = 0; pc < n;) {
     const Instr& in = instrs[pc++];
     switch (in.op) {
@@ -44,9 +57,8 @@ long long Execute(const Code& code, const Program& program, double* v, const Exe
       case Op::Trunc: v[in.d] = std::trunc(v[in.a]); break;
       case Op::Call: v[in.d] = fns[in.aux](&v[in.a], static_cast<int>(in.b)); break;
       case Op::Block: {
-        stdlib::BlockContext context{v[time_slot], v[keep_slot] != 0.0, env.tables, env.events};
         std::size_t events = env.events->size();
-        v[in.d] = blocks[in.aux](&v[in.a], &v[in.b], context);
+        v[in.d] = blocks[in.aux](&v[in.a], &v[in.b], ContextOf(program, v, env));
         if (env.events->size() != events) env.events->back().statement = code.statement_of[pc - 1];
         break;
       }
@@ -58,9 +70,164 @@ long long Execute(const Code& code, const Program& program, double* v, const Exe
       case Op::JumpIfZero:
         if (v[in.a] == 0.0) pc = in.b;
         break;
+      default:
+        // The optimizer's instructions never appear in instrs.
+        return static_cast<long long>(pc - 1);
     }
   }
   return -1;
+}
+
+// Every handler ends by jumping to the next instruction's handler.
+#define DISPATCH() goto* kHandlers[static_cast<std::size_t>(ip->op)]
+#define NEXT() \
+  ++ip;        \
+  DISPATCH()
+
+long long ExecuteRun(const Code& code, const Program& program, double* v, const ExecEnv& env) {
+  static const void* const kHandlers[] = {
+#define OP(name, effect) &&op_##name,
+#include "runtime/opcodes.def"
+#undef OP
+  };
+  long long backward_jumps = 0;
+  const Instr* const base = code.run.data();
+  const Instr* ip = base;
+  const stdlib::IntrinsicFn* fns = program.functions.data();
+  const stdlib::BlockFn* blocks = program.blocks.data();
+  DISPATCH();
+
+op_Mov: v[ip->d] = v[ip->a]; NEXT();
+op_Add: v[ip->d] = v[ip->a] + v[ip->b]; NEXT();
+op_Sub: v[ip->d] = v[ip->a] - v[ip->b]; NEXT();
+op_Mul: v[ip->d] = v[ip->a] * v[ip->b]; NEXT();
+op_Div: v[ip->d] = v[ip->a] / v[ip->b]; NEXT();
+op_IDiv: v[ip->d] = std::trunc(v[ip->a] / v[ip->b]); NEXT();
+op_Neg: v[ip->d] = -v[ip->a]; NEXT();
+op_Pow: v[ip->d] = std::pow(v[ip->a], v[ip->b]); NEXT();
+op_PowK: v[ip->d] = stdlib::PowInteger(v[ip->a], static_cast<std::int32_t>(ip->b)); NEXT();
+op_PowI: v[ip->d] = stdlib::PowInteger(v[ip->a], static_cast<long long>(v[ip->b])); NEXT();
+op_Lt: v[ip->d] = v[ip->a] < v[ip->b] ? 1.0 : 0.0; NEXT();
+op_Le: v[ip->d] = v[ip->a] <= v[ip->b] ? 1.0 : 0.0; NEXT();
+op_Eq: v[ip->d] = v[ip->a] == v[ip->b] ? 1.0 : 0.0; NEXT();
+op_Ne: v[ip->d] = v[ip->a] != v[ip->b] ? 1.0 : 0.0; NEXT();
+op_Gt: v[ip->d] = v[ip->a] > v[ip->b] ? 1.0 : 0.0; NEXT();
+op_Ge: v[ip->d] = v[ip->a] >= v[ip->b] ? 1.0 : 0.0; NEXT();
+op_And: v[ip->d] = (v[ip->a] != 0.0 && v[ip->b] != 0.0) ? 1.0 : 0.0; NEXT();
+op_Or: v[ip->d] = (v[ip->a] != 0.0 || v[ip->b] != 0.0) ? 1.0 : 0.0; NEXT();
+op_Not: v[ip->d] = v[ip->a] == 0.0 ? 1.0 : 0.0; NEXT();
+op_Trunc: v[ip->d] = std::trunc(v[ip->a]); NEXT();
+op_Call: v[ip->d] = fns[ip->aux](&v[ip->a], static_cast<int>(ip->b)); NEXT();
+op_Block: {
+  std::size_t events = env.events->size();
+  v[ip->d] = blocks[ip->aux](&v[ip->a], &v[ip->b], ContextOf(program, v, env));
+  if (env.events->size() != events) {
+    env.events->back().statement = code.statement_of[code.run_origin[ip - base]];
+  }
+  NEXT();
+}
+op_Jump: {
+  // Only a backward GO TO can loop; count those.
+  const Instr* target = base + ip->a;
+  if (target <= ip && ++backward_jumps > kMaxBackwardJumps) return code.run_origin[ip - base];
+  ip = target;
+  DISPATCH();
+}
+op_JumpIfZero:
+  if (v[ip->a] == 0.0) {
+    ip = base + ip->b;
+    DISPATCH();
+  }
+  NEXT();
+op_Halt: return -1;
+op_Abs: v[ip->d] = std::fabs(v[ip->a]); NEXT();
+op_Sqrt: v[ip->d] = std::sqrt(v[ip->a]); NEXT();
+op_Call1: v[ip->d] = fns[ip->aux](&v[ip->a], 1); NEXT();
+op_Mov2:
+  v[ip->d] = v[ip->a];
+  v[ip->b] = v[ip->aux];
+  NEXT();
+op_AbsLt: v[ip->d] = std::fabs(v[ip->a]) < v[ip->b] ? 1.0 : 0.0; NEXT();
+op_AbsGt: v[ip->d] = std::fabs(v[ip->a]) > v[ip->b] ? 1.0 : 0.0; NEXT();
+op_DivAbs: v[ip->d] = v[ip->b] / std::fabs(v[ip->a]); NEXT();
+
+#define COMPARE_AND_JUMP(name, op)   \
+  op_##name: {                       \
+    bool c = v[ip->a] op v[ip->b];   \
+    v[ip->d] = c ? 1.0 : 0.0;        \
+    if (!c) {                        \
+      ip = base + ip->aux;           \
+      DISPATCH();                    \
+    }                                \
+    NEXT();                          \
+  }
+  COMPARE_AND_JUMP(JumpIfNotLt, <)
+  COMPARE_AND_JUMP(JumpIfNotLe, <=)
+  COMPARE_AND_JUMP(JumpIfNotEq, ==)
+  COMPARE_AND_JUMP(JumpIfNotNe, !=)
+  COMPARE_AND_JUMP(JumpIfNotGt, >)
+  COMPARE_AND_JUMP(JumpIfNotGe, >=)
+#undef COMPARE_AND_JUMP
+
+op_JumpIfNotAbsLt: {
+  bool c = std::fabs(v[ip->a]) < v[ip->b];
+  v[ip->d] = c ? 1.0 : 0.0;
+  if (!c) {
+    ip = base + ip->aux;
+    DISPATCH();
+  }
+  NEXT();
+}
+op_JumpIfNotAbsGt: {
+  bool c = std::fabs(v[ip->a]) > v[ip->b];
+  v[ip->d] = c ? 1.0 : 0.0;
+  if (!c) {
+    ip = base + ip->aux;
+    DISPATCH();
+  }
+  NEXT();
+}
+
+#define CALL1_THEN(second, op)                     \
+  op_Call1##second##L: {                           \
+    double t = fns[ip->aux](&v[ip->a], 1);         \
+    v[ip->d] = t op v[ip->b];                      \
+    NEXT();                                        \
+  }                                                \
+  op_Call1##second##R: {                           \
+    double t = fns[ip->aux](&v[ip->a], 1);         \
+    v[ip->d] = v[ip->b] op t;                      \
+    NEXT();                                        \
+  }
+  CALL1_THEN(Add, +)
+  CALL1_THEN(Sub, -)
+  CALL1_THEN(Mul, *)
+  CALL1_THEN(Div, /)
+#undef CALL1_THEN
+
+#define FUSE(name, first, second, op1, op2)  \
+  op_##name##L: {                            \
+    double t = v[ip->a] op1 v[ip->b];        \
+    v[ip->d] = t op2 v[ip->aux];             \
+    NEXT();                                  \
+  }                                          \
+  op_##name##R: {                            \
+    double t = v[ip->a] op1 v[ip->b];        \
+    v[ip->d] = v[ip->aux] op2 t;             \
+    NEXT();                                  \
+  }
+#include "runtime/fused_ops.def"
+#undef FUSE
+}
+
+#undef NEXT
+#undef DISPATCH
+
+}  // namespace
+
+long long Execute(const Code& code, const Program& program, double* v, const ExecEnv& env) {
+  if (code.run.empty()) return ExecuteInstrs(code, program, v, env);
+  return ExecuteRun(code, program, v, env);
 }
 
 }  // namespace intgrl::runtime

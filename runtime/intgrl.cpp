@@ -13,6 +13,7 @@
 #include "lang/parser.h"
 #include "lang/sort.h"
 #include "runtime/compile.h"
+#include "runtime/optimize.h"
 #include "runtime/timer.h"
 
 namespace intgrl {
@@ -50,6 +51,7 @@ bool Interpreter::Build(std::uint32_t file_id) {
   CheckOverrides();
   if (diags_.has_errors()) return false;
   program_ = std::make_unique<runtime::Program>(runtime::Compile(*model_, diags_));
+  runtime::Optimize(*program_);
   return !diags_.has_errors();
 }
 

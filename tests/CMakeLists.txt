@@ -17,3 +17,10 @@ gtest_discover_tests(intgrl_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOV
 if(INTGRL_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# No heap allocation per step: its own executable, because it replaces the
+# global operator new with a counting one.
+add_executable(intgrl_alloc_test alloc/alloc_test.cpp)
+target_link_libraries(intgrl_alloc_test PRIVATE intgrl_core GTest::gtest_main)
+target_compile_definitions(intgrl_alloc_test PRIVATE INTGRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME alloc_test COMMAND intgrl_alloc_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,95 @@
+// No heap allocation per step: a run of 2N steps allocates exactly as often
+// as a run of N steps (the allocations of setting a run up, and none
+// after). Its own executable, because it replaces the global operator new
+// with one that counts, which is global state no other test should share.
+//
+// Name lookups per step are ruled out by construction rather than here: the
+// compiled code and the run loop name slots by index (runtime/code.h);
+// Program::find is used only while a run is set up.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <string>
+
+#include "runtime/intgrl.h"
+
+namespace {
+std::atomic<long long> g_allocations{0};
+
+void* Allocate(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+
+void* operator new(std::size_t size) { return Allocate(size); }
+void* operator new[](std::size_t size) { return Allocate(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return std::malloc(size == 0 ? 1 : size);
+}
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return std::malloc(size == 0 ? 1 : size);
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace intgrl {
+namespace {
+
+// Output goes nowhere.
+class NoOpObserver : public runtime::Observer {
+ public:
+  void Sample(const runtime::RunHeader&, double, const double*, bool, bool) override {}
+};
+
+// Allocations made by Interpreter::Run of Appendix B to FINTIM.
+long long AllocationsOfRun(const std::string& listing, double fintim, const std::string& method) {
+  Options options;
+  options.overrides["FINTIM"] = fintim;
+  options.method = method;
+  Interpreter in(options);
+  EXPECT_TRUE(in.LoadFile(std::string(INTGRL_SOURCE_DIR) + "/examples/thesis/" + listing))
+      << in.RenderDiagnostics();
+  NoOpObserver observer;
+  runtime::RunStats stats;
+  long long before = g_allocations.load();
+  runtime::RunStatus status = in.Run(observer, &stats);
+  long long count = g_allocations.load() - before;
+  EXPECT_EQ(status, runtime::RunStatus::Ok) << in.RenderDiagnostics();
+  EXPECT_GT(stats.steps, 0);
+  return count;
+}
+
+class NoAllocationPerStep : public ::testing::TestWithParam<const char*> {};
+
+// Each test runs once before it counts: the first run of a process also
+// builds function-local statics (the method and tableau tables, ...).
+TEST_P(NoAllocationPerStep, AppendixB) {
+  // DELT = 0.0001: 500 steps, then 1000.
+  AllocationsOfRun("appendix_b_sine.csmp", 0.05, GetParam());
+  long long n = AllocationsOfRun("appendix_b_sine.csmp", 0.05, GetParam());
+  long long two_n = AllocationsOfRun("appendix_b_sine.csmp", 0.1, GetParam());
+  EXPECT_EQ(n, two_n);
+}
+
+TEST_P(NoAllocationPerStep, AppendixA) {
+  AllocationsOfRun("appendix_a_pid_sine.csmp", 0.25, GetParam());
+  long long n = AllocationsOfRun("appendix_a_pid_sine.csmp", 0.25, GetParam());
+  long long two_n = AllocationsOfRun("appendix_a_pid_sine.csmp", 0.5, GetParam());
+  EXPECT_EQ(n, two_n);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, NoAllocationPerStep, ::testing::Values("", "RECT", "RKSFX"),
+                         [](const auto& info) {
+                           return std::string(*info.param ? info.param : "ListingMethod");
+                         });
+
+}  // namespace
+}  // namespace intgrl

@@ -1,0 +1,17 @@
+# Benchmarks (docs/performance.md): built with -DINTGRL_BUILD_BENCHMARKS=ON,
+# never run by ctest. tests/bench/run_all.sh runs them and prints the table.
+find_package(benchmark REQUIRED)
+
+# Per derivative evaluation (intgrl's compiled code vs the hand-written
+# reference) and the front end (parse + check + sort + compile).
+add_executable(intgrl_bench eval_bench.cpp frontend_bench.cpp bench_main.cpp)
+target_link_libraries(intgrl_bench PRIVATE intgrl_core intgrl_reference benchmark::benchmark)
+target_compile_definitions(intgrl_bench PRIVATE INTGRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The hand-written whole run that `intgrl run` is timed against.
+add_executable(reference_run reference_run.cpp)
+target_link_libraries(reference_run PRIVATE intgrl_reference)
+
+# Prints a stream before and after the optimizer.
+add_executable(code_dump code_dump.cpp)
+target_link_libraries(code_dump PRIVATE intgrl_core)

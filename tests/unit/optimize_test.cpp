@@ -1,0 +1,214 @@
+// The evaluator's tiers against each other: every listing, run with the
+// code as the compiler made it (the reference interpreter, Code::instrs)
+// and with each tier of runtime::Optimize (Code::run), gives the same
+// output bit for bit, the same status, messages and counts. The listings:
+// the thesis examples and small ones for what they do not use (GO TO,
+// block IF, logic, integer arithmetic, intrinsics of several arguments,
+// memory blocks, AFGEN, CSMP III sorting, several runs, TERMINAL).
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "runtime/compile.h"
+#include "runtime/optimize.h"
+#include "tests/support/process.h"
+#include "tests/support/run_helpers.h"
+
+namespace intgrl::testing {
+namespace {
+
+struct Listing {
+  std::string name;
+  std::string text;
+};
+
+struct Tier {
+  const char* name;
+  runtime::OptimizeOptions options;
+};
+
+const Tier kTiers[] = {
+    {"threaded", {false, false, false}},
+    {"simplified", {true, false, false}},
+    {"hoisted", {true, true, false}},
+    {"fused", {true, false, true}},
+    {"optimized", {true, true, true}},
+};
+
+std::vector<Listing> Listings() {
+  std::vector<Listing> out;
+  for (const auto& e : std::filesystem::directory_iterator(SourcePath("examples/thesis"))) {
+    if (e.path().extension() == ".csmp") {
+      out.push_back({e.path().stem().string(), ReadFile(e.path().string())});
+    }
+  }
+  out.push_back({"goto_and_block_if", R"(TITLE GO TO, BLOCK IF, LOGIC, INTEGERS
+PARAM A=3.0, B=0.25
+DERIVATIVE
+NOSORT
+      C = 2.0*A
+      IF (C .GT. 5.0) GO TO 10
+      D = 0.0
+      GO TO 20
+10    D = 1.0
+20    CONTINUE
+      N = 0
+30    N = N + 1
+      IF (N .LT. 4) GO TO 30
+      I = 7/2
+      IF (X .GT. 0.5 .AND. .NOT. (X .GT. 2.0)) THEN
+         E = -X + MOD(X, B)
+      ELSE IF (X .LE. 0.5 .OR. X .EQ. 3.0) THEN
+         E = SQRT(ABS(X)) + AMAX1(X, B, C) - EXP(-X)
+      ELSE
+         E = X**3 + X**B + X**N + ATAN2(X, C)
+      ENDIF
+      F = ABS(E)/SQRT(C*C + A*B) + SIN(C)*COS(A) - ABS(X)*B/ABS(A - 2.0)
+      X = INTGRL(0.0, D + F*0.01 + I + N)
+METHOD RKSFX
+TIMER FINTIM=2.0, DELT=0.01, PRDEL=0.05
+PRINT C, D, E, F, X, N, I
+END
+STOP
+)"});
+  out.push_back({"csmp3_sorted_blocks", R"(TITLE CSMP III, MEMORY BLOCKS, TABLES
+PARAM K=2.0, TAU=0.5
+FUNCTION TAB = 0.0,0.0, 1.0,2.0, 2.0,3.0, 5.0,3.5
+Y = REALPL(0.0, TAU, U)
+A = AFGEN(TAB, TIME)
+U = K*STEP(0.2) + RAMP(0.5)*0.1 + A
+Z = INTGRL(0.0, Y - LIMIT(-1.0, 1.0, W))
+W1 = DELAY(4, 0.25, Y)
+H = STEP(1.0)
+W2 = ZHOLD(H, Z)
+W = W1 + W2 + SINE(0.1, 3.0, 0.0)
+V = INSW(Z - 0.5, K*Y, -Y) + FCNSW(W - 1.0, 1.0, 2.0, 3.0)
+METHOD RKSFX
+TIMER FINTIM=3.0, DELT=0.01, PRDEL=0.1
+PRINT Y, U, Z, W, V
+END
+STOP
+)"});
+  out.push_back({"runs_and_terminal", R"(TITLE SEVERAL RUNS, TERMINAL
+PARAM G=1.0, M=2.0
+INITIAL
+      GM = G*M
+      R = SQRT(GM)
+DYNAMIC
+      P = GM*COS(TIME)
+DERIVATIVE
+      A = (P - R*V - GM*X)/(M + 0.5)
+      V = INTGRL(1.0, A)
+      X = INTGRL(0.0, V)
+TERMINAL
+      Q = X + V
+METHOD RK5
+TIMER FINTIM=1.0, DELT=0.01, PRDEL=0.1
+PRINT A, V, X, P, R
+END
+PARAM G=3.0
+END
+PARAM M=0.5
+END
+STOP
+)"});
+  return out;
+}
+
+// Runs `program` over `in`'s listing and returns everything it produced.
+struct Output {
+  runtime::RunStatus status;
+  std::vector<runtime::Series> runs;
+  runtime::RunStats stats;
+  std::vector<std::string> messages;
+};
+
+Output RunProgram(const Interpreter& in, const runtime::Program& program, const std::string& method) {
+  runtime::SeriesRecorder recorder;
+  lang::DiagnosticSink diags;
+  Output out;
+  out.status = runtime::RunListing(in.listing(), program, runtime::RunRequest{{}, method}, recorder,
+                                   diags, &out.stats);
+  out.runs = std::move(recorder.runs());
+  for (const lang::Diagnostic& d : diags.all()) out.messages.push_back(d.message);
+  return out;
+}
+
+bool SameBits(double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; }
+
+void ExpectSame(const Output& ref, const Output& got) {
+  EXPECT_EQ(ref.status, got.status);
+  EXPECT_EQ(ref.messages, got.messages);
+  EXPECT_EQ(ref.stats.steps, got.stats.steps);
+  EXPECT_EQ(ref.stats.evaluations, got.stats.evaluations);
+  ASSERT_EQ(ref.runs.size(), got.runs.size());
+  for (std::size_t r = 0; r < ref.runs.size(); ++r) {
+    const runtime::Series& a = ref.runs[r];
+    const runtime::Series& b = got.runs[r];
+    ASSERT_EQ(a.times.size(), b.times.size()) << "run " << r + 1;
+    for (std::size_t k = 0; k < a.times.size(); ++k) {
+      ASSERT_TRUE(SameBits(a.times[k], b.times[k])) << "run " << r + 1 << " row " << k;
+      for (std::size_t j = 0; j < a.rows[k].size(); ++j) {
+        ASSERT_TRUE(SameBits(a.rows[k][j], b.rows[k][j]))
+            << a.names[j] << " at TIME " << a.times[k] << ": " << a.rows[k][j] << " vs "
+            << b.rows[k][j];
+      }
+    }
+  }
+}
+
+class OptimizerTiers : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(OptimizerTiers, AgreeBitForBitWithTheCompiledCode) {
+  for (const Listing& l : Listings()) {
+    SCOPED_TRACE(l.name + " METHOD " + (GetParam().empty() ? "of the listing" : GetParam()));
+    Interpreter in;
+    ASSERT_TRUE(in.LoadString(l.name + ".csmp", l.text)) << in.RenderDiagnostics();
+    lang::DiagnosticSink diags;
+    const runtime::Program raw = runtime::Compile(in.model(), diags);
+    ASSERT_TRUE(raw.derivative.run.empty());
+    // A method this tree does not have is an input error for every tier.
+    const Output ref = RunProgram(in, raw, GetParam());
+    if (ref.status != runtime::RunStatus::InputError) {
+      ASSERT_FALSE(ref.runs.empty());
+    }
+    for (const Tier& tier : kTiers) {
+      SCOPED_TRACE(tier.name);
+      runtime::Program p = raw;
+      runtime::Optimize(p, tier.options);
+      ExpectSame(ref, RunProgram(in, p, GetParam()));
+    }
+    // What the interpreter itself runs.
+    ExpectSame(ref, RunProgram(in, in.program(), GetParam()));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, OptimizerTiers,
+                         ::testing::Values("", "RECT", "RKSFX", "RKS", "CVODE"),
+                         [](const auto& info) {
+                           return info.param.empty() ? std::string("ListingMethod") : info.param;
+                         });
+
+// The optimizer removes work: Appendix B's DERIVATIVE runs fewer than half
+// of the compiled instructions, and hoisting moves its loop-invariant values
+// (COS(PH), SIN(PH), IM+SM*R**2, SM*Z2DOT*R, ...) to INITIAL and DYNAMIC.
+TEST(Optimizer, ShortensAppendixB) {
+  Interpreter in;
+  ASSERT_TRUE(in.LoadFile(SourcePath("examples/thesis/appendix_b_sine.csmp")));
+  lang::DiagnosticSink diags;
+  runtime::Program unhoisted = runtime::Compile(in.model(), diags);
+  runtime::Optimize(unhoisted, runtime::OptimizeOptions{true, false, true});
+  const runtime::Program& p = in.program();
+  EXPECT_LT(p.derivative.run.size(), p.derivative.instrs.size() / 2);
+  EXPECT_LT(p.derivative.run.size(), unhoisted.derivative.run.size());
+  EXPECT_GT(p.initial.run.size(), unhoisted.initial.run.size());
+  EXPECT_GT(p.step_start.run.size(), unhoisted.step_start.run.size());
+  EXPECT_EQ(p.derivative.run.back().op, runtime::Op::Halt);
+  EXPECT_GT(p.slot_count, unhoisted.slot_count);
+}
+
+}  // namespace
+}  // namespace intgrl::testing
