@@ -530,17 +530,46 @@ class Compiler {
     return slot;
   }
 
-  // The times of the model's time events (runtime/events.h), each into a
-  // slot of its own, computed once per run after INITIAL.
+  // The times of the model's time events (runtime/events.h), each part into
+  // a slot of its own, computed once per run after INITIAL.
   void CompileTimeEvents() {
     code_ = &p_.event_times;
-    for (const TimeEventSource& e : FindTimeEvents(model_)) {
+    for (const TimeEventSource& e :
+         FindTimeEvents(model_, DefaultStepControl().impuls_times_are_events)) {
+      Program::TimeEvent event;
+      if (e.kind == TimeEventSource::Kind::PulseEnd) {
+        std::uint32_t state = PulseState(*e.stmt);
+        if (state == Program::TimeEvent::kNone) continue;
+        event.base = state + kPulseTriggerSlot;
+        event.active = state + kPulseOnSlot;
+      }
       BeginStatement(*e.stmt);
       temp_top_ = 0;
-      std::uint32_t slot = AddSlot("", lang::SymbolKind::Variable);
-      CompileExpr(*e.time, slot);
-      p_.event_slots.push_back(slot);
+      event.time = AddSlot("", lang::SymbolKind::Variable);
+      CompileExpr(*e.time, event.time);
+      if (e.period != nullptr) {
+        temp_top_ = 0;
+        event.period = AddSlot("", lang::SymbolKind::Variable);
+        CompileExpr(*e.period, event.period);
+      }
+      p_.time_events.push_back(event);
+      for (std::uint32_t slot : {event.time, event.period, event.base, event.active}) {
+        if (slot != Program::TimeEvent::kNone) p_.event_slots.push_back(slot);
+      }
     }
+  }
+
+  // The first hidden slot of the PULSE block compiled from `s`.
+  std::uint32_t PulseState(const Stmt& s) const {
+    const stdlib::Block* pulse = stdlib::FindBlock("PULSE");
+    for (const Code* code : {&p_.step_start, &p_.derivative}) {
+      for (std::size_t i = 0; i < code->instrs.size(); ++i) {
+        const Instr& in = code->instrs[i];
+        if (in.op != Op::Block || pulse == nullptr || p_.blocks[in.aux] != pulse->fn) continue;
+        if (p_.statements[code->statement_of[i]].span.loc == s.span.loc) return in.b;
+      }
+    }
+    return Program::TimeEvent::kNone;
   }
 
   void CompileLogicalIf(const Stmt& s) {

@@ -25,7 +25,7 @@ bool IsRelational(TokenKind op) {
 
 class EventFinder {
  public:
-  explicit EventFinder(const lang::CheckedModel& model) : model_(model) {
+  EventFinder(const lang::CheckedModel& model, bool impuls) : model_(model), impuls_(impuls) {
     // A variable set while the run goes on changes with time.
     changing_.assign(model.symbols.size(), false);
     for (lang::Phase p : {lang::Phase::StepStart, lang::Phase::Derivative}) {
@@ -82,21 +82,36 @@ class EventFinder {
     return false;
   }
 
+  void Add(TimeEventSource::Kind kind, const Expr* time, const Expr* period = nullptr) {
+    found_.push_back(TimeEventSource{kind, time, period, stmt_});
+  }
+
   void VisitExpr(const Expr& e) {
-    if (e.kind == ExprKind::Call) {
-      const stdlib::Intrinsic* f = stdlib::FindIntrinsic(e.name);
-      // STEP(P), RAMP(P), SINE(P1,P2,P3): the first argument is the delay.
-      if (f != nullptr && f->reads_time && !e.args.empty() && Fixed(*e.args[0])) {
-        found_.push_back(TimeEventSource{e.args[0].get(), stmt_});
-      }
-    }
+    if (e.kind == ExprKind::Call) VisitCall(e);
     if (e.kind == ExprKind::Binary && IsRelational(e.op)) {
       const Expr& l = *e.args[0];
       const Expr& r = *e.args[1];
-      if (IsTime(l) && Fixed(r)) found_.push_back(TimeEventSource{&r, stmt_});
-      if (IsTime(r) && Fixed(l)) found_.push_back(TimeEventSource{&l, stmt_});
+      if (IsTime(l) && Fixed(r)) Add(TimeEventSource::Kind::At, &r);
+      if (IsTime(r) && Fixed(l)) Add(TimeEventSource::Kind::At, &l);
     }
     for (const auto& a : e.args) VisitExpr(*a);
+  }
+
+  void VisitCall(const Expr& e) {
+    const stdlib::Intrinsic* f = stdlib::FindIntrinsic(e.name);
+    // STEP(P), RAMP(P), SINE(P1,P2,P3): the first argument is the delay.
+    if (f != nullptr && f->reads_time && !e.args.empty() && Fixed(*e.args[0])) {
+      Add(TimeEventSource::Kind::At, e.args[0].get());
+    }
+    // IMPULS(P1,P2): at P1 and every P2 after it.
+    if (impuls_ && e.name == "IMPULS" && e.args.size() == 2 && Fixed(*e.args[0]) &&
+        Fixed(*e.args[1])) {
+      Add(TimeEventSource::Kind::Every, e.args[0].get(), e.args[1].get());
+    }
+    // PULSE(P,X): P after each trigger.
+    if (e.name == "PULSE" && e.args.size() == 2 && Fixed(*e.args[0])) {
+      Add(TimeEventSource::Kind::PulseEnd, e.args[0].get());
+    }
   }
 
   void VisitStmt(const Stmt& s) {
@@ -114,6 +129,7 @@ class EventFinder {
   }
 
   const lang::CheckedModel& model_;
+  bool impuls_;
   std::vector<bool> changing_;
   std::vector<TimeEventSource> found_;
   const Stmt* stmt_ = nullptr;
@@ -121,8 +137,8 @@ class EventFinder {
 
 }  // namespace
 
-std::vector<TimeEventSource> FindTimeEvents(const lang::CheckedModel& model) {
-  return EventFinder(model).Run();
+std::vector<TimeEventSource> FindTimeEvents(const lang::CheckedModel& model, bool impuls) {
+  return EventFinder(model, impuls).Run();
 }
 
 bool StepStartVaries(const Program& p) {
@@ -166,14 +182,39 @@ bool StepStartVaries(const Program& p) {
   return false;
 }
 
+namespace {
+
+// The first time of event e after `after`, or +infinity.
+double NextTimeOf(const Program::TimeEvent& e, const double* slots, double after) {
+  constexpr std::uint32_t kNone = Program::TimeEvent::kNone;
+  const double inf = std::numeric_limits<double>::infinity();
+  if (e.active != kNone && slots[e.active] == 0.0) return inf;
+  double first = slots[e.time];
+  if (e.base != kNone) first = slots[e.base] + first;
+  if (!std::isfinite(first)) return inf;
+  if (first > after) return first;
+  const double period = e.period != kNone ? slots[e.period] : 0.0;
+  if (!(period > 0.0) || !std::isfinite(period)) return inf;
+  // first + k*period, computed as IMPULS computes its impulse times.
+  double k = std::floor((after - first) / period) + 1.0;
+  double next = first + k * period;
+  while (!(next > after)) next = first + (k += 1.0) * period;
+  return next;
+}
+
+}  // namespace
+
 double NextEventTime(const Program& program, const double* slots, double t, double tolerance) {
   double next = std::numeric_limits<double>::infinity();
   const double beyond = t + tolerance * std::max(1.0, std::fabs(t));
-  for (std::uint32_t s : program.event_slots) {
-    double e = slots[s];
-    if (e > beyond && e < next) next = e;
-  }
+  for (const Program::TimeEvent& e : program.time_events) next = std::min(next, NextTimeOf(e, slots, beyond));
   return next;
+}
+
+double EventTimeAt(const Program& program, const double* slots, double t, double tolerance) {
+  const double margin = tolerance * std::max(1.0, std::fabs(t));
+  double e = NextEventTime(program, slots, t - 2.0 * margin, 0.0);
+  return std::fabs(e - t) <= margin ? e : std::numeric_limits<double>::quiet_NaN();
 }
 
 // ---- FINISH ----

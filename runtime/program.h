@@ -44,12 +44,25 @@ struct Program {
   // The FUNCTION tables the listing uses; a table's index is its position.
   std::vector<std::string> table_names;
 
-  // Time events (runtime/events.h): slots holding times at which the model
-  // switches. `event_times` computes the static ones (STEP(P), RAMP(P),
-  // SINE's delay, IF (TIME.GT.T0) with T0 independent of TIME) after
-  // INITIAL; a memory block may add a slot of its own holding its next
-  // switching time. The run loop lands a step on every such time.
+  // Time events (runtime/events.h): times, known before the run reaches
+  // them, at which the model switches; the run loop lands a step on each.
+  // An event's time is slots[time] (plus slots[base] when base is a slot),
+  // every slots[period] after it when period is a slot holding a positive
+  // value, and counts only while slots[active] is nonzero when active is a
+  // slot. `event_times` computes the static parts (STEP(P), RAMP(P), SINE's
+  // delay, IF (TIME.GT.T0) with T0 independent of TIME, IMPULS's train,
+  // PULSE's width) after INITIAL. A memory block may add an event of its own
+  // whose time slot it keeps up to date.
+  struct TimeEvent {
+    static constexpr std::uint32_t kNone = 0xffffffffu;
+    std::uint32_t time = kNone;
+    std::uint32_t period = kNone;
+    std::uint32_t base = kNone;
+    std::uint32_t active = kNone;
+  };
   Code event_times;
+  std::vector<TimeEvent> time_events;
+  // Every slot the time events read, for passes over the code that must keep them.
   std::vector<std::uint32_t> event_slots;
   // The IF conditions of DERIVATIVE, each kept in a slot of its own: the
   // switches whose chattering the variable-step methods watch for.

@@ -59,6 +59,26 @@ bool BlocksSetStates(const Program& p) {
   return false;
 }
 
+// The outputs of the switching blocks, whose output is piecewise constant
+// and changes only at KEEP = 1 evaluations: a change there is a jump in the
+// model, after which a method with history starts again.
+std::vector<std::uint32_t> SwitchingBlockOutputs(const Program& p) {
+  std::vector<stdlib::BlockFn> switching;
+  for (const char* name : {"IMPULS", "PULSE", "RST", "ZHOLD"}) {
+    if (const stdlib::Block* b = stdlib::FindBlock(name)) switching.push_back(b->fn);
+  }
+  std::vector<std::uint32_t> out;
+  for (const Code* code : {&p.step_start, &p.derivative}) {
+    for (const Instr& in : code->instrs) {
+      if (in.op != Op::Block || in.d >= p.slot_count) continue;
+      if (std::find(switching.begin(), switching.end(), p.blocks[in.aux]) != switching.end()) {
+        out.push_back(in.d);
+      }
+    }
+  }
+  return out;
+}
+
 // The first state that is not finite, or -1.
 int NonFiniteState(const ModelState& model) {
   for (std::uint32_t i = 0; i < model.state_count(); ++i) {
@@ -86,6 +106,8 @@ class Loop {
   // An event at t itself (within the merge tolerance), or NaN.
   double EventAt(double t) const;
 
+  void BeginKeep();
+  void EndKeep();
   bool Evaluate(double t);
   bool Breakpoint(double t, double event_time);
   bool AfterEvent();
@@ -116,6 +138,8 @@ class Loop {
   std::vector<double> held_;           // DYNAMIC's values before a breakpoint
   std::vector<double> states_before_;  // the states before a KEEP = 1 evaluation
   bool blocks_set_states_;
+  std::vector<std::uint32_t> switching_outputs_;
+  std::vector<double> switching_before_;
   // FINISH: all slots at the last accepted point, and the states and
   // derivatives at the current one while a crossing is located.
   std::vector<double> previous_;
@@ -133,7 +157,7 @@ class Loop {
   double window_lo_ = -kInf;
   double after_event_ = 0.0;  // where the next step's first evaluation is (t_, or just after an event)
   bool input_changed_ = false;
-  bool state_reset_ = false;
+  bool state_reset_ = false;  // a block made a jump at the last accepted point
   bool stopped_ = false;  // a FINISH condition ended the run
 };
 
@@ -156,7 +180,9 @@ Loop::Loop(ModelState& model, const RunSetup& setup, const RunHeader& header, Ob
       step_start_writes_(StepStartWrites(model.program())),
       held_(step_start_writes_.size()),
       states_before_(model.state_count()),
-      blocks_set_states_(BlocksSetStates(model.program())) {
+      blocks_set_states_(BlocksSetStates(model.program())),
+      switching_outputs_(SwitchingBlockOutputs(model.program())),
+      switching_before_(switching_outputs_.size()) {
   const TimerPlan& plan = header.timer;
   delt_ = plan.values.delt;
   last_tick_ = plan.steps;
@@ -171,22 +197,34 @@ Loop::Loop(ModelState& model, const RunSetup& setup, const RunHeader& header, Ob
 }
 
 double Loop::EventAt(double t) const {
-  for (std::uint32_t s : program_.event_slots) {
-    double e = model_.slots()[s];
-    if (std::fabs(e - t) <= Tolerance(t)) return e;
-  }
-  return kNoEvent;
+  return EventTimeAt(program_, model_.slots(), t, control_.event_merge_tolerance);
 }
 
-// The KEEP = 1 evaluation at an accepted point; notes a state reset by a block.
+// Before and after the KEEP = 1 work at an accepted point (DYNAMIC, the
+// evaluation): notes a jump made by a block, a state reset (MODINT) or a
+// switching block's new output.
+void Loop::BeginKeep() {
+  if (blocks_set_states_) std::copy(model_.states(), model_.states() + model_.state_count(), states_before_.begin());
+  for (std::size_t i = 0; i < switching_outputs_.size(); ++i) {
+    switching_before_[i] = model_.slots()[switching_outputs_[i]];
+  }
+}
+
+void Loop::EndKeep() {
+  if (blocks_set_states_) {
+    for (std::uint32_t i = 0; i < model_.state_count(); ++i) {
+      state_reset_ = state_reset_ || model_.states()[i] != states_before_[i];
+    }
+  }
+  for (std::size_t i = 0; i < switching_outputs_.size(); ++i) {
+    state_reset_ = state_reset_ || switching_before_[i] != model_.slots()[switching_outputs_[i]];
+  }
+}
+
+// The KEEP = 1 evaluation at an accepted point.
 bool Loop::Evaluate(double t) {
-  const std::uint32_t n = model_.state_count();
-  if (blocks_set_states_) std::copy(model_.states(), model_.states() + n, states_before_.begin());
   bool ok = model_.Evaluate(t, true);
   if (step_model_.switches() != nullptr) switches_.AfterEvaluation(model_.slots());
-  if (blocks_set_states_) {
-    for (std::uint32_t i = 0; i < n; ++i) state_reset_ = state_reset_ || model_.states()[i] != states_before_[i];
-  }
   return ok;
 }
 
@@ -203,7 +241,9 @@ bool Loop::Breakpoint(double t, double event_time) {
   }
   model_.system(SystemSlot::Time) = t;
   model_.system(SystemSlot::Keep) = 1.0;
+  BeginKeep();
   if (!model_.Run(program_.step_start) || !Evaluate(t)) return false;
+  EndKeep();
   if (after_event_ == t) {
     window_lo_ = -kInf;
     NoteInputChange(watch_inputs);
@@ -215,7 +255,7 @@ bool Loop::Breakpoint(double t, double event_time) {
 // (TIME the next double up, KEEP = 0: memory blocks decided at the KEEP = 1
 // evaluation at the event); the stages of the next step stay on that side.
 bool Loop::AfterEvent() {
-  if (after_event_ == t_) return true;
+  if (after_event_ == t_ || (at_tick_ && tick_ == last_tick_)) return true;
   const bool watch_inputs = integrator_->restarts_on_input_change() && !held_.empty();
   model_.system(SystemSlot::Time) = after_event_;
   model_.system(SystemSlot::Keep) = 0.0;
@@ -418,7 +458,9 @@ bool Loop::TakeStep() {
     at_tick_ = false;
     window_lo_ = -kInf;
     after_event_ = t_;
+    BeginKeep();
     ok = Evaluate(t_);
+    EndKeep();
   }
   if (!ok) {
     ReportFault(model_, header_.run_number, diags_);

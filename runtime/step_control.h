@@ -59,6 +59,13 @@ struct StepControl {
   bool cvode_reuse_step_after_input_change = true;
 
   // ---- events ----
+  // Whether IMPULS(P1,P2)'s impulse times P1 + k*P2 are time events the run
+  // lands on. Off: an impulse happens at the first accepted point at or
+  // after its time, as the blocks' tests (tests/unit/blocks_test.cpp,
+  // BlocksImpuls.OffTheGridStillOncePerPeriod) define it; a PULSE it starts
+  // still lasts exactly P. On: the impulse is at its exact time (the
+  // reading of the methods issue); that test then has to change.
+  bool impuls_times_are_events = false;
   // A time event closer than this (relative to max(1, |t|)) to a point of
   // the DELT/output grid is taken to be at that point.
   double event_merge_tolerance = 1.0e-12;

@@ -104,6 +104,34 @@ END
   EXPECT_NEAR(Last(s, "R"), 0.63 * 0.63 / 2.0, tolerance);
 }
 
+TEST_P(EveryMethod, PulseWidthIsExact) {
+  // IMPULS fires at the first accepted point at or after 0.37; PULSE is on
+  // from there for exactly 0.25, ending off the DELT grid: Y = 10*0.25.
+  runtime::Series s = RunOk(R"(T1 = IMPULS(0.37, 5.0)
+P1 = PULSE(0.25, T1)
+Y = INTGRL(0.0, 10.0*P1)
+TIMER FINTIM=1.0, DELT=0.1, PRDEL=0.1
+PRINT P1, Y
+END
+)", GetParam());
+  EXPECT_NEAR(Last(s, "Y"), 2.5, 1e-12);
+  EXPECT_EQ(ValueAt(s, "Y", 0.3), 0.0);
+  EXPECT_NEAR(ValueAt(s, "Y", 0.8), 2.5, 1e-12);
+}
+
+TEST_P(EveryMethod, EveryPulseOfAnImpulsTrainIsExact) {
+  // Impulses at (the first accepted point after) 0.05 + k*0.3, each
+  // starting a pulse of 0.1: four pulses of area 0.1.
+  runtime::Series s = RunOk(R"(T1 = IMPULS(0.05, 0.3)
+P1 = PULSE(0.1, T1)
+Y = INTGRL(0.0, P1)
+TIMER FINTIM=1.2, DELT=0.2, PRDEL=0.2
+PRINT Y
+END
+)", GetParam());
+  EXPECT_NEAR(Last(s, "Y"), 0.4, 1e-12);
+}
+
 INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod, ::testing::ValuesIn(kAllMethods));
 
 TEST(Events, AnEventOnAnOutputPointShowsTheValueAtThatTime) {
