@@ -112,6 +112,18 @@ class Loop {
   bool Breakpoint(double t, double event_time);
   bool AfterEvent();
   void NoteInputChange(bool watch_inputs);
+  // Where the next step ends.
+  struct Target {
+    long long tick = 0;         // the next grid point that matters
+    double time = 0.0;          // the step's end: that point, or an event before it
+    bool is_tick = true;        // time is the grid point
+    double event_time = kNoEvent;  // the event at time, if any
+  };
+  Target NextTarget() const;
+  StepRequest RequestFor(const Target& g) const;
+  bool Accept(double reached, const Target& g);
+  bool FinishInStep();
+  bool ReportNonFinite(double t);
   bool TakeStep();
   void SaveForFinish();
   double Interpolate(std::uint32_t i, double s, double h) const;
@@ -404,65 +416,102 @@ bool Loop::Fail(const StepResult& r) {
   return false;
 }
 
-// One step of the method, the evaluation at its end, FINISH, output.
-bool Loop::TakeStep() {
-  const long long next = NextTick();
-  const double t_tick = TickTime(next);
+// The end of the next step: the next grid point that matters, or an event
+// before it (one within the merge tolerance of the grid point is taken to
+// be at it).
+Loop::Target Loop::NextTarget() const {
+  Target g;
+  g.tick = NextTick();
+  g.time = TickTime(g.tick);
   const double te = NextEventTime(program_, model_.slots(), t_, control_.event_merge_tolerance);
-  bool is_tick = true;
-  double bp = t_tick;
-  double event_time = kNoEvent;
-  if (te < t_tick - Tolerance(t_tick)) {
-    bp = te;
-    is_tick = false;
-    event_time = te;
-  } else if (std::fabs(te - t_tick) <= Tolerance(t_tick)) {
-    event_time = te;
+  if (te < g.time - Tolerance(g.time)) {
+    g.time = te;
+    g.is_tick = false;
+    g.event_time = te;
+  } else if (std::fabs(te - g.time) <= Tolerance(g.time)) {
+    g.event_time = te;
   }
+  return g;
+}
+
+StepRequest Loop::RequestFor(const Target& g) const {
   StepRequest request;
   request.t = t_;
-  request.t_end = bp;
-  request.h_fixed = at_tick_ && is_tick && next == tick_ + 1 ? delt_ : bp - t_;
+  request.t_end = g.time;
+  request.h_fixed = at_tick_ && g.is_tick && g.tick == tick_ + 1 ? delt_ : g.time - t_;
   request.window.lo = window_lo_;
-  request.window.hi = std::isnan(event_time) ? kInf : std::min(bp, std::nextafter(event_time, -kInf));
+  request.window.hi = std::isnan(g.event_time) ? kInf : std::min(g.time, std::nextafter(g.event_time, -kInf));
+  return request;
+}
+
+bool Loop::ReportNonFinite(double t) {
+  int bad = NonFiniteState(model_);
+  if (bad < 0) return false;
+  lang::SourceSpan span = program_.statements[program_.state_statements[bad]].span;
+  diags_.report(lang::DiagCode::NonFiniteValue, span,
+                fmt::format("integrator output {} became {} at TIME = {} in run {}; the run stops",
+                            program_.slots[bad].name, FormatRoundTrip(model_.slots()[bad]),
+                            FormatRoundTrip(t), header_.run_number));
+  return true;
+}
+
+// The accepted point the step reached: a breakpoint (DYNAMIC, KEEP = 1) or
+// one of a variable-step method's own points (KEEP = 1 only).
+bool Loop::Accept(double reached, const Target& g) {
+  if (reached >= g.time) {
+    t_ = g.time;
+    at_tick_ = g.is_tick;
+    if (g.is_tick) tick_ = g.tick;
+    if (!std::isnan(g.event_time)) ++stats_.events;
+    return Breakpoint(g.time, g.event_time);
+  }
+  t_ = reached;
+  at_tick_ = false;
+  window_lo_ = -kInf;
+  after_event_ = t_;
+  BeginKeep();
+  bool ok = Evaluate(t_);
+  EndKeep();
+  return ok;
+}
+
+// After a step whose end meets a FINISH condition: the conditions met at
+// the end, located in the step; the run stops at the earliest.
+bool Loop::FinishInStep() {
+  const std::uint32_t n = model_.state_count();
+  std::copy(model_.slots(), model_.slots() + 2 * n, end_.begin());
+  for (int i = 0; i < finish_->count(); ++i) met_[i] = finish_->MetAt(i, model_.slots()) ? 1 : 0;
+  int first = -1;
+  double when = t_;
+  for (int i = 0; i < finish_->count(); ++i) {
+    if (!met_[i]) continue;
+    double at = LocateCrossing(i);
+    if (first < 0 || at < when) {
+      when = at;
+      first = i;
+    }
+  }
+  return StopAt(when, first, true);
+}
+
+// One step of the method, the evaluation at its end, FINISH, output, and a
+// restart of the method after a discontinuity.
+bool Loop::TakeStep() {
+  const Target g = NextTarget();
+  const StepRequest request = RequestFor(g);
   if (finish_ != nullptr) SaveForFinish();
   if (step_model_.switches() != nullptr) switches_.BeginStep();
-
   StepResult r = integrator_->Step(step_model_, request);
   if (r.status != StepResult::Status::Ok && r.status != StepResult::Status::Root) return Fail(r);
   ++stats_.steps;
   step_window_ = request.window;
   if (!model_.block_events().empty()) ReportBlockEvents(model_, diags_);
-  if (int bad = NonFiniteState(model_); bad >= 0) {
-    lang::SourceSpan span = program_.statements[program_.state_statements[bad]].span;
-    diags_.report(lang::DiagCode::NonFiniteValue, span,
-                  fmt::format("integrator output {} became {} at TIME = {} in run {}; the run stops",
-                              program_.slots[bad].name, FormatRoundTrip(model_.slots()[bad]),
-                              FormatRoundTrip(r.t), header_.run_number));
-    return false;
-  }
+  if (ReportNonFinite(r.t)) return false;
   if (r.status == StepResult::Status::Root) {
     t_ = r.t;
     return StopAt(r.t, r.root >= 0 ? r.root : 0, false);
   }
-  const bool reached = r.t >= bp;
-  bool ok;
-  if (reached) {
-    t_ = bp;
-    at_tick_ = is_tick;
-    if (is_tick) tick_ = next;
-    ok = Breakpoint(bp, event_time);
-    if (!std::isnan(event_time)) ++stats_.events;
-  } else {
-    t_ = r.t;
-    at_tick_ = false;
-    window_lo_ = -kInf;
-    after_event_ = t_;
-    BeginKeep();
-    ok = Evaluate(t_);
-    EndKeep();
-  }
-  if (!ok) {
+  if (!Accept(r.t, g)) {
     ReportFault(model_, header_.run_number, diags_);
     return false;
   }
@@ -470,31 +519,16 @@ bool Loop::TakeStep() {
     int steps = 0;
     return ReportChattering(switches_.BusiestInWindow(steps), steps, true, r.h);
   }
-  if (finish_ != nullptr && finish_->Met(model_.slots()) >= 0) {
-    // Of the conditions met at the end of the step, the one met first.
-    const std::uint32_t n = model_.state_count();
-    std::copy(model_.slots(), model_.slots() + 2 * n, end_.begin());
-    for (int i = 0; i < finish_->count(); ++i) met_[i] = finish_->MetAt(i, model_.slots()) ? 1 : 0;
-    int first = -1;
-    double when = t_;
-    for (int i = 0; i < finish_->count(); ++i) {
-      if (!met_[i]) continue;
-      double at = LocateCrossing(i);
-      if (first < 0 || at < when) {
-        when = at;
-        first = i;
-      }
-    }
-    return StopAt(when, first, true);
-  }
-  if (reached && is_tick && (PrintTick(tick_) || SaveTick(tick_))) {
+  if (finish_ != nullptr && finish_->Met(model_.slots()) >= 0) return FinishInStep();
+  const bool on_tick = at_tick_ && t_ == g.time;
+  if (on_tick && (PrintTick(tick_) || SaveTick(tick_))) {
     observer_.Sample(header_, t_, model_.slots(), PrintTick(tick_), SaveTick(tick_));
   }
   if (!AfterEvent()) {
     ReportFault(model_, header_.run_number, diags_);
     return false;
   }
-  const bool event = reached && !std::isnan(event_time);
+  const bool event = t_ == g.time && !std::isnan(g.event_time);
   if (event || state_reset_) {
     integrator_->Start(step_model_, t_, false);
   } else if (input_changed_) {
