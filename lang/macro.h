@@ -11,13 +11,11 @@
 #include "lang/ast.h"
 #include "lang/ast_util.h"
 #include "lang/diagnostic.h"
+#include "lang/limits.h"
 
 namespace intgrl::lang {
 
-// How deep macros may call macros; deeper is taken to be recursion.
-constexpr int kMaxMacroDepth = 16;
-// How many statements expansion may produce in all.
-constexpr std::size_t kMaxExpandedStatements = 100000;
+// kMaxMacroDepth and kMaxExpandedStatements are in lang/limits.h.
 
 void ExpandMacros(Listing& listing, NameGenerator& names, DiagnosticSink& diags);
 

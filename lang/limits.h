@@ -1,0 +1,48 @@
+// intgrl's limits: how big or how deep an input may be.
+//
+// CSMP III had fixed table sizes (csmp-language.md cites some, e.g. at most
+// 10 FINISH conditions, message 123); intgrl's own limits are here so that
+// input beyond them is a located diagnostic instead of undefined behaviour —
+// a stack overflow in a recursive pass, memory exhaustion or a hang. Every
+// limit is far above what a real deck needs (the thesis's largest listing has
+// about 120 statements and expressions nested 6 deep) and low enough that the
+// recursive passes (parser, sema, compiler, AST destructors) stay well inside
+// an 8 MiB stack even under AddressSanitizer. docs/diagnostics.md lists each
+// limit with the code that reports it.
+#pragma once
+
+#include <cstddef>
+
+namespace intgrl::lang {
+
+// Characters on one source line (E1023). A card has 80 columns; free-form
+// listings run longer, but not to kilobytes.
+constexpr std::size_t kMaxLineLength = 1024;
+
+// Characters of one statement after its continuation cards are joined (E1023).
+constexpr std::size_t kMaxStatementLength = 16384;
+
+// Statements (cards) in a listing, including those macro expansion makes
+// (E1025 for the listing, E1022 for expansion).
+constexpr std::size_t kMaxStatements = 100000;
+
+// Depth of an expression tree: parentheses, unary operators, function calls
+// and chains of binary operators all count one level each (E1024). A chain
+// A+B+C+... is as deep as it is long, so this also bounds the recursion of
+// every pass that walks an expression.
+constexpr int kMaxExpressionDepth = 200;
+
+// Nesting of IF ... ENDIF blocks and DO loops in a procedural section (E1024).
+constexpr int kMaxBlockNesting = 64;
+
+// How deep macros may call macros; deeper is taken to be recursion (E1022).
+constexpr int kMaxMacroDepth = 16;
+// How many statements macro expansion may produce in all (E1022).
+constexpr std::size_t kMaxExpandedStatements = 100000;
+
+// Elements of one array (STORAGE, TABLE, FUNCTION tables) and of all arrays
+// of a listing together (E1026).
+constexpr std::size_t kMaxArrayElements = 1000000;
+constexpr std::size_t kMaxTotalArrayElements = 4000000;
+
+}  // namespace intgrl::lang
