@@ -44,6 +44,7 @@ add_library(intgrl_core STATIC
   runtime/rk.cpp
   runtime/timer.cpp
   runtime/number_format.cpp
+  runtime/ibm_float.cpp
   runtime/output.cpp
   runtime/print_table.cpp
   runtime/print_table_rows.cpp

@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "runtime/events.h"
+#include "runtime/ibm_float.h"
 
 namespace intgrl::runtime {
 namespace {
@@ -97,11 +98,12 @@ Op BinaryOp(TokenKind op, bool integer_division) {
 
 class Compiler {
  public:
-  Compiler(const lang::CheckedModel& model, lang::DiagnosticSink& diags)
-      : model_(model), diags_(diags) {}
+  Compiler(const lang::CheckedModel& model, lang::DiagnosticSink& diags, const CompileOptions& options)
+      : model_(model), diags_(diags), options_(options) {}
 
   Program Run() {
     p_.table_names = model_.table_names;
+    p_.hex_float = options_.hex_float;
     LayOutSlots();
     CompilePhase(lang::Phase::Initial, p_.initial);
     CompileInitialConditions();
@@ -138,7 +140,8 @@ class Compiler {
     }
     for (const lang::Symbol& s : model_.symbols) {
       if (p_.slot_of.contains(s.name)) continue;
-      AddSlot(s.name, s.kind, s.kind == lang::SymbolKind::Predefined ? kPi : 0.0);
+      std::uint32_t slot = AddSlot(s.name, s.kind, s.kind == lang::SymbolKind::Predefined ? RealValue(kPi) : 0.0);
+      p_.slots[slot].integer = s.is_integer;
     }
     for (std::size_t i = 0; i < model_.integrators.size(); ++i) {
       p_.ic_slots.push_back(AddSlot("", lang::SymbolKind::Variable));
@@ -198,7 +201,25 @@ class Compiler {
 
   // ---- expressions ----
 
+  // A REAL value as the model's arithmetic stores it.
+  double RealValue(double v) const { return options_.hex_float ? HexFloatTruncate(v) : v; }
+
+  // Under --ibm-float a REAL result is truncated where it is made, as the
+  // S/360 did after every floating-point instruction; INTEGER and LOGICAL
+  // values are exact.
+  Operand Rounded(Operand x) {
+    if (options_.hex_float && x.type == Type::Real) Emit(Instr{Op::HexRound, 0, x.slot, x.slot, 0});
+    return x;
+  }
+
   std::optional<Constant> Fold(const Expr& e) {
+    std::optional<Constant> c = FoldExact(e);
+    if (c && c->type == Type::Real) c->value = RealValue(c->value);
+    return c;
+  }
+
+  // Folds one operation on folded operands, in double; Fold rounds it.
+  std::optional<Constant> FoldExact(const Expr& e) {
     switch (e.kind) {
       case ExprKind::Number:
         return Constant{e.number, e.is_integer ? Type::Integer : Type::Real};
@@ -297,7 +318,7 @@ class Compiler {
         std::uint32_t d = Target(dest);
         Emit(Instr{Op::PowK, 0, d, x.slot,
                    static_cast<std::uint32_t>(static_cast<std::int32_t>(k->value))});
-        return Operand{d, x.type};
+        return Rounded(Operand{d, x.type});
       }
     }
     Operand y = CompileExpr(*e.args[1], std::nullopt);
@@ -309,7 +330,7 @@ class Compiler {
     // INTEGER ** INTEGER is an integer: 2**(-1) is 0.
     if (op == Op::PowI && ints) Emit(Instr{Op::Trunc, 0, d, d, 0});
     Type t = IsArithmetic(e.op) ? (ints ? Type::Integer : Type::Real) : Type::Logical;
-    return Operand{d, t};
+    return Rounded(Operand{d, t});
   }
 
   std::uint32_t FunctionIndex(const stdlib::Intrinsic* f) {
@@ -340,7 +361,7 @@ class Compiler {
     std::uint32_t d = Target(dest);
     Emit(Instr{Op::Call, static_cast<std::uint16_t>(FunctionIndex(f)), d, first,
                static_cast<std::uint32_t>(count)});
-    return Operand{d, ResultTypeOf(*f, all_int)};
+    return Rounded(Operand{d, ResultTypeOf(*f, all_int)});
   }
 
   // ---- statements ----
@@ -497,6 +518,7 @@ class Compiler {
         std::uint32_t args = CompileBlockArguments(call, false);
         Emit(Instr{Op::Block, static_cast<std::uint16_t>(BlockIndex(block.fn)),
                    p_.derivative_slot(target), args, target});
+        Rounded(Operand{p_.derivative_slot(target), Type::Real});
         return;
       }
       case stdlib::BlockKind::Memory:
@@ -505,6 +527,7 @@ class Compiler {
         std::uint32_t args = CompileBlockArguments(call, table);
         std::uint32_t state = AllocateBlockState(block, call);
         Emit(Instr{Op::Block, static_cast<std::uint16_t>(BlockIndex(block.fn)), target, args, state});
+        Rounded(Operand{target, TypeOfSymbol(s.targets[0].name)});
         return;
       }
       case stdlib::BlockKind::Expansion:
@@ -633,6 +656,7 @@ class Compiler {
 
   const lang::CheckedModel& model_;
   lang::DiagnosticSink& diags_;
+  CompileOptions options_;
   Program p_;
   Code* code_ = nullptr;
   std::uint32_t statement_ = 0;
@@ -663,8 +687,9 @@ const char* OpName(Op op) {
   return "?";
 }
 
-Program Compile(const lang::CheckedModel& model, lang::DiagnosticSink& diags) {
-  return Compiler(model, diags).Run();
+Program Compile(const lang::CheckedModel& model, lang::DiagnosticSink& diags,
+                const CompileOptions& options) {
+  return Compiler(model, diags, options).Run();
 }
 
 }  // namespace intgrl::runtime

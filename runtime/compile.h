@@ -12,6 +12,15 @@
 
 namespace intgrl::runtime {
 
-Program Compile(const lang::CheckedModel& model, lang::DiagnosticSink& diags);
+struct CompileOptions {
+  // --ibm-float: every REAL arithmetic result, function value, block output
+  // and constant is truncated to an S/360 short float (ibm_float.h), as
+  // CSMP III's REAL*4 arithmetic did. The code is then left unoptimized:
+  // the superinstructions would skip the truncation between their parts.
+  bool hex_float = false;
+};
+
+Program Compile(const lang::CheckedModel& model, lang::DiagnosticSink& diags,
+                const CompileOptions& options = {});
 
 }  // namespace intgrl::runtime

@@ -170,7 +170,7 @@ bool StepStartVaries(const Program& p) {
         }
         break;
       case Op::JumpIfZero:
-      case Op::Neg: case Op::Not: case Op::Trunc: case Op::Mov: case Op::PowK:
+      case Op::Neg: case Op::Not: case Op::Trunc: case Op::HexRound: case Op::Mov: case Op::PowK:
         if (reads_changing(in.a)) return true;
         break;
       default:

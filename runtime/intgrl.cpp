@@ -50,8 +50,10 @@ bool Interpreter::Build(std::uint32_t file_id) {
   if (!lang::SortModel(*model_, diags_) || diags_.has_errors()) return false;
   CheckOverrides();
   if (diags_.has_errors()) return false;
-  program_ = std::make_unique<runtime::Program>(runtime::Compile(*model_, diags_));
-  runtime::Optimize(*program_);
+  runtime::CompileOptions compile_options;
+  compile_options.hex_float = options_.ibm_float;
+  program_ = std::make_unique<runtime::Program>(runtime::Compile(*model_, diags_, compile_options));
+  if (!options_.ibm_float) runtime::Optimize(*program_);
   return !diags_.has_errors();
 }
 

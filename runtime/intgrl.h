@@ -31,6 +31,7 @@ struct Options {
   bool truncate_at_72 = false;                // ignore columns 73-80
   std::map<std::string, double> overrides;    // --set NAME=VALUE
   std::string method;                         // --method NAME
+  bool ibm_float = false;                     // --ibm-float: S/360 short REALs (runtime/ibm_float.h)
 };
 
 class Interpreter {

@@ -34,6 +34,7 @@ struct CommonArgs {
   std::string file;
   std::string dialect = "auto";
   bool cols72 = false;
+  bool ibm_float = false;
 };
 
 void AddCommon(CLI::App& cmd, CommonArgs& args) {
@@ -42,6 +43,9 @@ void AddCommon(CLI::App& cmd, CommonArgs& args) {
                  "auto (DSL/VS if the deck has DERIVATIVE), csmp3 or dslvs")
       ->check(CLI::IsMember({"auto", "csmp3", "dslvs"}));
   cmd.add_flag("--cols72", args.cols72, "ignore columns 73-80 of every card (sequence numbers)");
+  cmd.add_flag("--ibm-float", args.ibm_float,
+               "compute REALs as IBM System/360 short hexadecimal floats, truncated after every "
+               "operation, to match old printouts digit for digit (docs/ibm-float.md)");
 }
 
 intgrl::lang::Dialect ParseDialect(const std::string& s) {
@@ -74,6 +78,7 @@ intgrl::Options MakeOptions(const CommonArgs& args) {
   intgrl::Options o;
   o.dialect = ParseDialect(args.dialect);
   o.truncate_at_72 = args.cols72;
+  o.ibm_float = args.ibm_float;
   return o;
 }
 

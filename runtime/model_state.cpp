@@ -1,6 +1,8 @@
 // The model's run-time state.
 #include "runtime/model_state.h"
 
+#include "runtime/ibm_float.h"
+
 namespace intgrl::runtime {
 
 ModelState::ModelState(const Program& program)
@@ -25,7 +27,18 @@ bool ModelState::Run(const Code& code) {
   return false;
 }
 
+void ModelState::BeginHexFloatRun(bool single_precision_states) {
+  truncate_states_ = single_precision_states;
+  for (std::uint32_t i = 0; i < program_.slot_count; ++i) {
+    const SlotInfo& s = program_.slots[i];
+    if (s.kind == lang::SymbolKind::Data && !s.integer) slots_[i] = HexFloatTruncate(slots_[i]);
+  }
+}
+
 bool ModelState::Evaluate(double time, bool keep) {
+  if (truncate_states_) {
+    for (std::uint32_t i = 0; i < program_.state_count; ++i) slots_[i] = HexFloatTruncate(slots_[i]);
+  }
   system(SystemSlot::Time) = time;
   system(SystemSlot::Keep) = keep ? 1.0 : 0.0;
   ++evaluations_;

@@ -40,6 +40,13 @@ class ModelState {
 
   long long evaluations() const { return evaluations_; }
 
+  // --ibm-float (Program::hex_float): truncates the REAL data values now set
+  // (CONST, PARAM, INCON, --set) to S/360 short floats and, if
+  // `single_precision_states`, makes every evaluation truncate the states
+  // first, so what the integrator stores is a REAL*4. RKSDP, "Runge-Kutta
+  // double precision", keeps its states in double. TIME and DELT stay double.
+  void BeginHexFloatRun(bool single_precision_states);
+
   // Messages blocks raised since the last call (AFGEN out of range, ...).
   std::vector<stdlib::BlockEvent>& block_events() { return block_events_; }
 
@@ -59,6 +66,7 @@ class ModelState {
   std::vector<stdlib::BlockEvent> block_events_;
   ExecEnv env_;
   long long evaluations_ = 0;
+  bool truncate_states_ = false;
   Fault fault_;
 };
 

@@ -16,6 +16,7 @@ enum class SystemSlot { Time, Delt, Delmin, Delmax, Fintim, Prdel, Outdel, Keep,
 struct SlotInfo {
   std::string name;          // empty for constants and temporaries
   lang::SymbolKind kind = lang::SymbolKind::Variable;
+  bool integer = false;      // a FIXED variable
 };
 
 struct Program {
@@ -25,6 +26,9 @@ struct Program {
   std::vector<SlotInfo> slots;
   std::vector<double> initial_values;   // constants and PI; everything else starts at 0
   std::unordered_map<std::string, std::uint32_t> slot_of;  // by name
+  // Compiled for --ibm-float (CompileOptions::hex_float): REALs are S/360
+  // short floats, and ModelState truncates the data values and the states.
+  bool hex_float = false;
 
   // Where each integrator's IC is computed before it is loaded into its state.
   std::vector<std::uint32_t> ic_slots;

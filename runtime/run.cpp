@@ -248,6 +248,7 @@ RunStatus RunListing(const lang::Listing& listing, const Program& program,
     model.BeginRun(TablesFor(decks, program));
     ApplyData(listing.runs[r], program, model);
     ApplyOverrides(request, program, model);
+    if (program.hex_float) model.BeginHexFloatRun(header.method != "RKSDP");
     SetSystemValues(model, header.timer.values);
     observer.BeginRun(header);
     bool ok = model.Run(program.initial) && LoadInitialConditions(model) &&

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "runtime/ibm_float.h"
 #include "tests/support/process.h"
 #include "tests/support/run_helpers.h"
 
@@ -179,6 +180,30 @@ TEST(Cli, HelpOnEverySubcommand) {
     EXPECT_EQ(r.exit_status, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
   }
+}
+
+// --ibm-float: every value the run writes is an S/360 short float (the
+// CSV's round-trip form shows all its bits). Each of the 100 steps stores
+// a state truncated by less than 16^-5 of its value, so Y stays within
+// 100 * 2^-20 of exp(-t).
+TEST(Cli, IbmFloatWritesShortFloats) {
+  TempListing f(kDecay);
+  std::string csv = f.path() + ".csv";
+  ProcessResult r = RunIntgrl("run " + f.path() + " --quiet --ibm-float --csv " + csv);
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  int rows = 0;
+  while (std::getline(in, line)) {
+    double t = 0, y = 0;
+    std::sscanf(line.c_str(), "%lf,%lf", &t, &y);
+    EXPECT_EQ(runtime::HexFloatTruncate(y), y) << line;
+    EXPECT_NEAR(y, std::exp(-t), 100 * std::ldexp(1.0, -20)) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 5);
+  std::remove(csv.c_str());
 }
 
 }  // namespace
