@@ -95,6 +95,31 @@ target_link_libraries(intgrl_core PRIVATE Eigen3::Eigen SUNDIALS::cvode SUNDIALS
                       SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
                       SUNDIALS::sunnonlinsolfixedpoint)
 
+# The JIT tier (runtime/jit.h, docs/performance.md): LLVM ORC from Debian's
+# llvm-14-dev, linked statically (component libraries): a binary linked to
+# libLLVM-14.so spends ~70 ms at every start in the library's relocations
+# and constructors, the static components ~13 ms.
+# (LLVM's package configuration checks its system libraries with C.)
+enable_language(C)
+find_package(LLVM 14 CONFIG QUIET HINTS /usr/lib/llvm-14/lib/cmake/llvm)
+if(LLVM_FOUND)
+  option(INTGRL_JIT "Build the LLVM JIT tier of the evaluator" ON)
+else()
+  option(INTGRL_JIT "Build the LLVM JIT tier of the evaluator" OFF)
+endif()
+target_sources(intgrl_core PRIVATE runtime/tier.cpp)
+if(INTGRL_JIT)
+  if(NOT LLVM_FOUND)
+    message(FATAL_ERROR "INTGRL_JIT needs LLVM 14 (Debian llvm-14-dev)")
+  endif()
+  llvm_map_components_to_libnames(INTGRL_LLVM_LIBS orcjit native passes)
+  target_sources(intgrl_core PRIVATE runtime/jit.cpp runtime/jit_codegen.cpp)
+  target_include_directories(intgrl_core SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
+  target_link_libraries(intgrl_core PRIVATE ${INTGRL_LLVM_LIBS})
+else()
+  target_sources(intgrl_core PRIVATE runtime/jit_none.cpp)
+endif()
+
 add_executable(intgrl runtime/main.cpp)
 target_link_libraries(intgrl PRIVATE intgrl_core CLI11::CLI11)
 

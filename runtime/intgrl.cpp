@@ -82,7 +82,7 @@ void Interpreter::CheckOverrides() {
 }
 
 runtime::RunStatus Interpreter::Run(runtime::Observer& observer, runtime::RunStats* stats) {
-  runtime::RunRequest request{options_.overrides, options_.method};
+  runtime::RunRequest request{options_.overrides, options_.method, options_.tier};
   return runtime::RunListing(*listing_, *program_, request, observer, diags_, stats);
 }
 

@@ -32,6 +32,7 @@ struct Options {
   std::map<std::string, double> overrides;    // --set NAME=VALUE
   std::string method;                         // --method NAME
   bool ibm_float = false;                     // --ibm-float: S/360 short REALs (runtime/ibm_float.h)
+  runtime::Tier tier = runtime::Tier::Auto;   // --tier: the evaluator (runtime/jit.h)
 };
 
 class Interpreter {

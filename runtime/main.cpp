@@ -35,6 +35,7 @@ struct CommonArgs {
   std::string dialect = "auto";
   bool cols72 = false;
   bool ibm_float = false;
+  std::string tier = "auto";  // run and plot: the evaluator (runtime/jit.h)
 };
 
 void AddCommon(CLI::App& cmd, CommonArgs& args) {
@@ -46,6 +47,14 @@ void AddCommon(CLI::App& cmd, CommonArgs& args) {
   cmd.add_flag("--ibm-float", args.ibm_float,
                "compute REALs as IBM System/360 short hexadecimal floats, truncated after every "
                "operation, to match old printouts digit for digit (docs/ibm-float.md)");
+}
+
+// --tier for the subcommands that run a listing.
+void AddTier(CLI::App& cmd, CommonArgs& args) {
+  cmd.add_option("--tier", args.tier,
+                 "the evaluator: auto (the default: interpret, compile to native code with LLVM "
+                 "once a run is long), jit (compile before the run) or interp (never compile)")
+      ->check(CLI::IsMember({"auto", "jit", "interp"}));
 }
 
 intgrl::lang::Dialect ParseDialect(const std::string& s) {
@@ -79,6 +88,10 @@ intgrl::Options MakeOptions(const CommonArgs& args) {
   o.dialect = ParseDialect(args.dialect);
   o.truncate_at_72 = args.cols72;
   o.ibm_float = args.ibm_float;
+  intgrl::runtime::ParseTier(args.tier, o.tier);
+  if (o.tier == intgrl::runtime::Tier::Jit && !intgrl::runtime::JitAvailable()) {
+    std::cerr << "intgrl: --tier jit: this build has no JIT (INTGRL_JIT=OFF); interpreting\n";
+  }
   return o;
 }
 
@@ -296,6 +309,7 @@ int main(int argc, char** argv) {
   bool quiet = false, stats = false;
   CLI::App* run = app.add_subcommand("run", "run a listing and print its PRINT table");
   AddCommon(*run, run_args);
+  AddTier(*run, run_args);
   run->add_option("--set", settings, "NAME=VALUE: override a CONST/PARAM/INCON or timer value "
                                      "(FINTIM, DELT, PRDEL, OUTDEL, DELMIN, DELMAX); repeatable");
   run->add_option("--method", method,
@@ -324,6 +338,7 @@ int main(int argc, char** argv) {
   plot_output.list_files = true;
   CLI::App* plot = app.add_subcommand("plot", "run a listing and draw chosen variables against TIME");
   AddCommon(*plot, plot_args);
+  AddTier(*plot, plot_args);
   plot->add_option("vars", plot_output.plot_vars, "the variables to draw (names, or A,B,...)")->required();
   plot->add_option("--set", plot_settings, "NAME=VALUE: as for run; repeatable");
   plot->add_option("--method", plot_method, "integration method, replacing the METHOD card");

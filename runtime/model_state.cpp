@@ -5,10 +5,21 @@
 
 namespace intgrl::runtime {
 
-ModelState::ModelState(const Program& program)
-    : program_(program), slots_(program.initial_values) {
+ModelState::ModelState(const Program& program, Tier tier, JitOptions jit)
+    : program_(program), slots_(program.initial_values), jit_options_(std::move(jit)) {
   env_.tables = &tables_;
   env_.events = &block_events_;
+  if (tier == Tier::Jit) CompileNative();
+  if (tier == Tier::Auto) compile_at_ = kJitAfterEvaluations;
+}
+
+ModelState::~ModelState() = default;
+
+// Native and interpreted code give the same bits on the same slots, so the
+// switch may come at any evaluation.
+void ModelState::CompileNative() {
+  native_ = NativeCode::Compile(program_, jit_options_);
+  native_derivative_ = native_->For(program_.derivative);
 }
 
 void ModelState::BeginRun(std::vector<stdlib::Table> tables) {
@@ -19,7 +30,13 @@ void ModelState::BeginRun(std::vector<stdlib::Table> tables) {
 }
 
 bool ModelState::Run(const Code& code) {
-  long long at = Execute(code, program_, slots_.data(), env_);
+  NativeFn native = native_ != nullptr ? native_->For(code) : nullptr;
+  return Finish(code, native != nullptr ? native(slots_.data(), &env_)
+                                        : Execute(code, program_, slots_.data(), env_));
+}
+
+// `at` is what the code returned: -1, or where a GO TO loop was stopped.
+bool ModelState::Finish(const Code& code, long long at) {
   if (at < 0) return true;
   if (!fault_.active) {
     fault_ = Fault{true, code.statement_of[static_cast<std::size_t>(at)], system(SystemSlot::Time)};
@@ -41,8 +58,11 @@ bool ModelState::Evaluate(double time, bool keep) {
   }
   system(SystemSlot::Time) = time;
   system(SystemSlot::Keep) = keep ? 1.0 : 0.0;
-  ++evaluations_;
-  return Run(program_.derivative);
+  if (++evaluations_ == compile_at_) CompileNative();
+  const Code& code = program_.derivative;
+  return Finish(code, native_derivative_ != nullptr
+                          ? native_derivative_(slots_.data(), &env_)
+                          : Execute(code, program_, slots_.data(), env_));
 }
 
 }  // namespace intgrl::runtime

@@ -5,9 +5,11 @@
 // the slots after the states.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "runtime/eval.h"
+#include "runtime/jit.h"
 #include "runtime/program.h"
 #include "stdlib/functions.h"
 
@@ -16,7 +18,10 @@ namespace intgrl::runtime {
 // The model's slots and its derivative evaluation.
 class ModelState {
  public:
-  explicit ModelState(const Program& program);
+  // `tier` chooses the evaluator (jit.h): Jit compiles the program's
+  // phases here, Auto once kJitAfterEvaluations evaluations are made.
+  explicit ModelState(const Program& program, Tier tier = Tier::Interp, JitOptions jit = {});
+  ~ModelState();
 
   // Starts a run: block histories are cleared (variables keep their values,
   // as FORTRAN COMMON does) and the FUNCTION tables of the run installed.
@@ -46,6 +51,8 @@ class ModelState {
   // first, so what the integrator stores is a REAL*4. RKSDP, "Runge-Kutta
   // double precision", keeps its states in double. TIME and DELT stay double.
   void BeginHexFloatRun(bool single_precision_states);
+  // The native code of the phases, once compiled; nullptr before.
+  const NativeCode* native() const { return native_.get(); }
 
   // Messages blocks raised since the last call (AFGEN out of range, ...).
   std::vector<stdlib::BlockEvent>& block_events() { return block_events_; }
@@ -68,6 +75,13 @@ class ModelState {
   long long evaluations_ = 0;
   bool truncate_states_ = false;
   Fault fault_;
+  std::unique_ptr<NativeCode> native_;
+  NativeFn native_derivative_ = nullptr;
+  JitOptions jit_options_;
+  long long compile_at_ = -1;  // the evaluation that compiles natively (Tier::Auto)
+
+  void CompileNative();
+  bool Finish(const Code& code, long long at);
 };
 
 }  // namespace intgrl::runtime

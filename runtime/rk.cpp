@@ -8,36 +8,42 @@
 // stage, in order).
 #include "runtime/rk.h"
 
+#include <algorithm>
+
 namespace intgrl::runtime {
 
 ExplicitRungeKutta::ExplicitRungeKutta(const Tableau& tableau, std::uint32_t state_count)
     : tableau_(tableau),
       n_(state_count),
       y0_(state_count),
-      k_(tableau.stages(), std::vector<double>(state_count)) {}
+      k_(static_cast<std::size_t>(tableau.stages()) * state_count) {}
 
+// The stage loop over contiguous arrays: y0 and the stages k live in two
+// flat buffers, so each state's sum walks one array with stride n.
 bool ExplicitRungeKutta::Advance(StepModel& model, double t, double h, const EvalWindow& window) {
   double* y = model.y();
   const double* dydt = model.f();
-  for (std::uint32_t q = 0; q < n_; ++q) {
-    y0_[q] = y[q];
-    k_[0][q] = dydt[q];
-  }
+  const std::size_t n = n_;
+  double* y0 = y0_.data();
+  double* k = k_.data();
+  std::copy(y, y + n, y0);
+  std::copy(dydt, dydt + n, k);
   const int stages = tableau_.stages();
   for (int i = 1; i < stages; ++i) {
-    const std::vector<double>& a = tableau_.a[i];
-    for (std::uint32_t q = 0; q < n_; ++q) {
+    const double* a = tableau_.a[i].data();
+    for (std::size_t q = 0; q < n; ++q) {
       double acc = 0.0;
-      for (int j = 0; j < i; ++j) acc += a[j] * k_[j][q];
-      y[q] = y0_[q] + h * acc;
+      for (int j = 0; j < i; ++j) acc += a[j] * k[j * n + q];
+      y[q] = y0[q] + h * acc;
     }
     if (!model.Eval(window.At(t + tableau_.c[i] * h))) return false;
-    for (std::uint32_t q = 0; q < n_; ++q) k_[i][q] = dydt[q];
+    std::copy(dydt, dydt + n, k + i * n);
   }
-  for (std::uint32_t q = 0; q < n_; ++q) {
+  const double* b = tableau_.b.data();
+  for (std::size_t q = 0; q < n; ++q) {
     double acc = 0.0;
-    for (int i = 0; i < stages; ++i) acc += tableau_.b[i] * k_[i][q];
-    y[q] = y0_[q] + h * acc;
+    for (int i = 0; i < stages; ++i) acc += b[i] * k[i * n + q];
+    y[q] = y0[q] + h * acc;
   }
   return true;
 }

@@ -19,14 +19,14 @@ class ExplicitRungeKutta : public Integrator {
   // derivative slots; leaves y(t + h) in the state slots. False on a fault.
   bool Advance(StepModel& model, double t, double h, const EvalWindow& window);
   // The stage derivatives of the last Advance(): stage(i)[q].
-  const std::vector<double>& stage(int i) const { return k_[i]; }
+  const double* stage(int i) const { return k_.data() + static_cast<std::size_t>(i) * n_; }
   const std::vector<double>& start_state() const { return y0_; }
 
  private:
   const Tableau& tableau_;
   std::uint32_t n_;
   std::vector<double> y0_;
-  std::vector<std::vector<double>> k_;
+  std::vector<double> k_;  // the stage derivatives, stage after stage: k_[i * n_ + q]
 };
 
 }  // namespace intgrl::runtime

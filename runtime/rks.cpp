@@ -81,8 +81,8 @@ StepResult Rks::Step(StepModel& model, const StepRequest& request) {
     const bool landing = h_ >= remaining;
     const double h = landing ? remaining : h_;
     if (!rk4_.Advance(model, t, h, request.window)) return StepResult{StepResult::Status::Fault, t, h};
-    const std::vector<double>& k2 = rk4_.stage(1);
-    const std::vector<double>& k3 = rk4_.stage(2);
+    const double* k2 = rk4_.stage(1);
+    const double* k3 = rk4_.stage(2);
     for (std::uint32_t q = 0; q < n; ++q) err_[q] = h / 3.0 * (k2[q] - k3[q]);
     const double ratio =
         ErrorRatio(err_.data(), rk4_.start_state().data(), model.y(), setup_.tolerances, n);

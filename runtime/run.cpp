@@ -215,6 +215,11 @@ std::string FormatStats(const RunStats& s) {
                        m.cvode_steps, m.cvode_rhs_evaluations, m.cvode_error_test_failures,
                        m.cvode_root_evaluations, m.cvode_last_order);
   }
+  if (s.jit_compiled) {
+    out += fmt::format("JIT: {} of 6 phases native, compiled in {:.1f} ms\n", s.native_phases,
+                       s.jit_seconds * 1e3);
+    for (const std::string& f : s.jit_fallbacks) out += "JIT: interpreted: " + f + "\n";
+  }
   return out;
 }
 
@@ -222,7 +227,7 @@ RunStatus RunListing(const lang::Listing& listing, const Program& program,
                      const RunRequest& request, Observer& observer, lang::DiagnosticSink& diags,
                      RunStats* stats_out) {
   RunStats stats;
-  ModelState model(program);
+  ModelState model(program, request.tier, request.jit);
   RunStatus status = RunStatus::Ok;
   const int run_count = static_cast<int>(listing.runs.size());
   for (int r = 0; r < run_count && status == RunStatus::Ok; ++r) {
@@ -264,6 +269,12 @@ RunStatus RunListing(const lang::Listing& listing, const Program& program,
     ++stats.runs;
   }
   stats.evaluations = model.evaluations();
+  if (const NativeCode* native = model.native()) {
+    stats.jit_compiled = true;
+    stats.native_phases = native->native_phases();
+    stats.jit_seconds = native->compile_seconds();
+    stats.jit_fallbacks = native->fallbacks();
+  }
   if (stats_out != nullptr) *stats_out = stats;
   return status;
 }

@@ -11,6 +11,7 @@
 
 #include "lang/ast.h"
 #include "lang/diagnostic.h"
+#include "runtime/jit.h"
 #include "runtime/output.h"
 #include "runtime/program.h"
 #include "runtime/stats.h"
@@ -22,6 +23,9 @@ struct RunRequest {
   std::map<std::string, double> overrides;
   // --method NAME: replaces the METHOD card.
   std::string method;
+  // --tier: the evaluator (jit.h).
+  Tier tier = Tier::Auto;
+  JitOptions jit;
 };
 
 enum class RunStatus {
@@ -37,6 +41,12 @@ struct RunStats {
   long long events = 0;       // time events landed on
   long long finish_stops = 0; // runs ended by a FINISH condition
   IntegratorStats method;     // the methods' own counters, summed over the runs
+  // The JIT tier, if it compiled: phases compiled, time taken, what it left
+  // to the interpreter.
+  bool jit_compiled = false;
+  int native_phases = 0;
+  double jit_seconds = 0.0;
+  std::vector<std::string> jit_fallbacks;
 };
 
 // The --stats report: one line, and a second one for CVODE's own counters

@@ -1,18 +1,21 @@
 // The evaluator's tiers against each other: every listing, run with the
 // code as the compiler made it (the reference interpreter, Code::instrs)
-// and with each tier of runtime::Optimize (Code::run), gives the same
+// and with each tier of runtime::Optimize (Code::run), and compiled to
+// native code by the JIT (runtime/jit.h) from either stream, gives the same
 // output bit for bit, the same status, messages and counts. The listings:
 // the thesis examples and small ones for what they do not use (GO TO,
 // block IF, logic, integer arithmetic, intrinsics of several arguments,
 // memory blocks, AFGEN, CSMP III sorting, several runs, TERMINAL).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "runtime/compile.h"
+#include "runtime/jit.h"
 #include "runtime/optimize.h"
 #include "tests/support/process.h"
 #include "tests/support/run_helpers.h"
@@ -126,12 +129,13 @@ struct Output {
   std::vector<std::string> messages;
 };
 
-Output RunProgram(const Interpreter& in, const runtime::Program& program, const std::string& method) {
+Output RunProgram(const Interpreter& in, const runtime::Program& program, const std::string& method,
+                  runtime::Tier tier = runtime::Tier::Interp, runtime::JitOptions jit = {}) {
   runtime::SeriesRecorder recorder;
   lang::DiagnosticSink diags;
   Output out;
-  out.status = runtime::RunListing(in.listing(), program, runtime::RunRequest{{}, method}, recorder,
-                                   diags, &out.stats);
+  out.status = runtime::RunListing(in.listing(), program, runtime::RunRequest{{}, method, tier, jit},
+                                   recorder, diags, &out.stats);
   out.runs = std::move(recorder.runs());
   for (const lang::Diagnostic& d : diags.all()) out.messages.push_back(d.message);
   return out;
@@ -183,6 +187,18 @@ TEST_P(OptimizerTiers, AgreeBitForBitWithTheCompiledCode) {
     }
     // What the interpreter itself runs.
     ExpectSame(ref, RunProgram(in, in.program(), GetParam()));
+    // Native code, of the optimized stream and of the compiler's own.
+    if (!runtime::JitAvailable()) continue;
+    for (const runtime::Program* p : {&in.program(), &raw}) {
+      SCOPED_TRACE(p == &raw ? "JIT of Code::instrs" : "JIT of Code::run");
+      const Output jit = RunProgram(in, *p, GetParam(), runtime::Tier::Jit);
+      ExpectSame(ref, jit);
+      if (ref.status != runtime::RunStatus::InputError) {
+        EXPECT_TRUE(jit.stats.jit_compiled);
+        EXPECT_EQ(jit.stats.native_phases, 6);
+        EXPECT_EQ(jit.stats.jit_fallbacks, std::vector<std::string>{});
+      }
+    }
   }
 }
 
@@ -191,6 +207,109 @@ INSTANTIATE_TEST_SUITE_P(Methods, OptimizerTiers,
                          [](const auto& info) {
                            return info.param.empty() ? std::string("ListingMethod") : info.param;
                          });
+
+// --ibm-float programs (HexRound after every REAL operation, states
+// truncated at every evaluation): native code gives the interpreter's bits.
+TEST(JitTier, AgreesUnderIbmFloat) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  for (const Listing& l : Listings()) {
+    SCOPED_TRACE(l.name);
+    Options options;
+    options.ibm_float = true;
+    Interpreter in(options);
+    ASSERT_TRUE(in.LoadString(l.name + ".csmp", l.text)) << in.RenderDiagnostics();
+    ASSERT_TRUE(in.program().hex_float);
+    const Output ref = RunProgram(in, in.program(), "");
+    const Output jit = RunProgram(in, in.program(), "", runtime::Tier::Jit);
+    ExpectSame(ref, jit);
+    EXPECT_EQ(jit.stats.native_phases, 6);
+  }
+}
+
+// Opcodes the JIT does not know leave their phase to the interpreter, and
+// the results do not change: every phase with a block call (memory blocks,
+// AFGEN) or an addition is interpreted, the others run natively.
+TEST(JitTier, FallsBackToTheInterpreterForUnknownOpcodes) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  const std::vector<std::vector<runtime::Op>> refusals = {
+      {runtime::Op::Block}, {runtime::Op::Add, runtime::Op::Mov2}, {runtime::Op::Halt}};
+  for (const Listing& l : Listings()) {
+    SCOPED_TRACE(l.name);
+    Interpreter in;
+    ASSERT_TRUE(in.LoadString(l.name + ".csmp", l.text)) << in.RenderDiagnostics();
+    const Output ref = RunProgram(in, in.program(), "");
+    for (const std::vector<runtime::Op>& refuse : refusals) {
+      SCOPED_TRACE(runtime::OpName(refuse[0]));
+      const Output jit = RunProgram(in, in.program(), "", runtime::Tier::Jit, {refuse});
+      ExpectSame(ref, jit);
+      int refused_phases = 0;
+      for (const runtime::Code* c : {&in.program().initial, &in.program().ic, &in.program().step_start,
+                                     &in.program().derivative, &in.program().terminal,
+                                     &in.program().event_times}) {
+        bool has = false;
+        for (const runtime::Instr& i : c->run) has = has || std::count(refuse.begin(), refuse.end(), i.op) > 0;
+        refused_phases += has ? 1 : 0;
+      }
+      EXPECT_EQ(jit.stats.native_phases, 6 - refused_phases);
+      EXPECT_EQ(jit.stats.jit_fallbacks.size(), static_cast<std::size_t>(refused_phases));
+    }
+  }
+}
+
+// An opcode the code generator has never heard of (as when another opcode
+// is added to opcodes.def and not to the JIT) is a fallback, not an error.
+TEST(JitTier, AnOpcodeItDoesNotKnowIsInterpreted) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  Interpreter in;
+  ASSERT_TRUE(in.LoadFile(SourcePath("examples/thesis/appendix_b_sine.csmp")));
+  runtime::Program p = in.program();
+  p.derivative.run.insert(p.derivative.run.begin(), runtime::Instr{static_cast<runtime::Op>(0xFFFF)});
+  p.derivative.run_origin.insert(p.derivative.run_origin.begin(), 0);
+  auto native = runtime::NativeCode::Compile(p);
+  EXPECT_EQ(native->For(p.derivative), nullptr);
+  EXPECT_NE(native->For(p.initial), nullptr);
+  EXPECT_NE(native->For(p.step_start), nullptr);
+  EXPECT_EQ(native->native_phases(), 5);
+  ASSERT_EQ(native->fallbacks().size(), 1u);
+  EXPECT_EQ(native->fallbacks()[0], "DERIVATIVE: opcode ?");
+}
+
+// Tier::Auto interprets, and compiles natively at the 200,000th
+// evaluation, in the middle of a run: the run gives the interpreter's bits.
+TEST(JitTier, AutoCompilesALongRunAndAgrees) {
+  const std::string text = R"(TITLE A LONG RUN
+PARAM W=3.0, Z=0.1
+DERIVATIVE
+      A = -2.0*Z*W*V - W*W*X + SIN(TIME)
+      V = INTGRL(1.0, A)
+      X = INTGRL(0.0, V)
+METHOD RK5
+TIMER FINTIM=10.0, DELT=0.0002, PRDEL=0.5
+PRINT A, V, X
+END
+STOP
+)";
+  Interpreter in;
+  ASSERT_TRUE(in.LoadString("long.csmp", text));
+  const Output ref = RunProgram(in, in.program(), "");
+  ASSERT_GT(ref.stats.evaluations, runtime::kJitAfterEvaluations);
+  const Output automatic = RunProgram(in, in.program(), "", runtime::Tier::Auto);
+  ExpectSame(ref, automatic);
+  EXPECT_EQ(automatic.stats.jit_compiled, runtime::JitAvailable());
+  if (runtime::JitAvailable()) {
+    EXPECT_EQ(automatic.stats.native_phases, 6);
+  }
+  // A short run never compiles: Tier::Auto is the Interpreter's default.
+  Options options;
+  options.overrides["FINTIM"] = 1.0;
+  Interpreter short_run(options);
+  ASSERT_TRUE(short_run.LoadString("long.csmp", text));
+  runtime::SeriesRecorder recorder;
+  runtime::RunStats stats;
+  EXPECT_EQ(short_run.Run(recorder, &stats), runtime::RunStatus::Ok);
+  EXPECT_LT(stats.evaluations, runtime::kJitAfterEvaluations);
+  EXPECT_FALSE(stats.jit_compiled);
+}
 
 // The optimizer removes work: Appendix B's DERIVATIVE runs fewer than half
 // of the compiled instructions, and hoisting moves its loop-invariant values

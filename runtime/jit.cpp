@@ -1,0 +1,153 @@
+// The JIT tier (jit.h): one LLVM module per program, a function per phase,
+// LLVM's O2 pipeline, ORC's LLJIT for the host CPU.
+//
+// The target is set up so that no value changes against the interpreter:
+// FP operation fusion is Strict (no multiply-add is formed, even where the
+// CPU has FMA), no unsafe-math option is on, and the IR has no fast-math
+// flags (jit_codegen.cpp).
+#include "runtime/jit.h"
+
+#include <chrono>
+#include <mutex>
+
+#include <llvm/ExecutionEngine/Orc/ExecutionUtils.h>
+#include <llvm/ExecutionEngine/Orc/JITTargetMachineBuilder.h>
+#include <llvm/ExecutionEngine/Orc/LLJIT.h>
+#include <llvm/ExecutionEngine/Orc/ThreadSafeModule.h>
+#include <llvm/Passes/PassBuilder.h>
+#include <llvm/Support/TargetSelect.h>
+#include <llvm/Target/TargetMachine.h>
+
+#include "runtime/jit_codegen.h"
+
+namespace intgrl::runtime {
+
+struct NativeCode::Engine {
+  std::unique_ptr<llvm::orc::LLJIT> jit;
+};
+
+namespace {
+
+struct Phase {
+  const char* symbol;
+  const char* name;  // for messages
+  const Code Program::*code;
+};
+
+// In the order of NativeCode::fns_.
+constexpr Phase kPhaseTable[] = {
+    {"intgrl_initial", "INITIAL", &Program::initial},
+    {"intgrl_ic", "initial conditions", &Program::ic},
+    {"intgrl_step_start", "DYNAMIC", &Program::step_start},
+    {"intgrl_derivative", "DERIVATIVE", &Program::derivative},
+    {"intgrl_terminal", "TERMINAL", &Program::terminal},
+    {"intgrl_event_times", "event times", &Program::event_times},
+};
+
+// LLVM's target registry is the process's; it is filled once.
+void InitializeLlvm() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    llvm::InitializeNativeTarget();
+    llvm::InitializeNativeTargetAsmPrinter();
+  });
+}
+
+llvm::Expected<llvm::orc::JITTargetMachineBuilder> HostMachine() {
+  auto machine = llvm::orc::JITTargetMachineBuilder::detectHost();
+  if (!machine) return machine.takeError();
+  llvm::TargetOptions& options = machine->getOptions();
+  options.AllowFPOpFusion = llvm::FPOpFusion::Strict;
+  options.UnsafeFPMath = false;
+  options.NoInfsFPMath = false;
+  options.NoNaNsFPMath = false;
+  options.NoSignedZerosFPMath = false;
+  machine->setCodeGenOptLevel(llvm::CodeGenOpt::Default);
+  return machine;
+}
+
+// LLVM's O2 function and module pipeline, for the host's cost model.
+void OptimizeModule(llvm::Module& module, llvm::TargetMachine& machine) {
+  llvm::LoopAnalysisManager loops;
+  llvm::FunctionAnalysisManager functions;
+  llvm::CGSCCAnalysisManager sccs;
+  llvm::ModuleAnalysisManager modules;
+  llvm::PassBuilder builder(&machine);
+  builder.registerModuleAnalyses(modules);
+  builder.registerCGSCCAnalyses(sccs);
+  builder.registerFunctionAnalyses(functions);
+  builder.registerLoopAnalyses(loops);
+  builder.crossRegisterProxies(loops, functions, sccs, modules);
+  builder.buildPerModuleDefaultPipeline(llvm::OptimizationLevel::O2).run(module, modules);
+}
+
+std::string Message(llvm::Error error) { return llvm::toString(std::move(error)); }
+
+}  // namespace
+
+NativeCode::~NativeCode() = default;
+
+NativeFn NativeCode::For(const Code& code) const {
+  for (int p = 0; p < kPhases; ++p) {
+    if (&(program_->*kPhaseTable[p].code) == &code) return fns_[p];
+  }
+  return nullptr;
+}
+
+int NativeCode::native_phases() const {
+  int n = 0;
+  for (NativeFn f : fns_) n += f != nullptr ? 1 : 0;
+  return n;
+}
+
+std::unique_ptr<NativeCode> NativeCode::Compile(const Program& program, const JitOptions& options) {
+  auto start = std::chrono::steady_clock::now();
+  std::unique_ptr<NativeCode> native(new NativeCode);
+  native->program_ = &program;
+  auto fail = [&](std::string why) {
+    native->fns_ = {};
+    native->fallbacks_.push_back("every phase: " + why);
+    native->compile_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return std::move(native);
+  };
+  InitializeLlvm();
+  auto machine = HostMachine();
+  if (!machine) return fail(Message(machine.takeError()));
+  auto target = machine->createTargetMachine();
+  if (!target) return fail(Message(target.takeError()));
+  auto jit = llvm::orc::LLJITBuilder().setJITTargetMachineBuilder(*machine).create();
+  if (!jit) return fail(Message(jit.takeError()));
+  // Code generation may call libm for what the CPU has no instruction for.
+  auto process = llvm::orc::DynamicLibrarySearchGenerator::GetForCurrentProcess(
+      (*jit)->getDataLayout().getGlobalPrefix());
+  if (!process) return fail(Message(process.takeError()));
+  (*jit)->getMainJITDylib().addGenerator(std::move(*process));
+
+  auto context = std::make_unique<llvm::LLVMContext>();
+  auto module = std::make_unique<llvm::Module>("intgrl", *context);
+  module->setDataLayout((*jit)->getDataLayout());
+  module->setTargetTriple((*jit)->getTargetTriple().str());
+  bool emitted[kPhases] = {};
+  for (int p = 0; p < kPhases; ++p) {
+    std::string why;
+    emitted[p] = EmitPhase(*module, kPhaseTable[p].symbol, program.*kPhaseTable[p].code, program, options, why);
+    if (!emitted[p]) native->fallbacks_.push_back(std::string(kPhaseTable[p].name) + ": " + why);
+  }
+  OptimizeModule(*module, **target);
+  if (auto error = (*jit)->addIRModule(llvm::orc::ThreadSafeModule(std::move(module), std::move(context)))) {
+    return fail(Message(std::move(error)));
+  }
+  for (int p = 0; p < kPhases; ++p) {
+    if (!emitted[p]) continue;
+    auto symbol = (*jit)->lookup(kPhaseTable[p].symbol);
+    if (!symbol) return fail(Message(symbol.takeError()));
+    native->fns_[p] = reinterpret_cast<NativeFn>(static_cast<std::uintptr_t>(symbol->getAddress()));
+  }
+  native->engine_ = std::make_unique<Engine>(Engine{std::move(*jit)});
+  native->compile_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return native;
+}
+
+bool JitAvailable() { return true; }
+
+}  // namespace intgrl::runtime

@@ -1,0 +1,84 @@
+// The JIT tier of the evaluator: the optimized stream of each phase
+// (Code::run) compiled by LLVM ORC into one native function over the same
+// slot array.
+//
+// The native code is the interpreter's instructions in the interpreter's
+// order, in IR without fast-math flags, compiled with FP contraction off, so
+// it gives the interpreter's bits; intrinsics and blocks are called through
+// the same C++ functions the interpreter calls. A phase with an instruction
+// the code generator does not know (a newer opcode) is left to the
+// interpreter: NativeCode::For returns nullptr for it. Built only with
+// LLVM (CMake option INTGRL_JIT); without it JitAvailable() is false and
+// NativeCode::Compile compiles nothing.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runtime/eval.h"
+#include "runtime/program.h"
+
+namespace intgrl::runtime {
+
+// Which evaluator runs a model's code.
+enum class Tier {
+  Auto,    // interpret; compile natively once a run has made kJitAfterEvaluations evaluations
+  Jit,     // compile natively before the first run
+  Interp,  // interpret only
+};
+
+// Parses "auto", "jit", "interp"; false for anything else.
+bool ParseTier(const std::string& text, Tier& tier);
+const char* TierName(Tier tier);
+
+// Tier::Auto's threshold. Compiling Appendix B takes about 10 ms (LLVM's
+// O2 pipeline and code generation for every phase); the interpreter spends
+// that on about 200,000 evaluations, so Auto pays at most twice the better
+// of the two choices (the ski-rental bound).
+constexpr long long kJitAfterEvaluations = 200'000;
+
+// A native phase: the same contract as Execute (eval.h).
+using NativeFn = long long (*)(double* v, const ExecEnv* env);
+
+struct JitOptions {
+  // Opcodes to treat as unknown, so that tests can exercise the fallback.
+  std::vector<Op> refuse;
+};
+
+// The native functions of one program's phases and the JIT that owns them.
+class NativeCode {
+ public:
+  // Compiles every phase of `program` it can. Never fails: a phase that
+  // cannot be compiled is interpreted (see fallbacks()).
+  static std::unique_ptr<NativeCode> Compile(const Program& program, const JitOptions& options = {});
+  ~NativeCode();
+  NativeCode(const NativeCode&) = delete;
+  NativeCode& operator=(const NativeCode&) = delete;
+
+  // The native function of `code`, one of the program's phases, or nullptr
+  // if it is interpreted.
+  NativeFn For(const Code& code) const;
+
+  int native_phases() const;
+  // Why each interpreted phase is: "DERIVATIVE: opcode Xyz", or LLVM's error.
+  const std::vector<std::string>& fallbacks() const { return fallbacks_; }
+  double compile_seconds() const { return compile_seconds_; }
+
+  struct Engine;  // the LLVM side (jit.cpp)
+
+ private:
+  NativeCode() = default;
+  static constexpr int kPhases = 6;
+  const Program* program_ = nullptr;
+  std::array<NativeFn, kPhases> fns_{};
+  std::vector<std::string> fallbacks_;
+  double compile_seconds_ = 0.0;
+  std::unique_ptr<Engine> engine_;
+};
+
+// Whether this build has the JIT tier.
+bool JitAvailable();
+
+}  // namespace intgrl::runtime

@@ -1,0 +1,20 @@
+// Internal to runtime/jit*.cpp: LLVM IR for one instruction stream.
+#pragma once
+
+#include <string>
+
+#include <llvm/IR/Module.h>
+
+#include "runtime/jit.h"
+
+namespace intgrl::runtime {
+
+// Adds to `module` the function `name` with the NativeFn signature
+// i64 (double* noalias v, const ExecEnv* env) that does what Execute does
+// with `code` (its optimized stream Code::run, or Code::instrs if it has
+// none). Returns false, adding nothing, if the stream has an instruction the
+// generator does not know; `why` then names it.
+bool EmitPhase(llvm::Module& module, const std::string& name, const Code& code,
+               const Program& program, const JitOptions& options, std::string& why);
+
+}  // namespace intgrl::runtime

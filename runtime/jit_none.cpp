@@ -1,0 +1,24 @@
+// The JIT tier in a build without LLVM (INTGRL_JIT=OFF): nothing is
+// compiled, every phase is interpreted.
+#include "runtime/jit.h"
+
+namespace intgrl::runtime {
+
+struct NativeCode::Engine {};
+
+NativeCode::~NativeCode() = default;
+
+NativeFn NativeCode::For(const Code&) const { return nullptr; }
+
+int NativeCode::native_phases() const { return 0; }
+
+std::unique_ptr<NativeCode> NativeCode::Compile(const Program& program, const JitOptions&) {
+  std::unique_ptr<NativeCode> native(new NativeCode);
+  native->program_ = &program;
+  native->fallbacks_.push_back("every phase: this build has no JIT (INTGRL_JIT=OFF)");
+  return native;
+}
+
+bool JitAvailable() { return false; }
+
+}  // namespace intgrl::runtime
