@@ -12,6 +12,8 @@
 #include <cstdlib>
 #include <map>
 
+#include "runtime/print_plot.h"
+
 namespace intgrl::runtime {
 namespace {
 
@@ -214,23 +216,47 @@ GraphSpec VariablesGraph(const std::string& id, const std::vector<std::string>& 
   return g;
 }
 
+namespace {
+
+// One OUTPUT card as a graph: its variables against TIME or, after PAGE
+// XYPLOT, the others against the first; after PAGE GROUP on one Y axis.
+GraphSpec OutputCardGraph(const std::string& id, const lang::OutputCard& card, PageOptions page) {
+  std::vector<std::string> names;
+  for (const lang::NameRef& n : card.names) names.push_back(n.name);
+  std::string x_name = "TIME";
+  if (page.xyplot && names.size() > 1) {
+    x_name = names.front();
+    names.erase(names.begin());
+  }
+  std::erase(names, x_name);
+  GraphSpec g = VariablesGraph(id, names, {});
+  g.x_name = x_name;
+  g.span = card.span;
+  if (page.group && !names.empty()) {
+    g.y_axes.push_back(YAxisSpec{names.front(), {}});
+    for (CurveSpec& c : g.curves) c.axis = 0;
+  }
+  return g;
+}
+
+}  // namespace
+
 std::vector<GraphSpec> OutputCardGraphs(const lang::Listing& listing, std::size_t run_index) {
   std::vector<const lang::OutputCard*> cards;
+  std::vector<PageOptions> pages;
   std::vector<const lang::LabelCard*> labels;
   for (std::size_t r = 0; r <= run_index && r < listing.runs.size(); ++r) {
-    for (const lang::OutputCard& c : listing.runs[r].outputs) {
-      if (c.kind == lang::OutputKind::Output) cards.push_back(&c);
+    const lang::RunDeck& deck = listing.runs[r];
+    for (std::size_t i = 0; i < deck.outputs.size(); ++i) {
+      if (deck.outputs[i].kind != lang::OutputKind::Output) continue;
+      cards.push_back(&deck.outputs[i]);
+      pages.push_back(PageOptionsFor(deck, i));
     }
-    for (const lang::LabelCard& l : listing.runs[r].labels) labels.push_back(&l);
+    for (const lang::LabelCard& l : deck.labels) labels.push_back(&l);
   }
   std::vector<GraphSpec> graphs;
   for (std::size_t i = 0; i < cards.size(); ++i) {
-    std::vector<std::string> names;
-    for (const lang::NameRef& n : cards[i]->names) {
-      if (n.name != "TIME") names.push_back(n.name);
-    }
-    GraphSpec g = VariablesGraph("OUTPUT" + std::to_string(i + 1), names, {});
-    g.span = cards[i]->span;
+    GraphSpec g = OutputCardGraph("OUTPUT" + std::to_string(i + 1), *cards[i], pages[i]);
     // A LABEL before the first OUTPUT card heads them all; one after card i
     // (and before card i+1) heads card i.
     std::uint32_t line = cards[i]->span.loc.line;

@@ -147,6 +147,20 @@ std::string FormatPrintPlot(const PrintPlot& p) {
   return out;
 }
 
+PageOptions PageOptionsFor(const lang::RunDeck& deck, std::size_t index) {
+  PageOptions options;
+  for (const lang::PageCard& p : deck.pages) {
+    std::size_t last = deck.outputs.size();
+    for (std::size_t k = 0; k < p.output_count && k < deck.outputs.size(); ++k) {
+      if (deck.outputs[k].kind == lang::OutputKind::Output) last = k;
+    }
+    if (last != index) continue;
+    options.xyplot = options.xyplot || p.xyplot;
+    options.group = options.group || p.group;
+  }
+  return options;
+}
+
 std::vector<OutputRequest> OutputRequests(const std::vector<const lang::RunDeck*>& decks) {
   std::vector<OutputRequest> out;
   for (const lang::RunDeck* d : decks) {
@@ -155,16 +169,9 @@ std::vector<OutputRequest> OutputRequests(const std::vector<const lang::RunDeck*
       if (c.kind != lang::OutputKind::Output || c.names.empty()) continue;
       OutputRequest r;
       r.names = Names(c.names);
-      for (const lang::PageCard& p : d->pages) {
-        // The PAGE card belongs to the last OUTPUT card read before it.
-        std::size_t last = d->outputs.size();
-        for (std::size_t k = 0; k < p.output_count && k < d->outputs.size(); ++k) {
-          if (d->outputs[k].kind == lang::OutputKind::Output) last = k;
-        }
-        if (last != i) continue;
-        r.xyplot = r.xyplot || p.xyplot;
-        r.group = r.group || p.group;
-      }
+      PageOptions page = PageOptionsFor(*d, i);
+      r.xyplot = page.xyplot;
+      r.group = page.group;
       std::size_t curves = r.names.size() - (r.xyplot && r.names.size() > 1 ? 1 : 0);
       r.kind = curves <= kPlotUpTo     ? OutputRequest::Kind::Plot
                : r.names.size() <= kColumnsUpTo ? OutputRequest::Kind::Columns

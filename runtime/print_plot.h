@@ -38,6 +38,14 @@ struct OutputRequest {
   std::string label;
 };
 
+// The options PAGE cards give OUTPUT card `index` of `deck`: a PAGE card
+// belongs to the last OUTPUT card read before it (csmp-language.md 6.2).
+struct PageOptions {
+  bool xyplot = false;  // plot the other variables against the first
+  bool group = false;   // one scale for every curve
+};
+PageOptions PageOptionsFor(const lang::RunDeck& deck, std::size_t index);
+
 // The OUTPUT cards and PRTPLT items in force for a run: those of `decks`,
 // with their PAGE options.
 std::vector<OutputRequest> OutputRequests(const std::vector<const lang::RunDeck*>& decks);

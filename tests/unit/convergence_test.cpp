@@ -5,28 +5,13 @@
 #include <cmath>
 
 #include "tests/support/run_helpers.h"
+#include "tests/support/test_listings.h"
 
 namespace intgrl::testing {
 namespace {
 
-constexpr const char* kDecay = R"(TITLE EXPONENTIAL DECAY
-* Y' = -Y, Y(0) = 1: Y = EXP(-TIME). No segment cards: all DYNAMIC (CSMP III).
-Y = INTGRL(1.0, -Y)
-TIMER FINTIM=1.0, PRDEL=0.5
-PRINT Y
-END
-STOP
-)";
-
-constexpr const char* kOscillator = R"(TITLE LINEAR OSCILLATOR
-* X'' = -X, X(0) = 1, X'(0) = 0: X = COS(TIME).
-XDOT = INTGRL(0.0, -X)
-X = INTGRL(1.0, XDOT)
-TIMER FINTIM=2.0, PRDEL=1.0
-PRINT X, XDOT
-END
-STOP
-)";
+constexpr const char* kDecay = kDecayListing;
+constexpr const char* kOscillator = kOscillatorListing;
 
 double ErrorAtEnd(const char* listing, const std::string& method, double delt, double exact,
                   const std::string& var) {

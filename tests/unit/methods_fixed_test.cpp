@@ -12,26 +12,13 @@
 
 #include "tests/support/process.h"
 #include "tests/support/run_helpers.h"
+#include "tests/support/test_listings.h"
 
 namespace intgrl::testing {
 namespace {
 
-constexpr const char* kDecay = R"(TITLE EXPONENTIAL DECAY
-Y = INTGRL(1.0, -Y)
-TIMER FINTIM=1.0, PRDEL=0.5
-PRINT Y
-END
-STOP
-)";
-
-constexpr const char* kOscillator = R"(TITLE LINEAR OSCILLATOR
-XDOT = INTGRL(0.0, -X)
-X = INTGRL(1.0, XDOT)
-TIMER FINTIM=2.0, PRDEL=1.0
-PRINT X, XDOT
-END
-STOP
-)";
+constexpr const char* kDecay = kDecayListing;
+constexpr const char* kOscillator = kOscillatorListing;
 
 // The last row of a run that must succeed.
 std::vector<double> LastRow(const char* listing, const std::string& method, double delt,

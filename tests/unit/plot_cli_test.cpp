@@ -137,6 +137,47 @@ TEST(PlotCli, PlotWriterDrawsTheSaveGridWithCaptions) {
   EXPECT_TRUE(diags.all().empty());
 }
 
+// PAGE XYPLOT: the image plots V against X. X = cos t and V = -sin t, so
+// every point drawn lies on the unit circle (to RKSFX's accuracy at DELT
+// 0.01). PAGE GROUP puts X and V on one Y axis.
+TEST(PlotCli, PageXyplotAndGroupShapeTheOutputImages) {
+  TempDir dir;
+  Interpreter in;
+  ASSERT_TRUE(in.LoadString("xy.csmp", R"(TITLE OSCILLATOR
+X = INTGRL(1.0, V)
+V = INTGRL(0.0, -X)
+METHOD RKSFX
+TIMER FINTIM=2.0, DELT=0.01, OUTDEL=0.1
+OUTPUT X, V
+PAGE XYPLOT
+OUTPUT X, V
+PAGE GROUP
+END
+STOP
+)")) << in.RenderDiagnostics();
+  lang::DiagnosticSink diags;
+  runtime::PlotRequest request;
+  request.output_cards = true;
+  request.outdir = dir.path();
+  request.stem = "xy";
+  runtime::PlotWriter plots(in.listing(), in.program(), request, diags);
+  ASSERT_EQ(in.Run(plots), runtime::RunStatus::Ok);
+  const auto& p = plots.plots();
+  ASSERT_EQ(p.size(), 2u);
+  ASSERT_EQ(p[0].curves.size(), 1u);
+  const runtime::PlotCurve& v = p[0].curves[0];
+  EXPECT_EQ(v.name, "V");
+  EXPECT_NE(p[0].x_axis.title.find('X'), std::string::npos) << p[0].x_axis.title;
+  ASSERT_EQ(v.x.size(), 21u);
+  for (std::size_t k = 0; k < v.x.size(); ++k) EXPECT_NEAR(v.x[k] * v.x[k] + v.y[k] * v.y[k], 1.0, 1e-8);
+  EXPECT_DOUBLE_EQ(v.x[0], 1.0);
+  ASSERT_EQ(p[1].curves.size(), 2u);
+  EXPECT_EQ(p[1].y_axes.size(), 1u);
+  EXPECT_EQ(p[1].curves[0].axis, 0);
+  EXPECT_EQ(p[1].curves[1].axis, 0);
+  EXPECT_TRUE(IsPng(dir.file("xy_OUTPUT1.png")));
+}
+
 TEST(PlotCli, MultipleRunsGetOneFilePerRun) {
   TempDir dir;
   std::ofstream(dir.file("two.csmp")) << "Y = INTGRL(1.0, -K*Y)\nPARAM K=1.0\nMETHOD RK5\n"
