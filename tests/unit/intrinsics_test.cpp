@@ -30,7 +30,9 @@ double Call(const char* name, std::initializer_list<double> args) {
   std::vector<double> a(args);
   int n = static_cast<int>(a.size()) - (f->reads_time ? 1 : 0);
   EXPECT_GE(n, f->min_args) << name;
-  if (f->max_args >= 0) EXPECT_LE(n, f->max_args) << name;
+  if (f->max_args >= 0) {
+    EXPECT_LE(n, f->max_args) << name;
+  }
   return f->fn(a.data(), static_cast<int>(a.size()));
 }
 
