@@ -28,6 +28,7 @@ add_library(intgrl_core STATIC
   lang/expr_parser.cpp
   lang/statement_parser.cpp
   lang/control_cards.cpp
+  lang/array_cards.cpp
   lang/parser.cpp
   lang/ast_util.cpp
   lang/expand_blocks.cpp

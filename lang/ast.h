@@ -23,7 +23,7 @@ enum class ExprKind {
   Number,   // 10., 2 (integer if is_integer)
   Logical,  // .TRUE. / .FALSE.
   Name,     // a variable
-  Call,     // NAME(args): a function, a functional block or (later) an array element
+  Call,     // NAME(args): a function, a functional block or an array element (sema tells)
   Unary,    // op is Minus, Plus or Not
   Binary,   // op is an arithmetic, relational or logical operator
 };
@@ -74,6 +74,7 @@ struct Stmt {
   int label = 0;           // FORTRAN statement number, 0 if none
   std::string text;        // the squeezed card text, for dumps and messages
   std::vector<Target> targets;
+  ExprPtr index;           // Assign to an array element A(I)=...: the subscript, else null
   ExprPtr value;           // Assign
   ExprPtr condition;       // LogicalIf
   std::vector<StmtPtr> body;       // LogicalIf: the one controlled statement
@@ -112,7 +113,7 @@ struct Segment {
 
 // ---- Data and control cards ------------------------------------------------
 
-enum class DataKind { Const, Param, Incon };
+enum class DataKind { Const, Param, Incon, Table };  // Table: items name array elements, A(3)
 
 struct DataItem {
   std::string name;
@@ -274,12 +275,28 @@ struct MacroDef {
   std::vector<StmtPtr> body;
 };
 
+// STORAGE A(10), B(5): one-dimensional REAL arrays (csmp-language.md 2.6, 4.5).
+struct ArrayDecl {
+  std::string name;
+  int length = 0;
+  SourceSpan span;
+};
+
+// MEMORY RHO(9), GADGET / HISTORY PARI(4): storage for user-written memory
+// subprograms (csmp-language.md 4.5). Kept for the record; see sema.cpp.
+struct MemoryDecl {
+  bool history = false;
+  ArrayDecl item;  // length 0 for a name without a size
+};
+
 struct Listing {
   std::uint32_t file_id = 0;
   bool has_derivative = false;  // a DERIVATIVE card: the DSL/VS dialect
   Segment segments[kSegmentCount];
   std::vector<RunDeck> runs;    // at least one
   std::vector<NameRef> fixed;   // FIXED: integer variables
+  std::vector<ArrayDecl> storage;  // STORAGE: arrays
+  std::vector<MemoryDecl> memory;  // MEMORY / HISTORY
   std::vector<MacroDef> macros;
 
   Segment& segment(SegmentKind k) { return segments[static_cast<int>(k)]; }

@@ -23,6 +23,7 @@ StmtPtr CloneStmt(const Stmt& s) {
   out->text = s.text;
   out->targets = s.targets;
   if (s.value) out->value = CloneExpr(*s.value);
+  if (s.index) out->index = CloneExpr(*s.index);
   if (s.condition) out->condition = CloneExpr(*s.condition);
   for (const StmtPtr& b : s.body) out->body.push_back(CloneStmt(*b));
   for (const IfBranch& br : s.branches) {

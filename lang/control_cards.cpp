@@ -7,6 +7,7 @@
 
 #include <cctype>
 
+#include "lang/array_cards.h"
 #include "lang/parser_internal.h"
 
 namespace intgrl::lang {
@@ -114,6 +115,23 @@ std::vector<GraphOption> ParseOptions(TokenCursor& cur) {
   return options;
 }
 
+// At '(' after a name: (k) or (k1-k2), an element reference.
+bool LooksLikeElement(const TokenCursor& cur) {
+  if (!cur.at(TokenKind::LParen) || cur.peek(1).kind != TokenKind::Integer) return false;
+  if (cur.peek(2).kind == TokenKind::RParen) return true;
+  return cur.peek(2).kind == TokenKind::Minus && cur.peek(3).kind == TokenKind::Integer &&
+         cur.peek(4).kind == TokenKind::RParen;
+}
+
+// After NAME: the name itself, or the elements C(3) / C(1-5) it names.
+bool ParseNameOrElements(TokenCursor& cur, const Token& name, std::vector<NameRef>& out) {
+  if (!cur.at(TokenKind::LParen)) {
+    out.push_back(NameRef{std::string(name.text), cur.span(name)});
+    return true;
+  }
+  return ParseElementSuffix(cur, std::string(name.text), cur.span(name), out);
+}
+
 std::string Trim(const std::string& s) {
   std::size_t b = s.find_first_not_of(' ');
   if (b == std::string::npos) return "";
@@ -173,11 +191,7 @@ OutputCard ParseOutputCard(OutputKind kind, const Card& card, std::size_t begin,
       return out;
     }
     cur.next();
-    if (cur.at(TokenKind::LParen)) {
-      cur.error(DiagCode::Unsupported, "array element ranges are not supported yet");
-      return out;
-    }
-    out.names.push_back(NameRef{std::string(name.text), cur.span(name)});
+    if (!ParseNameOrElements(cur, name, out.names)) return out;
     if (!cur.accept(TokenKind::Comma) && !cur.at_end()) {
       cur.error(DiagCode::Syntax, "expected ',' between the names");
       return out;
@@ -464,8 +478,18 @@ PrtpltCard ParsePrtpltCard(const Card& card, std::size_t begin, DiagnosticSink& 
       return out;
     }
     cur.next();
+    // C(3) or C(1-3) plots elements (a range: one plot each); a parenthesis
+    // that is not an element reference holds the limits and the names beside.
+    std::vector<NameRef> plotted;
+    if (LooksLikeElement(cur)) {
+      if (!ParseElementSuffix(cur, std::string(name.text), cur.span(name), plotted)) return out;
+    } else {
+      plotted.push_back(NameRef{std::string(name.text), cur.span(name)});
+    }
     PrtpltItem item;
-    item.variable = NameRef{std::string(name.text), cur.span(name)};
+    item.variable = plotted.back();
+    plotted.pop_back();
+    for (NameRef& n : plotted) out.items.push_back(PrtpltItem{n, std::nullopt, std::nullopt, {}});
     if (cur.accept(TokenKind::LParen)) {
       if (!cur.at(TokenKind::Name)) {
         double lo = 0.0, hi = 0.0;
@@ -479,7 +503,7 @@ PrtpltCard ParsePrtpltCard(const Card& card, std::size_t begin, DiagnosticSink& 
       }
       while (cur.at(TokenKind::Name)) {
         const Token& b = cur.next();
-        item.beside.push_back(NameRef{std::string(b.text), cur.span(b)});
+        if (!ParseNameOrElements(cur, b, item.beside)) return out;
         if (!cur.accept(TokenKind::Comma)) break;
       }
       if (!cur.expect(TokenKind::RParen, "')' after the PRTPLT list")) return out;
@@ -505,7 +529,7 @@ NameListCard ParseNameListCard(const Card& card, std::size_t begin, DiagnosticSi
       return out;
     }
     cur.next();
-    out.names.push_back(NameRef{std::string(name.text), cur.span(name)});
+    if (!ParseNameOrElements(cur, name, out.names)) return out;
     if (!cur.accept(TokenKind::Comma) && !cur.at_end()) {
       cur.error(DiagCode::Syntax, "expected ',' between the names");
       return out;

@@ -138,6 +138,7 @@ class Expander {
       }
     }
     if (s.value) out->value = CopyExpr(*s.value, sub);
+    if (s.index) out->index = CopyExpr(*s.index, sub);
     if (s.condition) out->condition = CopyExpr(*s.condition, sub);
     out->body.clear();
     for (const StmtPtr& b : s.body) out->body.push_back(Copy(*b, sub, at));

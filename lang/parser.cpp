@@ -5,6 +5,7 @@
 #include <optional>
 #include <string_view>
 
+#include "lang/array_cards.h"
 #include "lang/control_cards.h"
 #include "lang/statement_parser.h"
 
@@ -28,6 +29,7 @@ enum class CardKind {
   Function, Fixed, Macro, Endmac, Procedure, Endpro,
   Finish, Relerr, Abserr,  // integration control, read by runtime/run.cpp
   Page, Prtplt, Prepar, Range,  // print-plots and RANGE tables (runtime/print_plot.cpp)
+  Storage, Table, Memory, History,  // arrays (lang/array_cards.cpp)
   Later,  // a CSMP card of the full language that this version does not run yet
 };
 
@@ -47,12 +49,12 @@ constexpr std::array<CardKeyword, 46> kCardKeywords{{
     {"END", CardKind::End}, {"STOP", CardKind::Stop}, {"ENDJOB", CardKind::Endjob},
     {"MACRO", CardKind::Macro}, {"ENDMAC", CardKind::Endmac}, {"PROCEDURE", CardKind::Procedure},
     {"PROCED", CardKind::Procedure}, {"ENDPRO", CardKind::Endpro}, {"ENDPROCEDURE", CardKind::Endpro},
-    {"FIXED", CardKind::Fixed}, {"STORAGE", CardKind::Later}, {"TABLE", CardKind::Later},
+    {"FIXED", CardKind::Fixed}, {"STORAGE", CardKind::Storage}, {"TABLE", CardKind::Table},
     {"FUNCTION", CardKind::Function}, {"FINISH", CardKind::Finish}, {"RELERR", CardKind::Relerr},
     {"ABSERR", CardKind::Abserr}, {"RESET", CardKind::Later}, {"RENAME", CardKind::Later},
     {"PAGE", CardKind::Page}, {"PRTPLT", CardKind::Prtplt}, {"PREPAR", CardKind::Prepar},
-    {"PREPARE", CardKind::Prepar}, {"RANGE", CardKind::Range}, {"MEMORY", CardKind::Later},
-    {"HISTORY", CardKind::Later}, {"DECK", CardKind::Later},
+    {"PREPARE", CardKind::Prepar}, {"RANGE", CardKind::Range}, {"MEMORY", CardKind::Memory},
+    {"HISTORY", CardKind::History}, {"DECK", CardKind::Later},
 }};
 
 // Where the card's first word stands: cards may be indented, and a caret
@@ -160,6 +162,16 @@ class DeckParser {
       case CardKind::Prepar: deck().prepares.push_back(ParseNameListCard(card, after, diags_)); break;
       case CardKind::Range: deck().ranges.push_back(ParseNameListCard(card, after, diags_)); break;
       case CardKind::Fixed: OnFixed(card); break;
+      case CardKind::Storage: OnDeclaration(card, [&] {
+          for (ArrayDecl& a : ParseStorageCard(card, after, diags_)) listing_.storage.push_back(a);
+        }); break;
+      case CardKind::Memory:
+      case CardKind::History: OnDeclaration(card, [&] {
+          for (MemoryDecl& m : ParseMemoryCard(kind == CardKind::History, card, after, diags_)) {
+            listing_.memory.push_back(m);
+          }
+        }); break;
+      case CardKind::Table: deck().data.push_back(ParseTableCard(card, after, diags_)); break;
       case CardKind::Macro: OnMacro(card); break;
       case CardKind::Endmac: OnEndmac(card); break;
       case CardKind::Procedure: OnProcedure(card); break;
@@ -181,6 +193,16 @@ class DeckParser {
       return;
     }
     for (NameRef& n : ParseNameList(card, card.after_first_word, diags_)) listing_.fixed.push_back(std::move(n));
+  }
+
+  // STORAGE, MEMORY and HISTORY declare, like FIXED: before END.
+  template <typename F>
+  void OnDeclaration(const Card& card, F declare) {
+    if (after_end_) {
+      diags_.report(DiagCode::OutOfSequence, FirstWordSpan(card), card.first_word + " cannot follow END");
+      return;
+    }
+    declare();
   }
 
   // MACRO outs=NAME(dummies): the statements up to ENDMAC are its body.

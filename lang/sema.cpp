@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
+#include "lang/array_cards.h"
 #include "stdlib/functions.h"
 
 namespace intgrl::lang {
@@ -27,6 +29,7 @@ class Checker {
 
   CheckedModel Run() {
     DeclareFixedSymbols();
+    DeclareArrays();
     DeclareDataNames();
     DeclareIntegers();
     CollectTables();
@@ -55,6 +58,8 @@ class Checker {
     for (const RunDeck& deck : listing_.runs) {
       for (const DataCard& card : deck.data) {
         for (const DataItem& item : card.items) {
+          if (card.kind == DataKind::Table && !CheckElementName(item.name, item.span)) continue;
+          if (card.kind != DataKind::Table && IsArray(item.name, item.span, "give its elements on a TABLE card, ")) continue;
           int id = Intern(item.name, SymbolKind::Data);
           Symbol& s = model_.symbols[id];
           if (s.kind == SymbolKind::System) {
@@ -70,9 +75,160 @@ class Checker {
     }
   }
 
+  // ---- arrays (csmp-language.md 2.6, 4.4, 4.5) ----
+
+  // STORAGE arrays, then the arrays the INTGRL array form makes by itself.
+  void DeclareArrays() {
+    for (const ArrayDecl& a : listing_.storage) DeclareArray(a.name, a.length, a.span);
+    const Segment& seg = listing_.segment(DerivativeSegment());
+    for (const Section& section : seg.sections) {
+      for (const StmtPtr& st : section.statements) {
+        if (IsArrayIntgrl(*st)) DeclareIntgrlArrays(*st);
+      }
+    }
+    for (const MemoryDecl& m : listing_.memory) DeclareMemory(m);
+  }
+
+  bool DeclareArray(const std::string& name, int length, SourceSpan span) {
+    if (const ArrayInfo* old = model_.find_array(name)) {
+      if (old->length >= length) return true;
+      diags_.report(DiagCode::BadStorage, span,
+                    name + " has " + std::to_string(old->length) + " elements, not " +
+                        std::to_string(length))
+          .notes.push_back(DiagNote{old->span, "where its size is given"});
+      return false;
+    }
+    if (IsSystemName(name) || model_.symbol_index.contains(name)) {
+      diags_.report(DiagCode::BadStorage, span, name + " is already a variable; it cannot be an array");
+      return false;
+    }
+    ArrayInfo a{name, length, static_cast<int>(model_.symbols.size()), span};
+    for (int k = 1; k <= length; ++k) Intern(ElementName(name, k), SymbolKind::Variable);
+    model_.arrays.push_back(a);
+    return true;
+  }
+
+  // Y=INTGRL(IC,X,N): Y, X and (if it is a name) IC are arrays of N elements.
+  void DeclareIntgrlArrays(const Stmt& s) {
+    const Expr& call = *s.value;
+    std::optional<long> n = ConstantSubscript(*call.args[2]);
+    if (!n || *n < 1 || *n > 65535 || call.args[2]->kind != ExprKind::Number) {
+      diags_.report(DiagCode::BadStorage, call.args[2]->span,
+                    "the array form INTGRL(IC,X,N) needs N, the number of elements, as a whole number");
+      return;
+    }
+    if (call.args[1]->kind != ExprKind::Name) {
+      diags_.report(DiagCode::ArrayUse, call.args[1]->span,
+                    "the array form INTGRL(IC,X,N) integrates an array: X must be its name");
+      return;
+    }
+    int length = static_cast<int>(*n);
+    bool ok = DeclareArray(s.targets[0].name, length, s.targets[0].span) &&
+              DeclareArray(call.args[1]->name, length, call.args[1]->span);
+    if (ok && call.args[0]->kind == ExprKind::Name) DeclareArray(call.args[0]->name, length, call.args[0]->span);
+  }
+
+  // MEMORY / HISTORY (csmp-language.md 4.5): storage for user-written
+  // memory subprograms in FORTRAN, which intgrl does not run (cards after
+  // STOP are ignored). The named storage is declared as an array (a name
+  // without a size: a scalar) so a listing that reads it still checks; a
+  // warning says that no subprogram will update it.
+  void DeclareMemory(const MemoryDecl& m) {
+    const char* card = m.history ? "HISTORY" : "MEMORY";
+    if (m.item.length > 0) DeclareArray(m.item.name, m.item.length, m.item.span);
+    diags_.report(Severity::Warning, DiagCode::Unsupported, m.item.span,
+                  std::string(card) + " declares storage for a user-written FORTRAN memory "
+                  "subprogram; intgrl runs no FORTRAN subprograms, so only the listing's own "
+                  "statements set " + m.item.name);
+  }
+
+  // A name on a data card or a FIXED card that is a whole array: an error.
+  bool IsArray(const std::string& name, SourceSpan span, const char* hint = nullptr) {
+    const ArrayInfo* a = model_.find_array(name);
+    if (a == nullptr) return false;
+    std::string range = name + "(1-" + std::to_string(a->length) + ")";
+    diags_.report(DiagCode::ArrayUse, span,
+                  name + " is an array; " + (hint != nullptr ? hint : "name one element, ") +
+                      (hint != nullptr ? range : name + "(I)"));
+    return true;
+  }
+
+  // "A(3)" from a TABLE or output card: A must be an array with a 3rd element.
+  bool CheckElementName(const std::string& element, SourceSpan span) {
+    std::size_t open = element.find('(');
+    if (open == std::string::npos) return true;
+    std::string name = element.substr(0, open);
+    long k = std::stol(element.substr(open + 1));
+    const ArrayInfo* a = model_.find_array(name);
+    if (a == nullptr) {
+      diags_.report(DiagCode::ArrayUse, span, name + " is not an array (no STORAGE card declares it)");
+      return false;
+    }
+    return CheckBound(*a, k, span);
+  }
+
+  bool CheckBound(const ArrayInfo& a, long k, SourceSpan span) {
+    if (k >= 1 && k <= a.length) return true;
+    diags_.report(DiagCode::SubscriptRange, span,
+                  "subscript " + std::to_string(k) + " is outside " + a.name + "(1-" +
+                      std::to_string(a.length) + ")")
+        .notes.push_back(DiagNote{a.span, "where its size is given"});
+    return false;
+  }
+
+  static bool IsArrayIntgrl(const Stmt& s) {
+    const stdlib::Block* b = BlockOf(s);
+    return b != nullptr && b->name == "INTGRL" && s.value->args.size() == 3 && s.targets.size() == 1 &&
+           !s.index;
+  }
+
+  // A(k) or A(I) read in an expression: element k, or (for a subscript
+  // computed at run time) every element, so the sort orders the statement
+  // after everything that sets any of them.
+  void UseElement(const Expr& e, const ArrayInfo& a, SortUnit& unit) {
+    if (e.args.size() != 1) {
+      diags_.report(DiagCode::ArrayUse, e.span, a.name + " is a one-dimensional array: " + a.name + "(I)");
+      return;
+    }
+    if (std::optional<long> k = ConstantSubscript(*e.args[0])) {
+      if (CheckBound(a, *k, e.args[0]->span)) UseSymbol(a.first + static_cast<int>(*k) - 1, e.span, unit);
+      return;
+    }
+    UseExpr(*e.args[0], unit);
+    for (int k = 0; k < a.length; ++k) UseSymbol(a.first + k, e.span, unit);
+  }
+
+  void UseSymbol(int id, SourceSpan span, SortUnit& unit) {
+    Symbol& s = model_.symbols[id];
+    if (!s.first_use.loc.valid()) s.first_use = span;
+    AddUnique(unit.uses, id);
+  }
+
+  // The symbols `A(k) = ...` sets: one, or all for a computed subscript.
+  std::vector<int> ElementTargets(const Stmt& s, SortUnit& unit) {
+    const Target& t = s.targets[0];
+    const ArrayInfo* a = model_.find_array(t.name);
+    if (a == nullptr) {
+      diags_.report(DiagCode::ArrayUse, t.span, t.name + " is not an array (no STORAGE card declares it)");
+      return {};
+    }
+    if (std::optional<long> k = ConstantSubscript(*s.index)) {
+      if (!CheckBound(*a, *k, s.index->span)) return {};
+      return {a->first + static_cast<int>(*k) - 1};
+    }
+    UseExpr(*s.index, unit);
+    std::vector<int> all;
+    for (int k = 0; k < a->length; ++k) all.push_back(a->first + k);
+    return all;
+  }
+
   // FIXED I, J: integer variables with FORTRAN integer arithmetic.
   void DeclareIntegers() {
     for (const NameRef& n : listing_.fixed) {
+      if (const ArrayInfo* a = model_.find_array(n.name)) {
+        for (int k = 0; k < a->length; ++k) model_.symbols[a->first + k].is_integer = true;
+        continue;
+      }
       int id = Intern(n.name, SymbolKind::Variable);
       model_.symbols[id].is_integer = true;
     }
@@ -120,8 +276,38 @@ class Checker {
     return static_cast<int>(n) >= b.min_args && static_cast<int>(n) <= b.max_args;
   }
 
+  // Y=INTGRL(IC,X,N): N integrators, one per element, contiguous states.
+  void AddArrayIntegrator(const Stmt& s) {
+    const Expr& call = *s.value;
+    const ArrayInfo* y = model_.find_array(s.targets[0].name);
+    const ArrayInfo* x = call.args[1]->kind == ExprKind::Name ? model_.find_array(call.args[1]->name) : nullptr;
+    std::optional<long> n = ConstantSubscript(*call.args[2]);
+    if (y == nullptr || x == nullptr || !n) return;  // reported by DeclareIntgrlArrays
+    const ArrayInfo* ic = call.args[0]->kind == ExprKind::Name ? model_.find_array(call.args[0]->name) : nullptr;
+    for (int k = 0; k < static_cast<int>(*n); ++k) {
+      Symbol& sym = model_.symbols[y->first + k];
+      if (sym.kind == SymbolKind::State) {
+        diags_.report(DiagCode::StateRedefined, s.targets[0].span,
+                      sym.name + " is the output of two INTGRL statements");
+        return;
+      }
+      sym.kind = SymbolKind::State;
+      sym.assigned = true;
+      sym.first_def = s.targets[0].span;
+      Integrator in{y->first + k, ic == nullptr ? call.args[0].get() : nullptr, nullptr, &s};
+      in.ic_symbol = ic == nullptr ? -1 : ic->first + k;
+      in.rate_symbol = x->first + k;
+      model_.integrators.push_back(in);
+    }
+  }
+
   void AddIntegrator(const Stmt& s) {
     const stdlib::Block& block = *BlockOf(s);
+    if (IsArrayIntgrl(s)) {
+      AddArrayIntegrator(s);
+      return;
+    }
+    if (s.index) return;  // reported when the assignment is checked
     if (s.targets.size() != 1 || !ArityOk(block, s.value->args.size())) return;  // reported later
     int id = Intern(s.targets[0].name, SymbolKind::State);
     Symbol& sym = model_.symbols[id];
@@ -271,6 +457,12 @@ class Checker {
       return;
     }
     const Target& target = s.targets[0];
+    if (s.index && block != nullptr) {
+      diags_.report(DiagCode::ArrayUse, s.value->span,
+                    std::string(block->name) + " cannot set one array element; use the array "
+                    "form Y=INTGRL(IC,X,N) or a plain name");
+      return;
+    }
     if (IsIntgrlStatement(s)) {
       CheckIntgrl(s, *block, unit, if_depth);
       return;
@@ -280,22 +472,34 @@ class Checker {
     } else {
       UseExpr(*s.value, unit);
     }
-    int id = Intern(target.name, SymbolKind::Variable);
+    if (s.index) {
+      for (int id : ElementTargets(s, unit)) {
+        if (!Define(id, target, unit)) break;
+      }
+      return;
+    }
+    if (IsArray(target.name, target.span)) return;
+    Define(Intern(target.name, SymbolKind::Variable), target, unit);
+  }
+
+  // The statement sets symbol `id` (its target is `target`).
+  bool Define(int id, const Target& target, SortUnit& unit) {
     Symbol& sym = model_.symbols[id];
     if (sym.kind == SymbolKind::System) {
       diags_.report(DiagCode::MisplacedStatement, target.span,
-                    target.name + " is a system variable and cannot be assigned");
-      return;
+                    sym.name + " is a system variable and cannot be assigned");
+      return false;
     }
     if (sym.kind == SymbolKind::State && segment_ != SegmentKind::Initial) {
       diags_.report(DiagCode::StateRedefined, target.span,
-                    target.name + " is an integrator output; only its INTGRL may set it here")
+                    sym.name + " is an integrator output; only its INTGRL may set it here")
           .notes.push_back(DiagNote{sym.first_def, "the INTGRL that sets it"});
-      return;
+      return false;
     }
     sym.assigned = true;
     if (!sym.first_def.loc.valid()) sym.first_def = target.span;
     AddUnique(unit.defs, id);
+    return true;
   }
 
   // Y = block(...) for a memory or table block (the expansion blocks were
@@ -353,11 +557,11 @@ class Checker {
 
   void CheckIntgrl(const Stmt& s, const stdlib::Block& block, SortUnit& unit, int if_depth) {
     const Expr& call = *s.value;
-    if (!ArityOk(block, call.args.size())) {
-      bool array_form = block.name == "INTGRL" && call.args.size() == 3;
-      diags_.report(array_form ? DiagCode::Unsupported : DiagCode::ArgumentCount, call.span,
-                    array_form ? "the array form INTGRL(IC,X,N) is not supported yet"
-                               : std::string(block.name) + " is used as " + std::string(block.signature));
+    bool array_form = IsArrayIntgrl(s);
+    if (!array_form && !ArityOk(block, call.args.size())) {
+      diags_.report(DiagCode::ArgumentCount, call.span,
+                    std::string(block.name) + " is used as " + std::string(block.signature) +
+                        (block.name == "INTGRL" ? " or Y=INTGRL(IC,X,N)" : ""));
       return;
     }
     if (segment_ != DerivativeSegment() || in_procedure_) {
@@ -375,6 +579,13 @@ class Checker {
     // MODINT, the mode and rate arguments) at every evaluation. Only those
     // order the sort.
     SortUnit ic_uses;
+    if (array_form) {
+      const ArrayInfo* x = model_.find_array(call.args[1]->name);
+      if (x == nullptr) return;  // reported by DeclareIntgrlArrays
+      if (call.args[0]->kind != ExprKind::Name) UseExpr(*call.args[0], ic_uses);
+      for (int k = 0; k < x->length; ++k) UseSymbol(x->first + k, call.args[1]->span, unit);
+      return;
+    }
     UseExpr(*call.args[0], ic_uses);
     for (std::size_t i = 1; i < call.args.size(); ++i) UseExpr(*call.args[i], unit);
     // MODINT's reset reads its IC at run time too.
@@ -385,8 +596,16 @@ class Checker {
     switch (e.kind) {
       case ExprKind::Number:
       case ExprKind::Logical: return;
-      case ExprKind::Name: UseName(e.name, e.span, unit); return;
-      case ExprKind::Call: CheckCall(e, unit); return;
+      case ExprKind::Name:
+        if (!IsArray(e.name, e.span)) UseName(e.name, e.span, unit);
+        return;
+      case ExprKind::Call:
+        if (const ArrayInfo* a = model_.find_array(e.name)) {
+          UseElement(e, *a, unit);
+          return;
+        }
+        CheckCall(e, unit);
+        return;
       case ExprKind::Unary:
       case ExprKind::Binary:
         for (const ExprPtr& a : e.args) UseExpr(*a, unit);
@@ -418,7 +637,7 @@ class Checker {
       return;
     }
     diags_.report(DiagCode::UnknownFunction, e.span,
-                  "unknown function " + e.name + " (arrays are not supported yet)");
+                  "unknown function " + e.name + " (or an array that no STORAGE card declares)");
   }
 
   static std::string fmt_args(const std::string& name, int lo, int hi, int n) {
@@ -513,20 +732,42 @@ class Checker {
   }
 
   void CheckOutputNames() {
-    SortUnit ignored;
     for (const RunDeck& deck : listing_.runs) {
       for (const OutputCard& card : deck.outputs) {
-        for (const NameRef& n : card.names) UseName(n.name, n.span, ignored);
+        for (const NameRef& n : card.names) CheckOutputName(n);
       }
       for (const GraphCard& card : deck.graphs) {
-        for (const GraphAxis& axis : card.axes) UseName(axis.variable.name, axis.variable.span, ignored);
+        for (const GraphAxis& axis : card.axes) CheckOutputName(axis.variable);
+      }
+      for (const NameListCard& card : deck.ranges) {
+        for (const NameRef& n : card.names) CheckOutputName(n);
+      }
+      for (const PrtpltCard& card : deck.prtplts) {
+        for (const PrtpltItem& item : card.items) {
+          CheckOutputName(item.variable);
+          for (const NameRef& n : item.beside) CheckOutputName(n);
+        }
       }
     }
   }
 
+  // An output name: a variable, or an element C(3) of an array (never a
+  // whole array: its elements are listed as C(1-5)).
+  void CheckOutputName(const NameRef& n) {
+    SortUnit ignored;
+    if (IsArray(n.name, n.span, "list its elements, ")) return;
+    if (CheckElementName(n.name, n.span)) UseName(n.name, n.span, ignored);
+  }
+
   // Message 130: names read but never set are zero. PI is predefined.
   void ReportUndefined() {
+    std::vector<bool> element(model_.symbols.size(), false);
+    for (const ArrayInfo& a : model_.arrays) {
+      for (int k = 0; k < a.length; ++k) element[a.first + k] = true;
+      ReportUndefinedArray(a);
+    }
     for (Symbol& s : model_.symbols) {
+      if (element[&s - model_.symbols.data()]) continue;
       if (s.kind != SymbolKind::Variable || s.assigned) continue;
       if (s.name == "PI") {
         s.kind = SymbolKind::Predefined;
@@ -534,6 +775,21 @@ class Checker {
       }
       diags_.report(DiagCode::UndefinedName, s.first_use,
                     s.name + " is used but never set; it is zero (CSMP message 130)");
+    }
+  }
+
+  // Message 130 for an array: once, when it is read and no element of it is
+  // ever set (by a statement, a TABLE card or an integrator).
+  void ReportUndefinedArray(const ArrayInfo& a) {
+    SourceSpan used;
+    for (int k = 0; k < a.length; ++k) {
+      const Symbol& s = model_.symbols[a.first + k];
+      if (s.kind != SymbolKind::Variable || s.assigned) return;
+      if (!used.loc.valid()) used = s.first_use;
+    }
+    if (used.loc.valid()) {
+      diags_.report(DiagCode::UndefinedName, used,
+                    "no element of the array " + a.name + " is ever set; they are zero (CSMP message 130)");
     }
   }
 
@@ -555,6 +811,23 @@ const char* PhaseName(Phase p) {
     case Phase::Terminal: return "TERMINAL";
   }
   return "DYNAMIC";
+}
+
+const ArrayInfo* CheckedModel::find_array(const std::string& name) const {
+  for (const ArrayInfo& a : arrays) {
+    if (a.name == name) return &a;
+  }
+  return nullptr;
+}
+
+std::optional<long> ConstantSubscript(const Expr& e) {
+  if (e.kind == ExprKind::Number && std::fabs(e.number) < 1e9) return static_cast<long>(e.number);
+  if (e.kind == ExprKind::Unary && e.op != TokenKind::Not && e.args[0]->kind == ExprKind::Number) {
+    std::optional<long> k = ConstantSubscript(*e.args[0]);
+    if (k && e.op == TokenKind::Minus) return -*k;
+    return k;
+  }
+  return std::nullopt;
 }
 
 int CheckedModel::find(const std::string& name) const {

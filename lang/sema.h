@@ -7,6 +7,7 @@
 // integrator output that another statement also sets.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -44,8 +45,23 @@ struct Symbol {
 struct Integrator {
   int state = -1;  // symbol id of the output
   const Expr* ic = nullptr;
-  const Expr* derivative = nullptr;  // null for MODINT
+  const Expr* derivative = nullptr;  // null for MODINT and the array form
   const Stmt* stmt = nullptr;
+  // The array form Y=INTGRL(IC,X,N) makes one integrator per element: Y(k)
+  // starts at IC(k) (ic_symbol; or at the scalar `ic` when IC is not an
+  // array) and integrates X(k) (rate_symbol).
+  int ic_symbol = -1;
+  int rate_symbol = -1;
+};
+
+// A one-dimensional array (STORAGE, or made by the array INTGRL form). Its
+// elements are the symbols first .. first+length-1, named "A(1)" ...
+// (lang/array_cards.h), so they get consecutive slots.
+struct ArrayInfo {
+  std::string name;
+  int length = 0;
+  int first = -1;
+  SourceSpan span;
 };
 
 // A unit of the sort: one statement of a sorted section (a block IF moves as
@@ -79,11 +95,18 @@ struct CheckedModel {
   std::vector<Integrator> integrators;
   std::vector<CheckedSection> phases[kPhaseCount];
   std::vector<std::string> table_names;  // FUNCTION tables named by AFGEN/NLFGEN
+  std::vector<ArrayInfo> arrays;
 
   int find(const std::string& name) const;
+  const ArrayInfo* find_array(const std::string& name) const;
   std::vector<CheckedSection>& phase(Phase p) { return phases[static_cast<int>(p)]; }
   const std::vector<CheckedSection>& phase(Phase p) const { return phases[static_cast<int>(p)]; }
 };
+
+// The value of a subscript known when the listing is checked (a number,
+// possibly signed; a REAL one truncated as a store into an integer would),
+// or nothing if it is computed at run time.
+std::optional<long> ConstantSubscript(const Expr& e);
 
 // The system variables a listing may read.
 bool IsSystemName(const std::string& name);

@@ -30,8 +30,23 @@ std::size_t SplitLabel(const LocatedText& text, int& label) {
   return i;
 }
 
-// True when the tokens ahead form `targets =`: NAME { ',' NAME } '='.
+// The index just after the parenthesis that closes the one at `open`.
+std::size_t AfterClosingParen(const TokenCursor& cur, std::size_t open) {
+  int depth = 0;
+  for (std::size_t k = open; cur.peek(k).kind != TokenKind::End; ++k) {
+    if (cur.peek(k).kind == TokenKind::LParen) ++depth;
+    if (cur.peek(k).kind == TokenKind::RParen && --depth == 0) return k + 1;
+  }
+  return open;
+}
+
+// True when the tokens ahead form `targets =`: NAME { ',' NAME } '=', or an
+// array element `NAME(subscript) =`.
 bool LooksLikeAssignment(const TokenCursor& cur) {
+  if (cur.peek().kind == TokenKind::Name && cur.peek(1).kind == TokenKind::LParen) {
+    std::size_t after = AfterClosingParen(cur, 1);
+    return after > 1 && cur.peek(after).kind == TokenKind::Equals;
+  }
   std::size_t k = 0;
   while (cur.peek(k).kind == TokenKind::Name) {
     TokenKind after = cur.peek(k + 1).kind;
@@ -69,13 +84,21 @@ StmtPtr NewStmt(StmtKind kind, SourceSpan span, const std::string& text) {
   return s;
 }
 
-// assignment -> NAME { ',' NAME } '=' expr
+// assignment -> NAME { ',' NAME } '=' expr | NAME '(' expr ')' '=' expr
 StmtPtr ParseAssignment(TokenCursor& cur, SourceSpan span, const std::string& text) {
   StmtPtr s = NewStmt(StmtKind::Assign, span, text);
-  do {
+  if (cur.peek(1).kind == TokenKind::LParen) {
     const Token& name = cur.next();
     s->targets.push_back(Target{std::string(name.text), cur.span(name)});
-  } while (cur.accept(TokenKind::Comma));
+    cur.next();
+    s->index = ParseExpression(cur);
+    cur.expect(TokenKind::RParen, "')' after the subscript");
+  } else {
+    do {
+      const Token& name = cur.next();
+      s->targets.push_back(Target{std::string(name.text), cur.span(name)});
+    } while (cur.accept(TokenKind::Comma));
+  }
   cur.expect(TokenKind::Equals, "'='");
   s->value = ParseExpression(cur);
   if (cur.at(TokenKind::Error)) {
@@ -167,11 +190,6 @@ StmtPtr ParseSimpleStatement(TokenCursor& cur, SourceSpan span, const std::strin
   if (LooksLikeAssignment(cur)) return ParseAssignment(cur, span, text);
   if (t.kind == TokenKind::Name && t.text.starts_with("CALL")) {
     cur.error(DiagCode::Unsupported, "CALL statements are not supported yet");
-    return nullptr;
-  }
-  if (t.kind == TokenKind::Name && cur.peek(1).kind == TokenKind::LParen) {
-    cur.error(DiagCode::Unsupported,
-              "assignment to an array element is not supported yet, or this is not a statement");
     return nullptr;
   }
   cur.error(DiagCode::UnknownStatement, "this is not a statement intgrl knows");

@@ -33,6 +33,16 @@ struct Instr {
   std::uint32_t b = 0;
 };
 
+// The slots `in` may write, [first, end): none for a jump, Halt and Fail;
+// the whole array for Store (which writes one element of it); v[d] for the
+// rest. The analyses of the code (memory variables, events) use it.
+inline void WrittenSlots(const Instr& in, std::uint32_t& first, std::uint32_t& end) {
+  first = end = 0;
+  if (in.op == Op::Jump || in.op == Op::JumpIfZero || in.op == Op::Halt || in.op == Op::Fail) return;
+  first = in.d;
+  end = in.d + (in.op == Op::Store ? in.aux : 1u);
+}
+
 // A statement the code came from, for run-time messages.
 struct StatementInfo {
   lang::SourceSpan span;

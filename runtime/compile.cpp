@@ -244,6 +244,7 @@ class Compiler {
   }
 
   std::optional<Constant> FoldCall(const Expr& e) {
+    if (model_.find_array(e.name) != nullptr) return std::nullopt;
     const stdlib::Intrinsic* f = stdlib::FindIntrinsic(e.name);
     if (f == nullptr || f->reads_time) return std::nullopt;
     std::vector<double> args;
@@ -281,7 +282,9 @@ class Compiler {
       case ExprKind::Name: return Place(Operand{SlotOf(e.name), TypeOfSymbol(e.name)}, dest);
       case ExprKind::Unary: return CompileUnary(e, dest);
       case ExprKind::Binary: return CompileBinary(e, dest);
-      case ExprKind::Call: return CompileCall(e, dest);
+      case ExprKind::Call:
+        if (const lang::ArrayInfo* a = model_.find_array(e.name)) return CompileElement(e, *a, dest);
+        return CompileCall(e, dest);
       default: return Place(Operand{ConstantSlot(e.number), Type::Real}, dest);
     }
   }
@@ -331,6 +334,48 @@ class Compiler {
     if (op == Op::PowI && ints) Emit(Instr{Op::Trunc, 0, d, d, 0});
     Type t = IsArithmetic(e.op) ? (ints ? Type::Integer : Type::Real) : Type::Logical;
     return Rounded(Operand{d, t});
+  }
+
+  // ---- arrays ----
+
+  std::uint32_t ElementSlot(const lang::ArrayInfo& a, long k) const {
+    return SlotOf(model_.symbols[a.first + static_cast<int>(k) - 1].name);
+  }
+
+  Type ElementType(const lang::ArrayInfo& a) const {
+    return model_.symbols[a.first].is_integer ? Type::Integer : Type::Real;
+  }
+
+  // A(k): the element's own slot when k is known now (the checker tested
+  // its bounds); otherwise a Load, which tests them at run time.
+  Operand CompileElement(const Expr& e, const lang::ArrayInfo& a, std::optional<std::uint32_t> dest) {
+    if (std::optional<long> k = lang::ConstantSubscript(*e.args[0])) {
+      return Place(Operand{ElementSlot(a, *k), ElementType(a)}, dest);
+    }
+    Operand index = CompileExpr(*e.args[0], std::nullopt);
+    std::uint32_t d = Target(dest);
+    Emit(Instr{Op::Load, static_cast<std::uint16_t>(a.length), d, ElementSlot(a, 1), index.slot});
+    return Operand{d, ElementType(a)};
+  }
+
+  // A(k) = value.
+  void CompileElementAssignment(const Stmt& s) {
+    const lang::ArrayInfo& a = *model_.find_array(s.targets[0].name);
+    bool integer = ElementType(a) == Type::Integer;
+    if (std::optional<long> k = lang::ConstantSubscript(*s.index)) {
+      std::uint32_t target = ElementSlot(a, *k);
+      Operand v = CompileExpr(*s.value, integer ? std::nullopt : std::optional<std::uint32_t>(target));
+      if (integer) Emit(Instr{v.type == Type::Integer ? Op::Mov : Op::Trunc, 0, target, v.slot, 0});
+      return;
+    }
+    Operand v = CompileExpr(*s.value, std::nullopt);
+    if (integer && v.type != Type::Integer) {
+      std::uint32_t t = NewTemp();
+      Emit(Instr{Op::Trunc, 0, t, v.slot, 0});
+      v = Operand{t, Type::Integer};
+    }
+    Operand index = CompileExpr(*s.index, std::nullopt);
+    Emit(Instr{Op::Store, static_cast<std::uint16_t>(a.length), ElementSlot(a, 1), v.slot, index.slot});
   }
 
   std::uint32_t FunctionIndex(const stdlib::Intrinsic* f) {
@@ -462,6 +507,10 @@ class Compiler {
       CompileBlock(s, *block);
       return;
     }
+    if (s.index) {
+      CompileElementAssignment(s);
+      return;
+    }
     std::uint32_t target = SlotOf(s.targets[0].name);
     Type want = TypeOfSymbol(s.targets[0].name);
     if (want == Type::Integer) {
@@ -505,8 +554,21 @@ class Compiler {
     return first;
   }
 
+  // Y=INTGRL(IC,X,N): each derivative slot of Y(k) receives X(k).
+  void CompileArrayIntegrator(const Stmt& s) {
+    for (const lang::Integrator& in : model_.integrators) {
+      if (in.stmt != &s) continue;
+      Emit(Instr{Op::Mov, 0, p_.derivative_slot(SlotOf(model_.symbols[in.state].name)),
+                 SlotOf(model_.symbols[in.rate_symbol].name), 0});
+    }
+  }
+
   void CompileBlock(const Stmt& s, const stdlib::Block& block) {
     const Expr& call = *s.value;
+    if (block.kind == stdlib::BlockKind::Integrator && call.args.size() == 3) {
+      CompileArrayIntegrator(s);
+      return;
+    }
     std::uint32_t target = SlotOf(s.targets[0].name);
     switch (block.kind) {
       case stdlib::BlockKind::Integrator:
@@ -639,7 +701,11 @@ class Compiler {
       BeginStatement(*in.stmt);
       p_.state_statements.push_back(statement_);
       temp_top_ = 0;
-      CompileExpr(*in.ic, p_.ic_slots[i]);
+      if (in.ic_symbol >= 0) {
+        Emit(Instr{Op::Mov, 0, p_.ic_slots[i], SlotOf(model_.symbols[in.ic_symbol].name), 0});
+      } else {
+        CompileExpr(*in.ic, p_.ic_slots[i]);
+      }
     }
   }
 

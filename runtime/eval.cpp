@@ -26,6 +26,20 @@ stdlib::BlockContext ContextOf(const Program& program, const double* v, const Ex
                               env.events};
 }
 
+// Element k of an array of `length` elements, or -1 (the fault recorded)
+// if k = trunc(subscript) is outside 1..length.
+inline long long Element(double subscript, std::uint16_t length, const ExecEnv& env) {
+  double k = std::trunc(subscript);
+  if (k >= 1.0 && k <= static_cast<double>(length)) return static_cast<long long>(k) - 1;
+  if (env.fault != nullptr) *env.fault = ExecFault{ExecFault::Kind::Subscript, subscript};
+  return -1;
+}
+
+inline long long Stop(ExecFault::Kind kind, double value, const ExecEnv& env, long long at) {
+  if (env.fault != nullptr) *env.fault = ExecFault{kind, value};
+  return at;
+}
+
 long long ExecuteInstrs(const Code& code, const Program& program, double* v, const ExecEnv& env) {
   long long backward_jumps = 0;
   const Instr* instrs = code.instrs.data();
@@ -65,9 +79,25 @@ long long ExecuteInstrs(const Code& code, const Program& program, double* v, con
         if (env.events->size() != events) env.events->back().statement = code.statement_of[pc - 1];
         break;
       }
+      case Op::Load: {
+        long long k = Element(v[in.b], in.aux, env);
+        if (k < 0) return static_cast<long long>(pc - 1);
+        v[in.d] = v[in.a + k];
+        break;
+      }
+      case Op::Store: {
+        long long k = Element(v[in.b], in.aux, env);
+        if (k < 0) return static_cast<long long>(pc - 1);
+        v[in.d + k] = v[in.a];
+        break;
+      }
+      case Op::Fail:
+        return Stop(static_cast<ExecFault::Kind>(in.aux), v[in.a], env, static_cast<long long>(pc - 1));
       case Op::Jump:
         // Only a backward GO TO can loop; count those.
-        if (in.a < pc && ++backward_jumps > kMaxBackwardJumps) return static_cast<long long>(pc - 1);
+        if (in.a < pc && ++backward_jumps > kMaxBackwardJumps) {
+          return Stop(ExecFault::Kind::GotoLoop, 0.0, env, static_cast<long long>(pc - 1));
+        }
         pc = in.a;
         break;
       case Op::JumpIfZero:
@@ -130,10 +160,26 @@ op_Block: {
   }
   NEXT();
 }
+op_Load: {
+  long long k = Element(v[ip->b], ip->aux, env);
+  if (k < 0) return code.run_origin[ip - base];
+  v[ip->d] = v[ip->a + k];
+  NEXT();
+}
+op_Store: {
+  long long k = Element(v[ip->b], ip->aux, env);
+  if (k < 0) return code.run_origin[ip - base];
+  v[ip->d + k] = v[ip->a];
+  NEXT();
+}
+op_Fail:
+  return Stop(static_cast<ExecFault::Kind>(ip->aux), v[ip->a], env, code.run_origin[ip - base]);
 op_Jump: {
   // Only a backward GO TO can loop; count those.
   const Instr* target = base + ip->a;
-  if (target <= ip && ++backward_jumps > kMaxBackwardJumps) return code.run_origin[ip - base];
+  if (target <= ip && ++backward_jumps > kMaxBackwardJumps) {
+    return Stop(ExecFault::Kind::GotoLoop, 0.0, env, code.run_origin[ip - base]);
+  }
   ip = target;
   DISPATCH();
 }

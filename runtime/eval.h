@@ -7,9 +7,17 @@ namespace intgrl::runtime {
 
 // What blocks need beyond the slots: the run's FUNCTION tables and a place
 // for the messages they raise.
+// Why an execution stopped before its end, with the value at fault.
+struct ExecFault {
+  enum class Kind : std::uint16_t { None, GotoLoop, Subscript, ImplIterations };
+  Kind kind = Kind::None;
+  double value = 0.0;  // Subscript: the subscript; ImplIterations: the last |Y - FOFY|
+};
+
 struct ExecEnv {
   const std::vector<stdlib::Table>* tables = nullptr;
   std::vector<stdlib::BlockEvent>* events = nullptr;
+  ExecFault* fault = nullptr;  // set when Execute stops early
 };
 
 // How many backward jumps (GO TO loops) one execution may take before it is
@@ -17,8 +25,9 @@ struct ExecEnv {
 constexpr long long kMaxBackwardJumps = 100'000'000;
 
 // Executes `code` on the slots `v`. Never allocates and never looks up a
-// name. Returns the index of the instruction at which a GO TO loop was
-// stopped, or -1 when the code ran to its end.
+// name. Returns the index (in code.instrs) of the instruction at which the
+// execution stopped (a GO TO loop, a subscript out of range, IMPL's
+// iteration limit; env.fault says which), or -1 when the code ran to its end.
 long long Execute(const Code& code, const Program& program, double* v, const ExecEnv& env);
 
 }  // namespace intgrl::runtime

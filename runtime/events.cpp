@@ -148,15 +148,16 @@ bool StepStartVaries(const Program& p) {
   for (std::uint32_t i = 0; i < p.state_count; ++i) changing[i] = true;
   changing[p.system_slot(SystemSlot::Time)] = true;
   changing[p.system_slot(SystemSlot::Keep)] = true;
-  for (const Instr& in : p.derivative.instrs) {
-    if (in.op != Op::Jump && in.op != Op::JumpIfZero && in.d < p.slot_count) changing[in.d] = true;
-  }
+  auto mark = [&](const Instr& in, std::vector<bool>& flags) {
+    std::uint32_t first = 0, end = 0;
+    WrittenSlots(in, first, end);
+    for (std::uint32_t s = first; s < end && s < p.slot_count; ++s) flags[s] = true;
+  };
+  for (const Instr& in : p.derivative.instrs) mark(in, changing);
   // A slot DYNAMIC reads before it writes it keeps a value from the last
   // step: it changes too. Temporaries are always written first.
   std::vector<bool> sets(p.slot_count, false), written(p.slot_count, false);
-  for (const Instr& in : code.instrs) {
-    if (in.op != Op::Jump && in.op != Op::JumpIfZero && in.d < p.slot_count) sets[in.d] = true;
-  }
+  for (const Instr& in : code.instrs) mark(in, sets);
   auto reads_changing = [&](std::uint32_t s) {
     return s < p.slot_count && (changing[s] || (sets[s] && !written[s]));
   };
@@ -169,15 +170,25 @@ bool StepStartVaries(const Program& p) {
           if (reads_changing(in.a + k)) return true;
         }
         break;
-      case Op::JumpIfZero:
+      case Op::JumpIfZero: case Op::Fail:
       case Op::Neg: case Op::Not: case Op::Trunc: case Op::HexRound: case Op::Mov: case Op::PowK:
         if (reads_changing(in.a)) return true;
+        break;
+      case Op::Load:
+        for (std::uint32_t k = 0; k < in.aux; ++k) {
+          if (reads_changing(in.a + k)) return true;
+        }
+        if (reads_changing(in.b)) return true;
         break;
       default:
         if (reads_changing(in.a) || reads_changing(in.b)) return true;
         break;
     }
-    if (in.op != Op::Jump && in.op != Op::JumpIfZero && in.d < p.slot_count) written[in.d] = true;
+    // One element of a Store's array is written: the others keep what they had.
+    if (in.op != Op::Store && in.op != Op::Fail && in.op != Op::Jump && in.op != Op::JumpIfZero &&
+        in.d < p.slot_count) {
+      written[in.d] = true;
+    }
   }
   return false;
 }

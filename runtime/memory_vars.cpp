@@ -7,7 +7,9 @@ namespace intgrl::runtime {
 namespace {
 
 // Whether an instruction writes its d operand.
-bool WritesDestination(Op op) { return op != Op::Jump && op != Op::JumpIfZero; }
+bool WritesDestination(Op op) {
+  return op != Op::Jump && op != Op::JumpIfZero && op != Op::Halt && op != Op::Fail;
+}
 
 bool IsDerivativeSlot(const Program& p, std::uint32_t slot) {
   return slot >= p.state_count && slot < 2 * p.state_count;
@@ -25,7 +27,11 @@ MemorySet FindMemorySet(const Program& program) {
   };
   for (const Instr& in : program.derivative.instrs) {
     if (!WritesDestination(in.op) || IsDerivativeSlot(program, in.d)) continue;
-    if (in.d < program.slots.size() && !program.slots[in.d].name.empty()) add(in.d);
+    std::uint32_t first = 0, end = 0;
+    WrittenSlots(in, first, end);
+    for (std::uint32_t s = first; s < end && s < program.slots.size(); ++s) {
+      if (!program.slots[s].name.empty()) add(s);
+    }
     // MODINT writes the integrator's state itself (its b operand).
     if (in.op == Op::Block && in.b < program.state_count) add(in.b);
   }
@@ -41,7 +47,9 @@ std::vector<std::string> MemoryVariableNames(const Program& program) {
   std::vector<bool> reported(program.slot_count, false);
   std::vector<bool> assigned(program.slot_count, false);
   for (const Instr& in : program.derivative.instrs) {
-    if (WritesDestination(in.op) && in.d < program.slot_count) assigned[in.d] = true;
+    std::uint32_t first = 0, end = 0;
+    WrittenSlots(in, first, end);
+    for (std::uint32_t s = first; s < end && s < program.slot_count; ++s) assigned[s] = true;
   }
   std::vector<std::string> names;
   auto read = [&](std::uint32_t slot) {
@@ -61,6 +69,11 @@ std::vector<std::string> MemoryVariableNames(const Program& program) {
         for (std::uint32_t k = 0; k < in.b; ++k) read(in.a + k);
         break;
       case Op::Block: read(in.a); break;
+      case Op::Fail: read(in.a); break;
+      case Op::Load:  // some element of the array: each counts as read
+        for (std::uint32_t k = 0; k < in.aux; ++k) read(in.a + k);
+        read(in.b);
+        break;
       default:
         read(in.a);
         read(in.b);

@@ -9,6 +9,7 @@ ModelState::ModelState(const Program& program, Tier tier, JitOptions jit)
     : program_(program), slots_(program.initial_values), jit_options_(std::move(jit)) {
   env_.tables = &tables_;
   env_.events = &block_events_;
+  env_.fault = &exec_fault_;
   if (tier == Tier::Jit) CompileNative();
   if (tier == Tier::Auto) compile_at_ = kJitAfterEvaluations;
 }
@@ -39,7 +40,8 @@ bool ModelState::Run(const Code& code) {
 bool ModelState::Finish(const Code& code, long long at) {
   if (at < 0) return true;
   if (!fault_.active) {
-    fault_ = Fault{true, code.statement_of[static_cast<std::size_t>(at)], system(SystemSlot::Time)};
+    fault_ = Fault{true, code.statement_of[static_cast<std::size_t>(at)], system(SystemSlot::Time),
+                   exec_fault_};
   }
   return false;
 }

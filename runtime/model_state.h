@@ -57,12 +57,14 @@ class ModelState {
   // Messages blocks raised since the last call (AFGEN out of range, ...).
   std::vector<stdlib::BlockEvent>& block_events() { return block_events_; }
 
-  // The first fault of the run: a GO TO loop that did not end. `statement`
-  // indexes program().statements.
+  // The first fault of the run: a GO TO loop that did not end, a subscript
+  // out of range, IMPL's iteration limit (`what` says which, with the value
+  // at fault). `statement` indexes program().statements.
   struct Fault {
     bool active = false;
     std::uint32_t statement = 0;
     double time = 0.0;
+    ExecFault what;
   };
   const Fault& fault() const { return fault_; }
 
@@ -72,6 +74,7 @@ class ModelState {
   std::vector<stdlib::Table> tables_;
   std::vector<stdlib::BlockEvent> block_events_;
   ExecEnv env_;
+  ExecFault exec_fault_;
   long long evaluations_ = 0;
   bool truncate_states_ = false;
   Fault fault_;

@@ -52,7 +52,17 @@ class SlotSet {
 
 bool IsJump(Op op) { return op == Op::Jump || op == Op::JumpIfZero; }
 
-bool WritesDestination(Op op) { return !IsJump(op) && op != Op::Halt; }
+// Store writes v[d] or a later element of the array at d (the passes that
+// need the whole range ask StoreRange); Fail writes nothing.
+bool WritesDestination(Op op) { return !IsJump(op) && op != Op::Halt && op != Op::Fail; }
+
+// The slots a Store may write, [first, end).
+bool StoreRange(const Instr& in, std::uint32_t& first, std::uint32_t& end) {
+  if (in.op != Op::Store) return false;
+  first = in.d;
+  end = in.d + in.aux;
+  return true;
+}
 
 // Whether the instruction does nothing but compute v[d] from its operands.
 bool IsPure(const Instr& in) { return WritesDestination(in.op) && in.op != Op::Block; }
@@ -69,8 +79,11 @@ void ForEachScalarRead(Instr& in, F f) {
       if (in.b == 1) f(in.a);
       return;
     case Op::Mov: case Op::Neg: case Op::Not: case Op::Trunc: case Op::HexRound: case Op::PowK:
-    case Op::JumpIfZero: case Op::Abs: case Op::Sqrt: case Op::Call1:
+    case Op::JumpIfZero: case Op::Abs: case Op::Sqrt: case Op::Call1: case Op::Fail:
       f(in.a);
+      return;
+    case Op::Load:  // the array at a is read by ArrayRead
+      f(in.b);
       return;
     default:
       f(in.a);
@@ -92,6 +105,11 @@ bool ArrayRead(const Instr& in, std::uint32_t slot_count, std::uint32_t& first,
   if (in.op == Op::Block) {
     first = in.a;
     end = slot_count;
+    return true;
+  }
+  if (in.op == Op::Load) {
+    first = in.a;
+    end = in.a + in.aux;
     return true;
   }
   return false;
@@ -258,7 +276,7 @@ void PropagateCopies(Nodes& nodes, const SlotSet& temps) {
         if (t == s) s = source;
       }
     });
-    if (in.op == Op::Block) copies.clear();  // it may write slots besides d
+    if (in.op == Op::Block || in.op == Op::Store) copies.clear();  // it may write slots besides d
     if (!WritesDestination(in.op)) continue;
     std::erase_if(copies, [&](const auto& c) { return c.first == in.d || c.second == in.d; });
     if (in.op == Op::Mov && temps.has(in.d) && in.a != in.d) copies.emplace_back(in.d, in.a);
@@ -319,6 +337,10 @@ std::vector<Change> ChangeOf(Program& p, const SlotSet& temps) {
   auto mark = [&](const Code& code, Change c) {
     for (const Instr& in : code.instrs) {
       if (WritesDestination(in.op) && in.d < p.slot_count) change[in.d] = std::min(change[in.d], c);
+      std::uint32_t first = 0, end = 0;
+      if (StoreRange(in, first, end)) {
+        for (std::uint32_t s = first; s < end && s < p.slot_count; ++s) change[s] = std::min(change[s], c);
+      }
     }
   };
   mark(p.step_start, Change::PerStep);

@@ -26,10 +26,25 @@ void ReportBlockEvents(ModelState& model, lang::DiagnosticSink& diags) {
 void ReportFault(const ModelState& model, int run, lang::DiagnosticSink& diags) {
   const ModelState::Fault& f = model.fault();
   const StatementInfo& s = model.program().statements[f.statement];
+  std::string where = fmt::format("at TIME = {} in run {}; the run stops", FormatRoundTrip(f.time), run);
+  switch (f.what.kind) {
+    case ExecFault::Kind::Subscript:
+      diags.report(lang::DiagCode::SubscriptRange, s.span,
+                   fmt::format("subscript {} is outside its array, in {}, {}",
+                               FormatRoundTrip(f.what.value), s.text, where));
+      return;
+    case ExecFault::Kind::ImplIterations:
+      // CSMP message 109: EXCEEDED MAXIMUM ITERATIONS ON IMPLICIT LOOP.
+      diags.report(lang::DiagCode::ImplIterations, s.span,
+                   fmt::format("exceeded maximum iterations on implicit loop: IMPL did not converge "
+                               "in 100 iterations (last |Y-FOFY| = {}), {}",
+                               FormatRoundTrip(f.what.value), where));
+      return;
+    case ExecFault::Kind::None:
+    case ExecFault::Kind::GotoLoop: break;
+  }
   diags.report(lang::DiagCode::NonFiniteValue, s.span,
-               fmt::format("a GO TO loop ran {} times without ending, at TIME = {} in run {}; "
-                           "the run stops",
-                           kMaxBackwardJumps, FormatRoundTrip(f.time), run));
+               fmt::format("a GO TO loop ran {} times without ending, {}", kMaxBackwardJumps, where));
 }
 
 namespace {
@@ -43,10 +58,13 @@ std::vector<std::uint32_t> StepStartWrites(const Program& p) {
   std::vector<std::uint32_t> out;
   std::vector<bool> seen(p.slot_count, false);
   for (const Instr& in : p.step_start.instrs) {
-    if (in.op == Op::Jump || in.op == Op::JumpIfZero || in.d >= p.slot_count || seen[in.d]) continue;
-    if (p.slots[in.d].name.empty()) continue;
-    seen[in.d] = true;
-    out.push_back(in.d);
+    std::uint32_t first = 0, end = 0;
+    WrittenSlots(in, first, end);
+    for (std::uint32_t s = first; s < end && s < p.slot_count; ++s) {
+      if (seen[s] || p.slots[s].name.empty()) continue;
+      seen[s] = true;
+      out.push_back(s);
+    }
   }
   return out;
 }

@@ -141,7 +141,7 @@ TEST(Sema, FunctionsAndBlocks) {
       {"Y = AMAX1(1.)", DiagCode::ArgumentCount, Severity::Error, 1, 5},
       {"Y = 1. + SIN()", DiagCode::ArgumentCount, Severity::Error, 1, 10},
       {"X = INTGRL(0.)", DiagCode::ArgumentCount, Severity::Error, 1, 5},
-      {"X = INTGRL(0., 1., 2.)", DiagCode::Unsupported, Severity::Error, 1, 5},
+      {"X = INTGRL(0., 1., 2.)", DiagCode::ArrayUse, Severity::Error, 1, 16},
       // Unknown functions.
       {"Y = FOO(1.)", DiagCode::UnknownFunction, Severity::Error, 1, 5},
       {"Y = 1. + ...\n   BAR(1.)", DiagCode::UnknownFunction, Severity::Error, 2, 4},

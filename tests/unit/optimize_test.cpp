@@ -202,6 +202,45 @@ TEST_P(OptimizerTiers, AgreeBitForBitWithTheCompiledCode) {
   }
 }
 
+// Array loads and stores in DERIVATIVE (Load and Store, which the JIT does
+// not compile: their phase is interpreted) and the array INTGRL: every
+// interpreter tier gives the compiled code's bits.
+constexpr const char* kArrays = R"(TITLE ARRAYS: LOADS AND STORES IN DERIVATIVE, ARRAY INTGRL
+STORAGE K(3), W(3)
+TABLE K(1-3)=1.0,2.0,0.5, IC(1-3)=3*1.0
+FIXED I
+PARAM C=0.5
+NOSORT
+      DO 10 I=1,3
+      W(I) = C*K(I)
+      X(I) = -W(I)*Y(I) + W(4-I)*0.1
+   10 CONTINUE
+      S = X(1) + 2.0*W(2)
+SORT
+Y=INTGRL(IC,X,3)
+METHOD RKSFX
+TIMER FINTIM=2.0, DELT=0.01, PRDEL=0.1
+PRINT Y(1-3), X(2), S
+END
+STOP
+)";
+
+TEST(OptimizerTiers, ArraysAgreeBitForBitWithTheCompiledCode) {
+  Interpreter in;
+  ASSERT_TRUE(in.LoadString("arrays.csmp", kArrays)) << in.RenderDiagnostics();
+  lang::DiagnosticSink diags;
+  const runtime::Program raw = runtime::Compile(in.model(), diags);
+  const Output ref = RunProgram(in, raw, "");
+  ASSERT_FALSE(ref.runs.empty());
+  for (const Tier& tier : kTiers) {
+    SCOPED_TRACE(tier.name);
+    runtime::Program p = raw;
+    runtime::Optimize(p, tier.options);
+    ExpectSame(ref, RunProgram(in, p, ""));
+  }
+  if (runtime::JitAvailable()) ExpectSame(ref, RunProgram(in, in.program(), "", runtime::Tier::Jit));
+}
+
 INSTANTIATE_TEST_SUITE_P(Methods, OptimizerTiers,
                          ::testing::Values("", "RECT", "RKSFX", "RKS", "CVODE"),
                          [](const auto& info) {

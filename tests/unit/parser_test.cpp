@@ -382,7 +382,7 @@ TEST(StatementParser, Errors) {
       {"      CONTINUE", DiagCode::Unsupported, 1, 7},
       {"      CALL DEBUG", DiagCode::Unsupported, 1, 7},
       {"      CALL RERUN(1)", DiagCode::Unsupported, 1, 7},
-      {"      A(1) = 2.", DiagCode::Unsupported, 1, 7},
+      {"      A(1 = 2.", DiagCode::UnknownStatement, 1, 7},
       // A card of the full language that is not run yet (this list shrinks).
       {"DECK", DiagCode::Unsupported, 1, 1},
       {"   DECK", DiagCode::Unsupported, 1, 4},
@@ -642,7 +642,7 @@ TEST(ControlCards, OutputCards) {
       {"PRINT", DiagCode::Syntax, 1, 6},
       {"PRINT X, 2.", DiagCode::Syntax, 1, 10},
       {"PRINT 0.01 X", DiagCode::Syntax, 1, 12},
-      {"PRINT X(1)", DiagCode::Unsupported, 1, 8},
+      {"PRINT X(0)", DiagCode::SubscriptRange, 1, 7},
       {"SAVE 0.1,", DiagCode::Syntax, 1, 10},
   };
   for (const ErrorCase& c : errors) ExpectError(c);
