@@ -14,6 +14,13 @@ namespace {
 constexpr std::array<const char*, 8> kSystemNames = {"TIME",   "DELT",  "DELMIN", "DELMAX",
                                                      "FINTIM", "PRDEL", "OUTDEL", "KEEP"};
 
+// Y = IMPL(IC, P, FOFY). Its sort unit holds its loop too, so the compiler
+// (runtime/compile.cpp) knows such a unit by its first statement.
+bool IsImplStatement(const Stmt& s) {
+  return s.kind == StmtKind::Assign && s.value && s.value->kind == ExprKind::Call &&
+         s.value->name == "IMPL" && s.targets.size() == 1;
+}
+
 void AddUnique(std::vector<int>& v, int id) {
   if (std::find(v.begin(), v.end(), id) == v.end()) v.push_back(id);
 }
@@ -359,7 +366,13 @@ class Checker {
       CheckedSection out;
       out.sorted = section.sorted && SegmentSorts(seg.kind);
       if (out.sorted) {
-        for (const StmtPtr& s : section.statements) out.units.push_back(MakeUnit({s.get()}));
+        for (std::size_t i = 0; i < section.statements.size(); ++i) {
+          if (IsImplStatement(*section.statements[i])) {
+            i = AddImplicitLoop(section, i, out);
+            continue;
+          }
+          out.units.push_back(MakeUnit({section.statements[i].get()}));
+        }
       } else if (!section.statements.empty()) {
         std::vector<const Stmt*> all;
         for (const StmtPtr& s : section.statements) all.push_back(s.get());
@@ -369,6 +382,66 @@ class Checker {
       CheckLabels(section, out.sorted);
       if (!out.units.empty()) model_.phase(PhaseOf(seg.kind)).push_back(std::move(out));
     }
+  }
+
+  // ---- IMPL (csmp-language.md 7.1) ----
+
+  // Y=IMPL(IC,P,FOFY) at statements[i] and the statements after it up to
+  // the one that sets FOFY: one sort unit, run in written order and
+  // repeated until |Y-FOFY| <= P*|Y|. Inside it Y is read before it is set,
+  // so it is no algebraic loop. Returns the index of the loop's last
+  // statement. Message 112 when FOFY is not the output of a statement after
+  // the IMPL, or Y is not read in the loop.
+  std::size_t AddImplicitLoop(const Section& section, std::size_t i, CheckedSection& out) {
+    const Stmt& impl = *section.statements[i];
+    const Expr& call = *impl.value;
+    if (call.args.size() != 3) {
+      diags_.report(DiagCode::ArgumentCount, call.span, "IMPL is used as Y=IMPL(IC,P,FOFY)");
+      return i;
+    }
+    const Expr& fofy = *call.args[2];
+    std::size_t last = i;
+    for (std::size_t j = i + 1; j < section.statements.size() && last == i; ++j) {
+      const Stmt& s = *section.statements[j];
+      if (s.kind == StmtKind::Assign && !s.index && s.targets.size() == 1 &&
+          fofy.kind == ExprKind::Name && s.targets[0].name == fofy.name) {
+        last = j;
+      }
+    }
+    if (last == i) {
+      diags_.report(DiagCode::ImplStructure, fofy.span,
+                    "IMPL's third argument must be the output of the last statement of its loop, "
+                    "a statement after the IMPL in this section");
+      return i;
+    }
+    std::vector<const Stmt*> statements;
+    for (std::size_t j = i; j <= last; ++j) statements.push_back(section.statements[j].get());
+    implicit_loop_ = &impl;
+    SortUnit unit = MakeUnit(statements);
+    implicit_loop_ = nullptr;
+    const std::string& y = impl.targets[0].name;
+    int y_id = model_.find(y);
+    if (y_id < 0 || std::find(unit.uses.begin(), unit.uses.end(), y_id) == unit.uses.end()) {
+      diags_.report(DiagCode::ImplStructure, impl.targets[0].span,
+                    "the loop of IMPL must read its output " + y + " on the right of an '='");
+    }
+    std::erase_if(unit.uses, [&](int u) {
+      return std::find(unit.defs.begin(), unit.defs.end(), u) != unit.defs.end();
+    });
+    unit.label = "IMPL " + y;
+    out.units.push_back(std::move(unit));
+    return last;
+  }
+
+  // Y = IMPL(IC, P, FOFY): reads IC and P, sets Y; FOFY is read at the end
+  // of the loop.
+  void CheckImpl(const Stmt& s, SortUnit& unit) {
+    const Expr& call = *s.value;
+    if (s.index || call.args.size() != 3) return;  // reported by AddImplicitLoop or below
+    UseExpr(*call.args[0], unit);
+    UseExpr(*call.args[1], unit);
+    UseExpr(*call.args[2], unit);
+    Define(Intern(s.targets[0].name, SymbolKind::Variable), s.targets[0], unit);
   }
 
   SortUnit MakeUnit(const std::vector<const Stmt*>& statements) {
@@ -457,6 +530,14 @@ class Checker {
       return;
     }
     const Target& target = s.targets[0];
+    if (IsImplStatement(s)) {
+      if (implicit_loop_ != &s) {
+        diags_.report(DiagCode::BlockMisplaced, s.value->span,
+                      "IMPL must stand in a sorted section (not NOSORT, PROCEDURE, IF or TERMINAL)");
+      }
+      CheckImpl(s, unit);
+      return;
+    }
     if (s.index && block != nullptr) {
       diags_.report(DiagCode::ArrayUse, s.value->span,
                     std::string(block->name) + " cannot set one array element; use the array "
@@ -799,6 +880,7 @@ class Checker {
   std::vector<std::string> table_names_;  // every FUNCTION card's table
   SegmentKind segment_ = SegmentKind::Dynamic;
   bool in_procedure_ = false;
+  const Stmt* implicit_loop_ = nullptr;  // the IMPL whose loop is being checked
 };
 
 }  // namespace

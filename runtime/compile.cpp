@@ -8,6 +8,7 @@
 #include <optional>
 #include <unordered_map>
 
+#include "runtime/eval.h"
 #include "runtime/events.h"
 #include "runtime/ibm_float.h"
 
@@ -688,10 +689,61 @@ class Compiler {
       gotos_.clear();
       loops_.clear();
       for (const lang::SortUnit& unit : section.units) {
+        // The checker makes Y=IMPL(...) and its loop one unit (lang/sema.cpp).
+        const Stmt& first = *unit.statements.front();
+        if (first.kind == StmtKind::Assign && first.value && first.value->kind == ExprKind::Call &&
+            first.value->name == "IMPL") {
+          CompileImplicitLoop(unit);
+          continue;
+        }
         for (const Stmt* s : unit.statements) CompileStatement(*s);
       }
       for (const PendingGoto& g : gotos_) code.instrs[g.at].a = labels_.at(g.label);
     }
+  }
+
+  // Y=IMPL(IC,P,FOFY) and its loop (csmp-language.md 7.1), by plain
+  // substitution, the reading chosen where the spec says the scheme is
+  // unknown (11.8): Y starts at IC at every evaluation (so the result does
+  // not depend on the evaluations before it), the loop's statements run in
+  // written order, and the loop ends when |Y-FOFY| <= P*|Y|, Y keeping the
+  // value its statements were computed from; otherwise Y = FOFY and the
+  // loop runs again, at most 100 times in all, after which the run stops
+  // with message 109.
+  void CompileImplicitLoop(const lang::SortUnit& unit) {
+    const Stmt& impl = *unit.statements[0];
+    const Expr& call = *impl.value;
+    BeginStatement(impl);
+    const std::uint32_t impl_statement = statement_;
+    temp_top_ = 0;
+    const std::uint32_t y = SlotOf(impl.targets[0].name);
+    const std::uint32_t fofy = SlotOf(call.args[2]->name);
+    CompileExpr(*call.args[0], y);
+    const std::uint32_t count = AddSlot("", lang::SymbolKind::Variable);
+    Emit(Instr{Op::Mov, 0, count, ConstantSlot(0.0), 0});
+    const std::uint32_t top = Here();
+    for (std::size_t i = 1; i < unit.statements.size(); ++i) CompileStatement(*unit.statements[i]);
+    statement_ = impl_statement;
+    temp_top_ = 0;
+    Operand p = CompileExpr(*call.args[1], std::nullopt);
+    const std::uint32_t abs = FunctionIndex(stdlib::FindIntrinsic("ABS"));
+    std::uint32_t diff = NewTemp(), error = NewTemp(), size = NewTemp(), bound = NewTemp(), done = NewTemp();
+    Emit(Instr{Op::Sub, 0, diff, y, fofy});
+    Emit(Instr{Op::Call, static_cast<std::uint16_t>(abs), error, diff, 1});
+    Emit(Instr{Op::Call, static_cast<std::uint16_t>(abs), size, y, 1});
+    Emit(Instr{Op::Mul, 0, bound, p.slot, size});
+    Emit(Instr{Op::Le, 0, done, error, bound});
+    Emit(Instr{Op::JumpIfZero, 0, 0, done, Here() + 2});
+    std::uint32_t to_end = Here();
+    Emit(Instr{Op::Jump, 0, 0, 0, 0});
+    Emit(Instr{Op::Mov, 0, y, fofy, 0});
+    Emit(Instr{Op::Add, 0, count, count, ConstantSlot(1.0)});
+    std::uint32_t more = NewTemp();
+    Emit(Instr{Op::Lt, 0, more, count, ConstantSlot(100.0)});
+    Emit(Instr{Op::JumpIfZero, 0, 0, more, Here() + 2});
+    Emit(Instr{Op::Jump, 0, 0, top, 0});
+    Emit(Instr{Op::Fail, static_cast<std::uint16_t>(ExecFault::Kind::ImplIterations), 0, error, 0});
+    code_->instrs[to_end].a = Here();
   }
 
   void CompileInitialConditions() {
