@@ -1,5 +1,5 @@
 // The JIT tier (jit.h): one LLVM module per program, a function per phase,
-// LLVM's O2 pipeline, ORC's LLJIT for the host CPU.
+// LLVM's O1 pipeline, ORC's LLJIT for the host CPU.
 //
 // The target is set up so that no value changes against the interpreter:
 // FP operation fusion is Strict (no multiply-add is formed, even where the
@@ -66,7 +66,10 @@ llvm::Expected<llvm::orc::JITTargetMachineBuilder> HostMachine() {
   return machine;
 }
 
-// LLVM's O2 function and module pipeline, for the host's cost model.
+// LLVM's O1 pipeline, for the host's cost model. It does what this code
+// needs (promotion to registers, store-to-load forwarding, dead stores,
+// branch folding); O2 took half as long again to compile Appendix B (26 ms
+// against 17 ms of CPU) and made no faster code (docs/performance.md).
 void OptimizeModule(llvm::Module& module, llvm::TargetMachine& machine) {
   llvm::LoopAnalysisManager loops;
   llvm::FunctionAnalysisManager functions;
@@ -78,7 +81,7 @@ void OptimizeModule(llvm::Module& module, llvm::TargetMachine& machine) {
   builder.registerFunctionAnalyses(functions);
   builder.registerLoopAnalyses(loops);
   builder.crossRegisterProxies(loops, functions, sccs, modules);
-  builder.buildPerModuleDefaultPipeline(llvm::OptimizationLevel::O2).run(module, modules);
+  builder.buildPerModuleDefaultPipeline(llvm::OptimizationLevel::O1).run(module, modules);
 }
 
 std::string Message(llvm::Error error) { return llvm::toString(std::move(error)); }

@@ -33,11 +33,12 @@ enum class Tier {
 bool ParseTier(const std::string& text, Tier& tier);
 const char* TierName(Tier tier);
 
-// Tier::Auto's threshold. Compiling Appendix B takes about 10 ms (LLVM's
-// O2 pipeline and code generation for every phase); the interpreter spends
-// that on about 200,000 evaluations, so Auto pays at most twice the better
-// of the two choices (the ski-rental bound).
-constexpr long long kJitAfterEvaluations = 200'000;
+// Tier::Auto's threshold. Compiling Appendix B's phases takes about 17 ms
+// of CPU (LLVM's pipeline and code generation, docs/performance.md); the
+// interpreter spends that on about 300,000 evaluations of 50-60 ns, so
+// Auto pays at most about twice the better of the two choices (the
+// ski-rental bound) and nothing for a run shorter than that.
+constexpr long long kJitAfterEvaluations = 300'000;
 
 // A native phase: the same contract as Execute (eval.h).
 using NativeFn = long long (*)(double* v, const ExecEnv* env);

@@ -11,7 +11,9 @@
 //   Threaded   the same instructions in the threaded loop (Optimize with
 //              no pass);
 //   Fused      + simplification and superinstructions, without hoisting;
-//   Optimized  what Interpreter runs: Optimize with every pass.
+//   Optimized  what Interpreter runs: Optimize with every pass;
+//   Jit        Optimized compiled to native code (runtime/jit.h), called
+//              directly and through ModelState::Evaluate (JitEvaluate).
 // Before timing, every tier's derivatives are checked bit for bit against
 // the reference's on the whole sequence.
 #include <benchmark/benchmark.h>
@@ -27,6 +29,7 @@
 #include "runtime/compile.h"
 #include "runtime/eval.h"
 #include "runtime/intgrl.h"
+#include "runtime/jit.h"
 #include "runtime/model_state.h"
 #include "runtime/optimize.h"
 
@@ -96,8 +99,9 @@ Listing& TheListing() {
 
 // A ModelState of `program` as a run has it after INITIAL, the initial
 // conditions and DYNAMIC at kDynamicTime.
-std::unique_ptr<runtime::ModelState> MakeModel(const Program& program) {
-  auto model = std::make_unique<runtime::ModelState>(program);
+std::unique_ptr<runtime::ModelState> MakeModel(const Program& program,
+                                               runtime::Tier tier = runtime::Tier::Interp) {
+  auto model = std::make_unique<runtime::ModelState>(program, tier);
   model->BeginRun({});
   const lang::Listing& listing = TheListing().interpreter.listing();
   for (const lang::DataCard& card : listing.runs[0].data) {
@@ -119,9 +123,9 @@ std::unique_ptr<runtime::ModelState> MakeModel(const Program& program) {
 
 // Runs the whole sequence on a fresh reference model and a fresh intgrl
 // model of `program`; false at the first derivative that differs in a bit.
-bool AgreesWithReference(const Program& program) {
+bool AgreesWithReference(const Program& program, runtime::Tier tier = runtime::Tier::Interp) {
   reference::AppendixBModel ref = MakeReference();
-  auto model = MakeModel(program);
+  auto model = MakeModel(program, tier);
   const Listing& l = TheListing();
   for (const StageState& s : States()) {
     double dydt[4];
@@ -208,6 +212,55 @@ void BM_DerivativeIntgrl_Evaluate(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_DerivativeIntgrl_Evaluate);
+
+// The native DERIVATIVE function, called as ModelState calls it.
+void BM_DerivativeIntgrl_Jit(benchmark::State& state) {
+  const Program& program = TheListing().optimized;
+  if (!runtime::JitAvailable() || !AgreesWithReference(program, runtime::Tier::Jit)) {
+    state.SkipWithError("no JIT, or the derivatives differ from the reference's");
+    return;
+  }
+  auto model = MakeModel(program, runtime::Tier::Jit);
+  runtime::NativeFn derivative = model->native()->For(program.derivative);
+  const Listing& l = TheListing();
+  const std::vector<StageState>& states = States();
+  std::vector<stdlib::Table> tables;
+  std::vector<stdlib::BlockEvent> events;
+  runtime::ExecEnv env{&tables, &events};
+  double* v = model->slots();
+  const std::uint32_t time_slot = program.system_slot(SystemSlot::Time);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const StageState& s = states[i];
+    for (int q = 0; q < 4; ++q) v[l.state_slot[q]] = s.y[q];
+    v[time_slot] = s.time;
+    derivative(v, &env);
+    benchmark::ClobberMemory();
+    if (++i == states.size()) i = 0;
+  }
+}
+BENCHMARK(BM_DerivativeIntgrl_Jit);
+
+void BM_DerivativeIntgrl_JitEvaluate(benchmark::State& state) {
+  const Program& program = TheListing().optimized;
+  if (!runtime::JitAvailable()) {
+    state.SkipWithError("this build has no JIT");
+    return;
+  }
+  auto model = MakeModel(program, runtime::Tier::Jit);
+  const Listing& l = TheListing();
+  const std::vector<StageState>& states = States();
+  double* v = model->slots();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const StageState& s = states[i];
+    for (int q = 0; q < 4; ++q) v[l.state_slot[q]] = s.y[q];
+    model->Evaluate(s.time, false);
+    benchmark::ClobberMemory();
+    if (++i == states.size()) i = 0;
+  }
+}
+BENCHMARK(BM_DerivativeIntgrl_JitEvaluate);
 
 }  // namespace
 }  // namespace intgrl::bench

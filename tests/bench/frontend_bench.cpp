@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "runtime/intgrl.h"
+#include "runtime/jit.h"
 
 namespace intgrl::bench {
 namespace {
@@ -34,6 +35,24 @@ void FrontEnd(benchmark::State& state, const std::string& name, const std::strin
   }
 }
 
+// The same and the JIT's code generation for every phase (what --tier jit
+// adds before a run; Tier::Auto adds it only to long runs).
+void FrontEndAndCodegen(benchmark::State& state, const std::string& name, const std::string& text) {
+  if (!runtime::JitAvailable()) {
+    state.SkipWithError("this build has no JIT");
+    return;
+  }
+  for (auto _ : state) {
+    Interpreter in;
+    if (!in.LoadString(name, text)) {
+      state.SkipWithError("the listing has errors");
+      break;
+    }
+    auto native = runtime::NativeCode::Compile(in.program());
+    benchmark::DoNotOptimize(native.get());
+  }
+}
+
 }  // namespace
 
 void RegisterFrontEndBenchmarks() {
@@ -47,6 +66,8 @@ void RegisterFrontEndBenchmarks() {
     std::string text = ReadFile(path);
     benchmark::RegisterBenchmark(("BM_FrontEnd/" + name).c_str(), FrontEnd, name, text)
         ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_FrontEndJit/" + name).c_str(), FrontEndAndCodegen, name, text)
+        ->Unit(benchmark::kMillisecond);
   }
 }
 

@@ -45,12 +45,15 @@ trap 'rm -rf "$work"' EXIT
 "$bench" --benchmark_repetitions="$reps" --benchmark_report_aggregates_only=true \
   --benchmark_format=json > "$work/bench.json" 2> "$work/bench.err"
 
-# 2. Whole runs as processes, interleaved, each $reps times.
+# 2. Whole runs as processes, interleaved, each $reps times: intgrl with
+# each --tier (auto is the default) and the hand-written program.
 whole_intgrl=("$intgrl" run "$listing" --set FINTIM=$fintim --set PRDEL=$prdel --set OUTDEL=$prdel --quiet)
 whole_reference=("$reference" $fintim $prdel)
 for ((i = 0; i < reps; ++i)); do
-  /usr/bin/time -f "%e %U %S" -o "$work/t" "${whole_intgrl[@]}" > /dev/null
-  cat "$work/t" >> "$work/intgrl.times"
+  for tier in interp jit auto; do
+    /usr/bin/time -f "%e %U %S" -o "$work/t" "${whole_intgrl[@]}" --tier $tier > /dev/null
+    cat "$work/t" >> "$work/intgrl_$tier.times"
+  done
   /usr/bin/time -f "%e %U %S" -o "$work/t" "${whole_reference[@]}" > /dev/null
   cat "$work/t" >> "$work/reference.times"
 done
@@ -61,7 +64,10 @@ if [ "$callgrind" = 1 ]; then
     valgrind --tool=callgrind --callgrind-out-file=/dev/null "$@" 2>&1 >/dev/null |
       sed -n 's/.*Collected : *\([0-9]*\).*/\1/p'
   }
-  count "$intgrl" run "$listing" --set FINTIM=1 --set PRDEL=1 --set OUTDEL=1 --quiet > "$work/intgrl.ir"
+  count "$intgrl" run "$listing" --set FINTIM=1 --set PRDEL=1 --set OUTDEL=1 --quiet --tier interp > "$work/intgrl_interp.ir"
+  count "$intgrl" run "$listing" --set FINTIM=1 --set PRDEL=1 --set OUTDEL=1 --quiet --tier jit > "$work/intgrl_jit.ir"
+  count "$intgrl" run "$listing" --set FINTIM=10 --set PRDEL=1 --set OUTDEL=1 --quiet --tier jit > "$work/intgrl_jit10.ir"
+  count "$reference" 10 1 > "$work/reference10.ir"
   count "$reference" 1 1 > "$work/reference.ir"
 fi
 
@@ -89,23 +95,31 @@ def row(what, mine, ref, unit, target):
 
 ref_eval = median.get("BM_DerivativeReference", (None,))[0]
 for tier, label in [("Raw", "compiled code, reference tier"), ("Threaded", "threaded dispatch only"),
-                    ("Fused", "simplified + fused, no hoisting"), ("Optimized", "optimized (what runs)"),
-                    ("Evaluate", "optimized, via ModelState::Evaluate")]:
+                    ("Fused", "simplified + fused, no hoisting"), ("Optimized", "optimized interpreter"),
+                    ("Evaluate", "optimized interpreter, via ModelState::Evaluate"),
+                    ("Jit", "JIT (native code of the optimized stream)"),
+                    ("JitEvaluate", "JIT, via ModelState::Evaluate")]:
     key = "BM_DerivativeIntgrl_" + tier
     if key in median:
         row(f"derivative evaluation: {label}", median[key][0], ref_eval, "ns",
-            "<= 1.3x" if tier in ("Optimized", "Evaluate") else "")
-cpu_i, wall_i = times("intgrl.times")
+            "<= 1.3x" if tier in ("Optimized", "Evaluate", "Jit", "JitEvaluate") else "")
 cpu_r, wall_r = times("reference.times")
-row(f"whole run FINTIM={fintim} (CPU)", cpu_i, cpu_r, "s", "<= 1.3x")
-row(f"whole run FINTIM={fintim} (wall)", wall_i, wall_r, "s", "")
-if os.path.exists(os.path.join(work, "intgrl.ir")):
-    ir_i = float(open(os.path.join(work, "intgrl.ir")).read() or 0)
-    ir_r = float(open(os.path.join(work, "reference.ir")).read() or 0)
-    if ir_i and ir_r:
-        row("whole run FINTIM=1 (instructions, callgrind)", ir_i, ir_r, "M", "")
+for tier in ("interp", "jit", "auto"):
+    cpu_i, wall_i = times(f"intgrl_{tier}.times")
+    row(f"whole run FINTIM={fintim} --tier {tier} (CPU)", cpu_i, cpu_r, "s", "<= 1.3x")
+    row(f"whole run FINTIM={fintim} --tier {tier} (wall)", wall_i, wall_r, "s", "")
+def ir(name):
+    path = os.path.join(work, name)
+    return float(open(path).read() or 0) if os.path.exists(path) else 0
+for label, mine, ref in [("FINTIM=1 --tier interp", "intgrl_interp.ir", "reference.ir"),
+                         ("FINTIM=1 --tier jit", "intgrl_jit.ir", "reference.ir"),
+                         ("FINTIM=10 --tier jit", "intgrl_jit10.ir", "reference10.ir")]:
+    if ir(mine) and ir(ref):
+        row(f"whole run {label} (instructions, callgrind)", ir(mine), ir(ref), "M", "")
 for name in sorted(k for k in median if k.startswith("BM_FrontEnd/")):
     row("front end: " + name.split("/", 1)[1], median[name][0], None, "ms", "<= 1 ms")
+for name in sorted(k for k in median if k.startswith("BM_FrontEndJit/")):
+    row("front end + JIT codegen: " + name.split("/", 1)[1], median[name][0], None, "ms", "")
 
 w = [max(len(r[i]) for r in rows + [("measurement", "intgrl", "hand-written", "ratio", "target")]) for i in range(5)]
 head = ("measurement", "intgrl", "hand-written", "ratio", "target")

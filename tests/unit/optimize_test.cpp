@@ -313,7 +313,7 @@ TEST(JitTier, AnOpcodeItDoesNotKnowIsInterpreted) {
   EXPECT_EQ(native->fallbacks()[0], "DERIVATIVE: opcode ?");
 }
 
-// Tier::Auto interprets, and compiles natively at the 200,000th
+// Tier::Auto interprets, and compiles natively at the 300,000th
 // evaluation, in the middle of a run: the run gives the interpreter's bits.
 TEST(JitTier, AutoCompilesALongRunAndAgrees) {
   const std::string text = R"(TITLE A LONG RUN
@@ -323,7 +323,7 @@ DERIVATIVE
       V = INTGRL(1.0, A)
       X = INTGRL(0.0, V)
 METHOD RK5
-TIMER FINTIM=10.0, DELT=0.0002, PRDEL=0.5
+TIMER FINTIM=10.0, DELT=0.0001, PRDEL=0.5
 PRINT A, V, X
 END
 STOP
