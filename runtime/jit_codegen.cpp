@@ -43,6 +43,12 @@ double CallBlock(stdlib::BlockFn fn, double* v, std::uint32_t a, std::uint32_t b
   return out;
 }
 
+// A GO TO loop stopped, recorded as eval.cpp records it; returns `at`.
+long long StopGotoLoop(const ExecEnv* env, long long at) {
+  if (env->fault != nullptr) *env->fault = ExecFault{ExecFault::Kind::GotoLoop, 0.0};
+  return at;
+}
+
 // The instruction a jump may go to, or kNoTarget.
 std::uint32_t JumpTarget(const Instr& in) {
   switch (in.op) {
@@ -379,7 +385,9 @@ llvm::BasicBlock* PhaseEmitter::StopBlock(std::uint32_t origin) {
   llvm::BasicBlock* here = b_.GetInsertBlock();
   llvm::BasicBlock* stop = llvm::BasicBlock::Create(module_.getContext(), "stop", fn_);
   b_.SetInsertPoint(stop);
-  Return(origin);
+  auto* type = llvm::FunctionType::get(b_.getInt64Ty(), {b_.getInt8PtrTy(), b_.getInt64Ty()}, false);
+  b_.CreateRet(b_.CreateCall(type, Address(reinterpret_cast<const void*>(&StopGotoLoop), type),
+                             {env_, b_.getInt64(origin)}));
   b_.SetInsertPoint(here);
   return stop;
 }

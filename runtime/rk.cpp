@@ -16,35 +16,41 @@ ExplicitRungeKutta::ExplicitRungeKutta(const Tableau& tableau, std::uint32_t sta
     : tableau_(tableau),
       n_(state_count),
       y0_(state_count),
-      k_(static_cast<std::size_t>(tableau.stages()) * state_count) {}
+      k_(static_cast<std::size_t>(tableau.stages()) * state_count),
+      acc_(state_count) {}
 
-// The stage loop over contiguous arrays: y0 and the stages k live in two
-// flat buffers, so each state's sum walks one array with stride n.
+// y[q] = y0[q] + h * (sum over j < count of w[j] * k_j[q]), each state's sum
+// from zero in j order. The loop runs over the states inside the loop over
+// the stages: the states are independent, so the inner loop is a vector
+// loop over contiguous rows, and each state still adds its terms in the
+// order a hand-written loop over j does (the same bits).
+void ExplicitRungeKutta::Combine(const double* w, int count, double h, double* y) {
+  const std::size_t n = n_;
+  double* acc = acc_.data();
+  const double* k = k_.data();
+  const double* y0 = y0_.data();
+  std::fill(acc, acc + n, 0.0);
+  for (int j = 0; j < count; ++j) {
+    const double wj = w[j];
+    const double* kj = k + static_cast<std::size_t>(j) * n;
+    for (std::size_t q = 0; q < n; ++q) acc[q] += wj * kj[q];
+  }
+  for (std::size_t q = 0; q < n; ++q) y[q] = y0[q] + h * acc[q];
+}
+
 bool ExplicitRungeKutta::Advance(StepModel& model, double t, double h, const EvalWindow& window) {
   double* y = model.y();
   const double* dydt = model.f();
   const std::size_t n = n_;
-  double* y0 = y0_.data();
-  double* k = k_.data();
-  std::copy(y, y + n, y0);
-  std::copy(dydt, dydt + n, k);
+  std::copy(y, y + n, y0_.data());
+  std::copy(dydt, dydt + n, k_.data());
   const int stages = tableau_.stages();
   for (int i = 1; i < stages; ++i) {
-    const double* a = tableau_.a[i].data();
-    for (std::size_t q = 0; q < n; ++q) {
-      double acc = 0.0;
-      for (int j = 0; j < i; ++j) acc += a[j] * k[j * n + q];
-      y[q] = y0[q] + h * acc;
-    }
+    Combine(tableau_.a[i].data(), i, h, y);
     if (!model.Eval(window.At(t + tableau_.c[i] * h))) return false;
-    std::copy(dydt, dydt + n, k + i * n);
+    std::copy(dydt, dydt + n, k_.data() + static_cast<std::size_t>(i) * n);
   }
-  const double* b = tableau_.b.data();
-  for (std::size_t q = 0; q < n; ++q) {
-    double acc = 0.0;
-    for (int i = 0; i < stages; ++i) acc += b[i] * k[i * n + q];
-    y[q] = y0[q] + h * acc;
-  }
+  Combine(tableau_.b.data(), stages, h, y);
   return true;
 }
 

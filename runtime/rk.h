@@ -27,6 +27,9 @@ class ExplicitRungeKutta : public Integrator {
   std::uint32_t n_;
   std::vector<double> y0_;
   std::vector<double> k_;  // the stage derivatives, stage after stage: k_[i * n_ + q]
+  std::vector<double> acc_;  // the sums of one combination, per state
+
+  void Combine(const double* w, int count, double h, double* y);
 };
 
 }  // namespace intgrl::runtime

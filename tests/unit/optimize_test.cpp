@@ -265,6 +265,21 @@ TEST(JitTier, AgreesUnderIbmFloat) {
   }
 }
 
+// A GO TO loop that never ends stops natively where and as it stops
+// interpreted: the same message (statement, kind of fault), the same status.
+TEST(JitTier, AGoToLoopStopsAsInterpreted) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  Interpreter in;
+  ASSERT_TRUE(in.LoadString("loop.csmp", "INITIAL\nNOSORT\n10 X = X + 1.0\n   GO TO 10\nDYNAMIC\n"
+                                         "Y = INTGRL(0.0, X)\nMETHOD RK5\nTIMER FINTIM=1\nEND\n"));
+  const Output ref = RunProgram(in, in.program(), "");
+  ASSERT_EQ(ref.status, runtime::RunStatus::RuntimeError);
+  ASSERT_FALSE(ref.messages.empty());
+  const Output jit = RunProgram(in, in.program(), "", runtime::Tier::Jit);
+  ExpectSame(ref, jit);
+  EXPECT_EQ(jit.stats.native_phases, 6);
+}
+
 // Opcodes the JIT does not know leave their phase to the interpreter, and
 // the results do not change: every phase with a block call (memory blocks,
 // AFGEN) or an addition is interpreted, the others run natively.
