@@ -16,6 +16,20 @@ option(INTGRL_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" OFF)
 # multiply and an add into an FMA, never reassociate.
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
 
+# Sanitizers (docs/robustness.md): -DINTGRL_SANITIZE=ON builds everything,
+# tests included, with AddressSanitizer and UndefinedBehaviorSanitizer;
+# -DINTGRL_FUZZ=ON (clang) adds libFuzzer coverage and the target
+# tests/fuzz. Use a build directory of its own for each.
+option(INTGRL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(INTGRL_FUZZ "Build the libFuzzer target intgrl_fuzz (clang; implies INTGRL_SANITIZE)" OFF)
+if(INTGRL_SANITIZE OR INTGRL_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(INTGRL_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 
@@ -54,6 +68,7 @@ add_library(intgrl_core STATIC
   runtime/report.cpp
   runtime/csv_writer.cpp
   runtime/run.cpp
+  runtime/run_budget.cpp
   runtime/intgrl.cpp
 )
 target_include_directories(intgrl_core PUBLIC ${PROJECT_SOURCE_DIR})
@@ -123,6 +138,10 @@ endif()
 
 add_executable(intgrl runtime/main.cpp)
 target_link_libraries(intgrl PRIVATE intgrl_core CLI11::CLI11)
+
+if(INTGRL_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(INTGRL_BUILD_TESTS)
   enable_testing()

@@ -2,6 +2,9 @@
 #include "lang/card_reader.h"
 
 #include <cctype>
+#include <string>
+
+#include "lang/limits.h"
 
 namespace intgrl::lang {
 namespace {
@@ -41,6 +44,29 @@ void FindFirstWord(Card& card) {
     card.first_word += static_cast<char>(std::toupper(static_cast<unsigned char>(t[k])));
   }
   card.after_first_word = i;
+}
+
+// lang/limits.h: a line longer than kMaxLineLength is reported and cut there.
+std::string_view CheckLineLength(std::string_view line, const SourceFile& file, std::uint32_t n,
+                                 DiagnosticSink& diags) {
+  if (line.size() <= kMaxLineLength) return line;
+  diags.report(DiagCode::LineTooLong,
+               SourceSpan{SourceLoc{file.id(), n, static_cast<std::uint32_t>(kMaxLineLength + 1)}, 1},
+               "line " + std::to_string(n) + " has " + std::to_string(line.size()) +
+                   " characters; at most " + std::to_string(kMaxLineLength) + " are read");
+  return line.substr(0, kMaxLineLength);
+}
+
+// lang/limits.h: a statement is at most kMaxStatementLength characters with
+// its continuation cards; the rest is reported once and dropped.
+bool StatementTooLong(const Card& card, std::size_t adding, DiagnosticSink& diags) {
+  if (card.raw.text.size() + adding <= kMaxStatementLength) return false;
+  std::size_t first = 0;
+  while (first < card.raw.text.size() && IsBlank(card.raw.text[first])) ++first;
+  diags.report(DiagCode::LineTooLong, card.raw.span(first, first + 1),
+               "the statement starting here is longer than " + std::to_string(kMaxStatementLength) +
+                   " characters with its continuation cards");
+  return true;
 }
 
 }  // namespace
@@ -102,10 +128,12 @@ std::vector<Card> ReadCards(const SourceFile& file, const CardReaderOptions& opt
   std::vector<Card> cards;
   Card current;
   bool continuing = false;
+  bool too_long = false;  // the current statement was reported as too long
   SourceLoc continued_at;
   for (std::uint32_t n = 1; n <= file.line_count(); ++n) {
     std::string_view line = file.line(n);
     if (options.truncate_at_72 && line.size() > kCardWidth) line = line.substr(0, kCardWidth);
+    line = CheckLineLength(line, file, n, diags);
     // '#' marks a line the author took out of use; it never joins a statement,
     // so a pending continuation carries over it.
     if (!line.empty() && line[0] == '#') continue;
@@ -116,16 +144,25 @@ std::vector<Card> ReadCards(const SourceFile& file, const CardReaderOptions& opt
     if (!continuing && end == 0) continue;
     bool continues = EndsWithContinuation(line, end);
     if (continues) end -= 3;
-    Append(current.raw, line, end, file.id(), n);
+    if (!too_long && StatementTooLong(current, end, diags)) too_long = true;
+    if (!too_long) Append(current.raw, line, end, file.id(), n);
     if (continues) {
       continued_at = SourceLoc{file.id(), n, static_cast<std::uint32_t>(end + 1)};
       continuing = true;
       continue;
     }
     continuing = false;
+    too_long = false;
     FindFirstWord(current);
     cards.push_back(std::move(current));
     current = Card{};
+    if (cards.size() > kMaxStatements) {
+      diags.report(DiagCode::TooManyStatements, cards.back().raw.span(0, 1),
+                   "the listing has more than " + std::to_string(kMaxStatements) +
+                       " cards; the rest is not read");
+      cards.pop_back();
+      return cards;
+    }
   }
   if (continuing) {
     diags.report(DiagCode::Syntax, SourceSpan{continued_at, 3},

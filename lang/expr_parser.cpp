@@ -4,9 +4,13 @@
 // `**` is right-associative and binds tighter than unary minus, so -A**2 is
 // -(A**2) and A**B**C is A**(B**C). A sign directly after * / or ** (A*-B),
 // which standard FORTRAN forbids, is accepted and applies to the factor.
+#include <algorithm>
 #include <cstdlib>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "lang/limits.h"
 #include "lang/parser_internal.h"
 
 namespace intgrl::lang {
@@ -102,7 +106,10 @@ ExprPtr ParseSignedFactor(TokenCursor& cur);
 // power -> primary [ '**' signed-factor ]      (right-associative)
 ExprPtr ParsePower(TokenCursor& cur) {
   ExprPtr base = ParsePrimary(cur);
-  if (!cur.accept(TokenKind::Power)) return base;
+  if (!cur.at(TokenKind::Power)) return base;
+  DepthScope scope(cur);
+  if (!scope.Deeper()) return base;
+  cur.next();
   return MakeBinary(TokenKind::Power, std::move(base), ParseSignedFactor(cur));
 }
 
@@ -112,6 +119,8 @@ ExprPtr ParseSignedFactor(TokenCursor& cur) {
   if (t.kind == TokenKind::Minus || t.kind == TokenKind::Plus) {
     TokenKind op = t.kind;
     SourceSpan span = cur.span(t);
+    DepthScope scope(cur);
+    if (!scope.Deeper()) return ErrorExpr(span);
     cur.next();
     return MakeUnary(op, span, ParseSignedFactor(cur));
   }
@@ -163,6 +172,8 @@ ExprPtr ParseRelation(TokenCursor& cur) {
 // not -> '.NOT.' not | relation
 ExprPtr ParseNot(TokenCursor& cur) {
   if (!cur.at(TokenKind::Not)) return ParseRelation(cur);
+  DepthScope scope(cur);
+  if (!scope.Deeper()) return ErrorExpr(cur.span(cur.peek()));
   SourceSpan span = cur.span(cur.next());
   return MakeUnary(TokenKind::Not, span, ParseNot(cur));
 }
@@ -176,9 +187,36 @@ ExprPtr ParseAnd(TokenCursor& cur) {
 
 // or -> and { '.OR.' and }
 ExprPtr ParseOr(TokenCursor& cur) {
+  DepthScope scope(cur);
+  if (!scope.Deeper()) return ErrorExpr(cur.span(cur.peek()));
   ExprPtr lhs = ParseAnd(cur);
   while (cur.accept(TokenKind::Or)) lhs = MakeBinary(TokenKind::Or, std::move(lhs), ParseAnd(cur));
   return lhs;
+}
+
+// The depth of a tree, without recursion (it may be too deep to recurse).
+int TreeDepth(const Expr& root) {
+  int deepest = 0;
+  std::vector<std::pair<const Expr*, int>> work{{&root, 1}};
+  while (!work.empty()) {
+    auto [e, depth] = work.back();
+    work.pop_back();
+    deepest = std::max(deepest, depth);
+    for (const ExprPtr& a : e->args) work.emplace_back(a.get(), depth + 1);
+  }
+  return deepest;
+}
+
+// Frees a tree node by node: the recursive destructor could overflow the
+// stack on a tree that is too deep.
+void Dismantle(ExprPtr root) {
+  std::vector<ExprPtr> work;
+  work.push_back(std::move(root));
+  while (!work.empty()) {
+    ExprPtr e = std::move(work.back());
+    work.pop_back();
+    for (ExprPtr& a : e->args) work.push_back(std::move(a));
+  }
 }
 
 }  // namespace
@@ -191,7 +229,19 @@ double NumberValue(std::string_view text) {
   return std::strtod(s.c_str(), nullptr);
 }
 
-ExprPtr ParseExpression(TokenCursor& cur) { return ParseOr(cur); }
+// Operator chains (A+B+C... is as deep as it is long) are checked here, on
+// the finished tree, so every later pass that walks it recursively stays
+// within kMaxExpressionDepth levels.
+ExprPtr ParseExpression(TokenCursor& cur) {
+  ExprPtr e = ParseOr(cur);
+  if (TreeDepth(*e) <= kMaxExpressionDepth) return e;
+  SourceSpan span = e->span;
+  cur.error_at_span(DiagCode::NestingTooDeep, span,
+                    "the expression nests more than " + std::to_string(kMaxExpressionDepth) +
+                        " levels deep (parentheses, operators, calls); split it");
+  Dismantle(std::move(e));
+  return ErrorExpr(span);
+}
 
 bool ParseSignedNumber(TokenCursor& cur, double& value, bool& is_integer) {
   double sign = 1.0;

@@ -77,6 +77,9 @@ class Expander {
 
   void Expand(const MacroDef& m, const Stmt& call, std::vector<StmtPtr>& out, int depth) {
     if (depth >= kMaxMacroDepth) {
+      // Once: a macro that uses itself twice would report 2^16 times.
+      if (too_deep_) return;
+      too_deep_ = true;
       diags_.report(DiagCode::MacroDepth, call.value->span,
                     "macros nest more than " + std::to_string(kMaxMacroDepth) +
                         " deep here; a macro that uses itself never ends")
@@ -84,6 +87,19 @@ class Expander {
       return;
     }
     if (!Matches(m, call)) return;
+    // Checked before copying, so a macro that uses another many times over
+    // stops at the limit instead of first building every copy.
+    if (expanded_ + m.body.size() > kMaxExpandedStatements) {
+      if (!too_many_) {
+        diags_.report(DiagCode::MacroDepth, call.value->span,
+                      "macro expansion makes more than " + std::to_string(kMaxExpandedStatements) +
+                          " statements")
+            .notes.push_back(DiagNote{m.span, "MACRO " + m.name});
+      }
+      too_many_ = true;
+      return;
+    }
+    expanded_ += m.body.size();
     Substitution sub;
     for (std::size_t i = 0; i < m.dummies.size(); ++i) sub.dummies[m.dummies[i].name] = call.value->args[i].get();
     for (std::size_t i = 0; i < m.outputs.size(); ++i) sub.renamed[m.outputs[i].name] = call.targets[i].name;
@@ -96,11 +112,7 @@ class Expander {
     std::vector<StmtPtr> copy;
     for (const StmtPtr& s : m.body) copy.push_back(Copy(*s, sub, at));
     ExpandList(copy, depth + 1);
-    expanded_ += copy.size();
-    if (expanded_ > kMaxExpandedStatements) {
-      diags_.report(DiagCode::MacroDepth, call.value->span, "macro expansion makes too many statements");
-      return;
-    }
+    if (too_many_) return;
     for (StmtPtr& s : copy) out.push_back(std::move(s));
   }
 
@@ -155,6 +167,8 @@ class Expander {
   NameGenerator& names_;
   DiagnosticSink& diags_;
   std::size_t expanded_ = 0;
+  bool too_many_ = false;  // kMaxExpandedStatements reached (reported)
+  bool too_deep_ = false;  // kMaxMacroDepth reached (reported)
 };
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "lang/array_cards.h"
 #include "lang/control_cards.h"
+#include "lang/limits.h"
 #include "lang/statement_parser.h"
 
 namespace intgrl::lang {
@@ -248,11 +249,33 @@ class DeckParser {
     s->targets = std::move(h.outputs);
     s->block_name = h.name;
     s->inputs = std::move(h.inputs);
+    if (TooDeep(s->span)) return;
     open_.push_back(OpenBlock{std::move(s)});
+  }
+
+  // lang/limits.h: blocks nest at most kMaxBlockNesting deep (the passes
+  // over the statement tree recurse). Deeper blocks are reported once and
+  // counted, so that their ENDIF / ENDPRO cards still balance.
+  bool TooDeep(SourceSpan span) {
+    if (open_.size() < static_cast<std::size_t>(kMaxBlockNesting)) return false;
+    if (too_deep_++ == 0) {
+      diags_.report(DiagCode::NestingTooDeep, span,
+                    "IF blocks and PROCEDUREs nest more than " + std::to_string(kMaxBlockNesting) +
+                        " deep here");
+    }
+    return true;
+  }
+
+  // The ENDIF or ENDPRO of a block TooDeep refused.
+  bool EndsRefusedBlock() {
+    if (too_deep_ == 0) return false;
+    --too_deep_;
+    return true;
   }
 
   void OnEndpro(const Card& card) {
     SourceSpan span = FirstWordSpan(card);
+    if (EndsRefusedBlock()) return;
     if (open_.empty() || open_.back().stmt->kind != StmtKind::Procedure) {
       diags_.report(DiagCode::UnbalancedIf, span,
                     open_.empty() ? "ENDPRO without a PROCEDURE" : "ENDPRO inside an open IF block")
@@ -341,6 +364,7 @@ class DeckParser {
         s->label = ps.label;
         s->text = card.Squeezed().text;
         s->branches.push_back(IfBranch{std::move(ps.condition), ps.span, {}});
+        if (TooDeep(ps.span)) break;
         open_.push_back(OpenBlock{std::move(s)});
         break;
       }
@@ -374,6 +398,7 @@ class DeckParser {
   }
 
   void OnEndIf(const Card& card, SourceSpan span) {
+    if (EndsRefusedBlock()) return;
     if (OpenIf() == nullptr) {
       diags_.report(DiagCode::UnbalancedIf, span, "ENDIF without a matching IF (...) THEN");
       return;
@@ -386,6 +411,7 @@ class DeckParser {
   // A segment, section or run ends every open block IF and PROCEDURE:
   // report each one.
   void CloseOpenIfs() {
+    too_deep_ = 0;
     while (!open_.empty()) {
       StmtPtr s = std::move(open_.back().stmt);
       open_.pop_back();
@@ -403,6 +429,7 @@ class DeckParser {
   bool after_end_ = false;
   bool stopped_ = false;
   std::vector<OpenBlock> open_;
+  int too_deep_ = 0;  // blocks opened beyond kMaxBlockNesting, not yet closed
   std::optional<MacroDef> macro_;  // the MACRO being read
   bool seen_structure_ = false;    // a structure statement outside a macro
 };

@@ -34,7 +34,14 @@ class TokenCursor {
   // card are usually consequences of the first).
   void error(DiagCode code, const std::string& message);
   void error_at(DiagCode code, const Token& t, const std::string& message);
+  void error_at_span(DiagCode code, SourceSpan span, const std::string& message);
   bool failed() const { return failed_; }
+
+  // Expression depth (lang/limits.h): one level more, false (and E1024,
+  // once) beyond kMaxExpressionDepth. DepthScope puts the depth back.
+  bool Deeper();
+  int depth() const { return depth_; }
+  void set_depth(int depth) { depth_ = depth; }
 
  private:
   LocatedText text_;
@@ -42,6 +49,24 @@ class TokenCursor {
   std::size_t pos_ = 0;
   DiagnosticSink& diags_;
   bool failed_ = false;
+  int depth_ = 0;
+};
+
+// One level of the expression parser's recursion (a parenthesis, an
+// argument list, a sign, .NOT.), so that deep nesting is E1024 and not a
+// stack overflow. Chains (A+B+C...) are built by loops; their depth is
+// checked on the finished tree (ParseExpression).
+class DepthScope {
+ public:
+  explicit DepthScope(TokenCursor& cur) : cur_(cur), saved_(cur.depth()) {}
+  ~DepthScope() { cur_.set_depth(saved_); }
+  DepthScope(const DepthScope&) = delete;
+  DepthScope& operator=(const DepthScope&) = delete;
+  bool Deeper() { return cur_.Deeper(); }
+
+ private:
+  TokenCursor& cur_;
+  int saved_;
 };
 
 // expr_parser.cpp

@@ -82,17 +82,31 @@ std::vector<int> StableOrder(Graph g) {
   return order;
 }
 
-// Finds a cycle through unit `start` among the unplaced units (depth-first).
+// Finds a cycle through unit `start` among the unplaced units (depth-first,
+// with an explicit stack: a loop through thousands of statements must not
+// overflow the call stack). On success `path` holds the cycle from `start`.
 bool FindCycle(const Graph& g, const std::vector<bool>& placed, int start, int at,
                std::vector<bool>& seen, std::vector<int>& path) {
+  std::vector<std::size_t> next_edge;  // parallel to path: the successor to try next
   path.push_back(at);
+  next_edge.push_back(0);
   seen[at] = true;
-  for (int next : g.successors[at]) {
+  while (!path.empty()) {
+    const std::vector<int>& successors = g.successors[path.back()];
+    std::size_t& k = next_edge.back();
+    if (k == successors.size()) {
+      path.pop_back();
+      next_edge.pop_back();
+      continue;
+    }
+    int next = successors[k++];
     if (placed[next]) continue;
     if (next == start) return true;
-    if (!seen[next] && FindCycle(g, placed, start, next, seen, path)) return true;
+    if (seen[next]) continue;
+    seen[next] = true;
+    path.push_back(next);
+    next_edge.push_back(0);
   }
-  path.pop_back();
   return false;
 }
 

@@ -1,6 +1,8 @@
 // The token cursor used by the statement, card and expression parsers.
 #include "lang/parser_internal.h"
 
+#include "lang/limits.h"
+
 namespace intgrl::lang {
 
 TokenCursor::TokenCursor(LocatedText text, DiagnosticSink& diags)
@@ -39,14 +41,26 @@ bool TokenCursor::expect(TokenKind kind, const char* what) {
   return false;
 }
 
+bool TokenCursor::Deeper() {
+  if (++depth_ <= kMaxExpressionDepth) return true;
+  error(DiagCode::NestingTooDeep, "the expression nests more than " +
+                                      std::to_string(kMaxExpressionDepth) +
+                                      " levels deep (parentheses, operators, calls); split it");
+  return false;
+}
+
 SourceSpan TokenCursor::span(const Token& t) const { return text_.span(t.offset, t.end()); }
 
 void TokenCursor::error(DiagCode code, const std::string& message) { error_at(code, peek(), message); }
 
 void TokenCursor::error_at(DiagCode code, const Token& t, const std::string& message) {
+  error_at_span(code, span(t), message);
+}
+
+void TokenCursor::error_at_span(DiagCode code, SourceSpan span, const std::string& message) {
   if (failed_) return;
   failed_ = true;
-  diags_.report(code, span(t), message);
+  diags_.report(code, span, message);
 }
 
 }  // namespace intgrl::lang

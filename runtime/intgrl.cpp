@@ -26,7 +26,7 @@ bool Interpreter::LoadFile(const std::string& path) {
   std::uint32_t id = sources_.load(path, error);
   if (id == 0) {
     file_unreadable_ = true;
-    diags_.report(lang::DiagCode::MisplacedStatement, {}, "cannot read " + path + ": " + error);
+    diags_.report(lang::DiagCode::FileUnreadable, {}, "cannot read " + path + ": " + error);
     return false;
   }
   return Build(id);
@@ -83,6 +83,7 @@ void Interpreter::CheckOverrides() {
 
 runtime::RunStatus Interpreter::Run(runtime::Observer& observer, runtime::RunStats* stats) {
   runtime::RunRequest request{options_.overrides, options_.method, options_.tier};
+  request.limits = options_.limits;
   return runtime::RunListing(*listing_, *program_, request, observer, diags_, stats);
 }
 

@@ -33,6 +33,7 @@ struct Options {
   std::string method;                         // --method NAME
   bool ibm_float = false;                     // --ibm-float: S/360 short REALs (runtime/ibm_float.h)
   runtime::Tier tier = runtime::Tier::Auto;   // --tier: the evaluator (runtime/jit.h)
+  runtime::RunLimits limits;                  // --max-steps, --timeout, SIGINT
 };
 
 class Interpreter {

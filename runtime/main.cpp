@@ -6,6 +6,11 @@
 //   66 the listing cannot be read
 //   70 a run failed part-way (output written until then is kept)
 //   74 an output file cannot be written
+//   75 --max-steps or --max-evaluations stopped a run (EX_TEMPFAIL: try again with more)
+//   124 --timeout stopped a run (as timeout(1) does)
+//   130 SIGINT stopped a run (128 + SIGINT, the shell's convention)
+// In the last four cases the output written so far is complete and flushed.
+#include <csignal>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -29,6 +34,21 @@ constexpr int kExitDataError = 65;
 constexpr int kExitNoInput = 66;
 constexpr int kExitRuntime = 70;
 constexpr int kExitIoError = 74;
+constexpr int kExitStepLimit = 75;
+constexpr int kExitTimeout = 124;
+constexpr int kExitInterrupted = 130;
+
+// The program's one piece of global mutable state, and unavoidably so: a
+// signal handler may only communicate through a volatile std::sig_atomic_t
+// with static storage ([support.signal]). The run loop polls it between
+// steps through RunLimits::interrupted, so a run stops at a step boundary
+// with its output complete. A second SIGINT kills the process as usual.
+volatile std::sig_atomic_t g_interrupted = 0;
+
+extern "C" void OnInterrupt(int) {
+  g_interrupted = 1;
+  std::signal(SIGINT, SIG_DFL);
+}
 
 struct CommonArgs {
   std::string file;
@@ -190,12 +210,15 @@ const char* StatusName(intgrl::runtime::RunStatus status) {
     case intgrl::runtime::RunStatus::Ok: return "ok";
     case intgrl::runtime::RunStatus::InputError: return "input-error";
     case intgrl::runtime::RunStatus::RuntimeError: return "runtime-error";
+    case intgrl::runtime::RunStatus::StepLimit: return "step-limit";
+    case intgrl::runtime::RunStatus::Timeout: return "timeout";
+    case intgrl::runtime::RunStatus::Interrupted: return "interrupted";
   }
   return "runtime-error";
 }
 
 int Run(const CommonArgs& args, const std::vector<std::string>& settings, const std::string& method,
-        const OutputArgs& output, bool quiet, bool stats) {
+        const OutputArgs& output, bool quiet, bool stats, intgrl::runtime::RunLimits limits) {
   const std::string& csv_path = output.csv_path;
   intgrl::Options options = MakeOptions(args);
   for (const std::string& s : settings) {
@@ -208,6 +231,9 @@ int Run(const CommonArgs& args, const std::vector<std::string>& settings, const 
     options.overrides[name] = value;
   }
   options.method = method;
+  limits.interrupted = &g_interrupted;
+  options.limits = limits;
+  std::signal(SIGINT, OnInterrupt);
   for (char& c : options.method) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   intgrl::Interpreter in(options);
   if (int status = Load(in, args.file); status >= 0) return status;
@@ -291,6 +317,9 @@ int Run(const CommonArgs& args, const std::vector<std::string>& settings, const 
     case intgrl::runtime::RunStatus::Ok: return 0;
     case intgrl::runtime::RunStatus::InputError: return kExitDataError;
     case intgrl::runtime::RunStatus::RuntimeError: return kExitRuntime;
+    case intgrl::runtime::RunStatus::StepLimit: return kExitStepLimit;
+    case intgrl::runtime::RunStatus::Timeout: return kExitTimeout;
+    case intgrl::runtime::RunStatus::Interrupted: return kExitInterrupted;
   }
   return kExitRuntime;
 }
@@ -326,6 +355,14 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"images"}));
   AddOutputOptions(*run, run_output);
   run->add_flag("--quiet", quiet, "do not print the PRINT table");
+  intgrl::runtime::RunLimits limits;
+  run->add_option("--max-steps", limits.max_steps, "stop after this many steps, over all runs (exit 75)")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--max-evaluations", limits.max_evaluations,
+                  "stop after this many DERIVATIVE evaluations, over all runs (exit 75)")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--timeout", limits.timeout_seconds, "stop after this many seconds of wall clock (exit 124)")
+      ->check(CLI::PositiveNumber);
   run->add_flag("--stats", stats,
                 "print steps, rejected steps, evaluations, events and the method's own counters "
                 "(CVODE's) on stderr");
@@ -363,8 +400,8 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kExitUsage;
   }
 
-  if (*run) return Run(run_args, settings, method, run_output, quiet, stats);
-  if (*plot) return Run(plot_args, plot_settings, plot_method, plot_output, true, false);
+  if (*run) return Run(run_args, settings, method, run_output, quiet, stats, limits);
+  if (*plot) return Run(plot_args, plot_settings, plot_method, plot_output, true, false, {});
   if (*check) {
     intgrl::Interpreter in(MakeOptions(check_args));
     int status = Load(in, check_args.file);

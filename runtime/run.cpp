@@ -227,6 +227,7 @@ RunStatus RunListing(const lang::Listing& listing, const Program& program,
                      const RunRequest& request, Observer& observer, lang::DiagnosticSink& diags,
                      RunStats* stats_out) {
   RunStats stats;
+  RunBudget budget(request.limits);
   ModelState model(program, request.tier, request.jit);
   RunStatus status = RunStatus::Ok;
   const int run_count = static_cast<int>(listing.runs.size());
@@ -248,6 +249,7 @@ RunStatus RunListing(const lang::Listing& listing, const Program& program,
     FinishSet finish;
     if (!finish.Read(decks, program, diags)) return RunStatus::InputError;
     setup.finish = &finish;
+    setup.budget = &budget;
     setup.integrator.roots = finish.empty() ? nullptr : &finish;
 
     model.BeginRun(TablesFor(decks, program));
@@ -259,12 +261,12 @@ RunStatus RunListing(const lang::Listing& listing, const Program& program,
     bool ok = model.Run(program.initial) && LoadInitialConditions(model) &&
               model.Run(program.event_times);
     if (!ok) ReportFault(model, header.run_number, diags);
-    ok = ok && RunSteps(model, setup, header, observer, diags, stats);
-    if (ok && !model.Run(program.terminal)) {
+    RunStatus ended = ok ? RunSteps(model, setup, header, observer, diags, stats) : RunStatus::RuntimeError;
+    if (ended == RunStatus::Ok && !model.Run(program.terminal)) {
       ReportFault(model, header.run_number, diags);
-      ok = false;
+      ended = RunStatus::RuntimeError;
     }
-    if (!ok) status = RunStatus::RuntimeError;
+    status = ended;
     observer.EndRun(header);
     ++stats.runs;
   }

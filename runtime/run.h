@@ -14,6 +14,8 @@
 #include "runtime/jit.h"
 #include "runtime/output.h"
 #include "runtime/program.h"
+#include "runtime/run_budget.h"
+#include "runtime/run_status.h"
 #include "runtime/stats.h"
 
 namespace intgrl::runtime {
@@ -26,13 +28,10 @@ struct RunRequest {
   // --tier: the evaluator (jit.h).
   Tier tier = Tier::Auto;
   JitOptions jit;
+  // --max-steps, --max-evaluations, --timeout, SIGINT.
+  RunLimits limits;
 };
 
-enum class RunStatus {
-  Ok,
-  InputError,    // the listing asks for something that cannot run (no FINTIM, unknown METHOD)
-  RuntimeError,  // a run started and failed (a state became Inf or NaN)
-};
 
 struct RunStats {
   int runs = 0;

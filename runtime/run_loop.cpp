@@ -111,6 +111,8 @@ class Loop {
        lang::DiagnosticSink& diags, RunStats& stats);
   bool Run();
   IntegratorStats method_stats() const { return integrator_->stats(); }
+  // Why Run() returned false early without a fault: a limit or SIGINT.
+  RunStatus stop_reason() const { return stop_reason_; }
 
  private:
   double TickTime(long long n) const { return static_cast<double>(n) * delt_; }
@@ -143,6 +145,8 @@ class Loop {
   bool FinishInStep();
   bool ReportNonFinite(double t);
   bool TakeStep();
+  bool WithinBudget();
+  bool ReportNoProgress(const StepResult& r);
   void SaveForFinish();
   double Interpolate(std::uint32_t i, double s, double h) const;
   void SetInterpolated(double t);
@@ -189,6 +193,7 @@ class Loop {
   bool input_changed_ = false;
   bool state_reset_ = false;  // a block made a jump at the last accepted point
   bool stopped_ = false;  // a FINISH condition ended the run
+  RunStatus stop_reason_ = RunStatus::Ok;
 };
 
 Loop::Loop(ModelState& model, const RunSetup& setup, const RunHeader& header, Observer& observer,
@@ -512,6 +517,31 @@ bool Loop::FinishInStep() {
   return StopAt(when, first, true);
 }
 
+// --max-steps, --max-evaluations, --timeout and SIGINT, before every step.
+bool Loop::WithinBudget() {
+  if (setup_.budget == nullptr) return true;
+  RunStatus why = setup_.budget->Check(stats_.steps, model_.evaluations());
+  if (why == RunStatus::Ok) return true;
+  lang::DiagCode code = why == RunStatus::StepLimit ? lang::DiagCode::StepLimit
+                        : why == RunStatus::Timeout ? lang::DiagCode::Timeout
+                                                    : lang::DiagCode::Interrupted;
+  diags_.report(code, {}, setup_.budget->Message(why, t_, header_.run_number));
+  stop_reason_ = why;
+  return false;
+}
+
+// A step that ended where it began: the step is below the resolution of
+// TIME (t + h == t), so the run could never reach FINTIM.
+bool Loop::ReportNoProgress(const StepResult& r) {
+  diags_.report(lang::DiagCode::StepUnderflow, setup_.method_span,
+                fmt::format("METHOD {} took a step of {} at TIME = {} in run {}, which does not "
+                            "change TIME (the step is below the resolution of a double there); "
+                            "the run stops",
+                            header_.method, FormatRoundTrip(r.h), FormatRoundTrip(t_),
+                            header_.run_number));
+  return false;
+}
+
 // One step of the method, the evaluation at its end, FINISH, output, and a
 // restart of the method after a discontinuity.
 bool Loop::TakeStep() {
@@ -521,6 +551,7 @@ bool Loop::TakeStep() {
   if (step_model_.switches() != nullptr) switches_.BeginStep();
   StepResult r = integrator_->Step(step_model_, request);
   if (r.status != StepResult::Status::Ok && r.status != StepResult::Status::Root) return Fail(r);
+  if (r.status == StepResult::Status::Ok && !(r.t > t_)) return ReportNoProgress(r);
   ++stats_.steps;
   step_window_ = request.window;
   if (!model_.block_events().empty()) ReportBlockEvents(model_, diags_);
@@ -578,7 +609,7 @@ bool Loop::Run() {
   input_changed_ = false;
   state_reset_ = false;
   while (!(at_tick_ && tick_ == last_tick_)) {
-    if (!TakeStep()) return false;
+    if (!WithinBudget() || !TakeStep()) return false;
     if (stopped_) return true;
   }
   return true;
@@ -586,12 +617,13 @@ bool Loop::Run() {
 
 }  // namespace
 
-bool RunSteps(ModelState& model, const RunSetup& setup, const RunHeader& header,
-              Observer& observer, lang::DiagnosticSink& diags, RunStats& stats) {
+RunStatus RunSteps(ModelState& model, const RunSetup& setup, const RunHeader& header,
+                   Observer& observer, lang::DiagnosticSink& diags, RunStats& stats) {
   Loop loop(model, setup, header, observer, diags, stats);
   bool ok = loop.Run();
   stats.method += loop.method_stats();
-  return ok;
+  if (ok) return RunStatus::Ok;
+  return loop.stop_reason() != RunStatus::Ok ? loop.stop_reason() : RunStatus::RuntimeError;
 }
 
 }  // namespace intgrl::runtime

@@ -29,11 +29,12 @@ struct RunSetup {
   lang::SourceSpan method_span;  // the METHOD card, for run-time messages
   IntegratorSetup integrator;
   FinishSet* finish = nullptr;
+  RunBudget* budget = nullptr;  // the limits of the whole RunListing call
 };
 
 // Runs one run from TIME 0 (INITIAL and the initial conditions done) to
-// FINTIM or a FINISH condition. False if it failed; the failure is reported.
-bool RunSteps(ModelState& model, const RunSetup& setup, const RunHeader& header,
+// FINTIM or a FINISH condition: Ok, or why it stopped early (reported).
+RunStatus RunSteps(ModelState& model, const RunSetup& setup, const RunHeader& header,
               Observer& observer, lang::DiagnosticSink& diags, RunStats& stats);
 
 // Reports the messages blocks raised (AFGEN out of range) and clears them.
