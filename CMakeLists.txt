@@ -69,6 +69,7 @@ add_library(intgrl_core STATIC
   runtime/csv_writer.cpp
   runtime/run.cpp
   runtime/run_budget.cpp
+  runtime/fault_check.cpp
   runtime/intgrl.cpp
 )
 target_include_directories(intgrl_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -33,6 +33,7 @@ class ModelState {
   std::uint32_t state_count() const { return program_.state_count; }
   double* states() { return slots_.data(); }
   const double* derivatives() const { return slots_.data() + program_.state_count; }
+  const std::vector<stdlib::Table>& tables() const { return tables_; }
 
   double& system(SystemSlot s) { return slots_[program_.system_slot(s)]; }
 

@@ -9,9 +9,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 
 #include <fmt/format.h>
 
+#include "runtime/fault_check.h"
 #include "runtime/number_format.h"
 
 namespace intgrl::runtime {
@@ -25,6 +27,7 @@ void ReportBlockEvents(ModelState& model, lang::DiagnosticSink& diags) {
 
 void ReportFault(const ModelState& model, int run, lang::DiagnosticSink& diags) {
   const ModelState::Fault& f = model.fault();
+  if (!f.active) return;  // the failure was a fault FaultCheck reported
   const StatementInfo& s = model.program().statements[f.statement];
   std::string where = fmt::format("at TIME = {} in run {}; the run stops", FormatRoundTrip(f.time), run);
   switch (f.what.kind) {
@@ -43,7 +46,7 @@ void ReportFault(const ModelState& model, int run, lang::DiagnosticSink& diags) 
     case ExecFault::Kind::None:
     case ExecFault::Kind::GotoLoop: break;
   }
-  diags.report(lang::DiagCode::NonFiniteValue, s.span,
+  diags.report(lang::DiagCode::EndlessLoop, s.span,
                fmt::format("a GO TO loop ran {} times without ending, {}", kMaxBackwardJumps, where));
 }
 
@@ -128,7 +131,7 @@ class Loop {
 
   void BeginKeep();
   void EndKeep();
-  bool Evaluate(double t);
+  bool Evaluate(double t, bool after_dynamic);
   bool Breakpoint(double t, double event_time);
   bool AfterEvent();
   void NoteInputChange(bool watch_inputs);
@@ -164,6 +167,8 @@ class Loop {
   lang::DiagnosticSink& diags_;
   RunStats& stats_;
   MemorySet memory_;
+  FaultCheck faults_;
+  bool first_point_ = true;  // the next KEEP = 1 evaluation is the run's first
   SwitchTracker switches_;
   std::unique_ptr<Integrator> integrator_;
   StepModel step_model_;
@@ -207,6 +212,7 @@ Loop::Loop(ModelState& model, const RunSetup& setup, const RunHeader& header, Ob
       diags_(diags),
       stats_(stats),
       memory_(FindMemorySet(model.program())),
+      faults_(model.program()),
       switches_(model.program(), control_),
       integrator_(MakeIntegrator(*setup.method, setup.integrator)),
       step_model_(model, memory_,
@@ -256,11 +262,23 @@ void Loop::EndKeep() {
   }
 }
 
-// The KEEP = 1 evaluation at an accepted point.
-bool Loop::Evaluate(double t) {
+// The KEEP = 1 evaluation at an accepted point, and the scan for run-time
+// faults after it (fault_check.h): at a breakpoint the values DYNAMIC set
+// are checked too, at the first point also those of INITIAL.
+bool Loop::Evaluate(double t, bool after_dynamic) {
   bool ok = model_.Evaluate(t, true);
   if (step_model_.switches() != nullptr) switches_.AfterEvaluation(model_.slots());
-  return ok;
+  if (!ok) return false;
+  const Code* phases[4];  // no allocation per step
+  std::size_t n = 0;
+  if (first_point_) {
+    phases[n++] = &program_.initial;
+    phases[n++] = &program_.ic;
+  }
+  if (after_dynamic) phases[n++] = &program_.step_start;
+  phases[n++] = &program_.derivative;
+  first_point_ = false;
+  return faults_.Check(model_, std::span<const Code* const>(phases, n), t, header_.run_number, diags_);
 }
 
 // A breakpoint at t, a grid point or the event at event_time: DYNAMIC runs,
@@ -277,7 +295,7 @@ bool Loop::Breakpoint(double t, double event_time) {
   model_.system(SystemSlot::Time) = t;
   model_.system(SystemSlot::Keep) = 1.0;
   BeginKeep();
-  if (!model_.Run(program_.step_start) || !Evaluate(t)) return false;
+  if (!model_.Run(program_.step_start) || !Evaluate(t, true)) return false;
   EndKeep();
   if (after_event_ == t) {
     window_lo_ = -kInf;
@@ -493,7 +511,7 @@ bool Loop::Accept(double reached, const Target& g) {
   window_lo_ = -kInf;
   after_event_ = t_;
   BeginKeep();
-  bool ok = Evaluate(t_);
+  bool ok = Evaluate(t_, false);
   EndKeep();
   return ok;
 }

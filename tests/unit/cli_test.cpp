@@ -161,7 +161,7 @@ TEST(Cli, AGoToLoopThatNeverEndsStopsTheRun) {
                 "METHOD RK5\nTIMER FINTIM=1\nEND\n");
   ProcessResult r = RunIntgrl("run " + f.path());
   EXPECT_EQ(r.exit_status, 70) << r.err;
-  EXPECT_NE(r.err.find(":4:4: error[E1014]"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(":4:4: error[E1032]"), std::string::npos) << r.err;
 }
 
 TEST(Cli, DumpSortedShowsTheOrder) {

@@ -1,0 +1,201 @@
+// Run-time faults: the scan after each KEEP = 1 evaluation, and the
+// instruction-by-instruction replay that finds the statement to blame.
+#include "runtime/fault_check.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "runtime/number_format.h"
+
+namespace intgrl::runtime {
+namespace {
+
+// INTEGER*4, the S/360 FORTRAN integer.
+constexpr double kIntegerMax = 2147483647.0;
+constexpr double kIntegerMin = -2147483648.0;
+// Backward jumps the replay follows before giving up on locating.
+constexpr long long kReplayJumps = 1'000'000;
+
+struct Site {
+  bool found = false;
+  lang::DiagCode code = lang::DiagCode::NonFiniteValue;
+  std::uint32_t statement = 0;
+  std::uint32_t instr = 0;
+  std::string what;  // how the value came about
+};
+
+bool IsFunction(const Program& p, const Instr& in, std::initializer_list<const char*> names) {
+  for (const char* name : names) {
+    const stdlib::Intrinsic* f = stdlib::FindIntrinsic(name);
+    if (f != nullptr && p.functions[in.aux] == f->fn) return true;
+  }
+  return false;
+}
+
+bool Binary(Op op) {
+  return op == Op::Add || op == Op::Sub || op == Op::Mul || op == Op::Div || op == Op::IDiv ||
+         op == Op::Pow || op == Op::PowI;
+}
+
+// Whether the operands an instruction reads are all finite (blocks: assumed).
+bool OperandsFinite(const Instr& in, const double* v) {
+  if (in.op == Op::Call) {
+    for (std::uint32_t i = 0; i < in.b; ++i) {
+      if (!std::isfinite(v[in.a + i])) return false;
+    }
+    return true;
+  }
+  if (in.op == Op::Block) return true;
+  // A copy (an array element in or out) never makes a value non-finite.
+  if (in.op == Op::Load || in.op == Op::Store) return false;
+  if (Binary(in.op)) return std::isfinite(v[in.a]) && std::isfinite(v[in.b]);
+  return std::isfinite(v[in.a]);
+}
+
+// Why instruction `in`, with finite operands, made a value that is not.
+void Classify(const Program& p, const Instr& in, const double* before, Site& s) {
+  const double a = before[in.a];
+  const double b = Binary(in.op) ? before[in.b] : 0.0;
+  if ((in.op == Op::Div || in.op == Op::IDiv) && b == 0.0) {
+    s.code = lang::DiagCode::DivisionByZero;
+    s.what = fmt::format("{} / 0", FormatRoundTrip(a));
+  } else if (in.op == Op::Call && IsFunction(p, in, {"SQRT"}) && a < 0.0) {
+    s.code = lang::DiagCode::SqrtNegative;
+    s.what = fmt::format("SQRT({})", FormatRoundTrip(a));
+  } else if (in.op == Op::Call && IsFunction(p, in, {"ALOG", "ALOG10", "LOG", "LOG10"}) && a <= 0.0) {
+    s.code = lang::DiagCode::LogNotPositive;
+    s.what = fmt::format("the logarithm of {}", FormatRoundTrip(a));
+  } else if (in.op == Op::Pow && a < 0.0 && b != std::trunc(b)) {
+    s.code = lang::DiagCode::NegativeBasePower;
+    s.what = fmt::format("{} ** {}", FormatRoundTrip(a), FormatRoundTrip(b));
+  } else {
+    s.what = "an operation whose result is beyond the range of a REAL";
+  }
+}
+
+// Replays `code` on `v`, one instruction at a time with the reference tier.
+Site Replay(const Program& p, const Code& code, std::vector<double>& v, const ExecEnv& env) {
+  Code one;
+  one.instrs.resize(1);
+  one.statement_of.assign(1, 0);
+  std::vector<double> before;
+  long long jumps = 0;
+  for (std::size_t pc = 0; pc < code.instrs.size();) {
+    const Instr& in = code.instrs[pc];
+    if (in.op == Op::Jump) {
+      if (in.a <= pc && ++jumps > kReplayJumps) break;
+      pc = in.a;
+      continue;
+    }
+    if (in.op == Op::JumpIfZero) {
+      pc = v[in.a] == 0.0 ? in.b : pc + 1;
+      continue;
+    }
+    const bool finite_in = OperandsFinite(in, v.data());
+    before = v;
+    one.instrs[0] = in;
+    Execute(one, p, v.data(), env);
+    if (finite_in && in.d < v.size() && !std::isfinite(v[in.d])) {
+      Site s{true, lang::DiagCode::NonFiniteValue, code.statement_of[pc], static_cast<std::uint32_t>(pc), {}};
+      Classify(p, in, before.data(), s);
+      return s;
+    }
+    ++pc;
+  }
+  return Site{};
+}
+
+// The variable a statement sets: the first named slot it stores into from
+// instruction `from` on.
+std::string VariableOf(const Program& p, const Code& code, std::uint32_t from) {
+  const std::uint32_t statement = code.statement_of[from];
+  for (std::size_t i = from; i < code.instrs.size() && code.statement_of[i] == statement; ++i) {
+    const Instr& in = code.instrs[i];
+    if (in.op == Op::Jump || in.op == Op::JumpIfZero || in.d >= p.slot_count) continue;
+    if (!p.slots[in.d].name.empty()) return p.slots[in.d].name;
+  }
+  return "";
+}
+
+// The statement that sets `slot`: its INTGRL for a state, else the first
+// statement of INITIAL, DYNAMIC or DERIVATIVE that stores into it.
+lang::SourceSpan SpanOfSlot(const Program& p, std::uint32_t slot) {
+  if (slot < p.state_count) return p.statements[p.state_statements[slot]].span;
+  for (const Code* code : {&p.initial, &p.step_start, &p.derivative}) {
+    for (std::size_t i = 0; i < code->instrs.size(); ++i) {
+      const Instr& in = code->instrs[i];
+      if (in.op != Op::Jump && in.op != Op::JumpIfZero && in.d == slot) {
+        return p.statements[code->statement_of[i]].span;
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+FaultCheck::FaultCheck(const Program& program) : program_(program) {
+  for (std::uint32_t i = 0; i < program.slot_count; ++i) {
+    if (program.slots[i].name.empty()) continue;
+    watched_.push_back(i);
+    if (program.slots[i].integer) fixed_.push_back(i);
+  }
+  warned_.assign(fixed_.size(), 0);
+}
+
+bool FaultCheck::Check(const ModelState& model, std::span<const Code* const> phases, double time,
+                       int run, lang::DiagnosticSink& diags) {
+  const double* v = model.slots();
+  if (!fixed_.empty()) CheckIntegers(model, time, run, diags);
+  std::uint32_t bad = UINT32_MAX;
+  for (std::uint32_t slot : watched_) {
+    if (!std::isfinite(v[slot])) {
+      bad = slot;
+      break;
+    }
+  }
+  if (bad == UINT32_MAX) return true;
+  // Replay on a copy: the run's own slots and block messages stay as they are.
+  std::vector<double> copy(v, v + program_.slot_count);
+  std::vector<stdlib::Table> tables = model.tables();
+  std::vector<stdlib::BlockEvent> events;
+  ExecEnv env{&tables, &events};
+  for (const Code* code : phases) {
+    Site s = Replay(program_, *code, copy, env);
+    if (!s.found) continue;
+    std::string name = VariableOf(program_, *code, s.instr);
+    const StatementInfo& st = program_.statements[s.statement];
+    diags.report(s.code, st.span,
+                 fmt::format("{}{} at TIME = {} in run {}: {}; the run stops",
+                             name.empty() ? "a value" : name, " is not finite", FormatRoundTrip(time), run,
+                             s.what));
+    return false;
+  }
+  ReportUnlocated(model, bad, time, run, diags);
+  return false;
+}
+
+// A variable that is not finite without a statement that made it so in this
+// evaluation: an integrator output, or a value carried from before.
+void FaultCheck::ReportUnlocated(const ModelState& model, std::uint32_t slot, double time, int run,
+                                 lang::DiagnosticSink& diags) const {
+  diags.report(lang::DiagCode::NonFiniteValue, SpanOfSlot(program_, slot),
+               fmt::format("{} became {} at TIME = {} in run {}; the run stops", program_.slots[slot].name,
+                           FormatRoundTrip(model.slots()[slot]), FormatRoundTrip(time), run));
+}
+
+void FaultCheck::CheckIntegers(const ModelState& model, double time, int run, lang::DiagnosticSink& diags) {
+  for (std::size_t k = 0; k < fixed_.size(); ++k) {
+    const double x = model.slots()[fixed_[k]];
+    if (warned_[k] || !std::isfinite(x) || (x >= kIntegerMin && x <= kIntegerMax)) continue;
+    warned_[k] = 1;
+    diags.report(lang::DiagCode::IntegerOverflow, SpanOfSlot(program_, fixed_[k]),
+                 fmt::format("the FIXED variable {} = {} at TIME = {} in run {} is beyond INTEGER*4 "
+                             "(-2147483648 to 2147483647); S/360 FORTRAN would have wrapped it "
+                             "around, intgrl keeps the exact value and goes on",
+                             program_.slots[fixed_[k]].name, FormatRoundTrip(x), FormatRoundTrip(time), run));
+  }
+}
+
+}  // namespace intgrl::runtime

@@ -1,0 +1,46 @@
+// Run-time faults: a statement that makes a variable NaN or Inf (division by
+// zero, SQRT or ALOG of a negative number, a negative base to a real power,
+// overflow), and integer overflow in FIXED arithmetic. docs/diagnostics.md
+// lists which stop the run and which warn.
+//
+// Detection stays off the evaluator's hot path and out of the opcodes (the
+// optimized and JIT tiers run the same stream): after every KEEP = 1
+// evaluation the named variables are scanned once. Only when one is not
+// finite is the fault located, by running the phase again on a copy of the
+// slots with the reference tier one instruction at a time; the first
+// instruction whose operands are finite and whose result is not is the
+// statement to blame. A NaN that only reaches a comparison (IF (SQRT(X) .GT.
+// 0.)) is never stored and so is not reported.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "lang/diagnostic.h"
+#include "runtime/model_state.h"
+
+namespace intgrl::runtime {
+
+class FaultCheck {
+ public:
+  explicit FaultCheck(const Program& program);
+
+  // After a KEEP = 1 evaluation that ran `phases` in order: false, with the
+  // fault reported, if a variable is not finite; warns (W1031, once per
+  // variable and run) about a FIXED variable beyond INTEGER*4.
+  bool Check(const ModelState& model, std::span<const Code* const> phases, double time, int run,
+             lang::DiagnosticSink& diags);
+
+ private:
+  void CheckIntegers(const ModelState& model, double time, int run, lang::DiagnosticSink& diags);
+  void ReportUnlocated(const ModelState& model, std::uint32_t slot, double time, int run,
+                       lang::DiagnosticSink& diags) const;
+
+  const Program& program_;
+  std::vector<std::uint32_t> watched_;  // every named variable and state
+  std::vector<std::uint32_t> fixed_;    // the FIXED variables
+  std::vector<char> warned_;            // parallel to fixed_
+};
+
+}  // namespace intgrl::runtime

@@ -1,0 +1,44 @@
+// What the fuzz target does with one input, shared with the regression test
+// (tests/unit/fuzz_regressions_test.cpp) that replays every input the fuzzer
+// ever found a problem with.
+#pragma once
+
+#include <sstream>
+#include <string>
+
+#include "runtime/intgrl.h"
+#include "runtime/output.h"
+
+namespace intgrl::fuzz {
+
+// Big enough to reach the interesting parts of a run (events, FINISH,
+// method restarts, later runs), small enough to keep an input under a
+// second with the sanitizers on. Counts, not wall clock, so that a finding
+// reproduces exactly.
+constexpr long long kFuzzMaxSteps = 2000;
+constexpr long long kFuzzMaxEvaluations = 20000;
+
+// The whole front end and, when the listing loads, a bounded run with the
+// PRINT table and CSV written to memory. Returns whether it loaded.
+inline bool CheckAndRun(const std::string& text) {
+  Options options;
+  options.limits.max_steps = kFuzzMaxSteps;
+  options.limits.max_evaluations = kFuzzMaxEvaluations;
+  Interpreter in(options);
+  bool loaded = in.LoadString("fuzz.csmp", text);
+  if (loaded) {
+    (void)in.DumpSorted();
+    std::ostringstream table_text, csv_text;
+    runtime::ObserverList observers;
+    runtime::PrintTableWriter table(table_text);
+    runtime::CsvWriter csv(csv_text, in.listing().runs.size() > 1);
+    observers.Add(&table);
+    observers.Add(&csv);
+    in.Run(observers);
+  }
+  // Rendering reads the source lines back through every span.
+  (void)in.RenderDiagnostics();
+  return loaded;
+}
+
+}  // namespace intgrl::fuzz

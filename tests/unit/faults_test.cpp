@@ -1,0 +1,148 @@
+// Run-time faults (runtime/fault_check.h, docs/diagnostics.md): each stops
+// the run with its code at the statement to blame, naming the variable, TIME
+// and the run; integer overflow in FIXED arithmetic warns once and goes on.
+//
+// The listings integrate Y' = 1 with RECT and DELT = 0.5, so Y = TIME
+// exactly at every accepted point and the TIME of each fault follows by hand.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "runtime/intgrl.h"
+
+namespace intgrl {
+namespace {
+
+using lang::DiagCode;
+
+struct Outcome {
+  runtime::RunStatus status = runtime::RunStatus::InputError;
+  std::vector<lang::Diagnostic> diags;
+  std::string rendered;
+  std::size_t rows = 0;  // samples recorded before the stop
+};
+
+Outcome RunListing(const std::string& text) {
+  Interpreter in;
+  Outcome out;
+  bool loaded = in.LoadString("model.csmp", text);
+  EXPECT_TRUE(loaded) << in.RenderDiagnostics();
+  if (loaded) {
+    runtime::SeriesRecorder series;
+    out.status = in.Run(series);
+    for (const runtime::Series& s : series.runs()) out.rows += s.times.size();
+  }
+  out.diags = in.diagnostics().all();
+  out.rendered = in.RenderDiagnostics();
+  return out;
+}
+
+std::string Ramp(const std::string& statements) {
+  return "Y = INTGRL(0.0, 1.0)\n" + statements + "METHOD RECT\nTIMER FINTIM=4.0, DELT=0.5, PRDEL=0.5\nPRINT Y\nEND\nSTOP\n";
+}
+
+// Expects the run to stop with `code` at line:col, the message naming
+// `variable` and "TIME = <time> in run <run>".
+void ExpectFault(const Outcome& o, DiagCode code, std::uint32_t line, std::uint32_t col,
+                 const std::string& variable, const std::string& time, int run = 1) {
+  EXPECT_EQ(o.status, runtime::RunStatus::RuntimeError) << o.rendered;
+  const lang::Diagnostic* d = nullptr;
+  for (const lang::Diagnostic& x : o.diags) {
+    if (x.code == code) d = &x;
+  }
+  ASSERT_NE(d, nullptr) << "expected " << lang::DiagCodeName(code) << ", got:\n" << o.rendered;
+  EXPECT_EQ(d->severity, lang::Severity::Error);
+  EXPECT_EQ(d->span.loc.line, line) << o.rendered;
+  EXPECT_EQ(d->span.loc.col, col) << o.rendered;
+  EXPECT_EQ(d->message.rfind(variable + " ", 0), 0u) << d->message;
+  EXPECT_NE(d->message.find("TIME = " + time + " in run " + std::to_string(run)), std::string::npos)
+      << d->message;
+  int errors = 0;
+  for (const lang::Diagnostic& x : o.diags) errors += x.severity == lang::Severity::Error ? 1 : 0;
+  EXPECT_EQ(errors, 1) << o.rendered;  // one message, no GO TO loop report after it
+}
+
+TEST(Faults, DivisionByZeroStopsAtTheStatement) {
+  // 2 - Y = 0 at TIME 2.
+  Outcome o = RunListing(Ramp("X = 1.0/(2.0 - Y)\nPRINT X\n"));
+  ExpectFault(o, DiagCode::DivisionByZero, 2, 1, "X", "2");
+  EXPECT_EQ(o.rows, 4u);  // TIME 0, 0.5, 1, 1.5: the row at 2 is not written
+}
+
+TEST(Faults, IntegerDivisionByZero) {
+  Outcome o = RunListing(Ramp("FIXED I, J\nJ = 2 - IFIX(Y)\nI = 7/J\nPRINT I\n"));
+  ExpectFault(o, DiagCode::DivisionByZero, 4, 1, "I", "2");
+}
+
+TEST(Faults, SquareRootOfANegativeNumber) {
+  // 1 - Y < 0 first at TIME 1.5.
+  ExpectFault(RunListing(Ramp("  X = SQRT(1.0 - Y)\n")), DiagCode::SqrtNegative, 2, 3, "X", "1.5");
+}
+
+TEST(Faults, LogarithmOfZeroAndOfANegativeNumber) {
+  // 1 - Y = 0 at TIME 1: ALOG(0) = -Inf.
+  ExpectFault(RunListing(Ramp("X = ALOG(1.0 - Y)\n")), DiagCode::LogNotPositive, 2, 1, "X", "1");
+  // ALOG10 of -0.5 at TIME 1.5 (at TIME 1 it is ALOG10(0)... 1.0 - Y + 0.5 > 0 until 1.5).
+  ExpectFault(RunListing(Ramp("X = ALOG10(1.5 - Y) + 1.0\n")), DiagCode::LogNotPositive, 2, 1, "X", "1.5");
+}
+
+TEST(Faults, NegativeBaseToARealPower) {
+  ExpectFault(RunListing(Ramp("X = (1.0 - Y)**0.5\n")), DiagCode::NegativeBasePower, 2, 1, "X", "1.5");
+}
+
+TEST(Faults, ANegativeBaseToAnIntegerPowerIsFine) {
+  Outcome o = RunListing(Ramp("X = (1.0 - Y)**3\nZ = (1.0 - Y)**2.0\n"));
+  EXPECT_EQ(o.status, runtime::RunStatus::Ok) << o.rendered;
+}
+
+TEST(Faults, OverflowToInfinity) {
+  // EXP(1000*Y): EXP(500) = 1.4e217 at TIME 0.5, EXP(1000) overflows at TIME 1.
+  ExpectFault(RunListing(Ramp("X = EXP(1000.0*Y)\n")), DiagCode::NonFiniteValue, 2, 1, "X", "1");
+}
+
+TEST(Faults, InInitialTheRunStopsAtTimeZero) {
+  Outcome o = RunListing("INITIAL\nPARAM B=0.0\nA = 1.0/B\nDYNAMIC\nY = INTGRL(0.0, A)\n"
+                  "METHOD RECT\nTIMER FINTIM=1.0, DELT=0.5\nPRINT Y\nEND\nSTOP\n");
+  ExpectFault(o, DiagCode::DivisionByZero, 3, 1, "A", "0");
+}
+
+TEST(Faults, InDslVsDynamicOutsideDerivative) {
+  Outcome o = RunListing("DYNAMIC\nX = 1.0/(1.0 - TIME)\nDERIVATIVE\nY = INTGRL(0.0, X)\n"
+                  "METHOD RECT\nTIMER FINTIM=2.0, DELT=0.5, PRDEL=0.5\nPRINT Y\nEND\nSTOP\n");
+  ExpectFault(o, DiagCode::DivisionByZero, 2, 1, "X", "1");
+}
+
+TEST(Faults, TheRunNumberIsTheRunThatFailed) {
+  // Run 1 with C = 1 is fine; run 2 sets C = 0.
+  Outcome o = RunListing("PARAM C=1.0\nX = 1.0/C\nY = INTGRL(0.0, X)\nMETHOD RECT\n"
+                  "TIMER FINTIM=1.0, DELT=0.5\nPRINT Y\nEND\nPARAM C=0.0\nEND\nSTOP\n");
+  ExpectFault(o, DiagCode::DivisionByZero, 2, 1, "X", "0", 2);
+}
+
+TEST(Faults, IntegerOverflowWarnsOnceAndTheRunGoesOn) {
+  // N = IFIX(Y) * 10**9: 2e9 at TIME 2 fits INTEGER*4, 3e9 at TIME 3 does not.
+  Outcome o = RunListing(Ramp("FIXED N\nN = IFIX(Y)*1000000000\nPRINT N\n"));
+  EXPECT_EQ(o.status, runtime::RunStatus::Ok) << o.rendered;
+  int warnings = 0;
+  for (const lang::Diagnostic& d : o.diags) {
+    if (d.code != DiagCode::IntegerOverflow) continue;
+    ++warnings;
+    EXPECT_EQ(d.severity, lang::Severity::Warning);
+    EXPECT_EQ(d.span.loc.line, 3u);
+    EXPECT_NE(d.message.find("N = 3000000000 at TIME = 3 in run 1"), std::string::npos) << d.message;
+  }
+  EXPECT_EQ(warnings, 1) << o.rendered;
+  EXPECT_EQ(o.rows, 9u);  // every row to FINTIM
+}
+
+TEST(Faults, CodesAreStable) {
+  EXPECT_EQ(lang::DiagCodeName(DiagCode::DivisionByZero), "E1027");
+  EXPECT_EQ(lang::DiagCodeName(DiagCode::SqrtNegative), "E1028");
+  EXPECT_EQ(lang::DiagCodeName(DiagCode::LogNotPositive), "E1029");
+  EXPECT_EQ(lang::DiagCodeName(DiagCode::NegativeBasePower), "E1030");
+  EXPECT_EQ(lang::DiagCodeName(DiagCode::IntegerOverflow), "W1031");
+  EXPECT_EQ(lang::DiagCodeName(DiagCode::NonFiniteValue), "E1014");
+}
+
+}  // namespace
+}  // namespace intgrl
