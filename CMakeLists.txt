@@ -44,6 +44,7 @@ add_library(intgrl_core STATIC
   lang/control_cards.cpp
   lang/array_cards.cpp
   lang/parser.cpp
+  lang/run_decks.cpp
   lang/ast_util.cpp
   lang/expand_blocks.cpp
   lang/macro.cpp
@@ -70,6 +71,7 @@ add_library(intgrl_core STATIC
   runtime/run.cpp
   runtime/run_budget.cpp
   runtime/fault_check.cpp
+  runtime/run_plan.cpp
   runtime/intgrl.cpp
 )
 target_include_directories(intgrl_core PUBLIC ${PROJECT_SOURCE_DIR})

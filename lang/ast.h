@@ -90,6 +90,10 @@ struct Stmt {
   SourceSpan expanded_at;
 };
 
+// CALL RERUN (TERMINAL only) is the statement `ZZRERN = 1`: the run control
+// reads this translator variable after TERMINAL and makes the run again.
+inline constexpr const char* kRerunFlag = "ZZRERN";
+
 // ---- Structure -------------------------------------------------------------
 
 enum class SegmentKind { Initial, Dynamic, Derivative, Terminal };
@@ -120,7 +124,14 @@ struct DataItem {
   SourceSpan span;
   std::vector<double> values;  // more than one makes a family of runs
   bool is_integer = false;
+  SourceSpan list_span;        // the parenthesised list, if there is one
 };
+
+// What `n*v` means in a list of values (csmp-language.md 2.7, 11 item 5):
+// Stenstrom's CSMP III reading, n further values each v more than the last
+// (`(0.1,0.3,4*0.2)` is 0.1, 0.3, 0.5, 0.7, 0.9, 1.1), or the S/360 FORTRAN
+// DATA reading, the value v n times.
+enum class NStarReading { Increment, Repeat };
 
 struct DataCard {
   DataKind kind = DataKind::Param;
@@ -248,8 +259,16 @@ struct NameListCard {
   std::vector<NameRef> names;
 };
 
+// RESET name, ...: output and finish specifications cancelled for the runs
+// that follow (csmp-language.md 2.7; lang/run_decks.h applies them).
+enum class ResetKind { Print, Output, Prtplt, Prepar, Finish, Range, Label, Title };
+
 struct RunDeck {
   SourceSpan end_span;  // the END card that closed it (invalid if none)
+  // Closed by CONTINUE instead of END: this run goes on from where the run
+  // before it stopped (no TIME 0, no INITIAL, no IC reload; FINTIM absolute).
+  bool continues = false;
+  std::vector<ResetKind> resets;  // RESET cards read in this deck
   std::vector<DataCard> data;
   std::vector<TimerCard> timers;
   std::vector<MethodCard> methods;
@@ -292,6 +311,7 @@ struct MemoryDecl {
 struct Listing {
   std::uint32_t file_id = 0;
   bool has_derivative = false;  // a DERIVATIVE card: the DSL/VS dialect
+  bool has_dslvs_cards = false; // a CONTRL or SAVE card, which only DSL/VS has
   Segment segments[kSegmentCount];
   std::vector<RunDeck> runs;    // at least one
   std::vector<NameRef> fixed;   // FIXED: integer variables

@@ -2,7 +2,7 @@
 //
 // Values on data cards are signed numeric literals; CSMP allows no
 // expressions there. A parenthesised list (`X=(1.,2.,3.)`) makes a family of
-// runs; it is parsed here and refused later until run families exist.
+// runs (runtime/run_plan.cpp); `n*v` in it is read as NStarReading says.
 #include "lang/control_cards.h"
 
 #include <cctype>
@@ -13,28 +13,57 @@
 namespace intgrl::lang {
 namespace {
 
-// value-list -> number | '(' number { ',' number } ')'
-void ParseDataValues(TokenCursor& cur, DataItem& item) {
+// The n values an `n*v` entry stands for, after `item.values` so far.
+bool AppendStarValues(TokenCursor& cur, DataItem& item, NStarReading reading) {
+  const Token& count_token = cur.next();
+  const long long count = std::stoll(std::string(count_token.text));
+  cur.next();  // '*'
+  double v = 0.0;
+  bool is_integer = false;
+  if (!ParseSignedNumber(cur, v, is_integer)) return false;
+  if (count < 1) {
+    cur.error_at(DiagCode::BadDataValue, count_token, "the count before '*' must be at least 1");
+    return false;
+  }
+  if (reading == NStarReading::Increment && item.values.empty()) {
+    // Stenstrom's reading adds v to the value before; there is none.
+    cur.error_at(DiagCode::BadDataValue, count_token,
+                 "n*v means n more values, each v more than the one before (Stenstrom's CSMP III "
+                 "reading), and no value comes before it; give one, or ask for the S/360 reading "
+                 "(v repeated n times) with --nstar repeat");
+    return false;
+  }
+  for (long long k = 0; k < count; ++k) {
+    double next = reading == NStarReading::Repeat ? v : item.values.back() + v;
+    item.values.push_back(next);
+  }
+  return true;
+}
+
+// value-list -> number | '(' entry { ',' entry } ')' ; entry -> number | n '*' number
+void ParseDataValues(TokenCursor& cur, DataItem& item, NStarReading reading) {
   double value = 0.0;
   bool is_integer = false;
-  if (!cur.accept(TokenKind::LParen)) {
+  if (!cur.at(TokenKind::LParen)) {
     if (ParseSignedNumber(cur, value, is_integer)) item.values.push_back(value);
     item.is_integer = is_integer;
     return;
   }
+  const Token& open = cur.next();
   do {
     if (cur.at(TokenKind::Integer) && cur.peek(1).kind == TokenKind::Star) {
-      cur.error(DiagCode::Unsupported, "the n*value form in a PARAM list is not supported yet");
-      return;
+      if (!AppendStarValues(cur, item, reading)) return;
+      continue;
     }
     if (!ParseSignedNumber(cur, value, is_integer)) return;
     item.values.push_back(value);
   } while (cur.accept(TokenKind::Comma));
-  cur.expect(TokenKind::RParen, "')' after the list of values");
+  if (cur.expect(TokenKind::RParen, "')' after the list of values")) item.list_span = cur.span(open);
 }
 
 // items -> NAME '=' value-list { ',' NAME '=' value-list }
-std::vector<DataItem> ParseItems(TokenCursor& cur, const char* card_name) {
+std::vector<DataItem> ParseItems(TokenCursor& cur, const char* card_name,
+                                 NStarReading reading = NStarReading::Increment) {
   std::vector<DataItem> items;
   if (cur.at_end()) {
     cur.error(DiagCode::Syntax, std::string("expected NAME=value on the ") + card_name + " card");
@@ -50,7 +79,7 @@ std::vector<DataItem> ParseItems(TokenCursor& cur, const char* card_name) {
     cur.next();
     DataItem item{std::string(name.text), cur.span(name), {}, false};
     if (!cur.expect(TokenKind::Equals, "'=' after the name")) return items;
-    ParseDataValues(cur, item);
+    ParseDataValues(cur, item, reading);
     if (cur.failed()) return items;
     items.push_back(std::move(item));
   } while (cur.accept(TokenKind::Comma));
@@ -141,10 +170,11 @@ std::string Trim(const std::string& s) {
 
 }  // namespace
 
-DataCard ParseDataCard(DataKind kind, const Card& card, std::size_t begin, DiagnosticSink& diags) {
+DataCard ParseDataCard(DataKind kind, const Card& card, std::size_t begin, DiagnosticSink& diags,
+                       NStarReading reading) {
   DataCard out{kind, CardSpan(card), {}};
   TokenCursor cur = CursorAfter(card, begin, diags);
-  out.items = ParseItems(cur, card.first_word.c_str());
+  out.items = ParseItems(cur, card.first_word.c_str(), reading);
   return out;
 }
 
@@ -152,6 +182,12 @@ TimerCard ParseTimerCard(const Card& card, std::size_t begin, DiagnosticSink& di
   TimerCard out{CardSpan(card), {}};
   TokenCursor cur = CursorAfter(card, begin, diags);
   out.items = ParseItems(cur, card.first_word.c_str());
+  for (const DataItem& item : out.items) {
+    if (item.values.size() > 1) {
+      diags.report(DiagCode::BadDataValue, item.list_span,
+                   item.name + " takes one value; only PARAM, CONST and INCON lists make families of runs");
+    }
+  }
   return out;
 }
 

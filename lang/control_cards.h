@@ -9,7 +9,8 @@
 namespace intgrl::lang {
 
 // `begin` is the offset in card.raw just after the card's keyword.
-DataCard ParseDataCard(DataKind kind, const Card& card, std::size_t begin, DiagnosticSink& diags);
+DataCard ParseDataCard(DataKind kind, const Card& card, std::size_t begin, DiagnosticSink& diags,
+                       NStarReading reading = NStarReading::Increment);
 TimerCard ParseTimerCard(const Card& card, std::size_t begin, DiagnosticSink& diags);
 MethodCard ParseMethodCard(const Card& card, std::size_t begin, DiagnosticSink& diags);
 OutputCard ParseOutputCard(OutputKind kind, const Card& card, std::size_t begin,

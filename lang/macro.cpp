@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <unordered_map>
 
+#include "lang/csmp_rules.h"
+
 namespace intgrl::lang {
 namespace {
 
@@ -63,6 +65,15 @@ class Expander {
     list = std::move(out);
   }
 
+  // Message 121: a literal MACRO argument has at most 12 characters (its
+  // span is the number's text).
+  void CheckLiteralLength(const Expr& e, const char* what) {
+    if (e.kind != ExprKind::Number || e.span.length <= kMaxLiteralLength) return;
+    diags_.report(DiagCode::LongNumber, e.span,
+                  std::string("the number has ") + std::to_string(e.span.length) + " characters; " + what +
+                      " may have at most " + std::to_string(kMaxLiteralLength) + " (CSMP message 121)");
+  }
+
   // Message 113: the numbers of outputs and arguments must agree.
   bool Matches(const MacroDef& m, const Stmt& call) {
     if (call.targets.size() == m.outputs.size() && call.value->args.size() == m.dummies.size()) return true;
@@ -100,6 +111,7 @@ class Expander {
       return;
     }
     expanded_ += m.body.size();
+    for (const ExprPtr& a : call.value->args) CheckLiteralLength(*a, "a MACRO argument");
     Substitution sub;
     for (std::size_t i = 0; i < m.dummies.size(); ++i) sub.dummies[m.dummies[i].name] = call.value->args[i].get();
     for (std::size_t i = 0; i < m.outputs.size(); ++i) sub.renamed[m.outputs[i].name] = call.targets[i].name;

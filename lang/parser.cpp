@@ -8,6 +8,8 @@
 #include "lang/array_cards.h"
 #include "lang/control_cards.h"
 #include "lang/limits.h"
+#include "lang/csmp_rules.h"
+#include "lang/run_decks.h"
 #include "lang/statement_parser.h"
 
 namespace intgrl::lang {
@@ -31,6 +33,7 @@ enum class CardKind {
   Finish, Relerr, Abserr,  // integration control, read by runtime/run.cpp
   Page, Prtplt, Prepar, Range,  // print-plots and RANGE tables (runtime/print_plot.cpp)
   Storage, Table, Memory, History,  // arrays (lang/array_cards.cpp)
+  Reset, Continue,  // multiple runs (lang/run_decks.h, runtime/run_plan.h)
   Later,  // a CSMP card of the full language that this version does not run yet
 };
 
@@ -39,7 +42,7 @@ struct CardKeyword {
   CardKind kind;
 };
 
-constexpr std::array<CardKeyword, 46> kCardKeywords{{
+constexpr std::array<CardKeyword, 47> kCardKeywords{{
     {"TITLE", CardKind::Title}, {"CONST", CardKind::Const}, {"CONSTANT", CardKind::Const},
     {"PARAM", CardKind::Param}, {"PARAMETER", CardKind::Param}, {"INCON", CardKind::Incon},
     {"INITIAL", CardKind::Initial}, {"DYNAMIC", CardKind::Dynamic},
@@ -52,10 +55,10 @@ constexpr std::array<CardKeyword, 46> kCardKeywords{{
     {"PROCED", CardKind::Procedure}, {"ENDPRO", CardKind::Endpro}, {"ENDPROCEDURE", CardKind::Endpro},
     {"FIXED", CardKind::Fixed}, {"STORAGE", CardKind::Storage}, {"TABLE", CardKind::Table},
     {"FUNCTION", CardKind::Function}, {"FINISH", CardKind::Finish}, {"RELERR", CardKind::Relerr},
-    {"ABSERR", CardKind::Abserr}, {"RESET", CardKind::Later}, {"RENAME", CardKind::Later},
+    {"ABSERR", CardKind::Abserr}, {"RESET", CardKind::Reset}, {"RENAME", CardKind::Later},
     {"PAGE", CardKind::Page}, {"PRTPLT", CardKind::Prtplt}, {"PREPAR", CardKind::Prepar},
     {"PREPARE", CardKind::Prepar}, {"RANGE", CardKind::Range}, {"MEMORY", CardKind::Memory},
-    {"HISTORY", CardKind::History}, {"DECK", CardKind::Later},
+    {"HISTORY", CardKind::History}, {"DECK", CardKind::Later}, {"CONTINUE", CardKind::Continue},
 }};
 
 // Where the card's first word stands: cards may be indented, and a caret
@@ -96,7 +99,8 @@ struct OpenBlock {
 
 class DeckParser {
  public:
-  DeckParser(const SourceFile& file, DiagnosticSink& diags) : file_(file), diags_(diags) {
+  DeckParser(const SourceFile& file, const ParseOptions& options, DiagnosticSink& diags)
+      : file_(file), options_(options), diags_(diags) {
     listing_.file_id = file.id();
     for (int k = 0; k < kSegmentCount; ++k) listing_.segments[k].kind = static_cast<SegmentKind>(k);
     listing_.runs.emplace_back();
@@ -105,8 +109,12 @@ class DeckParser {
   Listing Run(const std::vector<Card>& cards) {
     for (const Card& card : cards) {
       if (stopped_) {
-        diags_.report(Severity::Warning, DiagCode::MisplacedStatement, FirstWordSpan(card),
-                      "cards after STOP are ignored (FORTRAN subprograms are not supported)");
+        // STOP ends the CSMP input; what stands between it and ENDJOB is
+        // FORTRAN subprograms [STEN], which intgrl cannot run.
+        if (Classify(card) != CardKind::Endjob) {
+          diags_.report(Severity::Warning, DiagCode::MisplacedStatement, FirstWordSpan(card),
+                        "cards after STOP are ignored (FORTRAN subprograms are not supported)");
+        }
         break;
       }
       OnCard(card);
@@ -121,13 +129,17 @@ class DeckParser {
   static bool IsEmpty(const RunDeck& d) {
     return d.data.empty() && d.timers.empty() && d.methods.empty() && d.outputs.empty() &&
            d.graphs.empty() && d.labels.empty() && !d.title.has_value() && d.finishes.empty() &&
-           d.error_bounds.empty();
+           d.error_bounds.empty() && d.functions.empty() && d.pages.empty() &&
+           d.prtplts.empty() && d.ranges.empty() && d.prepares.empty() && d.resets.empty() &&
+           !d.continues;
   }
 
   RunDeck& deck() { return listing_.runs.back(); }
 
   void OnCard(const Card& card) {
     CardKind kind = Classify(card);
+    if (kind != CardKind::End) continued_ = false;
+    if (kind == CardKind::Save || card.first_word == "CONTRL") listing_.has_dslvs_cards = true;
     std::size_t after = card.after_first_word;
     if (IsStructureKind(kind) && after_end_) {
       diags_.report(DiagCode::OutOfSequence, FirstWordSpan(card),
@@ -138,9 +150,9 @@ class DeckParser {
     switch (kind) {
       case CardKind::Statement: OnStatement(card); break;
       case CardKind::Title: deck().title = ParseTitleText(card, after); break;
-      case CardKind::Const: deck().data.push_back(ParseDataCard(DataKind::Const, card, after, diags_)); break;
-      case CardKind::Param: deck().data.push_back(ParseDataCard(DataKind::Param, card, after, diags_)); break;
-      case CardKind::Incon: deck().data.push_back(ParseDataCard(DataKind::Incon, card, after, diags_)); break;
+      case CardKind::Const: deck().data.push_back(ParseDataCard(DataKind::Const, card, after, diags_, options_.nstar)); break;
+      case CardKind::Param: deck().data.push_back(ParseDataCard(DataKind::Param, card, after, diags_, options_.nstar)); break;
+      case CardKind::Incon: deck().data.push_back(ParseDataCard(DataKind::Incon, card, after, diags_, options_.nstar)); break;
       case CardKind::Initial: OpenSegment(SegmentKind::Initial, card); break;
       case CardKind::Dynamic: OpenSegment(SegmentKind::Dynamic, card); break;
       case CardKind::Derivative: OpenSegment(SegmentKind::Derivative, card); break;
@@ -178,6 +190,8 @@ class DeckParser {
       case CardKind::Procedure: OnProcedure(card); break;
       case CardKind::Endpro: OnEndpro(card); break;
       case CardKind::End: OnEnd(card); break;
+      case CardKind::Continue: OnContinue(card); break;
+      case CardKind::Reset: OnReset(card); break;
       case CardKind::Stop:
       case CardKind::Endjob: CloseOpenIfs(); stopped_ = true; break;
       case CardKind::Later:
@@ -219,6 +233,7 @@ class DeckParser {
       diags_.report(DiagCode::OutOfSequence, span,
                     "MACRO definitions must come before all other structure statements");
     }
+    CheckContinuations(card, kMaxMacroLabelContinuations, "a MACRO label");
     BlockHeader h;
     if (!ParseBlockHeader(card, card.after_first_word, h, diags_)) return;
     macro_.emplace();
@@ -240,6 +255,7 @@ class DeckParser {
 
   // PROCEDURE outs=NAME(ins) ... ENDPRO: one unit for the sort.
   void OnProcedure(const Card& card) {
+    CheckContinuations(card, kMaxStatementContinuations, "a PROCEDURE card");
     BlockHeader h;
     if (!ParseBlockHeader(card, card.after_first_word, h, diags_)) return;
     auto s = std::make_unique<Stmt>();
@@ -287,7 +303,45 @@ class DeckParser {
     CurrentBody(card).push_back(std::move(s));
   }
 
+  // RESET PRINT, FINISH, ...: cancels those cards for the runs that follow,
+  // including the ones read so far in this deck.
+  void OnReset(const Card& card) {
+    std::vector<NameRef> names = ParseNameList(card, card.after_first_word, diags_);
+    if (names.empty()) {
+      diags_.report(DiagCode::Syntax, FirstWordSpan(card), "RESET names what it cancels, e.g. RESET PRINT, FINISH");
+    }
+    for (const NameRef& n : names) {
+      std::optional<ResetKind> kind = ResetKindOf(n.name);
+      if (!kind) {
+        diags_.report(DiagCode::BadDataValue, n.span,
+                      "RESET applies to PRINT, OUTPUT, PRTPLT, PREPAR, FINISH, RANGE, LABEL and "
+                      "TITLE, not " + n.name);
+        continue;
+      }
+      CancelCards(deck(), *kind);
+      deck().resets.push_back(*kind);
+    }
+  }
+
+  // CONTINUE closes the deck in place of END, and the run it makes goes on
+  // from where the run before stopped. The S/360 manual is recalled, not
+  // read (csmp-language.md 2.7): this takes CONTINUE as the card that ends
+  // a continuation's data, and an END right after it (no card between) as
+  // part of it rather than another run.
+  void OnContinue(const Card& card) {
+    if (listing_.runs.size() == 1) {
+      diags_.report(DiagCode::MisplacedStatement, FirstWordSpan(card),
+                    "CONTINUE goes on with the run before it, and there is none; end the first "
+                    "run with END");
+      return;
+    }
+    deck().continues = true;
+    OnEnd(card);
+    continued_ = true;
+  }
+
   void OnEnd(const Card& card) {
+    if (continued_ && IsEmpty(deck())) return;  // the END of `CONTINUE / END`
     CloseOpenIfs();
     if (macro_) {
       diags_.report(DiagCode::OutOfSequence, macro_->span, "MACRO " + macro_->name + " has no ENDMAC");
@@ -351,7 +405,26 @@ class DeckParser {
     return CurrentSegment(card).sections.back().statements;
   }
 
+  // Message 140: more continuation cards than a statement may have. The
+  // message points at the first card too many.
+  void CheckContinuations(const Card& card, int limit, const char* what) {
+    int continuations = 0;
+    std::uint32_t line = card.raw.locs.empty() ? 0 : card.raw.locs.front().line;
+    for (std::size_t i = 0; i < card.raw.locs.size(); ++i) {
+      if (card.raw.locs[i].line == line) continue;
+      line = card.raw.locs[i].line;
+      if (++continuations == limit + 1) {
+        while (i + 1 < card.raw.text.size() && card.raw.text[i] == ' ' && card.raw.locs[i + 1].line == line) ++i;
+        diags_.report(DiagCode::TooManyContinuations, card.raw.span(i, i + 1),
+                      std::string(what) + " may have at most " + std::to_string(limit) +
+                          " continuation cards (CSMP message 140)");
+        return;
+      }
+    }
+  }
+
   void OnStatement(const Card& card) {
+    CheckContinuations(card, kMaxStatementContinuations, "a structure statement");
     ParsedStatement ps = ParseStatementCard(card, diags_);
     switch (ps.kind) {
       case ParsedStatement::Kind::Statement:
@@ -422,12 +495,14 @@ class DeckParser {
   }
 
   const SourceFile& file_;
+  const ParseOptions& options_;
   DiagnosticSink& diags_;
   Listing listing_;
   SegmentKind current_ = SegmentKind::Dynamic;
   int current_order_ = -1;
   bool after_end_ = false;
   bool stopped_ = false;
+  bool continued_ = false;  // the last card was CONTINUE
   std::vector<OpenBlock> open_;
   int too_deep_ = 0;  // blocks opened beyond kMaxBlockNesting, not yet closed
   std::optional<MacroDef> macro_;  // the MACRO being read
@@ -438,7 +513,7 @@ class DeckParser {
 
 Listing Parse(const SourceFile& file, const ParseOptions& options, DiagnosticSink& diags) {
   std::vector<Card> cards = ReadCards(file, options.cards, diags);
-  return DeckParser(file, diags).Run(cards);
+  return DeckParser(file, options, diags).Run(cards);
 }
 
 }  // namespace intgrl::lang

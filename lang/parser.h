@@ -14,6 +14,7 @@ namespace intgrl::lang {
 
 struct ParseOptions {
   CardReaderOptions cards;
+  NStarReading nstar = NStarReading::Increment;  // `n*v` in PARAM lists
 };
 
 Listing Parse(const SourceFile& file, const ParseOptions& options, DiagnosticSink& diags);

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "lang/array_cards.h"
+#include "lang/csmp_rules.h"
 #include "stdlib/functions.h"
 
 namespace intgrl::lang {
@@ -30,7 +31,10 @@ class Checker {
   Checker(const Listing& listing, Dialect dialect, DiagnosticSink& diags)
       : listing_(listing), diags_(diags) {
     model_.listing = &listing;
-    if (dialect == Dialect::Auto) dialect = listing.has_derivative ? Dialect::DslVs : Dialect::Csmp3;
+    // DERIVATIVE, CONTRL and SAVE are DSL/VS cards; CSMP III has none of them.
+    if (dialect == Dialect::Auto) {
+      dialect = listing.has_derivative || listing.has_dslvs_cards ? Dialect::DslVs : Dialect::Csmp3;
+    }
     model_.dialect = dialect;
   }
 
@@ -44,6 +48,7 @@ class Checker {
     for (int k = 0; k < kSegmentCount; ++k) CheckSegment(listing_.segments[k]);
     CheckOutputNames();
     ReportUndefined();
+    CheckNameLengths();
     return std::move(model_);
   }
 
@@ -252,10 +257,16 @@ class Checker {
     }
   }
 
+  // A DSL/VS deck with a DERIVATIVE section: DYNAMIC runs once per step and
+  // DERIVATIVE at every evaluation. A DSL/VS deck (CONTRL, SAVE) without one
+  // has its state equations in DYNAMIC, which then plays DERIVATIVE's part,
+  // as ACSL treats a program with no explicit sections [INF, §9].
+  bool SplitDynamic() const { return model_.dialect == Dialect::DslVs && listing_.has_derivative; }
+
   // Which segment an INTGRL may stand in: the one evaluated at every
   // derivative evaluation.
   SegmentKind DerivativeSegment() const {
-    return model_.dialect == Dialect::DslVs ? SegmentKind::Derivative : SegmentKind::Dynamic;
+    return SplitDynamic() ? SegmentKind::Derivative : SegmentKind::Dynamic;
   }
 
   void FindIntegrators() {
@@ -339,7 +350,7 @@ class Checker {
     switch (kind) {
       case SegmentKind::Initial: return Phase::Initial;
       case SegmentKind::Dynamic:
-        return model_.dialect == Dialect::DslVs ? Phase::StepStart : Phase::Derivative;
+        return SplitDynamic() ? Phase::StepStart : Phase::Derivative;
       case SegmentKind::Derivative: return Phase::Derivative;
       case SegmentKind::Terminal: return Phase::Terminal;
     }
@@ -351,7 +362,7 @@ class Checker {
   // DERIVATIVE. NOSORT makes any section procedural; TERMINAL always is.
   bool SegmentSorts(SegmentKind kind) const {
     if (kind == SegmentKind::Terminal) return false;
-    if (model_.dialect == Dialect::DslVs) return kind == SegmentKind::Derivative;
+    if (model_.dialect == Dialect::DslVs) return kind == (SplitDynamic() ? SegmentKind::Derivative : SegmentKind::Dynamic);
     return true;
   }
 
@@ -530,6 +541,11 @@ class Checker {
       return;
     }
     const Target& target = s.targets[0];
+    if (target.name == kRerunFlag && segment_ != SegmentKind::Terminal) {
+      diags_.report(DiagCode::RerunOutsideTerminal, s.span,
+                    "CALL RERUN may be used only in TERMINAL (message 100)");
+      return;
+    }
     if (IsImplStatement(s)) {
       if (implicit_loop_ != &s) {
         diags_.report(DiagCode::BlockMisplaced, s.value->span,
@@ -644,6 +660,11 @@ class Checker {
                     std::string(block.name) + " is used as " + std::string(block.signature) +
                         (block.name == "INTGRL" ? " or Y=INTGRL(IC,X,N)" : ""));
       return;
+    }
+    if (const Expr& ic = *call.args[0]; ic.kind == ExprKind::Number && ic.span.length > kMaxLiteralLength) {
+      diags_.report(DiagCode::LongNumber, ic.span,
+                    "the initial condition has " + std::to_string(ic.span.length) +
+                        " characters; a number there may have at most 12 (CSMP message 121)");
     }
     if (segment_ != DerivativeSegment() || in_procedure_) {
       diags_.report(DiagCode::BlockMisplaced, call.span,
@@ -841,6 +862,19 @@ class Checker {
   }
 
   // Message 130: names read but never set are zero. PI is predefined.
+  // Message 138, CSMP III only (lang/csmp_rules.h). Generated names (ZZnnnn)
+  // and system names are within the limit.
+  void CheckNameLengths() {
+    if (model_.dialect != Dialect::Csmp3) return;
+    for (const Symbol& s : model_.symbols) {
+      if (s.name.size() <= kMaxNameLength) continue;
+      SourceSpan at = s.first_def.loc.valid() ? s.first_def : s.first_use;
+      diags_.report(DiagCode::NameTooLong, at,
+                    "SYMBOLIC NAME EXCEEDS 6 CHARACTERS: " + s.name + " has " +
+                        std::to_string(s.name.size()) + " (CSMP message 138)");
+    }
+  }
+
   void ReportUndefined() {
     std::vector<bool> element(model_.symbols.size(), false);
     for (const ArrayInfo& a : model_.arrays) {

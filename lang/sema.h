@@ -18,7 +18,7 @@
 namespace intgrl::lang {
 
 enum class Dialect {
-  Auto,    // DSL/VS if the deck has a DERIVATIVE card, CSMP III otherwise
+  Auto,    // DSL/VS if the deck has a DERIVATIVE, CONTRL or SAVE card, CSMP III otherwise
   Csmp3,   // DYNAMIC sorted and evaluated at every derivative evaluation
   DslVs,   // DYNAMIC procedural once per step; DERIVATIVE at every evaluation
 };

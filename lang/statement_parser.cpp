@@ -164,6 +164,31 @@ StmtPtr ParseLogicalIf(TokenCursor& cur, ExprPtr condition, SourceSpan span, con
   return s;
 }
 
+// CALL RERUN: the statement `ZZRERN = 1` (lang::kRerunFlag), which the run
+// control reads after TERMINAL (csmp-language.md 2.7).
+StmtPtr ParseCallRerun(TokenCursor& cur, SourceSpan span, const std::string& text) {
+  const Token& t = cur.next();
+  if (!cur.at_end()) {
+    cur.error(DiagCode::Syntax, "CALL RERUN takes no arguments");
+    return nullptr;
+  }
+  StmtPtr s = NewStmt(StmtKind::Assign, span, text);
+  s->targets.push_back(Target{kRerunFlag, cur.span(t)});
+  s->value = std::make_unique<Expr>();
+  s->value->kind = ExprKind::Number;
+  s->value->span = cur.span(t);
+  s->value->number = 1.0;
+  return s;
+}
+
+// CALL name[(args)]: one entry per subroutine intgrl knows.
+StmtPtr ParseCall(TokenCursor& cur, SourceSpan span, const std::string& text) {
+  const std::string_view name = cur.peek().text.substr(4);
+  if (name == "RERUN") return ParseCallRerun(cur, span, text);
+  cur.error(DiagCode::Unsupported, "CALL statements are not supported yet");
+  return nullptr;
+}
+
 // simple-statement -> assignment | 'GOTO' label | 'CONTINUE'
 StmtPtr ParseSimpleStatement(TokenCursor& cur, SourceSpan span, const std::string& text,
                              bool has_label) {
@@ -188,10 +213,7 @@ StmtPtr ParseSimpleStatement(TokenCursor& cur, SourceSpan span, const std::strin
   }
   if (LooksLikeDo(cur)) return ParseDo(cur, span, text);
   if (LooksLikeAssignment(cur)) return ParseAssignment(cur, span, text);
-  if (t.kind == TokenKind::Name && t.text.starts_with("CALL")) {
-    cur.error(DiagCode::Unsupported, "CALL statements are not supported yet");
-    return nullptr;
-  }
+  if (t.kind == TokenKind::Name && t.text.starts_with("CALL")) return ParseCall(cur, span, text);
   cur.error(DiagCode::UnknownStatement, "this is not a statement intgrl knows");
   return nullptr;
 }

@@ -183,10 +183,17 @@ bool Names(const lang::LabelCard& label, const std::string& id) {
 
 std::vector<GraphSpec> ReadGraphSpecs(const lang::Listing& listing, std::size_t run_index,
                                       lang::DiagnosticSink& diags) {
+  std::size_t end = std::min(run_index + 1, listing.runs.size());
+  return ReadGraphSpecs(std::vector<lang::RunDeck>(listing.runs.begin(), listing.runs.begin() + static_cast<long>(end)),
+                        diags);
+}
+
+std::vector<GraphSpec> ReadGraphSpecs(const std::vector<lang::RunDeck>& decks,
+                                      lang::DiagnosticSink& diags) {
   std::vector<GraphSpec> graphs;
   std::vector<const lang::LabelCard*> labels;
-  for (std::size_t r = 0; r <= run_index && r < listing.runs.size(); ++r) {
-    for (const lang::GraphCard& card : listing.runs[r].graphs) {
+  for (const lang::RunDeck& deck : decks) {
+    for (const lang::GraphCard& card : deck.graphs) {
       GraphSpec g = SpecFromCard(card, graphs.size() + 1, diags);
       auto same = std::find_if(graphs.begin(), graphs.end(),
                                [&](const GraphSpec& o) { return o.id == g.id; });
@@ -196,7 +203,7 @@ std::vector<GraphSpec> ReadGraphSpecs(const lang::Listing& listing, std::size_t 
         graphs.push_back(std::move(g));
       }
     }
-    for (const lang::LabelCard& l : listing.runs[r].labels) labels.push_back(&l);
+    for (const lang::LabelCard& l : deck.labels) labels.push_back(&l);
   }
   for (GraphSpec& g : graphs) {
     for (const lang::LabelCard* l : labels) {
@@ -241,14 +248,13 @@ GraphSpec OutputCardGraph(const std::string& id, const lang::OutputCard& card, P
 
 }  // namespace
 
-std::vector<GraphSpec> OutputCardGraphs(const lang::Listing& listing, std::size_t run_index) {
+std::vector<GraphSpec> OutputCardGraphs(const std::vector<lang::RunDeck>& decks) {
   std::vector<const lang::OutputCard*> cards;
   std::vector<PageOptions> pages;
   std::vector<const lang::LabelCard*> labels;
-  for (std::size_t r = 0; r <= run_index && r < listing.runs.size(); ++r) {
-    const lang::RunDeck& deck = listing.runs[r];
+  for (const lang::RunDeck& deck : decks) {
     for (std::size_t i = 0; i < deck.outputs.size(); ++i) {
-      if (deck.outputs[i].kind != lang::OutputKind::Output) continue;
+      if (deck.outputs[i].kind != lang::OutputKind::Output || deck.outputs[i].names.empty()) continue;
       cards.push_back(&deck.outputs[i]);
       pages.push_back(PageOptionsFor(deck, i));
     }

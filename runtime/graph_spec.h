@@ -67,6 +67,9 @@ struct GraphSpec {
 // warn with their location.
 std::vector<GraphSpec> ReadGraphSpecs(const lang::Listing& listing, std::size_t run_index,
                                       lang::DiagnosticSink& diags);
+// The same from the cards in force for a run (RunHeader::cards, RESET applied).
+std::vector<GraphSpec> ReadGraphSpecs(const std::vector<lang::RunDeck>& decks,
+                                      lang::DiagnosticSink& diags);
 
 // A graph of `names` against TIME with scales from the data, as drawn for
 // `--plot` and `intgrl plot`; variables of a similar magnitude share an axis.
@@ -76,7 +79,7 @@ GraphSpec VariablesGraph(const std::string& id, const std::vector<std::string>& 
 // The OUTPUT cards of the run as graphs against TIME (`--plots images`):
 // OUTPUT<n>, numbered from 1 in card order, with the LABEL cards that come
 // before the first OUTPUT card or right after card n as its caption.
-std::vector<GraphSpec> OutputCardGraphs(const lang::Listing& listing, std::size_t run_index);
+std::vector<GraphSpec> OutputCardGraphs(const std::vector<lang::RunDeck>& decks);
 
 // Every variable the graphs need, X variables first, each once.
 std::vector<std::string> GraphVariables(const std::vector<GraphSpec>& graphs);

@@ -39,7 +39,10 @@ bool Interpreter::LoadString(const std::string& name, const std::string& text) {
 bool Interpreter::Build(std::uint32_t file_id) {
   lang::ParseOptions parse_options;
   parse_options.cards.truncate_at_72 = options_.truncate_at_72;
+  parse_options.nstar = options_.nstar;
   listing_ = std::make_unique<lang::Listing>(lang::Parse(*sources_.file(file_id), parse_options, diags_));
+  if (diags_.has_errors()) return false;
+  plan_ = runtime::PlanRuns(*listing_, diags_);
   if (diags_.has_errors()) return false;
   lang::ExpandMacros(*listing_, names_, diags_);
   if (diags_.has_errors()) return false;
@@ -84,7 +87,13 @@ void Interpreter::CheckOverrides() {
 runtime::RunStatus Interpreter::Run(runtime::Observer& observer, runtime::RunStats* stats) {
   runtime::RunRequest request{options_.overrides, options_.method, options_.tier};
   request.limits = options_.limits;
+  request.plan = plan_;
   return runtime::RunListing(*listing_, *program_, request, observer, diags_, stats);
+}
+
+int Interpreter::planned_runs() const {
+  if (program_ && program_->find(lang::kRerunFlag) < program_->slot_count) return 0;
+  return static_cast<int>(plan_.size());
 }
 
 std::string Interpreter::RenderDiagnostics() const {

@@ -34,6 +34,8 @@ struct Options {
   bool ibm_float = false;                     // --ibm-float: S/360 short REALs (runtime/ibm_float.h)
   runtime::Tier tier = runtime::Tier::Auto;   // --tier: the evaluator (runtime/jit.h)
   runtime::RunLimits limits;                  // --max-steps, --timeout, SIGINT
+  // --nstar: `n*v` in PARAM lists, Stenstrom's increments (default) or repeats.
+  lang::NStarReading nstar = lang::NStarReading::Increment;
 };
 
 class Interpreter {
@@ -62,6 +64,11 @@ class Interpreter {
   const lang::CheckedModel& model() const { return *model_; }
   const runtime::Program& program() const { return *program_; }
 
+  // The runs planned (family members included); 0 when CALL RERUN may add
+  // runs, so the count is not known before they are made.
+  int planned_runs() const;
+  const std::vector<runtime::PlannedRun>& run_plan() const { return plan_; }
+
   // The statements of every phase in the order they run, one per line.
   std::string DumpSorted() const;
 
@@ -76,6 +83,7 @@ class Interpreter {
   std::unique_ptr<lang::Listing> listing_;
   std::unique_ptr<lang::CheckedModel> model_;
   std::unique_ptr<runtime::Program> program_;
+  std::vector<runtime::PlannedRun> plan_;
   bool file_unreadable_ = false;
 };
 

@@ -1,7 +1,8 @@
 // JSON output (--json): metadata and series of every run, in one document.
 //
 //   {"listing": ..., "status": "ok", "statistics": {...},
-//    "runs": [{"run": 1, "title": ..., "method": ..., "timer": {...},
+//    "runs": [{"run": 1, ["family": {"name": "K", "value": 0.3},] "start_time": 0,
+//              "continued": false, "rerun": false, "title": ..., "method": ..., "timer": {...},
 //              "parameters": {...}, "variables": [...],
 //              "series": {"TIME": [...], "TH": [...], ...}, "print_point": [...]}],
 //    "errors": [...]}
@@ -84,6 +85,12 @@ void JsonWriter::Write(std::ostream& out, const JsonSummary& summary) const {
   for (const RunRecord& r : runs_) {
     Json j;
     j["run"] = r.header.run_number;
+    if (!r.header.family_name.empty()) {
+      j["family"] = {{"name", r.header.family_name}, {"value", r.header.family_value}};
+    }
+    j["start_time"] = r.header.start_time;
+    j["continued"] = r.header.continued;
+    j["rerun"] = r.header.rerun;
     j["title"] = r.header.title;
     j["method"] = r.header.method;
     j["timer"] = TimerJson(r.header.timer);

@@ -53,6 +53,7 @@ extern "C" void OnInterrupt(int) {
 struct CommonArgs {
   std::string file;
   std::string dialect = "auto";
+  std::string nstar = "increment";
   bool cols72 = false;
   bool ibm_float = false;
   std::string tier = "auto";  // run and plot: the evaluator (runtime/jit.h)
@@ -61,12 +62,16 @@ struct CommonArgs {
 void AddCommon(CLI::App& cmd, CommonArgs& args) {
   cmd.add_option("file", args.file, "the listing (a CSMP III or DSL/VS deck)")->required();
   cmd.add_option("--dialect", args.dialect,
-                 "auto (DSL/VS if the deck has DERIVATIVE), csmp3 or dslvs")
+                 "auto (DSL/VS if the deck has DERIVATIVE, CONTRL or SAVE), csmp3 or dslvs")
       ->check(CLI::IsMember({"auto", "csmp3", "dslvs"}));
   cmd.add_flag("--cols72", args.cols72, "ignore columns 73-80 of every card (sequence numbers)");
   cmd.add_flag("--ibm-float", args.ibm_float,
                "compute REALs as IBM System/360 short hexadecimal floats, truncated after every "
                "operation, to match old printouts digit for digit (docs/ibm-float.md)");
+  cmd.add_option("--nstar", args.nstar,
+                 "n*v in a PARAM list: increment (Stenstrom's CSMP III reading, the default: n more "
+                 "values, each v more than the last) or repeat (S/360: v n times)")
+      ->check(CLI::IsMember({"increment", "repeat"}));
 }
 
 // --tier for the subcommands that run a listing.
@@ -112,6 +117,7 @@ intgrl::Options MakeOptions(const CommonArgs& args) {
   if (o.tier == intgrl::runtime::Tier::Jit && !intgrl::runtime::JitAvailable()) {
     std::cerr << "intgrl: --tier jit: this build has no JIT (INTGRL_JIT=OFF); interpreting\n";
   }
+  o.nstar = args.nstar == "repeat" ? intgrl::lang::NStarReading::Repeat : intgrl::lang::NStarReading::Increment;
   return o;
 }
 
@@ -267,7 +273,7 @@ int Run(const CommonArgs& args, const std::vector<std::string>& settings, const 
   std::size_t plot_before = plot_diags.all().size();
   intgrl::runtime::ObserverList observers;
   intgrl::runtime::PrintTableWriter table(std::cout);
-  intgrl::runtime::CsvWriter csv_writer(csv, in.listing().runs.size() > 1, columns);
+  intgrl::runtime::CsvWriter csv_writer(csv, in.planned_runs() != 1, columns);
   std::vector<std::string> set_names;
   for (const auto& [name, value] : options.overrides) set_names.push_back(name);
   intgrl::runtime::JsonWriter json_writer(intgrl::runtime::DataVariables(in.listing(), in.program(), set_names),

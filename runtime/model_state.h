@@ -26,6 +26,9 @@ class ModelState {
   // Starts a run: block histories are cleared (variables keep their values,
   // as FORTRAN COMMON does) and the FUNCTION tables of the run installed.
   void BeginRun(std::vector<stdlib::Table> tables);
+  // Goes on with the run before (a CONTINUE run): block histories are kept;
+  // the FUNCTION tables of the new run are installed.
+  void ContinueRun(std::vector<stdlib::Table> tables) { tables_ = std::move(tables); }
 
   const Program& program() const { return program_; }
   double* slots() { return slots_.data(); }

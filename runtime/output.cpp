@@ -5,6 +5,16 @@
 
 namespace intgrl::runtime {
 
+std::vector<const lang::RunDeck*> DecksInForce(const RunHeader& run, const lang::Listing& listing) {
+  std::vector<const lang::RunDeck*> decks;
+  if (run.cards != nullptr) {
+    for (const lang::RunDeck& d : *run.cards) decks.push_back(&d);
+    return decks;
+  }
+  for (std::size_t i = 0; i <= run.deck && i < listing.runs.size(); ++i) decks.push_back(&listing.runs[i]);
+  return decks;
+}
+
 void ObserverList::BeginRun(const RunHeader& run) {
   for (Observer* o : observers_) o->BeginRun(run);
 }

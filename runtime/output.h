@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "lang/ast.h"
 #include "runtime/timer.h"
 
 namespace intgrl::runtime {
@@ -22,14 +23,28 @@ struct OutputVariable {
 };
 
 struct RunHeader {
-  int run_number = 1;     // 1-based
-  int run_count = 1;
+  int run_number = 1;     // 1-based, counting every run made (family members, reruns)
+  int run_count = 1;      // the runs planned; 0 when CALL RERUN made more than planned
+  std::size_t deck = 0;   // the listing.runs index whose cards are in force
+  // The data and control cards in force for this run, RESET applied
+  // (lang/run_decks.h): decks 0..deck. Valid from BeginRun to EndRun.
+  const std::vector<lang::RunDeck>* cards = nullptr;
+  // A member of a family of runs: the variable and its value in this run.
+  std::string family_name;
+  double family_value = 0.0;
+  bool continued = false;    // a CONTINUE run: it starts at start_time, not 0
+  bool rerun = false;        // made by CALL RERUN in TERMINAL
+  double start_time = 0.0;
   std::string title;
   std::string method;
   TimerPlan timer;
   std::vector<OutputVariable> print;  // PRINT card names, in card order
   std::vector<OutputVariable> all;    // PRINT, SAVE and OUTPUT names, first occurrence order
 };
+
+// The decks whose cards are in force for `run`: *run.cards, or, for a header
+// made without them, the listing's decks up to run.deck.
+std::vector<const lang::RunDeck*> DecksInForce(const RunHeader& run, const lang::Listing& listing);
 
 class Observer {
  public:

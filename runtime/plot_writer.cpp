@@ -16,11 +16,14 @@ PlotWriter::PlotWriter(const lang::Listing& listing, const Program& program, Plo
 // The graphs of this run whose variables exist; a curve or graph naming a
 // variable the listing does not have is left out with a warning.
 std::vector<GraphSpec> PlotWriter::GraphsFor(const RunHeader& run) {
-  std::size_t r = static_cast<std::size_t>(run.run_number - 1);
+  const std::vector<lang::RunDeck> decks =
+      run.cards != nullptr ? *run.cards
+                           : std::vector<lang::RunDeck>(listing_.runs.begin(),
+                                                        listing_.runs.begin() + static_cast<long>(std::min(run.deck + 1, listing_.runs.size())));
   std::vector<GraphSpec> all;
-  if (request_.graph_cards) all = ReadGraphSpecs(listing_, r, diags_);
+  if (request_.graph_cards) all = ReadGraphSpecs(decks, diags_);
   if (request_.output_cards) {
-    for (GraphSpec& g : OutputCardGraphs(listing_, r)) all.push_back(std::move(g));
+    for (GraphSpec& g : OutputCardGraphs(decks)) all.push_back(std::move(g));
   }
   if (!request_.variables.empty()) all.push_back(VariablesGraph("PLOT", request_.variables, request_.caption));
   auto known = [&](const std::string& n) { return n == "TIME" || program_.find(n) < program_.slot_count; };
@@ -64,7 +67,7 @@ void PlotWriter::Sample(const RunHeader&, double time, const double* slots, bool
 
 std::string PlotWriter::PathFor(const GraphSpec& graph, const RunHeader& run) const {
   std::string name = request_.stem + "_" + graph.id;
-  if (run.run_count > 1) name += "_run" + std::to_string(run.run_number);
+  if (run.run_count != 1) name += "_run" + std::to_string(run.run_number);
   std::string dir = request_.outdir.empty() ? "." : request_.outdir;
   if (dir.back() != '/') dir += '/';
   return dir + name + "." + PlotFormatExtension(request_.format);
@@ -74,6 +77,8 @@ std::string PlotWriter::Footer(const RunHeader& run) const {
   std::string f = "intgrl " + request_.listing_name;
   if (!run.title.empty()) f += ", " + run.title;
   if (run.run_count > 1) f += fmt::format(", run {} of {}", run.run_number, run.run_count);
+  if (run.run_count == 0) f += fmt::format(", run {}", run.run_number);
+  if (!run.family_name.empty()) f += ", " + run.family_name + " = " + FormatRoundTrip(run.family_value);
   f += ", METHOD " + run.method + ", DELT = " + FormatRoundTrip(run.timer.values.delt);
   return f;
 }

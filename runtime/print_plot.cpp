@@ -257,11 +257,7 @@ std::string FormatOutput(const OutputRequest& r, const std::vector<double>& time
 
 void PrintPlotWriter::BeginRun(const RunHeader& run) {
   stored_.clear();
-  std::vector<const lang::RunDeck*> decks;
-  for (int i = 0; i < run.run_number && i < static_cast<int>(listing_.runs.size()); ++i) {
-    decks.push_back(&listing_.runs[i]);
-  }
-  for (OutputRequest& r : OutputRequests(decks)) {
+  for (OutputRequest& r : OutputRequests(DecksInForce(run, listing_))) {
     Stored s;
     std::vector<std::string> all = r.names;
     all.insert(all.end(), r.beside.begin(), r.beside.end());

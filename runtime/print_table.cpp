@@ -24,14 +24,28 @@ std::string DFormat(double v) {
   return s;
 }
 
+// The run's heading when the listing makes more than one: its number, and
+// for a family member the variable's value, as GD-PORT's page headings show
+// it (csmp-language.md 2.7); a continued or rerun run says so.
+std::string RunHeading(const RunHeader& run) {
+  if (run.run_count == 1) return "";
+  std::string h = run.run_count > 1 ? fmt::format("RUN {} OF {}", run.run_number, run.run_count)
+                                    : fmt::format("RUN {}", run.run_number);
+  if (!run.family_name.empty()) h += fmt::format("    {} = {}", run.family_name, FormatCsmp(run.family_value));
+  if (run.continued) h += "    CONTINUED";
+  if (run.rerun) h += "    RERUN";
+  return h + "\n\n";
+}
+
 }  // namespace
 
 void PrintTableWriter::BeginRun(const RunHeader& run) {
   if (run.run_number > 1) out_ << '\n';
   if (!run.title.empty()) out_ << run.title << "\n\n";
-  if (run.run_count > 1) out_ << fmt::format("RUN {} OF {}\n\n", run.run_number, run.run_count);
+  out_ << RunHeading(run);
   const TimerValues& t = run.timer.values;
-  out_ << fmt::format("TIMER VARIABLES      {:<10}INTEGRATION      START TIME =  .0\n", run.method);
+  out_ << fmt::format("TIMER VARIABLES      {:<10}INTEGRATION      START TIME =  {}\n", run.method,
+                      FormatCsmp(run.start_time));
   out_ << "   DELT        DELMIN       FINTIM      PRDEL       OUTDEL      DELMAX\n";
   std::string values = fmt::format(" {:<12}{:<12}{:<12}{:<12}{:<12}{}", DFormat(t.delt),
                                    DFormat(t.delmin), FormatCsmp(t.fintim), FormatCsmp(t.prdel),

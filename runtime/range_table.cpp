@@ -32,8 +32,8 @@ std::string FormatRangeTable(double t0, double t1, const std::vector<RangeEntry>
 void RangeTable::BeginRun(const RunHeader& run) {
   entries_.clear();
   any_ = false;
-  for (int i = 0; i < run.run_number && i < static_cast<int>(listing_.runs.size()); ++i) {
-    for (const lang::NameListCard& card : listing_.runs[i].ranges) {
+  for (const lang::RunDeck* deck : DecksInForce(run, listing_)) {
+    for (const lang::NameListCard& card : deck->ranges) {
       for (const lang::NameRef& n : card.names) {
         bool present = false;
         for (const RangeEntry& e : entries_) present = present || e.name == n.name;

@@ -12,6 +12,7 @@
 
 #include "runtime/integrator.h"
 #include "runtime/number_format.h"
+#include "lang/run_decks.h"
 #include "runtime/run_loop.h"
 
 namespace intgrl::runtime {
@@ -166,14 +167,14 @@ void ApplyOverrides(const RunRequest& request, const Program& program, ModelStat
   }
 }
 
-void SetSystemValues(ModelState& model, const TimerValues& t) {
-  model.system(SystemSlot::Time) = 0.0;
-  model.system(SystemSlot::Delt) = t.delt;
-  model.system(SystemSlot::Delmin) = t.delmin;
-  model.system(SystemSlot::Delmax) = t.delmax;
-  model.system(SystemSlot::Fintim) = t.fintim;
-  model.system(SystemSlot::Prdel) = t.prdel;
-  model.system(SystemSlot::Outdel) = t.outdel;
+void SetSystemValues(ModelState& model, const TimerPlan& t) {
+  model.system(SystemSlot::Time) = t.start_time;
+  model.system(SystemSlot::Delt) = t.values.delt;
+  model.system(SystemSlot::Delmin) = t.values.delmin;
+  model.system(SystemSlot::Delmax) = t.values.delmax;
+  model.system(SystemSlot::Fintim) = t.values.fintim;
+  model.system(SystemSlot::Prdel) = t.values.prdel;
+  model.system(SystemSlot::Outdel) = t.values.outdel;
 }
 
 bool LoadInitialConditions(ModelState& model) {
@@ -223,62 +224,188 @@ std::string FormatStats(const RunStats& s) {
   return out;
 }
 
+namespace {
+
+// CALL RERUN can repeat a run without end (a search whose TERMINAL never
+// stops asking): this many repeats of one planned run end the job.
+constexpr int kMaxReruns = 1000;
+
+// Every run of a listing in order, with what carries from one to the next:
+// the model's slots (FORTRAN COMMON) and where the last run stopped.
+class RunSequence {
+ public:
+  RunSequence(const lang::Listing& listing, const Program& program, const RunRequest& request,
+              Observer& observer, lang::DiagnosticSink& diags)
+      : listing_(listing), program_(program), request_(request), observer_(observer),
+        diags_(diags), budget_(request.limits), model_(program, request.tier, request.jit),
+        rerun_slot_(program.find(lang::kRerunFlag)) {}
+
+  RunStatus RunAll(RunStats* stats_out);
+
+ private:
+  RunStatus RunOne(const PlannedRun& run, bool rerun);
+  bool Prepare(const PlannedRun& run, const std::vector<const lang::RunDeck*>& decks,
+               RunHeader& header, RunSetup& setup, FinishSet& finish);
+  void ApplyRunData(const PlannedRun& run, bool rerun);
+  TimeBase TimeBaseFor(const PlannedRun& run, double delt) const;
+  bool RerunAsked();
+
+  const lang::Listing& listing_;
+  const Program& program_;
+  const RunRequest& request_;
+  Observer& observer_;
+  lang::DiagnosticSink& diags_;
+  RunBudget budget_;  // --max-steps, --timeout, SIGINT: for the whole job
+  ModelState model_;
+  std::uint32_t rerun_slot_;
+  std::vector<PlannedRun> plan_;
+  RunStats stats_;
+  RunEnd last_end_;
+  int run_number_ = 0;
+  std::size_t planned_index_ = 0;
+};
+
+RunStatus RunSequence::RunAll(RunStats* stats_out) {
+  plan_ = request_.plan.empty() ? PlanRuns(listing_, diags_) : request_.plan;
+  RunStatus status = RunStatus::Ok;
+  for (planned_index_ = 0; planned_index_ < plan_.size() && status == RunStatus::Ok; ++planned_index_) {
+    const PlannedRun& run = plan_[planned_index_];
+    status = RunOne(run, false);
+    for (int reruns = 0; status == RunStatus::Ok && RerunAsked(); ++reruns) {
+      if (reruns == kMaxReruns) {
+        diags_.report(lang::DiagCode::RerunLimit, listing_.runs[run.deck].end_span,
+                      fmt::format("CALL RERUN repeated run {} {} times; the job stops", run_number_ - reruns,
+                                  kMaxReruns));
+        status = RunStatus::RuntimeError;
+        break;
+      }
+      status = RunOne(run, true);
+    }
+  }
+  stats_.evaluations = model_.evaluations();
+  if (const NativeCode* native = model_.native()) {
+    stats_.jit_compiled = true;
+    stats_.native_phases = native->native_phases();
+    stats_.jit_seconds = native->compile_seconds();
+    stats_.jit_fallbacks = native->fallbacks();
+  }
+  if (stats_out != nullptr) *stats_out = stats_;
+  return status;
+}
+
+// Whether TERMINAL did CALL RERUN (and clears the request). A CONTINUE run
+// next goes on from this run's end instead (message 134).
+bool RunSequence::RerunAsked() {
+  if (rerun_slot_ >= program_.slot_count || model_.slots()[rerun_slot_] == 0.0) return false;
+  model_.slots()[rerun_slot_] = 0.0;
+  const bool next_continues = planned_index_ + 1 < plan_.size() && plan_[planned_index_ + 1].continues;
+  if (next_continues) {
+    diags_.report(lang::Severity::Warning, lang::DiagCode::RerunCancelled,
+                  listing_.runs[plan_[planned_index_ + 1].deck].end_span,
+                  fmt::format("RERUN FROM TERMIN CANCELED FOR CONTIN RUN: run {} is continued, "
+                              "not made again", run_number_));
+    return false;
+  }
+  return true;
+}
+
+// The data of a run: the deck's cards (for a family, only the first member
+// applies them: PARAM values are set once [STEN 2.6]; later members change
+// the family's variable alone), then --set. A rerun applies nothing: it
+// runs with the values TERMINAL left.
+void RunSequence::ApplyRunData(const PlannedRun& run, bool rerun) {
+  if (rerun) return;
+  if (run.family == nullptr || run.member == 0 || run.continues) {
+    ApplyData(listing_.runs[run.deck], program_, model_);
+  }
+  if (run.family != nullptr) {
+    std::uint32_t slot = program_.find(run.family->name);
+    if (slot < program_.slot_count) model_.slots()[slot] = run.family->values[run.member];
+  }
+  ApplyOverrides(request_, program_, model_);
+}
+
+TimeBase RunSequence::TimeBaseFor(const PlannedRun& run, double delt) const {
+  if (!run.continues) return {};
+  if (last_end_.on_grid && last_end_.delt == delt) {
+    return TimeBase{last_end_.base.base_ticks + last_end_.ticks, last_end_.base.offset};
+  }
+  return TimeBase{0, last_end_.time};
+}
+
+bool RunSequence::Prepare(const PlannedRun& run, const std::vector<const lang::RunDeck*>& decks,
+                          RunHeader& header, RunSetup& setup, FinishSet& finish) {
+  lang::SourceSpan where = listing_.runs[run.deck].end_span;
+  setup.method = ChooseMethod(decks, request_, header.method, where, diags_);
+  if (setup.method == nullptr) return false;
+  setup.method_span = where;
+  TimerValues timer = ReadTimer(decks, request_.overrides, diags_);
+  const double tlast = run.continues ? last_end_.time : 0.0;
+  if (!PlanTimer(timer, where, header.timer, diags_, tlast)) return false;
+  header.start_time = tlast;
+  if (!PrepareMethod(decks, program_, timer, header.timer, setup.integrator, diags_)) return false;
+  std::vector<const lang::RunDeck*> in_force;
+  for (const lang::RunDeck& d : *header.cards) in_force.push_back(&d);
+  if (!finish.Read(in_force, program_, diags_)) return false;
+  setup.finish = &finish;
+  setup.integrator.roots = finish.empty() ? nullptr : &finish;
+  setup.time_base = TimeBaseFor(run, header.timer.values.delt);
+  setup.budget = &budget_;
+  return true;
+}
+
+RunStatus RunSequence::RunOne(const PlannedRun& run, bool rerun) {
+  std::vector<const lang::RunDeck*> decks = DecksUpTo(listing_, run.deck);
+  const std::vector<lang::RunDeck> cards = lang::CardsInForce(listing_, run.deck);
+  std::vector<const lang::RunDeck*> in_force;
+  for (const lang::RunDeck& d : cards) in_force.push_back(&d);
+  RunHeader header = MakeHeader(in_force, program_);
+  header.run_number = ++run_number_;
+  header.run_count = rerun_slot_ < program_.slot_count ? 0 : static_cast<int>(plan_.size());
+  header.deck = run.deck;
+  header.cards = &cards;
+  header.continued = run.continues;
+  header.rerun = rerun;
+  if (run.family != nullptr) {
+    header.family_name = run.family->name;
+    header.family_value = run.family->values[run.member];
+  }
+  RunSetup setup;
+  FinishSet finish;
+  if (!Prepare(run, decks, header, setup, finish)) return RunStatus::InputError;
+  if (run.continues) {
+    model_.ContinueRun(TablesFor(decks, program_));
+  } else {
+    model_.BeginRun(TablesFor(decks, program_));
+  }
+  ApplyRunData(run, rerun);
+  if (program_.hex_float) model_.BeginHexFloatRun(header.method != "RKSDP");
+  if (rerun_slot_ < program_.slot_count) model_.slots()[rerun_slot_] = 0.0;
+  SetSystemValues(model_, header.timer);
+  setup.end = &last_end_;
+  observer_.BeginRun(header);
+  // A CONTINUE run keeps TIME, the states and the block histories: no
+  // INITIAL and no IC reload [GD-PORT, csmp-language.md 2.7].
+  bool ok = run.continues ? model_.Run(program_.event_times)
+                          : model_.Run(program_.initial) && LoadInitialConditions(model_) &&
+                                model_.Run(program_.event_times);
+  if (!ok) ReportFault(model_, header.run_number, diags_);
+  RunStatus ended = ok ? RunSteps(model_, setup, header, observer_, diags_, stats_) : RunStatus::RuntimeError;
+  if (ended == RunStatus::Ok && !model_.Run(program_.terminal)) {
+    ReportFault(model_, header.run_number, diags_);
+    ended = RunStatus::RuntimeError;
+  }
+  observer_.EndRun(header);
+  ++stats_.runs;
+  return ended;
+}
+
+}  // namespace
+
 RunStatus RunListing(const lang::Listing& listing, const Program& program,
                      const RunRequest& request, Observer& observer, lang::DiagnosticSink& diags,
                      RunStats* stats_out) {
-  RunStats stats;
-  RunBudget budget(request.limits);
-  ModelState model(program, request.tier, request.jit);
-  RunStatus status = RunStatus::Ok;
-  const int run_count = static_cast<int>(listing.runs.size());
-  for (int r = 0; r < run_count && status == RunStatus::Ok; ++r) {
-    std::vector<const lang::RunDeck*> decks = DecksUpTo(listing, r);
-    RunHeader header = MakeHeader(decks, program);
-    header.run_number = r + 1;
-    header.run_count = run_count;
-    lang::SourceSpan where = listing.runs[r].end_span;
-    RunSetup setup;
-    setup.method = ChooseMethod(decks, request, header.method, where, diags);
-    if (setup.method == nullptr) return RunStatus::InputError;
-    setup.method_span = where;
-    TimerValues timer = ReadTimer(decks, request.overrides, diags);
-    if (!PlanTimer(timer, where, header.timer, diags)) return RunStatus::InputError;
-    if (!PrepareMethod(decks, program, timer, header.timer, setup.integrator, diags)) {
-      return RunStatus::InputError;
-    }
-    FinishSet finish;
-    if (!finish.Read(decks, program, diags)) return RunStatus::InputError;
-    setup.finish = &finish;
-    setup.budget = &budget;
-    setup.integrator.roots = finish.empty() ? nullptr : &finish;
-
-    model.BeginRun(TablesFor(decks, program));
-    ApplyData(listing.runs[r], program, model);
-    ApplyOverrides(request, program, model);
-    if (program.hex_float) model.BeginHexFloatRun(header.method != "RKSDP");
-    SetSystemValues(model, header.timer.values);
-    observer.BeginRun(header);
-    bool ok = model.Run(program.initial) && LoadInitialConditions(model) &&
-              model.Run(program.event_times);
-    if (!ok) ReportFault(model, header.run_number, diags);
-    RunStatus ended = ok ? RunSteps(model, setup, header, observer, diags, stats) : RunStatus::RuntimeError;
-    if (ended == RunStatus::Ok && !model.Run(program.terminal)) {
-      ReportFault(model, header.run_number, diags);
-      ended = RunStatus::RuntimeError;
-    }
-    status = ended;
-    observer.EndRun(header);
-    ++stats.runs;
-  }
-  stats.evaluations = model.evaluations();
-  if (const NativeCode* native = model.native()) {
-    stats.jit_compiled = true;
-    stats.native_phases = native->native_phases();
-    stats.jit_seconds = native->compile_seconds();
-    stats.jit_fallbacks = native->fallbacks();
-  }
-  if (stats_out != nullptr) *stats_out = stats;
-  return status;
+  return RunSequence(listing, program, request, observer, diags).RunAll(stats_out);
 }
 
 }  // namespace intgrl::runtime

@@ -3,7 +3,9 @@
 // One call runs every run of a listing in order: run 1 from the cards before
 // the first END, each later run after applying the data and control cards
 // that follow an END (values not changed carry over, as CSMP's FORTRAN
-// COMMON storage does).
+// COMMON storage does); a family of runs for a list of values; a run that
+// goes on from the last one's end for CONTINUE; the run again for CALL
+// RERUN in TERMINAL (csmp-language.md 2.7).
 #pragma once
 
 #include <map>
@@ -16,6 +18,7 @@
 #include "runtime/program.h"
 #include "runtime/run_budget.h"
 #include "runtime/run_status.h"
+#include "runtime/run_plan.h"
 #include "runtime/stats.h"
 
 namespace intgrl::runtime {
@@ -30,6 +33,8 @@ struct RunRequest {
   JitOptions jit;
   // --max-steps, --max-evaluations, --timeout, SIGINT.
   RunLimits limits;
+  // The runs to make (runtime/run_plan.h); empty: planned from the listing.
+  std::vector<PlannedRun> plan;
 };
 
 

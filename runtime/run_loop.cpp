@@ -116,9 +116,12 @@ class Loop {
   IntegratorStats method_stats() const { return integrator_->stats(); }
   // Why Run() returned false early without a fault: a limit or SIGINT.
   RunStatus stop_reason() const { return stop_reason_; }
+  RunEnd End() const;
 
  private:
-  double TickTime(long long n) const { return static_cast<double>(n) * delt_; }
+  double TickTime(long long n) const {
+    return static_cast<double>(time_base_.base_ticks + n) * delt_ + time_base_.offset;
+  }
   double Tolerance(double t) const {
     return control_.event_merge_tolerance * std::max(1.0, std::fabs(t));
   }
@@ -188,6 +191,7 @@ class Loop {
   EvalWindow step_window_;
 
   double delt_ = 0.0;
+  TimeBase time_base_;
   long long last_tick_ = 0;
   long long stride_ = 1;
   long long tick_ = 0;   // the last grid point reached
@@ -226,6 +230,7 @@ Loop::Loop(ModelState& model, const RunSetup& setup, const RunHeader& header, Ob
       switching_before_(switching_outputs_.size()) {
   const TimerPlan& plan = header.timer;
   delt_ = plan.values.delt;
+  time_base_ = setup.time_base;
   last_tick_ = plan.steps;
   if (setup.method->variable_step && !StepStartVaries(program_)) {
     stride_ = std::max(1LL, std::min(plan.print_every, plan.save_every));
@@ -389,6 +394,7 @@ double Loop::LocateCrossing(int condition) {
 bool Loop::StopAt(double t, int condition, bool interpolate) {
   const FinishCondition& c = finish_->at(condition);
   if (interpolate) SetInterpolated(t);
+  t_ = t;  // where the run stopped, for a CONTINUE run after it
   model_.system(SystemSlot::Time) = t;
   model_.system(SystemSlot::Keep) = 1.0;
   if (!model_.Run(program_.step_start) || !model_.Evaluate(t, true)) {
@@ -607,23 +613,25 @@ bool Loop::TakeStep() {
 }
 
 bool Loop::Run() {
-  if (!Breakpoint(0.0, EventAt(0.0))) {
+  const double t0 = TickTime(0);
+  t_ = t0;
+  if (!Breakpoint(t0, EventAt(t0))) {
     ReportFault(model_, header_.run_number, diags_);
     return false;
   }
   if (finish_ != nullptr) {
     if (int met = finish_->Begin(model_.slots()); met >= 0) {
       SaveForFinish();
-      return StopAt(0.0, met, false);
+      return StopAt(t0, met, false);
     }
   }
-  observer_.Sample(header_, 0.0, model_.slots(), true, true);
+  observer_.Sample(header_, t0, model_.slots(), true, true);
   if (!AfterEvent()) {
     ReportFault(model_, header_.run_number, diags_);
     return false;
   }
   if (step_model_.switches() != nullptr) switches_.Reset(model_.slots());
-  integrator_->Start(step_model_, 0.0, false);
+  integrator_->Start(step_model_, t0, false);
   input_changed_ = false;
   state_reset_ = false;
   while (!(at_tick_ && tick_ == last_tick_)) {
@@ -633,6 +641,16 @@ bool Loop::Run() {
   return true;
 }
 
+RunEnd Loop::End() const {
+  RunEnd end;
+  end.time = t_;
+  end.delt = delt_;
+  end.on_grid = at_tick_ && !stopped_;
+  end.base = time_base_;
+  end.ticks = tick_;
+  return end;
+}
+
 }  // namespace
 
 RunStatus RunSteps(ModelState& model, const RunSetup& setup, const RunHeader& header,
@@ -640,6 +658,7 @@ RunStatus RunSteps(ModelState& model, const RunSetup& setup, const RunHeader& he
   Loop loop(model, setup, header, observer, diags, stats);
   bool ok = loop.Run();
   stats.method += loop.method_stats();
+  if (setup.end != nullptr) *setup.end = loop.End();
   if (ok) return RunStatus::Ok;
   return loop.stop_reason() != RunStatus::Ok ? loop.stop_reason() : RunStatus::RuntimeError;
 }

@@ -24,16 +24,39 @@
 
 namespace intgrl::runtime {
 
+// Where a run's time grid starts: TIME at its grid point n is
+// (base_ticks + n)*DELT + offset. A run from 0 has both zero. A CONTINUE run
+// with the same DELT as the run before, which stopped on its grid, goes on
+// counting that run's steps, so that it is the same, bit for bit, as one
+// longer run; otherwise offset is TLAST (csmp-language.md 5.1 rule 7:
+// TIME = n*DELT + TLAST).
+struct TimeBase {
+  long long base_ticks = 0;
+  double offset = 0.0;
+};
+
+// Where a run stopped: for the next run if it is a CONTINUE.
+struct RunEnd {
+  double time = 0.0;
+  double delt = 0.0;
+  bool on_grid = false;     // at a grid point (FINTIM), not a FINISH crossing
+  TimeBase base;            // the run's time base ...
+  long long ticks = 0;      // ... and the grid point it stopped at
+};
+
 struct RunSetup {
   const MethodInfo* method = nullptr;
   lang::SourceSpan method_span;  // the METHOD card, for run-time messages
   IntegratorSetup integrator;
   FinishSet* finish = nullptr;
   RunBudget* budget = nullptr;  // the limits of the whole RunListing call
+  TimeBase time_base;
+  RunEnd* end = nullptr;  // if given, set to where the run stopped
 };
 
-// Runs one run from TIME 0 (INITIAL and the initial conditions done) to
-// FINTIM or a FINISH condition: Ok, or why it stopped early (reported).
+// Runs one run from its start time (TIME 0 with INITIAL and the initial
+// conditions done, or where a continued run stopped) to FINTIM or a FINISH
+// condition: Ok, or why it stopped early (reported).
 RunStatus RunSteps(ModelState& model, const RunSetup& setup, const RunHeader& header,
               Observer& observer, lang::DiagnosticSink& diags, RunStats& stats);
 

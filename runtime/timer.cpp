@@ -98,12 +98,19 @@ TimerValues ReadTimer(const std::vector<const lang::RunDeck*>& decks,
 }
 
 bool PlanTimer(const TimerValues& in, lang::SourceSpan where, TimerPlan& plan,
-               lang::DiagnosticSink& diags) {
+               lang::DiagnosticSink& diags, double tlast) {
   TimerValues t = in;
   if (!(t.fintim > 0.0) || !std::isfinite(t.fintim)) {
     diags.report(lang::DiagCode::FintimZero, where,
                  t.fintim == 0.0 ? "FINTIM is zero or missing; give it on a CONTRL or TIMER card"
                                  : "FINTIM must be a positive number");
+    return false;
+  }
+  if (!(t.fintim > tlast)) {
+    diags.report(lang::DiagCode::FintimZero, where,
+                 fmt::format("FINTIM = {:g} is not after TIME = {:g}, where the continued run "
+                             "stopped; on a CONTINUE run FINTIM is the absolute end time",
+                             t.fintim, tlast));
     return false;
   }
   for (double v : {t.delt, t.prdel, t.outdel, t.delmin, t.delmax}) {
@@ -112,24 +119,26 @@ bool PlanTimer(const TimerValues& in, lang::SourceSpan where, TimerPlan& plan,
       return false;
     }
   }
+  const double span = t.fintim - tlast;
   if (t.delmin <= 0.0) t.delmin = t.fintim * 1.0e-7;                     // rule 1
   if (t.prdel <= 0.0 && t.outdel <= 0.0) t.prdel = t.outdel = t.fintim / 100.0;  // rule 2
   if (t.prdel <= 0.0) t.prdel = t.outdel;
   if (t.outdel <= 0.0) t.outdel = t.prdel;
   FitIntervals(t, where, diags);                                         // rule 3
   double h = std::min(t.prdel, t.outdel);
-  double intervals = t.fintim / h;                                       // rule 4
+  double intervals = span / h;                                           // rule 4
   if (!IsWhole(intervals)) {
     double fitted = h * std::trunc(intervals + 0.0001);
     if (fitted <= 0.0) fitted = h;
     Warn(diags, where, fmt::format("FINTIM changed from {:g} to {:g}, a whole number of output "
-                                   "intervals", t.fintim, fitted));
-    t.fintim = fitted;
+                                   "intervals", t.fintim, fitted + tlast));
+    t.fintim = fitted + tlast;
   }
   FitStep(t, h, where, diags);                                           // rule 5
   if (t.delmax <= 0.0) t.delmax = h;                                     // rule 6
   plan.values = t;
-  plan.steps = std::llround(t.fintim / t.delt);
+  plan.start_time = tlast;
+  plan.steps = std::llround((t.fintim - tlast) / t.delt);
   plan.print_every = std::max(1LL, std::llround(t.prdel / t.delt));
   plan.save_every = std::max(1LL, std::llround(t.outdel / t.delt));
   return true;

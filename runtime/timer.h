@@ -25,7 +25,8 @@ struct TimerValues {
 
 struct TimerPlan {
   TimerValues values;       // after defaults and adjustment
-  long long steps = 0;      // FINTIM / DELT
+  double start_time = 0.0;  // TLAST: 0, or where a continued run stopped
+  long long steps = 0;      // (FINTIM - TLAST) / DELT
   long long print_every = 0;  // PRDEL / DELT
   long long save_every = 0;   // OUTDEL / DELT
 };
@@ -36,9 +37,11 @@ TimerValues ReadTimer(const std::vector<const lang::RunDeck*>& decks,
                       const std::map<std::string, double>& overrides, lang::DiagnosticSink& diags);
 
 // Applies the defaults and adjustments; false (with a diagnostic) if the run
-// cannot be made, e.g. FINTIM missing or zero (message 110).
+// cannot be made, e.g. FINTIM missing or zero (message 110). A CONTINUE run
+// starts at `tlast`, where the run before stopped; its FINTIM is an absolute
+// time, rounded to a whole number of output intervals after tlast.
 bool PlanTimer(const TimerValues& in, lang::SourceSpan where, TimerPlan& plan,
-               lang::DiagnosticSink& diags);
+               lang::DiagnosticSink& diags, double tlast = 0.0);
 
 bool IsTimerName(const std::string& name);
 

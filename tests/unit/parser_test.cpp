@@ -379,9 +379,11 @@ TEST(StatementParser, Errors) {
       {"      FOO BAR", DiagCode::UnknownStatement, 1, 7},
       {"X + 1.", DiagCode::UnknownStatement, 1, 1},
       // Parts of FORTRAN and CSMP that are not supported yet.
-      {"      CONTINUE", DiagCode::Unsupported, 1, 7},
+      // CONTINUE without a statement number is the run card: the first run
+      // has nothing to continue.
+      {"      CONTINUE", DiagCode::MisplacedStatement, 1, 7},
       {"      CALL DEBUG", DiagCode::Unsupported, 1, 7},
-      {"      CALL RERUN(1)", DiagCode::Unsupported, 1, 7},
+      {"      CALL RERUN(1)", DiagCode::Syntax, 1, 17},
       {"      A(1 = 2.", DiagCode::UnknownStatement, 1, 7},
       // A card of the full language that is not run yet (this list shrinks).
       {"DECK", DiagCode::Unsupported, 1, 1},
@@ -568,7 +570,10 @@ TEST(ControlCards, DataCardErrors) {
       {"PARAM X=(1.,2.", DiagCode::Syntax, 1, 15},
       {"PARAM 1.=X", DiagCode::Syntax, 1, 7},
       {"PARAM", DiagCode::Syntax, 1, 6},
-      {"INCON X=(3*1.)", DiagCode::Unsupported, 1, 10},
+      // Stenstrom's n*v adds v to the value before it; here there is none.
+      {"INCON X=(3*1.)", DiagCode::BadDataValue, 1, 10},
+      {"PARAM X=(1.,0*1.)", DiagCode::BadDataValue, 1, 13},
+      {"TIMER FINTIM=(1.,2.)", DiagCode::BadDataValue, 1, 14},
   };
   for (const ErrorCase& c : cases) ExpectError(c);
 }
