@@ -100,14 +100,6 @@ std::vector<std::uint32_t> SwitchingBlockOutputs(const Program& p) {
   return out;
 }
 
-// The first state that is not finite, or -1.
-int NonFiniteState(const ModelState& model) {
-  for (std::uint32_t i = 0; i < model.state_count(); ++i) {
-    if (!std::isfinite(model.slots()[i])) return static_cast<int>(i);
-  }
-  return -1;
-}
-
 class Loop {
  public:
   Loop(ModelState& model, const RunSetup& setup, const RunHeader& header, Observer& observer,
@@ -149,7 +141,6 @@ class Loop {
   StepRequest RequestFor(const Target& g) const;
   bool Accept(double reached, const Target& g);
   bool FinishInStep();
-  bool ReportNonFinite(double t);
   bool TakeStep();
   bool WithinBudget();
   bool ReportNoProgress(const StepResult& r);
@@ -397,7 +388,7 @@ bool Loop::StopAt(double t, int condition, bool interpolate) {
   t_ = t;  // where the run stopped, for a CONTINUE run after it
   model_.system(SystemSlot::Time) = t;
   model_.system(SystemSlot::Keep) = 1.0;
-  if (!model_.Run(program_.step_start) || !model_.Evaluate(t, true)) {
+  if (!model_.Run(program_.step_start) || !Evaluate(t, true)) {
     ReportFault(model_, header_.run_number, diags_);
     return false;
   }
@@ -491,17 +482,6 @@ StepRequest Loop::RequestFor(const Target& g) const {
   return request;
 }
 
-bool Loop::ReportNonFinite(double t) {
-  int bad = NonFiniteState(model_);
-  if (bad < 0) return false;
-  lang::SourceSpan span = program_.statements[program_.state_statements[bad]].span;
-  diags_.report(lang::DiagCode::NonFiniteValue, span,
-                fmt::format("integrator output {} became {} at TIME = {} in run {}; the run stops",
-                            program_.slots[bad].name, FormatRoundTrip(model_.slots()[bad]),
-                            FormatRoundTrip(t), header_.run_number));
-  return true;
-}
-
 // The accepted point the step reached: a breakpoint (DYNAMIC, KEEP = 1) or
 // one of a variable-step method's own points (KEEP = 1 only).
 bool Loop::Accept(double reached, const Target& g) {
@@ -579,7 +559,6 @@ bool Loop::TakeStep() {
   ++stats_.steps;
   step_window_ = request.window;
   if (!model_.block_events().empty()) ReportBlockEvents(model_, diags_);
-  if (ReportNonFinite(r.t)) return false;
   if (r.status == StepResult::Status::Root) {
     t_ = r.t;
     return StopAt(r.t, r.root >= 0 ? r.root : 0, false);
