@@ -308,6 +308,13 @@ struct MemoryDecl {
   ArrayDecl item;  // length 0 for a name without a size
 };
 
+// RENAME TIME=DISP, DELT=DELTX: a system variable known by another name
+// (csmp-language.md 2.6, 5.5); the old name is then free for the model.
+struct RenameItem {
+  NameRef from;  // the system variable's own name
+  NameRef to;    // the name the listing uses for it
+};
+
 struct Listing {
   std::uint32_t file_id = 0;
   bool has_derivative = false;  // a DERIVATIVE card: the DSL/VS dialect
@@ -318,6 +325,7 @@ struct Listing {
   std::vector<ArrayDecl> storage;  // STORAGE: arrays
   std::vector<MemoryDecl> memory;  // MEMORY / HISTORY
   std::vector<MacroDef> macros;
+  std::vector<RenameItem> renames;  // RENAME cards, in card order
 
   Segment& segment(SegmentKind k) { return segments[static_cast<int>(k)]; }
   const Segment& segment(SegmentKind k) const { return segments[static_cast<int>(k)]; }

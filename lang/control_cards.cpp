@@ -289,6 +289,14 @@ LabelCard ParseLabelCard(const Card& card, std::size_t begin) {
   return out;
 }
 
+// The span of the signed number at the cursor: its sign and its digits.
+SourceSpan SignedNumberSpan(const TokenCursor& cur) {
+  const Token& first = cur.peek();
+  bool sign = first.kind == TokenKind::Minus || first.kind == TokenKind::Plus;
+  const Token& last = sign ? cur.peek(1) : first;
+  return cur.span(first.offset, last.end());
+}
+
 // function-card -> NAME '=' pairs ; pairs -> x ',' y { ',' x ',' y }
 //                                       | '(' x ',' y ')' { ',' '(' x ',' y ')' }
 // Message 106: an odd number of entries, or x values not increasing.
@@ -306,15 +314,18 @@ FunctionTable ParseFunctionCard(const Card& card, std::size_t begin, DiagnosticS
   cur.next();
   if (!cur.expect(TokenKind::Equals, "'=' after the table's name")) return out;
   std::vector<double> values;
+  std::vector<SourceSpan> spans;  // of each value, for message 106
   SourceSpan first_value = cur.span(cur.peek());
   while (!cur.at_end()) {
     bool paren = cur.accept(TokenKind::LParen);
     double v = 0.0;
     bool is_integer = false;
+    spans.push_back(SignedNumberSpan(cur));
     if (!ParseSignedNumber(cur, v, is_integer)) return out;
     values.push_back(v);
     if (paren) {
       if (!cur.expect(TokenKind::Comma, "',' inside the point")) return out;
+      spans.push_back(SignedNumberSpan(cur));
       if (!ParseSignedNumber(cur, v, is_integer)) return out;
       values.push_back(v);
       if (!cur.expect(TokenKind::RParen, "')' after the point")) return out;
@@ -332,7 +343,8 @@ FunctionTable ParseFunctionCard(const Card& card, std::size_t begin, DiagnosticS
   }
   for (std::size_t i = 0; i < values.size(); i += 2) {
     if (!out.x.empty() && !(values[i] > out.x.back())) {
-      diags.report(DiagCode::BadTableEntries, first_value,
+      // At the x value that breaks the order, not at the table's start.
+      diags.report(DiagCode::BadTableEntries, spans[i],
                    "the x values of FUNCTION " + out.name + " must increase (point " +
                        std::to_string(i / 2 + 1) + ")");
       return out;
@@ -572,6 +584,33 @@ NameListCard ParseNameListCard(const Card& card, std::size_t begin, DiagnosticSi
     }
   }
   if (out.names.empty()) cur.error(DiagCode::Syntax, "expected the names of the variables");
+  return out;
+}
+
+// rename-card -> NAME '=' NAME { ',' NAME '=' NAME }
+std::vector<RenameItem> ParseRenameCard(const Card& card, std::size_t begin, DiagnosticSink& diags) {
+  std::vector<RenameItem> out;
+  TokenCursor cur = CursorAfter(card, begin, diags);
+  while (!cur.at_end()) {
+    RenameItem item;
+    for (NameRef* n : {&item.from, &item.to}) {
+      const Token& name = cur.peek();
+      if (name.kind != TokenKind::Name) {
+        cur.error(DiagCode::Syntax, n == &item.from ? "expected a system variable's name, e.g. RENAME TIME=DISP"
+                                                    : "expected the new name after '='");
+        return out;
+      }
+      *n = NameRef{std::string(name.text), cur.span(name)};
+      cur.next();
+      if (n == &item.from && !cur.expect(TokenKind::Equals, "'=' between the old and the new name")) return out;
+    }
+    out.push_back(item);
+    if (!cur.accept(TokenKind::Comma) && !cur.at_end()) {
+      cur.error(DiagCode::Syntax, "expected ',' between the renamings");
+      return out;
+    }
+  }
+  if (out.empty()) cur.error(DiagCode::Syntax, "RENAME names a system variable and its new name, e.g. RENAME TIME=DISP");
   return out;
 }
 

@@ -42,6 +42,8 @@ PageCard ParsePageCard(const Card& card, std::size_t begin, std::size_t output_c
                        DiagnosticSink& diags);
 // PRTPLT X(Y1,Y2), Z(lo,hi,Y3), W
 PrtpltCard ParsePrtpltCard(const Card& card, std::size_t begin, DiagnosticSink& diags);
+// RENAME TIME=DISP, DELT=DELTX (the checker tests the names).
+std::vector<RenameItem> ParseRenameCard(const Card& card, std::size_t begin, DiagnosticSink& diags);
 // RANGE / PREPAR: NAME { ',' NAME }
 NameListCard ParseNameListCard(const Card& card, std::size_t begin, DiagnosticSink& diags);
 

@@ -3,7 +3,9 @@
 // not limits of intgrl (those are in lang/limits.h).
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <string_view>
 
 namespace intgrl::lang {
 
@@ -20,5 +22,22 @@ inline constexpr std::size_t kMaxNameLength = 6;
 // MACRO label (its MACRO card) at most 3.
 inline constexpr int kMaxStatementContinuations = 8;
 inline constexpr int kMaxMacroLabelContinuations = 3;
+
+// The system variables by their own names, in runtime::SystemSlot order
+// (csmp-language.md 2.6). RENAME gives them other names (lang/sema.h).
+inline constexpr std::array<const char*, 8> kSystemNames = {"TIME",   "DELT",  "DELMIN", "DELMAX",
+                                                            "FINTIM", "PRDEL", "OUTDEL", "KEEP"};
+enum class SystemName { Time, Delt, Delmin, Delmax, Fintim, Prdel, Outdel, Keep };
+
+// The index in kSystemNames of a system variable's own name, or -1.
+inline int SystemNameIndex(std::string_view name) {
+  for (std::size_t k = 0; k < kSystemNames.size(); ++k) {
+    if (name == kSystemNames[k]) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+// One of kSystemNames (the names before any RENAME).
+inline bool IsSystemName(std::string_view name) { return SystemNameIndex(name) >= 0; }
 
 }  // namespace intgrl::lang

@@ -34,6 +34,7 @@ enum class CardKind {
   Page, Prtplt, Prepar, Range,  // print-plots and RANGE tables (runtime/print_plot.cpp)
   Storage, Table, Memory, History,  // arrays (lang/array_cards.cpp)
   Reset, Continue,  // multiple runs (lang/run_decks.h, runtime/run_plan.h)
+  Rename,  // system variables under other names (lang/sema.cpp)
   Later,  // a CSMP card of the full language that this version does not run yet
 };
 
@@ -55,7 +56,7 @@ constexpr std::array<CardKeyword, 47> kCardKeywords{{
     {"PROCED", CardKind::Procedure}, {"ENDPRO", CardKind::Endpro}, {"ENDPROCEDURE", CardKind::Endpro},
     {"FIXED", CardKind::Fixed}, {"STORAGE", CardKind::Storage}, {"TABLE", CardKind::Table},
     {"FUNCTION", CardKind::Function}, {"FINISH", CardKind::Finish}, {"RELERR", CardKind::Relerr},
-    {"ABSERR", CardKind::Abserr}, {"RESET", CardKind::Reset}, {"RENAME", CardKind::Later},
+    {"ABSERR", CardKind::Abserr}, {"RESET", CardKind::Reset}, {"RENAME", CardKind::Rename},
     {"PAGE", CardKind::Page}, {"PRTPLT", CardKind::Prtplt}, {"PREPAR", CardKind::Prepar},
     {"PREPARE", CardKind::Prepar}, {"RANGE", CardKind::Range}, {"MEMORY", CardKind::Memory},
     {"HISTORY", CardKind::History}, {"DECK", CardKind::Later}, {"CONTINUE", CardKind::Continue},
@@ -120,6 +121,7 @@ class DeckParser {
       OnCard(card);
     }
     CloseOpenIfs();
+    RenameTimerNames();
     // A last END is optional: drop the empty deck that the final END opened.
     if (listing_.runs.size() > 1 && IsEmpty(listing_.runs.back())) listing_.runs.pop_back();
     return std::move(listing_);
@@ -135,6 +137,20 @@ class DeckParser {
   }
 
   RunDeck& deck() { return listing_.runs.back(); }
+
+  // After RENAME DELT=DELTX a TIMER card may say DELTX=0.01: the run reads
+  // timer values by their own names. (The checker tests the RENAME cards.)
+  void RenameTimerNames() {
+    for (RunDeck& d : listing_.runs) {
+      for (TimerCard& card : d.timers) {
+        for (DataItem& item : card.items) {
+          for (const RenameItem& r : listing_.renames) {
+            if (item.name == r.to.name && IsSystemName(r.from.name)) item.name = r.from.name;
+          }
+        }
+      }
+    }
+  }
 
   void OnCard(const Card& card) {
     CardKind kind = Classify(card);
@@ -192,6 +208,9 @@ class DeckParser {
       case CardKind::End: OnEnd(card); break;
       case CardKind::Continue: OnContinue(card); break;
       case CardKind::Reset: OnReset(card); break;
+      case CardKind::Rename: OnDeclaration(card, [&] {
+          for (RenameItem& r : ParseRenameCard(card, after, diags_)) listing_.renames.push_back(r);
+        }); break;
       case CardKind::Stop:
       case CardKind::Endjob: CloseOpenIfs(); stopped_ = true; break;
       case CardKind::Later:

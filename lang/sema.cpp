@@ -12,9 +12,6 @@
 namespace intgrl::lang {
 namespace {
 
-constexpr std::array<const char*, 8> kSystemNames = {"TIME",   "DELT",  "DELMIN", "DELMAX",
-                                                     "FINTIM", "PRDEL", "OUTDEL", "KEEP"};
-
 // Y = IMPL(IC, P, FOFY). Its sort unit holds its loop too, so the compiler
 // (runtime/compile.cpp) knows such a unit by its first statement.
 bool IsImplStatement(const Stmt& s) {
@@ -63,7 +60,46 @@ class Checker {
   }
 
   void DeclareFixedSymbols() {
-    for (const char* name : kSystemNames) Intern(name, SymbolKind::System);
+    ApplyRenames();
+    for (const std::string& name : model_.system_names) Intern(name, SymbolKind::System);
+  }
+
+  // RENAME TIME=DISP (csmp-language.md 2.6, 5.5): the system variable is
+  // DISP from then on, and TIME an ordinary name the model may use. A
+  // system variable is renamed once, to a name no other system variable has.
+  void ApplyRenames() {
+    std::array<const RenameItem*, kSystemNames.size()> done{};
+    for (const RenameItem& r : listing_.renames) {
+      int k = SystemNameIndex(r.from.name);
+      if (k < 0) {
+        diags_.report(DiagCode::BadRename, r.from.span,
+                      "RENAME renames a system variable (TIME, DELT, DELMIN, DELMAX, FINTIM, PRDEL, "
+                      "OUTDEL, KEEP), not " + r.from.name);
+        continue;
+      }
+      if (done[k] != nullptr) {
+        diags_.report(DiagCode::BadRename, r.from.span, r.from.name + " is renamed twice")
+            .notes.push_back(DiagNote{done[k]->from.span, "the first RENAME of it"});
+        continue;
+      }
+      if (const std::string* taken = SystemNameTaken(r.to.name, k)) {
+        diags_.report(DiagCode::BadRename, r.to.span,
+                      r.to.name + " is already the name of the system variable " + *taken);
+        continue;
+      }
+      done[k] = &r;
+      model_.system_names[k] = r.to.name;
+    }
+  }
+
+  // The system variable other than `k` now known by `name`, or null (the
+  // cards are read in order: RENAME TIME=DELT is refused unless DELT was
+  // renamed before).
+  const std::string* SystemNameTaken(const std::string& name, int k) const {
+    for (int j = 0; j < static_cast<int>(kSystemNames.size()); ++j) {
+      if (j != k && model_.system_names[j] == name) return &model_.system_names[j];
+    }
+    return nullptr;
   }
 
   void DeclareDataNames() {
@@ -110,7 +146,7 @@ class Checker {
           .notes.push_back(DiagNote{old->span, "where its size is given"});
       return false;
     }
-    if (IsSystemName(name) || model_.symbol_index.contains(name)) {
+    if (model_.is_system_name(name) || model_.symbol_index.contains(name)) {
       diags_.report(DiagCode::BadStorage, span, name + " is already a variable; it cannot be an array");
       return false;
     }
@@ -764,13 +800,54 @@ class Checker {
       }
       for (int d : u.defs) {
         if (std::find(u.uses.begin(), u.uses.end(), d) != u.uses.end()) {
-          diags_.report(DiagCode::InputSameAsOutput, u.span,
+          // Message 115 is about the input: point at where the name is read.
+          diags_.report(DiagCode::InputSameAsOutput, UseSpan(u, d),
                         model_.symbols[d].name +
                             " is both set and read by this statement in a sorted section; "
                             "put it in a NOSORT section if it is meant to keep its old value");
         }
       }
     }
+  }
+
+  // Where the unit reads symbol `id` (a name, or an element of an array),
+  // or the unit's span if no such read is found.
+  SourceSpan UseSpan(const SortUnit& u, int id) const {
+    for (const Stmt* s : u.statements) {
+      if (const Expr* e = FindRead(*s, id)) return e->span;
+    }
+    return u.span;
+  }
+
+  const Expr* FindRead(const Stmt& s, int id) const {
+    for (const Expr* e : {s.index.get(), s.value.get(), s.condition.get()}) {
+      if (const Expr* found = e != nullptr ? FindRead(*e, id) : nullptr) return found;
+    }
+    for (const ExprPtr& a : s.args) {
+      if (const Expr* found = FindRead(*a, id)) return found;
+    }
+    for (const IfBranch& br : s.branches) {
+      if (const Expr* found = br.condition ? FindRead(*br.condition, id) : nullptr) return found;
+      for (const StmtPtr& b : br.body) {
+        if (const Expr* found = FindRead(*b, id)) return found;
+      }
+    }
+    for (const StmtPtr& b : s.body) {
+      if (const Expr* found = FindRead(*b, id)) return found;
+    }
+    return nullptr;
+  }
+
+  const Expr* FindRead(const Expr& e, int id) const {
+    if (e.kind == ExprKind::Name && model_.find(e.name) == id) return &e;
+    if (e.kind == ExprKind::Call) {
+      const ArrayInfo* a = model_.find_array(e.name);
+      if (a != nullptr && id >= a->first && id < a->first + a->length) return &e;
+    }
+    for (const ExprPtr& a : e.args) {
+      if (const Expr* found = FindRead(*a, id)) return found;
+    }
+    return nullptr;
   }
 
   static bool HasGoto(const Stmt& s) {
@@ -951,9 +1028,8 @@ int CheckedModel::find(const std::string& name) const {
   return it == symbol_index.end() ? -1 : it->second;
 }
 
-bool IsSystemName(const std::string& name) {
-  return std::find_if(kSystemNames.begin(), kSystemNames.end(),
-                      [&](const char* s) { return name == s; }) != kSystemNames.end();
+bool CheckedModel::is_system_name(const std::string& name) const {
+  return std::find(system_names.begin(), system_names.end(), name) != system_names.end();
 }
 
 CheckedModel Check(const Listing& listing, Dialect dialect, DiagnosticSink& diags) {

@@ -7,12 +7,14 @@
 // integrator output that another statement also sets.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
 #include "lang/ast.h"
+#include "lang/csmp_rules.h"
 #include "lang/diagnostic.h"
 
 namespace intgrl::lang {
@@ -89,6 +91,10 @@ const char* PhaseName(Phase p);
 
 struct CheckedModel {
   const Listing* listing = nullptr;
+  // The names the listing knows the system variables by: kSystemNames, or
+  // what a RENAME card made of them.
+  std::array<std::string, kSystemNames.size()> system_names{"TIME",   "DELT",  "DELMIN", "DELMAX",
+                                                            "FINTIM", "PRDEL", "OUTDEL", "KEEP"};
   Dialect dialect = Dialect::DslVs;
   std::vector<Symbol> symbols;
   std::unordered_map<std::string, int> symbol_index;
@@ -98,6 +104,8 @@ struct CheckedModel {
   std::vector<ArrayInfo> arrays;
 
   int find(const std::string& name) const;
+  const std::string& system_name(SystemName n) const { return system_names[static_cast<int>(n)]; }
+  bool is_system_name(const std::string& name) const;
   const ArrayInfo* find_array(const std::string& name) const;
   std::vector<CheckedSection>& phase(Phase p) { return phases[static_cast<int>(p)]; }
   const std::vector<CheckedSection>& phase(Phase p) const { return phases[static_cast<int>(p)]; }
@@ -108,8 +116,6 @@ struct CheckedModel {
 // or nothing if it is computed at run time.
 std::optional<long> ConstantSubscript(const Expr& e);
 
-// The system variables a listing may read.
-bool IsSystemName(const std::string& name);
 
 CheckedModel Check(const Listing& listing, Dialect dialect, DiagnosticSink& diags);
 

@@ -136,9 +136,8 @@ class Compiler {
       AddSlot("", lang::SymbolKind::Variable);  // d(state)/dt
       (void)in;
     }
-    for (const char* name : {"TIME", "DELT", "DELMIN", "DELMAX", "FINTIM", "PRDEL", "OUTDEL", "KEEP"}) {
-      AddSlot(name, lang::SymbolKind::System);
-    }
+    // By the names the listing uses (RENAME), in SystemSlot order.
+    for (const std::string& name : model_.system_names) AddSlot(name, lang::SymbolKind::System);
     for (const lang::Symbol& s : model_.symbols) {
       if (p_.slot_of.contains(s.name)) continue;
       std::uint32_t slot = AddSlot(s.name, s.kind, s.kind == lang::SymbolKind::Predefined ? RealValue(kPi) : 0.0);

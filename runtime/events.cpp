@@ -49,7 +49,9 @@ class EventFinder {
   }
 
  private:
-  bool IsTime(const Expr& e) const { return e.kind == ExprKind::Name && e.name == "TIME"; }
+  bool IsTime(const Expr& e) const {
+    return e.kind == ExprKind::Name && e.name == model_.system_name(lang::SystemName::Time);
+  }
 
   // An expression whose value cannot change during a run once INITIAL is done.
   bool Fixed(const Expr& e) const {
@@ -61,7 +63,9 @@ class EventFinder {
         if (id < 0) return true;  // never set anywhere: zero (message 130)
         const lang::Symbol& s = model_.symbols[id];
         if (s.kind == lang::SymbolKind::State) return false;
-        if (s.kind == lang::SymbolKind::System) return e.name != "TIME" && e.name != "KEEP";
+        if (s.kind == lang::SymbolKind::System) {
+          return !IsTime(e) && e.name != model_.system_name(lang::SystemName::Keep);
+        }
         return !changing_[id];
       }
       case ExprKind::Call: {

@@ -37,6 +37,7 @@ struct RunHeader {
   double start_time = 0.0;
   std::string title;
   std::string method;
+  std::string time_name = "TIME";  // TIME's name in headings: another after RENAME
   TimerPlan timer;
   std::vector<OutputVariable> print;  // PRINT card names, in card order
   std::vector<OutputVariable> all;    // PRINT, SAVE and OUTPUT names, first occurrence order

@@ -19,19 +19,22 @@ constexpr int kRowNameWidth = 10;
 constexpr int kRowValueWidth = 13;
 
 // One block: `times` (at most kRowBlockTimes), values[k][j] = variable j at
-// times[k].
+// times[k]. `time_name` heads the TIME row (another name after RENAME).
 std::string FormatRowBlock(const std::vector<std::string>& names, const std::vector<double>& times,
-                           const std::vector<std::vector<double>>& values);
+                           const std::vector<std::vector<double>>& values,
+                           const std::string& time_name = "TIME");
 // Every block of the run, separated by blank lines.
 std::string FormatRowTable(const std::vector<std::string>& names, const std::vector<double>& times,
-                           const std::vector<std::vector<double>>& values);
+                           const std::vector<std::vector<double>>& values,
+                           const std::string& time_name = "TIME");
 
 // Layout A (columns), as the PRINT table prints it: a header of TIME and the
 // names, one row per time, TIME with 6 significant digits, 14-character
 // columns.
 std::string FormatColumnTable(const std::vector<std::string>& names,
                               const std::vector<double>& times,
-                              const std::vector<std::vector<double>>& values);
+                              const std::vector<std::vector<double>>& values,
+                              const std::string& time_name = "TIME");
 
 // ---- Print-plots --------------------------------------------------------
 

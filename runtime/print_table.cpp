@@ -55,7 +55,7 @@ void PrintTableWriter::BeginRun(const RunHeader& run) {
   block_values_.clear();
   block_written_ = false;
   if (run.print.empty() || run.print.size() >= kRowLayoutFrom) return;
-  std::string header = fmt::format("{:<{}}", "TIME", kColumnWidth);
+  std::string header = fmt::format("{:<{}}", run.time_name, kColumnWidth);
   for (const OutputVariable& v : run.print) header += fmt::format("{:<{}}", v.name, kColumnWidth);
   while (!header.empty() && header.back() == ' ') header.pop_back();
   out_ << header << '\n';
@@ -88,7 +88,7 @@ void PrintTableWriter::WriteRowBlock(const RunHeader& run) {
   std::vector<std::string> names;
   for (const OutputVariable& v : run.print) names.push_back(v.name);
   if (block_written_) out_ << '\n';
-  out_ << FormatRowBlock(names, block_times_, block_values_);
+  out_ << FormatRowBlock(names, block_times_, block_values_, run.time_name);
   block_times_.clear();
   block_values_.clear();
   block_written_ = true;

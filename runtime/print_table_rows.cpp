@@ -19,9 +19,10 @@ constexpr int kColumnWidth = 14;  // layout A, as in print_table.cpp
 }  // namespace
 
 std::string FormatRowBlock(const std::vector<std::string>& names, const std::vector<double>& times,
-                           const std::vector<std::vector<double>>& values) {
+                           const std::vector<std::vector<double>>& values,
+                           const std::string& time_name) {
   std::string out;
-  std::string row = fmt::format("{:<{}}", "TIME", kRowNameWidth);
+  std::string row = fmt::format("{:<{}}", time_name, kRowNameWidth);
   for (double t : times) row += fmt::format("{:<{}}", FormatCsmp(t, 5), kRowValueWidth);
   TrimRight(row);
   out += row + "\n\n";
@@ -37,22 +38,25 @@ std::string FormatRowBlock(const std::vector<std::string>& names, const std::vec
 }
 
 std::string FormatRowTable(const std::vector<std::string>& names, const std::vector<double>& times,
-                           const std::vector<std::vector<double>>& values) {
+                           const std::vector<std::vector<double>>& values,
+                           const std::string& time_name) {
   std::string out;
   for (std::size_t b = 0; b < times.size(); b += kRowBlockTimes) {
     std::size_t e = std::min(times.size(), b + kRowBlockTimes);
     if (b > 0) out += "\n";
     out += FormatRowBlock(names, std::vector<double>(times.begin() + b, times.begin() + e),
-                          std::vector<std::vector<double>>(values.begin() + b, values.begin() + e));
+                          std::vector<std::vector<double>>(values.begin() + b, values.begin() + e),
+                          time_name);
   }
   return out;
 }
 
 std::string FormatColumnTable(const std::vector<std::string>& names,
                               const std::vector<double>& times,
-                              const std::vector<std::vector<double>>& values) {
+                              const std::vector<std::vector<double>>& values,
+                              const std::string& time_name) {
   std::string out;
-  std::string row = fmt::format("{:<{}}", "TIME", kColumnWidth);
+  std::string row = fmt::format("{:<{}}", time_name, kColumnWidth);
   for (const std::string& n : names) row += fmt::format("{:<{}}", n, kColumnWidth);
   TrimRight(row);
   out += row + "\n";

@@ -51,6 +51,7 @@ RunHeader MakeHeader(const std::vector<const lang::RunDeck*>& decks, const Progr
   for (const lang::RunDeck* d : decks) {
     if (d->title) h.title = *d->title;
   }
+  h.time_name = program.slots[program.system_slot(SystemSlot::Time)].name;
   AddVariables(LastOutput(decks, lang::OutputKind::Print), program, h.print);
   h.all = h.print;
   AddVariables(LastOutput(decks, lang::OutputKind::Save), program, h.all);

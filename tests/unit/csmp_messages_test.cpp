@@ -74,18 +74,28 @@ TEST(CsmpMessages, EveryMessageWithItsLocation) {
       {"DYNAMIC\nY = 1.\nINITIAL\nTIMER FINTIM=1.\nEND\n", DiagCode::OutOfSequence, Severity::Error, 3, 1},
       // 103: AFGEN of a table no FUNCTION card gives: at the table's name.
       {"Y = AFGEN(TAB, TIME)\nTIMER FINTIM=1.\nEND\n", DiagCode::MissingTable, Severity::Error, 1, 11},
-      // 106: an odd number of entries; x not increasing: at the entries.
+      // 106: an odd number of entries: at the entries; x not increasing: at
+      // the x value that breaks the order (1. after 2., the third point;
+      // -1. after 0. in the parenthesised form, its sign included; an x equal
+      // to the one before).
       {"FUNCTION F=0.,1.,2.\nY = AFGEN(F, TIME)\nTIMER FINTIM=1.\nEND\n", DiagCode::BadTableEntries,
        Severity::Error, 1, 12},
       {"FUNCTION F=0.,1.,2.,3.,1.,4.\nY = AFGEN(F, TIME)\nTIMER FINTIM=1.\nEND\n",
-       DiagCode::BadTableEntries, Severity::Error, 1, 12},
+       DiagCode::BadTableEntries, Severity::Error, 1, 24},
+      {"FUNCTION F=(0.,1.),(-1.,4.)\nY = AFGEN(F, TIME)\nTIMER FINTIM=1.\nEND\n",
+       DiagCode::BadTableEntries, Severity::Error, 1, 21},
+      {"FUNCTION F=0.,1.,0.,3.\nY = AFGEN(F, TIME)\nTIMER FINTIM=1.\nEND\n",
+       DiagCode::BadTableEntries, Severity::Error, 1, 18},
       // 110: no FINTIM: at the END card that makes the run.
       {"Y = INTGRL(0., 1.)\nPRINT Y\nEND\n", DiagCode::FintimZero, Severity::Error, 3, 1, true},
       // 113: a macro with one argument used with two: at the use.
       {"MACRO Z = F(X)\nZ = X\nENDMAC\nY = F(1., 2.)\nTIMER FINTIM=1.\nEND\n", DiagCode::MacroArguments,
        Severity::Error, 4, 5},
-      // 115: X = X + 1 in a sorted section: at the statement.
-      {"X = X + 1.\nTIMER FINTIM=1.\nEND\n", DiagCode::InputSameAsOutput, Severity::Error, 1, 1},
+      // 115: X = X + 1 in a sorted section: at the input X (the message is
+      // INPUT NAME SAME AS OUTPUT NAME), also inside an IF's condition.
+      {"X = X + 1.\nTIMER FINTIM=1.\nEND\n", DiagCode::InputSameAsOutput, Severity::Error, 1, 5},
+      {"Y = 2.\nIF (Y .GT. 1.) Y = 0.\nTIMER FINTIM=1.\nEND\n", DiagCode::InputSameAsOutput,
+       Severity::Error, 2, 5},
       // 121: a 14-character IC; a 13-character literal macro argument.
       {"Y = INTGRL(1.000000000000, 1.)\nTIMER FINTIM=1.\nEND\n", DiagCode::LongNumber, Severity::Error, 1, 12},
       {"MACRO Z = F(X)\nZ = X\nENDMAC\nY = F(0.00000000001)\nTIMER FINTIM=1.\nEND\n", DiagCode::LongNumber,

@@ -168,10 +168,11 @@ TEST(Sema, AssignmentsAndProceduralStatements) {
       {"X = 1.\nGO TO 10\n10 CONTINUE", DiagCode::ProceduralInSorted, Severity::Error, 2, 1},
       {"IF (TIME.GT.1.) GO TO 10\nY = 1.", DiagCode::ProceduralInSorted, Severity::Error, 1, 1},
       {"10 Y = 1.", DiagCode::ProceduralInSorted, Severity::Error, 1, 4},
-      // Message 115: set and read by one statement of a sorted section.
-      {"X = X + 1.", DiagCode::InputSameAsOutput, Severity::Error, 1, 1},
-      {"Y = 1.\n  X = 2.*X + Y", DiagCode::InputSameAsOutput, Severity::Error, 2, 3},
-      {"IF (B.GT.0.) B = 0.", DiagCode::InputSameAsOutput, Severity::Error, 1, 1},
+      // Message 115: set and read by one statement of a sorted section; at
+      // the input that is also the output.
+      {"X = X + 1.", DiagCode::InputSameAsOutput, Severity::Error, 1, 5},
+      {"Y = 1.\n  X = 2.*X + Y", DiagCode::InputSameAsOutput, Severity::Error, 2, 10},
+      {"IF (B.GT.0.) B = 0.", DiagCode::InputSameAsOutput, Severity::Error, 1, 5},
   };
   for (const CheckCase& c : cases) ExpectDiagnostic(c);
 }
