@@ -3,6 +3,7 @@
 #include "runtime/fault_check.h"
 
 #include <cmath>
+#include <cstring>
 
 #include <fmt/format.h>
 
@@ -133,28 +134,93 @@ lang::SourceSpan SpanOfSlot(const Program& p, std::uint32_t slot) {
   return {};
 }
 
+// Whether a double is NaN or infinite, as a carry into bit 63: its exponent
+// bits are all ones exactly when adding the exponent's lowest bit to them
+// carries into the sign bit.
+inline std::uint64_t NonFiniteCarry(double x) {
+  constexpr std::uint64_t kExponent = 0x7ff0'0000'0000'0000;
+  constexpr std::uint64_t kExponentLowBit = 0x0010'0000'0000'0000;
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  return (bits & kExponent) + kExponentLowBit;
+}
+
+// The first of `slots` whose value is not finite, or UINT32_MAX. The scan
+// runs after every accepted point, so it ORs the carries of all the slots
+// with no branch per value and looks for which one only when one is set.
+std::uint32_t FirstNonFinite(const double* v, const std::vector<std::uint32_t>& slots) {
+  std::uint64_t carries = 0;
+  for (std::uint32_t s : slots) carries |= NonFiniteCarry(v[s]);
+  if ((carries >> 63) == 0) return UINT32_MAX;
+  for (std::uint32_t s : slots) {
+    if (!std::isfinite(v[s])) return s;
+  }
+  return UINT32_MAX;
+}
+
+// Marks the named slots `code` assigns.
+void MarkWrittenNamed(const Program& p, const Code& code, std::vector<char>& marked) {
+  for (const Instr& in : code.instrs) {
+    std::uint32_t first = 0, end = 0;
+    WrittenSlots(in, first, end);
+    for (std::uint32_t s = first; s < end && s < p.slot_count; ++s) {
+      if (!p.slots[s].name.empty()) marked[s] = 1;
+    }
+  }
+}
+
+std::vector<std::uint32_t> MarkedSlots(const std::vector<char>& marked) {
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t i = 0; i < marked.size(); ++i) {
+    if (marked[i]) out.push_back(i);
+  }
+  return out;
+}
+
 }  // namespace
 
-FaultCheck::FaultCheck(const Program& program) : program_(program) {
+FaultCheck::FaultCheck(const Program& program)
+    : program_(program),
+      phases_{&program.initial, &program.ic, &program.step_start, &program.derivative, &program.terminal} {
+  std::vector<char> named(program.slot_count, 0);
   for (std::uint32_t i = 0; i < program.slot_count; ++i) {
-    if (program.slots[i].name.empty()) continue;
-    watched_.push_back(i);
-    if (program.slots[i].integer) fixed_.push_back(i);
+    named[i] = !program.slots[i].name.empty();
+    if (named[i] && program.slots[i].integer) fixed_.push_back(i);
   }
   warned_.assign(fixed_.size(), 0);
+  for (unsigned mask = 0; mask < scan_.size(); ++mask) scan_[mask] = MarkedSlots(ScanMarks(mask, named));
+}
+
+// A phase can make only the slots it assigns non-finite, so after DYNAMIC
+// and DERIVATIVE only those and the states are scanned (a few dozen,
+// against every PARAM and CONST of the listing). After INITIAL, at a run's
+// first point, every named variable is: a data value may come in
+// non-finite from --set.
+std::vector<char> FaultCheck::ScanMarks(unsigned mask, const std::vector<char>& named) const {
+  if (mask & 1u) return named;  // INITIAL ran
+  std::vector<char> marked(program_.slot_count, 0);
+  for (std::uint32_t i = 0; i < program_.state_count; ++i) marked[i] = 1;
+  for (std::size_t k = 0; k < phases_.size(); ++k) {
+    if (mask & (1u << k)) MarkWrittenNamed(program_, *phases_[k], marked);
+  }
+  return marked;
+}
+
+const std::vector<std::uint32_t>& FaultCheck::SlotsAfter(std::span<const Code* const> phases) const {
+  unsigned mask = 0;
+  for (const Code* code : phases) {
+    for (std::size_t k = 0; k < phases_.size(); ++k) {
+      if (phases_[k] == code) mask |= 1u << k;
+    }
+  }
+  return scan_[mask];
 }
 
 bool FaultCheck::Check(const ModelState& model, std::span<const Code* const> phases, double time,
                        int run, lang::DiagnosticSink& diags) {
   const double* v = model.slots();
   if (!fixed_.empty()) CheckIntegers(model, time, run, diags);
-  std::uint32_t bad = UINT32_MAX;
-  for (std::uint32_t slot : watched_) {
-    if (!std::isfinite(v[slot])) {
-      bad = slot;
-      break;
-    }
-  }
+  const std::uint32_t bad = FirstNonFinite(v, SlotsAfter(phases));
   if (bad == UINT32_MAX) return true;
   // Replay on a copy: the run's own slots and block messages stay as they are.
   std::vector<double> copy(v, v + program_.slot_count);

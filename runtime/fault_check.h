@@ -5,7 +5,7 @@
 //
 // Detection stays off the evaluator's hot path and out of the opcodes (the
 // optimized and JIT tiers run the same stream): after every KEEP = 1
-// evaluation the named variables are scanned once. Only when one is not
+// evaluation the named variables its phases assign are scanned once. Only when one is not
 // finite is the fault located, by running the phase again on a copy of the
 // slots with the reference tier one instruction at a time; the first
 // instruction whose operands are finite and whose result is not is the
@@ -13,6 +13,7 @@
 // 0.)) is never stored and so is not reported.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -33,12 +34,17 @@ class FaultCheck {
              lang::DiagnosticSink& diags);
 
  private:
+  std::vector<char> ScanMarks(unsigned mask, const std::vector<char>& named) const;
+  const std::vector<std::uint32_t>& SlotsAfter(std::span<const Code* const> phases) const;
   void CheckIntegers(const ModelState& model, double time, int run, lang::DiagnosticSink& diags);
   void ReportUnlocated(const ModelState& model, std::uint32_t slot, double time, int run,
                        lang::DiagnosticSink& diags) const;
 
   const Program& program_;
-  std::vector<std::uint32_t> watched_;  // every named variable and state
+  // INITIAL, the ICs, DYNAMIC, DERIVATIVE, TERMINAL: bit k of a mask is phases_[k].
+  std::array<const Code*, 5> phases_;
+  // The slots to scan after the phases of each mask ran.
+  std::array<std::vector<std::uint32_t>, 32> scan_;
   std::vector<std::uint32_t> fixed_;    // the FIXED variables
   std::vector<char> warned_;            // parallel to fixed_
 };

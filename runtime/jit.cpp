@@ -19,11 +19,13 @@
 #include <llvm/Target/TargetMachine.h>
 
 #include "runtime/jit_codegen.h"
+#include "runtime/tableau.h"
 
 namespace intgrl::runtime {
 
 struct NativeCode::Engine {
   std::unique_ptr<llvm::orc::LLJIT> jit;
+  std::unique_ptr<llvm::TargetMachine> target;  // for the optimizer of later modules
 };
 
 namespace {
@@ -43,6 +45,7 @@ constexpr Phase kPhaseTable[] = {
     {"intgrl_terminal", "TERMINAL", &Program::terminal},
     {"intgrl_event_times", "event times", &Program::event_times},
 };
+constexpr int kDerivativePhase = 3;
 
 // LLVM's target registry is the process's; it is filled once.
 void InitializeLlvm() {
@@ -97,6 +100,57 @@ NativeFn NativeCode::For(const Code& code) const {
   return nullptr;
 }
 
+NativeStepFn NativeCode::StepFor(const Tableau& tableau) {
+  for (const auto& [t, fn] : steps_) {
+    if (t == &tableau) return fn;
+  }
+  auto start = std::chrono::steady_clock::now();
+  NativeStepFn fn = CompileStep(tableau);
+  steps_.emplace_back(&tableau, fn);
+  compile_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return fn;
+}
+
+// A step is compiled when a run first asks for it, in a module of its own
+// that calls the DERIVATIVE already in the JIT: a program is mostly run
+// with one method, and the straight-line step code of all six would cost
+// several times the phases' compile time.
+NativeStepFn NativeCode::CompileStep(const Tableau& tableau) {
+  if (engine_ == nullptr || fns_[kDerivativePhase] == nullptr) return nullptr;
+  auto context = std::make_unique<llvm::LLVMContext>();
+  auto module = std::make_unique<llvm::Module>("intgrl_step", *context);
+  module->setDataLayout(engine_->jit->getDataLayout());
+  module->setTargetTriple(engine_->jit->getTargetTriple().str());
+  auto* derivative_type = llvm::FunctionType::get(
+      llvm::Type::getInt64Ty(*context),
+      {llvm::Type::getDoublePtrTy(*context), llvm::Type::getInt8PtrTy(*context)}, false);
+  auto* derivative = llvm::Function::Create(derivative_type, llvm::Function::ExternalLinkage,
+                                            kPhaseTable[kDerivativePhase].symbol, *module);
+  const std::string symbol = "intgrl_step_" + std::string(tableau.name);
+  if (!EmitRungeKuttaStep(*module, symbol, tableau, *program_, derivative)) return nullptr;
+  // No IR pipeline: the emitter writes SSA values with no memory traffic
+  // but the slots', which is what the pipeline would make of it, and it
+  // costs more than a quarter of the step's compile time.
+  if (auto error = engine_->jit->addIRModule(llvm::orc::ThreadSafeModule(std::move(module), std::move(context)))) {
+    fallbacks_.push_back("step of METHOD " + std::string(tableau.name) + ": " + Message(std::move(error)));
+    return nullptr;
+  }
+  auto address = engine_->jit->lookup(symbol);
+  if (!address) {
+    fallbacks_.push_back("step of METHOD " + std::string(tableau.name) + ": " + Message(address.takeError()));
+    return nullptr;
+  }
+  return reinterpret_cast<NativeStepFn>(static_cast<std::uintptr_t>(address->getAddress()));
+}
+
+std::vector<std::string> NativeCode::native_steps() const {
+  std::vector<std::string> names;
+  for (const auto& [tableau, fn] : steps_) {
+    if (fn != nullptr) names.emplace_back(tableau->name);
+  }
+  return names;
+}
+
 int NativeCode::native_phases() const {
   int n = 0;
   for (NativeFn f : fns_) n += f != nullptr ? 1 : 0;
@@ -146,7 +200,7 @@ std::unique_ptr<NativeCode> NativeCode::Compile(const Program& program, const Ji
     if (!symbol) return fail(Message(symbol.takeError()));
     native->fns_[p] = reinterpret_cast<NativeFn>(static_cast<std::uintptr_t>(symbol->getAddress()));
   }
-  native->engine_ = std::make_unique<Engine>(Engine{std::move(*jit)});
+  native->engine_ = std::make_unique<Engine>(Engine{std::move(*jit), std::move(*target)});
   native->compile_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return native;
 }

@@ -13,8 +13,10 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "runtime/eval.h"
@@ -43,6 +45,21 @@ constexpr long long kJitAfterEvaluations = 300'000;
 // A native phase: the same contract as Execute (eval.h).
 using NativeFn = long long (*)(double* v, const ExecEnv* env);
 
+struct Tableau;
+
+// One step of a fixed-step Runge-Kutta method, natively: what
+// ExplicitRungeKutta::Advance does from (t, y) over h with the stage times
+// clamped to [lo, hi] (EvalWindow), calling the native DERIVATIVE. y0 and k
+// get the start state and the stage derivatives (k[i*n + q]), as the C++
+// stepper leaves them; *evaluations counts the stage evaluations. Returns
+// -1, or what DERIVATIVE returned when it faulted.
+using NativeStepFn = long long (*)(double* v, const ExecEnv* env, double t, double h, double lo, double hi,
+                                   double* y0, double* k, long long* evaluations);
+
+// Models with more states than this have no native step: it is straight-line
+// code, a line per state and stage term.
+constexpr std::uint32_t kMaxNativeStepStates = 64;
+
 struct JitOptions {
   // Opcodes to treat as unknown, so that tests can exercise the fallback.
   std::vector<Op> refuse;
@@ -62,7 +79,13 @@ class NativeCode {
   // if it is interpreted.
   NativeFn For(const Code& code) const;
 
+  // The native step of the fixed-step method `tableau`, compiled at the
+  // first call, or nullptr (no native DERIVATIVE, or too many states).
+  NativeStepFn StepFor(const Tableau& tableau);
+
   int native_phases() const;
+  // The fixed-step methods whose step has been compiled, by name.
+  std::vector<std::string> native_steps() const;
   // Why each interpreted phase is: "DERIVATIVE: opcode Xyz", or LLVM's error.
   const std::vector<std::string>& fallbacks() const { return fallbacks_; }
   double compile_seconds() const { return compile_seconds_; }
@@ -71,9 +94,11 @@ class NativeCode {
 
  private:
   NativeCode() = default;
+  NativeStepFn CompileStep(const Tableau& tableau);
   static constexpr int kPhases = 6;
   const Program* program_ = nullptr;
   std::array<NativeFn, kPhases> fns_{};
+  std::vector<std::pair<const Tableau*, NativeStepFn>> steps_;
   std::vector<std::string> fallbacks_;
   double compile_seconds_ = 0.0;
   std::unique_ptr<Engine> engine_;

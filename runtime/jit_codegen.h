@@ -6,6 +6,7 @@
 #include <llvm/IR/Module.h>
 
 #include "runtime/jit.h"
+#include "runtime/tableau.h"
 
 namespace intgrl::runtime {
 
@@ -16,5 +17,13 @@ namespace intgrl::runtime {
 // generator does not know; `why` then names it.
 bool EmitPhase(llvm::Module& module, const std::string& name, const Code& code,
                const Program& program, const JitOptions& options, std::string& why);
+
+// Adds to `module` the function `name` with the NativeStepFn signature
+// (jit.h): one step of the fixed-step method `tableau`, calling
+// `derivative` (the module's native DERIVATIVE) at every stage. False,
+// adding nothing, for a model with more than kMaxNativeStepStates states:
+// the step is straight-line code, a line per state and term.
+bool EmitRungeKuttaStep(llvm::Module& module, const std::string& name, const Tableau& tableau,
+                        const Program& program, llvm::Function* derivative);
 
 }  // namespace intgrl::runtime

@@ -10,7 +10,11 @@ NativeCode::~NativeCode() = default;
 
 NativeFn NativeCode::For(const Code&) const { return nullptr; }
 
+NativeStepFn NativeCode::StepFor(const Tableau&) { return nullptr; }
+
 int NativeCode::native_phases() const { return 0; }
+
+std::vector<std::string> NativeCode::native_steps() const { return {}; }
 
 std::unique_ptr<NativeCode> NativeCode::Compile(const Program& program, const JitOptions&) {
   std::unique_ptr<NativeCode> native(new NativeCode);

@@ -54,17 +54,8 @@ void ModelState::BeginHexFloatRun(bool single_precision_states) {
   }
 }
 
-bool ModelState::Evaluate(double time, bool keep) {
-  if (truncate_states_) {
-    for (std::uint32_t i = 0; i < program_.state_count; ++i) slots_[i] = HexFloatTruncate(slots_[i]);
-  }
-  system(SystemSlot::Time) = time;
-  system(SystemSlot::Keep) = keep ? 1.0 : 0.0;
-  if (++evaluations_ == compile_at_) CompileNative();
-  const Code& code = program_.derivative;
-  return Finish(code, native_derivative_ != nullptr
-                          ? native_derivative_(slots_.data(), &env_)
-                          : Execute(code, program_, slots_.data(), env_));
+void ModelState::TruncateStates() {
+  for (std::uint32_t i = 0; i < program_.state_count; ++i) slots_[i] = HexFloatTruncate(slots_[i]);
 }
 
 }  // namespace intgrl::runtime

@@ -43,7 +43,31 @@ class ModelState {
   // Evaluates the DERIVATIVE code at `time` with the current states.
   // `keep` is CSMP's KEEP flag: 1 at an accepted time point, 0 inside a step.
   // False if the code faulted (see fault()).
-  bool Evaluate(double time, bool keep);
+  // Inline: the integrators call it at every stage.
+  bool Evaluate(double time, bool keep) {
+    if (truncate_states_) TruncateStates();
+    double* v = slots_.data();
+    v[program_.system_slot(SystemSlot::Time)] = time;
+    v[program_.system_slot(SystemSlot::Keep)] = keep ? 1.0 : 0.0;
+    if (++evaluations_ == compile_at_) CompileNative();
+    const long long at = native_derivative_ != nullptr
+                             ? native_derivative_(v, &env_)
+                             : Execute(program_.derivative, program_, v, env_);
+    return at < 0 || Finish(program_.derivative, at);
+  }
+  // The native step of a fixed-step method (jit.h), once the phases are
+  // compiled, or nullptr: before that, under --ibm-float (the states are
+  // truncated at every evaluation, which the native step does not do), or
+  // for a model the JIT made no step for.
+  NativeStepFn NativeStepFor(const Tableau& tableau) {
+    return native_ != nullptr && !truncate_states_ ? native_->StepFor(tableau) : nullptr;
+  }
+  // Runs a native step from TIME t over h (see NativeStepFn); false if the
+  // model faulted.
+  bool RunNativeStep(NativeStepFn step, double t, double h, double lo, double hi, double* y0, double* k) {
+    const long long at = step(slots_.data(), &env_, t, h, lo, hi, y0, k, &evaluations_);
+    return at < 0 || Finish(program_.derivative, at);
+  }
   // Runs one phase's code; false if it faulted.
   bool Run(const Code& code);
 
@@ -88,6 +112,7 @@ class ModelState {
   long long compile_at_ = -1;  // the evaluation that compiles natively (Tier::Auto)
 
   void CompileNative();
+  void TruncateStates();
   bool Finish(const Code& code, long long at);
 };
 

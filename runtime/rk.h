@@ -23,12 +23,17 @@ class ExplicitRungeKutta : public Integrator {
   const std::vector<double>& start_state() const { return y0_; }
 
  private:
+  // The native step, looked up once the model has native code (jit.h).
+  NativeStepFn NativeStep(StepModel& model);
+
   const Tableau& tableau_;
+  NativeStepFn native_step_ = nullptr;
+  bool native_looked_up_ = false;
   std::uint32_t n_;
   std::vector<double> y0_;
   std::vector<double> k_;  // the stage derivatives, stage after stage: k_[i * n_ + q]
-  std::vector<double> acc_;  // the sums of one combination, per state
 
+  // y = y0 + h * sum over j < count of w[j] * k_j.
   void Combine(const double* w, int count, double h, double* y);
 };
 

@@ -220,6 +220,7 @@ std::string FormatStats(const RunStats& s) {
   if (s.jit_compiled) {
     out += fmt::format("JIT: {} of 6 phases native, compiled in {:.1f} ms\n", s.native_phases,
                        s.jit_seconds * 1e3);
+    for (const std::string& m : s.native_steps) out += "JIT: native step of METHOD " + m + "\n";
     for (const std::string& f : s.jit_fallbacks) out += "JIT: interpreted: " + f + "\n";
   }
   return out;
@@ -287,6 +288,7 @@ RunStatus RunSequence::RunAll(RunStats* stats_out) {
   if (const NativeCode* native = model_.native()) {
     stats_.jit_compiled = true;
     stats_.native_phases = native->native_phases();
+    stats_.native_steps = native->native_steps();
     stats_.jit_seconds = native->compile_seconds();
     stats_.jit_fallbacks = native->fallbacks();
   }

@@ -49,6 +49,7 @@ struct RunStats {
   // to the interpreter.
   bool jit_compiled = false;
   int native_phases = 0;
+  std::vector<std::string> native_steps;  // the fixed-step methods stepped natively
   double jit_seconds = 0.0;
   std::vector<std::string> jit_fallbacks;
 };

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "runtime/compile.h"
+#include "runtime/integrator.h"
 #include "runtime/jit.h"
 #include "runtime/optimize.h"
 #include "tests/support/process.h"
@@ -197,6 +198,11 @@ TEST_P(OptimizerTiers, AgreeBitForBitWithTheCompiledCode) {
         EXPECT_TRUE(jit.stats.jit_compiled);
         EXPECT_EQ(jit.stats.native_phases, 6);
         EXPECT_EQ(jit.stats.jit_fallbacks, std::vector<std::string>{});
+        // A fixed-step Runge-Kutta method is stepped by native code too.
+        const runtime::MethodInfo* method = runtime::FindMethod(GetParam());
+        if (method != nullptr && method->kind == runtime::MethodKind::RungeKutta) {
+          EXPECT_EQ(jit.stats.native_steps, std::vector<std::string>{GetParam()});
+        }
       }
     }
   }
@@ -242,7 +248,8 @@ TEST(OptimizerTiers, ArraysAgreeBitForBitWithTheCompiledCode) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, OptimizerTiers,
-                         ::testing::Values("", "RECT", "RKSFX", "RKS", "CVODE"),
+                         ::testing::Values("", "RECT", "TRAPZ", "SIMP", "RKSFX", "RKSDP", "RK5", "RKS",
+                                           "CVODE"),
                          [](const auto& info) {
                            return info.param.empty() ? std::string("ListingMethod") : info.param;
                          });
