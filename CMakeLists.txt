@@ -16,6 +16,14 @@ option(INTGRL_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" OFF)
 # multiply and an add into an FMA, never reassociate.
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
 
+# Executables are not position-independent: the static LLVM of the JIT
+# tier makes a PIE carry about 110,000 relative relocations, which the
+# loader applies (and whose pages it dirties) at every start, about half of
+# the 25 ms an `intgrl run` of a small listing took (docs/performance.md).
+include(CheckPIESupported)
+check_pie_supported()
+set(CMAKE_POSITION_INDEPENDENT_CODE OFF)
+
 # Sanitizers (docs/robustness.md): -DINTGRL_SANITIZE=ON builds everything,
 # tests included, with AddressSanitizer and UndefinedBehaviorSanitizer;
 # -DINTGRL_FUZZ=ON (clang) adds libFuzzer coverage and the target

@@ -8,8 +8,8 @@
 // No instruction has fast-math flags, so LLVM keeps every product by a zero
 // coefficient and every addition of zero: the values are the C++ stepper's,
 // bit for bit. What it gains is what the C++ loop cannot know: the number
-// of states and the coefficients are constants, the stage derivatives stay
-// in registers, and there is no call per stage but the derivative's.
+// of states and the coefficients are constants, and there is no call per stage but
+// the derivative's.
 #include <llvm/IR/IRBuilder.h>
 #include <llvm/IR/Verifier.h>
 
@@ -47,8 +47,6 @@ class StepEmitter {
   llvm::Function* fn_ = nullptr;
   llvm::Value *v_ = nullptr, *env_ = nullptr, *t_ = nullptr, *h_ = nullptr, *lo_ = nullptr, *hi_ = nullptr;
   llvm::Value *y0_ = nullptr, *k_ = nullptr, *evaluations_ = nullptr;
-  std::vector<llvm::Value*> start_;              // y0, per state
-  std::vector<std::vector<llvm::Value*>> rates_;  // k_j, per stage and state
 };
 
 bool StepEmitter::Emit(const std::string& name) {
@@ -90,22 +88,25 @@ bool StepEmitter::Emit(const std::string& name) {
 
 // y0 = y and k_0 = the derivatives of the evaluation before the step.
 void StepEmitter::SaveStart() {
-  rates_.assign(static_cast<std::size_t>(tableau_.stages()), std::vector<llvm::Value*>(n_));
-  start_.resize(n_);
   for (std::uint32_t q = 0; q < n_; ++q) {
-    start_[q] = LoadAt(v_, q);
-    StoreAt(y0_, q, start_[q]);
-    rates_[0][q] = LoadAt(v_, n_ + q);
-    StoreAt(k_, q, rates_[0][q]);
+    StoreAt(y0_, q, LoadAt(v_, q));
+    StoreAt(k_, q, LoadAt(v_, n_ + q));
   }
 }
 
-// The states y0 + h * sum_j w[j] k_j, each sum from zero in j order.
+// The states y0 + h * sum_j w[j] k_j, each sum from zero in j order. y0
+// and the k_j are read back from their buffers rather than kept as values:
+// every vector register is caller-saved, so values live across the
+// DERIVATIVE calls would each be spilled and reloaded anyway, and the
+// register allocator's work on them doubled the step's compile time.
 void StepEmitter::SetStates(const std::vector<double>& w) {
   for (std::uint32_t q = 0; q < n_; ++q) {
     llvm::Value* acc = Constant(0.0);
-    for (std::size_t j = 0; j < w.size(); ++j) acc = b_.CreateFAdd(acc, b_.CreateFMul(Constant(w[j]), rates_[j][q]));
-    StoreAt(v_, q, b_.CreateFAdd(start_[q], b_.CreateFMul(h_, acc)));
+    for (std::size_t j = 0; j < w.size(); ++j) {
+      llvm::Value* rate = LoadAt(k_, static_cast<std::uint64_t>(j) * n_ + q);
+      acc = b_.CreateFAdd(acc, b_.CreateFMul(Constant(w[j]), rate));
+    }
+    StoreAt(v_, q, b_.CreateFAdd(LoadAt(y0_, q), b_.CreateFMul(h_, acc)));
   }
 }
 
@@ -134,10 +135,7 @@ void StepEmitter::EvaluateStage(int stage) {
   b_.SetInsertPoint(fault);
   b_.CreateRet(at);
   b_.SetInsertPoint(next);
-  for (std::uint32_t q = 0; q < n_; ++q) {
-    rates_[stage][q] = LoadAt(v_, n_ + q);
-    StoreAt(k_, static_cast<std::uint64_t>(stage) * n_ + q, rates_[stage][q]);
-  }
+  for (std::uint32_t q = 0; q < n_; ++q) StoreAt(k_, static_cast<std::uint64_t>(stage) * n_ + q, LoadAt(v_, n_ + q));
 }
 
 }  // namespace

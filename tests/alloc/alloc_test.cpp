@@ -50,10 +50,12 @@ class NoOpObserver : public runtime::Observer {
 };
 
 // Allocations made by Interpreter::Run of Appendix B to FINTIM.
-long long AllocationsOfRun(const std::string& listing, double fintim, const std::string& method) {
+long long AllocationsOfRun(const std::string& listing, double fintim, const std::string& method,
+                           runtime::Tier tier = runtime::Tier::Auto) {
   Options options;
   options.overrides["FINTIM"] = fintim;
   options.method = method;
+  options.tier = tier;
   Interpreter in(options);
   EXPECT_TRUE(in.LoadFile(std::string(INTGRL_SOURCE_DIR) + "/examples/thesis/" + listing))
       << in.RenderDiagnostics();
@@ -84,6 +86,20 @@ TEST_P(NoAllocationPerStep, AppendixA) {
   long long n = AllocationsOfRun("appendix_a_pid_sine.csmp", 0.25, GetParam());
   long long two_n = AllocationsOfRun("appendix_a_pid_sine.csmp", 0.5, GetParam());
   EXPECT_EQ(n, two_n);
+}
+
+// Native code: LLVM allocates while it compiles the phases (before the run)
+// and the method's step (at the first step), never per step after. LLVM's
+// own count is not exactly repeatable (its hash tables keyed by pointers
+// grow at addresses' whim: 18,731 and 18,730 in two compiles of the same
+// code), so the test allows that much: one allocation per step would add
+// 500 to the longer run.
+TEST_P(NoAllocationPerStep, AppendixBNative) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  AllocationsOfRun("appendix_b_sine.csmp", 0.05, GetParam(), runtime::Tier::Jit);
+  long long n = AllocationsOfRun("appendix_b_sine.csmp", 0.05, GetParam(), runtime::Tier::Jit);
+  long long two_n = AllocationsOfRun("appendix_b_sine.csmp", 0.1, GetParam(), runtime::Tier::Jit);
+  EXPECT_LE(std::llabs(two_n - n), 20) << n << " allocations for 500 steps, " << two_n << " for 1000";
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, NoAllocationPerStep, ::testing::Values("", "RECT", "RKSFX"),
