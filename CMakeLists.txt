@@ -71,6 +71,7 @@ add_library(intgrl_core STATIC
   runtime/ibm_float.cpp
   runtime/output.cpp
   runtime/print_table.cpp
+  runtime/debug_dump.cpp
   runtime/print_table_rows.cpp
   runtime/print_plot.cpp
   runtime/range_table.cpp

@@ -93,6 +93,9 @@ struct Stmt {
 // CALL RERUN (TERMINAL only) is the statement `ZZRERN = 1`: the run control
 // reads this translator variable after TERMINAL and makes the run again.
 inline constexpr const char* kRerunFlag = "ZZRERN";
+// CALL DEBUG(N, T) is the statement `ZZDEBG = DEBUG(N, T)`, a call of the
+// DEBUG block (stdlib/blocks.def); the dumps leave this variable out.
+inline constexpr const char* kDebugFlag = "ZZDEBG";
 
 // ---- Structure -------------------------------------------------------------
 

@@ -412,6 +412,7 @@ class Checker {
     for (const Section& section : seg.sections) {
       CheckedSection out;
       out.sorted = section.sorted && SegmentSorts(seg.kind);
+      sorted_section_ = out.sorted;
       if (out.sorted) {
         for (std::size_t i = 0; i < section.statements.size(); ++i) {
           if (IsImplStatement(*section.statements[i])) {
@@ -582,6 +583,10 @@ class Checker {
                     "CALL RERUN may be used only in TERMINAL (message 100)");
       return;
     }
+    if (block != nullptr && block->name == "DEBUG") {
+      CheckDebug(s, unit);
+      return;
+    }
     if (IsImplStatement(s)) {
       if (implicit_loop_ != &s) {
         diags_.report(DiagCode::BlockMisplaced, s.value->span,
@@ -633,6 +638,25 @@ class Checker {
     if (!sym.first_def.loc.valid()) sym.first_def = target.span;
     AddUnique(unit.defs, id);
     return true;
+  }
+
+  // CALL DEBUG(N, T) (csmp-language.md 6.3): a subroutine call, which "must
+  // be placed in a PROCEDURAL (NOSORT) section" [STEN]; a PROCEDURE body is
+  // procedural too, and so is TERMINAL. An IF may control it. Its flag is
+  // not an output of the unit: it orders nothing.
+  void CheckDebug(const Stmt& s, SortUnit& unit) {
+    if (s.targets[0].name != kDebugFlag || s.index) {
+      diags_.report(DiagCode::MisplacedStatement, s.value->span,
+                    "DEBUG is a subroutine: write CALL DEBUG(N, T)");
+      return;
+    }
+    if (sorted_section_ && !in_procedure_) {
+      diags_.report(DiagCode::MisplacedStatement, s.value->span,
+                    "CALL DEBUG must stand in a NOSORT section or a PROCEDURE");
+      return;
+    }
+    for (const ExprPtr& a : s.value->args) UseExpr(*a, unit);
+    model_.symbols[Intern(kDebugFlag, SymbolKind::Variable)].assigned = true;
   }
 
   // Y = block(...) for a memory or table block (the expansion blocks were
@@ -991,6 +1015,7 @@ class Checker {
   std::vector<std::string> table_names_;  // every FUNCTION card's table
   SegmentKind segment_ = SegmentKind::Dynamic;
   bool in_procedure_ = false;
+  bool sorted_section_ = false;  // the section being checked is sorted
   const Stmt* implicit_loop_ = nullptr;  // the IMPL whose loop is being checked
 };
 

@@ -181,11 +181,39 @@ StmtPtr ParseCallRerun(TokenCursor& cur, SourceSpan span, const std::string& tex
   return s;
 }
 
+// CALL DEBUG(N, T): the statement `ZZDEBG = DEBUG(N, T)` (lang::kDebugFlag),
+// a call of the DEBUG block, which copies every slot where it stands
+// (csmp-language.md 6.3; stdlib/blocks.def).
+StmtPtr ParseCallDebug(TokenCursor& cur, SourceSpan span, const std::string& text) {
+  const Token& t = cur.next();
+  auto call = std::make_unique<Expr>();
+  call->kind = ExprKind::Call;
+  call->name = "DEBUG";
+  if (!cur.expect(TokenKind::LParen, "'(' after CALL DEBUG: CALL DEBUG(N, T)")) return nullptr;
+  call->args.push_back(ParseExpression(cur));
+  if (!cur.expect(TokenKind::Comma, "',' between N and T: CALL DEBUG(N, T)")) return nullptr;
+  call->args.push_back(ParseExpression(cur));
+  std::size_t end = cur.peek().end();
+  if (!cur.expect(TokenKind::RParen, "')' after CALL DEBUG(N, T")) return nullptr;
+  if (!cur.at_end()) {
+    cur.error(DiagCode::Syntax, "unexpected text after CALL DEBUG(N, T)");
+    return nullptr;
+  }
+  call->span = cur.span(t.offset, end);
+  StmtPtr s = NewStmt(StmtKind::Assign, span, text);
+  s->targets.push_back(Target{kDebugFlag, cur.span(t)});
+  s->value = std::move(call);
+  return s;
+}
+
 // CALL name[(args)]: one entry per subroutine intgrl knows.
 StmtPtr ParseCall(TokenCursor& cur, SourceSpan span, const std::string& text) {
   const std::string_view name = cur.peek().text.substr(4);
   if (name == "RERUN") return ParseCallRerun(cur, span, text);
-  cur.error(DiagCode::Unsupported, "CALL statements are not supported yet");
+  if (name == "DEBUG") return ParseCallDebug(cur, span, text);
+  cur.error(DiagCode::Unsupported, "CALL " + std::string(name) +
+                                       ": intgrl runs no FORTRAN subroutines; it knows CALL RERUN "
+                                       "and CALL DEBUG(N, T)");
   return nullptr;
 }
 

@@ -23,7 +23,7 @@ namespace {
 stdlib::BlockContext ContextOf(const Program& program, const double* v, const ExecEnv& env) {
   return stdlib::BlockContext{v[program.system_slot(SystemSlot::Time)],
                               v[program.system_slot(SystemSlot::Keep)] != 0.0, env.tables,
-                              env.events};
+                              env.events, v, env.slot_count, env.dumps};
 }
 
 // Element k of an array of `length` elements, or -1 (the fault recorded)

@@ -18,6 +18,8 @@ struct ExecEnv {
   const std::vector<stdlib::Table>* tables = nullptr;
   std::vector<stdlib::BlockEvent>* events = nullptr;
   ExecFault* fault = nullptr;  // set when Execute stops early
+  std::vector<stdlib::DebugSnapshot>* dumps = nullptr;  // CALL DEBUG's copies; null: none
+  std::uint32_t slot_count = 0;                          // the slots a copy holds
 };
 
 // How many backward jumps (GO TO loops) one execution may take before it is

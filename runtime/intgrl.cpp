@@ -57,6 +57,9 @@ bool Interpreter::Build(std::uint32_t file_id) {
   compile_options.hex_float = options_.ibm_float;
   program_ = std::make_unique<runtime::Program>(runtime::Compile(*model_, diags_, compile_options));
   if (!options_.ibm_float) runtime::Optimize(*program_);
+  if (program_->find(lang::kDebugFlag) < program_->slot_count) {
+    debug_ = std::make_unique<runtime::DebugLayout>(runtime::MakeDebugLayout(*model_, *program_));
+  }
   return !diags_.has_errors();
 }
 
@@ -88,6 +91,7 @@ runtime::RunStatus Interpreter::Run(runtime::Observer& observer, runtime::RunSta
   runtime::RunRequest request{options_.overrides, options_.method, options_.tier};
   request.limits = options_.limits;
   request.plan = plan_;
+  request.debug = debug_.get();
   return runtime::RunListing(*listing_, *program_, request, observer, diags_, stats);
 }
 

@@ -20,6 +20,7 @@
 #include "lang/diagnostic.h"
 #include "lang/sema.h"
 #include "lang/source.h"
+#include "runtime/debug_dump.h"
 #include "runtime/output.h"
 #include "runtime/program.h"
 #include "runtime/run.h"
@@ -83,6 +84,7 @@ class Interpreter {
   std::unique_ptr<lang::Listing> listing_;
   std::unique_ptr<lang::CheckedModel> model_;
   std::unique_ptr<runtime::Program> program_;
+  std::unique_ptr<runtime::DebugLayout> debug_;  // the model has CALL DEBUG
   std::vector<runtime::PlannedRun> plan_;
   bool file_unreadable_ = false;
 };

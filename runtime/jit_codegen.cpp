@@ -38,7 +38,8 @@ double CallBlock(stdlib::BlockFn fn, double* v, std::uint32_t a, std::uint32_t b
                  std::uint32_t statement) {
   std::size_t events = env->events->size();
   double out = fn(&v[a], &v[b],
-                  stdlib::BlockContext{v[time_slot], v[keep_slot] != 0.0, env->tables, env->events});
+                  stdlib::BlockContext{v[time_slot], v[keep_slot] != 0.0, env->tables, env->events,
+                                       v, env->slot_count, env->dumps});
   if (env->events->size() != events) env->events->back().statement = statement;
   return out;
 }

@@ -10,6 +10,8 @@ ModelState::ModelState(const Program& program, Tier tier, JitOptions jit)
   env_.tables = &tables_;
   env_.events = &block_events_;
   env_.fault = &exec_fault_;
+  env_.dumps = &debug_dumps_;
+  env_.slot_count = program.slot_count;
   if (tier == Tier::Jit) CompileNative();
   if (tier == Tier::Auto) compile_at_ = kJitAfterEvaluations;
 }

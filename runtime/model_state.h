@@ -84,6 +84,8 @@ class ModelState {
 
   // Messages blocks raised since the last call (AFGEN out of range, ...).
   std::vector<stdlib::BlockEvent>& block_events() { return block_events_; }
+  // The CALL DEBUG dumps made and not printed yet (runtime/debug_dump.h).
+  std::vector<stdlib::DebugSnapshot>& debug_dumps() { return debug_dumps_; }
 
   // The first fault of the run: a GO TO loop that did not end, a subscript
   // out of range, IMPL's iteration limit (`what` says which, with the value
@@ -101,6 +103,7 @@ class ModelState {
   std::vector<double> slots_;
   std::vector<stdlib::Table> tables_;
   std::vector<stdlib::BlockEvent> block_events_;
+  std::vector<stdlib::DebugSnapshot> debug_dumps_;
   ExecEnv env_;
   ExecFault exec_fault_;
   long long evaluations_ = 0;

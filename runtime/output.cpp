@@ -28,6 +28,10 @@ void ObserverList::EndRun(const RunHeader& run) {
   for (Observer* o : observers_) o->EndRun(run);
 }
 
+void ObserverList::Text(const RunHeader& run, const std::string& text) {
+  for (Observer* o : observers_) o->Text(run, text);
+}
+
 int Series::column(const std::string& name) const {
   auto it = std::find(names.begin(), names.end(), name);
   return it == names.end() ? -1 : static_cast<int>(it - names.begin());

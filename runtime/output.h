@@ -55,6 +55,9 @@ class Observer {
   virtual void Sample(const RunHeader& run, double time, const double* slots, bool print_point,
                       bool save_point) = 0;
   virtual void EndRun(const RunHeader&) {}
+  // Text for the print output between the rows: a CALL DEBUG dump
+  // (runtime/debug_dump.h). Only the PRINT table writes it.
+  virtual void Text(const RunHeader&, const std::string&) {}
 };
 
 // Hands every call to several observers.
@@ -65,6 +68,7 @@ class ObserverList : public Observer {
   void Sample(const RunHeader& run, double time, const double* slots, bool print_point,
               bool save_point) override;
   void EndRun(const RunHeader& run) override;
+  void Text(const RunHeader& run, const std::string& text) override;
 
  private:
   std::vector<Observer*> observers_;
@@ -81,8 +85,10 @@ class PrintTableWriter : public Observer {
   void Sample(const RunHeader& run, double time, const double* slots, bool print_point,
               bool save_point) override;
   void EndRun(const RunHeader& run) override;
+  void Text(const RunHeader& run, const std::string& text) override;
 
  private:
+  void WriteHeader(const RunHeader& run);
   void WriteRowBlock(const RunHeader& run);
 
   std::ostream& out_;
@@ -90,6 +96,8 @@ class PrintTableWriter : public Observer {
   std::vector<double> block_times_;
   std::vector<std::vector<double>> block_values_;
   bool block_written_ = false;
+  bool header_due_ = false;  // layout A's header is to be written before the next row
+  bool header_written_ = false;  // in this run
 };
 
 // CSV: TIME and every output variable at every PRINT and SAVE time, values in

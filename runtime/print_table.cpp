@@ -54,6 +54,16 @@ void PrintTableWriter::BeginRun(const RunHeader& run) {
   block_times_.clear();
   block_values_.clear();
   block_written_ = false;
+  header_due_ = true;
+  header_written_ = false;
+}
+
+// Layout A's header of TIME and the PRINT names, written before the first
+// row (so that DEBUG dumps made before it come between the banner and the
+// table, as in Stenstrom's printouts) and again after a dump.
+void PrintTableWriter::WriteHeader(const RunHeader& run) {
+  header_due_ = false;
+  header_written_ = true;
   if (run.print.empty() || run.print.size() >= kRowLayoutFrom) return;
   std::string header = fmt::format("{:<{}}", run.time_name, kColumnWidth);
   for (const OutputVariable& v : run.print) header += fmt::format("{:<{}}", v.name, kColumnWidth);
@@ -61,9 +71,18 @@ void PrintTableWriter::BeginRun(const RunHeader& run) {
   out_ << header << '\n';
 }
 
+// Text between the rows (a CALL DEBUG dump): the rows before it first.
+void PrintTableWriter::Text(const RunHeader& run, const std::string& text) {
+  if (!block_times_.empty()) WriteRowBlock(run);
+  if (header_written_) out_ << '\n';  // set off from the rows above it
+  out_ << text;
+  header_due_ = true;
+}
+
 void PrintTableWriter::Sample(const RunHeader& run, double time, const double* slots,
                               bool print_point, bool) {
   if (!print_point || run.print.empty()) return;
+  if (header_due_) WriteHeader(run);
   if (run.print.size() >= kRowLayoutFrom) {
     block_times_.push_back(time);
     std::vector<double> values;
@@ -81,6 +100,7 @@ void PrintTableWriter::Sample(const RunHeader& run, double time, const double* s
 }
 
 void PrintTableWriter::EndRun(const RunHeader& run) {
+  if (!header_written_) WriteHeader(run);  // a run that wrote no row
   if (!block_times_.empty()) WriteRowBlock(run);
 }
 

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "runtime/debug_dump.h"
 #include "runtime/integrator.h"
 #include "runtime/number_format.h"
 #include "lang/run_decks.h"
@@ -386,19 +387,21 @@ RunStatus RunSequence::RunOne(const PlannedRun& run, bool rerun) {
   if (rerun_slot_ < program_.slot_count) model_.slots()[rerun_slot_] = 0.0;
   SetSystemValues(model_, header.timer);
   setup.end = &last_end_;
-  observer_.BeginRun(header);
+  // CALL DEBUG's dumps go to the print output before the row after them.
+  DebugDumpWriter observer(observer_, model_, request_.debug);
+  observer.BeginRun(header);
   // A CONTINUE run keeps TIME, the states and the block histories: no
   // INITIAL and no IC reload [GD-PORT, csmp-language.md 2.7].
   bool ok = run.continues ? model_.Run(program_.event_times)
                           : model_.Run(program_.initial) && LoadInitialConditions(model_) &&
                                 model_.Run(program_.event_times);
   if (!ok) ReportFault(model_, header.run_number, diags_);
-  RunStatus ended = ok ? RunSteps(model_, setup, header, observer_, diags_, stats_) : RunStatus::RuntimeError;
+  RunStatus ended = ok ? RunSteps(model_, setup, header, observer, diags_, stats_) : RunStatus::RuntimeError;
   if (ended == RunStatus::Ok && !model_.Run(program_.terminal)) {
     ReportFault(model_, header.run_number, diags_);
     ended = RunStatus::RuntimeError;
   }
-  observer_.EndRun(header);
+  observer.EndRun(header);
   ++stats_.runs;
   return ended;
 }

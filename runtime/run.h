@@ -23,6 +23,8 @@
 
 namespace intgrl::runtime {
 
+struct DebugLayout;
+
 struct RunRequest {
   // --set NAME=VALUE: data values and timer values, applied after the cards.
   std::map<std::string, double> overrides;
@@ -35,6 +37,8 @@ struct RunRequest {
   RunLimits limits;
   // The runs to make (runtime/run_plan.h); empty: planned from the listing.
   std::vector<PlannedRun> plan;
+  // What CALL DEBUG's dumps list (debug_dump.h); null if the model has none.
+  const DebugLayout* debug = nullptr;
 };
 
 

@@ -22,6 +22,18 @@ bool Reached(double time, double event) {
   return time >= event - 1e-12 * std::max(1.0, std::fabs(event));
 }
 
+// CALL DEBUG(N,T): at each of the first N evaluations with TIME >= T (of
+// any kind, KEEP 0 or 1: Stenstrom's dump prints KEEP 0), a copy of every
+// slot. s[0] counts the dumps of the run; the hidden slots are reset when a
+// run starts, so each run makes its own N [INF: the printouts show one run].
+double Debug(const double* a, double* s, const BlockContext& c) {
+  if (c.dumps == nullptr || c.slots == nullptr || s[0] >= a[0] || c.time < a[1]) return s[0];
+  s[0] += 1.0;
+  c.dumps->push_back(DebugSnapshot{static_cast<int>(s[0]),
+                                   std::vector<double>(c.slots, c.slots + c.slot_count)});
+  return s[0];
+}
+
 // MODINT(IC,X1,X2,X3): `state` is the integrator's own state slot; the
 // result is its derivative. The reset takes effect at a KEEP point.
 double Modint(const double* a, double* state, const BlockContext& c) {

@@ -46,12 +46,24 @@ struct BlockEvent {
   std::uint32_t statement = 0;  // filled in by the evaluator: where the block stands
 };
 
+// A copy of every slot of the model, made by CALL DEBUG (csmp-language.md
+// 6.3) where it stands; the run prints it (runtime/debug_dump.h).
+struct DebugSnapshot {
+  int number = 0;  // the dump's number in the run: 1 .. N
+  std::vector<double> slots;
+};
+
 // What a block sees besides its arguments and its own hidden slots.
 struct BlockContext {
   double time = 0.0;
   bool keep = false;                           // an accepted time point: update history
   const std::vector<Table>* tables = nullptr;  // for AFGEN and NLFGEN
   std::vector<BlockEvent>* events = nullptr;   // reported by the run loop
+  // Every slot, and where to put copies of them: for DEBUG only. Null where
+  // no dump is wanted (the fault replay of fault_check.cpp).
+  const double* slots = nullptr;
+  std::uint32_t slot_count = 0;
+  std::vector<DebugSnapshot>* dumps = nullptr;
 };
 
 // A block's evaluation: its arguments, its hidden state, the context; returns

@@ -382,7 +382,7 @@ TEST(StatementParser, Errors) {
       // CONTINUE without a statement number is the run card: the first run
       // has nothing to continue.
       {"      CONTINUE", DiagCode::MisplacedStatement, 1, 7},
-      {"      CALL DEBUG", DiagCode::Unsupported, 1, 7},
+      {"      CALL OUTPUT(X)", DiagCode::Unsupported, 1, 7},
       {"      CALL RERUN(1)", DiagCode::Syntax, 1, 17},
       {"      A(1 = 2.", DiagCode::UnknownStatement, 1, 7},
       // A card of the full language that is not run yet (this list shrinks).
