@@ -1,6 +1,7 @@
 // The JIT tier of the evaluator: the optimized stream of each phase
 // (Code::run) compiled by LLVM ORC into one native function over the same
-// slot array.
+// slot array, and the step of a fixed-step Runge-Kutta method compiled
+// around the native DERIVATIVE (jit_step.cpp).
 //
 // The native code is the interpreter's instructions in the interpreter's
 // order, in IR without fast-math flags, compiled with FP contraction off, so
