@@ -162,7 +162,7 @@ DataCard ParseTableCard(const Card& card, std::size_t begin, DiagnosticSink& dia
       return out;
     }
     for (std::size_t i = 0; i < elements.size(); ++i) {
-      out.items.push_back(DataItem{elements[i].name, elements[i].span, {values[i]}, false});
+      out.items.push_back(DataItem{elements[i].name, elements[i].span, {values[i]}, false, {}});
     }
   } while (!cur.at_end() && (cur.at(TokenKind::Name) || cur.accept(TokenKind::Comma)));
   if (!cur.at_end()) cur.error(DiagCode::Syntax, "expected ',' between the TABLE items");

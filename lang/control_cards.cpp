@@ -77,7 +77,7 @@ std::vector<DataItem> ParseItems(TokenCursor& cur, const char* card_name,
       return items;
     }
     cur.next();
-    DataItem item{std::string(name.text), cur.span(name), {}, false};
+    DataItem item{std::string(name.text), cur.span(name), {}, false, {}};
     if (!cur.expect(TokenKind::Equals, "'=' after the name")) return items;
     ParseDataValues(cur, item, reading);
     if (cur.failed()) return items;

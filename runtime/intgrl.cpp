@@ -88,7 +88,10 @@ void Interpreter::CheckOverrides() {
 }
 
 runtime::RunStatus Interpreter::Run(runtime::Observer& observer, runtime::RunStats* stats) {
-  runtime::RunRequest request{options_.overrides, options_.method, options_.tier};
+  runtime::RunRequest request;
+  request.overrides = options_.overrides;
+  request.method = options_.method;
+  request.tier = options_.tier;
   request.limits = options_.limits;
   request.plan = plan_;
   request.debug = debug_.get();

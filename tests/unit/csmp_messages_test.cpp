@@ -45,7 +45,9 @@ void ExpectMessage(const MessageCase& c) {
   EXPECT_EQ(d->severity, c.severity);
   EXPECT_EQ(d->span.loc.line, c.line) << in.RenderDiagnostics();
   EXPECT_EQ(d->span.loc.col, c.col) << in.RenderDiagnostics();
-  if (!c.at_run_time && c.severity == Severity::Error) EXPECT_FALSE(loaded);
+  if (!c.at_run_time && c.severity == Severity::Error) {
+    EXPECT_FALSE(loaded);
+  }
 }
 
 // Eleven FINISH conditions on A1..A11: the card is line 13, and A11 stands

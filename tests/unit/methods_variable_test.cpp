@@ -92,14 +92,18 @@ TEST_P(VariableStep, LogisticWithinTheRequestedAccuracy) {
   EXPECT_GT(a.steps, 0);
   EXPECT_LE(a.worst_error, static_cast<double>(a.steps) * a.worst_bound)
       << a.steps << " steps, bound " << a.worst_bound;
-  if (GetParam() == "RKS" || GetParam() == "MILNE") EXPECT_LE(a.worst_error, a.worst_bound);
+  if (GetParam() == "RKS" || GetParam() == "MILNE") {
+    EXPECT_LE(a.worst_error, a.worst_bound);
+  }
 }
 
 TEST_P(VariableStep, OscillatorWithinTheRequestedAccuracy) {
   Accuracy a = Measure(kOscillator, GetParam(), 1e-7, 1e-9, {"X", "XDOT"}, OscillatorExact);
   EXPECT_LE(a.worst_error, static_cast<double>(a.steps) * a.worst_bound)
       << a.steps << " steps, bound " << a.worst_bound;
-  if (GetParam() == "RKS" || GetParam() == "MILNE") EXPECT_LE(a.worst_error, a.worst_bound);
+  if (GetParam() == "RKS" || GetParam() == "MILNE") {
+    EXPECT_LE(a.worst_error, a.worst_bound);
+  }
 }
 
 TEST_P(VariableStep, TighterTolerancesGiveSmallerErrorsWithMoreSteps) {

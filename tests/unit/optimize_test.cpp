@@ -135,8 +135,11 @@ Output RunProgram(const Interpreter& in, const runtime::Program& program, const 
   runtime::SeriesRecorder recorder;
   lang::DiagnosticSink diags;
   Output out;
-  out.status = runtime::RunListing(in.listing(), program, runtime::RunRequest{{}, method, tier, jit},
-                                   recorder, diags, &out.stats);
+  runtime::RunRequest request;
+  request.method = method;
+  request.tier = tier;
+  request.jit = std::move(jit);
+  out.status = runtime::RunListing(in.listing(), program, request, recorder, diags, &out.stats);
   out.runs = std::move(recorder.runs());
   for (const lang::Diagnostic& d : diags.all()) out.messages.push_back(d.message);
   return out;
