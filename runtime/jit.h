@@ -36,11 +36,12 @@ enum class Tier {
 bool ParseTier(const std::string& text, Tier& tier);
 const char* TierName(Tier tier);
 
-// Tier::Auto's threshold. Compiling Appendix B's phases takes about 17 ms
-// of CPU (LLVM's pipeline and code generation, docs/performance.md); the
-// interpreter spends that on about 300,000 evaluations of 50-60 ns, so
-// Auto pays at most about twice the better of the two choices (the
-// ski-rental bound) and nothing for a run shorter than that.
+// Tier::Auto's threshold. Compiling Appendix B's phases takes about 16-19
+// ms of CPU and its RK5 step about 12 ms more (LLVM's pipeline and code
+// generation, docs/performance.md); the interpreter spends that on about
+// 300,000 evaluations (50,000 RK5 steps of about 460 ns), so Auto pays at
+// most about twice the better of the two choices (the ski-rental bound)
+// and nothing for a run shorter than that.
 constexpr long long kJitAfterEvaluations = 300'000;
 
 // A native phase: the same contract as Execute (eval.h).
