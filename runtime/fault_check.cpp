@@ -120,10 +120,10 @@ std::string VariableOf(const Program& p, const Code& code, std::uint32_t from) {
 }
 
 // The statement that sets `slot`: its INTGRL for a state, else the first
-// statement of INITIAL, DYNAMIC or DERIVATIVE that stores into it.
+// statement of INITIAL, DYNAMIC, DERIVATIVE or TERMINAL that stores into it.
 lang::SourceSpan SpanOfSlot(const Program& p, std::uint32_t slot) {
   if (slot < p.state_count) return p.statements[p.state_statements[slot]].span;
-  for (const Code* code : {&p.initial, &p.step_start, &p.derivative}) {
+  for (const Code* code : {&p.initial, &p.step_start, &p.derivative, &p.terminal}) {
     for (std::size_t i = 0; i < code->instrs.size(); ++i) {
       const Instr& in = code->instrs[i];
       if (in.op != Op::Jump && in.op != Op::JumpIfZero && in.d == slot) {
@@ -223,12 +223,28 @@ bool FaultCheck::Check(const ModelState& model, std::span<const Code* const> pha
   const std::uint32_t bad = FirstNonFinite(v, SlotsAfter(phases));
   if (bad == UINT32_MAX) return true;
   // Replay on a copy: the run's own slots and block messages stay as they are.
-  std::vector<double> copy(v, v + program_.slot_count);
+  Locate(model, std::vector<double>(v, v + program_.slot_count), phases, bad, time, run, diags);
+  return false;
+}
+
+bool FaultCheck::CheckTerminal(const ModelState& model, std::span<const double> before, double time,
+                               int run, lang::DiagnosticSink& diags) {
+  const Code* terminal[] = {&program_.terminal};
+  if (!fixed_.empty()) CheckIntegers(model, time, run, diags);
+  const std::uint32_t bad = FirstNonFinite(model.slots(), SlotsAfter(terminal));
+  if (bad == UINT32_MAX) return true;
+  Locate(model, std::vector<double>(before.begin(), before.end()), terminal, bad, time, run, diags);
+  return false;
+}
+
+void FaultCheck::Locate(const ModelState& model, std::vector<double> start,
+                        std::span<const Code* const> phases, std::uint32_t bad, double time, int run,
+                        lang::DiagnosticSink& diags) const {
   std::vector<stdlib::Table> tables = model.tables();
   std::vector<stdlib::BlockEvent> events;
   ExecEnv env{&tables, &events};
   for (const Code* code : phases) {
-    Site s = Replay(program_, *code, copy, env);
+    Site s = Replay(program_, *code, start, env);
     if (!s.found) continue;
     std::string name = VariableOf(program_, *code, s.instr);
     const StatementInfo& st = program_.statements[s.statement];
@@ -236,10 +252,9 @@ bool FaultCheck::Check(const ModelState& model, std::span<const Code* const> pha
                  fmt::format("{}{} at TIME = {} in run {}: {}; the run stops",
                              name.empty() ? "a value" : name, " is not finite", FormatRoundTrip(time), run,
                              s.what));
-    return false;
+    return;
   }
   ReportUnlocated(model, bad, time, run, diags);
-  return false;
 }
 
 // A variable that is not finite without a statement that made it so in this

@@ -9,8 +9,10 @@
 // finite is the fault located, by running the phase again on a copy of the
 // slots with the reference tier one instruction at a time; the first
 // instruction whose operands are finite and whose result is not is the
-// statement to blame. A NaN that only reaches a comparison (IF (SQRT(X) .GT.
-// 0.)) is never stored and so is not reported.
+// statement to blame. TERMINAL is checked the same way once it has run,
+// replayed from the slots it started with. A NaN that only reaches a
+// comparison (IF (SQRT(X) .GT. 0.)) is never stored in a named variable and
+// so is not reported (docs/diagnostics.md says why).
 #pragma once
 
 #include <array>
@@ -32,8 +34,17 @@ class FaultCheck {
   // variable and run) about a FIXED variable beyond INTEGER*4.
   bool Check(const ModelState& model, std::span<const Code* const> phases, double time, int run,
              lang::DiagnosticSink& diags);
+  // After TERMINAL, which started from the slots `before`: the same check,
+  // the fault located by replaying TERMINAL from `before` (its statements
+  // may read what they write, so the slots it left would replay wrongly).
+  bool CheckTerminal(const ModelState& model, std::span<const double> before, double time, int run,
+                     lang::DiagnosticSink& diags);
 
  private:
+  // Replays `phases` on `start` and reports the fault there, or else the
+  // variable `bad` itself.
+  void Locate(const ModelState& model, std::vector<double> start, std::span<const Code* const> phases,
+              std::uint32_t bad, double time, int run, lang::DiagnosticSink& diags) const;
   std::vector<char> ScanMarks(unsigned mask, const std::vector<char>& named) const;
   const std::vector<std::uint32_t>& SlotsAfter(std::span<const Code* const> phases) const;
   void CheckIntegers(const ModelState& model, double time, int run, lang::DiagnosticSink& diags);

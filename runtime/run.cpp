@@ -247,6 +247,7 @@ class RunSequence {
 
  private:
   RunStatus RunOne(const PlannedRun& run, bool rerun);
+  bool RunTerminal(FaultCheck& faults, int run_number);
   bool Prepare(const PlannedRun& run, const std::vector<const lang::RunDeck*>& decks,
                RunHeader& header, RunSetup& setup, FinishSet& finish);
   void ApplyRunData(const PlannedRun& run, bool rerun);
@@ -396,14 +397,25 @@ RunStatus RunSequence::RunOne(const PlannedRun& run, bool rerun) {
                           : model_.Run(program_.initial) && LoadInitialConditions(model_) &&
                                 model_.Run(program_.event_times);
   if (!ok) ReportFault(model_, header.run_number, diags_);
+  FaultCheck faults(program_);
+  setup.faults = &faults;
   RunStatus ended = ok ? RunSteps(model_, setup, header, observer, diags_, stats_) : RunStatus::RuntimeError;
-  if (ended == RunStatus::Ok && !model_.Run(program_.terminal)) {
-    ReportFault(model_, header.run_number, diags_);
-    ended = RunStatus::RuntimeError;
-  }
+  if (ended == RunStatus::Ok && !RunTerminal(faults, header.run_number)) ended = RunStatus::RuntimeError;
   observer.EndRun(header);
   ++stats_.runs;
   return ended;
+}
+
+// TERMINAL, and the fault scan after it (fault_check.h), as after every
+// accepted point of the run: a NaN made here stops the job too.
+bool RunSequence::RunTerminal(FaultCheck& faults, int run_number) {
+  if (program_.terminal.instrs.empty()) return true;
+  const std::vector<double> before(model_.slots(), model_.slots() + program_.slot_count);
+  if (!model_.Run(program_.terminal)) {
+    ReportFault(model_, run_number, diags_);
+    return false;
+  }
+  return faults.CheckTerminal(model_, before, model_.system(SystemSlot::Time), run_number, diags_);
 }
 
 }  // namespace

@@ -161,7 +161,7 @@ class Loop {
   lang::DiagnosticSink& diags_;
   RunStats& stats_;
   MemorySet memory_;
-  FaultCheck faults_;
+  FaultCheck& faults_;
   bool first_point_ = true;  // the next KEEP = 1 evaluation is the run's first
   SwitchTracker switches_;
   std::unique_ptr<Integrator> integrator_;
@@ -207,7 +207,7 @@ Loop::Loop(ModelState& model, const RunSetup& setup, const RunHeader& header, Ob
       diags_(diags),
       stats_(stats),
       memory_(FindMemorySet(model.program())),
-      faults_(model.program()),
+      faults_(*setup.faults),
       switches_(model.program(), control_),
       integrator_(MakeIntegrator(*setup.method, setup.integrator)),
       step_model_(model, memory_,

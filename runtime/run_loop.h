@@ -18,6 +18,7 @@
 
 #include "lang/diagnostic.h"
 #include "runtime/events.h"
+#include "runtime/fault_check.h"
 #include "runtime/integrator.h"
 #include "runtime/output.h"
 #include "runtime/run.h"
@@ -50,6 +51,7 @@ struct RunSetup {
   IntegratorSetup integrator;
   FinishSet* finish = nullptr;
   RunBudget* budget = nullptr;  // the limits of the whole RunListing call
+  FaultCheck* faults = nullptr;  // the run's fault scan, shared with its TERMINAL
   TimeBase time_base;
   RunEnd* end = nullptr;  // if given, set to where the run stopped
 };

@@ -135,6 +135,48 @@ TEST(Faults, IntegerOverflowWarnsOnceAndTheRunGoesOn) {
   EXPECT_EQ(o.rows, 9u);  // every row to FINTIM
 }
 
+// TERMINAL runs once, at FINTIM (TIME = 4 here), after the last row.
+std::string WithTerminal(const std::string& terminal) {
+  return "DYNAMIC\nY = INTGRL(0.0, 1.0)\nTERMINAL\n" + terminal +
+         "METHOD RECT\nTIMER FINTIM=4.0, DELT=0.5, PRDEL=0.5\nPRINT Y\nEND\nSTOP\n";
+}
+
+TEST(Faults, InTerminalTheRunStopsAtTheStatementAtFintim) {
+  // Y = 4 at FINTIM.
+  Outcome o = RunListing(WithTerminal("Z = 1.0/(4.0 - Y)\n"));
+  ExpectFault(o, DiagCode::DivisionByZero, 4, 1, "Z", "4");
+  EXPECT_EQ(o.rows, 9u);  // every row was written before TERMINAL ran
+}
+
+TEST(Faults, InTerminalEachKindOfFaultHasItsCode) {
+  ExpectFault(RunListing(WithTerminal("  Z = SQRT(3.0 - Y)\n")), DiagCode::SqrtNegative, 4, 3, "Z", "4");
+  ExpectFault(RunListing(WithTerminal("Z = ALOG(Y - 4.0)\n")), DiagCode::LogNotPositive, 4, 1, "Z", "4");
+  ExpectFault(RunListing(WithTerminal("Z = EXP(1000.0*Y)\n")), DiagCode::NonFiniteValue, 4, 1, "Z", "4");
+}
+
+TEST(Faults, InTerminalTheFaultIsFoundFromTheValuesTerminalStartedWith) {
+  // W = 1 after the first statement, so the second divides by zero. Run
+  // again from what TERMINAL left (W = 2) the division would be fine: the
+  // statement is found only by replaying from where TERMINAL began.
+  Outcome o = RunListing(WithTerminal("W = W + 1.0\nZ = 1.0/(W - 1.0)\n"));
+  ExpectFault(o, DiagCode::DivisionByZero, 5, 1, "Z", "4");
+}
+
+TEST(Faults, InTerminalOfTheSecondRunTheRunNumberIsTwo) {
+  // Run 1 (C = 1) is fine; run 2 sets C = 0.
+  Outcome o = RunListing("PARAM C=1.0\nDYNAMIC\nY = INTGRL(0.0, 1.0)\nTERMINAL\nZ = Y/C\n"
+                         "METHOD RECT\nTIMER FINTIM=1.0, DELT=0.5\nPRINT Y\nEND\nPARAM C=0.0\nEND\nSTOP\n");
+  ExpectFault(o, DiagCode::DivisionByZero, 5, 1, "Z", "1", 2);
+}
+
+TEST(Faults, AFaultInTerminalEndsTheJob) {
+  // Run 2 is never started: the rows are those of run 1 alone.
+  Outcome o = RunListing("PARAM C=0.0\nDYNAMIC\nY = INTGRL(0.0, 1.0)\nTERMINAL\nZ = Y/C\n"
+                         "METHOD RECT\nTIMER FINTIM=1.0, DELT=0.5, PRDEL=0.5\nPRINT Y\nEND\nPARAM C=1.0\nEND\nSTOP\n");
+  ExpectFault(o, DiagCode::DivisionByZero, 5, 1, "Z", "1", 1);
+  EXPECT_EQ(o.rows, 3u);
+}
+
 TEST(Faults, CodesAreStable) {
   EXPECT_EQ(lang::DiagCodeName(DiagCode::DivisionByZero), "E1027");
   EXPECT_EQ(lang::DiagCodeName(DiagCode::SqrtNegative), "E1028");
