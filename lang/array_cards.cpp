@@ -3,13 +3,13 @@
 
 #include <string>
 
+#include "lang/limits.h"
+
 namespace intgrl::lang {
 namespace {
 
-// The largest array intgrl accepts: an array's length travels in 16 bits of
-// the Load and Store instructions (runtime/opcodes.def), below the general
-// limit of lang/limits.h.
-constexpr long kMaxArrayLength = 65535;
+// The largest array intgrl accepts (lang/limits.h).
+constexpr long kMaxArrayLength = static_cast<long>(kMaxArrayElements);
 
 SourceSpan Join(SourceSpan first, SourceSpan last) {
   SourceSpan s = first;
@@ -74,6 +74,10 @@ bool ParseTableValues(TokenCursor& cur, std::vector<double>& values) {
       cur.error(DiagCode::BadTableEntry, "a repeat count is 1 to 65535");
       return false;
     }
+    if (values.size() + static_cast<std::size_t>(repeat) > kMaxArrayElements) {
+      cur.error(DiagCode::ArrayTooLarge, "one TABLE item gives at most 65535 values");
+      return false;
+    }
     values.insert(values.end(), static_cast<std::size_t>(repeat), v);
   } while (cur.accept(TokenKind::Comma));
   return true;
@@ -98,6 +102,13 @@ bool ParseElementSuffix(TokenCursor& cur, const std::string& name, SourceSpan na
   if (first < 1 || last < first || last > kMaxArrayLength) {
     cur.diags().report(DiagCode::SubscriptRange, span,
                        "the element range of " + name + " must run upwards from 1 or more");
+    return false;
+  }
+  // `out` holds what the card named so far: its ranges together stay within
+  // the limit, so a short card cannot stand for millions of names.
+  if (out.size() + static_cast<std::size_t>(last - first + 1) > kMaxArrayElements) {
+    cur.diags().report(DiagCode::ArrayTooLarge, span,
+                       "one card names at most " + std::to_string(kMaxArrayElements) + " array elements");
     return false;
   }
   for (long k = first; k <= last; ++k) out.push_back(NameRef{ElementName(name, k), span});
@@ -152,6 +163,11 @@ DataCard ParseTableCard(const Card& card, std::size_t begin, DiagnosticSink& dia
     std::vector<NameRef> elements;
     if (!ParseElementSuffix(cur, std::string(name.text), cur.span(name), elements)) return out;
     if (!cur.expect(TokenKind::Equals, "'=' after the element")) return out;
+    if (out.items.size() + elements.size() > kMaxArrayElements) {
+      diags.report(DiagCode::ArrayTooLarge, elements.front().span,
+                   "one TABLE card fills at most " + std::to_string(kMaxArrayElements) + " elements");
+      return out;
+    }
     std::vector<double> values;
     if (!ParseTableValues(cur, values)) return out;
     if (values.size() != elements.size()) {

@@ -8,6 +8,7 @@
 #include <cctype>
 
 #include "lang/array_cards.h"
+#include "lang/limits.h"
 #include "lang/parser_internal.h"
 
 namespace intgrl::lang {
@@ -16,13 +17,20 @@ namespace {
 // The n values an `n*v` entry stands for, after `item.values` so far.
 bool AppendStarValues(TokenCursor& cur, DataItem& item, NStarReading reading) {
   const Token& count_token = cur.next();
-  const long long count = std::stoll(std::string(count_token.text));
+  // Ten digits at most: a longer count is beyond the limit anyway, and its
+  // value would not fit a long long.
+  const long long count = std::stoll(std::string(count_token.text.substr(0, 10)));
   cur.next();  // '*'
   double v = 0.0;
   bool is_integer = false;
   if (!ParseSignedNumber(cur, v, is_integer)) return false;
   if (count < 1) {
     cur.error_at(DiagCode::BadDataValue, count_token, "the count before '*' must be at least 1");
+    return false;
+  }
+  if (item.values.size() + static_cast<std::size_t>(count) > kMaxArrayElements) {
+    cur.error_at(DiagCode::BadDataValue, count_token,
+                 "a list of values has at most " + std::to_string(kMaxArrayElements) + " values");
     return false;
   }
   if (reading == NStarReading::Increment && item.values.empty()) {
@@ -65,6 +73,7 @@ void ParseDataValues(TokenCursor& cur, DataItem& item, NStarReading reading) {
 std::vector<DataItem> ParseItems(TokenCursor& cur, const char* card_name,
                                  NStarReading reading = NStarReading::Increment) {
   std::vector<DataItem> items;
+  std::size_t values = 0;  // in the lists so far
   if (cur.at_end()) {
     cur.error(DiagCode::Syntax, std::string("expected NAME=value on the ") + card_name + " card");
     return items;
@@ -81,6 +90,13 @@ std::vector<DataItem> ParseItems(TokenCursor& cur, const char* card_name,
     if (!cur.expect(TokenKind::Equals, "'=' after the name")) return items;
     ParseDataValues(cur, item, reading);
     if (cur.failed()) return items;
+    // Each list's counts are bounded; so are all the card's lists together.
+    values += item.values.size();
+    if (values > kMaxArrayElements) {
+      cur.diags().report(DiagCode::BadDataValue, item.span,
+                         "one card gives at most " + std::to_string(kMaxArrayElements) + " values");
+      return items;
+    }
     items.push_back(std::move(item));
   } while (cur.accept(TokenKind::Comma));
   if (!cur.at_end()) cur.error(DiagCode::Syntax, "expected ',' between the items");
@@ -519,6 +535,7 @@ PrtpltCard ParsePrtpltCard(const Card& card, std::size_t begin, DiagnosticSink& 
   PrtpltCard out;
   out.span = CardSpan(card);
   TokenCursor cur = CursorAfter(card, begin, diags);
+  std::size_t named = 0;  // the names of the items so far
   while (!cur.at_end()) {
     const Token& name = cur.peek();
     if (name.kind != TokenKind::Name) {
@@ -555,6 +572,13 @@ PrtpltCard ParsePrtpltCard(const Card& card, std::size_t begin, DiagnosticSink& 
         if (!cur.accept(TokenKind::Comma)) break;
       }
       if (!cur.expect(TokenKind::RParen, "')' after the PRTPLT list")) return out;
+    }
+    // Each item's ranges are bounded; so are all of them together.
+    named += plotted.size() + 1 + item.beside.size();
+    if (named > kMaxArrayElements) {
+      diags.report(DiagCode::ArrayTooLarge, item.variable.span,
+                   "one card names at most " + std::to_string(kMaxArrayElements) + " array elements");
+      return out;
     }
     out.items.push_back(std::move(item));
     if (!cur.accept(TokenKind::Comma) && !cur.at_end()) {

@@ -40,9 +40,20 @@ constexpr int kMaxMacroDepth = 16;
 // How many statements macro expansion may produce in all (E1022).
 constexpr std::size_t kMaxExpandedStatements = 100000;
 
-// Elements of one array (STORAGE, TABLE, FUNCTION tables) and of all arrays
-// of a listing together (E1026).
-constexpr std::size_t kMaxArrayElements = 1000000;
-constexpr std::size_t kMaxTotalArrayElements = 4000000;
+// Elements of one array (E1026). An array's length travels in 16 bits of
+// the Load and Store instructions (runtime/opcodes.def). The same bound holds
+// for what one card may name or give through a count: the elements of its
+// ranges, C(1-500), and the values of its repeat counts, 500*0. (E1026; a
+// count on a data card is E1011). Without it a short card would stand for
+// billions of names or values.
+constexpr std::size_t kMaxArrayElements = 65535;
+
+// Elements of all arrays of a listing together, and the names and values of
+// all its data, TABLE and output cards together (E1026). Each element is a
+// named variable (a symbol, a slot and their names: some 300 bytes), each
+// name on a card a string, so this bounds what a listing of short cards with
+// long ranges can ask for to well under 100 MB (four arrays of the largest
+// size).
+constexpr std::size_t kMaxTotalArrayElements = 262144;
 
 }  // namespace intgrl::lang

@@ -152,8 +152,56 @@ class DeckParser {
     }
   }
 
+  // The names and values a data, TABLE or output card just read holds: with
+  // ranges and repeat counts a short card can stand for many thousands.
+  std::size_t NamedBy(CardKind kind) {
+    std::size_t n = 0;
+    switch (kind) {
+      case CardKind::Const:
+      case CardKind::Param:
+      case CardKind::Incon:
+      case CardKind::Table:
+        for (const DataItem& item : deck().data.back().items) n += 1 + item.values.size();
+        return n;
+      case CardKind::Print:
+      case CardKind::Save:
+      case CardKind::Output: return deck().outputs.back().names.size();
+      case CardKind::Prtplt:
+        for (const PrtpltItem& item : deck().prtplts.back().items) n += 1 + item.beside.size();
+        return n;
+      case CardKind::Prepar: return deck().prepares.back().names.size();
+      case CardKind::Range: return deck().ranges.back().names.size();
+      default: return 0;
+    }
+  }
+
+  static bool NamesMany(CardKind kind) {
+    return kind == CardKind::Const || kind == CardKind::Param || kind == CardKind::Incon ||
+           kind == CardKind::Table || kind == CardKind::Print || kind == CardKind::Save ||
+           kind == CardKind::Output || kind == CardKind::Prtplt || kind == CardKind::Prepar ||
+           kind == CardKind::Range;
+  }
+
+  // Bounds what all the cards of the listing name together (lang/limits.h):
+  // past the limit, one error, and such cards are no longer read.
+  void CountNames(CardKind kind, const Card& card) {
+    named_ += NamedBy(kind);
+    if (named_ <= kMaxTotalArrayElements || too_many_named_) return;
+    too_many_named_ = true;
+    diags_.report(DiagCode::ArrayTooLarge, FirstWordSpan(card),
+                  "the data and output cards of a listing name or give at most " +
+                      std::to_string(kMaxTotalArrayElements) +
+                      " variables, elements and values in all; the cards after this one are not read");
+  }
+
   void OnCard(const Card& card) {
     CardKind kind = Classify(card);
+    if (too_many_named_ && NamesMany(kind)) return;
+    ReadCard(kind, card);
+    if (NamesMany(kind)) CountNames(kind, card);
+  }
+
+  void ReadCard(CardKind kind, const Card& card) {
     if (kind != CardKind::End) continued_ = false;
     if (kind == CardKind::Save || card.first_word == "CONTRL") listing_.has_dslvs_cards = true;
     std::size_t after = card.after_first_word;
@@ -521,6 +569,8 @@ class DeckParser {
   int current_order_ = -1;
   bool after_end_ = false;
   bool stopped_ = false;
+  std::size_t named_ = 0;         // what the data and output cards name (CountNames)
+  bool too_many_named_ = false;
   bool continued_ = false;  // the last card was CONTINUE
   std::vector<OpenBlock> open_;
   int too_deep_ = 0;  // blocks opened beyond kMaxBlockNesting, not yet closed

@@ -7,6 +7,7 @@
 
 #include "lang/array_cards.h"
 #include "lang/csmp_rules.h"
+#include "lang/limits.h"
 #include "stdlib/functions.h"
 
 namespace intgrl::lang {
@@ -150,6 +151,15 @@ class Checker {
       diags_.report(DiagCode::BadStorage, span, name + " is already a variable; it cannot be an array");
       return false;
     }
+    // Every element is a named variable: bound them all (lang/limits.h).
+    if (array_elements_ + static_cast<std::size_t>(length) > kMaxTotalArrayElements) {
+      diags_.report(DiagCode::ArrayTooLarge, span,
+                    "the arrays of a listing have at most " + std::to_string(kMaxTotalArrayElements) +
+                        " elements in all; " + name + " would make " +
+                        std::to_string(array_elements_ + static_cast<std::size_t>(length)));
+      return false;
+    }
+    array_elements_ += static_cast<std::size_t>(length);
     ArrayInfo a{name, length, static_cast<int>(model_.symbols.size()), span};
     for (int k = 1; k <= length; ++k) Intern(ElementName(name, k), SymbolKind::Variable);
     model_.arrays.push_back(a);
@@ -1013,6 +1023,7 @@ class Checker {
   DiagnosticSink& diags_;
   CheckedModel model_;
   std::vector<std::string> table_names_;  // every FUNCTION card's table
+  std::size_t array_elements_ = 0;        // of the arrays declared so far
   SegmentKind segment_ = SegmentKind::Dynamic;
   bool in_procedure_ = false;
   bool sorted_section_ = false;  // the section being checked is sorted

@@ -139,5 +139,87 @@ TEST(Limits, ALongAlgebraicLoopIsReportedWithoutDeepRecursion) {
   EXPECT_NE(FirstOf(in, DiagCode::AlgebraicLoop), nullptr);
 }
 
+// E1022, the first way: a macro that uses itself. The expansion stops at
+// kMaxMacroDepth, at the use inside the body (line 2, column 6: F(X)),
+// with a note at the MACRO.
+TEST(Limits, AMacroThatUsesItselfIsE1022AtTheUseInItsBody) {
+  Interpreter in;
+  EXPECT_FALSE(in.LoadString("model.csmp", "MACRO Y = F(X)\n Y = F(X)\nENDMAC\nA = F(1.0)\nEND\n"));
+  const lang::Diagnostic* d = FirstOf(in, DiagCode::MacroDepth);
+  ASSERT_NE(d, nullptr) << in.RenderDiagnostics();
+  EXPECT_EQ(d->severity, lang::Severity::Error);
+  EXPECT_EQ(d->span.loc.line, 2u);
+  EXPECT_EQ(d->span.loc.col, 6u);
+  ASSERT_FALSE(d->notes.empty());
+  EXPECT_EQ(d->notes.front().span.loc.line, 1u);
+  int reports = 0;
+  for (const lang::Diagnostic& x : in.diagnostics().all()) reports += x.code == DiagCode::MacroDepth ? 1 : 0;
+  EXPECT_EQ(reports, 1);
+}
+
+// E1022, the second way: expansion beyond kMaxExpandedStatements. The
+// macro has 10 statements, so uses 1 to 10000 make exactly the limit and
+// use 10001 (line 12 + 10001, M at column 5) is the one reported.
+TEST(Limits, MacroExpansionBeyondTheStatementLimitIsE1022AtTheUseThatCrossesIt) {
+  const std::size_t body = 10;
+  const std::size_t uses = lang::kMaxExpandedStatements / body + 1;
+  std::string text = "MACRO Y = M(X)\n" + Repeat(" Y = X\n", body) + "ENDMAC\n" +
+                     Repeat("A = M(1.0)\n", uses) + "END\n";
+  ExpectLimit(text, DiagCode::MacroDepth, static_cast<std::uint32_t>(2 + body + uses), 5);
+}
+
+// E1026: one array beyond kMaxArrayElements, at the array's name.
+TEST(Limits, AnArrayLargerThanTheLimitIsE1026AtItsName) {
+  std::string size = std::to_string(lang::kMaxArrayElements + 1);
+  ExpectLimit("STORAGE B(3), A(" + size + ")\nY = A(1)\nEND\n", DiagCode::ArrayTooLarge, 1, 15);
+}
+
+TEST(Limits, AnArrayOfExactlyTheLimitIsAccepted) {
+  Interpreter in;
+  std::string size = std::to_string(lang::kMaxArrayElements);
+  in.LoadString("model.csmp", "STORAGE A(" + size + ")\nY = A(1)\nEND\n");
+  EXPECT_EQ(FirstOf(in, DiagCode::ArrayTooLarge), nullptr) << in.RenderDiagnostics();
+}
+
+// E1026: all the arrays of a listing together, at the declaration that
+// passes kMaxTotalArrayElements.
+TEST(Limits, ArraysTogetherBeyondTheTotalAreE1026AtTheOneThatPassesIt) {
+  const std::size_t per_array = lang::kMaxArrayElements;
+  const std::size_t fit = lang::kMaxTotalArrayElements / per_array;  // arrays that fit
+  std::string text;
+  for (std::size_t i = 0; i <= fit; ++i) {
+    text += "STORAGE A" + std::to_string(100 + i) + "(" + std::to_string(per_array) + ")\n";
+  }
+  text += "Y = A100(1)\nEND\n";
+  ExpectLimit(text, DiagCode::ArrayTooLarge, static_cast<std::uint32_t>(fit + 1), 9);
+}
+
+// E1026: element ranges on one card, at the range that passes the limit.
+TEST(Limits, ElementRangesOnOneCardBeyondTheLimitAreE1026AtTheRange) {
+  const std::string half = std::to_string(lang::kMaxArrayElements / 2 + 1);
+  ExpectLimit("STORAGE A(65535), B(65535)\nY = A(1) + B(1)\nPRINT A(1-" + half + "), B(1-" + half +
+                  ")\nEND\n",
+              DiagCode::ArrayTooLarge, 3, 14 + static_cast<std::uint32_t>(half.size()));
+}
+
+// E1026: what all the data and output cards name together, at the first
+// card past kMaxTotalArrayElements; the cards after it are not read.
+TEST(Limits, NamesOnAllCardsBeyondTheTotalAreE1026AtTheCardThatPassesIt) {
+  const std::size_t per_card = lang::kMaxArrayElements;
+  const std::size_t fit = lang::kMaxTotalArrayElements / per_card;
+  std::string text = "STORAGE A(65535)\nY = A(1)\n";
+  text += Repeat("PRINT A(1-65535)\n", fit + 3);
+  text += "END\n";
+  ExpectLimit(text, DiagCode::ArrayTooLarge, static_cast<std::uint32_t>(3 + fit), 1);
+}
+
+// A repeat count on a data card is bounded too: 70000*1. would be 70000
+// values (E1011, at the count).
+TEST(Limits, ARepeatCountBeyondTheLimitIsE1011AtTheCount) {
+  ExpectLimit("PARAM K=(1.0, 70000*1.0)\nY = K\nEND\n", DiagCode::BadDataValue, 1, 15);
+  // A count too long for any integer type is the same error, not an exception.
+  ExpectLimit("PARAM K=(1.0, 99999999999999999999*1.0)\nY = K\nEND\n", DiagCode::BadDataValue, 1, 15);
+}
+
 }  // namespace
 }  // namespace intgrl
