@@ -974,11 +974,19 @@ class Checker {
 
   // Message 130: names read but never set are zero. PI is predefined.
   // Message 138, CSMP III only (lang/csmp_rules.h). Generated names (ZZnnnn)
-  // and system names are within the limit.
+  // and system names are within the limit. An array element's symbol is
+  // named A(10), but the name the listing gives is the array's: that is the
+  // one checked, once.
   void CheckNameLengths() {
     if (model_.dialect != Dialect::Csmp3) return;
+    for (const ArrayInfo& a : model_.arrays) {
+      if (a.name.size() <= kMaxNameLength) continue;
+      diags_.report(DiagCode::NameTooLong, a.span,
+                    "SYMBOLIC NAME EXCEEDS 6 CHARACTERS: " + a.name + " has " +
+                        std::to_string(a.name.size()) + " (CSMP message 138)");
+    }
     for (const Symbol& s : model_.symbols) {
-      if (s.name.size() <= kMaxNameLength) continue;
+      if (s.name.size() <= kMaxNameLength || s.name.back() == ')') continue;
       SourceSpan at = s.first_def.loc.valid() ? s.first_def : s.first_use;
       diags_.report(DiagCode::NameTooLong, at,
                     "SYMBOLIC NAME EXCEEDS 6 CHARACTERS: " + s.name + " has " +

@@ -314,6 +314,27 @@ TEST(Storage, BadDeclarationsAreReported) {
       << b.RenderDiagnostics();
 }
 
+// Message 138 is about the names a listing writes: ABC(10) is an element
+// of ABC, whose name has 3 characters, not a 7-character name. An array
+// whose own name is too long is reported once, at its declaration.
+TEST(Storage, ElementNamesAreNotCheckedAsSymbolicNames) {
+  Interpreter a;
+  EXPECT_TRUE(a.LoadString("m.csmp", "STORAGE ABC(10)\nABC(10) = 1.0\nY = ABC(10)\n"
+                                     "TIMER FINTIM=1.0, DELT=0.5\nPRINT Y\nEND\n"))
+      << a.RenderDiagnostics();
+  Interpreter b;
+  EXPECT_FALSE(b.LoadString("m.csmp", "STORAGE ABCDEFG(12)\nABCDEFG(10) = 1.0\nY = ABCDEFG(10)\n"
+                                      "TIMER FINTIM=1.0, DELT=0.5\nPRINT Y\nEND\n"));
+  int reports = 0;
+  for (const lang::Diagnostic& d : b.diagnostics().all()) {
+    if (d.code != lang::DiagCode::NameTooLong) continue;
+    ++reports;
+    EXPECT_EQ(d.span.loc.line, 1u);
+    EXPECT_EQ(d.span.loc.col, 9u);
+  }
+  EXPECT_EQ(reports, 1) << b.RenderDiagnostics();
+}
+
 // Element names C(3) on PRINT, OUTPUT, PRTPLT, RANGE and SAVE cards, and in
 // the recorded columns.
 TEST(Output, ElementsAndRangesOnEveryOutputCard) {
