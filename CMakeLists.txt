@@ -24,10 +24,12 @@ include(CheckPIESupported)
 check_pie_supported()
 set(CMAKE_POSITION_INDEPENDENT_CODE OFF)
 
-# Sanitizers (docs/robustness.md): -DINTGRL_SANITIZE=ON builds everything,
-# tests included, with AddressSanitizer and UndefinedBehaviorSanitizer;
-# -DINTGRL_FUZZ=ON (clang) adds libFuzzer coverage and the target
-# tests/fuzz. Use a build directory of its own for each.
+# Sanitizers (docs/diagnostics.md, "Proof: fuzzing and sanitizers"):
+# -DINTGRL_SANITIZE=ON builds everything, tests included, with
+# AddressSanitizer and UndefinedBehaviorSanitizer; -DINTGRL_FUZZ=ON (clang)
+# does the same and adds libFuzzer coverage and the target tests/fuzz, so
+# one build directory gives both the sanitizer suite and the fuzzer (.ci/run).
+# Keep it apart from the normal build directory.
 option(INTGRL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(INTGRL_FUZZ "Build the libFuzzer target intgrl_fuzz (clang; implies INTGRL_SANITIZE)" OFF)
 if(INTGRL_SANITIZE OR INTGRL_FUZZ)

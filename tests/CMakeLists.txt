@@ -12,7 +12,15 @@ target_compile_definitions(intgrl_tests PRIVATE
   INTGRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   INTGRL_BINARY="$<TARGET_FILE:intgrl>")
 add_dependencies(intgrl_tests intgrl)
-gtest_discover_tests(intgrl_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+# Under the sanitizers, the leaks of the font and driver caches of the
+# libraries PLplot draws with are not intgrl's (sanitizer/lsan.supp says
+# which); the tests' child intgrl processes inherit the setting.
+set(INTGRL_TEST_PROPERTIES "")
+if(INTGRL_SANITIZE OR INTGRL_FUZZ)
+  set(INTGRL_TEST_PROPERTIES PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp:print_suppressions=0")
+endif()
+gtest_discover_tests(intgrl_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                     ${INTGRL_TEST_PROPERTIES})
 
 if(INTGRL_BUILD_BENCHMARKS)
   add_subdirectory(bench)
@@ -24,3 +32,6 @@ add_executable(intgrl_alloc_test alloc/alloc_test.cpp)
 target_link_libraries(intgrl_alloc_test PRIVATE intgrl_core GTest::gtest_main)
 target_compile_definitions(intgrl_alloc_test PRIVATE INTGRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME alloc_test COMMAND intgrl_alloc_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+if(INTGRL_TEST_PROPERTIES)
+  set_tests_properties(alloc_test ${INTGRL_TEST_PROPERTIES})
+endif()
