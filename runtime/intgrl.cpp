@@ -95,6 +95,7 @@ runtime::RunStatus Interpreter::Run(runtime::Observer& observer, runtime::RunSta
   request.limits = options_.limits;
   request.plan = plan_;
   request.debug = debug_.get();
+  request.output_evaluation = model_->dialect == lang::Dialect::Csmp3;
   return runtime::RunListing(*listing_, *program_, request, observer, diags_, stats);
 }
 

@@ -355,6 +355,7 @@ bool RunSequence::Prepare(const PlannedRun& run, const std::vector<const lang::R
   setup.finish = &finish;
   setup.integrator.roots = finish.empty() ? nullptr : &finish;
   setup.time_base = TimeBaseFor(run, header.timer.values.delt);
+  setup.output_evaluation = request_.output_evaluation;
   setup.budget = &budget_;
   return true;
 }

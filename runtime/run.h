@@ -37,6 +37,8 @@ struct RunRequest {
   RunLimits limits;
   // The runs to make (runtime/run_plan.h); empty: planned from the listing.
   std::vector<PlannedRun> plan;
+  // CSMP III: DYNAMIC once more at each output time (run_loop.h).
+  bool output_evaluation = false;
   // What CALL DEBUG's dumps list (debug_dump.h); null if the model has none.
   const DebugLayout* debug = nullptr;
 };

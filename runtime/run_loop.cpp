@@ -129,6 +129,7 @@ class Loop {
   bool Evaluate(double t, bool after_dynamic);
   bool Breakpoint(double t, double event_time);
   bool AfterEvent();
+  bool EvaluateAfterOutput();
   void NoteInputChange(bool watch_inputs);
   // Where the next step ends.
   struct Target {
@@ -304,7 +305,8 @@ bool Loop::Breakpoint(double t, double event_time) {
 // (TIME the next double up, KEEP = 0: memory blocks decided at the KEEP = 1
 // evaluation at the event); the stages of the next step stay on that side.
 bool Loop::AfterEvent() {
-  if (after_event_ == t_ || (at_tick_ && tick_ == last_tick_)) return true;
+  if (at_tick_ && tick_ == last_tick_) return true;
+  if (after_event_ == t_) return EvaluateAfterOutput();
   const bool watch_inputs = integrator_->restarts_on_input_change() && !held_.empty();
   model_.system(SystemSlot::Time) = after_event_;
   model_.system(SystemSlot::Keep) = 0.0;
@@ -313,6 +315,15 @@ bool Loop::AfterEvent() {
   NoteInputChange(watch_inputs);
   after_event_ = t_;
   return true;
+}
+
+// CSMP III evaluates DYNAMIC at every derivative evaluation and once more at
+// each output time (csmp-language.md 2.2): the KEEP = 1 evaluation of an
+// output row is not also the first stage of the next step, which evaluates
+// again, with KEEP = 0 (RKSFX: 1 + 4 evaluations per step).
+bool Loop::EvaluateAfterOutput() {
+  if (!setup_.output_evaluation || !at_tick_ || !(PrintTick(tick_) || SaveTick(tick_))) return true;
+  return model_.Evaluate(t_, false);
 }
 
 void Loop::NoteInputChange(bool watch_inputs) {

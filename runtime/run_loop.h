@@ -54,6 +54,9 @@ struct RunSetup {
   FaultCheck* faults = nullptr;  // the run's fault scan, shared with its TERMINAL
   TimeBase time_base;
   RunEnd* end = nullptr;  // if given, set to where the run stopped
+  // CSMP III: one more evaluation (KEEP = 0) after each output row, for
+  // the next step's first stage (run_loop.cpp, EvaluateAfterOutput).
+  bool output_evaluation = false;
 };
 
 // Runs one run from its start time (TIME 0 with INITIAL and the initial

@@ -10,8 +10,9 @@ namespace {
 
 using lang::DiagCode;
 
-// RECT with DELT 0.1: the evaluations are at TIME 0, 0.1, 0.2, all KEEP = 1
-// (RECT takes the step's rates from the evaluation at its start).
+// RECT with DELT 0.1: each output row's evaluation (KEEP = 1) is followed by
+// the step's own evaluation at the same TIME (KEEP = 0), whose rates RECT
+// takes.
 // X' = -K*X, X(0) = X0 = 1; V' = A, V(0) = 0; Y = 3*X.
 const char* kDeck = R"(TITLE DEBUG
 PARAM K=2., A=0.5
@@ -53,18 +54,20 @@ const char* kDump1 =
     "   OUTPUT VARIABLES\n"
     "      Y      3.0000\n";
 
-// Dump 2 at TIME 0.1, which leads to the second output point: X = 1 -
-// 0.1*2 = 0.8, X' = -1.6, V = 0.1*0.5 = 0.05, Y = 2.4.
+// Dump 2: CSMP III evaluates once more at each output time (structure_test):
+// after the row at TIME 0 (KEEP 1) comes the first evaluation of the step,
+// still at TIME 0, with KEEP 0, which leads to the second output point. The
+// values are those of TIME 0 again.
 const char* kDump2 =
-    "DEBUG    2   OUTPUT    2    KEEP 1    DELT  1.0000D-01    TIME 1.0000D-01\n"
+    "DEBUG    2   OUTPUT    2    KEEP 0    DELT  1.0000D-01    TIME 0.0\n"
     "   PARAMETERS\n"
     "      A      .50000   K      2.0000   X0     1.0000\n"
     "   INTEGRATOR VARIABLES\n"
     "LOCATION   OUTPUTS            DERIVATIVES          INITIAL CONDITIONS\n"
-    "   1    X      .80000       ZZ1000    -1.6000      X0      1.0000\n"
-    "   2    V      5.0000E-02   A         .50000       ZZ1001  .0\n"
+    "   1    X      1.0000       ZZ1000    -2.0000      X0      1.0000\n"
+    "   2    V      .0           A         .50000       ZZ1001  .0\n"
     "   OUTPUT VARIABLES\n"
-    "      Y      2.4000\n";
+    "      Y      3.0000\n";
 
 TEST(Debug, DumpsEveryVariableInStenstromsLayout) {
   bool ok = false;
@@ -73,7 +76,7 @@ TEST(Debug, DumpsEveryVariableInStenstromsLayout) {
   std::size_t d1 = out.find(kDump1), d2 = out.find(kDump2);
   ASSERT_NE(d1, std::string::npos) << out;
   ASSERT_NE(d2, std::string::npos) << out;
-  // N = 2: no third dump at TIME 0.2.
+  // N = 2: no third dump.
   EXPECT_EQ(out.find("DEBUG    3"), std::string::npos) << out;
   // Between the banner and the table, as in the printouts; the second dump
   // before the row of the point it leads to, and the heading again after it.
@@ -86,6 +89,7 @@ TEST(Debug, DumpsEveryVariableInStenstromsLayout) {
   EXPECT_LT(row0, d2);
   EXPECT_LT(d2, row1);
   EXPECT_NE(out.find(std::string(kDump2) + "\nTIME          X\n.100000"), std::string::npos) << out;
+  EXPECT_EQ(out.find("KEEP 1    DELT  1.0000D-01    TIME 1.0000D-01"), std::string::npos) << out;
 }
 
 // T: the first evaluation with TIME >= 0.15 is the one at 0.2. An IF may

@@ -33,7 +33,11 @@ TEST(MethodsCli, StatsCountStepsRejectionsEvaluationsAndEvents) {
   Listing f("Y = INTGRL(0.0, STEP(0.37))\nTIMER FINTIM=1.0, DELT=0.1, PRDEL=0.1\nPRINT Y\nEND\n");
   ProcessResult r = RunIntgrl("run " + f.path() + " --method RKSFX --stats --quiet");
   ASSERT_EQ(r.exit_status, 0) << r.err;
-  EXPECT_NE(r.err.find("runs 1, steps 11, rejected 0, derivative evaluations 46, events 1"),
+  // The 12 accepted points (TIME 0, the event at 0.37, 0.1 ... 1.0), 3 more
+  // stages in each of the 11 steps, the evaluation just after the event,
+  // and the first stage evaluated again after each of the 10 output rows
+  // before FINTIM (CSMP III, structure_test.cpp): 12 + 33 + 1 + 10 = 56.
+  EXPECT_NE(r.err.find("runs 1, steps 11, rejected 0, derivative evaluations 56, events 1"),
             std::string::npos)
       << r.err;
 }

@@ -146,14 +146,16 @@ long long EvaluationsPerRun(const std::string& method) {
 }
 
 TEST(FixedStep, EvaluationsPerStepAreTheStagesPlusTheKeepPoint) {
-  // 8 steps; the model is evaluated once per stage after the first, and once
-  // at every accepted point (9 points, TIME 0 included).
-  EXPECT_EQ(EvaluationsPerRun("RECT"), 9);
-  EXPECT_EQ(EvaluationsPerRun("TRAPZ"), 9 + 8);
-  EXPECT_EQ(EvaluationsPerRun("SIMP"), 9 + 2 * 8);
-  EXPECT_EQ(EvaluationsPerRun("RKSFX"), 9 + 3 * 8);
-  EXPECT_EQ(EvaluationsPerRun("RK5"), 9 + 5 * 8);
-  EXPECT_EQ(EvaluationsPerRun("ADAMS"), 9 + 1);  // only the Heun starter has a stage
+  // 8 steps; the model is evaluated at every stage (8 per stage), and once
+  // more at every accepted point (9 points, TIME 0 included), which in this
+  // CSMP III deck are all output rows, so the row's evaluation is not the
+  // next step's first stage (structure_test.cpp).
+  EXPECT_EQ(EvaluationsPerRun("RECT"), 9 + 8);
+  EXPECT_EQ(EvaluationsPerRun("TRAPZ"), 9 + 2 * 8);
+  EXPECT_EQ(EvaluationsPerRun("SIMP"), 9 + 3 * 8);
+  EXPECT_EQ(EvaluationsPerRun("RKSFX"), 9 + 4 * 8);
+  EXPECT_EQ(EvaluationsPerRun("RK5"), 9 + 6 * 8);
+  EXPECT_EQ(EvaluationsPerRun("ADAMS"), 9 + 8 + 1);  // only the Heun starter has a second stage
 }
 
 // ---- names ----
