@@ -55,6 +55,15 @@ inline RunOutput RunText(const std::string& text, std::map<std::string, double> 
   return RunInterpreter(in, loaded);
 }
 
+// The value of `name` at the last sample (a failure if it is not recorded).
+inline double Last(const runtime::Series& s, const std::string& name) {
+  int c = s.column(name);
+  EXPECT_GE(c, 0) << name << " is not recorded";
+  return c < 0 || s.rows.empty() ? 0.0 : s.rows.back()[c];
+}
+
+inline bool Has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
 // The value of `name` at the sample whose time is closest to `t`.
 inline double ValueAt(const runtime::Series& s, const std::string& name, double t) {
   int c = s.column(name);

@@ -12,14 +12,6 @@
 namespace intgrl::testing {
 namespace {
 
-double Last(const runtime::Series& s, const std::string& name) {
-  int c = s.column(name);
-  EXPECT_GE(c, 0) << name << " is not recorded";
-  return c < 0 ? 0.0 : s.rows.back()[c];
-}
-
-bool Has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
 // Three decoupled decays Y(i)' = -K(i) Y(i), Y(i)(0) = 1, by the array
 // form: Y(i)(t) = exp(-K(i) t).
 std::string Decays(const std::string& method) {

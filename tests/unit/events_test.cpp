@@ -23,11 +23,6 @@ runtime::Series RunOk(const std::string& text, const std::string& method,
   return out.runs.empty() ? runtime::Series{} : out.runs.front();
 }
 
-double Last(const runtime::Series& s, const std::string& name) {
-  std::vector<double> v = s.values(name);
-  return v.empty() ? NAN : v.back();
-}
-
 class EveryMethod : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryMethod, StepAtATimeOffTheGridChangesTheStateExactlyThere) {

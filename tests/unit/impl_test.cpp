@@ -14,14 +14,6 @@ namespace {
 
 constexpr double kCosRoot = 0.7390851332151607;
 
-bool Has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
-double Last(const runtime::Series& s, const std::string& name) {
-  int c = s.column(name);
-  EXPECT_GE(c, 0) << name << " is not recorded";
-  return c < 0 ? 0.0 : s.rows.back()[c];
-}
-
 TEST(Impl, SolvesYEqualsCosY) {
   RunOutput out = RunText(R"(TITLE IMPL: Y = COS(Y)
 W = 2.0*Y

@@ -7,8 +7,6 @@
 namespace intgrl::testing {
 namespace {
 
-double Last(const runtime::Series& s, const std::string& name) { return s.rows.back()[s.column(name)]; }
-
 // Two first-order lags in cascade, through a macro used twice:
 // A = 1 - exp(-t/T1); B is the step response of 1/((T1 s+1)(T2 s+1)).
 constexpr const char* kLagMacro = R"(TITLE MACRO LAG

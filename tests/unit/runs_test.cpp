@@ -57,8 +57,6 @@ Runs RunDeck(const std::string& text, Options options = {}) {
   return out;
 }
 
-double Last(const runtime::Series& s, const std::string& name) { return s.rows.back()[s.column(name)]; }
-
 // Euler on Y' = -K*Y from Y = 1: Y(1) = (1 - K*DELT)^8 with DELT = 1/8.
 double EulerDecay(double k) {
   double y = 1.0;
