@@ -1,0 +1,101 @@
+// The notes and warnings of the catalogue that a run, not the front end,
+// reports and that no other test pins down: each with a listing that draws
+// it, its code, its severity, the line:col it must point at (read off the
+// listing) and how the run ends. E1053 (a method failing otherwise than by
+// DELMIN) is not here: CVODE's failures that intgrl could provoke from a
+// listing all end as E0142 first (X' = X*X past its pole, for one).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "runtime/intgrl.h"
+
+namespace intgrl {
+namespace {
+
+using lang::DiagCode;
+using lang::Severity;
+
+class NullObserver : public runtime::Observer {
+ public:
+  void Sample(const runtime::RunHeader&, double, const double*, bool, bool) override {}
+};
+
+struct RunMessage {
+  const char* listing;
+  DiagCode code;
+  Severity severity;
+  std::uint32_t line, col;
+  runtime::RunStatus status;  // how the run ends
+};
+
+void ExpectRunMessage(const RunMessage& c) {
+  SCOPED_TRACE(c.listing);
+  Interpreter in;
+  ASSERT_TRUE(in.LoadString("run.csmp", c.listing)) << in.RenderDiagnostics();
+  NullObserver none;
+  EXPECT_EQ(in.Run(none), c.status) << in.RenderDiagnostics();
+  const lang::Diagnostic* d = nullptr;
+  for (const lang::Diagnostic& x : in.diagnostics().all()) {
+    if (x.code == c.code && d == nullptr) d = &x;
+  }
+  ASSERT_NE(d, nullptr) << "expected " << lang::DiagCodeName(c.code) << ", got:\n" << in.RenderDiagnostics();
+  EXPECT_EQ(d->severity, c.severity);
+  EXPECT_EQ(d->span.loc.line, c.line) << in.RenderDiagnostics();
+  EXPECT_EQ(d->span.loc.col, c.col) << in.RenderDiagnostics();
+}
+
+// Message 114: a TIMER name that is not a timer variable is ignored, at the name.
+TEST(RunMessages, IncorrectTimerVariableName114) {
+  ExpectRunMessage({"X=INTGRL(1.,-X)\n"
+                    "TIMER FINTIM=1.,DELT=.1,PRDEL=.1,DELTX=.1\n"
+                    "PRINT X\n"
+                    "END\n"
+                    "STOP\n",
+                    DiagCode::BadTimerName, Severity::Warning, 2, 34, runtime::RunStatus::Ok});
+}
+
+// W1020: DELT larger than the output interval becomes the interval (rule 5
+// of csmp-language.md 5.1), reported at the run's END card.
+TEST(RunMessages, TimerAdjusted1020) {
+  ExpectRunMessage({"X=INTGRL(1.,-X)\n"
+                    "TIMER FINTIM=1.,DELT=.3,PRDEL=.1\n"
+                    "PRINT X\n"
+                    "END\n"
+                    "STOP\n",
+                    DiagCode::TimerAdjusted, Severity::Warning, 4, 1, runtime::RunStatus::Ok});
+}
+
+// Message 135: the run ends at the FINISH crossing X = 0.5 (TIME = ln 2), a
+// note at the condition; the run itself ends normally.
+TEST(RunMessages, FinishHalt135) {
+  ExpectRunMessage({"X=INTGRL(1.,-X)\n"
+                    "METHOD RKSFX\n"
+                    "TIMER FINTIM=2.,DELT=.01,PRDEL=.1\n"
+                    "FINISH X=.5\n"
+                    "PRINT X\n"
+                    "END\n"
+                    "STOP\n",
+                    DiagCode::FinishHalt, Severity::Note, 4, 8, runtime::RunStatus::Ok});
+}
+
+// Message 134: TERMINAL asks for the run again, but the next run card is a
+// CONTINUE: the rerun is cancelled, at that CONTINUE card. K = 1 after the
+// first run (RERUN asked), 2 after the continued one (not asked).
+TEST(RunMessages, RerunCancelledForAContinueRun134) {
+  ExpectRunMessage({"PARAM K=0.\n"
+                    "DYNAMIC\n"
+                    "Y=INTGRL(1.,-Y)\n"
+                    "TERMINAL\n"
+                    "K=K+1.\n"
+                    "IF (K .LT. 1.5) CALL RERUN\n"
+                    "TIMER FINTIM=1.,DELT=.1\n"
+                    "END\n"
+                    "TIMER FINTIM=2.\n"
+                    "CONTINUE\n"
+                    "STOP\n",
+                    DiagCode::RerunCancelled, Severity::Warning, 10, 1, runtime::RunStatus::Ok});
+}
+
+}  // namespace
+}  // namespace intgrl
