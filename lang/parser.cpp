@@ -108,6 +108,12 @@ class DeckParser {
   }
 
   Listing Run(const std::vector<Card>& cards) {
+    if (cards.empty()) {
+      diags_.report(DiagCode::EmptyModel, SourceSpan{SourceLoc{file_.id(), 1, 1}, 1},
+                    "the listing has no cards, only comments or blank lines: there is nothing to run");
+      return std::move(listing_);
+    }
+    const Card* last = nullptr;  // the last card read
     for (const Card& card : cards) {
       if (stopped_) {
         // STOP ends the CSMP input; what stands between it and ENDJOB is
@@ -119,8 +125,10 @@ class DeckParser {
         break;
       }
       OnCard(card);
+      last = &card;
     }
     CloseOpenIfs();
+    if (last != nullptr) CloseLastDeck(*last);
     RenameTimerNames();
     // A last END is optional: drop the empty deck that the final END opened.
     if (listing_.runs.size() > 1 && IsEmpty(listing_.runs.back())) listing_.runs.pop_back();
@@ -137,6 +145,18 @@ class DeckParser {
   }
 
   RunDeck& deck() { return listing_.runs.back(); }
+
+  // A run the listing leaves open (no END or CONTINUE after its cards):
+  // CSMP needs the END; intgrl makes the run as if it stood at the last
+  // card read, which is also where run-time messages about the run point.
+  void CloseLastDeck(const Card& last) {
+    const bool closed = listing_.runs.size() > 1 && IsEmpty(deck());  // the deck after a last END
+    if (closed || deck().end_span.loc.valid()) return;
+    SourceSpan at = FirstWordSpan(last);
+    diags_.report(DiagCode::MissingEnd, at,
+                  "no END card ends the last run; it is made as if END stood here");
+    deck().end_span = at;
+  }
 
   // After RENAME DELT=DELTX a TIMER card may say DELTX=0.01: the run reads
   // timer values by their own names. (The checker tests the RENAME cards.)

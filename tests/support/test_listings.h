@@ -2,7 +2,30 @@
 // integration methods.
 #pragma once
 
+#include <sstream>
+#include <string>
+
 namespace intgrl::testing {
+
+// A fragment of a listing made whole: an END card after its last card
+// (before a STOP, if it has one) unless a run card (END, CONTINUE) ends it
+// already, so that a test of the parser or the checker sees only the
+// diagnostics it is about, not W1019 for the missing END.
+inline std::string WithEndCard(const std::string& text) {
+  std::istringstream in(text);
+  std::string line, head, tail;
+  bool at_stop = false;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string first, second;
+    words >> first >> second;
+    // END or CONTINUE alone on its card (a FORTRAN `10 CONTINUE` has its label first).
+    if ((first == "END" || first == "CONTINUE") && second.empty()) return text;
+    if (first == "STOP") at_stop = true;
+    (at_stop ? tail : head) += line + "\n";
+  }
+  return head + "END\n" + tail;
+}
 
 // Y' = -Y, Y(0) = 1: Y = EXP(-TIME). No segment cards: all DYNAMIC (CSMP III).
 inline constexpr const char* kDecayListing = R"(TITLE EXPONENTIAL DECAY

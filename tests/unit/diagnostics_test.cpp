@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "runtime/intgrl.h"
+#include "tests/support/test_listings.h"
 
 namespace intgrl {
 namespace {
@@ -28,7 +29,7 @@ using lang::Severity;
 
 std::unique_ptr<Interpreter> Load(const std::string& text, Options options = {}) {
   auto in = std::make_unique<Interpreter>(std::move(options));
-  in->LoadString("model.csmp", text);
+  in->LoadString("model.csmp", testing::WithEndCard(text));
   return in;
 }
 

@@ -21,6 +21,7 @@
 #include "lang/diagnostic.h"
 #include "lang/parser.h"
 #include "lang/source.h"
+#include "tests/support/test_listings.h"
 
 namespace intgrl::lang {
 namespace {
@@ -35,7 +36,7 @@ struct Parsed {
 
 std::unique_ptr<Parsed> ParseText(const std::string& text) {
   auto p = std::make_unique<Parsed>();
-  std::uint32_t id = p->sources.add("t.csmp", text);
+  std::uint32_t id = p->sources.add("t.csmp", testing::WithEndCard(text));
   p->listing = Parse(*p->sources.file(id), ParseOptions{}, p->diags);
   return p;
 }
@@ -491,8 +492,48 @@ TEST(DeckParser, SequenceErrors) {
   };
   for (const ErrorCase& c : cases) ExpectError(c);
   // Data and control cards may follow END.
-  auto p = ParseText("X = K\nEND\nPARAM K=2.\nPRINT X\nTIMER FINTIM=2.\nMETHOD RECT\n");
+  auto p = ParseText("X = K\nEND\nPARAM K=2.\nPRINT X\nTIMER FINTIM=2.\nMETHOD RECT\nEND\n");
   EXPECT_TRUE(p->diags.all().empty()) << Summary(p->diags);
+}
+
+// A listing whose last run has no END (a deck cut short) is run as if END
+// stood at its last card, with W1019 there; run-time messages about that
+// run point at the same card. Without any card at all it is E1021.
+TEST(DeckParser, MissingEndAndEmptyListing) {
+  struct Case {
+    const char* text;
+    DiagCode code;
+    std::uint32_t line, col;
+  };
+  const Case cases[] = {
+      {"X = INTGRL(1., -X)\nTIMER FINTIM=1.\n  PRINT X\n", DiagCode::MissingEnd, 3, 3},
+      {"X = 1.\nEND\nPARAM K=2.\nSTOP\n", DiagCode::MissingEnd, 4, 1},
+      {"* only a comment\n\n", DiagCode::EmptyModel, 1, 1},
+      {"", DiagCode::EmptyModel, 1, 1},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.text);
+    SourceManager sources;
+    DiagnosticSink diags;
+    std::uint32_t id = sources.add("t.csmp", c.text);
+    Listing listing = Parse(*sources.file(id), ParseOptions{}, diags);
+    ASSERT_EQ(diags.all().size(), 1u) << Summary(diags);
+    const Diagnostic& d = diags.all()[0];
+    EXPECT_EQ(d.code, c.code);
+    EXPECT_EQ(d.span.loc.line, c.line);
+    EXPECT_EQ(d.span.loc.col, c.col);
+    if (c.code == DiagCode::MissingEnd) {
+      EXPECT_EQ(d.severity, Severity::Warning);
+      EXPECT_EQ(listing.runs.back().end_span.loc.line, c.line);
+    } else {
+      EXPECT_EQ(d.severity, Severity::Error);
+    }
+  }
+  // A last END closes the last run: no warning.
+  SourceManager sources;
+  DiagnosticSink diags;
+  Parse(*sources.file(sources.add("t.csmp", "X = 1.\nEND\nSTOP\n")), ParseOptions{}, diags);
+  EXPECT_TRUE(diags.all().empty()) << Summary(diags);
 }
 
 TEST(DeckParser, CardsAfterStopAreIgnoredWithAWarning) {

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "runtime/intgrl.h"
+#include "tests/support/test_listings.h"
 
 namespace intgrl {
 namespace {
@@ -30,7 +31,7 @@ using lang::Phase;
 
 std::unique_ptr<Interpreter> Load(const std::string& text, bool expect_ok = true) {
   auto in = std::make_unique<Interpreter>();
-  bool ok = in->LoadString("t.csmp", text);
+  bool ok = in->LoadString("t.csmp", testing::WithEndCard(text));
   EXPECT_EQ(ok, expect_ok) << in->RenderDiagnostics();
   return in;
 }
