@@ -55,6 +55,20 @@ inline RunOutput RunText(const std::string& text, std::map<std::string, double> 
   return RunInterpreter(in, loaded);
 }
 
+// Expects `in` to have reported `code` with `severity` at line:col (the
+// first report of that code is the one checked).
+inline void ExpectDiagnosticAt(const Interpreter& in, lang::DiagCode code, lang::Severity severity,
+                               std::uint32_t line, std::uint32_t col) {
+  const lang::Diagnostic* d = nullptr;
+  for (const lang::Diagnostic& x : in.diagnostics().all()) {
+    if (x.code == code && d == nullptr) d = &x;
+  }
+  ASSERT_NE(d, nullptr) << "expected " << lang::DiagCodeName(code) << ", got:\n" << in.RenderDiagnostics();
+  EXPECT_EQ(d->severity, severity);
+  EXPECT_EQ(d->span.loc.line, line) << in.RenderDiagnostics();
+  EXPECT_EQ(d->span.loc.col, col) << in.RenderDiagnostics();
+}
+
 // The value of `name` at the last sample (a failure if it is not recorded).
 inline double Last(const runtime::Series& s, const std::string& name) {
   int c = s.column(name);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "runtime/intgrl.h"
+#include "tests/support/run_helpers.h"
 
 namespace intgrl {
 namespace {
@@ -37,14 +38,7 @@ void ExpectMessage(const MessageCase& c) {
     NullObserver none;
     EXPECT_NE(in.Run(none), runtime::RunStatus::Ok);
   }
-  const lang::Diagnostic* d = nullptr;
-  for (const lang::Diagnostic& x : in.diagnostics().all()) {
-    if (x.code == c.code && d == nullptr) d = &x;
-  }
-  ASSERT_NE(d, nullptr) << "expected " << lang::DiagCodeName(c.code) << ", got:\n" << in.RenderDiagnostics();
-  EXPECT_EQ(d->severity, c.severity);
-  EXPECT_EQ(d->span.loc.line, c.line) << in.RenderDiagnostics();
-  EXPECT_EQ(d->span.loc.col, c.col) << in.RenderDiagnostics();
+  testing::ExpectDiagnosticAt(in, c.code, c.severity, c.line, c.col);
   if (!c.at_run_time && c.severity == Severity::Error) {
     EXPECT_FALSE(loaded);
   }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "runtime/intgrl.h"
+#include "tests/support/run_helpers.h"
 
 namespace intgrl {
 namespace {
@@ -35,14 +36,7 @@ void ExpectRunMessage(const RunMessage& c) {
   ASSERT_TRUE(in.LoadString("run.csmp", c.listing)) << in.RenderDiagnostics();
   NullObserver none;
   EXPECT_EQ(in.Run(none), c.status) << in.RenderDiagnostics();
-  const lang::Diagnostic* d = nullptr;
-  for (const lang::Diagnostic& x : in.diagnostics().all()) {
-    if (x.code == c.code && d == nullptr) d = &x;
-  }
-  ASSERT_NE(d, nullptr) << "expected " << lang::DiagCodeName(c.code) << ", got:\n" << in.RenderDiagnostics();
-  EXPECT_EQ(d->severity, c.severity);
-  EXPECT_EQ(d->span.loc.line, c.line) << in.RenderDiagnostics();
-  EXPECT_EQ(d->span.loc.col, c.col) << in.RenderDiagnostics();
+  testing::ExpectDiagnosticAt(in, c.code, c.severity, c.line, c.col);
 }
 
 // Message 114: a TIMER name that is not a timer variable is ignored, at the name.
