@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "runtime/fp_flags.h"
 #include "runtime/number_format.h"
 
 namespace intgrl::runtime {
@@ -55,7 +56,7 @@ bool OperandsFinite(const Instr& in, const double* v) {
 }
 
 // Why instruction `in`, with finite operands, made a value that is not.
-void Classify(const Program& p, const Instr& in, const double* before, Site& s) {
+void Classify(const Program& p, const Instr& in, const double* before, double after, Site& s) {
   const double a = before[in.a];
   const double b = Binary(in.op) ? before[in.b] : 0.0;
   if ((in.op == Op::Div || in.op == Op::IDiv) && b == 0.0) {
@@ -70,8 +71,10 @@ void Classify(const Program& p, const Instr& in, const double* before, Site& s) 
   } else if (in.op == Op::Pow && a < 0.0 && b != std::trunc(b)) {
     s.code = lang::DiagCode::NegativeBasePower;
     s.what = fmt::format("{} ** {}", FormatRoundTrip(a), FormatRoundTrip(b));
-  } else {
+  } else if (!std::isfinite(after)) {
     s.what = "an operation whose result is beyond the range of a REAL";
+  } else {
+    s.what = fmt::format("an invalid operation (its result, {}, is finite)", FormatRoundTrip(after));
   }
 }
 
@@ -96,10 +99,14 @@ Site Replay(const Program& p, const Code& code, std::vector<double>& v, const Ex
     const bool finite_in = OperandsFinite(in, v.data());
     before = v;
     one.instrs[0] = in;
+    fp_flags::Clear();
     Execute(one, p, v.data(), env);
-    if (finite_in && in.d < v.size() && !std::isfinite(v[in.d])) {
+    // A finite result with a flag raised: a conversion to integer out of
+    // range, or an operation inside a block.
+    const bool raised = fp_flags::Raised();
+    if (finite_in && in.d < v.size() && (raised || !std::isfinite(v[in.d]))) {
       Site s{true, lang::DiagCode::NonFiniteValue, code.statement_of[pc], static_cast<std::uint32_t>(pc), {}};
-      Classify(p, in, before.data(), s);
+      Classify(p, in, before.data(), v[in.d], s);
       return s;
     }
     ++pc;
@@ -132,6 +139,26 @@ lang::SourceSpan SpanOfSlot(const Program& p, std::uint32_t slot) {
     }
   }
   return {};
+}
+
+// The fault the replay found. When the statement's variable is finite, the
+// NaN or Inf was an intermediate value a comparison, AMAX1/AMIN1 or a
+// switch function dropped; FORTRAN would have gone on with a wrong branch
+// or value, so it stops the run all the same.
+void ReportSite(const Program& p, const Site& s, const Code& code, const double* values, double time,
+                int run, lang::DiagnosticSink& diags) {
+  const std::string name = VariableOf(p, code, s.instr);
+  const std::uint32_t slot = p.find(name);
+  const StatementInfo& st = p.statements[s.statement];
+  const bool dropped = slot < p.slot_count && std::isfinite(values[slot]);
+  const std::string subject =
+      name.empty() ? "an intermediate value"
+      : dropped    ? fmt::format("an intermediate value of the statement setting {} (= {})", name,
+                                 FormatRoundTrip(values[slot]))
+                   : name;
+  diags.report(s.code, st.span,
+               fmt::format("{} is not finite at TIME = {} in run {}: {}; the run stops", subject,
+                           FormatRoundTrip(time), run, s.what));
 }
 
 // Whether a double is NaN or infinite, as a carry into bit 63: its exponent
@@ -221,10 +248,9 @@ bool FaultCheck::Check(const ModelState& model, std::span<const Code* const> pha
   const double* v = model.slots();
   if (!fixed_.empty()) CheckIntegers(model, time, run, diags);
   const std::uint32_t bad = FirstNonFinite(v, SlotsAfter(phases));
-  if (bad == UINT32_MAX) return true;
+  if (bad == UINT32_MAX && !fp_flags::Raised()) return true;
   // Replay on a copy: the run's own slots and block messages stay as they are.
-  Locate(model, std::vector<double>(v, v + program_.slot_count), phases, bad, time, run, diags);
-  return false;
+  return !Locate(model, std::vector<double>(v, v + program_.slot_count), phases, bad, time, run, diags);
 }
 
 bool FaultCheck::CheckTerminal(const ModelState& model, std::span<const double> before, double time,
@@ -232,12 +258,11 @@ bool FaultCheck::CheckTerminal(const ModelState& model, std::span<const double> 
   const Code* terminal[] = {&program_.terminal};
   if (!fixed_.empty()) CheckIntegers(model, time, run, diags);
   const std::uint32_t bad = FirstNonFinite(model.slots(), SlotsAfter(terminal));
-  if (bad == UINT32_MAX) return true;
-  Locate(model, std::vector<double>(before.begin(), before.end()), terminal, bad, time, run, diags);
-  return false;
+  if (bad == UINT32_MAX && !fp_flags::Raised()) return true;
+  return !Locate(model, std::vector<double>(before.begin(), before.end()), terminal, bad, time, run, diags);
 }
 
-void FaultCheck::Locate(const ModelState& model, std::vector<double> start,
+bool FaultCheck::Locate(const ModelState& model, std::vector<double> start,
                         std::span<const Code* const> phases, std::uint32_t bad, double time, int run,
                         lang::DiagnosticSink& diags) const {
   std::vector<stdlib::Table> tables = model.tables();
@@ -246,15 +271,16 @@ void FaultCheck::Locate(const ModelState& model, std::vector<double> start,
   for (const Code* code : phases) {
     Site s = Replay(program_, *code, start, env);
     if (!s.found) continue;
-    std::string name = VariableOf(program_, *code, s.instr);
-    const StatementInfo& st = program_.statements[s.statement];
-    diags.report(s.code, st.span,
-                 fmt::format("{}{} at TIME = {} in run {}: {}; the run stops",
-                             name.empty() ? "a value" : name, " is not finite", FormatRoundTrip(time), run,
-                             s.what));
-    return;
+    ReportSite(program_, s, *code, model.slots(), time, run, diags);
+    return true;
   }
+  fp_flags::Clear();
+  // Flags raised with every variable finite, and no instruction of the
+  // replay raising one: they came from the integrator's own arithmetic or
+  // from code the JIT ran ahead of a branch, not from the model.
+  if (bad == UINT32_MAX) return false;
   ReportUnlocated(model, bad, time, run, diags);
+  return true;
 }
 
 // A variable that is not finite without a statement that made it so in this

@@ -5,14 +5,17 @@
 //
 // Detection stays off the evaluator's hot path and out of the opcodes (the
 // optimized and JIT tiers run the same stream): after every KEEP = 1
-// evaluation the named variables its phases assign are scanned once. Only when one is not
-// finite is the fault located, by running the phase again on a copy of the
-// slots with the reference tier one instruction at a time; the first
-// instruction whose operands are finite and whose result is not is the
-// statement to blame. TERMINAL is checked the same way once it has run,
-// replayed from the slots it started with. A NaN that only reaches a
-// comparison (IF (SQRT(X) .GT. 0.)) is never stored in a named variable and
-// so is not reported (docs/diagnostics.md says why).
+// evaluation the named variables its phases assign are scanned once, and
+// the IEEE exception flags, cleared before it (fp_flags.h), are read. Only
+// when a variable is not finite or a flag is raised is the fault located,
+// by running the phases again on a copy of the slots with the reference
+// tier one instruction at a time; the first instruction whose operands are
+// finite and whose result is not (or that raised a flag) is the statement
+// to blame. So a NaN that only reaches a comparison (IF (SQRT(X) .GT. 0.))
+// or that AMAX1 drops stops the run too. Flags the replay does not
+// reproduce came from the integrator or from code the JIT speculated, and
+// are ignored. TERMINAL is checked the same way once it has run, replayed
+// from the slots it started with.
 #pragma once
 
 #include <array>
@@ -42,8 +45,9 @@ class FaultCheck {
 
  private:
   // Replays `phases` on `start` and reports the fault there, or else the
-  // variable `bad` itself.
-  void Locate(const ModelState& model, std::vector<double> start, std::span<const Code* const> phases,
+  // variable `bad` itself (UINT32_MAX: none, only a flag was raised). False
+  // if nothing was reported.
+  bool Locate(const ModelState& model, std::vector<double> start, std::span<const Code* const> phases,
               std::uint32_t bad, double time, int run, lang::DiagnosticSink& diags) const;
   std::vector<char> ScanMarks(unsigned mask, const std::vector<char>& named) const;
   const std::vector<std::uint32_t>& SlotsAfter(std::span<const Code* const> phases) const;

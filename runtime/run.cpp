@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "runtime/debug_dump.h"
+#include "runtime/fp_flags.h"
 #include "runtime/integrator.h"
 #include "runtime/number_format.h"
 #include "lang/run_decks.h"
@@ -100,7 +101,10 @@ bool ReadTolerances(const std::vector<const lang::RunDeck*>& decks, const Progra
                     const StepControl& control, Tolerances& tol, lang::DiagnosticSink& diags) {
   const std::uint32_t n = program.state_count;
   double defaults[2] = {control.default_relerr, control.default_abserr};
+  lang::SourceSpan default_span[2] = {};  // the card that set each default, if any
   std::vector<double> given[2] = {std::vector<double>(n, -1.0), std::vector<double>(n, -1.0)};
+  std::vector<lang::SourceSpan> given_span[2] = {std::vector<lang::SourceSpan>(n),
+                                                 std::vector<lang::SourceSpan>(n)};
   bool ok = true;
   for (const lang::RunDeck* d : decks) {
     for (const lang::ErrorBoundCard& card : d->error_bounds) {
@@ -108,6 +112,7 @@ bool ReadTolerances(const std::vector<const lang::RunDeck*>& decks, const Progra
       for (const lang::ErrorBoundItem& item : card.items) {
         if (item.name.name.empty()) {
           defaults[kind] = item.value;
+          default_span[kind] = card.span;
           continue;
         }
         std::uint32_t slot = program.find(item.name.name);
@@ -119,16 +124,23 @@ bool ReadTolerances(const std::vector<const lang::RunDeck*>& decks, const Progra
           continue;
         }
         given[kind][slot] = item.value;
+        given_span[kind][slot] = item.name.span;
       }
     }
   }
   tol.relerr.assign(n, defaults[0]);
   tol.abserr.assign(n, defaults[1]);
   for (std::uint32_t i = 0; i < n; ++i) {
-    if (given[0][i] >= 0.0) tol.relerr[i] = given[0][i];
-    if (given[1][i] >= 0.0) tol.abserr[i] = given[1][i];
+    lang::SourceSpan set_by[2] = {default_span[0], default_span[1]};
+    for (int kind = 0; kind < 2; ++kind) {
+      if (given[kind][i] < 0.0) continue;
+      (kind == 0 ? tol.relerr : tol.abserr)[i] = given[kind][i];
+      set_by[kind] = given_span[kind][i];
+    }
     if (!(tol.relerr[i] > 0.0) && !(tol.abserr[i] > 0.0)) {
-      diags.report(lang::DiagCode::BadDataValue, {},
+      // Point at the card that made the second bound zero: the ABSERR one
+      // unless only RELERR came from a card.
+      diags.report(lang::DiagCode::BadDataValue, set_by[1].loc.valid() ? set_by[1] : set_by[0],
                    "RELERR and ABSERR of " + program.slots[i].name +
                        " are both zero: no step could be accepted");
       ok = false;
@@ -394,6 +406,7 @@ RunStatus RunSequence::RunOne(const PlannedRun& run, bool rerun) {
   observer.BeginRun(header);
   // A CONTINUE run keeps TIME, the states and the block histories: no
   // INITIAL and no IC reload [GD-PORT, csmp-language.md 2.7].
+  fp_flags::Clear();  // the first point's fault check covers INITIAL
   bool ok = run.continues ? model_.Run(program_.event_times)
                           : model_.Run(program_.initial) && LoadInitialConditions(model_) &&
                                 model_.Run(program_.event_times);
@@ -412,6 +425,7 @@ RunStatus RunSequence::RunOne(const PlannedRun& run, bool rerun) {
 bool RunSequence::RunTerminal(FaultCheck& faults, int run_number) {
   if (program_.terminal.instrs.empty()) return true;
   const std::vector<double> before(model_.slots(), model_.slots() + program_.slot_count);
+  fp_flags::Clear();
   if (!model_.Run(program_.terminal)) {
     ReportFault(model_, run_number, diags_);
     return false;

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "runtime/fault_check.h"
+#include "runtime/fp_flags.h"
 #include "runtime/number_format.h"
 
 namespace intgrl::runtime {
@@ -127,6 +128,7 @@ class Loop {
   void BeginKeep();
   void EndKeep();
   bool Evaluate(double t, bool after_dynamic);
+  void WatchFlags();
   bool Breakpoint(double t, double event_time);
   bool AfterEvent();
   bool EvaluateAfterOutput();
@@ -242,6 +244,7 @@ double Loop::EventAt(double t) const {
 // evaluation): notes a jump made by a block, a state reset (MODINT) or a
 // switching block's new output.
 void Loop::BeginKeep() {
+  WatchFlags();
   if (blocks_set_states_) std::copy(model_.states(), model_.states() + model_.state_count(), states_before_.begin());
   for (std::size_t i = 0; i < switching_outputs_.size(); ++i) {
     switching_before_[i] = model_.slots()[switching_outputs_[i]];
@@ -257,6 +260,14 @@ void Loop::EndKeep() {
   for (std::size_t i = 0; i < switching_outputs_.size(); ++i) {
     state_reset_ = state_reset_ || switching_before_[i] != model_.slots()[switching_outputs_[i]];
   }
+}
+
+// Clears the IEEE flags before the KEEP = 1 work of an accepted point, so
+// that the fault check after it sees only what the model raised there
+// (fault_check.h). Not before the first point: its check covers INITIAL,
+// before which the run cleared them.
+void Loop::WatchFlags() {
+  if (!first_point_) fp_flags::Clear();
 }
 
 // The KEEP = 1 evaluation at an accepted point, and the scan for run-time
@@ -399,6 +410,7 @@ bool Loop::StopAt(double t, int condition, bool interpolate) {
   t_ = t;  // where the run stopped, for a CONTINUE run after it
   model_.system(SystemSlot::Time) = t;
   model_.system(SystemSlot::Keep) = 1.0;
+  WatchFlags();
   if (!model_.Run(program_.step_start) || !Evaluate(t, true)) {
     ReportFault(model_, header_.run_number, diags_);
     return false;

@@ -22,8 +22,10 @@ struct Outcome {
   std::size_t rows = 0;  // samples recorded before the stop
 };
 
-Outcome RunListing(const std::string& text) {
-  Interpreter in;
+Outcome RunListing(const std::string& text, runtime::Tier tier = runtime::Tier::Auto) {
+  Options options;
+  options.tier = tier;
+  Interpreter in(options);
   Outcome out;
   bool loaded = in.LoadString("model.csmp", text);
   EXPECT_TRUE(loaded) << in.RenderDiagnostics();
@@ -119,6 +121,46 @@ TEST(Faults, TheRunNumberIsTheRunThatFailed) {
   ExpectFault(o, DiagCode::DivisionByZero, 2, 1, "X", "0", 2);
 }
 
+// A NaN or Inf that no named variable keeps (docs/diagnostics.md): the
+// IEEE flags of the accepted point's evaluation show it was made, and the
+// replay finds where. The message names the statement's variable, finite.
+TEST(Faults, ANanOnlyComparedStopsTheRun) {
+  // SQRT(1 - Y) of -0.5 first at TIME 1.5; X stays 0 whatever the branch.
+  // The same with the phases compiled: the flags are the machine's.
+  for (runtime::Tier tier : {runtime::Tier::Interp, runtime::Tier::Jit}) {
+    Outcome o = RunListing(Ramp("NOSORT\nX = 0.0\nIF (SQRT(1.0 - Y) .GT. 2.0) X = 1.0\n"), tier);
+    ExpectFault(o, DiagCode::SqrtNegative, 4, 1, "an intermediate value", "1.5");
+    EXPECT_EQ(o.rows, 3u);  // TIME 0, 0.5, 1
+  }
+}
+
+TEST(Faults, AnInfinityAmax1DropsStopsTheRun) {
+  // ALOG(1 - Y) = -Inf at TIME 1, and AMAX1(0, -Inf) = 0.
+  Outcome o = RunListing(Ramp("Z = AMAX1(0.0, ALOG(1.0 - Y))\n"));
+  ExpectFault(o, DiagCode::LogNotPositive, 2, 1, "an intermediate value", "1");
+  EXPECT_NE(o.diags.back().message.find("the statement setting Z (= 0)"), std::string::npos)
+      << o.rendered;
+}
+
+TEST(Faults, ADivisionByZeroASwitchDropsStopsTheRun) {
+  // 1/(2 - Y) = +Inf at TIME 2 selects FCNSW's third value, 3.
+  Outcome o = RunListing(Ramp("W = FCNSW(1.0/(2.0 - Y), 1.0, 2.0, 3.0)\n"));
+  ExpectFault(o, DiagCode::DivisionByZero, 2, 1, "an intermediate value", "2");
+}
+
+// The variable-step methods' own arithmetic may raise the flags too (a zero
+// error estimate gives an infinite step ratio, Y' = 1 has one at every
+// step); only what the model's statements raise counts.
+TEST(Faults, FlagsTheIntegratorRaisesAreNotFaults) {
+  for (const char* method : {"RKS", "MILNE", "STIFF", "CVODE", "RKSFX"}) {
+    SCOPED_TRACE(method);
+    Outcome o = RunListing("Y = INTGRL(0.0, 1.0)\nX = AMAX1(0.0, Y - 1.0)\nMETHOD " + std::string(method) +
+                           "\nTIMER FINTIM=4.0, DELT=0.5, PRDEL=0.5\nPRINT Y, X\nEND\nSTOP\n");
+    EXPECT_EQ(o.status, runtime::RunStatus::Ok) << o.rendered;
+    EXPECT_EQ(o.rows, 9u);
+  }
+}
+
 TEST(Faults, IntegerOverflowWarnsOnceAndTheRunGoesOn) {
   // N = IFIX(Y) * 10**9: 2e9 at TIME 2 fits INTEGER*4, 3e9 at TIME 3 does not.
   Outcome o = RunListing(Ramp("FIXED N\nN = IFIX(Y)*1000000000\nPRINT N\n"));
@@ -167,6 +209,12 @@ TEST(Faults, InTerminalOfTheSecondRunTheRunNumberIsTwo) {
   Outcome o = RunListing("PARAM C=1.0\nDYNAMIC\nY = INTGRL(0.0, 1.0)\nTERMINAL\nZ = Y/C\n"
                          "METHOD RECT\nTIMER FINTIM=1.0, DELT=0.5\nPRINT Y\nEND\nPARAM C=0.0\nEND\nSTOP\n");
   ExpectFault(o, DiagCode::DivisionByZero, 5, 1, "Z", "1", 2);
+}
+
+TEST(Faults, ANanOnlyComparedInTerminalStopsTheJob) {
+  // SQRT(-Y) of -4 at FINTIM.
+  Outcome o = RunListing(WithTerminal("Q = 0.0\nIF (SQRT(-Y) .GT. 1.0) Q = 1.0\n"));
+  ExpectFault(o, DiagCode::SqrtNegative, 5, 1, "an intermediate value", "4");
 }
 
 TEST(Faults, AFaultInTerminalEndsTheJob) {

@@ -1,9 +1,7 @@
 // The notes and warnings of the catalogue that a run, not the front end,
 // reports and that no other test pins down: each with a listing that draws
 // it, its code, its severity, the line:col it must point at (read off the
-// listing) and how the run ends. E1053 (a method failing otherwise than by
-// DELMIN) is not here: CVODE's failures that intgrl could provoke from a
-// listing all end as E0142 first (X' = X*X past its pole, for one).
+// listing) and how the run ends.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -89,6 +87,47 @@ TEST(RunMessages, RerunCancelledForAContinueRun134) {
                     "CONTINUE\n"
                     "STOP\n",
                     DiagCode::RerunCancelled, Severity::Warning, 10, 1, runtime::RunStatus::Ok});
+}
+
+// E1053: METHOD CVODE fails otherwise than by DELMIN. X' = 1E200*X*X from
+// X = 1 has its pole at TIME = 1E-200, far below DELMIN = 1E-7, so every
+// trial step CVODE takes overflows the integrand (1E200 * X*X beyond 1.8E308
+// once X > 1.4E54), a recoverable error each time until CVODE gives up at
+// TIME 0. The message stands at the METHOD card's method.
+TEST(RunMessages, MethodFailure1053) {
+  ExpectRunMessage({"X=INTGRL(1.,1.0E200*X*X)\n"
+                    "METHOD CVODE\n"
+                    "TIMER FINTIM=1.,DELT=.1,PRDEL=.5\n"
+                    "PRINT X\n"
+                    "END\n"
+                    "STOP\n",
+                    DiagCode::IntegrationFailed, Severity::Error, 2, 8, runtime::RunStatus::RuntimeError});
+}
+
+// E1011 for error bounds: RELERR and ABSERR of X both zero leave no step
+// acceptable (csmp-language.md 5.4's test |error| <= ABSERR + RELERR*|X|
+// with a nonzero error), so the run cannot start; the message stands at the
+// name on the card that made the second bound zero.
+TEST(RunMessages, BothErrorBoundsZero1011) {
+  ExpectRunMessage({"X=INTGRL(0.,1.)\n"
+                    "RELERR X=0.\n"
+                    "ABSERR  X=0.\n"
+                    "METHOD RKS\n"
+                    "TIMER FINTIM=1.,DELT=.1\n"
+                    "PRINT X\n"
+                    "END\n"
+                    "STOP\n",
+                    DiagCode::BadDataValue, Severity::Error, 3, 9, runtime::RunStatus::InputError});
+  // A name-less bound sets the default, and the card is where it came from.
+  ExpectRunMessage({"X=INTGRL(0.,1.)\n"
+                    "ABSERR 0.\n"
+                    "RELERR X=0.\n"
+                    "METHOD RKS\n"
+                    "TIMER FINTIM=1.,DELT=.1\n"
+                    "PRINT X\n"
+                    "END\n"
+                    "STOP\n",
+                    DiagCode::BadDataValue, Severity::Error, 2, 1, runtime::RunStatus::InputError});
 }
 
 }  // namespace

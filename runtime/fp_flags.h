@@ -1,0 +1,35 @@
+// The IEEE exception flags of the floating-point unit: invalid operation
+// (0/0, SQRT(-1.), Inf - Inf, a conversion to integer out of range),
+// division by zero and overflow. They are sticky, so clearing them before
+// an accepted point's evaluation and reading them after says whether any
+// operation of it, including one whose NaN or Inf a comparison or AMAX1
+// then dropped, made a value that is not finite (fault_check.h).
+//
+// On x86-64 the flags are read from MXCSR directly: <cfenv>'s calls also
+// save and restore the x87 environment, which costs more than the check is
+// worth once per step, and neither intgrl nor the libm it calls does double
+// arithmetic on the x87.
+#pragma once
+
+#if defined(__SSE2__) && (defined(__x86_64__) || defined(_M_X64))
+#include <immintrin.h>
+#else
+#include <cfenv>
+#endif
+
+namespace intgrl::runtime::fp_flags {
+
+#if defined(__SSE2__) && (defined(__x86_64__) || defined(_M_X64))
+// MXCSR's sticky exception bits: IE (invalid), ZE (divide by zero), OE
+// (overflow); DE, UE and PE (denormal, underflow, inexact) are harmless.
+inline constexpr unsigned kWatched = 0x01u | 0x04u | 0x08u;
+inline constexpr unsigned kAllFlags = 0x3fu;
+
+inline void Clear() { _mm_setcsr(_mm_getcsr() & ~kAllFlags); }
+inline bool Raised() { return (_mm_getcsr() & kWatched) != 0; }
+#else
+inline void Clear() { std::feclearexcept(FE_ALL_EXCEPT); }
+inline bool Raised() { return std::fetestexcept(FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW) != 0; }
+#endif
+
+}  // namespace intgrl::runtime::fp_flags
