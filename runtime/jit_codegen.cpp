@@ -44,9 +44,10 @@ double CallBlock(stdlib::BlockFn fn, double* v, std::uint32_t a, std::uint32_t b
   return out;
 }
 
-// A GO TO loop stopped, recorded as eval.cpp records it; returns `at`.
-long long StopGotoLoop(const ExecEnv* env, long long at) {
-  if (env->fault != nullptr) *env->fault = ExecFault{ExecFault::Kind::GotoLoop, 0.0};
+// The code stopped (a GO TO loop, a subscript out of range, IMPL's
+// iteration limit), recorded as eval.cpp records it; returns `at`.
+long long StopRun(const ExecEnv* env, std::uint64_t kind, double value, long long at) {
+  if (env->fault != nullptr) *env->fault = ExecFault{static_cast<ExecFault::Kind>(kind), value};
   return at;
 }
 
@@ -63,7 +64,9 @@ std::uint32_t JumpTarget(const Instr& in) {
   }
 }
 
-bool EndsBlock(const Instr& in) { return JumpTarget(in) != kNoTarget || in.op == Op::Halt; }
+bool EndsBlock(const Instr& in) {
+  return JumpTarget(in) != kNoTarget || in.op == Op::Halt || in.op == Op::Fail;
+}
 
 class PhaseEmitter {
  public:
@@ -106,6 +109,8 @@ class PhaseEmitter {
   void CompareAndJump(std::size_t i, llvm::Value* condition);
   void EmitJump(std::size_t i);
   llvm::BasicBlock* StopBlock(std::uint32_t origin);
+  void EmitStop(ExecFault::Kind kind, llvm::Value* value, std::uint32_t origin);
+  llvm::Value* ElementPtr(std::size_t i, std::uint32_t first);
   void Return(std::int64_t value) { b_.CreateRet(b_.getInt64(static_cast<std::uint64_t>(value))); }
 
   llvm::Module& module_;
@@ -193,7 +198,7 @@ void PhaseEmitter::MakeBlocks() {
   llvm::LLVMContext& ctx = module_.getContext();
   blocks_.assign(stream_.size() + 1, nullptr);
   auto make = [&](std::size_t i) {
-    if (blocks_[i] == nullptr) blocks_[i] = llvm::BasicBlock::Create(ctx, "i" + std::to_string(i), fn_);
+    if (blocks_[i] == nullptr) blocks_[i] = llvm::BasicBlock::Create(ctx, llvm::Twine("i") + llvm::Twine(i), fn_);
   };
   make(0);
   for (std::size_t i = 0; i < stream_.size(); ++i) {
@@ -316,6 +321,9 @@ bool PhaseEmitter::EmitControl(std::size_t i) {
       b_.CreateCondBr(b_.CreateFCmpOEQ(Load(in.a), Zero()), blocks_[in.b], blocks_[i + 1]);
       return true;
     case Op::Halt: Return(-1); return true;
+    case Op::Load: Store(in.d, b_.CreateLoad(Double(), ElementPtr(i, in.a))); return true;
+    case Op::Store: b_.CreateStore(Load(in.a), ElementPtr(i, in.d)); return true;
+    case Op::Fail: EmitStop(static_cast<ExecFault::Kind>(in.aux), Load(in.a), Origin(i)); return true;
     case Op::JumpIfNotLt: CompareAndJump(i, b_.CreateFCmpOLT(Load(in.a), Load(in.b))); return true;
     case Op::JumpIfNotLe: CompareAndJump(i, b_.CreateFCmpOLE(Load(in.a), Load(in.b))); return true;
     case Op::JumpIfNotEq: CompareAndJump(i, b_.CreateFCmpOEQ(Load(in.a), Load(in.b))); return true;
@@ -382,15 +390,46 @@ void PhaseEmitter::EmitJump(std::size_t i) {
   b_.CreateCondBr(too_many, StopBlock(Origin(i)), blocks_[target]);
 }
 
+// Returns from the code with the fault recorded (StopRun).
+void PhaseEmitter::EmitStop(ExecFault::Kind kind, llvm::Value* value, std::uint32_t origin) {
+  auto* type = llvm::FunctionType::get(
+      b_.getInt64Ty(), {b_.getInt8PtrTy(), b_.getInt64Ty(), Double(), b_.getInt64Ty()}, false);
+  b_.CreateRet(b_.CreateCall(type, Address(reinterpret_cast<const void*>(&StopRun), type),
+                             {env_, b_.getInt64(static_cast<std::uint64_t>(kind)), value,
+                              b_.getInt64(origin)}));
+}
+
+// A block that stops the code for a GO TO loop.
 llvm::BasicBlock* PhaseEmitter::StopBlock(std::uint32_t origin) {
   llvm::BasicBlock* here = b_.GetInsertBlock();
   llvm::BasicBlock* stop = llvm::BasicBlock::Create(module_.getContext(), "stop", fn_);
   b_.SetInsertPoint(stop);
-  auto* type = llvm::FunctionType::get(b_.getInt64Ty(), {b_.getInt8PtrTy(), b_.getInt64Ty()}, false);
-  b_.CreateRet(b_.CreateCall(type, Address(reinterpret_cast<const void*>(&StopGotoLoop), type),
-                             {env_, b_.getInt64(origin)}));
+  EmitStop(ExecFault::Kind::GotoLoop, Zero(), origin);
   b_.SetInsertPoint(here);
   return stop;
+}
+
+// The address of element k = trunc(v[b]) of the array of `aux` elements at
+// `first`, for Load (first = a) and Store (first = d). A subscript outside
+// 1..aux (NaN included: both compares are ordered) stops the code as
+// eval.cpp's Element does; the code goes on in a new block after the check.
+llvm::Value* PhaseEmitter::ElementPtr(std::size_t i, std::uint32_t first) {
+  const Instr& in = stream_[i];
+  llvm::Value* subscript = Load(in.b);
+  llvm::Value* k = Unary(llvm::Intrinsic::trunc, subscript);
+  llvm::Value* inside =
+      b_.CreateAnd(b_.CreateFCmpOGE(k, llvm::ConstantFP::get(Double(), 1.0)),
+                   b_.CreateFCmpOLE(k, llvm::ConstantFP::get(Double(), static_cast<double>(in.aux))));
+  llvm::LLVMContext& ctx = module_.getContext();
+  llvm::BasicBlock* out_of_range = llvm::BasicBlock::Create(ctx, "subscript", fn_);
+  llvm::BasicBlock* element = llvm::BasicBlock::Create(ctx, "element", fn_);
+  b_.CreateCondBr(inside, element, out_of_range);
+  b_.SetInsertPoint(out_of_range);
+  EmitStop(ExecFault::Kind::Subscript, subscript, Origin(i));
+  b_.SetInsertPoint(element);
+  llvm::Value* index = b_.CreateAdd(b_.CreateFPToSI(k, b_.getInt64Ty()),
+                                    b_.getInt64(static_cast<std::uint64_t>(first) - 1));
+  return b_.CreateInBoundsGEP(Double(), v_, index);
 }
 
 }  // namespace

@@ -211,9 +211,9 @@ TEST_P(OptimizerTiers, AgreeBitForBitWithTheCompiledCode) {
   }
 }
 
-// Array loads and stores in DERIVATIVE (Load and Store, which the JIT does
-// not compile: their phase is interpreted) and the array INTGRL: every
-// interpreter tier gives the compiled code's bits.
+// Array loads and stores in DERIVATIVE (Load and Store, with a computed
+// subscript) and the array INTGRL: every interpreter tier and the native
+// code give the compiled code's bits.
 constexpr const char* kArrays = R"(TITLE ARRAYS: LOADS AND STORES IN DERIVATIVE, ARRAY INTGRL
 STORAGE K(3), W(3)
 TABLE K(1-3)=1.0,2.0,0.5, IC(1-3)=3*1.0
@@ -247,7 +247,11 @@ TEST(OptimizerTiers, ArraysAgreeBitForBitWithTheCompiledCode) {
     runtime::Optimize(p, tier.options);
     ExpectSame(ref, RunProgram(in, p, ""));
   }
-  if (runtime::JitAvailable()) ExpectSame(ref, RunProgram(in, in.program(), "", runtime::Tier::Jit));
+  if (runtime::JitAvailable()) {
+    const Output jit = RunProgram(in, in.program(), "", runtime::Tier::Jit);
+    ExpectSame(ref, jit);
+    EXPECT_EQ(jit.stats.native_phases, 6);  // no phase left to the interpreter
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, OptimizerTiers,
@@ -288,6 +292,32 @@ TEST(JitTier, AGoToLoopStopsAsInterpreted) {
   const Output jit = RunProgram(in, in.program(), "", runtime::Tier::Jit);
   ExpectSame(ref, jit);
   EXPECT_EQ(jit.stats.native_phases, 6);
+}
+
+// The code's other stops (Load, Store, Fail) natively: a computed subscript
+// out of range on either side (I = 4 at TIME 3, and 4 in a DO loop at TIME
+// 0) and IMPL's iteration limit (Y = 2Y + 1 diverges), each with the
+// interpreter's message and status.
+TEST(JitTier, SubscriptsAndImplStopAsInterpreted) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  const char* listings[] = {
+      "STORAGE A(3)\nFIXED I\nNOSORT\nI = 1 + TIME\nB = A(I)\nMETHOD RECT\n"
+      "TIMER FINTIM=5.0, DELT=0.5, PRDEL=0.5\nPRINT B\nEND\nSTOP\n",
+      "STORAGE A(3)\nFIXED I\nNOSORT\n      DO 10 I=1,4\n      A(I) = I\n   10 CONTINUE\n"
+      "X = INTGRL(0.0, A(1))\nTIMER FINTIM=1.0, DELT=0.5, PRDEL=0.5\nPRINT X\nEND\nSTOP\n",
+      "Y = IMPL(1.0, 1.0E-6, FY)\nFY = 2.0*Y + 1.0\nX = INTGRL(0.0, Y)\n"
+      "TIMER FINTIM=1.0, DELT=0.5, PRDEL=0.5\nPRINT Y\nEND\nSTOP\n"};
+  for (const char* text : listings) {
+    SCOPED_TRACE(text);
+    Interpreter in;
+    ASSERT_TRUE(in.LoadString("stop.csmp", text)) << in.RenderDiagnostics();
+    const Output ref = RunProgram(in, in.program(), "");
+    ASSERT_EQ(ref.status, runtime::RunStatus::RuntimeError);
+    ASSERT_FALSE(ref.messages.empty());
+    const Output jit = RunProgram(in, in.program(), "", runtime::Tier::Jit);
+    ExpectSame(ref, jit);
+    EXPECT_EQ(jit.stats.native_phases, 6);
+  }
 }
 
 // Opcodes the JIT does not know leave their phase to the interpreter, and
