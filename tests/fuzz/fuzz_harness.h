@@ -18,6 +18,19 @@ namespace intgrl::fuzz {
 constexpr long long kFuzzMaxSteps = 2000;
 constexpr long long kFuzzMaxEvaluations = 20000;
 
+// Runs a loaded listing with its PRINT table and CSV written to memory;
+// returns the two, one after the other, and sets `status`.
+inline std::string RunToText(Interpreter& in, runtime::RunStatus& status) {
+  std::ostringstream table_text, csv_text;
+  runtime::ObserverList observers;
+  runtime::PrintTableWriter table(table_text);
+  runtime::CsvWriter csv(csv_text, in.listing().runs.size() > 1);
+  observers.Add(&table);
+  observers.Add(&csv);
+  status = in.Run(observers);
+  return table_text.str() + csv_text.str();
+}
+
 // The whole front end and, when the listing loads, a bounded run with the
 // PRINT table and CSV written to memory. Returns whether it loaded.
 inline bool CheckAndRun(const std::string& text) {
@@ -28,13 +41,8 @@ inline bool CheckAndRun(const std::string& text) {
   bool loaded = in.LoadString("fuzz.csmp", text);
   if (loaded) {
     (void)in.DumpSorted();
-    std::ostringstream table_text, csv_text;
-    runtime::ObserverList observers;
-    runtime::PrintTableWriter table(table_text);
-    runtime::CsvWriter csv(csv_text, in.listing().runs.size() > 1);
-    observers.Add(&table);
-    observers.Add(&csv);
-    in.Run(observers);
+    runtime::RunStatus status;
+    (void)RunToText(in, status);
   }
   // Rendering reads the source lines back through every span.
   (void)in.RenderDiagnostics();

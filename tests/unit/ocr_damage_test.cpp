@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "runtime/intgrl.h"
-#include "runtime/output.h"
+#include "tests/fuzz/fuzz_harness.h"
 #include "tests/support/run_helpers.h"
 
 namespace intgrl {
@@ -94,15 +94,9 @@ std::string RunOnce(const std::string& text, runtime::RunStatus& status) {
   options.limits.max_evaluations = 4000;
   Interpreter in(options);
   if (!in.LoadString("deck.csmp", text)) return "";
-  std::ostringstream table_text, csv_text;
-  runtime::ObserverList observers;
-  runtime::PrintTableWriter table(table_text);
-  runtime::CsvWriter csv(csv_text, in.listing().runs.size() > 1);
-  observers.Add(&table);
-  observers.Add(&csv);
-  status = in.Run(observers);
+  const std::string output = fuzz::RunToText(in, status);
   ExpectLocated(in, Lines(text));
-  return table_text.str() + csv_text.str() + in.RenderDiagnostics();
+  return output + in.RenderDiagnostics();
 }
 
 TEST(OcrDamage, EveryDamagedThesisListingIsDiagnosedOrRuns) {

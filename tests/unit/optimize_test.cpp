@@ -279,28 +279,16 @@ TEST(JitTier, AgreesUnderIbmFloat) {
   }
 }
 
-// A GO TO loop that never ends stops natively where and as it stops
-// interpreted: the same message (statement, kind of fault), the same status.
-TEST(JitTier, AGoToLoopStopsAsInterpreted) {
-  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
-  Interpreter in;
-  ASSERT_TRUE(in.LoadString("loop.csmp", "INITIAL\nNOSORT\n10 X = X + 1.0\n   GO TO 10\nDYNAMIC\n"
-                                         "Y = INTGRL(0.0, X)\nMETHOD RK5\nTIMER FINTIM=1\nEND\n"));
-  const Output ref = RunProgram(in, in.program(), "");
-  ASSERT_EQ(ref.status, runtime::RunStatus::RuntimeError);
-  ASSERT_FALSE(ref.messages.empty());
-  const Output jit = RunProgram(in, in.program(), "", runtime::Tier::Jit);
-  ExpectSame(ref, jit);
-  EXPECT_EQ(jit.stats.native_phases, 6);
-}
-
-// The code's other stops (Load, Store, Fail) natively: a computed subscript
-// out of range on either side (I = 4 at TIME 3, and 4 in a DO loop at TIME
-// 0) and IMPL's iteration limit (Y = 2Y + 1 diverges), each with the
-// interpreter's message and status.
-TEST(JitTier, SubscriptsAndImplStopAsInterpreted) {
+// Native code stops where and as the interpreter stops, with the same
+// message (statement, kind of fault) and status: a GO TO loop that never
+// ends (Jump), a computed subscript out of range on either side (Load at
+// I = 4 at TIME 3, Store at 4 in a DO loop at TIME 0) and IMPL's iteration
+// limit (Fail: Y = 2Y + 1 diverges).
+TEST(JitTier, StopsAsInterpreted) {
   if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
   const char* listings[] = {
+      "INITIAL\nNOSORT\n10 X = X + 1.0\n   GO TO 10\nDYNAMIC\nY = INTGRL(0.0, X)\nMETHOD RK5\n"
+      "TIMER FINTIM=1\nEND\n",
       "STORAGE A(3)\nFIXED I\nNOSORT\nI = 1 + TIME\nB = A(I)\nMETHOD RECT\n"
       "TIMER FINTIM=5.0, DELT=0.5, PRDEL=0.5\nPRINT B\nEND\nSTOP\n",
       "STORAGE A(3)\nFIXED I\nNOSORT\n      DO 10 I=1,4\n      A(I) = I\n   10 CONTINUE\n"
