@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstddef>
+#include <string>
 #include <string_view>
 
 namespace intgrl::lang {
@@ -39,5 +40,28 @@ inline int SystemNameIndex(std::string_view name) {
 
 // One of kSystemNames (the names before any RENAME).
 inline bool IsSystemName(std::string_view name) { return SystemNameIndex(name) >= 0; }
+
+// The names a listing knows the system variables by, in kSystemNames order:
+// their own, or what a RENAME card made of them. Every heading, TIMER card,
+// --set and message uses these.
+using SystemNames = std::array<std::string, kSystemNames.size()>;
+
+inline SystemNames OwnSystemNames() {
+  SystemNames names;
+  for (std::size_t k = 0; k < kSystemNames.size(); ++k) names[k] = kSystemNames[k];
+  return names;
+}
+
+inline const std::string& NameOf(const SystemNames& names, SystemName n) {
+  return names[static_cast<std::size_t>(n)];
+}
+
+// The system variable `name` is a name of, under `names`, or -1.
+inline int SystemNameIndex(const SystemNames& names, std::string_view name) {
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (name == names[k]) return static_cast<int>(k);
+  }
+  return -1;
+}
 
 }  // namespace intgrl::lang

@@ -129,7 +129,6 @@ class DeckParser {
     }
     CloseOpenIfs();
     if (last != nullptr) CloseLastDeck(*last);
-    RenameTimerNames();
     // A last END is optional: drop the empty deck that the final END opened.
     if (listing_.runs.size() > 1 && IsEmpty(listing_.runs.back())) listing_.runs.pop_back();
     return std::move(listing_);
@@ -156,20 +155,6 @@ class DeckParser {
     diags_.report(DiagCode::MissingEnd, at,
                   "no END card ends the last run; it is made as if END stood here");
     deck().end_span = at;
-  }
-
-  // After RENAME DELT=DELTX a TIMER card may say DELTX=0.01: the run reads
-  // timer values by their own names. (The checker tests the RENAME cards.)
-  void RenameTimerNames() {
-    for (RunDeck& d : listing_.runs) {
-      for (TimerCard& card : d.timers) {
-        for (DataItem& item : card.items) {
-          for (const RenameItem& r : listing_.renames) {
-            if (item.name == r.to.name && IsSystemName(r.from.name)) item.name = r.from.name;
-          }
-        }
-      }
-    }
   }
 
   // The names and values a data, TABLE or output card just read holds: with

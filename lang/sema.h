@@ -93,8 +93,7 @@ struct CheckedModel {
   const Listing* listing = nullptr;
   // The names the listing knows the system variables by: kSystemNames, or
   // what a RENAME card made of them.
-  std::array<std::string, kSystemNames.size()> system_names{"TIME",   "DELT",  "DELMIN", "DELMAX",
-                                                            "FINTIM", "PRDEL", "OUTDEL", "KEEP"};
+  SystemNames system_names = OwnSystemNames();
   Dialect dialect = Dialect::DslVs;
   std::vector<Symbol> symbols;
   std::unordered_map<std::string, int> symbol_index;

@@ -15,7 +15,7 @@ const std::vector<OutputVariable>& CsvWriter::ColumnsOf(const RunHeader& run) co
 void CsvWriter::BeginRun(const RunHeader& run) {
   if (header_written_) return;
   header_written_ = true;
-  std::string row = (run_column_ ? "RUN," : "") + run.time_name;
+  std::string row = (run_column_ ? "RUN," : "") + run.time_name();
   for (const OutputVariable& v : ColumnsOf(run)) row += ',' + v.name;
   row += '\n';
   out_ << row;

@@ -187,10 +187,14 @@ std::string FormatDebugDump(const DebugLayout& layout, const Program& program,
                             const stdlib::DebugSnapshot& dump, int output) {
   const double* v = dump.slots.data();
   const double time = v[program.system_slot(SystemSlot::Time)];
-  std::string out = fmt::format("DEBUG{:>5}   OUTPUT{:>5}    KEEP{:>2}    DELT{:>12}    TIME {}\n",
-                                dump.number, output,
+  // KEEP, DELT and TIME by the listing's names for them (RENAME).
+  const lang::SystemNames names = program.system_names();
+  std::string out = fmt::format("DEBUG{:>5}   OUTPUT{:>5}    {}{:>2}    {}{:>12}    {} {}\n",
+                                dump.number, output, lang::NameOf(names, lang::SystemName::Keep),
                                 static_cast<int>(v[program.system_slot(SystemSlot::Keep)]),
+                                lang::NameOf(names, lang::SystemName::Delt),
                                 DFormat(v[program.system_slot(SystemSlot::Delt)]),
+                                lang::NameOf(names, lang::SystemName::Time),
                                 time == 0.0 ? std::string("0.0") : DFormat(time));
   out += "   PARAMETERS\n" + PairLines(layout.parameters, v);
   out += IntegratorLines(layout.integrators, v);

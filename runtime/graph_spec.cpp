@@ -214,11 +214,11 @@ std::vector<GraphSpec> ReadGraphSpecs(const std::vector<lang::RunDeck>& decks,
 }
 
 GraphSpec VariablesGraph(const std::string& id, const std::vector<std::string>& names,
-                         const std::vector<std::string>& caption) {
+                         const std::vector<std::string>& caption, const std::string& time_name) {
   GraphSpec g;
   g.id = id;
   g.caption = caption;
-  g.x_name = "TIME";
+  g.x_name = time_name;
   for (const std::string& n : names) g.curves.push_back(CurveSpec{n, {}, 1, kAutoAxis});
   return g;
 }
@@ -227,10 +227,11 @@ namespace {
 
 // One OUTPUT card as a graph: its variables against TIME or, after PAGE
 // XYPLOT, the others against the first; after PAGE GROUP on one Y axis.
-GraphSpec OutputCardGraph(const std::string& id, const lang::OutputCard& card, PageOptions page) {
+GraphSpec OutputCardGraph(const std::string& id, const lang::OutputCard& card, PageOptions page,
+                          const std::string& time_name) {
   std::vector<std::string> names;
   for (const lang::NameRef& n : card.names) names.push_back(n.name);
-  std::string x_name = "TIME";
+  std::string x_name = time_name;
   if (page.xyplot && names.size() > 1) {
     x_name = names.front();
     names.erase(names.begin());
@@ -248,7 +249,8 @@ GraphSpec OutputCardGraph(const std::string& id, const lang::OutputCard& card, P
 
 }  // namespace
 
-std::vector<GraphSpec> OutputCardGraphs(const std::vector<lang::RunDeck>& decks) {
+std::vector<GraphSpec> OutputCardGraphs(const std::vector<lang::RunDeck>& decks,
+                                        const std::string& time_name) {
   std::vector<const lang::OutputCard*> cards;
   std::vector<PageOptions> pages;
   std::vector<const lang::LabelCard*> labels;
@@ -262,7 +264,7 @@ std::vector<GraphSpec> OutputCardGraphs(const std::vector<lang::RunDeck>& decks)
   }
   std::vector<GraphSpec> graphs;
   for (std::size_t i = 0; i < cards.size(); ++i) {
-    GraphSpec g = OutputCardGraph("OUTPUT" + std::to_string(i + 1), *cards[i], pages[i]);
+    GraphSpec g = OutputCardGraph("OUTPUT" + std::to_string(i + 1), *cards[i], pages[i], time_name);
     // A LABEL before the first OUTPUT card heads them all; one after card i
     // (and before card i+1) heads card i.
     std::uint32_t line = cards[i]->span.loc.line;

@@ -55,7 +55,7 @@ struct GraphSpec {
   std::string id;          // A, B, ... ("PLOT" for --plot, "OUTPUTn" for OUTPUT cards)
   lang::SourceSpan span;   // the GRAPH card (invalid for graphs made on the command line)
   std::vector<std::string> caption;  // LABEL text, one entry per LABEL card
-  std::string x_name;      // TIME or any recorded variable
+  std::string x_name;      // TIME (by the listing's name for it) or any recorded variable
   AxisOptions x_options;
   std::vector<YAxisSpec> y_axes;
   std::vector<CurveSpec> curves;
@@ -73,13 +73,15 @@ std::vector<GraphSpec> ReadGraphSpecs(const std::vector<lang::RunDeck>& decks,
 
 // A graph of `names` against TIME with scales from the data, as drawn for
 // `--plot` and `intgrl plot`; variables of a similar magnitude share an axis.
+// `time_name` is what the listing calls TIME (RENAME).
 GraphSpec VariablesGraph(const std::string& id, const std::vector<std::string>& names,
-                         const std::vector<std::string>& caption);
+                         const std::vector<std::string>& caption, const std::string& time_name = "TIME");
 
 // The OUTPUT cards of the run as graphs against TIME (`--plots images`):
 // OUTPUT<n>, numbered from 1 in card order, with the LABEL cards that come
 // before the first OUTPUT card or right after card n as its caption.
-std::vector<GraphSpec> OutputCardGraphs(const std::vector<lang::RunDeck>& decks);
+std::vector<GraphSpec> OutputCardGraphs(const std::vector<lang::RunDeck>& decks,
+                                        const std::string& time_name = "TIME");
 
 // Every variable the graphs need, X variables first, each once.
 std::vector<std::string> GraphVariables(const std::vector<GraphSpec>& graphs);

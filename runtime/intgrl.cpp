@@ -65,13 +65,20 @@ bool Interpreter::Build(std::uint32_t file_id) {
 
 // --set may name a data-card value, a timer value, or a name the listing
 // reads but never sets. Anything a statement computes would be overwritten.
+// Timer values go by the listing's names: after RENAME FINTIM=FTIME it is
+// --set FTIME=2, as on the TIMER card, and FINTIM is an ordinary name (a
+// PARAM FINTIM of the listing could be set by it).
 void Interpreter::CheckOverrides() {
   for (const auto& [name, value] : options_.overrides) {
-    if (runtime::IsTimerName(name)) continue;
+    if (runtime::IsTimerName(name, model_->system_names)) continue;
     int id = model_->find(name);
     if (id < 0) {
-      diags_.report(lang::DiagCode::UnknownOverride, {},
-                    "--set " + name + ": the listing has no variable of that name");
+      lang::Diagnostic& d = diags_.report(lang::DiagCode::UnknownOverride, {},
+                                          "--set " + name + ": the listing has no variable of that name");
+      if (const lang::RenameItem* r = RenameOf(name)) {
+        d.notes.push_back(lang::DiagNote{r->from.span, "RENAME calls " + name + " " + r->to.name +
+                                                           " in this listing: --set " + r->to.name + "=..."});
+      }
       continue;
     }
     const lang::Symbol& s = model_->symbols[id];
@@ -85,6 +92,14 @@ void Interpreter::CheckOverrides() {
                                                : " is computed by the listing, so a value set before the run would be overwritten"));
     if (s.first_def.loc.valid()) d.notes.push_back(lang::DiagNote{s.first_def, name + " is set here"});
   }
+}
+
+// The RENAME item that gave system variable `name` another name, or null.
+const lang::RenameItem* Interpreter::RenameOf(const std::string& name) const {
+  for (const lang::RenameItem& r : listing_->renames) {
+    if (r.from.name == name) return &r;
+  }
+  return nullptr;
 }
 
 runtime::RunStatus Interpreter::Run(runtime::Observer& observer, runtime::RunStats* stats) {

@@ -76,6 +76,7 @@ class Interpreter {
  private:
   bool Build(std::uint32_t file_id);
   void CheckOverrides();
+  const lang::RenameItem* RenameOf(const std::string& name) const;
 
   Options options_;
   lang::SourceManager sources_;

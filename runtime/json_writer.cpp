@@ -24,14 +24,17 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json TimerJson(const TimerPlan& t) {
+// The timer values under the listing's names for them (RENAME).
+Json TimerJson(const TimerPlan& t, const lang::SystemNames& names) {
+  using lang::NameOf;
+  using lang::SystemName;
   Json j;
-  j["FINTIM"] = t.values.fintim;
-  j["DELT"] = t.values.delt;
-  j["DELMIN"] = t.values.delmin;
-  j["DELMAX"] = t.values.delmax;
-  j["PRDEL"] = t.values.prdel;
-  j["OUTDEL"] = t.values.outdel;
+  j[NameOf(names, SystemName::Fintim)] = t.values.fintim;
+  j[NameOf(names, SystemName::Delt)] = t.values.delt;
+  j[NameOf(names, SystemName::Delmin)] = t.values.delmin;
+  j[NameOf(names, SystemName::Delmax)] = t.values.delmax;
+  j[NameOf(names, SystemName::Prdel)] = t.values.prdel;
+  j[NameOf(names, SystemName::Outdel)] = t.values.outdel;
   j["steps"] = t.steps;
   return j;
 }
@@ -41,9 +44,10 @@ Json TimerJson(const TimerPlan& t) {
 std::vector<OutputVariable> DataVariables(const lang::Listing& listing, const Program& program,
                                           const std::vector<std::string>& set_names) {
   std::vector<OutputVariable> out;
+  const lang::SystemNames system_names = program.system_names();
   auto add = [&](const std::string& name) {
     std::uint32_t slot = program.find(name);
-    if (slot >= program.slot_count || IsTimerName(name)) return;
+    if (slot >= program.slot_count || IsTimerName(name, system_names)) return;
     bool seen = std::any_of(out.begin(), out.end(), [&](const OutputVariable& v) { return v.name == name; });
     if (!seen) out.push_back(OutputVariable{name, slot});
   };
@@ -93,7 +97,7 @@ void JsonWriter::Write(std::ostream& out, const JsonSummary& summary) const {
     j["rerun"] = r.header.rerun;
     j["title"] = r.header.title;
     j["method"] = r.header.method;
-    j["timer"] = TimerJson(r.header.timer);
+    j["timer"] = TimerJson(r.header.timer, r.header.system_names);
     Json params = Json::object();
     for (std::size_t i = 0; i < r.parameter_values.size(); ++i) params[parameters_[i].name] = r.parameter_values[i];
     j["parameters"] = params;
@@ -102,7 +106,7 @@ void JsonWriter::Write(std::ostream& out, const JsonSummary& summary) const {
     j["variables"] = names;
     j["samples"] = r.times.size();
     Json series;
-    series["TIME"] = r.times;
+    series[r.header.time_name()] = r.times;
     for (std::size_t c = 0; c < r.columns.size(); ++c) series[r.columns[c].name] = r.values[c];
     j["series"] = series;
     j["print_point"] = r.print_points;

@@ -161,12 +161,15 @@ std::vector<std::string> Names(const std::vector<std::string>& items) {
   return names;
 }
 
-// --vars names -> output columns (TIME is always the first column and is
-// skipped here); false, with a message, if the listing lacks one.
+// --vars names -> output columns (TIME, by the listing's name for it, is
+// always the first column and is skipped here); false, with a message, if
+// the listing lacks one.
 bool ResolveVars(const intgrl::Interpreter& in, const std::vector<std::string>& names,
                  std::vector<intgrl::runtime::OutputVariable>& out) {
+  const intgrl::runtime::Program& p = in.program();
+  const std::string& time_name = p.slots[p.system_slot(intgrl::runtime::SystemSlot::Time)].name;
   for (const std::string& n : names) {
-    if (n == "TIME") continue;
+    if (n == time_name) continue;
     std::uint32_t slot = in.program().find(n);
     if (slot >= in.program().slot_count) {
       std::cerr << "intgrl: " << n << " is not a variable of the listing\n";
@@ -254,8 +257,9 @@ int Run(const CommonArgs& args, const std::vector<std::string>& settings, const 
   }
   std::vector<intgrl::runtime::OutputVariable> columns;
   if (!ResolveVars(in, Names(output.vars), columns)) return kExitUsage;
+  // TIME, by the listing's name for it, has a slot like any variable.
   for (const std::string& n : Names(output.plot_vars)) {
-    if (n != "TIME" && in.program().find(n) >= in.program().slot_count) {
+    if (in.program().find(n) >= in.program().slot_count) {
       std::cerr << "intgrl: " << n << " is not a variable of the listing\n";
       return kExitUsage;
     }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "lang/ast.h"
+#include "lang/csmp_rules.h"
 #include "runtime/timer.h"
 
 namespace intgrl::runtime {
@@ -37,7 +38,10 @@ struct RunHeader {
   double start_time = 0.0;
   std::string title;
   std::string method;
-  std::string time_name = "TIME";  // TIME's name in headings: another after RENAME
+  // The names of TIME, DELT, ... in this listing (RENAME): every heading,
+  // column and key that names a system variable uses them.
+  lang::SystemNames system_names = lang::OwnSystemNames();
+  const std::string& time_name() const { return lang::NameOf(system_names, lang::SystemName::Time); }
   TimerPlan timer;
   std::vector<OutputVariable> print;  // PRINT card names, in card order
   std::vector<OutputVariable> all;    // PRINT, SAVE and OUTPUT names, first occurrence order

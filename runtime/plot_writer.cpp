@@ -23,10 +23,14 @@ std::vector<GraphSpec> PlotWriter::GraphsFor(const RunHeader& run) {
   std::vector<GraphSpec> all;
   if (request_.graph_cards) all = ReadGraphSpecs(decks, diags_);
   if (request_.output_cards) {
-    for (GraphSpec& g : OutputCardGraphs(decks)) all.push_back(std::move(g));
+    for (GraphSpec& g : OutputCardGraphs(decks, run.time_name())) all.push_back(std::move(g));
   }
-  if (!request_.variables.empty()) all.push_back(VariablesGraph("PLOT", request_.variables, request_.caption));
-  auto known = [&](const std::string& n) { return n == "TIME" || program_.find(n) < program_.slot_count; };
+  if (!request_.variables.empty()) {
+    all.push_back(VariablesGraph("PLOT", request_.variables, request_.caption, run.time_name()));
+  }
+  auto known = [&](const std::string& n) {
+    return n == run.time_name() || program_.find(n) < program_.slot_count;
+  };
   std::vector<GraphSpec> out;
   for (GraphSpec& g : all) {
     if (!known(g.x_name)) {
@@ -50,9 +54,9 @@ void PlotWriter::BeginRun(const RunHeader& run) {
   graphs_ = GraphsFor(run);
   data_ = PlotData{};
   slots_.clear();
-  data_.names.push_back("TIME");
+  data_.names.push_back(run.time_name());
   for (const std::string& n : GraphVariables(graphs_)) {
-    if (n == "TIME") continue;
+    if (n == run.time_name()) continue;
     data_.names.push_back(n);
     slots_.push_back(program_.find(n));
   }

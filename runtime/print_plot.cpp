@@ -161,13 +161,15 @@ PageOptions PageOptionsFor(const lang::RunDeck& deck, std::size_t index) {
   return options;
 }
 
-std::vector<OutputRequest> OutputRequests(const std::vector<const lang::RunDeck*>& decks) {
+std::vector<OutputRequest> OutputRequests(const std::vector<const lang::RunDeck*>& decks,
+                                          const std::string& time_name) {
   std::vector<OutputRequest> out;
   for (const lang::RunDeck* d : decks) {
     for (std::size_t i = 0; i < d->outputs.size(); ++i) {
       const lang::OutputCard& c = d->outputs[i];
       if (c.kind != lang::OutputKind::Output || c.names.empty()) continue;
       OutputRequest r;
+      r.time_name = time_name;
       r.names = Names(c.names);
       PageOptions page = PageOptionsFor(*d, i);
       r.xyplot = page.xyplot;
@@ -184,6 +186,7 @@ std::vector<OutputRequest> OutputRequests(const std::vector<const lang::RunDeck*
     for (const lang::PrtpltCard& card : d->prtplts) {
       for (const lang::PrtpltItem& item : card.items) {
         OutputRequest r;
+        r.time_name = time_name;
         r.names = {item.variable.name};
         if (item.low && item.high) {
           r.fixed.push_back(PlotLimits{*item.low, *item.high});
@@ -201,10 +204,13 @@ std::vector<OutputRequest> OutputRequests(const std::vector<const lang::RunDeck*
 std::string FormatOutput(const OutputRequest& r, const std::vector<double>& times,
                          const std::vector<std::vector<double>>& values) {
   std::string head = r.label.empty() ? "" : r.label + "\n";
-  if (r.kind == OutputRequest::Kind::Columns) return head + FormatColumnTable(r.names, times, values);
-  if (r.kind == OutputRequest::Kind::Rows) return head + FormatRowTable(r.names, times, values);
+  if (r.kind == OutputRequest::Kind::Columns) {
+    return head + FormatColumnTable(r.names, times, values, r.time_name);
+  }
+  if (r.kind == OutputRequest::Kind::Rows) return head + FormatRowTable(r.names, times, values, r.time_name);
   PrintPlot p;
   p.label = r.label;
+  p.x_name = r.time_name;
   std::size_t first = 0;
   if (r.xyplot && r.names.size() > 1) {
     p.x_name = r.names[0];
@@ -257,12 +263,12 @@ std::string FormatOutput(const OutputRequest& r, const std::vector<double>& time
 
 void PrintPlotWriter::BeginRun(const RunHeader& run) {
   stored_.clear();
-  for (OutputRequest& r : OutputRequests(DecksInForce(run, listing_))) {
+  for (OutputRequest& r : OutputRequests(DecksInForce(run, listing_), run.time_name())) {
     Stored s;
     std::vector<std::string> all = r.names;
     all.insert(all.end(), r.beside.begin(), r.beside.end());
     for (const std::string& n : all) {
-      std::uint32_t slot = n == "TIME" ? kTimeSlot : program_.find(n);
+      std::uint32_t slot = n == run.time_name() ? kTimeSlot : program_.find(n);
       if (slot != kTimeSlot && slot >= program_.slot_count) slot = kNoSlot;
       s.slots.push_back(slot);
     }

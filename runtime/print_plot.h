@@ -36,6 +36,7 @@ struct OutputRequest {
   std::vector<std::optional<PlotLimits>> fixed;  // per plotted curve (PRTPLT)
   std::vector<std::string> beside;               // PRTPLT X(Y1,Y2)
   std::string label;
+  std::string time_name = "TIME";  // heads the TIME column (another name after RENAME)
 };
 
 // The options PAGE cards give OUTPUT card `index` of `deck`: a PAGE card
@@ -47,8 +48,9 @@ struct PageOptions {
 PageOptions PageOptionsFor(const lang::RunDeck& deck, std::size_t index);
 
 // The OUTPUT cards and PRTPLT items in force for a run: those of `decks`,
-// with their PAGE options.
-std::vector<OutputRequest> OutputRequests(const std::vector<const lang::RunDeck*>& decks);
+// with their PAGE options; `time_name` is what the listing calls TIME.
+std::vector<OutputRequest> OutputRequests(const std::vector<const lang::RunDeck*>& decks,
+                                          const std::string& time_name = "TIME");
 
 // The text of one request from stored values: times[k], values[k][j] for
 // variable j of `names` (every name of the request, then the beside names).

@@ -24,6 +24,26 @@ std::string DFormat(double v) {
   return s;
 }
 
+// The names over the banner's timer values, in the listing's names (RENAME):
+// each sits in the value's 12-character column, indented as in Stenstrom's
+// printouts (2 over the D-format values, 3 over the others).
+std::string TimerNamesLine(const lang::SystemNames& names) {
+  using lang::SystemName;
+  struct Column {
+    SystemName name;
+    int indent;
+  };
+  constexpr Column kColumns[] = {{SystemName::Delt, 2},   {SystemName::Delmin, 2},
+                                 {SystemName::Fintim, 3}, {SystemName::Prdel, 3},
+                                 {SystemName::Outdel, 3}, {SystemName::Delmax, 3}};
+  std::string line = " ";
+  for (const Column& c : kColumns) {
+    line += fmt::format("{:<{}}{:<{}}", "", c.indent, lang::NameOf(names, c.name), 12 - c.indent);
+  }
+  while (!line.empty() && line.back() == ' ') line.pop_back();
+  return line;
+}
+
 // The run's heading when the listing makes more than one: its number, and
 // for a family member the variable's value, as GD-PORT's page headings show
 // it (csmp-language.md 2.7); a continued or rerun run says so.
@@ -46,7 +66,7 @@ void PrintTableWriter::BeginRun(const RunHeader& run) {
   const TimerValues& t = run.timer.values;
   out_ << fmt::format("TIMER VARIABLES      {:<10}INTEGRATION      START TIME =  {}\n", run.method,
                       FormatCsmp(run.start_time));
-  out_ << "   DELT        DELMIN       FINTIM      PRDEL       OUTDEL      DELMAX\n";
+  out_ << TimerNamesLine(run.system_names) << '\n';
   std::string values = fmt::format(" {:<12}{:<12}{:<12}{:<12}{:<12}{}", DFormat(t.delt),
                                    DFormat(t.delmin), FormatCsmp(t.fintim), FormatCsmp(t.prdel),
                                    FormatCsmp(t.outdel), FormatCsmp(t.delmax));
@@ -65,7 +85,7 @@ void PrintTableWriter::WriteHeader(const RunHeader& run) {
   header_due_ = false;
   header_written_ = true;
   if (run.print.empty() || run.print.size() >= kRowLayoutFrom) return;
-  std::string header = fmt::format("{:<{}}", run.time_name, kColumnWidth);
+  std::string header = fmt::format("{:<{}}", run.time_name(), kColumnWidth);
   for (const OutputVariable& v : run.print) header += fmt::format("{:<{}}", v.name, kColumnWidth);
   while (!header.empty() && header.back() == ' ') header.pop_back();
   out_ << header << '\n';
@@ -108,7 +128,7 @@ void PrintTableWriter::WriteRowBlock(const RunHeader& run) {
   std::vector<std::string> names;
   for (const OutputVariable& v : run.print) names.push_back(v.name);
   if (block_written_) out_ << '\n';
-  out_ << FormatRowBlock(names, block_times_, block_values_, run.time_name);
+  out_ << FormatRowBlock(names, block_times_, block_values_, run.time_name());
   block_times_.clear();
   block_values_.clear();
   block_written_ = true;

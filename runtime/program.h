@@ -12,6 +12,8 @@ namespace intgrl::runtime {
 
 // Slots of the system variables, in this order after the derivatives.
 enum class SystemSlot { Time, Delt, Delmin, Delmax, Fintim, Prdel, Outdel, Keep, Count };
+static_assert(static_cast<std::size_t>(SystemSlot::Count) == lang::kSystemNames.size(),
+              "SystemSlot follows lang::kSystemNames");
 
 struct SlotInfo {
   std::string name;          // empty for constants and temporaries
@@ -78,6 +80,15 @@ struct Program {
 
   std::uint32_t system_slot(SystemSlot s) const {
     return 2 * state_count + static_cast<std::uint32_t>(s);
+  }
+  // The names the listing gives the system variables (RENAME), in
+  // SystemSlot order: the names of their slots.
+  lang::SystemNames system_names() const {
+    lang::SystemNames names;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      names[k] = slots[system_slot(static_cast<SystemSlot>(k))].name;
+    }
+    return names;
   }
   std::uint32_t derivative_slot(std::uint32_t state) const { return state_count + state; }
   // The slot of a name, or UINT32_MAX.

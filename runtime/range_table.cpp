@@ -14,10 +14,11 @@ std::string FormatE11_4(double v) {
   return fmt::format("{:11.4E}", v);
 }
 
-std::string FormatRangeTable(double t0, double t1, const std::vector<RangeEntry>& entries) {
+std::string FormatRangeTable(double t0, double t1, const std::vector<RangeEntry>& entries,
+                             const std::string& time_name) {
   std::string out = fmt::format("PROBLEM DURATION {} TO {}\n", FormatE11_4(t0), FormatE11_4(t1));
-  out += fmt::format("{:<10}{:>13}{:>13}{:>13}{:>13}\n", "VARIABLE", "MINIMUM", "TIME", "MAXIMUM",
-                     "TIME");
+  out += fmt::format("{:<10}{:>13}{:>13}{:>13}{:>13}\n", "VARIABLE", "MINIMUM", time_name, "MAXIMUM",
+                     time_name);
   for (const RangeEntry& e : entries) {
     if (!e.seen) {
       out += fmt::format("{:<10}  NOT A VARIABLE OF THE MODEL\n", e.name);
@@ -72,9 +73,9 @@ void RangeTable::Sample(const RunHeader&, double time, const double* slots, bool
   }
 }
 
-void RangeTable::EndRun(const RunHeader&) {
+void RangeTable::EndRun(const RunHeader& run) {
   if (entries_.empty() || !any_) return;
-  out_ << '\n' << FormatRangeTable(t0_, t1_, entries_);
+  out_ << '\n' << FormatRangeTable(t0_, t1_, entries_, run.time_name());
 }
 
 }  // namespace intgrl::runtime

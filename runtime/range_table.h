@@ -33,7 +33,9 @@ struct RangeEntry {
 // FORTRAN 1PE11.4: " 1.5708E+00".
 std::string FormatE11_4(double v);
 
-std::string FormatRangeTable(double t0, double t1, const std::vector<RangeEntry>& entries);
+// `time_name` heads the two TIME columns (another name after RENAME).
+std::string FormatRangeTable(double t0, double t1, const std::vector<RangeEntry>& entries,
+                             const std::string& time_name = "TIME");
 
 class RangeTable : public Observer {
  public:

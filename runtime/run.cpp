@@ -53,7 +53,7 @@ RunHeader MakeHeader(const std::vector<const lang::RunDeck*>& decks, const Progr
   for (const lang::RunDeck* d : decks) {
     if (d->title) h.title = *d->title;
   }
-  h.time_name = program.slots[program.system_slot(SystemSlot::Time)].name;
+  h.system_names = program.system_names();
   AddVariables(LastOutput(decks, lang::OutputKind::Print), program, h.print);
   h.all = h.print;
   AddVariables(LastOutput(decks, lang::OutputKind::Save), program, h.all);
@@ -175,7 +175,7 @@ void ApplyData(const lang::RunDeck& deck, const Program& program, ModelState& mo
 
 void ApplyOverrides(const RunRequest& request, const Program& program, ModelState& model) {
   for (const auto& [name, value] : request.overrides) {
-    if (IsTimerName(name)) continue;
+    if (IsTimerName(name, program.system_names())) continue;
     std::uint32_t slot = program.find(name);
     if (slot < program.slot_count) model.slots()[slot] = value;
   }
@@ -356,9 +356,10 @@ bool RunSequence::Prepare(const PlannedRun& run, const std::vector<const lang::R
   setup.method = ChooseMethod(decks, request_, header.method, where, diags_);
   if (setup.method == nullptr) return false;
   setup.method_span = where;
-  TimerValues timer = ReadTimer(decks, request_.overrides, diags_);
+  const lang::SystemNames names = program_.system_names();
+  TimerValues timer = ReadTimer(decks, request_.overrides, names, diags_);
   const double tlast = run.continues ? last_end_.time : 0.0;
-  if (!PlanTimer(timer, where, header.timer, diags_, tlast)) return false;
+  if (!PlanTimer(timer, where, header.timer, diags_, names, tlast)) return false;
   header.start_time = tlast;
   if (!PrepareMethod(decks, program_, timer, header.timer, setup.integrator, diags_)) return false;
   std::vector<const lang::RunDeck*> in_force;

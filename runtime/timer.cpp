@@ -17,14 +17,28 @@ constexpr double kRatioTolerance = 1e-9;
 
 bool IsWhole(double ratio) { return std::fabs(ratio - std::round(ratio)) <= kRatioTolerance * ratio; }
 
-double* Field(TimerValues& t, const std::string& name) {
-  if (name == "FINTIM") return &t.fintim;
-  if (name == "DELT") return &t.delt;
-  if (name == "DELMIN") return &t.delmin;
-  if (name == "DELMAX") return &t.delmax;
-  if (name == "PRDEL") return &t.prdel;
-  if (name == "OUTDEL") return &t.outdel;
+using lang::NameOf;
+using lang::SystemName;
+
+// The timer value a system variable holds, or null (TIME and KEEP).
+double* Field(TimerValues& t, SystemName n) {
+  switch (n) {
+    case SystemName::Fintim: return &t.fintim;
+    case SystemName::Delt: return &t.delt;
+    case SystemName::Delmin: return &t.delmin;
+    case SystemName::Delmax: return &t.delmax;
+    case SystemName::Prdel: return &t.prdel;
+    case SystemName::Outdel: return &t.outdel;
+    case SystemName::Time:
+    case SystemName::Keep: return nullptr;
+  }
   return nullptr;
+}
+
+// The timer value the listing calls `name`, or null.
+double* Field(TimerValues& t, const std::string& name, const lang::SystemNames& names) {
+  int k = lang::SystemNameIndex(names, name);
+  return k < 0 ? nullptr : Field(t, static_cast<SystemName>(k));
 }
 
 void Warn(lang::DiagnosticSink& diags, lang::SourceSpan where, const std::string& message) {
@@ -32,54 +46,62 @@ void Warn(lang::DiagnosticSink& diags, lang::SourceSpan where, const std::string
 }
 
 // Rule 3: the smaller interval becomes a submultiple of the larger.
-void FitIntervals(TimerValues& t, lang::SourceSpan where, lang::DiagnosticSink& diags) {
+void FitIntervals(TimerValues& t, lang::SourceSpan where, lang::DiagnosticSink& diags,
+                  const lang::SystemNames& names) {
   double& small = t.prdel <= t.outdel ? t.prdel : t.outdel;
   double large = t.prdel <= t.outdel ? t.outdel : t.prdel;
   double ratio = large / small;
   if (IsWhole(ratio)) return;
   double fitted = large / std::trunc(ratio + 0.5);
   Warn(diags, where, fmt::format("{} changed from {:g} to {:g} to divide {:g}",
-                                 &small == &t.prdel ? "PRDEL" : "OUTDEL", small, fitted, large));
+                                 NameOf(names, &small == &t.prdel ? SystemName::Prdel : SystemName::Outdel),
+                                 small, fitted, large));
   small = fitted;
 }
 
 // Rule 5: DELT defaults to H/16 and is made a submultiple of H.
-void FitStep(TimerValues& t, double h, lang::SourceSpan where, lang::DiagnosticSink& diags) {
+void FitStep(TimerValues& t, double h, lang::SourceSpan where, lang::DiagnosticSink& diags,
+             const lang::SystemNames& names) {
+  const std::string& delt = NameOf(names, SystemName::Delt);
   if (t.delt <= 0.0) {
     t.delt = h / 16.0;
     return;
   }
   if (t.delt > h) {
-    Warn(diags, where, fmt::format("DELT changed from {:g} to the output interval {:g}", t.delt, h));
+    Warn(diags, where, fmt::format("{} changed from {:g} to the output interval {:g}", delt, t.delt, h));
     t.delt = h;
     return;
   }
   double ratio = h / t.delt;
   if (IsWhole(ratio)) return;
   double fitted = h / std::trunc(ratio + 0.9);
-  Warn(diags, where, fmt::format("DELT changed from {:g} to {:g} to divide the output interval {:g}",
-                                 t.delt, fitted, h));
+  Warn(diags, where, fmt::format("{} changed from {:g} to {:g} to divide the output interval {:g}",
+                                 delt, t.delt, fitted, h));
   t.delt = fitted;
 }
 
 }  // namespace
 
-bool IsTimerName(const std::string& name) {
+bool IsTimerName(const std::string& name, const lang::SystemNames& names) {
   TimerValues t;
-  return Field(t, name) != nullptr;
+  return Field(t, name, names) != nullptr;
 }
 
 TimerValues ReadTimer(const std::vector<const lang::RunDeck*>& decks,
-                      const std::map<std::string, double>& overrides, lang::DiagnosticSink& diags) {
+                      const std::map<std::string, double>& overrides,
+                      const lang::SystemNames& names, lang::DiagnosticSink& diags) {
   TimerValues t;
   for (const lang::RunDeck* deck : decks) {
     for (const lang::TimerCard& card : deck->timers) {
       for (const lang::DataItem& item : card.items) {
-        double* f = Field(t, item.name);
+        double* f = Field(t, item.name, names);
         if (f == nullptr) {
           diags.report(lang::DiagCode::BadTimerName, item.span,
-                       item.name + " is not a timer variable (FINTIM, DELT, DELMIN, DELMAX, PRDEL, "
-                                   "OUTDEL); it is ignored");
+                       fmt::format("{} is not a timer variable ({}, {}, {}, {}, {}, {}); it is ignored",
+                                   item.name, NameOf(names, SystemName::Fintim),
+                                   NameOf(names, SystemName::Delt), NameOf(names, SystemName::Delmin),
+                                   NameOf(names, SystemName::Delmax), NameOf(names, SystemName::Prdel),
+                                   NameOf(names, SystemName::Outdel)));
           continue;
         }
         if (!item.values.empty()) *f = item.values.front();
@@ -92,25 +114,26 @@ TimerValues ReadTimer(const std::vector<const lang::RunDeck*>& decks,
     }
   }
   for (const auto& [name, value] : overrides) {
-    if (double* f = Field(t, name)) *f = value;
+    if (double* f = Field(t, name, names)) *f = value;
   }
   return t;
 }
 
 bool PlanTimer(const TimerValues& in, lang::SourceSpan where, TimerPlan& plan,
-               lang::DiagnosticSink& diags, double tlast) {
+               lang::DiagnosticSink& diags, const lang::SystemNames& names, double tlast) {
   TimerValues t = in;
+  const std::string& fintim = NameOf(names, SystemName::Fintim);
   if (!(t.fintim > 0.0) || !std::isfinite(t.fintim)) {
     diags.report(lang::DiagCode::FintimZero, where,
-                 t.fintim == 0.0 ? "FINTIM is zero or missing; give it on a CONTRL or TIMER card"
-                                 : "FINTIM must be a positive number");
+                 t.fintim == 0.0 ? fintim + " is zero or missing; give it on a CONTRL or TIMER card"
+                                 : fintim + " must be a positive number");
     return false;
   }
   if (!(t.fintim > tlast)) {
     diags.report(lang::DiagCode::FintimZero, where,
-                 fmt::format("FINTIM = {:g} is not after TIME = {:g}, where the continued run "
-                             "stopped; on a CONTINUE run FINTIM is the absolute end time",
-                             t.fintim, tlast));
+                 fmt::format("{0} = {1:g} is not after {2} = {3:g}, where the continued run "
+                             "stopped; on a CONTINUE run {0} is the absolute end time",
+                             fintim, t.fintim, NameOf(names, SystemName::Time), tlast));
     return false;
   }
   for (double v : {t.delt, t.prdel, t.outdel, t.delmin, t.delmax}) {
@@ -124,17 +147,17 @@ bool PlanTimer(const TimerValues& in, lang::SourceSpan where, TimerPlan& plan,
   if (t.prdel <= 0.0 && t.outdel <= 0.0) t.prdel = t.outdel = t.fintim / 100.0;  // rule 2
   if (t.prdel <= 0.0) t.prdel = t.outdel;
   if (t.outdel <= 0.0) t.outdel = t.prdel;
-  FitIntervals(t, where, diags);                                         // rule 3
+  FitIntervals(t, where, diags, names);                                   // rule 3
   double h = std::min(t.prdel, t.outdel);
   double intervals = span / h;                                           // rule 4
   if (!IsWhole(intervals)) {
     double fitted = h * std::trunc(intervals + 0.0001);
     if (fitted <= 0.0) fitted = h;
-    Warn(diags, where, fmt::format("FINTIM changed from {:g} to {:g}, a whole number of output "
-                                   "intervals", t.fintim, fitted + tlast));
+    Warn(diags, where, fmt::format("{} changed from {:g} to {:g}, a whole number of output "
+                                   "intervals", fintim, t.fintim, fitted + tlast));
     t.fintim = fitted + tlast;
   }
-  FitStep(t, h, where, diags);                                           // rule 5
+  FitStep(t, h, where, diags, names);                                    // rule 5
   if (t.delmax <= 0.0) t.delmax = h;                                     // rule 6
   plan.values = t;
   plan.start_time = tlast;

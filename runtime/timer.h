@@ -10,6 +10,7 @@
 #include <string>
 
 #include "lang/ast.h"
+#include "lang/csmp_rules.h"
 #include "lang/diagnostic.h"
 
 namespace intgrl::runtime {
@@ -32,17 +33,24 @@ struct TimerPlan {
 };
 
 // Reads the timer values of one run deck, with command-line overrides
-// (FINTIM, DELT, ...) applied last. Unknown timer names warn (message 114).
+// (FINTIM, DELT, ...) applied last. The TIMER cards and the overrides name
+// the timer values by the listing's `names`: after RENAME FINTIM=FTIME the
+// value is FTIME, and FINTIM is an ordinary name. Unknown timer names warn
+// (message 114).
 TimerValues ReadTimer(const std::vector<const lang::RunDeck*>& decks,
-                      const std::map<std::string, double>& overrides, lang::DiagnosticSink& diags);
+                      const std::map<std::string, double>& overrides,
+                      const lang::SystemNames& names, lang::DiagnosticSink& diags);
 
 // Applies the defaults and adjustments; false (with a diagnostic) if the run
 // cannot be made, e.g. FINTIM missing or zero (message 110). A CONTINUE run
 // starts at `tlast`, where the run before stopped; its FINTIM is an absolute
-// time, rounded to a whole number of output intervals after tlast.
+// time, rounded to a whole number of output intervals after tlast. The
+// messages call the values by the listing's `names`.
 bool PlanTimer(const TimerValues& in, lang::SourceSpan where, TimerPlan& plan,
-               lang::DiagnosticSink& diags, double tlast = 0.0);
+               lang::DiagnosticSink& diags, const lang::SystemNames& names, double tlast = 0.0);
 
-bool IsTimerName(const std::string& name);
+// Whether `name` is, under the listing's `names`, one of FINTIM, DELT,
+// DELMIN, DELMAX, PRDEL and OUTDEL.
+bool IsTimerName(const std::string& name, const lang::SystemNames& names);
 
 }  // namespace intgrl::runtime
