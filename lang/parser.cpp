@@ -35,7 +35,8 @@ enum class CardKind {
   Storage, Table, Memory, History,  // arrays (lang/array_cards.cpp)
   Reset, Continue,  // multiple runs (lang/run_decks.h, runtime/run_plan.h)
   Rename,  // system variables under other names (lang/sema.cpp)
-  Later,  // a CSMP card of the full language that this version does not run yet
+  Deck, Common,  // for the FORTRAN a translator generates: accepted and ignored (W1070)
+  Data, Enddata,  // data for user FORTRAN: refused (E1071)
 };
 
 struct CardKeyword {
@@ -43,7 +44,7 @@ struct CardKeyword {
   CardKind kind;
 };
 
-constexpr std::array<CardKeyword, 47> kCardKeywords{{
+constexpr std::array<CardKeyword, 50> kCardKeywords{{
     {"TITLE", CardKind::Title}, {"CONST", CardKind::Const}, {"CONSTANT", CardKind::Const},
     {"PARAM", CardKind::Param}, {"PARAMETER", CardKind::Param}, {"INCON", CardKind::Incon},
     {"INITIAL", CardKind::Initial}, {"DYNAMIC", CardKind::Dynamic},
@@ -59,7 +60,8 @@ constexpr std::array<CardKeyword, 47> kCardKeywords{{
     {"ABSERR", CardKind::Abserr}, {"RESET", CardKind::Reset}, {"RENAME", CardKind::Rename},
     {"PAGE", CardKind::Page}, {"PRTPLT", CardKind::Prtplt}, {"PREPAR", CardKind::Prepar},
     {"PREPARE", CardKind::Prepar}, {"RANGE", CardKind::Range}, {"MEMORY", CardKind::Memory},
-    {"HISTORY", CardKind::History}, {"DECK", CardKind::Later}, {"CONTINUE", CardKind::Continue},
+    {"HISTORY", CardKind::History}, {"CONTINUE", CardKind::Continue}, {"DECK", CardKind::Deck},
+    {"COMMON", CardKind::Common}, {"DATA", CardKind::Data}, {"ENDDATA", CardKind::Enddata},
 }};
 
 // Where the card's first word stands: cards may be indented, and a caret
@@ -114,18 +116,25 @@ class DeckParser {
       return std::move(listing_);
     }
     const Card* last = nullptr;  // the last card read
-    for (const Card& card : cards) {
+    for (std::size_t k = 0; k < cards.size(); ++k) {
+      const Card& card = cards[k];
       if (stopped_) {
         // STOP ends the CSMP input; what stands between it and ENDJOB is
         // FORTRAN subprograms [STEN], which intgrl cannot run.
-        if (Classify(card) != CardKind::Endjob) {
+        if (Classify(card) == CardKind::Endjob) {
+          CheckEndjob(card);
+        } else {
           diags_.report(Severity::Warning, DiagCode::MisplacedStatement, FirstWordSpan(card),
                         "cards after STOP are ignored (FORTRAN subprograms are not supported)");
         }
         break;
       }
-      OnCard(card);
-      last = &card;
+      if (Classify(card) == CardKind::Data) {
+        k = SkipUserData(cards, k);
+      } else {
+        OnCard(card);
+      }
+      last = &cards[k];
     }
     CloseOpenIfs();
     if (last != nullptr) CloseLastDeck(*last);
@@ -264,13 +273,51 @@ class DeckParser {
       case CardKind::Rename: OnDeclaration(card, [&] {
           for (RenameItem& r : ParseRenameCard(card, after, diags_)) listing_.renames.push_back(r);
         }); break;
-      case CardKind::Stop:
-      case CardKind::Endjob: CloseOpenIfs(); stopped_ = true; break;
-      case CardKind::Later:
-        diags_.report(DiagCode::Unsupported, FirstWordSpan(card),
-                      "the " + card.first_word + " card is not supported yet");
+      case CardKind::Stop: CloseOpenIfs(); stopped_ = true; break;
+      case CardKind::Endjob: CheckEndjob(card); CloseOpenIfs(); stopped_ = true; break;
+      case CardKind::Deck:
+        diags_.report(DiagCode::IgnoredCard, FirstWordSpan(card),
+                      "DECK is ignored: it has CSMP punch the FORTRAN deck it translates the "
+                      "listing into, and intgrl runs the listing without making one");
+        break;
+      case CardKind::Common:
+        diags_.report(DiagCode::IgnoredCard, FirstWordSpan(card),
+                      "COMMON is ignored: it shares storage with user-written FORTRAN "
+                      "subprograms, which intgrl does not run");
+        break;
+      case CardKind::Data: break;  // read by SkipUserData
+      case CardKind::Enddata:
+        diags_.report(DiagCode::OutOfSequence, FirstWordSpan(card), "ENDDATA without a DATA card");
         break;
     }
+  }
+
+  // ENDJOB ends the job, and ENDJOB STACK too: what STACK asked of the
+  // S/360 job stream is not recorded (csmp-language.md 2.7, 5.5 only say it
+  // exists and may be ignored), and intgrl reads one job per listing.
+  void CheckEndjob(const Card& card) {
+    LocatedText rest = card.Squeezed(card.after_first_word);
+    if (rest.text != "STACK") return;
+    diags_.report(DiagCode::IgnoredCard, rest.span(0, rest.text.size()),
+                  "STACK is ignored: ENDJOB STACK ends the job as ENDJOB does (intgrl reads one "
+                  "job per listing)");
+  }
+
+  // DATA ... ENDDATA: cards that user-written FORTRAN reads, which intgrl
+  // does not run. The cards up to ENDDATA are skipped unread (they need not
+  // be CSMP), so the cards after it are still checked; with no ENDDATA after
+  // it, only the DATA card is refused. Returns the last card skipped.
+  std::size_t SkipUserData(const std::vector<Card>& cards, std::size_t data) {
+    std::size_t end = data + 1;
+    while (end < cards.size() && Classify(cards[end]) != CardKind::Enddata) ++end;
+    const bool closed = end < cards.size();
+    diags_.report(DiagCode::UserFortranData, FirstWordSpan(cards[data]),
+                  closed ? "DATA ... ENDDATA is data for user-written FORTRAN, which intgrl does "
+                           "not run; the cards up to ENDDATA (line " +
+                               std::to_string(cards[end].raw.loc(0).line) + ") are not read"
+                         : "DATA cards are data for user-written FORTRAN, which intgrl does not "
+                           "run; no ENDDATA follows, so the cards after this one are read as usual");
+    return closed ? end : data;
   }
 
   // FIXED is a declaration: it belongs to the structure, before END.

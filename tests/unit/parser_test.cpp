@@ -386,9 +386,6 @@ TEST(StatementParser, Errors) {
       {"      CALL OUTPUT(X)", DiagCode::Unsupported, 1, 7},
       {"      CALL RERUN(1)", DiagCode::Syntax, 1, 17},
       {"      A(1 = 2.", DiagCode::UnknownStatement, 1, 7},
-      // A card of the full language that is not run yet (this list shrinks).
-      {"DECK", DiagCode::Unsupported, 1, 1},
-      {"   DECK", DiagCode::Unsupported, 1, 4},
   };
   for (const ErrorCase& c : cases) ExpectError(c);
 }
