@@ -157,8 +157,8 @@ void ReportSite(const Program& p, const Site& s, const Code& code, const double*
                                  FormatRoundTrip(values[slot]))
                    : name;
   diags.report(s.code, st.span,
-               fmt::format("{} is not finite at TIME = {} in run {}: {}; the run stops", subject,
-                           FormatRoundTrip(time), run, s.what));
+               fmt::format("{} is not finite at {} = {} in run {}: {}; the run stops", subject,
+                           p.system_name(SystemSlot::Time), FormatRoundTrip(time), run, s.what));
 }
 
 // Whether a double is NaN or infinite, as a carry into bit 63: its exponent
@@ -288,8 +288,9 @@ bool FaultCheck::Locate(const ModelState& model, std::vector<double> start,
 void FaultCheck::ReportUnlocated(const ModelState& model, std::uint32_t slot, double time, int run,
                                  lang::DiagnosticSink& diags) const {
   diags.report(lang::DiagCode::NonFiniteValue, SpanOfSlot(program_, slot),
-               fmt::format("{} became {} at TIME = {} in run {}; the run stops", program_.slots[slot].name,
-                           FormatRoundTrip(model.slots()[slot]), FormatRoundTrip(time), run));
+               fmt::format("{} became {} at {} = {} in run {}; the run stops", program_.slots[slot].name,
+                           FormatRoundTrip(model.slots()[slot]), program_.system_name(SystemSlot::Time),
+                           FormatRoundTrip(time), run));
 }
 
 void FaultCheck::CheckIntegers(const ModelState& model, double time, int run, lang::DiagnosticSink& diags) {
@@ -298,10 +299,11 @@ void FaultCheck::CheckIntegers(const ModelState& model, double time, int run, la
     if (warned_[k] || !std::isfinite(x) || (x >= kIntegerMin && x <= kIntegerMax)) continue;
     warned_[k] = 1;
     diags.report(lang::DiagCode::IntegerOverflow, SpanOfSlot(program_, fixed_[k]),
-                 fmt::format("the FIXED variable {} = {} at TIME = {} in run {} is beyond INTEGER*4 "
+                 fmt::format("the FIXED variable {} = {} at {} = {} in run {} is beyond INTEGER*4 "
                              "(-2147483648 to 2147483647); S/360 FORTRAN would have wrapped it "
                              "around, intgrl keeps the exact value and goes on",
-                             program_.slots[fixed_[k]].name, FormatRoundTrip(x), FormatRoundTrip(time), run));
+                             program_.slots[fixed_[k]].name, FormatRoundTrip(x),
+                             program_.system_name(SystemSlot::Time), FormatRoundTrip(time), run));
   }
 }
 

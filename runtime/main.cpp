@@ -166,8 +166,7 @@ std::vector<std::string> Names(const std::vector<std::string>& items) {
 // the listing lacks one.
 bool ResolveVars(const intgrl::Interpreter& in, const std::vector<std::string>& names,
                  std::vector<intgrl::runtime::OutputVariable>& out) {
-  const intgrl::runtime::Program& p = in.program();
-  const std::string& time_name = p.slots[p.system_slot(intgrl::runtime::SystemSlot::Time)].name;
+  const std::string& time_name = in.program().system_name(intgrl::runtime::SystemSlot::Time);
   for (const std::string& n : names) {
     if (n == time_name) continue;
     std::uint32_t slot = in.program().find(n);

@@ -81,13 +81,12 @@ struct Program {
   std::uint32_t system_slot(SystemSlot s) const {
     return 2 * state_count + static_cast<std::uint32_t>(s);
   }
-  // The names the listing gives the system variables (RENAME), in
-  // SystemSlot order: the names of their slots.
+  // The name the listing gives a system variable (RENAME): its slot's.
+  const std::string& system_name(SystemSlot s) const { return slots[system_slot(s)].name; }
+  // All of them, in SystemSlot order.
   lang::SystemNames system_names() const {
     lang::SystemNames names;
-    for (std::size_t k = 0; k < names.size(); ++k) {
-      names[k] = slots[system_slot(static_cast<SystemSlot>(k))].name;
-    }
+    for (std::size_t k = 0; k < names.size(); ++k) names[k] = system_name(static_cast<SystemSlot>(k));
     return names;
   }
   std::uint32_t derivative_slot(std::uint32_t state) const { return state_count + state; }

@@ -30,8 +30,8 @@ RunStatus RunBudget::Check(long long steps, long long evaluations) {
   return RunStatus::Ok;
 }
 
-std::string RunBudget::Message(RunStatus why, double time, int run) const {
-  std::string where = fmt::format("at TIME = {} in run {}", FormatRoundTrip(time), run);
+std::string RunBudget::Message(RunStatus why, double time, int run, const std::string& time_name) const {
+  std::string where = fmt::format("at {} = {} in run {}", time_name, FormatRoundTrip(time), run);
   switch (why) {
     case RunStatus::StepLimit:
       return steps_hit_

@@ -31,7 +31,7 @@ class RunBudget {
   // Ok, or why the runs must stop now, given the totals so far.
   RunStatus Check(long long steps, long long evaluations);
   // The message for a reason Check returned.
-  std::string Message(RunStatus why, double time, int run) const;
+  std::string Message(RunStatus why, double time, int run, const std::string& time_name) const;
 
  private:
   RunLimits limits_;

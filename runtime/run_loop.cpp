@@ -30,7 +30,8 @@ void ReportFault(const ModelState& model, int run, lang::DiagnosticSink& diags) 
   const ModelState::Fault& f = model.fault();
   if (!f.active) return;  // the failure was a fault FaultCheck reported
   const StatementInfo& s = model.program().statements[f.statement];
-  std::string where = fmt::format("at TIME = {} in run {}; the run stops", FormatRoundTrip(f.time), run);
+  std::string where = fmt::format("at {} = {} in run {}; the run stops",
+                                  model.program().system_name(SystemSlot::Time), FormatRoundTrip(f.time), run);
   switch (f.what.kind) {
     case ExecFault::Kind::Subscript:
       diags.report(lang::DiagCode::SubscriptRange, s.span,
@@ -417,9 +418,9 @@ bool Loop::StopAt(double t, int condition, bool interpolate) {
   }
   observer_.Sample(header_, t, model_.slots(), true, true);
   diags_.report(lang::DiagCode::FinishHalt, c.span,
-                fmt::format("SIMULATION HALTED FOR FINISH CONDITION {} at TIME = {} in run {} "
+                fmt::format("SIMULATION HALTED FOR FINISH CONDITION {} at {} = {} in run {} "
                             "({} = {})",
-                            c.text, FormatRoundTrip(t), header_.run_number,
+                            c.text, header_.time_name(), FormatRoundTrip(t), header_.run_number,
                             program_.slots[c.variable].name,
                             FormatRoundTrip(model_.slots()[c.variable])));
   ++stats_.finish_stops;
@@ -438,10 +439,10 @@ bool Loop::ReportChattering(int which, int count, bool in_window, double h) {
                               count, control_.chatter_window, control_.chatter_span_fraction)
                 : fmt::format("changed {} times within one step", count);
   diags_.report(lang::DiagCode::Chattering, s.span,
-                fmt::format("chattering: the switch setting {} {} at TIME = {} in run {} (step "
+                fmt::format("chattering: the switch setting {} {} at {} = {} in run {} (step "
                             "{}); METHOD {} cannot get past it. A fixed-step method (e.g. METHOD "
                             "RKSFX) steps through a chattering switch",
-                            what, how, FormatRoundTrip(t_), header_.run_number,
+                            what, how, header_.time_name(), FormatRoundTrip(t_), header_.run_number,
                             FormatRoundTrip(h), header_.method));
   return false;
 }
@@ -459,8 +460,9 @@ bool Loop::Fail(const StepResult& r) {
   if (r.status == StepResult::Status::DelminReached) {
     std::string message = fmt::format(
         "VARIABLE STEP DELT LESS THAN DELMIN. SIMULATION HALT. METHOD {} needed a step below "
-        "DELMIN = {} at TIME = {} in run {}",
-        header_.method, FormatRoundTrip(setup_.integrator.delmin), FormatRoundTrip(r.t),
+        "{} = {} at {} = {} in run {}",
+        header_.method, lang::NameOf(header_.system_names, lang::SystemName::Delmin),
+        FormatRoundTrip(setup_.integrator.delmin), header_.time_name(), FormatRoundTrip(r.t),
         header_.run_number);
     if (r.stiffness > control_.stiff_suggestion_h_rho) {
       message += fmt::format(
@@ -472,8 +474,8 @@ bool Loop::Fail(const StepResult& r) {
     return false;
   }
   diags_.report(lang::DiagCode::IntegrationFailed, setup_.method_span,
-                fmt::format("METHOD {} failed at TIME = {} in run {}: {}", header_.method,
-                            FormatRoundTrip(r.t), header_.run_number, r.message));
+                fmt::format("METHOD {} failed at {} = {} in run {}: {}", header_.method,
+                            header_.time_name(), FormatRoundTrip(r.t), header_.run_number, r.message));
   return false;
 }
 
@@ -552,7 +554,7 @@ bool Loop::WithinBudget() {
   lang::DiagCode code = why == RunStatus::StepLimit ? lang::DiagCode::StepLimit
                         : why == RunStatus::Timeout ? lang::DiagCode::Timeout
                                                     : lang::DiagCode::Interrupted;
-  diags_.report(code, {}, setup_.budget->Message(why, t_, header_.run_number));
+  diags_.report(code, {}, setup_.budget->Message(why, t_, header_.run_number, header_.time_name()));
   stop_reason_ = why;
   return false;
 }
@@ -561,10 +563,10 @@ bool Loop::WithinBudget() {
 // TIME (t + h == t), so the run could never reach FINTIM.
 bool Loop::ReportNoProgress(const StepResult& r) {
   diags_.report(lang::DiagCode::StepUnderflow, setup_.method_span,
-                fmt::format("METHOD {} took a step of {} at TIME = {} in run {}, which does not "
-                            "change TIME (the step is below the resolution of a double there); "
+                fmt::format("METHOD {0} took a step of {1} at {2} = {3} in run {4}, which does not "
+                            "change {2} (the step is below the resolution of a double there); "
                             "the run stops",
-                            header_.method, FormatRoundTrip(r.h), FormatRoundTrip(t_),
+                            header_.method, FormatRoundTrip(r.h), header_.time_name(), FormatRoundTrip(t_),
                             header_.run_number));
   return false;
 }

@@ -220,5 +220,26 @@ STOP
   EXPECT_DOUBLE_EQ(recorder.runs().at(0).times.back(), 1.0);
 }
 
+// Run-time messages give the time by its new name: 1/(DISP-.5) divides by
+// zero at the output point DISP = .5 (E1027 at the statement, line 3).
+TEST(RenameOutputs, RunTimeMessagesUseTheNewTimeName) {
+  Interpreter in;
+  ASSERT_TRUE(Load(in, R"(RENAME TIME=DISP
+X=INTGRL(0.,1.)
+Y=1./(DISP-0.5)
+TIMER FINTIM=1.,DELT=0.25,PRDEL=0.25
+METHOD RECT
+PRINT X,Y
+END
+STOP
+)"));
+  runtime::SeriesRecorder recorder;
+  EXPECT_EQ(in.Run(recorder), runtime::RunStatus::RuntimeError);
+  ExpectDiagnosticAt(in, DiagCode::DivisionByZero, Severity::Error, 3, 1);
+  const std::string messages = in.RenderDiagnostics();
+  EXPECT_TRUE(Has(messages, "at DISP = 0.5 in run 1")) << messages;
+  EXPECT_FALSE(Has(messages, "TIME")) << messages;
+}
+
 }  // namespace
 }  // namespace intgrl::testing
