@@ -7,6 +7,9 @@
 //              "series": {"TIME": [...], "TH": [...], ...}, "print_point": [...]}],
 //    "errors": [...]}
 //
+// "TIME" and the timer keys are the listing's names for them (RENAME TIME=DISP
+// makes the series key DISP).
+//
 // nlohmann-json writes a double in the shortest form that reads back as the
 // same double, so values round-trip bit for bit, as the CSV's do. Objects
 // keep their insertion order (ordered_json), so columns appear as listed.
