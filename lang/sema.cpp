@@ -568,16 +568,32 @@ class Checker {
     for (int u : inner.uses) {
       if (std::find(inner.defs.begin(), inner.defs.end(), u) == inner.defs.end()) AddUnique(unit.uses, u);
     }
+    // A header name that is an array (STORAGE, or made by an array INTGRL)
+    // stands for all of its elements.
     for (const Target& t : s.targets) {
-      int id = Intern(t.name, SymbolKind::Variable);
-      Symbol& sym = model_.symbols[id];
-      sym.assigned = true;
-      if (!sym.first_def.loc.valid()) sym.first_def = t.span;
-      AddUnique(unit.defs, id);
+      for (int id : HeaderSymbols(t)) {
+        Symbol& sym = model_.symbols[id];
+        sym.assigned = true;
+        if (!sym.first_def.loc.valid()) sym.first_def = t.span;
+        AddUnique(unit.defs, id);
+      }
     }
-    for (const Target& t : s.inputs) UseName(t.name, t.span, unit);
+    for (const Target& t : s.inputs) {
+      for (int id : HeaderSymbols(t)) UseSymbol(id, t.span, unit);
+    }
     CheckLabelScope(s.body);
     unit.label = "PROCEDURE " + s.block_name;
+  }
+
+  // The symbols a PROCEDURE header's name stands for: the variable, or every
+  // element of the array of that name.
+  std::vector<int> HeaderSymbols(const Target& t) {
+    if (const ArrayInfo* a = model_.find_array(t.name)) {
+      std::vector<int> all;
+      for (int k = 0; k < a->length; ++k) all.push_back(a->first + k);
+      return all;
+    }
+    return {Intern(t.name, SymbolKind::Variable)};
   }
 
   void CheckAssignment(const Stmt& s, SortUnit& unit, int if_depth) {

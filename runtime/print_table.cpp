@@ -67,7 +67,10 @@ void PrintTableWriter::BeginRun(const RunHeader& run) {
   out_ << fmt::format("TIMER VARIABLES      {:<10}INTEGRATION      START TIME =  {}\n", run.method,
                       FormatCsmp(run.start_time));
   out_ << TimerNamesLine(run.system_names) << '\n';
-  std::string values = fmt::format(" {:<12}{:<12}{:<12}{:<12}{:<12}{}", DFormat(t.delt),
+  // Stenstrom's banner (csmp-language.md 5.1): the D values at columns 2 and
+  // 14, FINTIM, PRDEL, OUTDEL and DELMAX from column 28 every 12 columns,
+  // each starting under the first letter of its name.
+  std::string values = fmt::format(" {:<12}{:<14}{:<12}{:<12}{:<12}{}", DFormat(t.delt),
                                    DFormat(t.delmin), FormatCsmp(t.fintim), FormatCsmp(t.prdel),
                                    FormatCsmp(t.outdel), FormatCsmp(t.delmax));
   out_ << values << "\n\n";

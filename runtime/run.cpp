@@ -352,14 +352,17 @@ TimeBase RunSequence::TimeBaseFor(const PlannedRun& run, double delt) const {
 
 bool RunSequence::Prepare(const PlannedRun& run, const std::vector<const lang::RunDeck*>& decks,
                           RunHeader& header, RunSetup& setup, FinishSet& finish) {
-  lang::SourceSpan where = listing_.runs[run.deck].end_span;
+  // The card that closes this run's deck (END or CONTINUE): where messages
+  // about a default point; ChooseMethod moves `where` to the METHOD card.
+  const lang::SourceSpan deck_end = listing_.runs[run.deck].end_span;
+  lang::SourceSpan where = deck_end;
   setup.method = ChooseMethod(decks, request_, header.method, where, diags_);
   if (setup.method == nullptr) return false;
   setup.method_span = where;
   const lang::SystemNames names = program_.system_names();
   TimerValues timer = ReadTimer(decks, request_.overrides, names, diags_);
   const double tlast = run.continues ? last_end_.time : 0.0;
-  if (!PlanTimer(timer, where, header.timer, diags_, names, tlast)) return false;
+  if (!PlanTimer(timer, deck_end, header.timer, diags_, names, tlast)) return false;
   header.start_time = tlast;
   if (!PrepareMethod(decks, program_, timer, header.timer, setup.integrator, diags_)) return false;
   std::vector<const lang::RunDeck*> in_force;

@@ -41,6 +41,28 @@ double* Field(TimerValues& t, const std::string& name, const lang::SystemNames& 
   return k < 0 ? nullptr : Field(t, static_cast<SystemName>(k));
 }
 
+// Where the value of a timer variable was given, or null (DELMIN, DELMAX:
+// no message is about them).
+lang::SourceSpan* FieldSpan(TimerValues& t, SystemName n) {
+  switch (n) {
+    case SystemName::Fintim: return &t.fintim_at;
+    case SystemName::Delt: return &t.delt_at;
+    case SystemName::Prdel: return &t.prdel_at;
+    case SystemName::Outdel: return &t.outdel_at;
+    default: return nullptr;
+  }
+}
+
+lang::SourceSpan* FieldSpan(TimerValues& t, const std::string& name, const lang::SystemNames& names) {
+  int k = lang::SystemNameIndex(names, name);
+  return k < 0 ? nullptr : FieldSpan(t, static_cast<SystemName>(k));
+}
+
+// The card that gave a value, or the deck's closing card for a default.
+lang::SourceSpan At(lang::SourceSpan given, lang::SourceSpan where) {
+  return given.loc.valid() ? given : where;
+}
+
 void Warn(lang::DiagnosticSink& diags, lang::SourceSpan where, const std::string& message) {
   diags.report(lang::DiagCode::TimerAdjusted, where, message);
 }
@@ -53,7 +75,7 @@ void FitIntervals(TimerValues& t, lang::SourceSpan where, lang::DiagnosticSink& 
   double ratio = large / small;
   if (IsWhole(ratio)) return;
   double fitted = large / std::trunc(ratio + 0.5);
-  Warn(diags, where, fmt::format("{} changed from {:g} to {:g} to divide {:g}",
+  Warn(diags, At(&small == &t.prdel ? t.prdel_at : t.outdel_at, where), fmt::format("{} changed from {:g} to {:g} to divide {:g}",
                                  NameOf(names, &small == &t.prdel ? SystemName::Prdel : SystemName::Outdel),
                                  small, fitted, large));
   small = fitted;
@@ -68,14 +90,14 @@ void FitStep(TimerValues& t, double h, lang::SourceSpan where, lang::DiagnosticS
     return;
   }
   if (t.delt > h) {
-    Warn(diags, where, fmt::format("{} changed from {:g} to the output interval {:g}", delt, t.delt, h));
+    Warn(diags, At(t.delt_at, where), fmt::format("{} changed from {:g} to the output interval {:g}", delt, t.delt, h));
     t.delt = h;
     return;
   }
   double ratio = h / t.delt;
   if (IsWhole(ratio)) return;
   double fitted = h / std::trunc(ratio + 0.9);
-  Warn(diags, where, fmt::format("{} changed from {:g} to {:g} to divide the output interval {:g}",
+  Warn(diags, At(t.delt_at, where), fmt::format("{} changed from {:g} to {:g} to divide the output interval {:g}",
                                  delt, t.delt, fitted, h));
   t.delt = fitted;
 }
@@ -105,16 +127,24 @@ TimerValues ReadTimer(const std::vector<const lang::RunDeck*>& decks,
           continue;
         }
         if (!item.values.empty()) *f = item.values.front();
+        if (lang::SourceSpan* at = FieldSpan(t, item.name, names)) *at = item.span;
       }
     }
     for (const lang::OutputCard& card : deck->outputs) {
       if (!card.interval) continue;
-      if (card.kind == lang::OutputKind::Print) t.prdel = *card.interval;
-      if (card.kind == lang::OutputKind::Save) t.outdel = *card.interval;
+      if (card.kind == lang::OutputKind::Print) {
+        t.prdel = *card.interval;
+        t.prdel_at = card.interval_span;
+      }
+      if (card.kind == lang::OutputKind::Save) {
+        t.outdel = *card.interval;
+        t.outdel_at = card.interval_span;
+      }
     }
   }
   for (const auto& [name, value] : overrides) {
     if (double* f = Field(t, name, names)) *f = value;
+    if (lang::SourceSpan* at = FieldSpan(t, name, names)) *at = {};
   }
   return t;
 }
@@ -124,7 +154,7 @@ bool PlanTimer(const TimerValues& in, lang::SourceSpan where, TimerPlan& plan,
   TimerValues t = in;
   const std::string& fintim = NameOf(names, SystemName::Fintim);
   if (!(t.fintim > 0.0) || !std::isfinite(t.fintim)) {
-    diags.report(lang::DiagCode::FintimZero, where,
+    diags.report(lang::DiagCode::FintimZero, At(t.fintim_at, where),
                  t.fintim == 0.0 ? fintim + " is zero or missing; give it on a CONTRL or TIMER card"
                                  : fintim + " must be a positive number");
     return false;
@@ -153,7 +183,7 @@ bool PlanTimer(const TimerValues& in, lang::SourceSpan where, TimerPlan& plan,
   if (!IsWhole(intervals)) {
     double fitted = h * std::trunc(intervals + 0.0001);
     if (fitted <= 0.0) fitted = h;
-    Warn(diags, where, fmt::format("{} changed from {:g} to {:g}, a whole number of output "
+    Warn(diags, At(t.fintim_at, where), fmt::format("{} changed from {:g} to {:g}, a whole number of output "
                                    "intervals", fintim, t.fintim, fitted + tlast));
     t.fintim = fitted + tlast;
   }

@@ -22,6 +22,10 @@ struct TimerValues {
   double delmax = 0.0;
   double prdel = 0.0;
   double outdel = 0.0;
+  // Where FINTIM, DELT, PRDEL and OUTDEL were given (the item on the TIMER or
+  // CONTRL card, or the interval on a PRINT or SAVE card); invalid for a
+  // default or a --set value. A message about a value points here.
+  lang::SourceSpan fintim_at, delt_at, prdel_at, outdel_at;
 };
 
 struct TimerPlan {
@@ -42,7 +46,9 @@ TimerValues ReadTimer(const std::vector<const lang::RunDeck*>& decks,
                       const lang::SystemNames& names, lang::DiagnosticSink& diags);
 
 // Applies the defaults and adjustments; false (with a diagnostic) if the run
-// cannot be made, e.g. FINTIM missing or zero (message 110). A CONTINUE run
+// cannot be made, e.g. FINTIM missing or zero (message 110). Messages point
+// at the card that gave the value concerned, else at `where` (the card that
+// closes the run's deck). A CONTINUE run
 // starts at `tlast`, where the run before stopped; its FINTIM is an absolute
 // time, rounded to a whole number of output intervals after tlast. The
 // messages call the values by the listing's `names`.

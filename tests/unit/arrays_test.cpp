@@ -76,6 +76,55 @@ TEST(ArrayIntgrl, StatesAreContiguousSlotsInElementOrder) {
 // The IC array set in INITIAL by a DO loop, the rates by a PROCEDURE with a
 // DO loop; a scalar INTGRL beside the array one. Y(i)(t) = i*exp(-t),
 // Z(t) = 2 - exp(-t)... written as Z' = Y(1), Z(0) = 0: Z = 1 - exp(-t).
+// A PROCEDURE whose header names whole arrays (Y, made by the array INTGRL;
+// YD, its derivatives) reads and sets all their elements: no message 130
+// for Y. The body has a DO loop, an arithmetic-IF loop and GO TO. By hand,
+// RECT with DELT = 0.5 halves every Y(i) per step: Y = (1,2,3)*0.5**n, so
+// S = 6, 3, 1.5; NEG = +1 while S > 5 (arithmetic IF on S-5), else -1; the
+// loop `20 N=N+1 / IF (N-3) 20,30,30` leaves N = 3.
+TEST(ArrayIntgrl, ProcedureHeaderNamesWholeArrays) {
+  Interpreter in;
+  ASSERT_TRUE(in.LoadString("test.csmp", R"(STORAGE IC(3)
+TABLE IC(1-3)=1.0,2.0,3.0
+FIXED I,N
+      Y=INTGRL(IC,YD,3)
+PROCEDURE YD,S,NEG=DERS(Y)
+      S=0.0
+      DO 10 I=1,3
+         YD(I)=-Y(I)
+         S=S+Y(I)
+   10 CONTINUE
+      N=0
+   20 N=N+1
+      IF (N-3) 20,30,30
+   30 IF (S-5.0) 40,40,50
+   40 NEG=-1.0
+      GO TO 60
+   50 NEG=1.0
+   60 CONTINUE
+ENDPRO
+TIMER FINTIM=1.0, PRDEL=0.5, DELT=0.5
+METHOD RECT
+PRINT Y(1-3),S,NEG,N
+END
+STOP
+)")) << in.RenderDiagnostics();
+  for (const lang::Diagnostic& d : in.diagnostics().all()) {
+    EXPECT_NE(d.code, lang::DiagCode::UndefinedName) << in.RenderDiagnostics();
+  }
+  runtime::SeriesRecorder recorder;
+  ASSERT_EQ(in.Run(recorder), runtime::RunStatus::Ok) << in.RenderDiagnostics();
+  const runtime::Series& s = recorder.runs().front();
+  const double expected_s[] = {6.0, 3.0, 1.5}, expected_neg[] = {1.0, -1.0, -1.0};
+  ASSERT_EQ(s.rows.size(), 3u);
+  for (std::size_t r = 0; r < 3; ++r) {
+    EXPECT_DOUBLE_EQ(s.rows[r][s.column("Y(3)")], 3.0 * std::pow(0.5, static_cast<double>(r)));
+    EXPECT_DOUBLE_EQ(s.rows[r][s.column("S")], expected_s[r]);
+    EXPECT_DOUBLE_EQ(s.rows[r][s.column("NEG")], expected_neg[r]);
+    EXPECT_DOUBLE_EQ(s.rows[r][s.column("N")], 3.0);
+  }
+}
+
 TEST(ArrayIntgrl, ProcedureWithDoLoopAndInitialDoLoopForTheIcs) {
   RunOutput out = RunText(R"(STORAGE YIC(4)
 FIXED I, J

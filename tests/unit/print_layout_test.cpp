@@ -28,6 +28,30 @@ const char* kTenConstants =
     "X1 = 1.0\nX2 = 2.0\nX3 = 3.0\nX4 = 4.0\nX5 = 5.0\nX6 = 6.0\nX7 = 7.0\nX8 = 8.0\n"
     "X9 = 9.0\nX10 = 10.0\n";
 
+// Stenstrom's ex. 2 run 1 (csmp-language.md 5.1 and 6.1), character for
+// character: the banner (DELT = H/16 = .25/16 = 1.5625D-02, DELMIN =
+// 15*1E-7, FINTIM, PRDEL, OUTDEL and DELMAX starting under their names) and
+// the first rows of layout A. C = 10 exp(-0.2 t): C(.25) = 9.51229,
+// CDOT = -0.2 C = -1.90246.
+TEST(PrintLayoutA, StenstromsBannerAndFirstRows) {
+  Interpreter in;
+  ASSERT_TRUE(in.LoadString("t.csmp", "C=INTGRL(10.0,CDOT)\nCDOT=CIN-0.2*C\nCIN=0.0\n"
+                                      "TIMER FINTIM=15.0,PRDEL=0.25\nPRINT C,CDOT,CIN\nEND\n"))
+      << in.RenderDiagnostics();
+  std::ostringstream out;
+  runtime::PrintTableWriter table(out);
+  in.Run(table);
+  const std::string text = out.str();
+  EXPECT_EQ(text.substr(0, text.find("\n.500000")),
+            "TIMER VARIABLES      RKS       INTEGRATION      START TIME =  .0\n"
+            "   DELT        DELMIN       FINTIM      PRDEL       OUTDEL      DELMAX\n"
+            " 1.5625D-02  1.5000D-06    15.000      .25000      .25000      .25000\n"
+            "\n"
+            "TIME          C             CDOT          CIN\n"
+            ".0            10.000        -2.0000       .0\n"
+            ".250000       9.5123        -1.9025       .0");
+}
+
 TEST(PrintLayoutB, RowBlockByHand) {
   // TIME in 10 columns, each value in 13, TIME with 5 digits.
   std::string got = runtime::FormatRowBlock({"A", "B"}, {0.0, 0.25}, {{1.0, 2.0}, {1.5, -2.0}});

@@ -55,7 +55,22 @@ TEST(RunMessages, TimerAdjusted1020) {
                     "PRINT X\n"
                     "END\n"
                     "STOP\n",
-                    DiagCode::TimerAdjusted, Severity::Warning, 4, 1, runtime::RunStatus::Ok});
+                    DiagCode::TimerAdjusted, Severity::Warning, 2, 17, runtime::RunStatus::Ok});
+}
+
+// Message 1020 points at the value that was changed, in the deck of the run
+// that changed it, even with a METHOD card in the first deck: run 2's
+// DELT=0.03 (0.25/0.03 = 8.33, n = AINT(8.33+0.9) = 9) is at 6:7.
+TEST(RunMessages, TimerAdjustedPointsAtTheValueInItsOwnDeck) {
+  ExpectRunMessage({"X=INTGRL(1.,-X)\n"
+                    "METHOD RECT\n"
+                    "TIMER FINTIM=1.,PRDEL=.25\n"
+                    "PRINT X\n"
+                    "END\n"
+                    "TIMER DELT=0.03\n"
+                    "END\n"
+                    "STOP\n",
+                    DiagCode::TimerAdjusted, Severity::Warning, 6, 7, runtime::RunStatus::Ok});
 }
 
 // Message 135: the run ends at the FINISH crossing X = 0.5 (TIME = ln 2), a
