@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "runtime/intgrl.h"
+#include "runtime/number_format.h"
 #include "runtime/print_layout.h"
 #include "runtime/report.h"
 
@@ -50,6 +51,41 @@ TEST(PrintLayoutA, StenstromsBannerAndFirstRows) {
             "TIME          C             CDOT          CIN\n"
             ".0            10.000        -2.0000       .0\n"
             ".250000       9.5123        -1.9025       .0");
+}
+
+// The CSMP III V1M3 number format (csmp-language.md 6.1): every value
+// quoted from Stenstrom's printouts, then the borders, worked by hand.
+TEST(NumberFormat, StenstromsPrintedValues) {
+  const std::pair<double, const char*> values[] = {
+      {0.48771, ".48771"}, {-0.99317, "-.99317"}, {1.9025, "1.9025"}, {10.0, "10.000"},
+      {1500.0, "1500.0"},  {10000.0, "10000."},   {2.1614e-2, "2.1614E-02"},
+      {6.6035e-5, "6.6035E-05"}, {0.0, ".0"}};
+  for (const auto& [v, text] : values) EXPECT_EQ(runtime::FormatCsmp(v), text) << v;
+  // TIME: 6 digits in layout A, 5 in layout B and the plots.
+  EXPECT_EQ(runtime::FormatCsmp(0.25, 6), ".250000");
+  EXPECT_EQ(runtime::FormatCsmp(1.0, 6), "1.00000");
+  EXPECT_EQ(runtime::FormatCsmp(10.0, 6), "10.0000");
+  EXPECT_EQ(runtime::FormatCsmp(0.25), ".25000");
+}
+
+TEST(NumberFormat, TiesRoundAwayFromZeroAndTheRangeIsDecidedAfterRounding) {
+  // 1.28125 (exact in binary) lies halfway between 1.2812 and 1.2813; the
+  // printout shows 1.2813 (FORTRAN rounds half away from zero).
+  EXPECT_EQ(runtime::FormatCsmp(1.28125), "1.2813");
+  EXPECT_EQ(runtime::FormatCsmp(-1.28125), "-1.2813");
+  EXPECT_EQ(runtime::FormatCsmp(0.5, 1), ".5");     // one digit: no tie to break
+  EXPECT_EQ(runtime::FormatCsmp(2.5, 1), "3.");     // 2.5 -> 3, not the even 2
+  EXPECT_EQ(runtime::FormatCsmp(3.90625e-3), "3.9063E-03");  // 2**-8 = .00390625
+  // Not ties: the nearest value wins.
+  EXPECT_EQ(runtime::FormatCsmp(1.28124), "1.2812");
+  EXPECT_EQ(runtime::FormatCsmp(0.1), ".10000");
+  // Rounding that carries into another digit or out of the fixed range.
+  EXPECT_EQ(runtime::FormatCsmp(9.99996), "10.000");
+  EXPECT_EQ(runtime::FormatCsmp(99999.4), "99999.");
+  EXPECT_EQ(runtime::FormatCsmp(99999.6), "1.0000E+05");
+  EXPECT_EQ(runtime::FormatCsmp(0.0999996), ".10000");   // rounds to .1: fixed form
+  EXPECT_EQ(runtime::FormatCsmp(0.0999994), "9.9999E-02");
+  EXPECT_EQ(runtime::FormatCsmp(-1.0e-20), "-1.0000E-20");
 }
 
 TEST(PrintLayoutB, RowBlockByHand) {
