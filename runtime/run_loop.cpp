@@ -56,6 +56,9 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNoEvent = std::numeric_limits<double>::quiet_NaN();
+// A FINISH stop this close to the last output row (in units of the crossing
+// search's tolerance) is taken to be at that row.
+constexpr double kSameRowTolerance = 8.0;
 
 // The slots DYNAMIC writes: when their values change at a breakpoint, a
 // method with history (CVODE) starts again.
@@ -197,6 +200,7 @@ class Loop {
   bool input_changed_ = false;
   bool state_reset_ = false;  // a block made a jump at the last accepted point
   bool stopped_ = false;  // a FINISH condition ended the run
+  double last_row_t_ = kNoEvent;  // the time of the last output row (NaN: none yet)
   RunStatus stop_reason_ = RunStatus::Ok;
 };
 
@@ -416,7 +420,14 @@ bool Loop::StopAt(double t, int condition, bool interpolate) {
     ReportFault(model_, header_.run_number, diags_);
     return false;
   }
-  observer_.Sample(header_, t, model_.slots(), true, true);
+  // A crossing located within rounding of the row just written (FINISH X=Y
+  // with X reaching Y at an output time, found at 1.0000000000000009 after
+  // the row at 1.0) makes no second row for the same printed time: CSMP,
+  // which tests FINISH at the step points, would stop at that row.
+  const bool same_row = !std::isnan(last_row_t_) &&
+                        std::fabs(t - last_row_t_) <=
+                            kSameRowTolerance * control_.finish_time_tolerance * std::max(1.0, std::fabs(t));
+  if (!same_row) observer_.Sample(header_, t, model_.slots(), true, true);
   diags_.report(lang::DiagCode::FinishHalt, c.span,
                 fmt::format("SIMULATION HALTED FOR FINISH CONDITION {} at {} = {} in run {} "
                             "({} = {})",
@@ -600,6 +611,7 @@ bool Loop::TakeStep() {
   const bool on_tick = at_tick_ && t_ == g.time;
   if (on_tick && (PrintTick(tick_) || SaveTick(tick_))) {
     observer_.Sample(header_, t_, model_.slots(), PrintTick(tick_), SaveTick(tick_));
+    if (PrintTick(tick_) && SaveTick(tick_)) last_row_t_ = t_;
   }
   if (!AfterEvent()) {
     ReportFault(model_, header_.run_number, diags_);
@@ -630,6 +642,7 @@ bool Loop::Run() {
     }
   }
   observer_.Sample(header_, t0, model_.slots(), true, true);
+  last_row_t_ = t0;
   if (!AfterEvent()) {
     ReportFault(model_, header_.run_number, diags_);
     return false;

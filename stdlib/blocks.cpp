@@ -122,6 +122,13 @@ double Impuls(const double* a, double* s, const BlockContext& c) {
 // and on while TIME - T < P or X > 0. Decided at KEEP points, held between.
 // The width is exactly P when a KEEP point falls at T + P. Slots: on,
 // trigger time, output.
+// The reading chosen (csmp-language.md 7.3, 11 item 7): Stenstrom's ex. 2
+// run 3 prints CIN = 10 in the row at T + P = 6.0 and 0 from 6.25, and its
+// C(6.25) = 6.0135 is close to the exact 6.0129 of a pulse that ends at 6.0.
+// intgrl's row at a time is the KEEP evaluation at that time, and the pulse
+// is already off there, so that row shows 0 where the printout shows 10;
+// keeping it on at T + P instead would hold it on through the whole next
+// step and put C(6.25) near 6.56, which the printout rules out.
 double Pulse(const double* a, double* s, const BlockContext& c) {
   if (!c.keep) return s[2];
   if (s[0] != 0.0 && Reached(c.time, s[1] + a[0]) && !(a[1] > 0.0)) s[0] = 0.0;

@@ -199,6 +199,21 @@ END
   EXPECT_NE(out.diagnostics.find("X=XL"), std::string::npos) << out.diagnostics;
 }
 
+// X = TIME and Y = 2 - X meet at TIME = 1, an output point. RKS sums its
+// steps to X = 0.9999999999999998 there, so the crossing is located a few
+// ulps after the row at 1.0; the run stops without a second row for 1.0
+// (rows at 0, .5 and 1, as a CSMP run that tests FINISH at step points).
+TEST(Finish, ACrossingAtAnOutputRowMakesNoSecondRow) {
+  RunOutput out = RunText("X = INTGRL(0.0, 1.0)\nY = 2.0 - X\nFINISH X=Y\n"
+                          "TIMER FINTIM=10.0, PRDEL=0.5\nPRINT X, Y\nEND\n");
+  ASSERT_EQ(out.status, runtime::RunStatus::Ok) << out.diagnostics;
+  const runtime::Series& s = out.runs.front();
+  ASSERT_EQ(s.times.size(), 3u);
+  EXPECT_NEAR(s.times.back(), 1.0, 1e-14);
+  EXPECT_NEAR(s.values("X").back(), 1.0, 1e-14);
+  EXPECT_TRUE(Has(out.diagnostics, "SIMULATION HALTED FOR FINISH CONDITION X=Y")) << out.diagnostics;
+}
+
 TEST(Finish, ARisingVariableStopsWhenItReachesTheLimit) {
   RunOutput out = RunText("X = INTGRL(0.0, 2.0)\nFINISH X=0.25\nMETHOD RKSFX\n"
                           "TIMER FINTIM=1.0, DELT=0.1\nPRINT X\nEND\n");

@@ -2,6 +2,7 @@
 // the translator report (csmp-language.md 6.1, 2.5).
 #include <sstream>
 #include <string>
+#include <string_view>
 
 #include <gtest/gtest.h>
 
@@ -43,7 +44,9 @@ TEST(PrintLayoutA, StenstromsBannerAndFirstRows) {
   runtime::PrintTableWriter table(out);
   in.Run(table);
   const std::string text = out.str();
-  EXPECT_EQ(text.substr(0, text.find("\n.500000")),
+  const std::size_t end = text.find("\n.500000");
+  ASSERT_NE(end, std::string::npos) << text;
+  EXPECT_EQ(std::string_view(text).substr(0, end),
             "TIMER VARIABLES      RKS       INTEGRATION      START TIME =  .0\n"
             "   DELT        DELMIN       FINTIM      PRDEL       OUTDEL      DELMAX\n"
             " 1.5625D-02  1.5000D-06    15.000      .25000      .25000      .25000\n"
