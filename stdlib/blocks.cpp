@@ -128,7 +128,7 @@ double Impuls(const double* a, double* s, const BlockContext& c) {
 // intgrl's row at a time is the KEEP evaluation at that time, and the pulse
 // is already off there, so that row shows 0 where the printout shows 10;
 // keeping it on at T + P instead would hold it on through the whole next
-// step and put C(6.25) near 6.56, which the printout rules out.
+// step and put C(6.25) at 6.5006, which the printout rules out.
 double Pulse(const double* a, double* s, const BlockContext& c) {
   if (!c.keep) return s[2];
   if (s[0] != 0.0 && Reached(c.time, s[1] + a[0]) && !(a[1] > 0.0)) s[0] = 0.0;
