@@ -125,18 +125,37 @@ std::string Interpreter::RenderDiagnostics() const {
   return out;
 }
 
+namespace {
+
+// A statement made by expanding a macro shows the body's text (its location
+// is in the body); the note says which use made it and what it sets there,
+// so that the copies of one body line can be told apart.
+std::string ExpansionNote(const lang::Stmt& s) {
+  if (!s.expanded_at.loc.valid()) return "";
+  std::string sets;
+  for (const lang::Target& t : s.targets) sets += (sets.empty() ? "" : ",") + t.name;
+  return fmt::format("    (expanded at {}:{}{})", s.expanded_at.loc.line, s.expanded_at.loc.col,
+                     sets.empty() ? "" : "; sets " + sets);
+}
+
+}  // namespace
+
 std::string Interpreter::DumpSorted() const {
   std::string out;
   for (int p = 0; p < lang::kPhaseCount; ++p) {
     auto phase = static_cast<lang::Phase>(p);
     const auto& sections = model_->phase(phase);
     if (sections.empty()) continue;
-    out += fmt::format("{}\n", lang::PhaseName(phase));
+    // Without a DERIVATIVE card (every CSMP III deck) DYNAMIC is the section
+    // evaluated at every derivative evaluation, and the dump calls it that.
+    const bool dynamic = phase == lang::Phase::Derivative && !listing_->has_derivative;
+    out += fmt::format("{}\n", dynamic ? "DYNAMIC" : lang::PhaseName(phase));
     for (const lang::CheckedSection& section : sections) {
       out += section.sorted ? "  SORT\n" : "  NOSORT\n";
       for (const lang::SortUnit& unit : section.units) {
         for (const lang::Stmt* s : unit.statements) {
-          out += fmt::format("    {:>4}:{:<3} {}\n", s->span.loc.line, s->span.loc.col, s->text);
+          out += fmt::format("    {:>4}:{:<3} {}{}\n", s->span.loc.line, s->span.loc.col, s->text,
+                             ExpansionNote(*s));
         }
       }
     }

@@ -123,6 +123,18 @@ TEST(Sort, StenstromExampleThroughDumpSorted) {
   EXPECT_EQ(DumpedStatements(in->DumpSorted()), expected) << in->DumpSorted();
 }
 
+// A CSMP III deck's DYNAMIC is headed DYNAMIC (it has no DERIVATIVE card).
+// Each copy of a macro body line says which use made it and what it sets:
+// the two uses of LAG make A and B, in their written order.
+TEST(Sort, DumpSortedNamesDynamicAndTheMacroUseOfEachCopy) {
+  auto in = Load("MACRO Y=LAG(X)\nY=INTGRL(0.,D)\nD=X-Y\nENDMAC\nA=LAG(1.)\nB=LAG(A)\n");
+  const std::string dump = in->DumpSorted();
+  EXPECT_EQ(dump.rfind("DYNAMIC\n", 0), 0u) << dump;
+  EXPECT_NE(dump.find("Y=INTGRL(0.,D)    (expanded at 5:1; sets A)\n"), std::string::npos) << dump;
+  EXPECT_NE(dump.find("Y=INTGRL(0.,D)    (expanded at 6:1; sets B)\n"), std::string::npos) << dump;
+  EXPECT_LT(dump.find("sets A)"), dump.find("sets B)")) << dump;
+}
+
 struct OrderCase {
   const char* listing;
   std::vector<std::string> expected;  // the one sorted section of DYNAMIC
