@@ -164,11 +164,21 @@ std::vector<stdlib::Table> TablesFor(const std::vector<const lang::RunDeck*>& de
   return tables;
 }
 
+// A value from a data card, a family or --set, as the variable holds it: a
+// FIXED variable is an INTEGER, and FORTRAN converts a REAL to it by
+// truncation (PARAM M=5.7 for a FIXED M gives 5, J=-2.7 gives -2;
+// csmp-language.md 3, "every value is converted to the variable's type").
+double DataValue(const Program& program, std::uint32_t slot, double v) {
+  return program.slots[slot].integer ? std::trunc(v) : v;
+}
+
 void ApplyData(const lang::RunDeck& deck, const Program& program, ModelState& model) {
   for (const lang::DataCard& card : deck.data) {
     for (const lang::DataItem& item : card.items) {
       std::uint32_t slot = program.find(item.name);
-      if (slot < program.slot_count && !item.values.empty()) model.slots()[slot] = item.values.front();
+      if (slot < program.slot_count && !item.values.empty()) {
+        model.slots()[slot] = DataValue(program, slot, item.values.front());
+      }
     }
   }
 }
@@ -177,7 +187,7 @@ void ApplyOverrides(const RunRequest& request, const Program& program, ModelStat
   for (const auto& [name, value] : request.overrides) {
     if (IsTimerName(name, program.system_names())) continue;
     std::uint32_t slot = program.find(name);
-    if (slot < program.slot_count) model.slots()[slot] = value;
+    if (slot < program.slot_count) model.slots()[slot] = DataValue(program, slot, value);
   }
 }
 
@@ -337,7 +347,7 @@ void RunSequence::ApplyRunData(const PlannedRun& run, bool rerun) {
   }
   if (run.family != nullptr) {
     std::uint32_t slot = program_.find(run.family->name);
-    if (slot < program_.slot_count) model_.slots()[slot] = run.family->values[run.member];
+    if (slot < program_.slot_count) model_.slots()[slot] = DataValue(program_, slot, run.family->values[run.member]);
   }
   ApplyOverrides(request_, program_, model_);
 }

@@ -305,6 +305,20 @@ TEST(IntrinsicsListing, FixedVariablesUseIntegerArithmeticAtRunTime) {
       "FIXED I, J\nPARAM I=7, J=2\n");
 }
 
+TEST(IntrinsicsListing, RealValuesOnDataCardsForFixedVariablesAreTruncated) {
+  // A FIXED variable is an INTEGER: PARAM I=7.9 stores 7 and J=-2.7 stores
+  // -2 (FORTRAN's REAL to INTEGER conversion truncates), so I itself is 7,
+  // I/2. = 3.5 and I/J = 7/(-2) = -3.
+  ExpectListingValues(
+      {
+          {"I", 7.0},
+          {"J", -2.0},
+          {"I/2.", 3.5},
+          {"I/J", -3.0},
+      },
+      "FIXED I, J\nPARAM I=7.9, J=-2.7\n");
+}
+
 TEST(IntrinsicsListing, IntegerResultsTakePartInIntegerDivision) {
   // Folded at compile time: the arguments are literals.
   ExpectListingValues({
