@@ -173,8 +173,14 @@ bool PlanTimer(const TimerValues& in, lang::SourceSpan where, TimerPlan& plan,
     }
   }
   const double span = t.fintim - tlast;
-  if (t.delmin <= 0.0) t.delmin = t.fintim * 1.0e-7;                     // rule 1
-  if (t.prdel <= 0.0 && t.outdel <= 0.0) t.prdel = t.outdel = t.fintim / 100.0;  // rule 2
+  // Rule 1, from the FINTIM as given (before rule 4 rounds it), as GD-PORT's
+  // SETUP does it first; Stenstrom's banners (FINTIM 15 and 60, whole
+  // numbers of intervals) cannot tell the two orders apart.
+  if (t.delmin <= 0.0) t.delmin = t.fintim * 1.0e-7;
+  // Rule 2. The sources disagree when only one interval is given: Stenstrom
+  // says the other is FINTIM/100, GD-PORT sets it equal to the one given.
+  // intgrl follows GD-PORT (csmp-language.md 5.1 recommends it; 11 item 6).
+  if (t.prdel <= 0.0 && t.outdel <= 0.0) t.prdel = t.outdel = t.fintim / 100.0;
   if (t.prdel <= 0.0) t.prdel = t.outdel;
   if (t.outdel <= 0.0) t.outdel = t.prdel;
   FitIntervals(t, where, diags, names);                                   // rule 3
