@@ -173,9 +173,9 @@ bool PlanTimer(const TimerValues& in, lang::SourceSpan where, TimerPlan& plan,
     }
   }
   const double span = t.fintim - tlast;
-  // Rule 1, from the FINTIM as given (before rule 4 rounds it), as GD-PORT's
-  // SETUP does it first; Stenstrom's banners (FINTIM 15 and 60, whole
-  // numbers of intervals) cannot tell the two orders apart.
+  // Rule 1, from the FINTIM as given, before rule 4 rounds it (the order of
+  // the rules in csmp-language.md 5.1; GD-PORT's order is not known, and
+  // Stenstrom's banners, FINTIM 15 and 60, cannot tell the two apart).
   if (t.delmin <= 0.0) t.delmin = t.fintim * 1.0e-7;
   // Rule 2. The sources disagree when only one interval is given: Stenstrom
   // says the other is FINTIM/100, GD-PORT sets it equal to the one given.
