@@ -158,7 +158,7 @@ std::string IntegratorLines(const std::vector<DebugIntegrator>& integrators, con
 
 // FORTRAN D-style, as the banner prints DELT.
 std::string DFormat(double v) {
-  std::string s = fmt::format("{:.4E}", v);
+  std::string s = FormatFortranE(v, 4);
   std::size_t e = s.find('E');
   if (e != std::string::npos) s[e] = 'D';
   return s;

@@ -30,10 +30,7 @@ double AwayFromTie(double a, int decimals, bool exponential) {
   return std::nextafter(a, HUGE_VAL);
 }
 
-std::string Exponential(double v, int digits) {
-  double a = AwayFromTie(std::fabs(v), digits - 1, true);
-  return fmt::format("{:.{}E}", v < 0 ? -a : a, digits - 1);
-}
+std::string Exponential(double v, int digits) { return FormatFortranE(v, digits - 1); }
 
 // Fixed notation with `digits` significant digits, or "" if rounding carries
 // the value out of the fixed range.
@@ -62,6 +59,12 @@ std::string Fixed(double v, int digits) {
 }
 
 }  // namespace
+
+std::string FormatFortranE(double v, int decimals) {
+  if (!std::isfinite(v)) return fmt::format("{:.{}E}", v, decimals);
+  double a = AwayFromTie(std::fabs(v), decimals, true);
+  return fmt::format("{:.{}E}", std::signbit(v) ? -a : a, decimals);
+}
 
 std::string FormatCsmp(double v, int digits) {
   if (v == 0.0) return ".0";

@@ -18,7 +18,7 @@ constexpr std::size_t kRowLayoutFrom = 10;  // PRINT variables for layout B
 
 // The banner prints the timer values FORTRAN D-style, as CSMP III does.
 std::string DFormat(double v) {
-  std::string s = fmt::format("{:.4E}", v);
+  std::string s = FormatFortranE(v, 4);
   std::size_t e = s.find('E');
   if (e != std::string::npos) s[e] = 'D';
   return s;

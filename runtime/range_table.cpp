@@ -5,13 +5,14 @@
 
 #include <cmath>
 
+#include "runtime/number_format.h"
 #include "runtime/program.h"
 
 namespace intgrl::runtime {
 
 std::string FormatE11_4(double v) {
   if (!std::isfinite(v)) return fmt::format("{:>11}", std::isnan(v) ? "NaN" : v > 0 ? "Inf" : "-Inf");
-  return fmt::format("{:11.4E}", v);
+  return fmt::format("{:>11}", FormatFortranE(v, 4));
 }
 
 std::string FormatRangeTable(double t0, double t1, const std::vector<RangeEntry>& entries,

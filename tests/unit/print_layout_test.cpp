@@ -89,6 +89,12 @@ TEST(NumberFormat, TiesRoundAwayFromZeroAndTheRangeIsDecidedAfterRounding) {
   EXPECT_EQ(runtime::FormatCsmp(0.0999996), ".10000");   // rounds to .1: fixed form
   EXPECT_EQ(runtime::FormatCsmp(0.0999994), "9.9999E-02");
   EXPECT_EQ(runtime::FormatCsmp(-1.0e-20), "-1.0000E-20");
+  // The banner's D values and RANGE's 1PE11.4 round ties the same way:
+  // 1.28125E-03 is not exact in binary (no tie), 2**-8 = 3.90625E-03 is.
+  EXPECT_EQ(runtime::FormatFortranE(3.90625e-3, 4), "3.9063E-03");
+  EXPECT_EQ(runtime::FormatFortranE(-3.90625e-3, 4), "-3.9063E-03");
+  EXPECT_EQ(runtime::FormatFortranE(1.5625e-2, 4), "1.5625E-02");
+  EXPECT_EQ(runtime::FormatFortranE(0.0, 4), "0.0000E+00");
 }
 
 TEST(PrintLayoutB, RowBlockByHand) {
