@@ -21,7 +21,9 @@ namespace intgrl::runtime {
 
 void ReportBlockEvents(ModelState& model, lang::DiagnosticSink& diags) {
   for (const stdlib::BlockEvent& e : model.block_events()) {
-    diags.report(lang::DiagCode::TableRange, model.program().statements[e.statement].span, e.message);
+    // CSMP messages 116 and 117: below and above the table's range.
+    diags.report(e.above ? lang::DiagCode::TableAboveRange : lang::DiagCode::TableRange,
+                 model.program().statements[e.statement].span, e.message);
   }
   model.block_events().clear();
 }

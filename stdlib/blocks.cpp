@@ -236,10 +236,12 @@ bool InRange(const char* block, const Table& t, double x, double* s, const Block
     int bit = below ? 1 : 2;
     if ((warned & bit) == 0 && c.events != nullptr) {
       s[1] = warned | bit;
-      c.events->push_back(BlockEvent{block, fmt::format("input to {} {} its table's range: X = {} "
-                                                        "at TIME = {}; the {} value {} is used",
-                                                        block, below ? "is below" : "is above", x,
-                                                        c.time, below ? "first" : "last", end_value)});
+      c.events->push_back(BlockEvent{block,
+                                     fmt::format("input to {} {} its table's range: X = {} "
+                                                 "at TIME = {}; the {} value {} is used",
+                                                 block, below ? "is below" : "is above", x, c.time,
+                                                 below ? "first" : "last", end_value),
+                                     0, !below});
     }
     return false;
   }

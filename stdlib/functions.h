@@ -44,6 +44,7 @@ struct BlockEvent {
   std::string_view block;
   std::string message;
   std::uint32_t statement = 0;  // filled in by the evaluator: where the block stands
+  bool above = false;  // a table's input above its range (message 117; below is 116)
 };
 
 // A copy of every slot of the model, made by CALL DEBUG (csmp-language.md

@@ -589,6 +589,7 @@ STOP
   ExpectEveryRow(s, "Y", [](double t) { return t <= 1.0 ? 1.0 + 2.0 * t : 3.0 - 2.0 * (t - 1.0); },
                  1e-14);
   EXPECT_EQ(Count(out.diagnostics, "W0116"), 0) << out.diagnostics;
+  EXPECT_EQ(Count(out.diagnostics, "W0117"), 0) << out.diagnostics;
 }
 
 TEST(BlocksAfgen, EndValuesOutsideTheRangeWarnOnce) {
@@ -608,7 +609,9 @@ STOP
     if (t <= 3.0) return 3.0 - 2.0 * (t - 1.0);
     return -1.0;  // above x_n: y_n
   }, 1e-14);
-  EXPECT_EQ(Count(out.diagnostics, "W0116"), 1) << out.diagnostics;
+  // Above the range is CSMP message 117 (below is 116), given once.
+  EXPECT_EQ(Count(out.diagnostics, "W0117"), 1) << out.diagnostics;
+  EXPECT_EQ(Count(out.diagnostics, "W0116"), 0) << out.diagnostics;
   EXPECT_NE(out.diagnostics.find("test.csmp:3:"), std::string::npos) << out.diagnostics;
   EXPECT_NE(out.diagnostics.find("above"), std::string::npos) << out.diagnostics;
 }
@@ -632,6 +635,7 @@ STOP
     return 3.0 - 2.0 * (x - 1.0);
   }, 1e-14);
   EXPECT_EQ(Count(out.diagnostics, "W0116"), 1) << out.diagnostics;
+  EXPECT_EQ(Count(out.diagnostics, "W0117"), 0) << out.diagnostics;
   EXPECT_NE(out.diagnostics.find("test.csmp:4:"), std::string::npos) << out.diagnostics;
   EXPECT_NE(out.diagnostics.find("below"), std::string::npos) << out.diagnostics;
 }
@@ -676,10 +680,10 @@ STOP
   EXPECT_NEAR(ValueAt(s, "YG", 3.0), 0.0, tol);
   EXPECT_NEAR(ValueAt(s, "YG", 3.5), 2.0, tol);
   EXPECT_NEAR(ValueAt(s, "YG", 5.0), 5.0, tol);
-  // One warning for each block, at its statement.
-  EXPECT_EQ(Count(out.diagnostics, "W0116"), 2) << out.diagnostics;
-  EXPECT_EQ(Count(out.diagnostics, "test.csmp:4:1: warning[W0116]"), 1) << out.diagnostics;
-  EXPECT_EQ(Count(out.diagnostics, "test.csmp:5:1: warning[W0116]"), 1) << out.diagnostics;
+  // One warning for each block, at its statement (above the range: 117).
+  EXPECT_EQ(Count(out.diagnostics, "W0117"), 2) << out.diagnostics;
+  EXPECT_EQ(Count(out.diagnostics, "test.csmp:4:1: warning[W0117]"), 1) << out.diagnostics;
+  EXPECT_EQ(Count(out.diagnostics, "test.csmp:5:1: warning[W0117]"), 1) << out.diagnostics;
 }
 
 TEST(BlocksFunctionTables, OddNumberOfEntriesIsE0106) {
