@@ -15,6 +15,11 @@ option(INTGRL_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" OFF)
 # Results must be bit-identical across CPUs and compilers: never fuse a
 # multiply and an add into an FMA, never reassociate.
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
+# GCC 12 warns -Wrestrict inside libstdc++ for "literal" + std::string once
+# inlined (GCC bug 105329, a false positive); it hides real warnings.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 
 # Executables are not position-independent: the static LLVM of the JIT
 # tier makes a PIE carry about 110,000 relative relocations, which the
