@@ -694,6 +694,10 @@ class Checker {
                     std::string(block.name) + " is used as " + std::string(block.signature));
       return;
     }
+    if (block.kind == stdlib::BlockKind::Table) {
+      CheckTableLookup(call, block, unit);
+      return;
+    }
     bool in_model = segment_ == SegmentKind::Dynamic || segment_ == SegmentKind::Derivative;
     if (block.kind == stdlib::BlockKind::Expansion || if_depth > 0 || !in_model) {
       diags_.report(DiagCode::BlockMisplaced, call.span,
@@ -702,14 +706,24 @@ class Checker {
                                       : " must stand in DYNAMIC or DERIVATIVE"));
       return;
     }
-    std::size_t first = 0;
-    if (block.kind == stdlib::BlockKind::Table) {
-      CheckTableName(*call.args[0]);
-      first = 1;
-    }
     if (block.name == "DELAY") CheckDelayPoints(*call.args[0]);
-    for (std::size_t i = first; i < call.args.size(); ++i) UseExpr(*call.args[i], unit);
+    for (const ExprPtr& a : call.args) UseExpr(*a, unit);
     unit.breaks_cycles = block.kind == stdlib::BlockKind::Memory;
+  }
+
+  // AFGEN or NLFGEN: a table lookup, which keeps no history (its hidden
+  // slots hold the table and the warn-once flags), so it may stand anywhere
+  // a FORTRAN function may: in an expression, under an IF, in INITIAL and
+  // TERMINAL. CSMP's function generators are FORTRAN FUNCTIONs, and decks
+  // such as the Wageningen crop models write AFGEN(AMTB,DVS)*AFGEN(TMPTB,T).
+  void CheckTableLookup(const Expr& call, const stdlib::Block& block, SortUnit& unit) {
+    if (!ArityOk(block, call.args.size())) {
+      diags_.report(DiagCode::ArgumentCount, call.span,
+                    std::string(block.name) + " is used as " + std::string(block.signature));
+      return;
+    }
+    CheckTableName(*call.args[0]);
+    for (std::size_t i = 1; i < call.args.size(); ++i) UseExpr(*call.args[i], unit);
   }
 
   // Message 103: AFGEN and NLFGEN name a FUNCTION table.
@@ -809,6 +823,11 @@ class Checker {
   }
 
   void CheckCall(const Expr& e, SortUnit& unit) {
+    const stdlib::Block* block = stdlib::FindBlock(e.name);
+    if (block != nullptr && block->kind == stdlib::BlockKind::Table) {
+      CheckTableLookup(e, *block, unit);
+      return;
+    }
     for (const ExprPtr& a : e.args) UseExpr(*a, unit);
     if (const stdlib::Intrinsic* f = stdlib::FindIntrinsic(e.name)) {
       int n = static_cast<int>(e.args.size());
@@ -818,10 +837,9 @@ class Checker {
       }
       return;
     }
-    if (stdlib::FindBlock(e.name) != nullptr) {
+    if (block != nullptr) {
       diags_.report(DiagCode::BlockInExpression, e.span,
-                    e.name + " must be the whole right-hand side: " +
-                        std::string(stdlib::FindBlock(e.name)->signature));
+                    e.name + " must be the whole right-hand side: " + std::string(block->signature));
       return;
     }
     diags_.report(DiagCode::UnknownFunction, e.span,

@@ -389,6 +389,7 @@ class Compiler {
 
   Operand CompileCall(const Expr& e, std::optional<std::uint32_t> dest) {
     const stdlib::Intrinsic* f = stdlib::FindIntrinsic(e.name);
+    if (f == nullptr) return CompileTableLookup(e, *stdlib::FindBlock(e.name), dest);
     // The arguments go to consecutive temporaries: the intrinsic reads an array.
     std::uint32_t first = 0;
     std::vector<std::uint32_t> arg_slots;
@@ -407,6 +408,17 @@ class Compiler {
     Emit(Instr{Op::Call, static_cast<std::uint16_t>(FunctionIndex(f)), d, first,
                static_cast<std::uint32_t>(count)});
     return Rounded(Operand{d, ResultTypeOf(*f, all_int)});
+  }
+
+  // AFGEN or NLFGEN in an expression (the checker lets only these blocks
+  // stand there): the block call into a temporary, with hidden slots of its
+  // own for this use.
+  Operand CompileTableLookup(const Expr& e, const stdlib::Block& block, std::optional<std::uint32_t> dest) {
+    std::uint32_t args = CompileBlockArguments(e, true);
+    std::uint32_t state = AllocateBlockState(block, e);
+    std::uint32_t d = Target(dest);
+    Emit(Instr{Op::Block, static_cast<std::uint16_t>(BlockIndex(block.fn)), d, args, state});
+    return Rounded(Operand{d, Type::Real});
   }
 
   // ---- statements ----

@@ -733,6 +733,82 @@ STOP
   EXPECT_EQ(Count(out.diagnostics, "E0103"), 1) << out.diagnostics;
 }
 
+// AFGEN and NLFGEN keep no history, so like the FORTRAN FUNCTIONs they are
+// in CSMP they may stand in expressions, two in one, nested in an intrinsic,
+// under an IF and in INITIAL and TERMINAL. On the DELT = 0.25 grid:
+//   AMAX = AFGEN(AMTB, T) * AFGEN(TMPTB, 5T): AMTB = 40 to T = 1, then
+//   40 - 10(T - 1); TMPTB = 0.5 + 0.05*5T to 5T = 10: at T = 1.5,
+//   35 * 0.875 = 30.625;
+//   Y = LIMIT(0, 50, 2*NLFGEN(SQ, T) - 1) with SQ the points of x*x:
+//   2T^2 - 1 (the quadratic through them is exact), held at 0 below T = .7071;
+//   A = AFGEN(AMTB, 0.5) in INITIAL = 40; B = AFGEN(TMPTB, 10T) in a NOSORT IF
+//   for T > 0.5, else 0 (TERMINAL's own test is the next one).
+TEST(BlocksAfgen, InExpressionsAndEverySegment) {
+  const char* text = R"(TITLE TABLE LOOKUPS IN EXPRESSIONS
+FUNCTION AMTB = 0.,40., 1.,40., 2.,30.
+FUNCTION TMPTB = 0.,0.5, 10.,1.
+FUNCTION SQ = 0.,0., 1.,1., 2.,4., 3.,9.
+INITIAL
+A = AFGEN(AMTB, 0.5) + 0.0
+DYNAMIC
+T = INTGRL(0.0, 1.0)
+AMAX = AFGEN(AMTB, T)*AFGEN(TMPTB, 5.0*T)
+Y = LIMIT(0.0, 50.0, 2.0*NLFGEN(SQ, T) - 1.0)
+NOSORT
+B = 0.0
+IF (T .GT. 0.5) B = AFGEN(TMPTB, 10.0*T)
+TERMINAL
+C = NLFGEN(SQ, 1.5)
+METHOD RECT
+TIMER FINTIM=2.0, DELT=0.25, PRDEL=0.25
+PRINT T, AMAX, Y, A, B
+END
+STOP
+)";
+  RunOutput out;
+  runtime::Series s = RunOk(text, &out);
+  ExpectEveryRow(s, "AMAX", [](double t) {
+    const double amtb = t <= 1.0 ? 40.0 : 40.0 - 10.0 * (t - 1.0);
+    return amtb * (0.5 + 0.05 * 5.0 * t);
+  }, 1e-12);
+  EXPECT_NEAR(ValueAt(s, "AMAX", 1.5), 30.625, 1e-12);
+  ExpectEveryRow(s, "Y", [](double t) { return std::max(0.0, 2.0 * t * t - 1.0); }, 1e-12);
+  ExpectEveryRow(s, "A", [](double) { return 40.0; });
+  ExpectEveryRow(s, "B", [](double t) { return t > 0.5 ? 0.5 + 0.05 * std::min(10.0 * t, 10.0) : 0.0; }, 1e-12);
+  // 10T passes TMPTB's last x at T = 1: one W0117 for that use alone.
+  EXPECT_EQ(Count(out.diagnostics, "W0117"), 1) << out.diagnostics;
+  EXPECT_EQ(Count(out.diagnostics, "test.csmp:13:"), 1) << out.diagnostics;
+  EXPECT_EQ(Count(out.diagnostics, "W0116"), 0) << out.diagnostics;
+}
+
+TEST(BlocksAfgen, TheTableLookupInTerminalIsComputed) {
+  // TERMINAL's C = NLFGEN(SQ, 1.5) = 2.25 (points 0-2 of x*x), printed in
+  // the last row, which DYNAMIC's statements do not set.
+  RunOutput out = RunText(R"(FUNCTION SQ = 0.,0., 1.,1., 2.,4., 3.,9.
+T = INTGRL(0.0, 1.0)
+TERMINAL
+C = 2.0*NLFGEN(SQ, 1.5)
+CALL RERUN
+METHOD RECT
+TIMER FINTIM=1.0, DELT=0.5, PRDEL=0.5
+PRINT T, C
+END
+STOP
+)");
+  ASSERT_TRUE(out.loaded) << out.diagnostics;
+  ASSERT_GE(out.runs.size(), 2u) << out.diagnostics;
+  // The rerun starts from TERMINAL's value: C = 4.5 in its first row.
+  EXPECT_NEAR(ValueAt(out.runs[1], "C", 0.0), 4.5, 1e-12);
+}
+
+TEST(BlocksAfgen, AMemoryBlockInAnExpressionIsStillE1005) {
+  RunOutput out = RunText("FUNCTION F = 0.,1., 1.,3.\nY = 2.0*AFGEN(F, TIME) + DELAY(4, 0.5, TIME)\n"
+                          "TIMER FINTIM=1.0, DELT=0.5\nPRINT Y\nEND\nSTOP\n");
+  EXPECT_FALSE(out.loaded);
+  EXPECT_EQ(Count(out.diagnostics, "error[E1005]"), 1) << out.diagnostics;
+  EXPECT_NE(out.diagnostics.find("test.csmp:2:26: error[E1005]"), std::string::npos) << out.diagnostics;
+}
+
 // ---------------------------------------------------------------------------
 // OUTSW
 
