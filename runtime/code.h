@@ -47,6 +47,7 @@ inline void WrittenSlots(const Instr& in, std::uint32_t& first, std::uint32_t& e
 struct StatementInfo {
   lang::SourceSpan span;
   std::string text;
+  lang::SourceSpan expanded_at;  // the macro use whose expansion made it, if any
 };
 
 // One instruction stream with its line table.

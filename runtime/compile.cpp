@@ -196,7 +196,7 @@ class Compiler {
 
   void BeginStatement(const Stmt& s) {
     statement_ = static_cast<std::uint32_t>(p_.statements.size());
-    p_.statements.push_back(StatementInfo{s.span, s.text});
+    p_.statements.push_back(StatementInfo{s.span, s.text, s.expanded_at});
   }
 
   // ---- expressions ----
@@ -680,7 +680,7 @@ class Compiler {
     std::vector<std::uint32_t> to_end;
     for (const lang::IfBranch& br : s.branches) {
       statement_ = static_cast<std::uint32_t>(p_.statements.size());
-      p_.statements.push_back(StatementInfo{br.span, s.text});
+      p_.statements.push_back(StatementInfo{br.span, s.text, s.expanded_at});
       std::optional<std::uint32_t> skip;
       if (br.condition) skip = CompileCondition(*br.condition);
       for (const auto& b : br.body) CompileStatement(*b);

@@ -156,9 +156,9 @@ void ReportSite(const Program& p, const Site& s, const Code& code, const double*
       : dropped    ? fmt::format("an intermediate value of the statement setting {} (= {})", name,
                                  FormatRoundTrip(values[slot]))
                    : name;
-  diags.report(s.code, st.span,
-               fmt::format("{} is not finite at {} = {} in run {}: {}; the run stops", subject,
-                           p.system_name(SystemSlot::Time), FormatRoundTrip(time), run, s.what));
+  ReportAtStatement(diags, s.code, st,
+                    fmt::format("{} is not finite at {} = {} in run {}: {}; the run stops", subject,
+                                p.system_name(SystemSlot::Time), FormatRoundTrip(time), run, s.what));
 }
 
 // Whether a double is NaN or infinite, as a carry into bit 63: its exponent
@@ -205,6 +205,13 @@ std::vector<std::uint32_t> MarkedSlots(const std::vector<char>& marked) {
 }
 
 }  // namespace
+
+lang::Diagnostic& ReportAtStatement(lang::DiagnosticSink& diags, lang::DiagCode code,
+                                    const StatementInfo& s, std::string message) {
+  lang::Diagnostic& d = diags.report(code, s.span, std::move(message));
+  if (s.expanded_at.loc.valid()) d.notes.push_back(lang::DiagNote{s.expanded_at, "in the expansion used here"});
+  return d;
+}
 
 FaultCheck::FaultCheck(const Program& program)
     : program_(program),

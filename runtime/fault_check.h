@@ -28,6 +28,11 @@
 
 namespace intgrl::runtime {
 
+// Reports a run-time message at statement `s`, with a note at the macro use
+// whose expansion made the statement (as the checker's messages have).
+lang::Diagnostic& ReportAtStatement(lang::DiagnosticSink& diags, lang::DiagCode code,
+                                    const StatementInfo& s, std::string message);
+
 class FaultCheck {
  public:
   explicit FaultCheck(const Program& program);

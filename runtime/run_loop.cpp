@@ -22,8 +22,8 @@ namespace intgrl::runtime {
 void ReportBlockEvents(ModelState& model, lang::DiagnosticSink& diags) {
   for (const stdlib::BlockEvent& e : model.block_events()) {
     // CSMP messages 116 and 117: below and above the table's range.
-    diags.report(e.above ? lang::DiagCode::TableAboveRange : lang::DiagCode::TableRange,
-                 model.program().statements[e.statement].span, e.message);
+    ReportAtStatement(diags, e.above ? lang::DiagCode::TableAboveRange : lang::DiagCode::TableRange,
+                      model.program().statements[e.statement], e.message);
   }
   model.block_events().clear();
 }
@@ -36,22 +36,22 @@ void ReportFault(const ModelState& model, int run, lang::DiagnosticSink& diags) 
                                   model.program().system_name(SystemSlot::Time), FormatRoundTrip(f.time), run);
   switch (f.what.kind) {
     case ExecFault::Kind::Subscript:
-      diags.report(lang::DiagCode::SubscriptRange, s.span,
-                   fmt::format("subscript {} is outside its array, in {}, {}",
-                               FormatRoundTrip(f.what.value), s.text, where));
+      ReportAtStatement(diags, lang::DiagCode::SubscriptRange, s,
+                        fmt::format("subscript {} is outside its array, in {}, {}",
+                                    FormatRoundTrip(f.what.value), s.text, where));
       return;
     case ExecFault::Kind::ImplIterations:
       // CSMP message 109: EXCEEDED MAXIMUM ITERATIONS ON IMPLICIT LOOP.
-      diags.report(lang::DiagCode::ImplIterations, s.span,
-                   fmt::format("exceeded maximum iterations on implicit loop: IMPL did not converge "
-                               "in 100 iterations (last |Y-FOFY| = {}), {}",
-                               FormatRoundTrip(f.what.value), where));
+      ReportAtStatement(diags, lang::DiagCode::ImplIterations, s,
+                        fmt::format("exceeded maximum iterations on implicit loop: IMPL did not converge "
+                                    "in 100 iterations (last |Y-FOFY| = {}), {}",
+                                    FormatRoundTrip(f.what.value), where));
       return;
     case ExecFault::Kind::None:
     case ExecFault::Kind::GotoLoop: break;
   }
-  diags.report(lang::DiagCode::EndlessLoop, s.span,
-               fmt::format("a GO TO loop ran {} times without ending, {}", kMaxBackwardJumps, where));
+  ReportAtStatement(diags, lang::DiagCode::EndlessLoop, s,
+                    fmt::format("a GO TO loop ran {} times without ending, {}", kMaxBackwardJumps, where));
 }
 
 namespace {
@@ -451,12 +451,12 @@ bool Loop::ReportChattering(int which, int count, bool in_window, double h) {
                               "than {} of DELMAX",
                               count, control_.chatter_window, control_.chatter_span_fraction)
                 : fmt::format("changed {} times within one step", count);
-  diags_.report(lang::DiagCode::Chattering, s.span,
-                fmt::format("chattering: the switch setting {} {} at {} = {} in run {} (step "
-                            "{}); METHOD {} cannot get past it. A fixed-step method (e.g. METHOD "
-                            "RKSFX) steps through a chattering switch",
-                            what, how, header_.time_name(), FormatRoundTrip(t_), header_.run_number,
-                            FormatRoundTrip(h), header_.method));
+  ReportAtStatement(diags_, lang::DiagCode::Chattering, s,
+                    fmt::format("chattering: the switch setting {} {} at {} = {} in run {} (step "
+                                "{}); METHOD {} cannot get past it. A fixed-step method (e.g. METHOD "
+                                "RKSFX) steps through a chattering switch",
+                                what, how, header_.time_name(), FormatRoundTrip(t_), header_.run_number,
+                                FormatRoundTrip(h), header_.method));
   return false;
 }
 

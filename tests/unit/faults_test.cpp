@@ -161,6 +161,19 @@ TEST(Faults, FlagsTheIntegratorRaisesAreNotFaults) {
   }
 }
 
+// A fault in a statement a macro use made points at the macro body and,
+// in a note, at the use, as the checker's messages do.
+TEST(Faults, InAMacroExpansionTheNoteIsAtTheUse) {
+  Outcome o = RunListing("MACRO Q=RATIO(A,B)\nQ=A/B\nENDMAC\n" +
+                         Ramp("R=RATIO(1.0,2.0-Y)\n"));  // 2 - Y = 0 at TIME 2
+  ExpectFault(o, DiagCode::DivisionByZero, 2, 1, "R", "2");
+  const lang::Diagnostic& d = o.diags.back();
+  ASSERT_EQ(d.notes.size(), 1u) << o.rendered;
+  EXPECT_EQ(d.notes[0].span.loc.line, 5u);
+  EXPECT_EQ(d.notes[0].span.loc.col, 1u);
+  EXPECT_NE(o.rendered.find("note: in the expansion used here"), std::string::npos) << o.rendered;
+}
+
 TEST(Faults, IntegerOverflowWarnsOnceAndTheRunGoesOn) {
   // N = IFIX(Y) * 10**9: 2e9 at TIME 2 fits INTEGER*4, 3e9 at TIME 3 does not.
   Outcome o = RunListing(Ramp("FIXED N\nN = IFIX(Y)*1000000000\nPRINT N\n"));
