@@ -75,9 +75,11 @@ void FitIntervals(TimerValues& t, lang::SourceSpan where, lang::DiagnosticSink& 
   double ratio = large / small;
   if (IsWhole(ratio)) return;
   double fitted = large / std::trunc(ratio + 0.5);
-  Warn(diags, At(&small == &t.prdel ? t.prdel_at : t.outdel_at, where), fmt::format("{} changed from {:g} to {:g} to divide {:g}",
-                                 NameOf(names, &small == &t.prdel ? SystemName::Prdel : SystemName::Outdel),
-                                 small, fitted, large));
+  const bool print_interval = &small == &t.prdel;
+  Warn(diags, At(print_interval ? t.prdel_at : t.outdel_at, where),
+       fmt::format("{} changed from {:g} to {:g} to divide {:g}",
+                   NameOf(names, print_interval ? SystemName::Prdel : SystemName::Outdel), small, fitted,
+                   large));
   small = fitted;
 }
 
@@ -90,15 +92,16 @@ void FitStep(TimerValues& t, double h, lang::SourceSpan where, lang::DiagnosticS
     return;
   }
   if (t.delt > h) {
-    Warn(diags, At(t.delt_at, where), fmt::format("{} changed from {:g} to the output interval {:g}", delt, t.delt, h));
+    Warn(diags, At(t.delt_at, where),
+         fmt::format("{} changed from {:g} to the output interval {:g}", delt, t.delt, h));
     t.delt = h;
     return;
   }
   double ratio = h / t.delt;
   if (IsWhole(ratio)) return;
   double fitted = h / std::trunc(ratio + 0.9);
-  Warn(diags, At(t.delt_at, where), fmt::format("{} changed from {:g} to {:g} to divide the output interval {:g}",
-                                 delt, t.delt, fitted, h));
+  Warn(diags, At(t.delt_at, where),
+       fmt::format("{} changed from {:g} to {:g} to divide the output interval {:g}", delt, t.delt, fitted, h));
   t.delt = fitted;
 }
 
@@ -189,8 +192,9 @@ bool PlanTimer(const TimerValues& in, lang::SourceSpan where, TimerPlan& plan,
   if (!IsWhole(intervals)) {
     double fitted = h * std::trunc(intervals + 0.0001);
     if (fitted <= 0.0) fitted = h;
-    Warn(diags, At(t.fintim_at, where), fmt::format("{} changed from {:g} to {:g}, a whole number of output "
-                                   "intervals", fintim, t.fintim, fitted + tlast));
+    Warn(diags, At(t.fintim_at, where),
+         fmt::format("{} changed from {:g} to {:g}, a whole number of output intervals", fintim, t.fintim,
+                     fitted + tlast));
     t.fintim = fitted + tlast;
   }
   FitStep(t, h, where, diags, names);                                    // rule 5
