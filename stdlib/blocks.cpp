@@ -186,6 +186,10 @@ double Rndgen(const double* a, double* s, const BlockContext& c) {
   return s[2];
 }
 
+// Sampling intervals in TIME beyond which DELAY is taken to have no dead
+// time: 1e15 is below 2^53, so the sample count still steps by 1.
+constexpr double kMaxDelaySamples = 1e15;
+
 // DELAY(N,P,X): X is sampled at the times k*P/N into a ring of N+2 samples,
 // and the output interpolates linearly at TIME-P; before TIME reaches P it is
 // 0 (the manual's reading per csmp-language.md 7.1). Samples are taken at
@@ -199,7 +203,17 @@ double Delay(const double* a, double* s, const BlockContext& c) {
   int ring = n + 2;
   double interval = p / n;
   double* samples = s + 3;
+  // A dead time of zero is none: Y = X. So is a negative, NaN or vanishingly
+  // short one (TIME beyond kMaxDelaySamples intervals, where the sample
+  // count no longer counts in a double): the sampling loop below would
+  // never end for any of them.
+  if (!(interval > 0.0) || !(c.time / interval < kMaxDelaySamples)) return a[2];
   if (c.keep) {
+    // Only the last `ring` samples due can still be read: skip the others
+    // (each would be overwritten unread), so that a P/N far below DELT costs
+    // at most `ring` samples per KEEP point.
+    const double last_due = std::floor(c.time / interval);
+    if (last_due - s[0] > ring) s[0] = last_due - ring;
     while (Reached(c.time, s[0] * interval)) {
       double due = s[0] * interval;
       double value = a[2];

@@ -236,6 +236,32 @@ STOP
   EXPECT_NEAR(ValueAt(s, "Y4", 0.5), 1.0, 1e-12);
 }
 
+// A dead time of 0 (or less) is none: Y = X, so Z = integral of 2t = t^2,
+// which RK4 integrates exactly. DELAY(3, 0., X) once sent the sampling loop
+// round for ever (a fuzzer finding, tests/fuzz/regressions/). A dead time
+// of 1E-9 with N = 1 (1E9 samples due per unit of TIME) keeps only the
+// samples it can still read: Y = 2(t - 1E-9).
+TEST(BlocksDelay, ZeroNegativeAndTinyDeadTimes) {
+  const char* text = R"(TITLE DEAD TIMES OF 0, -1 AND 1E-9
+X = 2.0*TIME
+Y0 = DELAY(3, 0., X)
+Z0 = INTGRL(0.0, Y0)
+YN = DELAY(3, -1., X)
+ZN = INTGRL(0.0, YN)
+YT = DELAY(1, 1.0E-9, X)
+METHOD RKSFX
+TIMER FINTIM=2.0, DELT=0.0625, PRDEL=0.125
+PRINT Y0, Z0, ZN, YT
+END
+STOP
+)";
+  runtime::Series s = RunOk(text);
+  ExpectEveryRow(s, "Y0", [](double t) { return 2.0 * t; });
+  ExpectEveryRow(s, "Z0", [](double t) { return t * t; }, 1e-12);
+  ExpectEveryRow(s, "ZN", [](double t) { return t * t; }, 1e-12);
+  ExpectEveryRow(s, "YT", [](double t) { return t < 1e-9 ? 0.0 : 2.0 * (t - 1e-9); }, 1e-12);
+}
+
 TEST(BlocksDelay, DelayedRampIntegratesExactly) {
   // Z = integral of X(t - P) with X = 2t: (t - P)^2 for t >= P. RK4 integrates
   // a piecewise-linear integrand exactly when the delayed values at the
