@@ -101,6 +101,9 @@ double Rst(const double* a, double* s, const BlockContext& c) {
   return s[0];
 }
 
+// Impulse counts IMPULS can step past: below 2^53, so a count still steps by 1.
+constexpr double kMaxImpulseCount = 1e15;
+
 // IMPULS(P1,P2): 1 during the step that starts at the first KEEP point at or
 // after P1 + k*P2. Slots: impulses given, output.
 double Impuls(const double* a, double* s, const BlockContext& c) {
@@ -110,10 +113,14 @@ double Impuls(const double* a, double* s, const BlockContext& c) {
   s[1] = 0.0;
   if ((!once_only || s[0] == 0.0) && Reached(c.time, next)) {
     s[1] = 1.0;
-    // Skip impulse times that fell inside the step just taken.
-    do {
-      s[0] = s[0] + 1.0;
-    } while (!once_only && Reached(c.time, a[0] + s[0] * a[1]));
+    s[0] = s[0] + 1.0;
+    if (once_only) return s[1];
+    // Skip impulse times that fell inside the step just taken: by arithmetic
+    // to the last one, as a P2 far below DELT would take a loop pass each,
+    // then a few passes for what Reached's tolerance counts as reached.
+    const double passed = std::floor((c.time - a[0]) / a[1]);
+    if (passed < kMaxImpulseCount) s[0] = std::max(s[0], passed);
+    for (int k = 0; k < 4 && Reached(c.time, a[0] + s[0] * a[1]); ++k) s[0] = s[0] + 1.0;
   }
   return s[1];
 }

@@ -450,6 +450,25 @@ STOP
   }, 1e-15);
 }
 
+// A period far below DELT gives an impulse at every KEEP point, and the
+// impulse times inside each step are skipped by arithmetic: with P2 = 1E-12
+// counting them one by one took 1.25E11 passes a step. The period of 0.5
+// from 0.25 beside it still fires at 0.25 and 0.75 only.
+TEST(BlocksImpuls, APeriodFarBelowDeltFiresAtEveryPoint) {
+  const char* text = R"(TITLE IMPULSES FAR FASTER THAN DELT
+Y = IMPULS(0., 1.0E-12)
+Z = IMPULS(0.25, 0.5)
+METHOD RECT
+TIMER FINTIM=1.0, DELT=0.125, PRDEL=0.125
+PRINT Y, Z
+END
+STOP
+)";
+  runtime::Series s = RunOk(text);
+  ExpectEveryRow(s, "Y", [](double) { return 1.0; });
+  ExpectEveryRow(s, "Z", [](double t) { return t == 0.25 || t == 0.75 ? 1.0 : 0.0; });
+}
+
 TEST(BlocksImpuls, OffTheGridStillOncePerPeriod) {
   // 0.3 + k are not step points of DELT = 0.125: one impulse per period, of
   // one step each, at the first step point at or after 0.3 + k (0.375 + k).
