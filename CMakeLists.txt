@@ -67,30 +67,30 @@ add_library(intgrl_core STATIC
   lang/sort.cpp
   stdlib/intrinsics.cpp
   stdlib/blocks.cpp
-  runtime/compile.cpp
-  runtime/eval.cpp
-  runtime/optimize.cpp
-  runtime/tableau.cpp
-  runtime/model_state.cpp
-  runtime/rk.cpp
-  runtime/timer.cpp
-  runtime/number_format.cpp
-  runtime/ibm_float.cpp
-  runtime/output.cpp
-  runtime/print_table.cpp
-  runtime/debug_dump.cpp
-  runtime/print_table_rows.cpp
-  runtime/print_plot.cpp
-  runtime/range_table.cpp
-  runtime/report.cpp
-  runtime/csv_writer.cpp
-  runtime/run.cpp
-  runtime/run_budget.cpp
-  runtime/fault_check.cpp
-  runtime/run_plan.cpp
-  runtime/intgrl.cpp
+  runtime/compile/compile.cpp
+  runtime/eval/eval.cpp
+  runtime/compile/optimize.cpp
+  runtime/methods/tableau.cpp
+  runtime/eval/model_state.cpp
+  runtime/solve/rk.cpp
+  runtime/run/timer.cpp
+  runtime/common/number_format.cpp
+  runtime/common/ibm_float.cpp
+  runtime/output/output.cpp
+  runtime/output/print_table.cpp
+  runtime/run/debug_dump.cpp
+  runtime/output/print_table_rows.cpp
+  runtime/output/print_plot.cpp
+  runtime/output/range_table.cpp
+  runtime/compile/report.cpp
+  runtime/output/csv_writer.cpp
+  runtime/run/run.cpp
+  runtime/run/run_budget.cpp
+  runtime/eval/fault_check.cpp
+  runtime/run/run_plan.cpp
+  runtime/api/intgrl.cpp
 )
-target_include_directories(intgrl_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(intgrl_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/runtime/include)
 target_link_libraries(intgrl_core PUBLIC fmt::fmt)
 
 # Plots and JSON output (docs/plotting.md): PLplot draws through its cairo
@@ -100,11 +100,11 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
 find_package(nlohmann_json 3 REQUIRED)
 target_sources(intgrl_core PRIVATE
-  runtime/graph_spec.cpp
-  runtime/plot_spec.cpp
-  runtime/plot_render.cpp
-  runtime/plot_writer.cpp
-  runtime/json_writer.cpp
+  runtime/plot/graph_spec.cpp
+  runtime/plot/plot_spec.cpp
+  runtime/plot/plot_render.cpp
+  runtime/plot/plot_writer.cpp
+  runtime/output/json_writer.cpp
 )
 target_link_libraries(intgrl_core PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::PLPLOT)
 
@@ -115,22 +115,22 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense
              sunnonlinsolfixedpoint)
 target_sources(intgrl_core PRIVATE
-  runtime/methods.cpp
-  runtime/adams.cpp
-  runtime/rks.cpp
-  runtime/milne.cpp
-  runtime/stiff.cpp
-  runtime/cvode.cpp
-  runtime/memory_vars.cpp
-  runtime/switches.cpp
-  runtime/events.cpp
-  runtime/run_loop.cpp
+  runtime/solve/methods.cpp
+  runtime/solve/adams.cpp
+  runtime/solve/rks.cpp
+  runtime/solve/milne.cpp
+  runtime/solve/stiff.cpp
+  runtime/solve/cvode.cpp
+  runtime/solve/memory_vars.cpp
+  runtime/solve/switches.cpp
+  runtime/solve/events.cpp
+  runtime/run/run_loop.cpp
 )
 target_link_libraries(intgrl_core PRIVATE Eigen3::Eigen SUNDIALS::cvode SUNDIALS::nvecserial
                       SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
                       SUNDIALS::sunnonlinsolfixedpoint)
 
-# The JIT tier (runtime/jit.h, docs/performance.md): LLVM ORC from Debian's
+# The JIT tier (runtime/eval/jit.h, docs/performance.md): LLVM ORC from Debian's
 # llvm-14-dev, linked statically (component libraries): a binary linked to
 # libLLVM-14.so spends ~70 ms at every start in the library's relocations
 # and constructors, the static components ~13 ms.
@@ -142,20 +142,26 @@ if(LLVM_FOUND)
 else()
   option(INTGRL_JIT "Build the LLVM JIT tier of the evaluator" OFF)
 endif()
-target_sources(intgrl_core PRIVATE runtime/tier.cpp)
+target_sources(intgrl_core PRIVATE runtime/eval/tier.cpp)
 if(INTGRL_JIT)
   if(NOT LLVM_FOUND)
     message(FATAL_ERROR "INTGRL_JIT needs LLVM 14 (Debian llvm-14-dev)")
   endif()
   llvm_map_components_to_libnames(INTGRL_LLVM_LIBS orcjit native passes)
-  target_sources(intgrl_core PRIVATE runtime/jit.cpp runtime/jit_codegen.cpp runtime/jit_step.cpp)
+  target_sources(intgrl_core PRIVATE runtime/eval/jit.cpp runtime/eval/jit_codegen.cpp runtime/eval/jit_step.cpp)
   target_include_directories(intgrl_core SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
   target_link_libraries(intgrl_core PRIVATE ${INTGRL_LLVM_LIBS})
 else()
-  target_sources(intgrl_core PRIVATE runtime/jit_none.cpp)
+  target_sources(intgrl_core PRIVATE runtime/eval/jit_none.cpp)
 endif()
 
-add_executable(intgrl runtime/main.cpp)
+add_executable(intgrl
+  runtime/cli/main.cpp
+  runtime/cli/common_options.cpp
+  runtime/cli/interrupt.cpp
+  runtime/cli/run_command.cpp
+  runtime/cli/check_command.cpp
+)
 target_link_libraries(intgrl PRIVATE intgrl_core CLI11::CLI11)
 
 if(INTGRL_FUZZ)

@@ -2,7 +2,7 @@
 //
 // Values on data cards are signed numeric literals; CSMP allows no
 // expressions there. A parenthesised list (`X=(1.,2.,3.)`) makes a family of
-// runs (runtime/run_plan.cpp); `n*v` in it is read as NStarReading says.
+// runs (runtime/run/run_plan.cpp); `n*v` in it is read as NStarReading says.
 #include "lang/control_cards.h"
 
 #include <cctype>

@@ -41,7 +41,7 @@ constexpr int kMaxMacroDepth = 16;
 constexpr std::size_t kMaxExpandedStatements = 100000;
 
 // Elements of one array (E1026). An array's length travels in 16 bits of
-// the Load and Store instructions (runtime/opcodes.def). The same bound holds
+// the Load and Store instructions (runtime/compile/opcodes.def). The same bound holds
 // for what one card may name or give through a count: the elements of its
 // ranges, C(1-500), and the values of its repeat counts, 500*0. (E1026; a
 // count on a data card is E1011). Without it a short card would stand for

@@ -30,10 +30,10 @@ enum class CardKind {
   Statement, Title, Const, Param, Incon, Initial, Dynamic, Derivative, Nosort, Sort,
   Terminal, Method, Timer, Print, Save, Output, Graph, Label, End, Stop, Endjob,
   Function, Fixed, Macro, Endmac, Procedure, Endpro,
-  Finish, Relerr, Abserr,  // integration control, read by runtime/run.cpp
-  Page, Prtplt, Prepar, Range,  // print-plots and RANGE tables (runtime/print_plot.cpp)
+  Finish, Relerr, Abserr,  // integration control, read by runtime/run/run.cpp
+  Page, Prtplt, Prepar, Range,  // print-plots and RANGE tables (runtime/output/print_plot.cpp)
   Storage, Table, Memory, History,  // arrays (lang/array_cards.cpp)
-  Reset, Continue,  // multiple runs (lang/run_decks.h, runtime/run_plan.h)
+  Reset, Continue,  // multiple runs (lang/run_decks.h, runtime/run/run_plan.h)
   Rename,  // system variables under other names (lang/sema.cpp)
   Deck, Common,  // for the FORTRAN a translator generates: accepted and ignored (W1070)
   Data, Enddata,  // data for user FORTRAN: refused (E1071)

@@ -14,7 +14,7 @@ namespace intgrl::lang {
 namespace {
 
 // Y = IMPL(IC, P, FOFY). Its sort unit holds its loop too, so the compiler
-// (runtime/compile.cpp) knows such a unit by its first statement.
+// (runtime/compile/compile.cpp) knows such a unit by its first statement.
 bool IsImplStatement(const Stmt& s) {
   return s.kind == StmtKind::Assign && s.value && s.value->kind == ExprKind::Call &&
          s.value->name == "IMPL" && s.targets.size() == 1;

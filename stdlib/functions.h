@@ -48,7 +48,7 @@ struct BlockEvent {
 };
 
 // A copy of every slot of the model, made by CALL DEBUG (csmp-language.md
-// 6.3) where it stands; the run prints it (runtime/debug_dump.h).
+// 6.3) where it stands; the run prints it (runtime/run/debug_dump.h).
 struct DebugSnapshot {
   int number = 0;  // the dump's number in the run: 1 .. N
   std::vector<double> slots;

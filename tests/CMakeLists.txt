@@ -6,11 +6,16 @@ add_library(intgrl_reference STATIC reference/gimbal_reference.cpp)
 target_include_directories(intgrl_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reference)
 
 file(GLOB INTGRL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
-add_executable(intgrl_tests ${INTGRL_TEST_SOURCES})
-target_link_libraries(intgrl_tests PRIVATE intgrl_core intgrl_reference GTest::gtest_main)
-target_compile_definitions(intgrl_tests PRIVATE
+# The build's paths are compiled into support/paths.cpp alone, so that the
+# other test sources do not depend on where the checkout is.
+add_library(intgrl_test_paths STATIC support/paths.cpp)
+target_include_directories(intgrl_test_paths PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(intgrl_test_paths PRIVATE
   INTGRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   INTGRL_BINARY="$<TARGET_FILE:intgrl>")
+
+add_executable(intgrl_tests ${INTGRL_TEST_SOURCES})
+target_link_libraries(intgrl_tests PRIVATE intgrl_core intgrl_reference intgrl_test_paths GTest::gtest_main)
 add_dependencies(intgrl_tests intgrl)
 # Under the sanitizers, the leaks of the font and driver caches of the
 # libraries PLplot draws with are not intgrl's (sanitizer/lsan.supp says

@@ -4,7 +4,7 @@
 // with one that counts, which is global state no other test should share.
 //
 // Name lookups per step are ruled out by construction rather than here: the
-// compiled code and the run loop name slots by index (runtime/code.h);
+// compiled code and the run loop name slots by index (runtime/compile/code.h);
 // Program::find is used only while a run is set up.
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 #include <new>
 #include <string>
 
-#include "runtime/intgrl.h"
+#include "intgrl/intgrl.h"
 
 namespace {
 std::atomic<long long> g_allocations{0};

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <string>
 
-#include "runtime/compile.h"
-#include "runtime/intgrl.h"
+#include "runtime/compile/compile.h"
+#include "intgrl/intgrl.h"
 
 namespace {
 

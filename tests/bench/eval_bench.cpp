@@ -12,7 +12,7 @@
 //              no pass);
 //   Fused      + simplification and superinstructions, without hoisting;
 //   Optimized  what Interpreter runs: Optimize with every pass;
-//   Jit        Optimized compiled to native code (runtime/jit.h), called
+//   Jit        Optimized compiled to native code (runtime/eval/jit.h), called
 //              directly and through ModelState::Evaluate (JitEvaluate).
 // Before timing, every tier's derivatives are checked bit for bit against
 // the reference's on the whole sequence.
@@ -26,12 +26,12 @@
 
 #include "gimbal_models.h"
 #include "gimbal_reference.h"
-#include "runtime/compile.h"
-#include "runtime/eval.h"
-#include "runtime/intgrl.h"
-#include "runtime/jit.h"
-#include "runtime/model_state.h"
-#include "runtime/optimize.h"
+#include "runtime/compile/compile.h"
+#include "runtime/eval/eval.h"
+#include "intgrl/intgrl.h"
+#include "runtime/eval/jit.h"
+#include "runtime/eval/model_state.h"
+#include "runtime/compile/optimize.h"
 
 namespace intgrl::bench {
 namespace {

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/intgrl.h"
-#include "runtime/jit.h"
+#include "intgrl/intgrl.h"
+#include "runtime/eval/jit.h"
 
 namespace intgrl::bench {
 namespace {

@@ -6,8 +6,8 @@
 #include <sstream>
 #include <string>
 
-#include "runtime/intgrl.h"
-#include "runtime/output.h"
+#include "intgrl/intgrl.h"
+#include "runtime/output/output.h"
 
 namespace intgrl::fuzz {
 

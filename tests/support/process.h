@@ -8,6 +8,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "tests/support/paths.h"
+
 namespace intgrl::testing {
 
 struct ProcessResult {
@@ -30,7 +32,7 @@ inline ProcessResult RunIntgrl(const std::string& args) {
   int fd = mkstemp(err_template);
   if (fd >= 0) close(fd);
   std::string err_path = err_template;
-  std::string command = std::string(INTGRL_BINARY) + " " + args + " 2>" + err_path;
+  std::string command = std::string(intgrl::test::IntgrlBinary()) + " " + args + " 2>" + err_path;
   ProcessResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return r;

@@ -6,12 +6,13 @@
 
 #include <gtest/gtest.h>
 
-#include "runtime/intgrl.h"
+#include "tests/support/paths.h"
+#include "intgrl/intgrl.h"
 
 namespace intgrl::testing {
 
 inline std::string SourcePath(const std::string& relative) {
-  return std::string(INTGRL_SOURCE_DIR) + "/" + relative;
+  return std::string(intgrl::test::SourceDir()) + "/" + relative;
 }
 
 struct RunOutput {

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "runtime/ibm_float.h"
+#include "runtime/common/ibm_float.h"
 #include "tests/support/process.h"
 #include "tests/support/run_helpers.h"
 

@@ -5,13 +5,14 @@
 #include <sstream>
 #include <string>
 
+#include "tests/support/paths.h"
 #include "lang/diagnostic.h"
 
 namespace intgrl {
 namespace {
 
 TEST(DiagnosticsDoc, EveryCodeIsInTheCatalogueTable) {
-  std::ifstream in(std::string(INTGRL_SOURCE_DIR) + "/docs/diagnostics.md");
+  std::ifstream in(std::string(intgrl::test::SourceDir()) + "/docs/diagnostics.md");
   std::ostringstream text;
   text << in.rdbuf();
   const std::string doc = text.str();

@@ -18,7 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/intgrl.h"
+#include "tests/support/paths.h"
+#include "intgrl/intgrl.h"
 #include "tests/support/test_listings.h"
 
 namespace intgrl {
@@ -211,7 +212,7 @@ TEST(Sema, ThesisListingsLoadWithoutErrors) {
   for (const char* name : files) {
     SCOPED_TRACE(name);
     Interpreter in;
-    EXPECT_TRUE(in.LoadFile(fmt::format("{}/examples/thesis/{}.csmp", INTGRL_SOURCE_DIR, name)))
+    EXPECT_TRUE(in.LoadFile(fmt::format("{}/examples/thesis/{}.csmp", intgrl::test::SourceDir(), name)))
         << in.RenderDiagnostics();
     EXPECT_TRUE(in.listing().has_derivative);
   }

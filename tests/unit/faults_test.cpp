@@ -1,4 +1,4 @@
-// Run-time faults (runtime/fault_check.h, docs/diagnostics.md): each stops
+// Run-time faults (runtime/eval/fault_check.h, docs/diagnostics.md): each stops
 // the run with its code at the statement to blame, naming the variable, TIME
 // and the run; integer overflow in FIXED arithmetic warns once and goes on.
 //
@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "runtime/intgrl.h"
+#include "intgrl/intgrl.h"
 
 namespace intgrl {
 namespace {

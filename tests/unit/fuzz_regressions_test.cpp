@@ -8,13 +8,14 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/support/paths.h"
 #include "tests/fuzz/fuzz_harness.h"
 
 namespace intgrl {
 namespace {
 
 TEST(FuzzRegressions, EveryFindingEndsInDiagnosticsOrARun) {
-  std::filesystem::path dir = std::filesystem::path(INTGRL_SOURCE_DIR) / "tests/fuzz/regressions";
+  std::filesystem::path dir = std::filesystem::path(intgrl::test::SourceDir()) / "tests/fuzz/regressions";
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (!entry.is_regular_file() || entry.path().filename() == "README.md") continue;

@@ -3,14 +3,14 @@
 // The truncation is checked against values worked out by hand in
 // hexadecimal and against the construction of csmp-language.md 10.2
 // (scale the fraction into [1/16, 1) by powers of 16, keep 24 bits), written
-// here independently of runtime/ibm_float.cpp. A run is checked against a
+// here independently of runtime/common/ibm_float.cpp. A run is checked against a
 // loop that does the same arithmetic by hand.
 #include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
 
-#include "runtime/ibm_float.h"
+#include "runtime/common/ibm_float.h"
 #include "tests/support/run_helpers.h"
 
 namespace intgrl {

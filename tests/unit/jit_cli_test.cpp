@@ -2,7 +2,7 @@
 // prints the same table; --stats says what the JIT compiled.
 #include <gtest/gtest.h>
 
-#include "runtime/jit.h"
+#include "runtime/eval/jit.h"
 #include "tests/support/process.h"
 #include "tests/support/run_helpers.h"
 

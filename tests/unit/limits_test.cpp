@@ -5,7 +5,7 @@
 #include <string>
 
 #include "lang/limits.h"
-#include "runtime/intgrl.h"
+#include "intgrl/intgrl.h"
 
 namespace intgrl {
 namespace {

@@ -1,7 +1,7 @@
 // The evaluator's tiers against each other: every listing, run with the
 // code as the compiler made it (the reference interpreter, Code::instrs)
 // and with each tier of runtime::Optimize (Code::run), and compiled to
-// native code by the JIT (runtime/jit.h) from either stream, gives the same
+// native code by the JIT (runtime/eval/jit.h) from either stream, gives the same
 // output bit for bit, the same status, messages and counts. The listings:
 // the thesis examples and small ones for what they do not use (GO TO,
 // block IF, logic, integer arithmetic, intrinsics of several arguments,
@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "runtime/compile.h"
-#include "runtime/integrator.h"
-#include "runtime/jit.h"
-#include "runtime/optimize.h"
+#include "runtime/compile/compile.h"
+#include "runtime/solve/integrator.h"
+#include "runtime/eval/jit.h"
+#include "runtime/compile/optimize.h"
 #include "tests/support/process.h"
 #include "tests/support/run_helpers.h"
 

@@ -7,7 +7,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "runtime/plot_writer.h"
+#include "tests/support/paths.h"
+#include "runtime/plot/plot_writer.h"
 #include "tests/support/process.h"
 #include "tests/support/run_helpers.h"
 
@@ -203,7 +204,7 @@ TEST(PlotCli, CheckWarnsAboutUnknownGraphOptions) {
 TEST(PlotCli, ThesisFigureScriptMakesFiguresAndTheTable) {
   TempDir dir;
   std::string command = "FIGURES_ONLY='4.1 4.12 4.18' bash " + SourcePath("examples/thesis/figures.sh") + " " +
-                        INTGRL_BINARY + " " + dir.path() + " 2>&1";
+                        std::string(intgrl::test::IntgrlBinary()) + " " + dir.path() + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string output;

@@ -3,7 +3,7 @@
 // unknown option.
 #include <gtest/gtest.h>
 
-#include "runtime/graph_spec.h"
+#include "runtime/plot/graph_spec.h"
 #include "tests/support/run_helpers.h"
 
 namespace intgrl::testing {

@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "runtime/plot_render.h"
-#include "runtime/plot_spec.h"
+#include "runtime/plot/plot_render.h"
+#include "runtime/plot/plot_spec.h"
 #include "tests/support/process.h"
 
 namespace intgrl::testing {

@@ -6,10 +6,10 @@
 
 #include <gtest/gtest.h>
 
-#include "runtime/intgrl.h"
-#include "runtime/number_format.h"
-#include "runtime/print_layout.h"
-#include "runtime/report.h"
+#include "intgrl/intgrl.h"
+#include "runtime/common/number_format.h"
+#include "runtime/output/print_layout.h"
+#include "runtime/compile/report.h"
 
 namespace intgrl::testing {
 namespace {

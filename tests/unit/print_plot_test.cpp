@@ -6,10 +6,10 @@
 
 #include <gtest/gtest.h>
 
-#include "runtime/intgrl.h"
-#include "runtime/number_format.h"
-#include "runtime/print_plot.h"
-#include "runtime/range_table.h"
+#include "intgrl/intgrl.h"
+#include "runtime/common/number_format.h"
+#include "runtime/output/print_plot.h"
+#include "runtime/output/range_table.h"
 
 namespace intgrl::testing {
 namespace {

@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "runtime/plot_writer.h"
-#include "runtime/print_plot.h"
-#include "runtime/range_table.h"
+#include "runtime/plot/plot_writer.h"
+#include "runtime/output/print_plot.h"
+#include "runtime/output/range_table.h"
 #include "tests/support/run_helpers.h"
 
 namespace intgrl::testing {

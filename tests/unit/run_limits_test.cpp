@@ -15,6 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "tests/support/paths.h"
 #include "tests/support/process.h"
 
 namespace intgrl::testing {
@@ -123,7 +124,7 @@ int InterruptAfter(const std::vector<std::string>& args, std::chrono::millisecon
     int null_fd = open("/dev/null", O_WRONLY);
     dup2(null_fd, 1);
     std::vector<char*> argv;
-    std::string binary = INTGRL_BINARY;
+    std::string binary = intgrl::test::IntgrlBinary();
     argv.push_back(binary.data());
     std::vector<std::string> copy = args;
     for (std::string& a : copy) argv.push_back(a.data());

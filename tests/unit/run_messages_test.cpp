@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "runtime/intgrl.h"
+#include "intgrl/intgrl.h"
 #include "tests/support/run_helpers.h"
 
 namespace intgrl {

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/intgrl.h"
+#include "intgrl/intgrl.h"
 #include "tests/support/test_listings.h"
 
 namespace intgrl {

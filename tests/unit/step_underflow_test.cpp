@@ -1,5 +1,5 @@
 // E1036: a step that no longer advances TIME stops the run, at the METHOD
-// card's method name, naming the run (runtime/run_loop.cpp, ReportNoProgress).
+// card's method name, naming the run (runtime/run/run_loop.cpp, ReportNoProgress).
 //
 // TIME at grid point n is n*DELT + TLAST (csmp-language.md 5.1 rule 7), so
 // on a fresh run every step moves TIME. A CONTINUE run with a new DELT
@@ -11,7 +11,7 @@
 
 #include <string>
 
-#include "runtime/intgrl.h"
+#include "intgrl/intgrl.h"
 
 namespace intgrl {
 namespace {

@@ -1,0 +1,114 @@
+#include "runtime/cli/common_options.h"
+
+#include <cctype>
+#include <cstdlib>
+#include <iostream>
+
+#include "runtime/cli/exit_codes.h"
+#include "runtime/plot/graph_spec.h"
+
+namespace intgrl::cli {
+namespace {
+
+lang::Dialect ParseDialect(const std::string& s) {
+  if (s == "csmp3") return lang::Dialect::Csmp3;
+  if (s == "dslvs") return lang::Dialect::DslVs;
+  return lang::Dialect::Auto;
+}
+
+}  // namespace
+
+void AddCommon(CLI::App& cmd, CommonArgs& args) {
+  cmd.add_option("file", args.file, "the listing (a CSMP III or DSL/VS deck)")->required();
+  cmd.add_option("--dialect", args.dialect,
+                 "auto (DSL/VS if the deck has DERIVATIVE, CONTRL or SAVE), csmp3 or dslvs")
+      ->check(CLI::IsMember({"auto", "csmp3", "dslvs"}));
+  cmd.add_flag("--cols72", args.cols72, "ignore columns 73-80 of every card (sequence numbers)");
+  cmd.add_flag("--ibm-float", args.ibm_float,
+               "compute REALs as IBM System/360 short hexadecimal floats, truncated after every "
+               "operation, to match old printouts digit for digit (docs/ibm-float.md)");
+  cmd.add_option("--nstar", args.nstar,
+                 "n*v in a PARAM list: increment (Stenstrom's CSMP III reading, the default: n more "
+                 "values, each v more than the last) or repeat (S/360: v n times)")
+      ->check(CLI::IsMember({"increment", "repeat"}));
+}
+
+void AddTier(CLI::App& cmd, CommonArgs& args) {
+  cmd.add_option("--tier", args.tier,
+                 "the evaluator: auto (the default: interpret, compile to native code with LLVM "
+                 "once a run is long), jit (compile before the run) or interp (never compile)")
+      ->check(CLI::IsMember({"auto", "jit", "interp"}));
+}
+
+intgrl::Options MakeOptions(const CommonArgs& args) {
+  intgrl::Options o;
+  o.dialect = ParseDialect(args.dialect);
+  o.truncate_at_72 = args.cols72;
+  o.ibm_float = args.ibm_float;
+  runtime::ParseTier(args.tier, o.tier);
+  if (o.tier == runtime::Tier::Jit && !runtime::JitAvailable()) {
+    std::cerr << "intgrl: --tier jit: this build has no JIT (INTGRL_JIT=OFF); interpreting\n";
+  }
+  o.nstar = args.nstar == "repeat" ? lang::NStarReading::Repeat : lang::NStarReading::Increment;
+  return o;
+}
+
+bool ParseSetting(const std::string& text, std::string& name, double& value) {
+  std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) return false;
+  name = text.substr(0, eq);
+  for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  std::string number = text.substr(eq + 1);
+  char* end = nullptr;
+  value = std::strtod(number.c_str(), &end);
+  return !number.empty() && end != nullptr && *end == '\0';
+}
+
+bool ParseSettings(const std::vector<std::string>& settings, std::map<std::string, double>& overrides) {
+  for (const std::string& s : settings) {
+    std::string name;
+    double value = 0.0;
+    if (!ParseSetting(s, name, value)) {
+      std::cerr << "intgrl: --set wants NAME=VALUE with a number, not '" << s << "'\n";
+      return false;
+    }
+    overrides[name] = value;
+  }
+  return true;
+}
+
+int Load(intgrl::Interpreter& in, const std::string& file) {
+  bool ok = in.LoadFile(file);
+  std::cerr << in.RenderDiagnostics();
+  if (ok) return -1;
+  return in.file_unreadable() ? kExitNoInput : kExitDataError;
+}
+
+void CheckGraphs(const intgrl::Interpreter& in, lang::DiagnosticSink& sink) {
+  for (std::size_t r = 0; r < in.listing().runs.size(); ++r) runtime::ReadGraphSpecs(in.listing(), r, sink);
+  for (const lang::Diagnostic& d : sink.all()) std::cerr << lang::Render(d, in.sources());
+}
+
+std::vector<std::string> Names(const std::vector<std::string>& items) {
+  std::vector<std::string> names;
+  for (const std::string& item : items) {
+    std::string name;
+    for (char c : item + ",") {
+      if (c == ',' || c == ' ') {
+        if (!name.empty()) names.push_back(name);
+        name.clear();
+      } else {
+        name += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      }
+    }
+  }
+  return names;
+}
+
+std::string Stem(const std::string& path) {
+  std::string name = path.substr(path.find_last_of('/') + 1);
+  std::size_t dot = name.find_last_of('.');
+  return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
+}
+
+}  // namespace intgrl::cli

@@ -1,0 +1,565 @@
+// The optimizer: Code::instrs -> Code::run (see optimize.h).
+//
+// Each stream is decoded into a list of nodes whose jumps name node
+// indices, rewritten by small passes, and encoded with a Halt at the end.
+// The passes reason about temporaries only: the unnamed slots the compiler
+// uses inside one statement, which no other stream, the run loop or an
+// integrator ever reads. Every other slot is written exactly when and as the
+// compiler's stream writes it.
+#include "runtime/compile/optimize.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace intgrl::runtime {
+namespace {
+
+constexpr std::uint32_t kNoTarget = std::numeric_limits<std::uint32_t>::max();
+// Superinstructions keep a third slot or a jump target in Instr::aux.
+constexpr std::uint32_t kMaxAux = 0xFFFF;
+
+struct Node {
+  Instr in;
+  std::uint32_t target = kNoTarget;  // a jump's target: an index into the node list
+  std::uint32_t origin = 0;          // the index in Code::instrs it came from
+  bool removed = false;
+};
+
+using Nodes = std::vector<Node>;
+
+// A set of slots.
+class SlotSet {
+ public:
+  explicit SlotSet(std::size_t n = 0) : words_((n + 63) / 64, 0) {}
+  // Slots added after the set was made are not in it.
+  bool has(std::uint32_t s) const {
+    return s / 64 < words_.size() && ((words_[s / 64] >> (s % 64)) & 1u) != 0;
+  }
+  void add(std::uint32_t s) { words_[s / 64] |= std::uint64_t{1} << (s % 64); }
+  void remove(std::uint32_t s) { words_[s / 64] &= ~(std::uint64_t{1} << (s % 64)); }
+  void add_all(const SlotSet& o) {
+    for (std::size_t i = 0; i < words_.size(); ++i) words_[i] |= o.words_[i];
+  }
+  bool operator==(const SlotSet&) const = default;
+
+ private:
+  std::vector<std::uint64_t> words_;
+};
+
+// ---- what an instruction reads and writes ----
+
+bool IsJump(Op op) { return op == Op::Jump || op == Op::JumpIfZero; }
+
+// Store writes v[d] or a later element of the array at d (the passes that
+// need the whole range ask StoreRange); Fail writes nothing.
+bool WritesDestination(Op op) { return !IsJump(op) && op != Op::Halt && op != Op::Fail; }
+
+// The slots a Store may write, [first, end).
+bool StoreRange(const Instr& in, std::uint32_t& first, std::uint32_t& end) {
+  if (in.op != Op::Store) return false;
+  first = in.d;
+  end = in.d + in.aux;
+  return true;
+}
+
+// Whether the instruction does nothing but compute v[d] from its operands.
+bool IsPure(const Instr& in) { return WritesDestination(in.op) && in.op != Op::Block; }
+
+// Calls f(slot) for every operand read as a single value, by reference so a
+// pass can replace it. Reads of an argument array are not among them.
+template <typename F>
+void ForEachScalarRead(Instr& in, F f) {
+  switch (in.op) {
+    case Op::Jump:
+    case Op::Halt:
+    case Op::Block: return;
+    case Op::Call:
+      if (in.b == 1) f(in.a);
+      return;
+    case Op::Mov: case Op::Neg: case Op::Not: case Op::Trunc: case Op::HexRound: case Op::PowK:
+    case Op::JumpIfZero: case Op::Abs: case Op::Sqrt: case Op::Call1: case Op::Fail:
+      f(in.a);
+      return;
+    case Op::Load:  // the array at a is read by ArrayRead
+      f(in.b);
+      return;
+    default:
+      f(in.a);
+      f(in.b);
+      return;
+  }
+}
+
+// The argument array an instruction reads, [first, end), if it has one.
+// A block's arity is not in the instruction, so it is taken to read every
+// slot from its first argument on (the temporaries are the last slots).
+bool ArrayRead(const Instr& in, std::uint32_t slot_count, std::uint32_t& first,
+               std::uint32_t& end) {
+  if (in.op == Op::Call && in.b != 1) {
+    first = in.a;
+    end = in.a + in.b;
+    return true;
+  }
+  if (in.op == Op::Block) {
+    first = in.a;
+    end = slot_count;
+    return true;
+  }
+  if (in.op == Op::Load) {
+    first = in.a;
+    end = in.a + in.aux;
+    return true;
+  }
+  return false;
+}
+
+// ---- decoding, compaction, control flow ----
+
+Nodes Decode(const Code& code) {
+  Nodes nodes;
+  for (std::size_t i = 0; i < code.instrs.size(); ++i) {
+    Node n{code.instrs[i], kNoTarget, static_cast<std::uint32_t>(i), false};
+    if (n.in.op == Op::Jump) n.target = n.in.a;
+    if (n.in.op == Op::JumpIfZero) n.target = n.in.b;
+    nodes.push_back(n);
+  }
+  return nodes;
+}
+
+// Drops removed nodes; a jump to a removed node goes to the next one kept.
+void Compact(Nodes& nodes) {
+  std::vector<std::uint32_t> index(nodes.size() + 1);
+  std::uint32_t kept = 0;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    index[i] = kept;
+    if (!nodes[i].removed) ++kept;
+  }
+  index[nodes.size()] = kept;
+  Nodes out;
+  for (Node n : nodes) {
+    if (n.removed) continue;
+    if (n.target != kNoTarget) n.target = index[n.target];
+    out.push_back(n);
+  }
+  nodes = std::move(out);
+}
+
+// leader[i]: node i starts a basic block (it is the first, a jump target,
+// or follows a jump).
+std::vector<bool> Leaders(const Nodes& nodes) {
+  std::vector<bool> leader(nodes.size() + 1, false);
+  leader[0] = true;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    if (nodes[i].target != kNoTarget) leader[nodes[i].target] = true;
+    if (IsJump(nodes[i].in.op)) leader[i + 1] = true;
+  }
+  return leader;
+}
+
+// The temporaries live after each node (live_out), by backward dataflow.
+// Nothing is live at the end of a stream.
+std::vector<SlotSet> LiveOut(const Nodes& nodes, const SlotSet& temps, std::uint32_t slot_count) {
+  const std::size_t n = nodes.size();
+  std::vector<SlotSet> in(n + 1, SlotSet(slot_count)), out(n, SlotSet(slot_count));
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t i = n; i-- > 0;) {
+      const Node& node = nodes[i];
+      SlotSet live(slot_count);
+      if (node.in.op != Op::Jump) live.add_all(in[i + 1]);
+      if (node.target != kNoTarget) live.add_all(in[node.target]);
+      out[i] = live;
+      if (WritesDestination(node.in.op) && temps.has(node.in.d)) live.remove(node.in.d);
+      Instr copy = node.in;
+      ForEachScalarRead(copy, [&](std::uint32_t& s) {
+        if (temps.has(s)) live.add(s);
+      });
+      std::uint32_t first = 0, end = 0;
+      if (ArrayRead(node.in, slot_count, first, end)) {
+        for (std::uint32_t s = first; s < end && s < slot_count; ++s) {
+          if (temps.has(s)) live.add(s);
+        }
+      }
+      if (!(live == in[i])) {
+        in[i] = live;
+        changed = true;
+      }
+    }
+  }
+  return out;
+}
+
+// ---- which slots are temporaries ----
+
+// Initial, ic, step_start, derivative, terminal, event_times.
+std::vector<Code*> Streams(Program& p) {
+  return {&p.initial, &p.ic, &p.step_start, &p.derivative, &p.terminal, &p.event_times};
+}
+
+// Slots something besides the code reads or writes: states, derivatives,
+// system values, the integrators' initial conditions, the blocks' hidden
+// slots, the switches and the event times.
+std::vector<bool> ExternalSlots(const Program& p) {
+  std::vector<bool> ext(p.slot_count, false);
+  auto mark = [&](std::uint32_t s) {
+    if (s < ext.size()) ext[s] = true;
+  };
+  for (std::uint32_t s = 0; s < p.system_slot(SystemSlot::Count); ++s) mark(s);
+  for (std::uint32_t s : p.ic_slots) mark(s);
+  for (const auto& [begin, end] : p.block_state) {
+    for (std::uint32_t s = begin; s < end; ++s) mark(s);
+  }
+  for (const Program::Switch& sw : p.switches) mark(sw.slot);
+  for (std::uint32_t s : p.event_slots) mark(s);
+  return ext;
+}
+
+// A temporary: an unnamed slot that only the code uses, that some stream
+// writes and that no stream reads before writing it.
+SlotSet FindTemporaries(Program& p) {
+  std::vector<bool> ext = ExternalSlots(p);
+  SlotSet temps(p.slot_count);
+  for (Code* code : Streams(p)) {
+    for (const Instr& in : code->instrs) {
+      if (WritesDestination(in.op) && in.d < p.slot_count && !ext[in.d] &&
+          p.slots[in.d].name.empty()) {
+        temps.add(in.d);
+      }
+    }
+  }
+  for (Code* code : Streams(p)) {
+    Nodes nodes = Decode(*code);
+    if (nodes.empty()) continue;
+    std::vector<SlotSet> out = LiveOut(nodes, temps, p.slot_count);
+    // live_in of node 0, rebuilt from its live_out.
+    SlotSet live = out[0];
+    Node first = nodes[0];
+    if (WritesDestination(first.in.op) && temps.has(first.in.d)) live.remove(first.in.d);
+    ForEachScalarRead(first.in, [&](std::uint32_t& s) { live.add(s); });
+    std::uint32_t a = 0, end = 0;
+    if (ArrayRead(first.in, p.slot_count, a, end)) {
+      for (std::uint32_t s = a; s < end && s < p.slot_count; ++s) live.add(s);
+    }
+    for (std::uint32_t s = 0; s < p.slot_count; ++s) {
+      if (live.has(s)) temps.remove(s);
+    }
+  }
+  return temps;
+}
+
+// ---- simplify ----
+
+// An intrinsic of one argument: ABS and SQRT inline, any other read in place.
+void DirectCalls(Nodes& nodes, const Program& p) {
+  const stdlib::IntrinsicFn abs = stdlib::FindIntrinsic("ABS")->fn;
+  const stdlib::IntrinsicFn sqrt = stdlib::FindIntrinsic("SQRT")->fn;
+  for (Node& n : nodes) {
+    if (n.in.op != Op::Call || n.in.b != 1) continue;
+    stdlib::IntrinsicFn fn = p.functions[n.in.aux];
+    n.in.op = fn == abs ? Op::Abs : fn == sqrt ? Op::Sqrt : Op::Call1;
+    n.in.b = 0;
+  }
+}
+
+// Within a basic block, a read of a temporary that holds a copy of another
+// slot reads that slot instead.
+void PropagateCopies(Nodes& nodes, const SlotSet& temps) {
+  std::vector<bool> leader = Leaders(nodes);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> copies;  // temporary, source
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    Instr& in = nodes[i].in;
+    if (leader[i]) copies.clear();
+    ForEachScalarRead(in, [&](std::uint32_t& s) {
+      for (const auto& [t, source] : copies) {
+        if (t == s) s = source;
+      }
+    });
+    if (in.op == Op::Block || in.op == Op::Store) copies.clear();  // it may write slots besides d
+    if (!WritesDestination(in.op)) continue;
+    std::erase_if(copies, [&](const auto& c) { return c.first == in.d || c.second == in.d; });
+    if (in.op == Op::Mov && temps.has(in.d) && in.a != in.d) copies.emplace_back(in.d, in.a);
+  }
+}
+
+// Drops jumps to the next instruction; true if any was dropped.
+bool DropTrivialJumps(Nodes& nodes) {
+  bool any = false;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    if (IsJump(nodes[i].in.op) && nodes[i].target == i + 1) {
+      nodes[i].removed = true;
+      any = true;
+      Compact(nodes);
+      --i;
+    }
+  }
+  return any;
+}
+
+// Drops pure instructions whose temporary nobody reads; true if any.
+bool DropDeadCode(Nodes& nodes, const SlotSet& temps, std::uint32_t slot_count) {
+  std::vector<SlotSet> out = LiveOut(nodes, temps, slot_count);
+  bool any = false;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const Instr& in = nodes[i].in;
+    if (IsPure(in) && temps.has(in.d) && !out[i].has(in.d)) {
+      nodes[i].removed = true;
+      any = true;
+    }
+  }
+  Compact(nodes);
+  return any;
+}
+
+void Simplify(Nodes& nodes, const Program& p, const SlotSet& temps) {
+  DirectCalls(nodes, p);
+  for (bool changed = true; changed;) {
+    PropagateCopies(nodes, temps);
+    changed = DropTrivialJumps(nodes);
+    changed = DropDeadCode(nodes, temps, p.slot_count) || changed;
+  }
+}
+
+// ---- hoist ----
+
+enum class Change : std::uint8_t { Always, PerStep, PerRun };
+
+// How often each slot's value can change, as DERIVATIVE sees it: PerRun if
+// only INITIAL writes it (or nothing: constants, data), PerStep if DYNAMIC
+// (DSL/VS step_start) writes it too, Always otherwise.
+std::vector<Change> ChangeOf(Program& p, const SlotSet& temps) {
+  std::vector<bool> ext = ExternalSlots(p);
+  std::vector<Change> change(p.slot_count, Change::PerRun);
+  for (std::uint32_t s = 0; s < p.slot_count; ++s) {
+    if (ext[s] || temps.has(s)) change[s] = Change::Always;
+  }
+  auto mark = [&](const Code& code, Change c) {
+    for (const Instr& in : code.instrs) {
+      if (WritesDestination(in.op) && in.d < p.slot_count) change[in.d] = std::min(change[in.d], c);
+      std::uint32_t first = 0, end = 0;
+      if (StoreRange(in, first, end)) {
+        for (std::uint32_t s = first; s < end && s < p.slot_count; ++s) change[s] = std::min(change[s], c);
+      }
+    }
+  };
+  mark(p.step_start, Change::PerStep);
+  std::vector<Code*> streams = Streams(p);
+  for (const Code* code : streams) {
+    if (code != &p.initial && code != &p.step_start) mark(*code, Change::Always);
+  }
+  return change;
+}
+
+std::uint32_t AddHiddenSlot(Program& p, std::vector<Change>& change, Change c) {
+  auto slot = static_cast<std::uint32_t>(p.slots.size());
+  p.slots.push_back(SlotInfo{"", lang::SymbolKind::Variable});
+  p.initial_values.push_back(0.0);
+  p.slot_count = static_cast<std::uint32_t>(p.slots.size());
+  change.push_back(c);
+  return slot;
+}
+
+// Whether node i's temporary is read only as a single value, by nodes of
+// its own basic block before it is written again. `end` receives the end of
+// that range.
+bool UsesStayInBlock(const Nodes& nodes, std::size_t i, const std::vector<bool>& leader,
+                     const std::vector<SlotSet>& out, std::uint32_t slot_count, std::size_t& end) {
+  const std::uint32_t t = nodes[i].in.d;
+  std::size_t j = i + 1;
+  for (; j < nodes.size() && !leader[j]; ++j) {
+    std::uint32_t first = 0, last = 0;
+    if (ArrayRead(nodes[j].in, slot_count, first, last) && t >= first && t < last) return false;
+    if (WritesDestination(nodes[j].in.op) && nodes[j].in.d == t) {
+      end = j + 1;
+      return true;
+    }
+  }
+  end = j;
+  return !out[j - 1].has(t);
+}
+
+// Moves DERIVATIVE's values that change at most once per step or run to
+// the end of DYNAMIC and INITIAL, into slots of their own.
+void Hoist(Program& p, Nodes& derivative, Nodes& initial, Nodes& step_start, const SlotSet& temps) {
+  std::vector<Change> change = ChangeOf(p, temps);
+  std::vector<bool> leader = Leaders(derivative);
+  std::vector<SlotSet> out = LiveOut(derivative, temps, p.slot_count);
+  Nodes per_run, per_step;
+  for (std::size_t i = 0; i < derivative.size(); ++i) {
+    Node& n = derivative[i];
+    if (!IsPure(n.in) || n.in.op == Op::Mov || !temps.has(n.in.d)) continue;
+    std::uint32_t first = 0, last = 0;
+    if (ArrayRead(n.in, p.slot_count, first, last)) continue;
+    Change c = Change::PerRun;
+    ForEachScalarRead(n.in, [&](std::uint32_t& s) { c = std::min(c, change[s]); });
+    std::size_t end = 0;
+    if (c == Change::Always || !UsesStayInBlock(derivative, i, leader, out, p.slot_count, end)) {
+      continue;
+    }
+    const std::uint32_t t = n.in.d;
+    const std::uint32_t h = AddHiddenSlot(p, change, c);
+    for (std::size_t j = i + 1; j < end; ++j) {
+      ForEachScalarRead(derivative[j].in, [&](std::uint32_t& s) {
+        if (s == t) s = h;
+      });
+    }
+    Node moved = n;
+    moved.in.d = h;
+    moved.target = kNoTarget;
+    (c == Change::PerRun ? per_run : per_step).push_back(moved);
+    n.removed = true;
+  }
+  Compact(derivative);
+  // INITIAL computes both kinds, so that they are right before the first
+  // DYNAMIC of a run too; DYNAMIC recomputes the per-step ones.
+  initial.insert(initial.end(), per_run.begin(), per_run.end());
+  initial.insert(initial.end(), per_step.begin(), per_step.end());
+  step_start.insert(step_start.end(), per_step.begin(), per_step.end());
+}
+
+// ---- fuse ----
+
+Op FusedArithmetic(Op first, Op second, bool left) {
+#define FUSE(name, a, b, op1, op2) \
+  if (first == Op::a && second == Op::b) return left ? Op::name##L : Op::name##R;
+#include "runtime/compile/fused_ops.def"
+#undef FUSE
+  return Op::Halt;
+}
+
+bool IsCompareAndJump(Op op) {
+  return op == Op::JumpIfNotLt || op == Op::JumpIfNotLe || op == Op::JumpIfNotEq ||
+         op == Op::JumpIfNotNe || op == Op::JumpIfNotGt || op == Op::JumpIfNotGe ||
+         op == Op::JumpIfNotAbsLt || op == Op::JumpIfNotAbsGt;
+}
+
+Op Call1Then(Op second, bool left) {
+  switch (second) {
+    case Op::Add: return left ? Op::Call1AddL : Op::Call1AddR;
+    case Op::Sub: return left ? Op::Call1SubL : Op::Call1SubR;
+    case Op::Mul: return left ? Op::Call1MulL : Op::Call1MulR;
+    default: return left ? Op::Call1DivL : Op::Call1DivR;
+  }
+}
+
+bool IsArithmetic(Op op) { return op == Op::Add || op == Op::Sub || op == Op::Mul || op == Op::Div; }
+
+Op CompareAndJump(Op compare) {
+  switch (compare) {
+    case Op::Lt: return Op::JumpIfNotLt;
+    case Op::Le: return Op::JumpIfNotLe;
+    case Op::Eq: return Op::JumpIfNotEq;
+    case Op::Ne: return Op::JumpIfNotNe;
+    case Op::Gt: return Op::JumpIfNotGt;
+    case Op::Ge: return Op::JumpIfNotGe;
+    default: return Op::Halt;
+  }
+}
+
+// The superinstruction doing x then y, or false. t is x's result; dead:
+// nothing reads t after y.
+bool FusePair(const Instr& x, const Instr& y, bool dead, Instr& fused) {
+  const std::uint32_t t = x.d;
+  if (IsArithmetic(x.op) && IsArithmetic(y.op) && dead && (y.a == t) != (y.b == t)) {
+    bool left = y.a == t;
+    std::uint32_t other = left ? y.b : y.a;
+    if (other > kMaxAux) return false;
+    fused = Instr{FusedArithmetic(x.op, y.op, left), static_cast<std::uint16_t>(other), y.d, x.a, x.b};
+    return true;
+  }
+  if (x.op == Op::Call1 && IsArithmetic(y.op) && dead && (y.a == t) != (y.b == t)) {
+    bool left = y.a == t;
+    fused = Instr{Call1Then(y.op, left), x.aux, y.d, x.a, left ? y.b : y.a};
+    return true;
+  }
+  if (x.op == Op::Abs && dead && (y.op == Op::Lt || y.op == Op::Gt) && y.a == t && y.b != t) {
+    fused = Instr{y.op == Op::Lt ? Op::AbsLt : Op::AbsGt, 0, y.d, x.a, y.b};
+    return true;
+  }
+  if (x.op == Op::Abs && dead && y.op == Op::Div && y.b == t && y.a != t) {
+    fused = Instr{Op::DivAbs, 0, y.d, x.a, y.a};
+    return true;
+  }
+  if (x.op == Op::Mov && y.op == Op::Mov && y.a <= kMaxAux) {
+    fused = Instr{Op::Mov2, static_cast<std::uint16_t>(y.a), x.d, x.a, y.d};
+    return true;
+  }
+  return false;
+}
+
+void Fuse(Nodes& nodes, const SlotSet& temps, std::uint32_t slot_count) {
+  if (nodes.size() >= kMaxAux) return;  // jump targets must fit in aux
+  std::vector<bool> leader = Leaders(nodes);
+  std::vector<SlotSet> out = LiveOut(nodes, temps, slot_count);
+  for (std::size_t i = 0; i + 1 < nodes.size(); ++i) {
+    Node& x = nodes[i];
+    Node& y = nodes[i + 1];
+    if (leader[i + 1] || !WritesDestination(x.in.op) || x.in.op == Op::Block) continue;
+    // IF (ABS(X).GT.Y): ABS, the comparison and the jump in one.
+    if (x.in.op == Op::Abs && (y.in.op == Op::Lt || y.in.op == Op::Gt) && i + 2 < nodes.size() &&
+        !leader[i + 2] && nodes[i + 2].in.op == Op::JumpIfZero && nodes[i + 2].in.a == y.in.d &&
+        y.in.a == x.in.d && y.in.b != x.in.d && temps.has(x.in.d) && !out[i + 1].has(x.in.d)) {
+      Op op = y.in.op == Op::Lt ? Op::JumpIfNotAbsLt : Op::JumpIfNotAbsGt;
+      x.in = Instr{op, 0, y.in.d, x.in.a, y.in.b};
+      x.target = nodes[i + 2].target;
+      y.removed = true;
+      nodes[i + 2].removed = true;
+      i += 2;
+      continue;
+    }
+    Op jump = CompareAndJump(x.in.op);
+    if (jump != Op::Halt && y.in.op == Op::JumpIfZero && y.in.a == x.in.d) {
+      x.in = Instr{jump, 0, x.in.d, x.in.a, x.in.b};
+      x.target = y.target;
+      y.removed = true;
+      ++i;
+      continue;
+    }
+    const bool dead = temps.has(x.in.d) && !out[i + 1].has(x.in.d);
+    Instr fused;
+    if (FusePair(x.in, y.in, dead, fused)) {
+      x.in = fused;
+      y.removed = true;
+      ++i;
+    }
+  }
+  Compact(nodes);
+}
+
+// ---- encoding ----
+
+void Encode(const Nodes& nodes, Code& code) {
+  code.run.clear();
+  code.run_origin.clear();
+  for (const Node& n : nodes) {
+    Instr in = n.in;
+    if (in.op == Op::Jump) in.a = n.target;
+    if (in.op == Op::JumpIfZero) in.b = n.target;
+    if (IsCompareAndJump(in.op)) in.aux = static_cast<std::uint16_t>(n.target);
+    code.run.push_back(in);
+    code.run_origin.push_back(n.origin);
+  }
+  code.run.push_back(Instr{Op::Halt, 0, 0, 0, 0});
+  code.run_origin.push_back(static_cast<std::uint32_t>(code.instrs.size()));
+}
+
+}  // namespace
+
+void Optimize(Program& program, const OptimizeOptions& options) {
+  std::vector<Code*> streams = Streams(program);
+  SlotSet temps = FindTemporaries(program);
+  std::vector<Nodes> nodes;
+  for (Code* code : streams) nodes.push_back(Decode(*code));
+  if (options.simplify) {
+    for (Nodes& n : nodes) Simplify(n, program, temps);
+    // Streams(): 0 initial, 2 step_start, 3 derivative.
+    if (options.hoist) Hoist(program, nodes[3], nodes[0], nodes[2], temps);
+  }
+  for (std::size_t i = 0; i < streams.size(); ++i) {
+    if (options.fuse) Fuse(nodes[i], temps, program.slot_count);
+    Encode(nodes[i], *streams[i]);
+  }
+}
+
+}  // namespace intgrl::runtime

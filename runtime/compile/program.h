@@ -1,0 +1,97 @@
+// A Program: everything a run needs, produced by the compiler.
+#pragma once
+
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "lang/sema.h"
+#include "runtime/compile/code.h"
+
+namespace intgrl::runtime {
+
+// Slots of the system variables, in this order after the derivatives.
+enum class SystemSlot { Time, Delt, Delmin, Delmax, Fintim, Prdel, Outdel, Keep, Count };
+static_assert(static_cast<std::size_t>(SystemSlot::Count) == lang::kSystemNames.size(),
+              "SystemSlot follows lang::kSystemNames");
+
+struct SlotInfo {
+  std::string name;          // empty for constants and temporaries
+  lang::SymbolKind kind = lang::SymbolKind::Variable;
+  bool integer = false;      // a FIXED variable
+};
+
+struct Program {
+  // Slot layout: [states][derivatives][system][variables...][constants][temporaries].
+  std::uint32_t state_count = 0;
+  std::uint32_t slot_count = 0;
+  std::vector<SlotInfo> slots;
+  std::vector<double> initial_values;   // constants and PI; everything else starts at 0
+  std::unordered_map<std::string, std::uint32_t> slot_of;  // by name
+  // Compiled for --ibm-float (CompileOptions::hex_float): REALs are S/360
+  // short floats, and ModelState truncates the data values and the states.
+  bool hex_float = false;
+
+  // Where each integrator's IC is computed before it is loaded into its state.
+  std::vector<std::uint32_t> ic_slots;
+
+  Code initial;      // INITIAL, once per run
+  Code ic;           // integrator initial conditions, after INITIAL
+  Code step_start;   // DSL/VS DYNAMIC outside DERIVATIVE, once per step
+  Code derivative;   // at every derivative evaluation
+  Code terminal;     // TERMINAL, once at the end of a run
+
+  std::vector<StatementInfo> statements;
+  std::vector<std::uint32_t> state_statements;  // the INTGRL statement of each state
+  std::vector<stdlib::IntrinsicFn> functions;  // indexed by Instr::aux of Call
+  std::vector<stdlib::BlockFn> blocks;         // indexed by Instr::aux of Block
+  // Hidden slots of the memory blocks, [begin, end): reset at every run.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> block_state;
+  // The FUNCTION tables the listing uses; a table's index is its position.
+  std::vector<std::string> table_names;
+
+  // Time events (runtime/solve/events.h): times, known before the run reaches
+  // them, at which the model switches; the run loop lands a step on each.
+  // An event's time is slots[time] (plus slots[base] when base is a slot),
+  // every slots[period] after it when period is a slot holding a positive
+  // value, and counts only while slots[active] is nonzero when active is a
+  // slot. `event_times` computes the static parts (STEP(P), RAMP(P), SINE's
+  // delay, IF (TIME.GT.T0) with T0 independent of TIME, IMPULS's train,
+  // PULSE's width) after INITIAL. A memory block may add an event of its own
+  // whose time slot it keeps up to date.
+  struct TimeEvent {
+    static constexpr std::uint32_t kNone = 0xffffffffu;
+    std::uint32_t time = kNone;
+    std::uint32_t period = kNone;
+    std::uint32_t base = kNone;
+    std::uint32_t active = kNone;
+  };
+  Code event_times;
+  std::vector<TimeEvent> time_events;
+  // Every slot the time events read, for passes over the code that must keep them.
+  std::vector<std::uint32_t> event_slots;
+  // The IF conditions of DERIVATIVE, each kept in a slot of its own: the
+  // switches whose chattering the variable-step methods watch for.
+  struct Switch {
+    std::uint32_t slot;
+    std::uint32_t statement;
+  };
+  std::vector<Switch> switches;
+
+  std::uint32_t system_slot(SystemSlot s) const {
+    return 2 * state_count + static_cast<std::uint32_t>(s);
+  }
+  // The name the listing gives a system variable (RENAME): its slot's.
+  const std::string& system_name(SystemSlot s) const { return slots[system_slot(s)].name; }
+  // All of them, in SystemSlot order.
+  lang::SystemNames system_names() const {
+    lang::SystemNames names;
+    for (std::size_t k = 0; k < names.size(); ++k) names[k] = system_name(static_cast<SystemSlot>(k));
+    return names;
+  }
+  std::uint32_t derivative_slot(std::uint32_t state) const { return state_count + state; }
+  // The slot of a name, or UINT32_MAX.
+  std::uint32_t find(const std::string& name) const;
+};
+
+}  // namespace intgrl::runtime

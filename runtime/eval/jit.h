@@ -1,0 +1,112 @@
+// The JIT tier of the evaluator: the optimized stream of each phase
+// (Code::run) compiled by LLVM ORC into one native function over the same
+// slot array, and the step of a fixed-step Runge-Kutta method compiled
+// around the native DERIVATIVE (jit_step.cpp).
+//
+// The native code is the interpreter's instructions in the interpreter's
+// order, in IR without fast-math flags, compiled with FP contraction off, so
+// it gives the interpreter's bits; intrinsics and blocks are called through
+// the same C++ functions the interpreter calls. A phase with an instruction
+// the code generator does not know (a newer opcode) is left to the
+// interpreter: NativeCode::For returns nullptr for it. Built only with
+// LLVM (CMake option INTGRL_JIT); without it JitAvailable() is false and
+// NativeCode::Compile compiles nothing.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "runtime/eval/eval.h"
+#include "runtime/compile/program.h"
+
+namespace intgrl::runtime {
+
+// Which evaluator runs a model's code.
+enum class Tier {
+  Auto,    // interpret; compile natively once a run has made kJitAfterEvaluations evaluations
+  Jit,     // compile natively before the first run
+  Interp,  // interpret only
+};
+
+// Parses "auto", "jit", "interp"; false for anything else.
+bool ParseTier(const std::string& text, Tier& tier);
+const char* TierName(Tier tier);
+
+// Tier::Auto's threshold. Compiling Appendix B's phases takes about 16-19
+// ms of CPU and its RK5 step about 12 ms more (LLVM's pipeline and code
+// generation, docs/performance.md); the interpreter spends that on about
+// 300,000 evaluations (50,000 RK5 steps of about 460 ns), so Auto pays at
+// most about twice the better of the two choices (the ski-rental bound)
+// and nothing for a run shorter than that.
+constexpr long long kJitAfterEvaluations = 300'000;
+
+// A native phase: the same contract as Execute (eval.h).
+using NativeFn = long long (*)(double* v, const ExecEnv* env);
+
+struct Tableau;
+
+// One step of a fixed-step Runge-Kutta method, natively: what
+// ExplicitRungeKutta::Advance does from (t, y) over h with the stage times
+// clamped to [lo, hi] (EvalWindow), calling the native DERIVATIVE. y0 and k
+// get the start state and the stage derivatives (k[i*n + q]), as the C++
+// stepper leaves them; *evaluations counts the stage evaluations. Returns
+// -1, or what DERIVATIVE returned when it faulted.
+using NativeStepFn = long long (*)(double* v, const ExecEnv* env, double t, double h, double lo, double hi,
+                                   double* y0, double* k, long long* evaluations);
+
+// Models with more states than this have no native step: it is straight-line
+// code, a line per state and stage term.
+constexpr std::uint32_t kMaxNativeStepStates = 64;
+
+struct JitOptions {
+  // Opcodes to treat as unknown, so that tests can exercise the fallback.
+  std::vector<Op> refuse;
+};
+
+// The native functions of one program's phases and the JIT that owns them.
+class NativeCode {
+ public:
+  // Compiles every phase of `program` it can. Never fails: a phase that
+  // cannot be compiled is interpreted (see fallbacks()).
+  static std::unique_ptr<NativeCode> Compile(const Program& program, const JitOptions& options = {});
+  ~NativeCode();
+  NativeCode(const NativeCode&) = delete;
+  NativeCode& operator=(const NativeCode&) = delete;
+
+  // The native function of `code`, one of the program's phases, or nullptr
+  // if it is interpreted.
+  NativeFn For(const Code& code) const;
+
+  // The native step of the fixed-step method `tableau`, compiled at the
+  // first call, or nullptr (no native DERIVATIVE, or too many states).
+  NativeStepFn StepFor(const Tableau& tableau);
+
+  int native_phases() const;
+  // The fixed-step methods whose step has been compiled, by name.
+  std::vector<std::string> native_steps() const;
+  // Why each interpreted phase is: "DERIVATIVE: opcode Xyz", or LLVM's error.
+  const std::vector<std::string>& fallbacks() const { return fallbacks_; }
+  double compile_seconds() const { return compile_seconds_; }
+
+  struct Engine;  // the LLVM side (jit.cpp)
+
+ private:
+  NativeCode() = default;
+  NativeStepFn CompileStep(const Tableau& tableau);
+  static constexpr int kPhases = 6;
+  const Program* program_ = nullptr;
+  std::array<NativeFn, kPhases> fns_{};
+  std::vector<std::pair<const Tableau*, NativeStepFn>> steps_;
+  std::vector<std::string> fallbacks_;
+  double compile_seconds_ = 0.0;
+  std::unique_ptr<Engine> engine_;
+};
+
+// Whether this build has the JIT tier.
+bool JitAvailable();
+
+}  // namespace intgrl::runtime

@@ -1,0 +1,443 @@
+// LLVM IR for one instruction stream (jit_codegen.h).
+//
+// Every instruction becomes the IR of its handler in eval.cpp: the same
+// loads from and stores to the slot array, the same IEEE operations on the
+// same operands in the same order. No instruction carries fast-math flags,
+// so LLVM's optimizer may only make changes that keep every value (store
+// to load forwarding, dead code, branch folding), and the target is set up
+// with FP contraction off (jit.cpp): no multiply-add is fused.
+//
+// The slot array is `noalias`: only the code and the blocks it calls (which
+// get pointers into it) touch it while a phase runs. An intrinsic gets a
+// copy of its arguments on the stack, as a pointer that is not into the
+// slot array, so LLVM may keep slot values in registers across the call.
+// Functions are called at their addresses in this process: the intrinsics
+// and blocks of Program::functions and Program::blocks, std::pow,
+// stdlib::PowInteger and HexFloatTruncate, as the interpreter calls them.
+#include "runtime/eval/jit_codegen.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include <llvm/IR/IRBuilder.h>
+#include <llvm/IR/Intrinsics.h>
+#include <llvm/IR/Verifier.h>
+
+#include "runtime/common/ibm_float.h"
+
+namespace intgrl::runtime {
+namespace {
+
+constexpr std::uint32_t kNoTarget = 0xffffffffu;
+
+// A block's call as eval.cpp makes it: the context from TIME and KEEP, and
+// the statement of a message the block raised.
+double CallBlock(stdlib::BlockFn fn, double* v, std::uint32_t a, std::uint32_t b,
+                 const ExecEnv* env, std::uint32_t time_slot, std::uint32_t keep_slot,
+                 std::uint32_t statement) {
+  std::size_t events = env->events->size();
+  double out = fn(&v[a], &v[b],
+                  stdlib::BlockContext{v[time_slot], v[keep_slot] != 0.0, env->tables, env->events,
+                                       v, env->slot_count, env->dumps});
+  if (env->events->size() != events) env->events->back().statement = statement;
+  return out;
+}
+
+// The code stopped (a GO TO loop, a subscript out of range, IMPL's
+// iteration limit), recorded as eval.cpp records it; returns `at`.
+long long StopRun(const ExecEnv* env, std::uint64_t kind, double value, long long at) {
+  if (env->fault != nullptr) *env->fault = ExecFault{static_cast<ExecFault::Kind>(kind), value};
+  return at;
+}
+
+// The instruction a jump may go to, or kNoTarget.
+std::uint32_t JumpTarget(const Instr& in) {
+  switch (in.op) {
+    case Op::Jump: return in.a;
+    case Op::JumpIfZero: return in.b;
+    case Op::JumpIfNotLt: case Op::JumpIfNotLe: case Op::JumpIfNotEq:
+    case Op::JumpIfNotNe: case Op::JumpIfNotGt: case Op::JumpIfNotGe:
+    case Op::JumpIfNotAbsLt: case Op::JumpIfNotAbsGt:
+      return in.aux;
+    default: return kNoTarget;
+  }
+}
+
+bool EndsBlock(const Instr& in) {
+  return JumpTarget(in) != kNoTarget || in.op == Op::Halt || in.op == Op::Fail;
+}
+
+class PhaseEmitter {
+ public:
+  PhaseEmitter(llvm::Module& module, const Code& code, const Program& program)
+      : module_(module),
+        b_(module.getContext()),
+        code_(code),
+        program_(program),
+        stream_(code.run.empty() ? code.instrs : code.run) {}
+
+  bool Emit(const std::string& name, const JitOptions& options, std::string& why);
+
+ private:
+  bool Check(const JitOptions& options, std::string& why) const;
+  void MakeBlocks();
+  bool EmitInstr(std::size_t i);
+  bool EmitControl(std::size_t i);
+  bool EmitFused(const Instr& in);
+
+  std::uint32_t Origin(std::size_t i) const {
+    return code_.run.empty() ? static_cast<std::uint32_t>(i) : code_.run_origin[i];
+  }
+  llvm::Type* Double() { return b_.getDoubleTy(); }
+  llvm::Type* DoublePtr() { return llvm::Type::getDoublePtrTy(module_.getContext()); }
+  llvm::Value* SlotPtr(std::uint32_t s) { return b_.CreateConstInBoundsGEP1_64(Double(), v_, s); }
+  llvm::Value* Load(std::uint32_t s) { return b_.CreateLoad(Double(), SlotPtr(s)); }
+  void Store(std::uint32_t s, llvm::Value* x) { b_.CreateStore(x, SlotPtr(s)); }
+  llvm::Value* Bool(llvm::Value* c) {
+    return b_.CreateSelect(c, llvm::ConstantFP::get(Double(), 1.0), llvm::ConstantFP::get(Double(), 0.0));
+  }
+  llvm::Value* Zero() { return llvm::ConstantFP::get(Double(), 0.0); }
+  llvm::Value* Unary(llvm::Intrinsic::ID id, llvm::Value* x) { return b_.CreateUnaryIntrinsic(id, x); }
+  llvm::Value* Arith(char op, llvm::Value* x, llvm::Value* y);
+  llvm::Value* Address(const void* p, llvm::FunctionType* type);
+  llvm::Value* CallIntrinsic(std::uint32_t fn, std::uint32_t first, std::uint32_t count);
+  llvm::Value* CallBlockAt(std::size_t i);
+  llvm::Value* CallPowInteger(llvm::Value* base, llvm::Value* exponent);
+  llvm::Value* CallPow(llvm::Value* x, llvm::Value* y);
+  llvm::Value* CallHexFloatTruncate(llvm::Value* x);
+  void CompareAndJump(std::size_t i, llvm::Value* condition);
+  void EmitJump(std::size_t i);
+  llvm::BasicBlock* StopBlock(std::uint32_t origin);
+  void EmitStop(ExecFault::Kind kind, llvm::Value* value, std::uint32_t origin);
+  llvm::Value* ElementPtr(std::size_t i, std::uint32_t first);
+  void Return(std::int64_t value) { b_.CreateRet(b_.getInt64(static_cast<std::uint64_t>(value))); }
+
+  llvm::Module& module_;
+  llvm::IRBuilder<> b_;
+  const Code& code_;
+  const Program& program_;
+  const std::vector<Instr>& stream_;
+  llvm::Function* fn_ = nullptr;
+  llvm::Value* v_ = nullptr;
+  llvm::Value* env_ = nullptr;
+  llvm::Value* args_ = nullptr;   // the stack copy of an intrinsic's arguments
+  llvm::Value* jumps_ = nullptr;  // backward jumps taken (GO TO loops)
+  std::vector<llvm::BasicBlock*> blocks_;  // blocks_[i]: the block instruction i starts, or null
+};
+
+// Refuses a stream with an opcode to be treated as unknown, a jump out of
+// the stream, or a function index the program does not have; the
+// generator's own unknown opcodes are found while emitting.
+bool PhaseEmitter::Check(const JitOptions& options, std::string& why) const {
+  for (const Instr& in : stream_) {
+    if (std::find(options.refuse.begin(), options.refuse.end(), in.op) != options.refuse.end()) {
+      why = std::string("opcode ") + OpName(in.op);
+      return false;
+    }
+    std::uint32_t t = JumpTarget(in);
+    if (t != kNoTarget && t > stream_.size()) {
+      why = "a jump out of the stream";
+      return false;
+    }
+    bool calls = in.op == Op::Call || in.op == Op::Call1 ||
+                 (in.op >= Op::Call1AddL && in.op <= Op::Call1DivR);
+    if ((calls && in.aux >= program_.functions.size()) ||
+        (in.op == Op::Block && in.aux >= program_.blocks.size())) {
+      why = "a function the program does not have";
+      return false;
+    }
+  }
+  return true;
+}
+
+bool PhaseEmitter::Emit(const std::string& name, const JitOptions& options, std::string& why) {
+  if (!Check(options, why)) return false;
+  llvm::LLVMContext& ctx = module_.getContext();
+  auto* type = llvm::FunctionType::get(b_.getInt64Ty(), {DoublePtr(), b_.getInt8PtrTy()}, false);
+  fn_ = llvm::Function::Create(type, llvm::Function::ExternalLinkage, name, module_);
+  fn_->addFnAttr(llvm::Attribute::NoUnwind);
+  fn_->addParamAttr(0, llvm::Attribute::NoAlias);
+  v_ = fn_->getArg(0);
+  env_ = fn_->getArg(1);
+  b_.SetInsertPoint(llvm::BasicBlock::Create(ctx, "entry", fn_));
+  std::uint32_t max_args = 1;
+  for (const Instr& in : stream_) {
+    if (in.op == Op::Call) max_args = std::max(max_args, in.b);
+  }
+  args_ = b_.CreateAlloca(Double(), b_.getInt32(max_args));
+  jumps_ = b_.CreateAlloca(b_.getInt64Ty());
+  b_.CreateStore(b_.getInt64(0), jumps_);
+  MakeBlocks();
+  for (std::size_t i = 0; i <= stream_.size(); ++i) {
+    if (blocks_[i] != nullptr) {
+      if (b_.GetInsertBlock()->getTerminator() == nullptr) b_.CreateBr(blocks_[i]);
+      b_.SetInsertPoint(blocks_[i]);
+    }
+    if (i == stream_.size()) break;
+    if (!EmitInstr(i)) {
+      why = std::string("opcode ") + OpName(stream_[i].op);
+      fn_->eraseFromParent();
+      return false;
+    }
+  }
+  if (b_.GetInsertBlock()->getTerminator() == nullptr) Return(-1);
+  std::string errors;
+  llvm::raw_string_ostream out(errors);
+  if (llvm::verifyFunction(*fn_, &out)) {
+    why = "invalid IR: " + out.str();
+    fn_->eraseFromParent();
+    return false;
+  }
+  return true;
+}
+
+// A basic block starts at 0, at every jump target and after every jump or
+// Halt; blocks_[size] is the end of a stream without Halt.
+void PhaseEmitter::MakeBlocks() {
+  llvm::LLVMContext& ctx = module_.getContext();
+  blocks_.assign(stream_.size() + 1, nullptr);
+  auto make = [&](std::size_t i) {
+    if (blocks_[i] == nullptr) blocks_[i] = llvm::BasicBlock::Create(ctx, llvm::Twine("i") + llvm::Twine(i), fn_);
+  };
+  make(0);
+  for (std::size_t i = 0; i < stream_.size(); ++i) {
+    std::uint32_t t = JumpTarget(stream_[i]);
+    if (t != kNoTarget) make(t);
+    if (EndsBlock(stream_[i])) make(i + 1);
+  }
+}
+
+llvm::Value* PhaseEmitter::Arith(char op, llvm::Value* x, llvm::Value* y) {
+  switch (op) {
+    case '+': return b_.CreateFAdd(x, y);
+    case '-': return b_.CreateFSub(x, y);
+    case '*': return b_.CreateFMul(x, y);
+    default: return b_.CreateFDiv(x, y);
+  }
+}
+
+llvm::Value* PhaseEmitter::Address(const void* p, llvm::FunctionType* type) {
+  auto address = static_cast<std::uint64_t>(reinterpret_cast<std::uintptr_t>(p));
+  return llvm::ConstantExpr::getIntToPtr(b_.getInt64(address), type->getPointerTo());
+}
+
+llvm::Value* PhaseEmitter::CallIntrinsic(std::uint32_t fn, std::uint32_t first, std::uint32_t count) {
+  for (std::uint32_t k = 0; k < count; ++k) {
+    b_.CreateStore(Load(first + k), b_.CreateConstInBoundsGEP1_64(Double(), args_, k));
+  }
+  auto* type = llvm::FunctionType::get(Double(), {DoublePtr(), b_.getInt32Ty()}, false);
+  const void* address = reinterpret_cast<const void*>(program_.functions[fn]);
+  return b_.CreateCall(type, Address(address, type), {args_, b_.getInt32(count)});
+}
+
+llvm::Value* PhaseEmitter::CallBlockAt(std::size_t i) {
+  const Instr& in = stream_[i];
+  llvm::Type* u32 = b_.getInt32Ty();
+  llvm::Type* ptr = b_.getInt8PtrTy();
+  auto* type = llvm::FunctionType::get(Double(), {ptr, DoublePtr(), u32, u32, ptr, u32, u32, u32}, false);
+  const void* block = reinterpret_cast<const void*>(program_.blocks[in.aux]);
+  llvm::Value* block_ptr = llvm::ConstantExpr::getIntToPtr(
+      b_.getInt64(static_cast<std::uint64_t>(reinterpret_cast<std::uintptr_t>(block))), ptr);
+  std::uint32_t statement = code_.statement_of[Origin(i)];
+  return b_.CreateCall(type, Address(reinterpret_cast<const void*>(&CallBlock), type),
+                       {block_ptr, v_, b_.getInt32(in.a), b_.getInt32(in.b), env_,
+                        b_.getInt32(program_.system_slot(SystemSlot::Time)),
+                        b_.getInt32(program_.system_slot(SystemSlot::Keep)), b_.getInt32(statement)});
+}
+
+llvm::Value* PhaseEmitter::CallPowInteger(llvm::Value* base, llvm::Value* exponent) {
+  auto* type = llvm::FunctionType::get(Double(), {Double(), b_.getInt64Ty()}, false);
+  double (*fn)(double, long long) = &stdlib::PowInteger;
+  return b_.CreateCall(type, Address(reinterpret_cast<const void*>(fn), type), {base, exponent});
+}
+
+llvm::Value* PhaseEmitter::CallHexFloatTruncate(llvm::Value* x) {
+  auto* type = llvm::FunctionType::get(Double(), {Double()}, false);
+  double (*fn)(double) = &HexFloatTruncate;
+  return b_.CreateCall(type, Address(reinterpret_cast<const void*>(fn), type), {x});
+}
+
+llvm::Value* PhaseEmitter::CallPow(llvm::Value* x, llvm::Value* y) {
+  auto* type = llvm::FunctionType::get(Double(), {Double(), Double()}, false);
+  double (*fn)(double, double) = &std::pow;
+  return b_.CreateCall(type, Address(reinterpret_cast<const void*>(fn), type), {x, y});
+}
+
+bool PhaseEmitter::EmitInstr(std::size_t i) {
+  const Instr& in = stream_[i];
+  auto load = [&](std::uint32_t s) { return Load(s); };
+  switch (in.op) {
+    case Op::Mov: Store(in.d, load(in.a)); return true;
+    case Op::Add: Store(in.d, Arith('+', load(in.a), load(in.b))); return true;
+    case Op::Sub: Store(in.d, Arith('-', load(in.a), load(in.b))); return true;
+    case Op::Mul: Store(in.d, Arith('*', load(in.a), load(in.b))); return true;
+    case Op::Div: Store(in.d, Arith('/', load(in.a), load(in.b))); return true;
+    case Op::IDiv: Store(in.d, Unary(llvm::Intrinsic::trunc, Arith('/', load(in.a), load(in.b)))); return true;
+    case Op::Neg: Store(in.d, b_.CreateFNeg(load(in.a))); return true;
+    case Op::Pow: Store(in.d, CallPow(load(in.a), load(in.b))); return true;
+    case Op::PowK:
+      Store(in.d, CallPowInteger(load(in.a), b_.getInt64(static_cast<std::uint64_t>(
+                                                 static_cast<std::int64_t>(static_cast<std::int32_t>(in.b))))));
+      return true;
+    case Op::PowI: Store(in.d, CallPowInteger(load(in.a), b_.CreateFPToSI(load(in.b), b_.getInt64Ty()))); return true;
+    case Op::Lt: Store(in.d, Bool(b_.CreateFCmpOLT(load(in.a), load(in.b)))); return true;
+    case Op::Le: Store(in.d, Bool(b_.CreateFCmpOLE(load(in.a), load(in.b)))); return true;
+    case Op::Eq: Store(in.d, Bool(b_.CreateFCmpOEQ(load(in.a), load(in.b)))); return true;
+    case Op::Ne: Store(in.d, Bool(b_.CreateFCmpUNE(load(in.a), load(in.b)))); return true;
+    case Op::Gt: Store(in.d, Bool(b_.CreateFCmpOGT(load(in.a), load(in.b)))); return true;
+    case Op::Ge: Store(in.d, Bool(b_.CreateFCmpOGE(load(in.a), load(in.b)))); return true;
+    case Op::And:
+      Store(in.d, Bool(b_.CreateAnd(b_.CreateFCmpUNE(load(in.a), Zero()), b_.CreateFCmpUNE(load(in.b), Zero()))));
+      return true;
+    case Op::Or:
+      Store(in.d, Bool(b_.CreateOr(b_.CreateFCmpUNE(load(in.a), Zero()), b_.CreateFCmpUNE(load(in.b), Zero()))));
+      return true;
+    case Op::Not: Store(in.d, Bool(b_.CreateFCmpOEQ(load(in.a), Zero()))); return true;
+    case Op::Trunc: Store(in.d, Unary(llvm::Intrinsic::trunc, load(in.a))); return true;
+    case Op::HexRound: Store(in.d, CallHexFloatTruncate(load(in.a))); return true;
+    case Op::Call: Store(in.d, CallIntrinsic(in.aux, in.a, in.b)); return true;
+    case Op::Call1: Store(in.d, CallIntrinsic(in.aux, in.a, 1)); return true;
+    case Op::Block: Store(in.d, CallBlockAt(i)); return true;
+    case Op::Abs: Store(in.d, Unary(llvm::Intrinsic::fabs, load(in.a))); return true;
+    case Op::Sqrt: Store(in.d, Unary(llvm::Intrinsic::sqrt, load(in.a))); return true;
+    case Op::Mov2:
+      Store(in.d, load(in.a));
+      Store(in.b, load(in.aux));
+      return true;
+    case Op::AbsLt: Store(in.d, Bool(b_.CreateFCmpOLT(Unary(llvm::Intrinsic::fabs, load(in.a)), load(in.b)))); return true;
+    case Op::AbsGt: Store(in.d, Bool(b_.CreateFCmpOGT(Unary(llvm::Intrinsic::fabs, load(in.a)), load(in.b)))); return true;
+    case Op::DivAbs: Store(in.d, Arith('/', load(in.b), Unary(llvm::Intrinsic::fabs, load(in.a)))); return true;
+    default: return EmitControl(i) || EmitFused(in);
+  }
+}
+
+// Jumps, Halt and the comparisons with their IF jump.
+bool PhaseEmitter::EmitControl(std::size_t i) {
+  const Instr& in = stream_[i];
+  switch (in.op) {
+    case Op::Jump: EmitJump(i); return true;
+    case Op::JumpIfZero:
+      b_.CreateCondBr(b_.CreateFCmpOEQ(Load(in.a), Zero()), blocks_[in.b], blocks_[i + 1]);
+      return true;
+    case Op::Halt: Return(-1); return true;
+    case Op::Load: Store(in.d, b_.CreateLoad(Double(), ElementPtr(i, in.a))); return true;
+    case Op::Store: b_.CreateStore(Load(in.a), ElementPtr(i, in.d)); return true;
+    case Op::Fail: EmitStop(static_cast<ExecFault::Kind>(in.aux), Load(in.a), Origin(i)); return true;
+    case Op::JumpIfNotLt: CompareAndJump(i, b_.CreateFCmpOLT(Load(in.a), Load(in.b))); return true;
+    case Op::JumpIfNotLe: CompareAndJump(i, b_.CreateFCmpOLE(Load(in.a), Load(in.b))); return true;
+    case Op::JumpIfNotEq: CompareAndJump(i, b_.CreateFCmpOEQ(Load(in.a), Load(in.b))); return true;
+    case Op::JumpIfNotNe: CompareAndJump(i, b_.CreateFCmpUNE(Load(in.a), Load(in.b))); return true;
+    case Op::JumpIfNotGt: CompareAndJump(i, b_.CreateFCmpOGT(Load(in.a), Load(in.b))); return true;
+    case Op::JumpIfNotGe: CompareAndJump(i, b_.CreateFCmpOGE(Load(in.a), Load(in.b))); return true;
+    case Op::JumpIfNotAbsLt:
+      CompareAndJump(i, b_.CreateFCmpOLT(Unary(llvm::Intrinsic::fabs, Load(in.a)), Load(in.b)));
+      return true;
+    case Op::JumpIfNotAbsGt:
+      CompareAndJump(i, b_.CreateFCmpOGT(Unary(llvm::Intrinsic::fabs, Load(in.a)), Load(in.b)));
+      return true;
+    default: return false;
+  }
+}
+
+// The superinstructions of opcodes.def: an intrinsic then an operation on
+// its value, and two arithmetic operations (fused_ops.def).
+bool PhaseEmitter::EmitFused(const Instr& in) {
+  switch (in.op) {
+#define CALL1_THEN(second, op)                                       \
+  case Op::Call1##second##L:                                         \
+    Store(in.d, Arith(#op[0], CallIntrinsic(in.aux, in.a, 1), Load(in.b))); \
+    return true;                                                     \
+  case Op::Call1##second##R:                                         \
+    Store(in.d, Arith(#op[0], Load(in.b), CallIntrinsic(in.aux, in.a, 1))); \
+    return true;
+    CALL1_THEN(Add, +)
+    CALL1_THEN(Sub, -)
+    CALL1_THEN(Mul, *)
+    CALL1_THEN(Div, /)
+#undef CALL1_THEN
+#define FUSE(name, first, second, op1, op2)                                                 \
+  case Op::name##L:                                                                         \
+    Store(in.d, Arith(#op2[0], Arith(#op1[0], Load(in.a), Load(in.b)), Load(in.aux)));     \
+    return true;                                                                            \
+  case Op::name##R:                                                                         \
+    Store(in.d, Arith(#op2[0], Load(in.aux), Arith(#op1[0], Load(in.a), Load(in.b))));     \
+    return true;
+#include "runtime/compile/fused_ops.def"
+#undef FUSE
+    default: return false;
+  }
+}
+
+// v[d] = the condition; on to the next instruction if it holds, else to aux.
+void PhaseEmitter::CompareAndJump(std::size_t i, llvm::Value* condition) {
+  const Instr& in = stream_[i];
+  Store(in.d, Bool(condition));
+  b_.CreateCondBr(condition, blocks_[i + 1], blocks_[in.aux]);
+}
+
+// A backward jump (a GO TO loop) counts, and stops the code after
+// kMaxBackwardJumps of them, as the interpreter does.
+void PhaseEmitter::EmitJump(std::size_t i) {
+  const std::uint32_t target = stream_[i].a;
+  if (target > i) {
+    b_.CreateBr(blocks_[target]);
+    return;
+  }
+  llvm::Value* taken = b_.CreateAdd(b_.CreateLoad(b_.getInt64Ty(), jumps_), b_.getInt64(1));
+  b_.CreateStore(taken, jumps_);
+  llvm::Value* too_many = b_.CreateICmpSGT(taken, b_.getInt64(static_cast<std::uint64_t>(kMaxBackwardJumps)));
+  b_.CreateCondBr(too_many, StopBlock(Origin(i)), blocks_[target]);
+}
+
+// Returns from the code with the fault recorded (StopRun).
+void PhaseEmitter::EmitStop(ExecFault::Kind kind, llvm::Value* value, std::uint32_t origin) {
+  auto* type = llvm::FunctionType::get(
+      b_.getInt64Ty(), {b_.getInt8PtrTy(), b_.getInt64Ty(), Double(), b_.getInt64Ty()}, false);
+  b_.CreateRet(b_.CreateCall(type, Address(reinterpret_cast<const void*>(&StopRun), type),
+                             {env_, b_.getInt64(static_cast<std::uint64_t>(kind)), value,
+                              b_.getInt64(origin)}));
+}
+
+// A block that stops the code for a GO TO loop.
+llvm::BasicBlock* PhaseEmitter::StopBlock(std::uint32_t origin) {
+  llvm::BasicBlock* here = b_.GetInsertBlock();
+  llvm::BasicBlock* stop = llvm::BasicBlock::Create(module_.getContext(), "stop", fn_);
+  b_.SetInsertPoint(stop);
+  EmitStop(ExecFault::Kind::GotoLoop, Zero(), origin);
+  b_.SetInsertPoint(here);
+  return stop;
+}
+
+// The address of element k = trunc(v[b]) of the array of `aux` elements at
+// `first`, for Load (first = a) and Store (first = d). A subscript outside
+// 1..aux (NaN included: both compares are ordered) stops the code as
+// eval.cpp's Element does; the code goes on in a new block after the check.
+llvm::Value* PhaseEmitter::ElementPtr(std::size_t i, std::uint32_t first) {
+  const Instr& in = stream_[i];
+  llvm::Value* subscript = Load(in.b);
+  llvm::Value* k = Unary(llvm::Intrinsic::trunc, subscript);
+  llvm::Value* inside =
+      b_.CreateAnd(b_.CreateFCmpOGE(k, llvm::ConstantFP::get(Double(), 1.0)),
+                   b_.CreateFCmpOLE(k, llvm::ConstantFP::get(Double(), static_cast<double>(in.aux))));
+  llvm::LLVMContext& ctx = module_.getContext();
+  llvm::BasicBlock* out_of_range = llvm::BasicBlock::Create(ctx, "subscript", fn_);
+  llvm::BasicBlock* element = llvm::BasicBlock::Create(ctx, "element", fn_);
+  b_.CreateCondBr(inside, element, out_of_range);
+  b_.SetInsertPoint(out_of_range);
+  EmitStop(ExecFault::Kind::Subscript, subscript, Origin(i));
+  b_.SetInsertPoint(element);
+  llvm::Value* index = b_.CreateAdd(b_.CreateFPToSI(k, b_.getInt64Ty()),
+                                    b_.getInt64(static_cast<std::uint64_t>(first) - 1));
+  return b_.CreateInBoundsGEP(Double(), v_, index);
+}
+
+}  // namespace
+
+bool EmitPhase(llvm::Module& module, const std::string& name, const Code& code,
+               const Program& program, const JitOptions& options, std::string& why) {
+  PhaseEmitter emitter(module, code, program);
+  return emitter.Emit(name, options, why);
+}
+
+}  // namespace intgrl::runtime

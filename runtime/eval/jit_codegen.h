@@ -1,0 +1,29 @@
+// Internal to runtime/jit*.cpp: LLVM IR for one instruction stream.
+#pragma once
+
+#include <string>
+
+#include <llvm/IR/Module.h>
+
+#include "runtime/eval/jit.h"
+#include "runtime/methods/tableau.h"
+
+namespace intgrl::runtime {
+
+// Adds to `module` the function `name` with the NativeFn signature
+// i64 (double* noalias v, const ExecEnv* env) that does what Execute does
+// with `code` (its optimized stream Code::run, or Code::instrs if it has
+// none). Returns false, adding nothing, if the stream has an instruction the
+// generator does not know; `why` then names it.
+bool EmitPhase(llvm::Module& module, const std::string& name, const Code& code,
+               const Program& program, const JitOptions& options, std::string& why);
+
+// Adds to `module` the function `name` with the NativeStepFn signature
+// (jit.h): one step of the fixed-step method `tableau`, calling
+// `derivative` (the module's native DERIVATIVE) at every stage. False,
+// adding nothing, for a model with more than kMaxNativeStepStates states:
+// the step is straight-line code, a line per state and term.
+bool EmitRungeKuttaStep(llvm::Module& module, const std::string& name, const Tableau& tableau,
+                        const Program& program, llvm::Function* derivative);
+
+}  // namespace intgrl::runtime

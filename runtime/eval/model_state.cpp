@@ -1,0 +1,63 @@
+// The model's run-time state.
+#include "runtime/eval/model_state.h"
+
+#include "runtime/common/ibm_float.h"
+
+namespace intgrl::runtime {
+
+ModelState::ModelState(const Program& program, Tier tier, JitOptions jit)
+    : program_(program), slots_(program.initial_values), jit_options_(std::move(jit)) {
+  env_.tables = &tables_;
+  env_.events = &block_events_;
+  env_.fault = &exec_fault_;
+  env_.dumps = &debug_dumps_;
+  env_.slot_count = program.slot_count;
+  if (tier == Tier::Jit) CompileNative();
+  if (tier == Tier::Auto) compile_at_ = kJitAfterEvaluations;
+}
+
+ModelState::~ModelState() = default;
+
+// Native and interpreted code give the same bits on the same slots, so the
+// switch may come at any evaluation.
+void ModelState::CompileNative() {
+  native_ = NativeCode::Compile(program_, jit_options_);
+  native_derivative_ = native_->For(program_.derivative);
+}
+
+void ModelState::BeginRun(std::vector<stdlib::Table> tables) {
+  tables_ = std::move(tables);
+  for (const auto& [begin, end] : program_.block_state) {
+    for (std::uint32_t i = begin; i < end; ++i) slots_[i] = program_.initial_values[i];
+  }
+}
+
+bool ModelState::Run(const Code& code) {
+  NativeFn native = native_ != nullptr ? native_->For(code) : nullptr;
+  return Finish(code, native != nullptr ? native(slots_.data(), &env_)
+                                        : Execute(code, program_, slots_.data(), env_));
+}
+
+// `at` is what the code returned: -1, or where a GO TO loop was stopped.
+bool ModelState::Finish(const Code& code, long long at) {
+  if (at < 0) return true;
+  if (!fault_.active) {
+    fault_ = Fault{true, code.statement_of[static_cast<std::size_t>(at)], system(SystemSlot::Time),
+                   exec_fault_};
+  }
+  return false;
+}
+
+void ModelState::BeginHexFloatRun(bool single_precision_states) {
+  truncate_states_ = single_precision_states;
+  for (std::uint32_t i = 0; i < program_.slot_count; ++i) {
+    const SlotInfo& s = program_.slots[i];
+    if (s.kind == lang::SymbolKind::Data && !s.integer) slots_[i] = HexFloatTruncate(slots_[i]);
+  }
+}
+
+void ModelState::TruncateStates() {
+  for (std::uint32_t i = 0; i < program_.state_count; ++i) slots_[i] = HexFloatTruncate(slots_[i]);
+}
+
+}  // namespace intgrl::runtime

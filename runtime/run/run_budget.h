@@ -1,0 +1,43 @@
+// Bounds on a listing's runs: --max-steps, --max-evaluations, --timeout and
+// an interrupt (SIGINT), checked by the run loop once per accepted step.
+//
+// A run that hits one ends like a run that fails: its message, the rows
+// written so far (every observer's EndRun is called, CSV rows are complete
+// and flushed), no TERMINAL, no later runs. The CLI maps each reason to its
+// own exit status (docs/diagnostics.md).
+#pragma once
+
+#include <chrono>
+#include <csignal>
+#include <string>
+
+#include "runtime/run/run_status.h"
+
+namespace intgrl::runtime {
+
+struct RunLimits {
+  long long max_steps = 0;        // accepted steps over all runs; 0: no limit
+  long long max_evaluations = 0;  // DERIVATIVE evaluations over all runs; 0: no limit
+  double timeout_seconds = 0.0;   // wall clock from the start of the first run; 0: no limit
+  // Set (to non-zero) by whoever handles SIGINT; the library only reads it.
+  const volatile std::sig_atomic_t* interrupted = nullptr;
+};
+
+// The clock and counters of one RunListing call.
+class RunBudget {
+ public:
+  explicit RunBudget(const RunLimits& limits);
+
+  // Ok, or why the runs must stop now, given the totals so far.
+  RunStatus Check(long long steps, long long evaluations);
+  // The message for a reason Check returned.
+  std::string Message(RunStatus why, double time, int run, const std::string& time_name) const;
+
+ private:
+  RunLimits limits_;
+  std::chrono::steady_clock::time_point start_;
+  long long checks_ = 0;
+  bool steps_hit_ = false;  // the step limit, not the evaluation limit, stopped the run
+};
+
+}  // namespace intgrl::runtime
