@@ -89,6 +89,17 @@ add_library(intgrl_core STATIC
   runtime/eval/fault_check.cpp
   runtime/run/run_plan.cpp
   runtime/api/intgrl.cpp
+  runtime/golden/printed_number.cpp
+  runtime/golden/expected.cpp
+  runtime/golden/printout_reader.cpp
+  runtime/golden/csv_reader.cpp
+  runtime/golden/tolerance.cpp
+  runtime/golden/recorder.cpp
+  runtime/golden/compare.cpp
+  runtime/golden/test_case.cpp
+  runtime/golden/case_runner.cpp
+  runtime/golden/report.cpp
+  runtime/golden/junit.cpp
 )
 target_include_directories(intgrl_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/runtime/include)
 target_link_libraries(intgrl_core PUBLIC fmt::fmt)
@@ -161,6 +172,7 @@ add_executable(intgrl
   runtime/cli/interrupt.cpp
   runtime/cli/run_command.cpp
   runtime/cli/check_command.cpp
+  runtime/cli/test_command.cpp
 )
 target_link_libraries(intgrl PRIVATE intgrl_core CLI11::CLI11)
 

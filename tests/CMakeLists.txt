@@ -1,5 +1,7 @@
 # Tests: GoogleTest unit, numeric and golden tests, all run by ctest.
 find_package(GTest REQUIRED)
+# The JUnit report of `intgrl test` is read back with expat (Debian libexpat1-dev).
+find_package(EXPAT REQUIRED)
 include(GoogleTest)
 
 add_library(intgrl_reference STATIC reference/gimbal_reference.cpp)
@@ -15,7 +17,7 @@ target_compile_definitions(intgrl_test_paths PRIVATE
   INTGRL_BINARY="$<TARGET_FILE:intgrl>")
 
 add_executable(intgrl_tests ${INTGRL_TEST_SOURCES})
-target_link_libraries(intgrl_tests PRIVATE intgrl_core intgrl_reference intgrl_test_paths GTest::gtest_main)
+target_link_libraries(intgrl_tests PRIVATE intgrl_core intgrl_reference intgrl_test_paths EXPAT::EXPAT GTest::gtest_main)
 add_dependencies(intgrl_tests intgrl)
 # Under the sanitizers, the leaks of the font and driver caches of the
 # libraries PLplot draws with are not intgrl's (sanitizer/lsan.supp says
@@ -26,6 +28,23 @@ if(INTGRL_SANITIZE OR INTGRL_FUZZ)
 endif()
 gtest_discover_tests(intgrl_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                      ${INTGRL_TEST_PROPERTIES})
+
+# Golden cases (docs/golden.md): every folder of tests/golden is one ctest,
+# `intgrl test` on it, which finds its cases (NAME.csmp beside NAME.out or
+# NAME.csv). --atol 1e-12 keeps the old comparer's allowance for rounding
+# noise around zero (THCOM = SIN(2*PI) prints 6.4622E-16 here, maybe -3E-16
+# with another libm); it is far below any printed digit.
+file(GLOB INTGRL_GOLDEN_FOLDERS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden/*)
+foreach(folder ${INTGRL_GOLDEN_FOLDERS})
+  if(IS_DIRECTORY ${folder})
+    get_filename_component(feature ${folder} NAME)
+    add_test(NAME golden.${feature} COMMAND intgrl test --quiet --atol 1e-12 tests/golden/${feature}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    if(INTGRL_TEST_PROPERTIES)
+      set_tests_properties(golden.${feature} ${INTGRL_TEST_PROPERTIES})
+    endif()
+  endif()
+endforeach()
 
 if(INTGRL_BUILD_BENCHMARKS)
   add_subdirectory(bench)

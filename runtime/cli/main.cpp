@@ -8,6 +8,7 @@
 #include "runtime/cli/check_command.h"
 #include "runtime/cli/exit_codes.h"
 #include "runtime/cli/run_command.h"
+#include "runtime/cli/test_command.h"
 
 int main(int argc, char** argv) {
   using namespace intgrl::cli;
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   commands.push_back(MakePlotCommand());
   commands.push_back(MakeCheckCommand());
   commands.push_back(MakeDumpCommand());
+  commands.push_back(MakeTestCommand());
 
   std::vector<CLI::App*> subcommands;
   for (const auto& command : commands) subcommands.push_back(command->Register(app));

@@ -122,7 +122,7 @@ TEST(Chattering, IsReportedWithTheSwitchedVariableInsteadOfStalling) {
     EXPECT_EQ(out.status, runtime::RunStatus::RuntimeError) << method;
     EXPECT_NE(out.diagnostics.find("E1052"), std::string::npos) << method << out.diagnostics;
     EXPECT_NE(out.diagnostics.find("setting U"), std::string::npos) << out.diagnostics;
-    EXPECT_NE(out.diagnostics.find("3:1"), std::string::npos) << out.diagnostics;
+    EXPECT_NE(out.diagnostics.find("test.csmp:3:1: "), std::string::npos) << out.diagnostics;
     // It stopped where the switching starts (TIME 0.5), the rows before it kept.
     ASSERT_FALSE(out.runs.empty());
     EXPECT_GE(out.runs.front().times.back(), 0.4 - 1e-12) << method;

@@ -163,7 +163,7 @@ TEST(ToleranceCards, NamesMustBeIntegratorOutputs) {
   RunOutput out = RunText("Y = INTGRL(1.0, -Y)\nZ = 2.0*Y\nRELERR Z=1.0E-5\nTIMER FINTIM=1.0\nPRINT Y\nEND\n");
   EXPECT_EQ(out.status, runtime::RunStatus::InputError);
   EXPECT_NE(out.diagnostics.find("E1050"), std::string::npos) << out.diagnostics;
-  EXPECT_NE(out.diagnostics.find("3:8"), std::string::npos) << out.diagnostics;
+  EXPECT_NE(out.diagnostics.find("test.csmp:3:8: "), std::string::npos) << out.diagnostics;
 }
 
 struct TwoRuns {

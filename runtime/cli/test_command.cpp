@@ -1,0 +1,220 @@
+// The test subcommand (runtime/cli/test_command.h): finds the cases, reads
+// each NAME.args as `intgrl run` options, runs the cases in-process (on -j
+// threads), prints the report as the cases finish, in order, and writes the
+// JUnit file.
+#include "runtime/cli/test_command.h"
+
+#include <cmath>
+#include <condition_variable>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "intgrl/intgrl.h"
+#include "runtime/cli/common_options.h"
+#include "runtime/cli/exit_codes.h"
+#include "runtime/cli/interrupt.h"
+#include "runtime/golden/case_runner.h"
+#include "runtime/golden/junit.h"
+#include "runtime/golden/report.h"
+#include "runtime/golden/test_case.h"
+
+namespace intgrl::cli {
+namespace {
+
+struct TestArgs {
+  std::vector<std::string> paths;
+  int jobs = 1;
+  double rtol = NAN;  // unset: 0 for printouts, 1e-12 for CSV
+  double atol = 0.0;
+  std::string junit;
+  bool update = false;
+  bool quiet = false;
+};
+
+// The `intgrl run` options that change what a run computes; the output
+// options (--csv, --json, --plot, ...) have no place in a test case, except
+// --vars, the columns of a CSV --update writes. The same names, meanings
+// and checks as main.cpp's run subcommand.
+struct RunArgs {
+  CommonArgs common;  // its file is the case's listing, not an option
+  std::vector<std::string> settings;
+  std::string method;
+  std::vector<std::string> vars;
+  runtime::RunLimits limits;
+};
+
+void AddRunOptions(CLI::App& app, RunArgs& a) {
+  app.add_option("--dialect", a.common.dialect)->check(CLI::IsMember({"auto", "csmp3", "dslvs"}));
+  app.add_option("--nstar", a.common.nstar)->check(CLI::IsMember({"increment", "repeat"}));
+  app.add_flag("--cols72", a.common.cols72);
+  app.add_flag("--ibm-float", a.common.ibm_float);
+  AddTier(app, a.common);
+  app.add_option("--set", a.settings);
+  app.add_option("--method", a.method);
+  app.add_option("--vars", a.vars)->allow_extra_args(false);
+  app.add_option("--max-steps", a.limits.max_steps)->check(CLI::PositiveNumber);
+  app.add_option("--max-evaluations", a.limits.max_evaluations)->check(CLI::PositiveNumber);
+  app.add_option("--timeout", a.limits.timeout_seconds)->check(CLI::PositiveNumber);
+}
+
+std::string Upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// Fills input.options from RunArgs; false with input.input_error set.
+bool MakeOptions(const RunArgs& a, golden::CaseInput& input) {
+  input.options = MakeOptions(a.common);
+  Options& o = input.options;
+  o.method = Upper(a.method);
+  o.limits = a.limits;
+  for (const std::string& s : a.settings) {
+    std::string name;
+    double value = 0.0;
+    if (!ParseSetting(s, name, value)) {
+      input.input_error = input.test.args + ": --set wants NAME=VALUE with a number, not '" + s + "'";
+      return false;
+    }
+    o.overrides[name] = value;
+  }
+  input.csv_vars = Names(a.vars);
+  return true;
+}
+
+// The case's options: NAME.args, one line of `intgrl run` options.
+golden::CaseInput ReadCaseInput(const golden::TestCase& test, const volatile std::sig_atomic_t* interrupted) {
+  golden::CaseInput input;
+  input.test = test;
+  RunArgs run_args;
+  if (!test.args.empty()) {
+    std::ifstream in(test.args);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in && !in.eof()) {
+      input.input_error = "cannot read " + test.args;
+      return input;
+    }
+    std::string line = text.str();
+    for (char& c : line) {
+      if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+    }
+    CLI::App app{"the options of a test case"};
+    AddRunOptions(app, run_args);
+    try {
+      app.parse(line, false);
+    } catch (const CLI::ParseError& e) {
+      input.input_error = test.args + ": " + e.what();
+      return input;
+    }
+  }
+  if (MakeOptions(run_args, input)) input.options.limits.interrupted = interrupted;
+  return input;
+}
+
+// Runs the cases on `jobs` threads and hands each result to `report` in
+// case order, as soon as it and every case before it are done.
+template <typename Report>
+std::vector<golden::CaseResult> RunAll(const std::vector<golden::CaseInput>& inputs,
+                                       const golden::CaseSettings& settings, int jobs, Report report) {
+  std::vector<std::optional<golden::CaseResult>> results(inputs.size());
+  std::mutex mutex;
+  std::condition_variable done;
+  std::size_t next = 0;
+  auto work = [&] {
+    for (;;) {
+      std::size_t k;
+      {
+        std::lock_guard lock(mutex);
+        if (next == inputs.size()) return;
+        k = next++;
+      }
+      golden::CaseResult r = golden::RunCase(inputs[k], settings);
+      std::lock_guard lock(mutex);
+      results[k] = std::move(r);
+      done.notify_all();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < std::max(1, std::min<int>(jobs, static_cast<int>(inputs.size()))); ++t) threads.emplace_back(work);
+  std::vector<golden::CaseResult> ordered;
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    std::unique_lock lock(mutex);
+    done.wait(lock, [&] { return results[k].has_value(); });
+    ordered.push_back(*results[k]);
+    lock.unlock();
+    report(ordered.back());
+  }
+  for (std::thread& t : threads) t.join();
+  return ordered;
+}
+
+void AddTestOptions(CLI::App* test, TestArgs& args) {
+  test->add_option("paths", args.paths, "listings, or folders searched for .csmp, .dsl and .fst listings")
+      ->required();
+  test->add_option("-j,--jobs", args.jobs, "run this many cases at once")->check(CLI::PositiveNumber);
+  test->add_option("--rtol", args.rtol,
+                   "also accept a relative difference of R (default 0 for printouts, 1e-12 for CSV)")
+      ->check(CLI::NonNegativeNumber);
+  test->add_option("--atol", args.atol, "also accept an absolute difference of A (default 0)")
+      ->check(CLI::NonNegativeNumber);
+  test->add_option("--junit", args.junit, "write a JUnit XML report to this file");
+  test->add_flag("--update", args.update,
+                 "write or rewrite each expected file from the run (NAME.csv when there is none)");
+  test->add_flag("--quiet", args.quiet, "report only the cases that fail, and the summary");
+}
+
+int RunTests(const TestArgs& args, const volatile std::sig_atomic_t* interrupted) {
+  golden::CaseSearch search = golden::FindCases(args.paths, args.update);
+  for (const std::string& path : search.unreadable) std::cerr << "intgrl test: cannot read " << path << "\n";
+  if (!search.unreadable.empty()) return kExitNoInput;
+  if (search.cases.empty()) {
+    std::cerr << "intgrl test: no test cases (a listing with NAME.out or NAME.csv beside it) in";
+    for (const std::string& p : args.paths) std::cerr << " " << p;
+    std::cerr << (search.without_expected > 0 ? "; --update writes NAME.csv for each listing\n" : "\n");
+    return kExitNoInput;
+  }
+  std::vector<golden::CaseInput> inputs;
+  for (const golden::TestCase& c : search.cases) inputs.push_back(ReadCaseInput(c, interrupted));
+  golden::CaseSettings settings;
+  if (!std::isnan(args.rtol)) settings.tolerance.rtol = args.rtol;
+  settings.tolerance.atol = args.atol;
+  settings.update = args.update;
+  std::vector<golden::CaseResult> results = RunAll(inputs, settings, args.jobs, [&](const golden::CaseResult& r) {
+    std::cout << golden::FormatCaseReport(r, args.quiet) << std::flush;
+  });
+  std::cout << golden::FormatSummary(results, search.without_expected);
+  if (!args.junit.empty()) {
+    std::ofstream junit(args.junit);
+    junit << golden::FormatJUnit(results);
+    junit.close();
+    if (!junit) {
+      std::cerr << "intgrl test: cannot write " << args.junit << "\n";
+      return kExitIoError;
+    }
+  }
+  return golden::ExitStatus(results);
+}
+
+class TestCommand : public Command {
+ public:
+  CLI::App* Register(CLI::App& app) override {
+    CLI::App* test = app.add_subcommand(
+        "test", "check listings against printouts (NAME.out) or CSV files (NAME.csv) beside them");
+    AddTestOptions(test, args_);
+    return test;
+  }
+  int Execute() override { return RunTests(args_, InstallInterruptHandler()); }
+
+ private:
+  TestArgs args_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> MakeTestCommand() { return std::make_unique<TestCommand>(); }
+
+}  // namespace intgrl::cli

@@ -1,0 +1,201 @@
+// The printout reader (runtime/golden/printout_reader.h): a line at a time,
+// each line classified as a header, a row or text.
+#include "runtime/golden/printout_reader.h"
+
+#include <cctype>
+#include <sstream>
+#include <vector>
+
+namespace intgrl::golden {
+namespace {
+
+std::vector<std::string> SplitLines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::string line;
+  std::istringstream in(text);
+  while (std::getline(in, line)) {
+    // A form feed is a page break of a printout saved as text: a blank.
+    for (char& c : line) {
+      if (c == '\f' || c == '\r' || c == '\t') c = ' ';
+    }
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+std::vector<std::string> Tokens(const std::string& line) {
+  std::vector<std::string> tokens;
+  std::istringstream in(line);
+  std::string t;
+  while (in >> t) tokens.push_back(t);
+  return tokens;
+}
+
+bool IsCarriageControl(char c) { return c == ' ' || c == '0' || c == '1' || c == '-' || c == '+'; }
+
+bool IsBlank(const std::string& line) { return line.find_first_not_of(' ') == std::string::npos; }
+
+// A variable name as a header shows it: a FORTRAN name, or an array element
+// C(3) as PRINT C(1-5) prints it.
+bool IsName(const std::string& token) {
+  if (token.empty() || !std::isalpha(static_cast<unsigned char>(token[0]))) return false;
+  std::size_t at = 1;
+  while (at < token.size() && (std::isalnum(static_cast<unsigned char>(token[at])) || token[at] == '_')) ++at;
+  if (at == token.size()) return true;
+  if (token[at] != '(' || token.back() != ')') return false;
+  for (std::size_t k = at + 1; k + 1 < token.size(); ++k) {
+    if (!std::isdigit(static_cast<unsigned char>(token[k])) && token[k] != ',') return false;
+  }
+  return token.size() > at + 2;
+}
+
+// Whether column 1 is carriage control: every line starts with a
+// carriage-control character, and a header starts after it (a file without
+// carriage control has its header's TIME in column 1).
+bool UsesCarriageControl(const std::vector<std::string>& lines, const std::string& time_name) {
+  bool header_after_column_1 = false;
+  for (const std::string& line : lines) {
+    if (IsBlank(line)) continue;
+    if (!IsCarriageControl(line[0])) return false;
+    std::vector<std::string> tokens = Tokens(line.substr(1));
+    if (!tokens.empty() && tokens[0] == time_name) header_after_column_1 = true;
+  }
+  return header_after_column_1;
+}
+
+// The numbers of `tokens` from `first` on, or false if one is not a number.
+bool ReadNumbers(const std::vector<std::string>& tokens, std::size_t first,
+                 std::vector<PrintedNumber>& numbers) {
+  numbers.clear();
+  for (std::size_t k = first; k < tokens.size(); ++k) {
+    std::optional<PrintedNumber> n = ReadPrintedNumber(tokens[k]);
+    if (!n) return false;
+    numbers.push_back(*n);
+  }
+  return true;
+}
+
+bool AllNames(const std::vector<std::string>& tokens, std::size_t first) {
+  for (std::size_t k = first; k < tokens.size(); ++k) {
+    if (!IsName(tokens[k])) return false;
+  }
+  return tokens.size() > first;
+}
+
+// The reader's state between lines.
+class Reader {
+ public:
+  explicit Reader(std::string time_name) : time_name_(std::move(time_name)) {}
+  void Line(const std::string& body, int number);
+  ExpectedRead Finish();
+
+ private:
+  enum class Table { None, Columns, Rows };
+  void AddRow(const PrintedNumber& time, int line);
+  void ColumnRow(const std::vector<PrintedNumber>& numbers, int line);
+  void VariableRow(const std::string& name, const std::vector<PrintedNumber>& numbers, int line);
+  void Error(int line, const std::string& message) {
+    read_.errors.push_back("line " + std::to_string(line) + ": " + message);
+  }
+
+  std::string time_name_;
+  ExpectedRead read_;
+  Table table_ = Table::None;
+  std::vector<std::string> names_;      // layout A: the header's names after TIME
+  std::size_t block_first_ = 0;         // layout B: the block's first row in the run
+  std::size_t block_size_ = 0;          // layout B: the times in the block
+  bool run_break_ = false;              // a RUN heading: the next row starts a run
+};
+
+void Reader::AddRow(const PrintedNumber& time, int line) {
+  std::vector<ExpectedRun>& runs = read_.expected.runs;
+  if (runs.empty() || run_break_ ||
+      (!runs.back().rows.empty() && !(time.value > runs.back().rows.back().time.value))) {
+    runs.emplace_back();
+    run_break_ = false;
+  }
+  runs.back().rows.push_back(ExpectedRow{time, {}, line});
+}
+
+void Reader::ColumnRow(const std::vector<PrintedNumber>& numbers, int line) {
+  if (numbers.size() != names_.size() + 1) {
+    Error(line, std::to_string(numbers.size()) + " numbers under a header of " + time_name_ +
+                    " and " + std::to_string(names_.size()) + " names");
+    return;
+  }
+  AddRow(numbers[0], line);
+  for (std::size_t k = 0; k < names_.size(); ++k) {
+    read_.expected.runs.back().rows.back().values.push_back(ExpectedValue{names_[k], numbers[k + 1]});
+  }
+}
+
+void Reader::VariableRow(const std::string& name, const std::vector<PrintedNumber>& numbers, int line) {
+  if (numbers.size() > block_size_) {
+    Error(line, name + " has " + std::to_string(numbers.size()) + " values for " +
+                    std::to_string(block_size_) + " times");
+    return;
+  }
+  std::vector<ExpectedRow>& rows = read_.expected.runs.back().rows;
+  for (std::size_t k = 0; k < numbers.size(); ++k) {
+    rows[block_first_ + k].values.push_back(ExpectedValue{name, numbers[k]});
+  }
+}
+
+void Reader::Line(const std::string& body, int number) {
+  std::vector<std::string> tokens = Tokens(body);
+  if (tokens.empty()) return;  // blank lines separate, they do not end a table
+  std::vector<PrintedNumber> numbers;
+  if (tokens[0] == time_name_ && AllNames(tokens, 1)) {
+    table_ = Table::Columns;
+    names_.assign(tokens.begin() + 1, tokens.end());
+  } else if (tokens[0] == time_name_ && tokens.size() > 1 && ReadNumbers(tokens, 1, numbers)) {
+    table_ = Table::Rows;
+    for (std::size_t k = 0; k < numbers.size(); ++k) {
+      AddRow(numbers[k], number);
+      if (k == 0) block_first_ = read_.expected.runs.back().rows.size() - 1;
+    }
+    // A time not after the one before it inside a block is a new run too;
+    // the block's rows must then all be in the last run.
+    if (read_.expected.runs.back().rows.size() - block_first_ != numbers.size()) {
+      Error(number, "the times of a " + time_name_ + " row must increase");
+      table_ = Table::None;
+    }
+    block_size_ = numbers.size();
+  } else if (table_ == Table::Columns && ReadNumbers(tokens, 0, numbers)) {
+    ColumnRow(numbers, number);
+  } else if (table_ == Table::Rows && IsName(tokens[0]) && tokens.size() > 1 &&
+             ReadNumbers(tokens, 1, numbers)) {
+    VariableRow(tokens[0], numbers, number);
+  } else {
+    // Text: a title, page header, banner, dump or plot line ends the table.
+    table_ = Table::None;
+    if (tokens[0] == "RUN" && tokens.size() > 1 && ReadPrintedNumber(tokens[1])) run_break_ = true;
+  }
+}
+
+ExpectedRead Reader::Finish() {
+  if (read_.expected.ValueCount() == 0 && read_.errors.empty()) {
+    read_.errors.push_back("no PRINT table: no line starts with " + time_name_ +
+                           " and the names printed (layout A) or the print times (layout B)");
+  }
+  return std::move(read_);
+}
+
+}  // namespace
+
+ExpectedRead ReadPrintout(const std::string& text, const std::string& time_name) {
+  std::vector<std::string> lines = SplitLines(text);
+  const bool carriage_control = UsesCarriageControl(lines, time_name);
+  Reader reader(time_name);
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const std::string& line = lines[k];
+    if (!carriage_control) {
+      reader.Line(line, static_cast<int>(k + 1));
+    } else if (!line.empty() && line[0] != '+') {
+      reader.Line(line.substr(1), static_cast<int>(k + 1));
+    }
+  }
+  return reader.Finish();
+}
+
+}  // namespace intgrl::golden
