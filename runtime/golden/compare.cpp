@@ -52,23 +52,24 @@ void CompareRow(Comparison& c, int run, const ExpectedRow& row, const RecordedRu
 Comparison Compare(const Expected& expected, const ValueRecorder& recorded, const Tolerance& tolerance) {
   Comparison c;
   const std::vector<RecordedRun>& runs = recorded.runs();
-  for (std::size_t r = 0; r < expected.runs.size(); ++r) {
-    const int run = static_cast<int>(r + 1);
-    for (const ExpectedRow& row : expected.runs[r].rows) {
+  for (const ExpectedTable& table : expected.tables) {
+    const std::size_t r = static_cast<std::size_t>(table.run - 1);
+    for (const ExpectedRow& row : table.rows) {
       if (r >= runs.size()) {
-        RowMissing(c, run, row, fmt::format("the listing made {} run{}", runs.size(), runs.size() == 1 ? "" : "s"));
+        RowMissing(c, table.run, row,
+                   fmt::format("the listing made {} run{}", runs.size(), runs.size() == 1 ? "" : "s"));
         continue;
       }
       const double allowed = Allowed(row.time, tolerance, expected.full_precision);
       const int sample = NearestSample(runs[r], row.time.value, allowed);
       if (sample < 0) {
-        RowMissing(c, run, row,
+        RowMissing(c, table.run, row,
                    runs[r].samples == 0 ? std::string("the run made no output")
                                         : "no output point at this time (the run's last is at " +
                                               runtime::FormatRoundTrip(runs[r].last_time) + ")");
         continue;
       }
-      CompareRow(c, run, row, runs[r], recorded.names(), sample, tolerance, expected.full_precision);
+      CompareRow(c, table.run, row, runs[r], recorded.names(), sample, tolerance, expected.full_precision);
     }
   }
   for (std::size_t j = 0; j < recorded.names().size(); ++j) {

@@ -1,7 +1,7 @@
 // Comparing a case's expected values with what its runs produced.
 //
-// Run k of the expected file is run k made (family members and reruns
-// counted in order). Every expected row must have an output point of its
+// The tables of run k of the expected file are compared with run k made
+// (family members and reruns counted in order). Every expected row must have an output point of its
 // run at its time (within the time's own tolerance); every value in it must
 // match the run's value at that point (runtime/golden/tolerance.h). A row
 // the run does not have, or a run it did not make, is a difference for each

@@ -63,11 +63,11 @@ ExpectedRead ReadExpectedCsv(const std::string& text, const std::string& time_na
       read.errors.push_back(where + "'" + fields[time_at] + "' is not a number");
       continue;
     }
-    std::vector<ExpectedRun>& runs = read.expected.runs;
+    std::vector<ExpectedTable>& tables = read.expected.tables;
     const std::string run = run_column ? fields[0] : "";
-    if (runs.empty() || run != last_run ||
-        (!run_column && !(time->value > runs.back().rows.back().time.value))) {
-      runs.emplace_back();
+    if (tables.empty() || run != last_run ||
+        (!run_column && !(time->value > tables.back().rows.back().time.value))) {
+      tables.push_back(ExpectedTable{static_cast<int>(tables.size()) + 1, {}});
     }
     last_run = run;
     ExpectedRow row{*time, {}, number};
@@ -79,9 +79,9 @@ ExpectedRead ReadExpectedCsv(const std::string& text, const std::string& time_na
       }
       row.values.push_back(ExpectedValue{header[k], *v});
     }
-    runs.back().rows.push_back(std::move(row));
+    tables.back().rows.push_back(std::move(row));
   }
-  if (read.expected.runs.empty() && read.errors.empty()) read.errors.push_back("no rows");
+  if (read.expected.tables.empty() && read.errors.empty()) read.errors.push_back("no rows");
   return read;
 }
 

@@ -7,8 +7,8 @@ namespace intgrl::golden {
 
 std::vector<std::string> Expected::Names() const {
   std::vector<std::string> names;
-  for (const ExpectedRun& run : runs) {
-    for (const ExpectedRow& row : run.rows) {
+  for (const ExpectedTable& table : tables) {
+    for (const ExpectedRow& row : table.rows) {
       for (const ExpectedValue& v : row.values) {
         if (std::find(names.begin(), names.end(), v.name) == names.end()) names.push_back(v.name);
       }
@@ -19,8 +19,8 @@ std::vector<std::string> Expected::Names() const {
 
 std::size_t Expected::ValueCount() const {
   std::size_t count = 0;
-  for (const ExpectedRun& run : runs) {
-    for (const ExpectedRow& row : run.rows) count += row.values.size();
+  for (const ExpectedTable& table : tables) {
+    for (const ExpectedRow& row : table.rows) count += row.values.size();
   }
   return count;
 }

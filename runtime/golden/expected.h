@@ -1,5 +1,6 @@
-// What an expected file says a listing's runs print: for each run, rows of
-// a TIME and the values of named variables at that time.
+// What an expected file says a listing's runs print: tables of rows, each
+// row a TIME and the values of named variables at that time, each table
+// belonging to a run.
 //
 // Both expected forms read into this: a printout (runtime/golden/
 // printout_reader.h), whose values carry the precision they were printed
@@ -26,12 +27,16 @@ struct ExpectedRow {
   int line = 0;  // of the file, 1-based: where the row (layout B: the TIME row) is
 };
 
-struct ExpectedRun {
+// Rows of one run in increasing time: a PRINT table (or one page or block
+// of it), or a table printed after the run (OUTPUT with 6 to 55 names).
+struct ExpectedTable {
+  int run = 1;  // 1-based: the k-th run the listing makes
   std::vector<ExpectedRow> rows;
 };
 
 struct Expected {
-  std::vector<ExpectedRun> runs;
+  std::vector<ExpectedTable> tables;  // in file order; runs do not decrease
+  int RunCount() const { return tables.empty() ? 0 : tables.back().run; }
   bool full_precision = false;  // CSV: values are not rounded to a printed digit
   // The names the file gives values for, in first-seen order.
   std::vector<std::string> Names() const;

@@ -2,6 +2,7 @@
 // each line classified as a header, a row or text.
 #include "runtime/golden/printout_reader.h"
 
+#include <algorithm>
 #include <cctype>
 #include <sstream>
 #include <vector>
@@ -82,6 +83,47 @@ bool AllNames(const std::vector<std::string>& tokens, std::size_t first) {
   return tokens.size() > first;
 }
 
+// A table as read, before it is given a run: a layout-A header and its
+// rows, or one layout-B block.
+struct ReadTable {
+  std::vector<std::string> names;
+  std::vector<ExpectedRow> rows;
+  bool after_run_heading = false;  // intgrl's RUN n OF m came before it
+};
+
+bool SameNames(std::vector<std::string> a, std::vector<std::string> b) {
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  return a == b;
+}
+
+// Gives each table its run. A table goes on with the run of the table
+// before it when its first time is later than that table's last (a page
+// continued), or when it starts again but with names no table of the run
+// had (a table printed after the run, OUTPUT's); a table that starts again
+// with names the run already printed, or follows a RUN heading, starts the
+// next run.
+std::vector<ExpectedTable> AssignRuns(std::vector<ReadTable>& tables) {
+  std::vector<ExpectedTable> out;
+  std::vector<const ReadTable*> in_run;
+  int run = 0;
+  double last = 0.0;
+  for (ReadTable& t : tables) {
+    if (t.rows.empty()) continue;
+    bool seen = false;
+    for (const ReadTable* other : in_run) seen = seen || SameNames(other->names, t.names);
+    const bool same_run = run > 0 && !t.after_run_heading && (t.rows.front().time.value > last || !seen);
+    if (!same_run) {
+      ++run;
+      in_run.clear();
+    }
+    in_run.push_back(&t);
+    last = t.rows.back().time.value;
+    out.push_back(ExpectedTable{run, t.rows});
+  }
+  return out;
+}
+
 // The reader's state between lines.
 class Reader {
  public:
@@ -91,8 +133,9 @@ class Reader {
 
  private:
   enum class Table { None, Columns, Rows };
-  void AddRow(const PrintedNumber& time, int line);
+  void StartTable(std::vector<std::string> names);
   void ColumnRow(const std::vector<PrintedNumber>& numbers, int line);
+  void TimeRow(const std::vector<PrintedNumber>& numbers, int line);
   void VariableRow(const std::string& name, const std::vector<PrintedNumber>& numbers, int line);
   void Error(int line, const std::string& message) {
     read_.errors.push_back("line " + std::to_string(line) + ": " + message);
@@ -100,45 +143,54 @@ class Reader {
 
   std::string time_name_;
   ExpectedRead read_;
+  std::vector<ReadTable> tables_;
   Table table_ = Table::None;
-  std::vector<std::string> names_;      // layout A: the header's names after TIME
-  std::size_t block_first_ = 0;         // layout B: the block's first row in the run
-  std::size_t block_size_ = 0;          // layout B: the times in the block
-  bool run_break_ = false;              // a RUN heading: the next row starts a run
+  bool run_heading_ = false;  // a RUN heading since the last table started
 };
 
-void Reader::AddRow(const PrintedNumber& time, int line) {
-  std::vector<ExpectedRun>& runs = read_.expected.runs;
-  if (runs.empty() || run_break_ ||
-      (!runs.back().rows.empty() && !(time.value > runs.back().rows.back().time.value))) {
-    runs.emplace_back();
-    run_break_ = false;
-  }
-  runs.back().rows.push_back(ExpectedRow{time, {}, line});
+void Reader::StartTable(std::vector<std::string> names) {
+  tables_.push_back(ReadTable{std::move(names), {}, run_heading_});
+  run_heading_ = false;
 }
 
 void Reader::ColumnRow(const std::vector<PrintedNumber>& numbers, int line) {
-  if (numbers.size() != names_.size() + 1) {
+  const std::vector<std::string> names = tables_.back().names;
+  if (numbers.size() != names.size() + 1) {
     Error(line, std::to_string(numbers.size()) + " numbers under a header of " + time_name_ +
-                    " and " + std::to_string(names_.size()) + " names");
+                    " and " + std::to_string(names.size()) + " names");
     return;
   }
-  AddRow(numbers[0], line);
-  for (std::size_t k = 0; k < names_.size(); ++k) {
-    read_.expected.runs.back().rows.back().values.push_back(ExpectedValue{names_[k], numbers[k + 1]});
+  // A time not later than the row above, under the same header, starts
+  // another table (another run, AssignRuns decides).
+  if (!tables_.back().rows.empty() && !(numbers[0].value > tables_.back().rows.back().time.value)) {
+    StartTable(names);
+  }
+  ExpectedRow row{numbers[0], {}, line};
+  for (std::size_t k = 0; k < names.size(); ++k) row.values.push_back(ExpectedValue{names[k], numbers[k + 1]});
+  tables_.back().rows.push_back(std::move(row));
+}
+
+void Reader::TimeRow(const std::vector<PrintedNumber>& numbers, int line) {
+  StartTable({});
+  for (std::size_t k = 0; k < numbers.size(); ++k) {
+    if (k > 0 && !(numbers[k].value > numbers[k - 1].value)) {
+      Error(line, "the times of a " + time_name_ + " row must increase");
+      table_ = Table::None;
+      return;
+    }
+    tables_.back().rows.push_back(ExpectedRow{numbers[k], {}, line});
   }
 }
 
 void Reader::VariableRow(const std::string& name, const std::vector<PrintedNumber>& numbers, int line) {
-  if (numbers.size() > block_size_) {
+  ReadTable& table = tables_.back();
+  if (numbers.size() > table.rows.size()) {
     Error(line, name + " has " + std::to_string(numbers.size()) + " values for " +
-                    std::to_string(block_size_) + " times");
+                    std::to_string(table.rows.size()) + " times");
     return;
   }
-  std::vector<ExpectedRow>& rows = read_.expected.runs.back().rows;
-  for (std::size_t k = 0; k < numbers.size(); ++k) {
-    rows[block_first_ + k].values.push_back(ExpectedValue{name, numbers[k]});
-  }
+  table.names.push_back(name);
+  for (std::size_t k = 0; k < numbers.size(); ++k) table.rows[k].values.push_back(ExpectedValue{name, numbers[k]});
 }
 
 void Reader::Line(const std::string& body, int number) {
@@ -147,20 +199,10 @@ void Reader::Line(const std::string& body, int number) {
   std::vector<PrintedNumber> numbers;
   if (tokens[0] == time_name_ && AllNames(tokens, 1)) {
     table_ = Table::Columns;
-    names_.assign(tokens.begin() + 1, tokens.end());
+    StartTable(std::vector<std::string>(tokens.begin() + 1, tokens.end()));
   } else if (tokens[0] == time_name_ && tokens.size() > 1 && ReadNumbers(tokens, 1, numbers)) {
     table_ = Table::Rows;
-    for (std::size_t k = 0; k < numbers.size(); ++k) {
-      AddRow(numbers[k], number);
-      if (k == 0) block_first_ = read_.expected.runs.back().rows.size() - 1;
-    }
-    // A time not after the one before it inside a block is a new run too;
-    // the block's rows must then all be in the last run.
-    if (read_.expected.runs.back().rows.size() - block_first_ != numbers.size()) {
-      Error(number, "the times of a " + time_name_ + " row must increase");
-      table_ = Table::None;
-    }
-    block_size_ = numbers.size();
+    TimeRow(numbers, number);
   } else if (table_ == Table::Columns && ReadNumbers(tokens, 0, numbers)) {
     ColumnRow(numbers, number);
   } else if (table_ == Table::Rows && IsName(tokens[0]) && tokens.size() > 1 &&
@@ -169,11 +211,12 @@ void Reader::Line(const std::string& body, int number) {
   } else {
     // Text: a title, page header, banner, dump or plot line ends the table.
     table_ = Table::None;
-    if (tokens[0] == "RUN" && tokens.size() > 1 && ReadPrintedNumber(tokens[1])) run_break_ = true;
+    if (tokens[0] == "RUN" && tokens.size() > 1 && ReadPrintedNumber(tokens[1])) run_heading_ = true;
   }
 }
 
 ExpectedRead Reader::Finish() {
+  read_.expected.tables = AssignRuns(tables_);
   if (read_.expected.ValueCount() == 0 && read_.errors.empty()) {
     read_.errors.push_back("no PRINT table: no line starts with " + time_name_ +
                            " and the names printed (layout A) or the print times (layout B)");

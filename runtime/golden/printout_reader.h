@@ -13,9 +13,10 @@
 // Everything else is text and is skipped: titles, page headers, the run
 // heading, the timer banner, DEBUG dumps, print-plots, RANGE tables. A text
 // line ends a table; the next header starts another, so a table continued
-// over pages (a header on every page) reads as one. A run ends where a row's
-// time is not later than the row before it, or at intgrl's `RUN n` heading:
-// the rows after it belong to the next run. Only the rows present are
+// over pages (a header on every page) reads as one. A table that starts at
+// a time not later than the table before it ended starts the next run, unless
+// its names are new to the run (a table printed after the run, as OUTPUT
+// with 6 to 55 names makes); intgrl's `RUN n OF m` heading always does. Only the rows present are
 // expected, so a printout cut short (a scanned page that stops at TIME 56)
 // checks what it has.
 #pragma once

@@ -43,15 +43,15 @@ void ValueRecorder::BeginRun(const runtime::RunHeader& run) {
 
 // Whether an expected row of this run lies within its time tolerance of `time`.
 bool ValueRecorder::Wanted(double time) const {
-  const std::size_t r = runs_.size() - 1;
-  if (r >= expected_.runs.size()) return false;
-  const std::vector<ExpectedRow>& rows = expected_.runs[r].rows;
-  auto later = std::lower_bound(rows.begin(), rows.end(), time,
-                                [](const ExpectedRow& row, double t) { return row.time.value < t; });
-  for (auto it : {later, later == rows.begin() ? later : later - 1}) {
-    if (it == rows.end()) continue;
-    const double allowed = Allowed(it->time, tolerance_, expected_.full_precision);
-    if (Matches(it->time, time, allowed)) return true;
+  const int run = static_cast<int>(runs_.size());
+  for (const ExpectedTable& table : expected_.tables) {
+    if (table.run != run) continue;
+    auto later = std::lower_bound(table.rows.begin(), table.rows.end(), time,
+                                  [](const ExpectedRow& row, double t) { return row.time.value < t; });
+    for (auto it : {later, later == table.rows.begin() ? later : later - 1}) {
+      if (it == table.rows.end()) continue;
+      if (Matches(it->time, time, Allowed(it->time, tolerance_, expected_.full_precision))) return true;
+    }
   }
   return false;
 }

@@ -26,7 +26,7 @@ struct RecordedRun {
 
 class ValueRecorder : public runtime::Observer {
  public:
-  // The k-th run made is compared with the k-th run of `expected`.
+  // The k-th run made is compared with the tables of run k of `expected`.
   ValueRecorder(const runtime::Program& program, const Expected& expected, const Tolerance& tolerance);
   void BeginRun(const runtime::RunHeader& run) override;
   void Sample(const runtime::RunHeader& run, double time, const double* slots, bool print_point,

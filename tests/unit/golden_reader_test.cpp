@@ -14,10 +14,21 @@
 #include "runtime/golden/printed_number.h"
 #include "runtime/golden/printout_reader.h"
 #include "runtime/golden/tolerance.h"
+#include "runtime/output/print_plot.h"
+#include "runtime/output/range_table.h"
 #include "intgrl/intgrl.h"
 
 namespace intgrl::golden {
 namespace {
+
+// Every row of run `run` (1-based), its tables one after the other.
+std::vector<ExpectedRow> RowsOfRun(const Expected& e, int run) {
+  std::vector<ExpectedRow> rows;
+  for (const ExpectedTable& t : e.tables) {
+    if (t.run == run) rows.insert(rows.end(), t.rows.begin(), t.rows.end());
+  }
+  return rows;
+}
 
 PrintedNumber Number(const char* text) {
   std::optional<PrintedNumber> n = ReadPrintedNumber(text);
@@ -115,8 +126,8 @@ TEST(PrintoutReader, LayoutAAsSection61QuotesIt) {
       ".0            10.000        -2.0000       .0\n"
       ".250000       9.5123        -1.9025       .0\n");
   ASSERT_TRUE(r.errors.empty()) << r.errors[0];
-  ASSERT_EQ(r.expected.runs.size(), 1u);
-  const std::vector<ExpectedRow>& rows = r.expected.runs[0].rows;
+  ASSERT_EQ(static_cast<std::size_t>(r.expected.RunCount()), 1u);
+  const std::vector<ExpectedRow>& rows = RowsOfRun(r.expected, 1);
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[1].time.value, 0.25);
   EXPECT_EQ(rows[1].time.unit, 1e-6);
@@ -152,8 +163,8 @@ TEST(PrintoutReader, CarriageControlDExponentsPagesAndRuns) {
       "0 TIME          WSH           WRT\n"
       "  0.000000D+00  101.00        51.000\n");
   ASSERT_TRUE(r.errors.empty()) << r.errors[0];
-  ASSERT_EQ(r.expected.runs.size(), 2u);
-  const std::vector<ExpectedRow>& first = r.expected.runs[0].rows;
+  ASSERT_EQ(static_cast<std::size_t>(r.expected.RunCount()), 2u);
+  const std::vector<ExpectedRow>& first = RowsOfRun(r.expected, 1);
   ASSERT_EQ(first.size(), 3u);
   EXPECT_EQ(first[1].time.value, 5.0);
   EXPECT_DOUBLE_EQ(first[1].time.unit, 1e-6);
@@ -161,8 +172,8 @@ TEST(PrintoutReader, CarriageControlDExponentsPagesAndRuns) {
   EXPECT_EQ(first[1].values[1].number.unit, 1.0);
   EXPECT_EQ(first[2].time.value, 10.0);
   EXPECT_DOUBLE_EQ(first[2].values[0].number.value, 2.1614e-2);
-  ASSERT_EQ(r.expected.runs[1].rows.size(), 1u);
-  EXPECT_EQ(r.expected.runs[1].rows[0].values[0].number.value, 101.0);
+  ASSERT_EQ(RowsOfRun(r.expected, 2).size(), 1u);
+  EXPECT_EQ(RowsOfRun(r.expected, 2)[0].values[0].number.value, 101.0);
 }
 
 // Column 1 of a file without carriage control is data: a row at TIME 1.0
@@ -170,8 +181,8 @@ TEST(PrintoutReader, CarriageControlDExponentsPagesAndRuns) {
 TEST(PrintoutReader, WithoutCarriageControlColumn1IsData) {
   ExpectedRead r = ReadPrintout("TIME  Y\n.0    1.0000\n1.00000  .36788\n");
   ASSERT_TRUE(r.errors.empty());
-  ASSERT_EQ(r.expected.runs[0].rows.size(), 2u);
-  EXPECT_EQ(r.expected.runs[0].rows[1].time.value, 1.0);
+  ASSERT_EQ(RowsOfRun(r.expected, 1).size(), 2u);
+  EXPECT_EQ(RowsOfRun(r.expected, 1)[1].time.value, 1.0);
 }
 
 // Layout B (10 or more variables): a TIME row of up to 9 times, then a row
@@ -188,8 +199,8 @@ TEST(PrintoutReader, LayoutBBlocks) {
       "C1        2.4690E-02\n"
       "C2        9.8000\n");
   ASSERT_TRUE(r.errors.empty()) << r.errors[0];
-  ASSERT_EQ(r.expected.runs.size(), 1u);
-  const std::vector<ExpectedRow>& rows = r.expected.runs[0].rows;
+  ASSERT_EQ(static_cast<std::size_t>(r.expected.RunCount()), 1u);
+  const std::vector<ExpectedRow>& rows = RowsOfRun(r.expected, 1);
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[1].time.value, 0.25);
   EXPECT_EQ(rows[1].time.unit, 1e-5);
@@ -218,9 +229,9 @@ TEST(PrintoutReader, DumpsPlotsAndRangeTablesAreSkipped) {
       "VARIABLE    MINIMUM     TIME        MAXIMUM     TIME\n"
       "X1          1.5000E+03  0.0000E+00  1.5010E+03  5.0000E-01\n");
   ASSERT_TRUE(r.errors.empty()) << r.errors[0];
-  ASSERT_EQ(r.expected.runs.size(), 1u);
-  ASSERT_EQ(r.expected.runs[0].rows.size(), 2u);
-  EXPECT_EQ(r.expected.runs[0].rows[1].values[0].number.value, 1501.0);
+  ASSERT_EQ(static_cast<std::size_t>(r.expected.RunCount()), 1u);
+  ASSERT_EQ(RowsOfRun(r.expected, 1).size(), 2u);
+  EXPECT_EQ(RowsOfRun(r.expected, 1)[1].values[0].number.value, 1501.0);
 }
 
 // A row that does not fit its header is an error at its line, not a
@@ -239,20 +250,29 @@ TEST(PrintoutReader, ARowShortOfAValueIsAnError) {
 TEST(PrintoutReader, TheListingsNameForTime) {
   ExpectedRead r = ReadPrintout("DISP  Y\n.0  1.0000\n", "DISP");
   ASSERT_TRUE(r.errors.empty());
-  EXPECT_EQ(r.expected.runs[0].rows.size(), 1u);
+  EXPECT_EQ(RowsOfRun(r.expected, 1).size(), 1u);
   EXPECT_FALSE(ReadPrintout("TIME  Y\n.0  1.0000\n", "DISP").errors.empty());
 }
 
-// intgrl's own print table, both layouts and two runs (a PARAM family),
-// read back: every row and value the writer printed.
+// intgrl's own print output, as `intgrl run` prints it (the PRINT table,
+// then OUTPUT's tables and plots and RANGE's after each run).
 std::string PrintTable(const std::string& listing) {
   Interpreter in;
   EXPECT_TRUE(in.LoadString("t.csmp", listing)) << in.RenderDiagnostics();
   std::ostringstream out;
   runtime::PrintTableWriter table(out);
-  in.Run(table);
+  runtime::PrintPlotWriter plots(in.listing(), in.program(), out);
+  runtime::RangeTable ranges(in.listing(), in.program(), out);
+  runtime::ObserverList observers;
+  observers.Add(&table);
+  observers.Add(&plots);
+  observers.Add(&ranges);
+  in.Run(observers);
   return out.str();
 }
+
+// Both layouts and two runs (a PARAM family), read back: every row and
+// value the writer printed.
 
 TEST(PrintoutReader, IntgrlsOwnTablesBothLayoutsTwoRuns) {
   // Y = K*TIME: exact at every print time.
@@ -260,10 +280,10 @@ TEST(PrintoutReader, IntgrlsOwnTablesBothLayoutsTwoRuns) {
                                    "TIMER FINTIM=1.0, PRDEL=0.25\nPRINT Y, Z\nEND\nSTOP\n");
   ExpectedRead a = ReadPrintout(columns);
   ASSERT_TRUE(a.errors.empty()) << a.errors[0] << columns;
-  ASSERT_EQ(a.expected.runs.size(), 2u) << columns;
-  ASSERT_EQ(a.expected.runs[1].rows.size(), 5u);
-  EXPECT_EQ(a.expected.runs[1].rows[4].time.value, 1.0);
-  EXPECT_EQ(a.expected.runs[1].rows[4].values[1].number.value, 4.0);  // Z = 2*2*1
+  ASSERT_EQ(static_cast<std::size_t>(a.expected.RunCount()), 2u) << columns;
+  ASSERT_EQ(RowsOfRun(a.expected, 2).size(), 5u);
+  EXPECT_EQ(RowsOfRun(a.expected, 2)[4].time.value, 1.0);
+  EXPECT_EQ(RowsOfRun(a.expected, 2)[4].values[1].number.value, 4.0);  // Z = 2*2*1
 
   std::string rows = PrintTable("PARAM K=(1.0,2.0)\nX1 = K\nX2 = 2.0*K\nX3 = 3.0\nX4 = 4.0\nX5 = 5.0\n"
                                 "X6 = 6.0\nX7 = 7.0\nX8 = 8.0\nX9 = 9.0\nX10 = K*TIME\n"
@@ -271,13 +291,38 @@ TEST(PrintoutReader, IntgrlsOwnTablesBothLayoutsTwoRuns) {
                                 "PRINT X1,X2,X3,X4,X5,X6,X7,X8,X9,X10\nEND\nSTOP\n");
   ExpectedRead b = ReadPrintout(rows);
   ASSERT_TRUE(b.errors.empty()) << b.errors[0] << rows;
-  ASSERT_EQ(b.expected.runs.size(), 2u) << rows;
-  ASSERT_EQ(b.expected.runs[0].rows.size(), 11u);  // blocks of 9 and 2 times
-  const ExpectedRow& last = b.expected.runs[1].rows[10];
+  ASSERT_EQ(static_cast<std::size_t>(b.expected.RunCount()), 2u) << rows;
+  ASSERT_EQ(RowsOfRun(b.expected, 1).size(), 11u);  // blocks of 9 and 2 times
+  const std::vector<ExpectedRow> second = RowsOfRun(b.expected, 2);
+  const ExpectedRow& last = second[10];
   EXPECT_EQ(last.time.value, 1.0);
   ASSERT_EQ(last.values.size(), 10u);
   EXPECT_EQ(last.values[9].name, "X10");
   EXPECT_EQ(last.values[9].number.value, 2.0);
+}
+
+// A table printed after the run (OUTPUT with 6 names, in intgrl's layout)
+// starts again at TIME 0 with names of its own: it belongs to the run it
+// follows; the next run's PRINT table, with names the run printed before,
+// starts run 2.
+TEST(PrintoutReader, AnOutputTableAfterTheRunBelongsToIt) {
+  std::string text = PrintTable("PARAM K=(1.0,2.0)\nY = K*TIME\nA=1.0\nB=2.0\nC=3.0\nD=4.0\nE=5.0\n"
+                                "TIMER FINTIM=1.0, PRDEL=0.5, OUTDEL=0.25\nPRINT Y\nOUTPUT Y,A,B,C,D,E\n"
+                                "END\nSTOP\n");
+  ExpectedRead r = ReadPrintout(text);
+  ASSERT_TRUE(r.errors.empty()) << r.errors[0];
+  ASSERT_EQ(r.expected.RunCount(), 2) << text;
+  ASSERT_EQ(r.expected.tables.size(), 4u) << text;
+  EXPECT_EQ(r.expected.tables[1].run, 1);
+  EXPECT_EQ(r.expected.tables[1].rows.size(), 5u);  // OUTDEL .25 over [0, 1]
+  EXPECT_EQ(r.expected.tables[2].run, 2);
+  EXPECT_EQ(r.expected.tables[3].rows.back().values[0].number.value, 2.0);  // Y = 2*1
+  // Without the RUN headings (a transcription of one page of each run) the
+  // same holds; with a RUN heading a table always starts a run.
+  ExpectedRead plain = ReadPrintout("TIME  Y\n.0  .0\n1.0  1.0\nTIME  Y  A\n.0  .0  1.0\nTIME  Y\n.0  .0\n");
+  EXPECT_EQ(plain.expected.RunCount(), 2);
+  ExpectedRead headed = ReadPrintout("TIME  Y\n.0  .0\nRUN 2 OF 2\nTIME  Y  A\n.0  .0  1.0\n");
+  EXPECT_EQ(headed.expected.RunCount(), 2);
 }
 
 // A printout cut short: a scanned page that stops at TIME 56 has the rows
@@ -290,21 +335,21 @@ TEST(PrintoutReader, ACutOffPageHasTheRowsItHas) {
       "54.0000       58.090\n"
       "56.0000       58.126\n");
   ASSERT_TRUE(r.errors.empty());
-  ASSERT_EQ(r.expected.runs[0].rows.size(), 4u);
-  EXPECT_EQ(r.expected.runs[0].rows.back().time.value, 56.0);
+  ASSERT_EQ(RowsOfRun(r.expected, 1).size(), 4u);
+  EXPECT_EQ(RowsOfRun(r.expected, 1).back().time.value, 56.0);
 }
 
 TEST(CsvReader, OneRunAndSeveral) {
   ExpectedRead one = ReadExpectedCsv("TIME,Y\n0,1\n0.5,0.6065306597126334\n");
   ASSERT_TRUE(one.errors.empty()) << one.errors[0];
   EXPECT_TRUE(one.expected.full_precision);
-  ASSERT_EQ(one.expected.runs.size(), 1u);
-  EXPECT_EQ(one.expected.runs[0].rows[1].values[0].number.value, 0.6065306597126334);
-  EXPECT_EQ(one.expected.runs[0].rows[1].values[0].number.unit, 0.0);
+  ASSERT_EQ(static_cast<std::size_t>(one.expected.RunCount()), 1u);
+  EXPECT_EQ(RowsOfRun(one.expected, 1)[1].values[0].number.value, 0.6065306597126334);
+  EXPECT_EQ(RowsOfRun(one.expected, 1)[1].values[0].number.unit, 0.0);
   ExpectedRead two = ReadExpectedCsv("RUN,TIME,Y\n1,0,1\n1,1,2\n2,0,1\n2,1,3\n");
   ASSERT_TRUE(two.errors.empty());
-  ASSERT_EQ(two.expected.runs.size(), 2u);
-  EXPECT_EQ(two.expected.runs[1].rows[1].values[0].number.value, 3.0);
+  ASSERT_EQ(static_cast<std::size_t>(two.expected.RunCount()), 2u);
+  EXPECT_EQ(RowsOfRun(two.expected, 2)[1].values[0].number.value, 3.0);
   ExpectedRead bad = ReadExpectedCsv("TIME,Y\n0,1\n0.5\n1,x\n");
   ASSERT_EQ(bad.errors.size(), 2u);
   EXPECT_EQ(bad.errors[0], "line 3: 1 fields under a header of 2");
