@@ -115,11 +115,23 @@ golden::CaseInput ReadCaseInput(const golden::TestCase& test, const volatile std
   return input;
 }
 
+// A case not started because SIGINT came first.
+golden::CaseResult NotRun(const golden::CaseInput& input) {
+  golden::CaseResult r;
+  r.name = input.test.name;
+  r.outcome = golden::Outcome::Failed;
+  r.summary = "not run: interrupted";
+  return r;
+}
+
 // Runs the cases on `jobs` threads and hands each result to `report` in
-// case order, as soon as it and every case before it are done.
+// case order, as soon as it and every case before it are done. After a
+// SIGINT the cases not started are not run (the running ones stop at their
+// next step).
 template <typename Report>
 std::vector<golden::CaseResult> RunAll(const std::vector<golden::CaseInput>& inputs,
-                                       const golden::CaseSettings& settings, int jobs, Report report) {
+                                       const golden::CaseSettings& settings, int jobs,
+                                       const volatile std::sig_atomic_t* interrupted, Report report) {
   std::vector<std::optional<golden::CaseResult>> results(inputs.size());
   std::mutex mutex;
   std::condition_variable done;
@@ -132,7 +144,7 @@ std::vector<golden::CaseResult> RunAll(const std::vector<golden::CaseInput>& inp
         if (next == inputs.size()) return;
         k = next++;
       }
-      golden::CaseResult r = golden::RunCase(inputs[k], settings);
+      golden::CaseResult r = *interrupted ? NotRun(inputs[k]) : golden::RunCase(inputs[k], settings);
       std::lock_guard lock(mutex);
       results[k] = std::move(r);
       done.notify_all();
@@ -183,7 +195,7 @@ int RunTests(const TestArgs& args, const volatile std::sig_atomic_t* interrupted
   if (!std::isnan(args.rtol)) settings.tolerance.rtol = args.rtol;
   settings.tolerance.atol = args.atol;
   settings.update = args.update;
-  std::vector<golden::CaseResult> results = RunAll(inputs, settings, args.jobs, [&](const golden::CaseResult& r) {
+  std::vector<golden::CaseResult> results = RunAll(inputs, settings, args.jobs, interrupted, [&](const golden::CaseResult& r) {
     std::cout << golden::FormatCaseReport(r, args.quiet) << std::flush;
   });
   std::cout << golden::FormatSummary(results, search.without_expected);
@@ -196,6 +208,7 @@ int RunTests(const TestArgs& args, const volatile std::sig_atomic_t* interrupted
       return kExitIoError;
     }
   }
+  if (*interrupted) return kExitInterrupted;
   return golden::ExitStatus(results);
 }
 

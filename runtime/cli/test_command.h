@@ -6,7 +6,7 @@
 //
 // Exit status: 0 all passed, 1 a case failed, 65 a listing (or NAME.args)
 // has errors, 66 a listing or expected file cannot be read, 64 a usage
-// error, 74 the JUnit file cannot be written.
+// error, 74 the JUnit file cannot be written, 130 SIGINT stopped it.
 #pragma once
 
 #include <memory>
