@@ -103,6 +103,7 @@ golden::CaseInput ReadCaseInput(const golden::TestCase& test, const volatile std
       if (c == '\n' || c == '\r' || c == '\t') c = ' ';
     }
     CLI::App app{"the options of a test case"};
+    app.set_help_flag();  // --help in NAME.args is a mistake like any other
     AddRunOptions(app, run_args);
     try {
       app.parse(line, false);
@@ -170,8 +171,10 @@ void AddTestOptions(CLI::App* test, TestArgs& args) {
   test->add_option("-j,--jobs", args.jobs, "run this many cases at once")->check(CLI::PositiveNumber);
   test->add_option("--rtol", args.rtol,
                    "also accept a relative difference of R (default 0 for printouts, 1e-12 for CSV)")
+      ->check(CLI::Number)
       ->check(CLI::NonNegativeNumber);
   test->add_option("--atol", args.atol, "also accept an absolute difference of A (default 0)")
+      ->check(CLI::Number)
       ->check(CLI::NonNegativeNumber);
   test->add_option("--junit", args.junit, "write a JUnit XML report to this file");
   test->add_flag("--update", args.update,
