@@ -106,10 +106,13 @@ TEST(TestCommand, ArgsFileHoldsRunOptions) {
   r = RunIntgrl("test " + dir.path());
   EXPECT_EQ(r.exit_status, 65) << r.out;
   EXPECT_TRUE(Has(r.out, "fast.args: --set wants NAME=VALUE with a number, not 'K'")) << r.out;
-  dir.Write("fast.args", "--csv x.csv\n");
-  r = RunIntgrl("test " + dir.path());
-  EXPECT_EQ(r.exit_status, 65) << r.out;
-  EXPECT_TRUE(Has(r.out, "fast.args: ")) << r.out;
+  // Output options and --help have no place in a case.
+  for (const char* option : {"--csv x.csv", "--quiet", "--help"}) {
+    dir.Write("fast.args", std::string(option) + "\n");
+    r = RunIntgrl("test " + dir.path());
+    EXPECT_EQ(r.exit_status, 65) << option << r.out;
+    EXPECT_TRUE(Has(r.out, "fast.args: The following argument")) << r.out;
+  }
 }
 
 TEST(TestCommand, ExitStatusForListingErrorsAndUnreadableFiles) {
