@@ -9,13 +9,20 @@
 #include <gtest/gtest.h>
 
 #include <expat.h>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <fstream>
 #include <map>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "tests/support/paths.h"
 #include "tests/support/process.h"
 #include "tests/support/run_helpers.h"
 
@@ -200,6 +207,42 @@ TEST(TestCommand, JobsKeepTheOrder) {
   EXPECT_EQ(four.exit_status, 0);
   EXPECT_EQ(one.out, four.out);
   EXPECT_EQ(RunIntgrl("test --quiet " + dir.path()).out, "4 passed, 0 failed\n");
+}
+
+// SIGINT: the running case stops at its next step, the others are not run,
+// the report is whole, and the exit status is 130.
+TEST(TestCommand, SigintStopsTheCasesWithExit130) {
+  TempDir dir;
+  // 1E8 steps of RKSFX: minutes, far longer than the test waits.
+  for (const char* name : {"a", "b", "c"}) {
+    dir.Write(std::string(name) + ".csmp",
+              "Y = INTGRL(1.0, -Y)\nMETHOD RKSFX\nTIMER FINTIM=100.0, DELT=1.0E-6, PRDEL=1.0\nPRINT Y\nEND\nSTOP\n");
+    dir.Write(std::string(name) + ".out", "TIME  Y\n.0  1.0000\n");
+  }
+  const std::string out_path = dir.file("report.txt");
+  pid_t pid = fork();
+  if (pid == 0) {
+    int out_fd = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(out_fd, 1);
+    int null_fd = open("/dev/null", O_WRONLY);
+    dup2(null_fd, 2);
+    std::string binary = intgrl::test::IntgrlBinary();
+    std::string command = "test", folder = dir.path();
+    char* argv[] = {binary.data(), command.data(), folder.data(), nullptr};
+    execv(binary.c_str(), argv);
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const std::string report = ReadFile(out_path);
+  EXPECT_TRUE(Has(report, "FAIL " + dir.file("a") + ": the run failed part-way\n")) << report;
+  EXPECT_TRUE(Has(report, "FAIL " + dir.file("b") + ": not run: interrupted\n")) << report;
+  EXPECT_TRUE(Has(report, "FAIL " + dir.file("c") + ": not run: interrupted\n")) << report;
+  EXPECT_TRUE(Has(report, "0 passed, 3 failed\n")) << report;
 }
 
 // The JUnit file, parsed back with expat: elements, counts, messages.
