@@ -24,6 +24,17 @@ std::string Body(const CaseResult& r) {
   return body;
 }
 
+// The failure's message, which is what most CI pages show: the summary and,
+// for differing values, the differences themselves ("3 of 60 values
+// differ: run 1, TIME 6.00000, CIN: expected 10.000, got 0 ...; ..."). An
+// error's diagnostics span several lines each; they stay in the body.
+std::string Message(const CaseResult& r) {
+  if (r.outcome != Outcome::Failed || r.details.empty()) return r.summary;
+  std::string message = r.summary + ": ";
+  for (std::size_t k = 0; k < r.details.size(); ++k) message += (k > 0 ? "; " : "") + r.details[k];
+  return message;
+}
+
 std::string TestCaseElement(const CaseResult& r) {
   std::string class_name, test_name;
   SplitName(r.name, class_name, test_name);
@@ -34,7 +45,7 @@ std::string TestCaseElement(const CaseResult& r) {
                                                                                                    : nullptr;
   if (element == nullptr) return open + "/>\n";
   return fmt::format("{}>\n      <{} message=\"{}\" type=\"{}\">{}</{}>\n    </testcase>\n", open, element,
-                     XmlEscape(r.summary), element, XmlEscape(Body(r)), element);
+                     XmlEscape(Message(r)), element, XmlEscape(Body(r)), element);
 }
 
 // The length of the UTF-8 sequence at text[at], or 0 if it is not one (a

@@ -1,8 +1,8 @@
 // JUnit XML for CI systems (--junit REPORT.xml): one <testcase> per case,
 // in a single <testsuite>; a case whose values differ or whose run failed
-// has a <failure>, one whose listing or expected file has errors or cannot
-// be read an <error>, the message the report's summary and the body its
-// details. The layout is the one Jenkins, GitLab and GitHub's JUnit
+// has a <failure> whose message is the summary and the differences, one
+// whose listing or expected file has errors or cannot be read an <error>
+// whose message is the summary; the body holds the details, a line each. The layout is the one Jenkins, GitLab and GitHub's JUnit
 // readers share (the Ant JUnit schema).
 #pragma once
 

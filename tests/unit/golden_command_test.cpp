@@ -311,7 +311,8 @@ TEST(TestCommand, JUnitReportReadsBack) {
   EXPECT_EQ(cases[0]->attributes.at("name"), "good");
   EXPECT_EQ(cases[1]->attributes.at("name"), "off");
   ASSERT_EQ(failures.size(), 1u);
-  EXPECT_EQ(failures[0]->attributes.at("message"), "1 of 1 values differ");
+  EXPECT_EQ(failures[0]->attributes.at("message"),
+            "1 of 1 values differ: run 1, TIME 1.00000, Y: expected .36790, got 0.3678794412 (tolerance 1e-05)");
   EXPECT_TRUE(Has(failures[0]->text, "run 1, TIME 1.00000, Y: expected .36790, got 0.3678794412"))
       << failures[0]->text;
   ASSERT_EQ(errors.size(), 1u);
