@@ -20,6 +20,10 @@ lang::Dialect ParseDialect(const std::string& s) {
 
 void AddCommon(CLI::App& cmd, CommonArgs& args) {
   cmd.add_option("file", args.file, "the listing (a CSMP III or DSL/VS deck)")->required();
+  AddListingOptions(cmd, args);
+}
+
+void AddListingOptions(CLI::App& cmd, CommonArgs& args) {
   cmd.add_option("--dialect", args.dialect,
                  "auto (DSL/VS if the deck has DERIVATIVE, CONTRL or SAVE), csmp3 or dslvs")
       ->check(CLI::IsMember({"auto", "csmp3", "dslvs"}));
@@ -31,6 +35,22 @@ void AddCommon(CLI::App& cmd, CommonArgs& args) {
                  "n*v in a PARAM list: increment (Stenstrom's CSMP III reading, the default: n more "
                  "values, each v more than the last) or repeat (S/360: v n times)")
       ->check(CLI::IsMember({"increment", "repeat"}));
+}
+
+void AddComputeOptions(CLI::App& cmd, ComputeArgs& args) {
+  cmd.add_option("--set", args.settings, "NAME=VALUE: override a CONST/PARAM/INCON or timer value "
+                                         "(FINTIM, DELT, PRDEL, OUTDEL, DELMIN, DELMAX); repeatable");
+  cmd.add_option("--method", args.method,
+                 "integration method, replacing the METHOD card: RKS (the default), RECT, TRAPZ, "
+                 "ADAMS, SIMP, RKSFX, RKSDP, RK5, MILNE, STIFF, CVODE, CVODEADAMS "
+                 "(docs/methods.md)");
+  cmd.add_option("--max-steps", args.limits.max_steps, "stop after this many steps, over all runs (exit 75)")
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--max-evaluations", args.limits.max_evaluations,
+                 "stop after this many DERIVATIVE evaluations, over all runs (exit 75)")
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--timeout", args.limits.timeout_seconds, "stop after this many seconds of wall clock (exit 124)")
+      ->check(CLI::PositiveNumber);
 }
 
 void AddTier(CLI::App& cmd, CommonArgs& args) {

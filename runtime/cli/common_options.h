@@ -23,10 +23,22 @@ struct CommonArgs {
 
 // FILE, --dialect, --cols72, --ibm-float, --nstar.
 void AddCommon(CLI::App& cmd, CommonArgs& args);
+// The same without FILE (`intgrl test` reads them from a case's NAME.args).
+void AddListingOptions(CLI::App& cmd, CommonArgs& args);
 // --tier, for the subcommands that run a listing.
 void AddTier(CLI::App& cmd, CommonArgs& args);
 
 intgrl::Options MakeOptions(const CommonArgs& args);
+
+// The options of `intgrl run` that change what its runs compute, beyond the
+// listing options: --set, --method and the limits. `intgrl run` and the
+// NAME.args of `intgrl test` take them alike.
+struct ComputeArgs {
+  std::vector<std::string> settings;  // --set NAME=VALUE
+  std::string method;                 // --method
+  runtime::RunLimits limits;          // --max-steps, --max-evaluations, --timeout
+};
+void AddComputeOptions(CLI::App& cmd, ComputeArgs& args);
 
 // Parses NAME=VALUE (NAME upper-cased); false if it is not of that form.
 bool ParseSetting(const std::string& text, std::string& name, double& value);

@@ -197,12 +197,7 @@ class RunCommand : public Command {
     CLI::App* run = app.add_subcommand("run", "run a listing and print its PRINT table");
     AddCommon(*run, args_);
     AddTier(*run, args_);
-    run->add_option("--set", settings_, "NAME=VALUE: override a CONST/PARAM/INCON or timer value "
-                                        "(FINTIM, DELT, PRDEL, OUTDEL, DELMIN, DELMAX); repeatable");
-    run->add_option("--method", method_,
-                    "integration method, replacing the METHOD card: RKS (the default), RECT, TRAPZ, "
-                    "ADAMS, SIMP, RKSFX, RKSDP, RK5, MILNE, STIFF, CVODE, CVODEADAMS "
-                    "(docs/methods.md)");
+    AddComputeOptions(*run, compute_);
     run->add_option("--csv", output_.csv_path, "write TIME and every PRINT/SAVE/OUTPUT variable to this CSV file");
     run->add_option("--vars", output_.vars, "A,B,...: the CSV columns and JSON series after TIME")
         ->allow_extra_args(false);
@@ -213,28 +208,21 @@ class RunCommand : public Command {
         ->check(CLI::IsMember({"images"}));
     AddOutputOptions(*run, output_);
     run->add_flag("--quiet", quiet_, "do not print the PRINT table");
-    run->add_option("--max-steps", limits_.max_steps, "stop after this many steps, over all runs (exit 75)")
-        ->check(CLI::PositiveNumber);
-    run->add_option("--max-evaluations", limits_.max_evaluations,
-                    "stop after this many DERIVATIVE evaluations, over all runs (exit 75)")
-        ->check(CLI::PositiveNumber);
-    run->add_option("--timeout", limits_.timeout_seconds, "stop after this many seconds of wall clock (exit 124)")
-        ->check(CLI::PositiveNumber);
     run->add_flag("--stats", stats_,
                   "print steps, rejected steps, evaluations, events and the method's own counters "
                   "(CVODE's) on stderr");
     return run;
   }
-  int Execute() override { return RunListing(args_, settings_, method_, output_, quiet_, stats_, limits_); }
+  int Execute() override {
+    return RunListing(args_, compute_.settings, compute_.method, output_, quiet_, stats_, compute_.limits);
+  }
 
  private:
   CommonArgs args_;
-  std::vector<std::string> settings_;
-  std::string method_;
+  ComputeArgs compute_;
   OutputArgs output_;
   bool quiet_ = false;
   bool stats_ = false;
-  runtime::RunLimits limits_;
 };
 
 class PlotCommand : public Command {

@@ -35,30 +35,21 @@ struct TestArgs {
   bool quiet = false;
 };
 
-// The `intgrl run` options that change what a run computes; the output
-// options (--csv, --json, --plot, ...) have no place in a test case, except
-// --vars, the columns of a CSV --update writes. The same names, meanings
-// and checks as main.cpp's run subcommand.
+// A case's NAME.args: the `intgrl run` options that change what a run
+// computes, defined where `intgrl run` defines them (common_options.h); the
+// output options (--csv, --json, --plot, ...) have no place in a test case,
+// except --vars, the columns of a CSV --update writes.
 struct RunArgs {
   CommonArgs common;  // its file is the case's listing, not an option
-  std::vector<std::string> settings;
-  std::string method;
+  ComputeArgs compute;
   std::vector<std::string> vars;
-  runtime::RunLimits limits;
 };
 
 void AddRunOptions(CLI::App& app, RunArgs& a) {
-  app.add_option("--dialect", a.common.dialect)->check(CLI::IsMember({"auto", "csmp3", "dslvs"}));
-  app.add_option("--nstar", a.common.nstar)->check(CLI::IsMember({"increment", "repeat"}));
-  app.add_flag("--cols72", a.common.cols72);
-  app.add_flag("--ibm-float", a.common.ibm_float);
+  AddListingOptions(app, a.common);
   AddTier(app, a.common);
-  app.add_option("--set", a.settings);
-  app.add_option("--method", a.method);
+  AddComputeOptions(app, a.compute);
   app.add_option("--vars", a.vars)->allow_extra_args(false);
-  app.add_option("--max-steps", a.limits.max_steps)->check(CLI::PositiveNumber);
-  app.add_option("--max-evaluations", a.limits.max_evaluations)->check(CLI::PositiveNumber);
-  app.add_option("--timeout", a.limits.timeout_seconds)->check(CLI::PositiveNumber);
 }
 
 std::string Upper(std::string s) {
@@ -67,12 +58,12 @@ std::string Upper(std::string s) {
 }
 
 // Fills input.options from RunArgs; false with input.input_error set.
-bool MakeOptions(const RunArgs& a, golden::CaseInput& input) {
+bool FillCaseOptions(const RunArgs& a, golden::CaseInput& input) {
   input.options = MakeOptions(a.common);
   Options& o = input.options;
-  o.method = Upper(a.method);
-  o.limits = a.limits;
-  for (const std::string& s : a.settings) {
+  o.method = Upper(a.compute.method);
+  o.limits = a.compute.limits;
+  for (const std::string& s : a.compute.settings) {
     std::string name;
     double value = 0.0;
     if (!ParseSetting(s, name, value)) {
@@ -112,7 +103,7 @@ golden::CaseInput ReadCaseInput(const golden::TestCase& test, const volatile std
       return input;
     }
   }
-  if (MakeOptions(run_args, input)) input.options.limits.interrupted = interrupted;
+  if (FillCaseOptions(run_args, input)) input.options.limits.interrupted = interrupted;
   return input;
 }
 
