@@ -52,6 +52,8 @@ struct ExpectedFile {
   std::unique_ptr<ValueRecorder> recorder;
 };
 
+// Reads every expected file of the case; false, with the case marked
+// unreadable (exit 66), if one cannot be read or holds no values.
 bool ReadExpectedFiles(const CaseInput& input, const Interpreter& in, const Tolerance& tolerance,
                        std::vector<ExpectedFile>& files, CaseResult& result) {
   const std::string& time_name = in.program().system_name(runtime::SystemSlot::Time);
@@ -77,6 +79,9 @@ bool ReadExpectedFiles(const CaseInput& input, const Interpreter& in, const Tole
   return true;
 }
 
+// Runs the listing with a recorder per expected file and compares. The
+// rows before a run-time failure are still compared: a case whose run
+// fails at TIME 7 is judged on what it printed, and fails in any case.
 void Check(const CaseInput& input, const CaseSettings& settings, Interpreter& in, CaseResult& result) {
   if (input.test.expected.empty()) {
     result.outcome = Outcome::Unreadable;
@@ -150,6 +155,10 @@ bool WriteIfChanged(const std::string& path, const std::string& text, CaseResult
   return true;
 }
 
+// --update: one run writes both forms (the printout as `intgrl run` prints
+// it, the CSV as `--csv` writes it); each expected file gets its own.
+// Nothing is written from a run that failed, so a fault cannot replace
+// good expectations with a truncated table.
 void Update(const CaseInput& input, Interpreter& in, CaseResult& result) {
   std::vector<std::string> paths = input.test.expected;
   if (paths.empty()) paths.push_back(input.test.name + ".csv");

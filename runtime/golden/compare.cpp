@@ -10,12 +10,15 @@
 namespace intgrl::golden {
 namespace {
 
+// Counts a difference; keeps the first kKeptDifferences for the report.
 void Record(Comparison& c, Difference d) {
   ++c.differing;
   if (c.differences.size() < kKeptDifferences) c.differences.push_back(std::move(d));
 }
 
 // Every value of `row` is missing from the run, for `why`.
+// One difference is listed for the row, but each of its values counts, so
+// "N of M values differ" stays a count of values.
 void RowMissing(Comparison& c, int run, const ExpectedRow& row, const std::string& why) {
   c.compared += row.values.size();
   Difference d{run, row.time.text, "", "", 0.0, 0.0, why, row.line};

@@ -7,6 +7,8 @@
 namespace intgrl::golden {
 namespace {
 
+// The comma-separated fields of a line, blanks trimmed; intgrl's names
+// and numbers never need quoting.
 std::vector<std::string> Fields(const std::string& line) {
   std::vector<std::string> fields;
   std::string field;

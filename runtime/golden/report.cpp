@@ -49,6 +49,8 @@ std::string FormatSummary(const std::vector<CaseResult>& results, std::size_t wi
   return text + "\n";
 }
 
+// The most serious reason wins: a file that cannot be read hides what the
+// other cases would have shown, so it is what CI should report first.
 int ExitStatus(const std::vector<CaseResult>& results) {
   int status = 0;
   for (const CaseResult& r : results) {

@@ -35,6 +35,8 @@ TestCase CaseOf(const fs::path& listing) {
   return c;
 }
 
+// Listings in path order, so reports and JUnit files are the same from
+// one machine to the next (directory order is not).
 void SearchFolder(const fs::path& folder, bool update, CaseSearch& search) {
   std::vector<fs::path> listings;
   std::error_code ec;
