@@ -108,11 +108,15 @@ std::vector<ExpectedTable> AssignRuns(std::vector<ReadTable>& tables) {
   std::vector<const ReadTable*> in_run;
   int run = 0;
   double last = 0.0;
+  bool heading = false;  // a RUN heading before this table or an empty one before it
   for (ReadTable& t : tables) {
+    heading = heading || t.after_run_heading;
+    // A header with no rows (a title that reads like one: TIME RESPONSE OF A TANK).
     if (t.rows.empty()) continue;
     bool seen = false;
     for (const ReadTable* other : in_run) seen = seen || SameNames(other->names, t.names);
-    const bool same_run = run > 0 && !t.after_run_heading && (t.rows.front().time.value > last || !seen);
+    const bool same_run = run > 0 && !heading && (t.rows.front().time.value > last || !seen);
+    heading = false;
     if (!same_run) {
       ++run;
       in_run.clear();

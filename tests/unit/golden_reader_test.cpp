@@ -323,6 +323,12 @@ TEST(PrintoutReader, AnOutputTableAfterTheRunBelongsToIt) {
   EXPECT_EQ(plain.expected.RunCount(), 2);
   ExpectedRead headed = ReadPrintout("TIME  Y\n.0  .0\nRUN 2 OF 2\nTIME  Y  A\n.0  .0  1.0\n");
   EXPECT_EQ(headed.expected.RunCount(), 2);
+  // A title that reads like a header (no rows under it) neither makes a
+  // table nor swallows the heading before it.
+  ExpectedRead titled =
+      ReadPrintout("TIME  Y\n.0  .0\nRUN 2 OF 2\nTIME RESPONSE OF A TANK\n\nTIME  Y  A\n.0  .0  1.0\n");
+  EXPECT_EQ(titled.expected.RunCount(), 2);
+  EXPECT_EQ(titled.expected.tables.size(), 2u);
 }
 
 // A printout cut short: a scanned page that stops at TIME 56 has the rows
