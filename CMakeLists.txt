@@ -48,103 +48,12 @@ endif()
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 
-add_library(intgrl_core STATIC
-  lang/source.cpp
-  lang/diagnostic.cpp
-  lang/card_reader.cpp
-  lang/lexer.cpp
-  lang/token_cursor.cpp
-  lang/expr_parser.cpp
-  lang/statement_parser.cpp
-  lang/control_cards.cpp
-  lang/array_cards.cpp
-  lang/parser.cpp
-  lang/run_decks.cpp
-  lang/ast_util.cpp
-  lang/expand_blocks.cpp
-  lang/macro.cpp
-  lang/sema.cpp
-  lang/sort.cpp
-  stdlib/intrinsics.cpp
-  stdlib/blocks.cpp
-  runtime/compile/compile.cpp
-  runtime/eval/eval.cpp
-  runtime/compile/optimize.cpp
-  runtime/methods/tableau.cpp
-  runtime/eval/model_state.cpp
-  runtime/solve/rk.cpp
-  runtime/run/timer.cpp
-  runtime/common/number_format.cpp
-  runtime/common/ibm_float.cpp
-  runtime/output/output.cpp
-  runtime/output/print_table.cpp
-  runtime/run/debug_dump.cpp
-  runtime/output/print_table_rows.cpp
-  runtime/output/print_plot.cpp
-  runtime/output/range_table.cpp
-  runtime/compile/report.cpp
-  runtime/output/csv_writer.cpp
-  runtime/run/run.cpp
-  runtime/run/run_budget.cpp
-  runtime/eval/fault_check.cpp
-  runtime/run/run_plan.cpp
-  runtime/api/intgrl.cpp
-  runtime/golden/printed_number.cpp
-  runtime/golden/expected.cpp
-  runtime/golden/printout_reader.cpp
-  runtime/golden/csv_reader.cpp
-  runtime/golden/tolerance.cpp
-  runtime/golden/recorder.cpp
-  runtime/golden/compare.cpp
-  runtime/golden/test_case.cpp
-  runtime/golden/case_runner.cpp
-  runtime/golden/report.cpp
-  runtime/golden/junit.cpp
-)
-target_include_directories(intgrl_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/runtime/include)
-target_link_libraries(intgrl_core PUBLIC fmt::fmt)
-
-# Plots and JSON output (docs/plotting.md): PLplot draws through its cairo
-# drivers (Debian libplplot-dev, plplot-driver-cairo); nlohmann-json writes
-# and, in the tests, reads the JSON.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
 find_package(nlohmann_json 3 REQUIRED)
-target_sources(intgrl_core PRIVATE
-  runtime/plot/graph_spec.cpp
-  runtime/plot/plot_spec.cpp
-  runtime/plot/plot_render.cpp
-  runtime/plot/plot_writer.cpp
-  runtime/output/json_writer.cpp
-)
-target_link_libraries(intgrl_core PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::PLPLOT)
-
-# Integration methods (docs/methods.md): STIFF solves its Newton systems with
-# Eigen; CVODE and CVODEADAMS are SUNDIALS CVODE (Debian libeigen3-dev,
-# libsundials-dev).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense
              sunnonlinsolfixedpoint)
-target_sources(intgrl_core PRIVATE
-  runtime/solve/methods.cpp
-  runtime/solve/adams.cpp
-  runtime/solve/rks.cpp
-  runtime/solve/milne.cpp
-  runtime/solve/stiff.cpp
-  runtime/solve/cvode.cpp
-  runtime/solve/memory_vars.cpp
-  runtime/solve/switches.cpp
-  runtime/solve/events.cpp
-  runtime/run/run_loop.cpp
-)
-target_link_libraries(intgrl_core PRIVATE Eigen3::Eigen SUNDIALS::cvode SUNDIALS::nvecserial
-                      SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
-                      SUNDIALS::sunnonlinsolfixedpoint)
-
-# The JIT tier (runtime/eval/jit.h, docs/performance.md): LLVM ORC from Debian's
-# llvm-14-dev, linked statically (component libraries): a binary linked to
-# libLLVM-14.so spends ~70 ms at every start in the library's relocations
-# and constructors, the static components ~13 ms.
 # (LLVM's package configuration checks its system libraries with C.)
 enable_language(C)
 find_package(LLVM 14 CONFIG QUIET HINTS /usr/lib/llvm-14/lib/cmake/llvm)
@@ -153,27 +62,80 @@ if(LLVM_FOUND)
 else()
   option(INTGRL_JIT "Build the LLVM JIT tier of the evaluator" OFF)
 endif()
-target_sources(intgrl_core PRIVATE runtime/eval/tier.cpp)
-if(INTGRL_JIT)
-  if(NOT LLVM_FOUND)
-    message(FATAL_ERROR "INTGRL_JIT needs LLVM 14 (Debian llvm-14-dev)")
-  endif()
-  llvm_map_components_to_libnames(INTGRL_LLVM_LIBS orcjit native passes)
-  target_sources(intgrl_core PRIVATE runtime/eval/jit.cpp runtime/eval/jit_codegen.cpp runtime/eval/jit_step.cpp)
-  target_include_directories(intgrl_core SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
-  target_link_libraries(intgrl_core PRIVATE ${INTGRL_LLVM_LIBS})
-else()
-  target_sources(intgrl_core PRIVATE runtime/eval/jit_none.cpp)
+if(INTGRL_JIT AND NOT LLVM_FOUND)
+  message(FATAL_ERROR "INTGRL_JIT needs LLVM 14 (Debian llvm-14-dev)")
 endif()
 
-add_executable(intgrl
-  runtime/cli/main.cpp
-  runtime/cli/common_options.cpp
-  runtime/cli/interrupt.cpp
-  runtime/cli/run_command.cpp
-  runtime/cli/check_command.cpp
-  runtime/cli/test_command.cpp
-)
+# The engine: one OBJECT library per subsystem folder, its sources every
+# .cpp file of the folder, gathered into the static library intgrl_core
+# (installed as intgrl::intgrl). Each folder is given only the third-party
+# headers it may use -- LLVM in eval, Eigen and SUNDIALS in solve, PLplot in
+# plot -- so that a stray include fails to build; the folders' includes of
+# each other form a DAG that tests/unit/layering_test.cpp checks
+# (docs/api.md draws it).
+set(INTGRL_INCLUDE_DIRS
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime/include>)
+set(INTGRL_FOLDERS)
+function(intgrl_folder name)
+  set(sources)
+  foreach(dir IN LISTS ARGN)
+    file(GLOB found CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${dir}/*.cpp)
+    list(APPEND sources ${found})
+  endforeach()
+  add_library(intgrl_${name} OBJECT ${sources})
+  target_include_directories(intgrl_${name} PUBLIC ${INTGRL_INCLUDE_DIRS})
+  target_link_libraries(intgrl_${name} PUBLIC fmt::fmt nlohmann_json::nlohmann_json)
+  set(INTGRL_FOLDERS ${INTGRL_FOLDERS} intgrl_${name} PARENT_SCOPE)
+endfunction()
+
+intgrl_folder(lang lang stdlib)
+intgrl_folder(common runtime/common)
+intgrl_folder(methods runtime/methods)
+intgrl_folder(compile runtime/compile)
+intgrl_folder(eval runtime/eval)
+intgrl_folder(solve runtime/solve)
+intgrl_folder(run runtime/run)
+intgrl_folder(output runtime/output)
+intgrl_folder(plot runtime/plot)
+intgrl_folder(api runtime/api)
+intgrl_folder(golden runtime/golden)
+
+# The JIT tier (runtime/eval/jit.h, docs/performance.md): LLVM ORC from Debian's
+# llvm-14-dev, linked statically (component libraries): a binary linked to
+# libLLVM-14.so spends ~70 ms at every start in the library's relocations
+# and constructors, the static components ~13 ms. Without it, jit_none.cpp.
+if(INTGRL_JIT)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/runtime/eval/jit_none.cpp PROPERTIES HEADER_FILE_ONLY ON)
+  llvm_map_components_to_libnames(INTGRL_LLVM_LIBS orcjit native passes)
+  target_include_directories(intgrl_eval SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
+else()
+  foreach(f jit.cpp jit_codegen.cpp jit_step.cpp)
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/runtime/eval/${f} PROPERTIES HEADER_FILE_ONLY ON)
+  endforeach()
+endif()
+# Integration methods (docs/methods.md): STIFF solves its Newton systems with
+# Eigen; CVODE and CVODEADAMS are SUNDIALS CVODE (Debian libeigen3-dev,
+# libsundials-dev).
+target_link_libraries(intgrl_solve PRIVATE Eigen3::Eigen SUNDIALS::cvode)
+# Plots (docs/plotting.md): PLplot draws through its cairo drivers (Debian
+# libplplot-dev, plplot-driver-cairo).
+target_link_libraries(intgrl_plot PRIVATE PkgConfig::PLPLOT)
+
+add_library(intgrl_core STATIC)
+foreach(folder IN LISTS INTGRL_FOLDERS)
+  target_sources(intgrl_core PRIVATE $<TARGET_OBJECTS:${folder}>)
+endforeach()
+target_include_directories(intgrl_core PUBLIC ${INTGRL_INCLUDE_DIRS} $<INSTALL_INTERFACE:include>)
+target_link_libraries(intgrl_core
+  PUBLIC fmt::fmt nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::PLPLOT SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+          SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint ${INTGRL_LLVM_LIBS})
+set_target_properties(intgrl_core PROPERTIES EXPORT_NAME intgrl OUTPUT_NAME intgrl)
+add_library(intgrl::intgrl ALIAS intgrl_core)
+
+# The command line: every .cpp of runtime/cli, on the public interface alone.
+file(GLOB INTGRL_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/cli/*.cpp)
+add_executable(intgrl ${INTGRL_CLI_SOURCES})
 target_link_libraries(intgrl PRIVATE intgrl_core CLI11::CLI11)
 
 if(INTGRL_FUZZ)
@@ -184,3 +146,37 @@ if(INTGRL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# cmake --install build --prefix P: the intgrl executable, the public headers
+# (P/include/intgrl), the library (P/lib/libintgrl.a) and a CMake package,
+# so that another project does find_package(intgrl) and links intgrl::intgrl
+# (examples/embed/). The library's own dependencies come from Debian's
+# packages there too; the package configuration finds them.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS intgrl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS intgrl_core EXPORT intgrlTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY runtime/include/intgrl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(INTGRL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/intgrl)
+install(EXPORT intgrlTargets NAMESPACE intgrl:: DESTINATION ${INTGRL_CMAKE_DIR})
+set(INTGRL_PACKAGE_INIT "@PACKAGE_INIT@")  # left for configure_package_config_file
+file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/intgrlConfig.cmake.in @ONLY CONTENT [[
+@INTGRL_PACKAGE_INIT@
+include(CMakeFindDependencyMacro)
+find_dependency(fmt)
+find_dependency(nlohmann_json 3)
+find_dependency(SUNDIALS COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint)
+find_dependency(PkgConfig)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
+if(@INTGRL_JIT@)
+  enable_language(C)
+  find_dependency(LLVM 14 CONFIG HINTS /usr/lib/llvm-14/lib/cmake/llvm)
+endif()
+include("${CMAKE_CURRENT_LIST_DIR}/intgrlTargets.cmake")
+]])
+configure_package_config_file(${PROJECT_BINARY_DIR}/intgrlConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/intgrlConfig.cmake INSTALL_DESTINATION ${INTGRL_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/intgrlConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/intgrlConfig.cmake ${PROJECT_BINARY_DIR}/intgrlConfigVersion.cmake
+  DESTINATION ${INTGRL_CMAKE_DIR})

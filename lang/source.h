@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -60,7 +61,9 @@ class SourceManager {
   const SourceFile* file(std::uint32_t id) const;
 
  private:
-  std::vector<SourceFile> files_;
+  // A deque: adding a file (an INCLUDE read while others are being parsed)
+  // never moves the ones already held.
+  std::deque<SourceFile> files_;
 };
 
 }  // namespace intgrl::lang

@@ -59,3 +59,9 @@ add_test(NAME alloc_test COMMAND intgrl_alloc_test WORKING_DIRECTORY ${PROJECT_S
 if(INTGRL_TEST_PROPERTIES)
   set_tests_properties(alloc_test ${INTGRL_TEST_PROPERTIES})
 endif()
+
+# The library built against as an installed package (examples/embed,
+# docs/api.md): install into a temporary prefix, build the example, run it.
+add_test(NAME embed_example
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/embed_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(embed_example PROPERTIES DEPENDS intgrl TIMEOUT 600)

@@ -4,7 +4,6 @@
 
 #include "runtime/cli/common_options.h"
 #include "runtime/cli/exit_codes.h"
-#include "runtime/compile/report.h"
 
 namespace intgrl::cli {
 namespace {
@@ -17,11 +16,9 @@ class CheckCommand : public Command {
     return check;
   }
   int Execute() override {
-    intgrl::Interpreter in(MakeOptions(args_));
-    int status = Load(in, args_.file);
-    lang::DiagnosticSink graph_diags;
-    if (status < 0) CheckGraphs(in, graph_diags);
-    return status >= 0 ? status : kExitOk;
+    int status = kExitOk;
+    Load(args_.file, MakeLoadOptions(args_), status);
+    return status;
   }
 
  private:
@@ -38,14 +35,15 @@ class DumpCommand : public Command {
     return dump;
   }
   int Execute() override {
-    intgrl::Interpreter in(MakeOptions(args_));
-    if (int status = Load(in, args_.file); status >= 0) return status;
+    int status = kExitOk;
+    LoadResult loaded = Load(args_.file, MakeLoadOptions(args_), status);
+    if (!loaded) return status;
     if (!sorted_ && !report_) {
       std::cerr << "intgrl dump: say what to dump (--sorted, --report)\n";
       return kExitUsage;
     }
-    if (report_) std::cout << runtime::TranslatorReport(in.model());
-    if (sorted_) std::cout << in.DumpSorted();
+    if (report_) std::cout << loaded.model->TranslatorReport();
+    if (sorted_) std::cout << loaded.model->DumpSorted();
     return kExitOk;
   }
 

@@ -5,18 +5,8 @@
 #include <iostream>
 
 #include "runtime/cli/exit_codes.h"
-#include "runtime/plot/graph_spec.h"
 
 namespace intgrl::cli {
-namespace {
-
-lang::Dialect ParseDialect(const std::string& s) {
-  if (s == "csmp3") return lang::Dialect::Csmp3;
-  if (s == "dslvs") return lang::Dialect::DslVs;
-  return lang::Dialect::Auto;
-}
-
-}  // namespace
 
 void AddCommon(CLI::App& cmd, CommonArgs& args) {
   cmd.add_option("file", args.file, "the listing (a CSMP III or DSL/VS deck)")->required();
@@ -60,16 +50,21 @@ void AddTier(CLI::App& cmd, CommonArgs& args) {
       ->check(CLI::IsMember({"auto", "jit", "interp"}));
 }
 
-intgrl::Options MakeOptions(const CommonArgs& args) {
-  intgrl::Options o;
-  o.dialect = ParseDialect(args.dialect);
-  o.truncate_at_72 = args.cols72;
+Tier ParseTier(const std::string& text) {
+  if (text == "jit") return Tier::Jit;
+  if (text == "interp") return Tier::Interp;
+  return Tier::Auto;
+}
+
+LoadOptions MakeLoadOptions(const CommonArgs& args) {
+  LoadOptions o;
+  o.dialect = args.dialect == "csmp3" ? Dialect::Csmp3 : args.dialect == "dslvs" ? Dialect::DslVs : Dialect::Auto;
+  o.cols72 = args.cols72;
   o.ibm_float = args.ibm_float;
-  runtime::ParseTier(args.tier, o.tier);
-  if (o.tier == runtime::Tier::Jit && !runtime::JitAvailable()) {
+  o.nstar = args.nstar == "repeat" ? NStar::Repeat : NStar::Increment;
+  if (ParseTier(args.tier) == Tier::Jit && !JitAvailable()) {
     std::cerr << "intgrl: --tier jit: this build has no JIT (INTGRL_JIT=OFF); interpreting\n";
   }
-  o.nstar = args.nstar == "repeat" ? lang::NStarReading::Repeat : lang::NStarReading::Increment;
   return o;
 }
 
@@ -97,16 +92,11 @@ bool ParseSettings(const std::vector<std::string>& settings, std::map<std::strin
   return true;
 }
 
-int Load(intgrl::Interpreter& in, const std::string& file) {
-  bool ok = in.LoadFile(file);
-  std::cerr << in.RenderDiagnostics();
-  if (ok) return -1;
-  return in.file_unreadable() ? kExitNoInput : kExitDataError;
-}
-
-void CheckGraphs(const intgrl::Interpreter& in, lang::DiagnosticSink& sink) {
-  for (std::size_t r = 0; r < in.listing().runs.size(); ++r) runtime::ReadGraphSpecs(in.listing(), r, sink);
-  for (const lang::Diagnostic& d : sink.all()) std::cerr << lang::Render(d, in.sources());
+LoadResult Load(const std::string& file, const LoadOptions& options, int& status) {
+  LoadResult loaded = LoadFile(file, options);
+  std::cerr << RenderAll(loaded.diagnostics);
+  status = loaded ? kExitOk : loaded.unreadable ? kExitNoInput : kExitDataError;
+  return loaded;
 }
 
 std::vector<std::string> Names(const std::vector<std::string>& items) {

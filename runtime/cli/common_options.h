@@ -1,5 +1,6 @@
 // The options and helpers every subcommand that reads a listing shares: the
 // listing's file and dialect options, --tier, NAME=VALUE settings, name lists.
+// The CLI uses only the public interface (intgrl/intgrl.h).
 #pragma once
 
 #include <map>
@@ -18,7 +19,7 @@ struct CommonArgs {
   std::string nstar = "increment";
   bool cols72 = false;
   bool ibm_float = false;
-  std::string tier = "auto";  // run and plot: the evaluator (runtime/eval/jit.h)
+  std::string tier = "auto";  // run and plot: the evaluator
 };
 
 // FILE, --dialect, --cols72, --ibm-float, --nstar.
@@ -28,7 +29,8 @@ void AddListingOptions(CLI::App& cmd, CommonArgs& args);
 // --tier, for the subcommands that run a listing.
 void AddTier(CLI::App& cmd, CommonArgs& args);
 
-intgrl::Options MakeOptions(const CommonArgs& args);
+LoadOptions MakeLoadOptions(const CommonArgs& args);
+Tier ParseTier(const std::string& text);
 
 // The options of `intgrl run` that change what its runs compute, beyond the
 // listing options: --set, --method and the limits. `intgrl run` and the
@@ -36,7 +38,7 @@ intgrl::Options MakeOptions(const CommonArgs& args);
 struct ComputeArgs {
   std::vector<std::string> settings;  // --set NAME=VALUE
   std::string method;                 // --method
-  runtime::RunLimits limits;          // --max-steps, --max-evaluations, --timeout
+  RunLimits limits;                   // --max-steps, --max-evaluations, --timeout
 };
 void AddComputeOptions(CLI::App& cmd, ComputeArgs& args);
 
@@ -45,12 +47,9 @@ bool ParseSetting(const std::string& text, std::string& name, double& value);
 // Adds --set settings to `overrides`; false, with a message, if one is malformed.
 bool ParseSettings(const std::vector<std::string>& settings, std::map<std::string, double>& overrides);
 
-// Loads the listing and prints its diagnostics; returns an exit status, or -1 if loaded.
-int Load(intgrl::Interpreter& in, const std::string& file);
-
-// Reports the warnings about GRAPH cards (unknown options) of every run into
-// `sink` and prints them.
-void CheckGraphs(const intgrl::Interpreter& in, lang::DiagnosticSink& sink);
+// Loads the listing and prints its diagnostics; `status` is the exit status
+// when it did not load (65, or 66 when it cannot be read).
+LoadResult Load(const std::string& file, const LoadOptions& options, int& status);
 
 // Splits "A,B" items into upper-case names.
 std::vector<std::string> Names(const std::vector<std::string>& items);

@@ -2,7 +2,9 @@
 // write the CSV, JSON and plot files asked for.
 #include "runtime/cli/run_command.h"
 
+#include <cctype>
 #include <fstream>
+#include <memory>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -10,10 +12,6 @@
 #include "runtime/cli/common_options.h"
 #include "runtime/cli/exit_codes.h"
 #include "runtime/cli/interrupt.h"
-#include "runtime/plot/graph_spec.h"
-#include "runtime/plot/plot_writer.h"
-#include "runtime/output/print_plot.h"
-#include "runtime/output/range_table.h"
 
 namespace intgrl::cli {
 namespace {
@@ -44,23 +42,21 @@ void AddOutputOptions(CLI::App& cmd, OutputArgs& out) {
 // --vars names -> output columns (TIME, by the listing's name for it, is
 // always the first column and is skipped here); false, with a message, if
 // the listing lacks one.
-bool ResolveVars(const intgrl::Interpreter& in, const std::vector<std::string>& names,
-                 std::vector<runtime::OutputVariable>& out) {
-  const std::string& time_name = in.program().system_name(runtime::SystemSlot::Time);
+bool ResolveVars(const Model& model, const std::vector<std::string>& names, std::vector<OutputVariable>& out) {
   for (const std::string& n : names) {
-    if (n == time_name) continue;
-    std::uint32_t slot = in.program().find(n);
-    if (slot >= in.program().slot_count) {
+    if (n == model.system_names()[0]) continue;
+    std::uint32_t slot = model.slot(n);
+    if (slot == kNoSlot) {
       std::cerr << "intgrl: " << n << " is not a variable of the listing\n";
       return false;
     }
-    out.push_back(runtime::OutputVariable{n, slot});
+    out.push_back(OutputVariable{n, slot});
   }
   return true;
 }
 
-runtime::PlotRequest MakePlotRequest(const CommonArgs& args, const OutputArgs& out) {
-  runtime::PlotRequest r;
+PlotOptions MakePlotOptions(const CommonArgs& args, const OutputArgs& out) {
+  PlotOptions r;
   r.graph_cards = out.graph_cards;
   r.output_cards = out.plots == "images";
   r.variables = Names(out.plot_vars);
@@ -68,7 +64,8 @@ runtime::PlotRequest MakePlotRequest(const CommonArgs& args, const OutputArgs& o
   r.outdir = out.outdir.empty() ? "." : out.outdir;
   r.stem = Stem(args.file);
   r.listing_name = args.file.substr(args.file.find_last_of('/') + 1);
-  if (!out.plot_format.empty()) runtime::ParsePlotFormat(out.plot_format, r.format);
+  if (out.plot_format == "svg") r.format = PlotFormat::Svg;
+  if (out.plot_format == "pdf") r.format = PlotFormat::Pdf;
   return r;
 }
 
@@ -79,117 +76,107 @@ bool WantsPlots(const OutputArgs& out) {
          !out.plot_vars.empty();
 }
 
-const char* StatusName(runtime::RunStatus status) {
+const char* StatusName(RunStatus status) {
   switch (status) {
-    case runtime::RunStatus::Ok: return "ok";
-    case runtime::RunStatus::InputError: return "input-error";
-    case runtime::RunStatus::RuntimeError: return "runtime-error";
-    case runtime::RunStatus::StepLimit: return "step-limit";
-    case runtime::RunStatus::Timeout: return "timeout";
-    case runtime::RunStatus::Interrupted: return "interrupted";
+    case RunStatus::Ok: return "ok";
+    case RunStatus::InputError: return "input-error";
+    case RunStatus::RuntimeError: return "runtime-error";
+    case RunStatus::StepLimit: return "step-limit";
+    case RunStatus::Timeout: return "timeout";
+    case RunStatus::Interrupted: return "interrupted";
   }
   return "runtime-error";
 }
 
-int RunListing(const CommonArgs& args, const std::vector<std::string>& settings, const std::string& method,
-        const OutputArgs& output, bool quiet, bool stats, runtime::RunLimits limits) {
-  const std::string& csv_path = output.csv_path;
-  intgrl::Options options = MakeOptions(args);
-  if (!ParseSettings(settings, options.overrides)) return kExitUsage;
-  options.method = method;
-  limits.interrupted = InstallInterruptHandler();
-  options.limits = limits;
-  for (char& c : options.method) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  intgrl::Interpreter in(options);
-  if (int status = Load(in, args.file); status >= 0) return status;
-
-  std::ofstream csv;
-  if (!csv_path.empty()) {
-    csv.open(csv_path);
-    if (!csv) {
-      std::cerr << "intgrl: cannot write " << csv_path << "\n";
-      return kExitIoError;
-    }
+int ExitStatus(RunStatus status) {
+  switch (status) {
+    case RunStatus::Ok: return kExitOk;
+    case RunStatus::InputError: return kExitDataError;
+    case RunStatus::RuntimeError: return kExitRuntime;
+    case RunStatus::StepLimit: return kExitStepLimit;
+    case RunStatus::Timeout: return kExitTimeout;
+    case RunStatus::Interrupted: return kExitInterrupted;
   }
-  std::vector<runtime::OutputVariable> columns;
-  if (!ResolveVars(in, Names(output.vars), columns)) return kExitUsage;
+  return kExitRuntime;
+}
+
+// Opens `path` for writing unless it is empty; false, with a message, if it
+// cannot be.
+bool OpenOutput(const std::string& path, std::ofstream& file) {
+  if (path.empty()) return true;
+  file.open(path);
+  if (file) return true;
+  std::cerr << "intgrl: cannot write " << path << "\n";
+  return false;
+}
+
+int RunListing(const CommonArgs& args, const std::vector<std::string>& settings, const std::string& method,
+               const OutputArgs& output, bool quiet, bool stats, RunLimits limits) {
+  LoadOptions load = MakeLoadOptions(args);
+  if (!ParseSettings(settings, load.set)) return kExitUsage;
+  load.method = method;
+  for (char& c : load.method) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  RunOptions options;
+  options.tier = ParseTier(args.tier);
+  options.limits = limits;
+  options.limits.interrupted = InstallInterruptHandler();
+  int load_status = 0;
+  LoadResult loaded = Load(args.file, load, load_status);
+  if (!loaded) return load_status;
+  const Model& model = *loaded.model;
+
+  std::ofstream csv, json;
+  if (!OpenOutput(output.csv_path, csv) || !OpenOutput(output.json_path, json)) return kExitIoError;
+  std::vector<OutputVariable> columns;
+  if (!ResolveVars(model, Names(output.vars), columns)) return kExitUsage;
   // TIME, by the listing's name for it, has a slot like any variable.
   for (const std::string& n : Names(output.plot_vars)) {
-    if (in.program().find(n) >= in.program().slot_count) {
+    if (model.slot(n) == kNoSlot) {
       std::cerr << "intgrl: " << n << " is not a variable of the listing\n";
       return kExitUsage;
     }
   }
-  std::ofstream json;
-  if (!output.json_path.empty()) {
-    json.open(output.json_path);
-    if (!json) {
-      std::cerr << "intgrl: cannot write " << output.json_path << "\n";
-      return kExitIoError;
-    }
+  ObserverList observers;
+  std::unique_ptr<Observer> table = MakePrintTable(std::cout);
+  std::unique_ptr<Observer> print_plots = MakePrintPlots(model, std::cout);  // OUTPUT, PRTPLT after each run
+  std::unique_ptr<Observer> ranges = MakeRangeTables(model, std::cout);      // RANGE tables
+  std::unique_ptr<Observer> csv_writer = MakeCsvWriter(csv, model.planned_runs() != 1, columns);
+  std::unique_ptr<JsonOutput> json_writer = MakeJsonWriter(model, columns);
+  std::unique_ptr<PlotOutput> plots = MakePlotWriter(model, MakePlotOptions(args, output));
+  if (!quiet) {
+    observers.Add(table.get());
+    observers.Add(print_plots.get());
+    observers.Add(ranges.get());
   }
-  lang::DiagnosticSink plot_diags;  // the same warning twice is kept once
-  CheckGraphs(in, plot_diags);
-  std::size_t plot_before = plot_diags.all().size();
-  runtime::ObserverList observers;
-  runtime::PrintTableWriter table(std::cout);
-  runtime::CsvWriter csv_writer(csv, in.planned_runs() != 1, columns);
-  std::vector<std::string> set_names;
-  for (const auto& [name, value] : options.overrides) set_names.push_back(name);
-  runtime::JsonWriter json_writer(runtime::DataVariables(in.listing(), in.program(), set_names),
-                                          columns);
-  runtime::PlotWriter plots(in.listing(), in.program(), MakePlotRequest(args, output), plot_diags);
-  if (!quiet) observers.Add(&table);
-  runtime::PrintPlotWriter print_plots(in.listing(), in.program(), std::cout);
-  runtime::RangeTable ranges(in.listing(), in.program(), std::cout);
-  if (!quiet) observers.Add(&print_plots);  // OUTPUT, PRTPLT after each run
-  if (!quiet) observers.Add(&ranges);       // RANGE tables
-  if (csv.is_open()) observers.Add(&csv_writer);
-  if (json.is_open()) observers.Add(&json_writer);
-  if (WantsPlots(output)) observers.Add(&plots);
+  if (csv.is_open()) observers.Add(csv_writer.get());
+  if (json.is_open()) observers.Add(json_writer.get());
+  if (WantsPlots(output)) observers.Add(plots.get());
 
-  std::size_t before = in.diagnostics().all().size();
-  runtime::RunStats run_stats;
-  runtime::RunStatus status = in.Run(observers, &run_stats);
+  RunOutcome outcome = model.Run(options, observers);
   std::cout.flush();
-  const auto& all = in.diagnostics().all();
-  for (std::size_t i = before; i < all.size(); ++i) std::cerr << lang::Render(all[i], in.sources());
-  for (std::size_t i = plot_before; i < plot_diags.all().size(); ++i) {
-    std::cerr << lang::Render(plot_diags.all()[i], in.sources());
-  }
+  std::cerr << RenderAll(outcome.diagnostics);
   if (json.is_open()) {
-    runtime::JsonSummary summary{args.file, StatusName(status), run_stats.runs, run_stats.steps,
-                                         run_stats.evaluations, {}};
-    for (std::size_t i = before; i < all.size(); ++i) summary.errors.push_back(all[i].message);
-    json_writer.Write(json, summary);
+    JsonSummary summary{args.file, StatusName(outcome.status), outcome.stats.runs, outcome.stats.steps,
+                        outcome.stats.evaluations, {}};
+    for (const Diagnostic& d : outcome.diagnostics) summary.errors.push_back(d.message);
+    json_writer->Write(json, summary);
     if (!json) {
       std::cerr << "intgrl: error writing " << output.json_path << "\n";
       return kExitIoError;
     }
   }
-  for (const std::string& f : plots.files()) {
-    if (output.list_files) std::cout << f << "\n";
+  if (output.list_files) {
+    for (const std::string& f : plots->files()) std::cout << f << "\n";
   }
-  for (const std::string& e : plots.errors()) std::cerr << "intgrl: " << e << "\n";
-  if (!plots.errors().empty()) return kExitIoError;
-  if (stats) {
-    std::cerr << runtime::FormatStats(run_stats);
-  }
+  for (const std::string& e : plots->errors()) std::cerr << "intgrl: " << e << "\n";
+  if (!plots->errors().empty()) return kExitIoError;
+  if (stats) std::cerr << FormatStats(outcome.stats);
   if (csv.is_open() && !csv) {
-    std::cerr << "intgrl: error writing " << csv_path << "\n";
+    std::cerr << "intgrl: error writing " << output.csv_path << "\n";
     return kExitIoError;
   }
-  switch (status) {
-    case runtime::RunStatus::Ok: return 0;
-    case runtime::RunStatus::InputError: return kExitDataError;
-    case runtime::RunStatus::RuntimeError: return kExitRuntime;
-    case runtime::RunStatus::StepLimit: return kExitStepLimit;
-    case runtime::RunStatus::Timeout: return kExitTimeout;
-    case runtime::RunStatus::Interrupted: return kExitInterrupted;
-  }
-  return kExitRuntime;
+  return ExitStatus(outcome.status);
 }
-
 
 class RunCommand : public Command {
  public:

@@ -59,10 +59,10 @@ std::string Upper(std::string s) {
 
 // Fills input.options from RunArgs; false with input.input_error set.
 bool FillCaseOptions(const RunArgs& a, golden::CaseInput& input) {
-  input.options = MakeOptions(a.common);
-  Options& o = input.options;
-  o.method = Upper(a.compute.method);
-  o.limits = a.compute.limits;
+  input.load = MakeLoadOptions(a.common);
+  input.load.method = Upper(a.compute.method);
+  input.run.tier = ParseTier(a.common.tier);
+  input.run.limits = a.compute.limits;
   for (const std::string& s : a.compute.settings) {
     std::string name;
     double value = 0.0;
@@ -70,7 +70,7 @@ bool FillCaseOptions(const RunArgs& a, golden::CaseInput& input) {
       input.input_error = input.test.args + ": --set wants NAME=VALUE with a number, not '" + s + "'";
       return false;
     }
-    o.overrides[name] = value;
+    input.load.set[name] = value;
   }
   input.csv_vars = Names(a.vars);
   return true;
@@ -103,7 +103,7 @@ golden::CaseInput ReadCaseInput(const golden::TestCase& test, const volatile std
       return input;
     }
   }
-  if (FillCaseOptions(run_args, input)) input.options.limits.interrupted = interrupted;
+  if (FillCaseOptions(run_args, input)) input.run.limits.interrupted = interrupted;
   return input;
 }
 

@@ -66,4 +66,8 @@ struct Code {
   std::size_t size() const { return instrs.size(); }
 };
 
+// Why an execution stopped early (Op::Fail's operand names one; the
+// evaluator reports it, runtime/eval/eval.h).
+enum class FaultKind : std::uint16_t { None, GotoLoop, Subscript, ImplIterations };
+
 }  // namespace intgrl::runtime

@@ -8,9 +8,8 @@
 #include <optional>
 #include <unordered_map>
 
-#include "runtime/eval/eval.h"
-#include "runtime/solve/events.h"
 #include "runtime/common/ibm_float.h"
+#include "runtime/compile/time_events.h"
 
 namespace intgrl::runtime {
 namespace {
@@ -632,7 +631,7 @@ class Compiler {
   void CompileTimeEvents() {
     code_ = &p_.event_times;
     for (const TimeEventSource& e :
-         FindTimeEvents(model_, DefaultStepControl().impuls_times_are_events)) {
+         FindTimeEvents(model_, options_.impuls_times_are_events)) {
       Program::TimeEvent event;
       if (e.kind == TimeEventSource::Kind::PulseEnd) {
         std::uint32_t state = PulseState(*e.stmt);
@@ -753,7 +752,7 @@ class Compiler {
     Emit(Instr{Op::Lt, 0, more, count, ConstantSlot(100.0)});
     Emit(Instr{Op::JumpIfZero, 0, 0, more, Here() + 2});
     Emit(Instr{Op::Jump, 0, 0, top, 0});
-    Emit(Instr{Op::Fail, static_cast<std::uint16_t>(ExecFault::Kind::ImplIterations), 0, error, 0});
+    Emit(Instr{Op::Fail, static_cast<std::uint16_t>(FaultKind::ImplIterations), 0, error, 0});
     code_->instrs[to_end].a = Here();
   }
 

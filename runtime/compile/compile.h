@@ -18,6 +18,9 @@ struct CompileOptions {
   // CSMP III's REAL*4 arithmetic did. The code is then left unoptimized:
   // the superinstructions would skip the truncation between their parts.
   bool hex_float = false;
+  // Whether IMPULS's impulse times are time events the run lands on
+  // (StepControl::impuls_times_are_events, runtime/solve/step_control.h).
+  bool impuls_times_are_events = false;
 };
 
 Program Compile(const lang::CheckedModel& model, lang::DiagnosticSink& diags,

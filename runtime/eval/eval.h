@@ -9,7 +9,7 @@ namespace intgrl::runtime {
 // for the messages they raise.
 // Why an execution stopped before its end, with the value at fault.
 struct ExecFault {
-  enum class Kind : std::uint16_t { None, GotoLoop, Subscript, ImplIterations };
+  using Kind = FaultKind;
   Kind kind = Kind::None;
   double value = 0.0;  // Subscript: the subscript; ImplIterations: the last |Y - FOFY|
 };

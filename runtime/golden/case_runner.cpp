@@ -1,6 +1,8 @@
 // One test case, in-process (runtime/golden/case_runner.h).
 #include "runtime/golden/case_runner.h"
 
+#include "runtime/api/interpreter.h"
+
 #include <chrono>
 #include <fstream>
 #include <memory>
@@ -166,8 +168,8 @@ void Update(const CaseInput& input, Interpreter& in, CaseResult& result) {
   if (!CsvColumns(input, in, columns, result)) return;
   std::ostringstream printout, csv;
   runtime::PrintTableWriter table(printout);
-  runtime::PrintPlotWriter print_plots(in.listing(), in.program(), printout);
-  runtime::RangeTable ranges(in.listing(), in.program(), printout);
+  runtime::PrintPlotWriter print_plots(in.print_plots(), in.program(), printout);
+  runtime::RangeTable ranges(in.ranges(), in.program(), printout);
   runtime::CsvWriter csv_writer(csv, in.planned_runs() != 1, columns);
   runtime::ObserverList observers;
   observers.Add(&table);
@@ -197,7 +199,7 @@ CaseResult RunCase(const CaseInput& input, const CaseSettings& settings) {
     result.outcome = Outcome::ListingError;
     result.summary = input.input_error;
   } else {
-    Interpreter in(input.options);
+    Interpreter in(ToInterpreterOptions(input.load, input.run));
     if (!in.LoadFile(input.test.listing)) {
       result.outcome = in.file_unreadable() ? Outcome::Unreadable : Outcome::ListingError;
       result.summary = in.file_unreadable() ? "cannot read " + input.test.listing : "the listing has errors";

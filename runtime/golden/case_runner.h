@@ -8,7 +8,7 @@
 
 #include "runtime/golden/test_case.h"
 #include "runtime/golden/tolerance.h"
-#include "intgrl/intgrl.h"
+#include "intgrl/model.h"
 
 namespace intgrl::golden {
 
@@ -16,7 +16,8 @@ namespace intgrl::golden {
 // caller, runtime/cli/test_command.cpp).
 struct CaseInput {
   TestCase test;
-  Options options;
+  LoadOptions load;  // NAME.args: the dialect options, --set, --method
+  RunOptions run;    // NAME.args: --tier, the limits
   std::vector<std::string> csv_vars;  // --vars: the columns of a CSV --update writes
   std::string input_error;            // NAME.args could not be used: the case fails with it
 };

@@ -1,36 +1,9 @@
-// The observers: fan-out, the in-memory series recorder.
+// The in-memory series recorder.
 #include "runtime/output/output.h"
 
 #include <algorithm>
 
 namespace intgrl::runtime {
-
-std::vector<const lang::RunDeck*> DecksInForce(const RunHeader& run, const lang::Listing& listing) {
-  std::vector<const lang::RunDeck*> decks;
-  if (run.cards != nullptr) {
-    for (const lang::RunDeck& d : *run.cards) decks.push_back(&d);
-    return decks;
-  }
-  for (std::size_t i = 0; i <= run.deck && i < listing.runs.size(); ++i) decks.push_back(&listing.runs[i]);
-  return decks;
-}
-
-void ObserverList::BeginRun(const RunHeader& run) {
-  for (Observer* o : observers_) o->BeginRun(run);
-}
-
-void ObserverList::Sample(const RunHeader& run, double time, const double* slots, bool print_point,
-                          bool save_point) {
-  for (Observer* o : observers_) o->Sample(run, time, slots, print_point, save_point);
-}
-
-void ObserverList::EndRun(const RunHeader& run) {
-  for (Observer* o : observers_) o->EndRun(run);
-}
-
-void ObserverList::Text(const RunHeader& run, const std::string& text) {
-  for (Observer* o : observers_) o->Text(run, text);
-}
 
 int Series::column(const std::string& name) const {
   auto it = std::find(names.begin(), names.end(), name);

@@ -1,9 +1,5 @@
-// Observers: what a run hands its output to.
-//
-// The run loop calls an Observer at every output point (the union of the
-// PRINT and SAVE grids); observers turn those samples into the PRINT table,
-// CSV rows or in-memory series. They are the odeint "observer" of this
-// design: the integrator knows nothing about output.
+// The writers of a run's output: the PRINT table, CSV, JSON and in-memory
+// series, each an Observer (runtime/run/observer.h) of the run loop.
 #pragma once
 
 #include <cstdint>
@@ -12,71 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "lang/ast.h"
-#include "lang/csmp_rules.h"
-#include "runtime/run/timer.h"
+#include "intgrl/writers.h"
+#include "runtime/run/observer.h"
 
 namespace intgrl::runtime {
-
-struct OutputVariable {
-  std::string name;
-  std::uint32_t slot = 0;
-};
-
-struct RunHeader {
-  int run_number = 1;     // 1-based, counting every run made (family members, reruns)
-  int run_count = 1;      // the runs planned; 0 when CALL RERUN made more than planned
-  std::size_t deck = 0;   // the listing.runs index whose cards are in force
-  // The data and control cards in force for this run, RESET applied
-  // (lang/run_decks.h): decks 0..deck. Valid from BeginRun to EndRun.
-  const std::vector<lang::RunDeck>* cards = nullptr;
-  // A member of a family of runs: the variable and its value in this run.
-  std::string family_name;
-  double family_value = 0.0;
-  bool continued = false;    // a CONTINUE run: it starts at start_time, not 0
-  bool rerun = false;        // made by CALL RERUN in TERMINAL
-  double start_time = 0.0;
-  std::string title;
-  std::string method;
-  // The names of TIME, DELT, ... in this listing (RENAME): every heading,
-  // column and key that names a system variable uses them.
-  lang::SystemNames system_names = lang::OwnSystemNames();
-  const std::string& time_name() const { return lang::NameOf(system_names, lang::SystemName::Time); }
-  TimerPlan timer;
-  std::vector<OutputVariable> print;  // PRINT card names, in card order
-  std::vector<OutputVariable> all;    // PRINT, SAVE and OUTPUT names, first occurrence order
-};
-
-// The decks whose cards are in force for `run`: *run.cards, or, for a header
-// made without them, the listing's decks up to run.deck.
-std::vector<const lang::RunDeck*> DecksInForce(const RunHeader& run, const lang::Listing& listing);
-
-class Observer {
- public:
-  virtual ~Observer() = default;
-  virtual void BeginRun(const RunHeader&) {}
-  // `slots` holds the values of the evaluation at (time, y(time)).
-  virtual void Sample(const RunHeader& run, double time, const double* slots, bool print_point,
-                      bool save_point) = 0;
-  virtual void EndRun(const RunHeader&) {}
-  // Text for the print output between the rows: a CALL DEBUG dump
-  // (runtime/run/debug_dump.h). Only the PRINT table writes it.
-  virtual void Text(const RunHeader&, const std::string&) {}
-};
-
-// Hands every call to several observers.
-class ObserverList : public Observer {
- public:
-  void Add(Observer* o) { observers_.push_back(o); }
-  void BeginRun(const RunHeader& run) override;
-  void Sample(const RunHeader& run, double time, const double* slots, bool print_point,
-              bool save_point) override;
-  void EndRun(const RunHeader& run) override;
-  void Text(const RunHeader& run, const std::string& text) override;
-
- private:
-  std::vector<Observer*> observers_;
-};
 
 // The PRINT table in the CSMP III layout: title, timer banner, a header of
 // TIME and the PRINT names, one row per PRINT time (layout A, up to 9
@@ -126,16 +61,7 @@ class CsvWriter : public Observer {
   bool header_written_ = false;
 };
 
-// What the JSON file says about the whole invocation, known once the runs
-// are over.
-struct JsonSummary {
-  std::string listing;
-  std::string status;               // "ok", "input-error" or "runtime-error"
-  int runs = 0;
-  long long steps = 0;
-  long long evaluations = 0;
-  std::vector<std::string> errors;  // the run-time diagnostics' messages
-};
+using intgrl::JsonSummary;  // intgrl/writers.h
 
 // JSON (--json): for every run its title, number, method, timer values,
 // the parameters in force and the series of TIME and the output variables
@@ -144,12 +70,6 @@ struct JsonSummary {
 // fails part-way; numbers are written so that they read back bit for bit,
 // and a value that is not finite is written as null.
 struct Program;
-
-// The names on the listing's CONST, PARAM and INCON cards (every run's) and
-// the --set names that are not timer values, with their slots: the
-// parameters a JsonWriter reports.
-std::vector<OutputVariable> DataVariables(const lang::Listing& listing, const Program& program,
-                                          const std::vector<std::string>& set_names);
 
 class JsonWriter : public Observer {
  public:

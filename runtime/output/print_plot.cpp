@@ -263,7 +263,8 @@ std::string FormatOutput(const OutputRequest& r, const std::vector<double>& time
 
 void PrintPlotWriter::BeginRun(const RunHeader& run) {
   stored_.clear();
-  for (OutputRequest& r : OutputRequests(DecksInForce(run, listing_), run.time_name())) {
+  if (run.spec_index >= requests_.size()) return;
+  for (OutputRequest r : requests_[run.spec_index]) {
     Stored s;
     std::vector<std::string> all = r.names;
     all.insert(all.end(), r.beside.begin(), r.beside.end());

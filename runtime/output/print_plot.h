@@ -59,8 +59,11 @@ std::string FormatOutput(const OutputRequest& request, const std::vector<double>
 
 class PrintPlotWriter : public Observer {
  public:
-  PrintPlotWriter(const lang::Listing& listing, const Program& program, std::ostream& out)
-      : listing_(listing), program_(program), out_(out) {}
+  // `requests[i]`: what the OUTPUT cards and PRTPLT items in force for the
+  // model's run specification i ask for (OutputRequests of its cards).
+  PrintPlotWriter(std::vector<std::vector<OutputRequest>> requests, const Program& program,
+                  std::ostream& out)
+      : requests_(std::move(requests)), program_(program), out_(out) {}
   void BeginRun(const RunHeader& run) override;
   void Sample(const RunHeader& run, double time, const double* slots, bool print_point,
               bool save_point) override;
@@ -73,7 +76,7 @@ class PrintPlotWriter : public Observer {
     std::vector<double> times;
     std::vector<std::vector<double>> values;
   };
-  const lang::Listing& listing_;
+  std::vector<std::vector<OutputRequest>> requests_;
   const Program& program_;
   std::ostream& out_;
   std::vector<Stored> stored_;

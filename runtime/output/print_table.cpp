@@ -6,6 +6,7 @@
 // with 5, each column 14 characters wide.
 #include <fmt/format.h>
 
+#include "lang/csmp_rules.h"
 #include "runtime/common/number_format.h"
 #include "runtime/output/output.h"
 #include "runtime/output/print_layout.h"
@@ -63,7 +64,7 @@ void PrintTableWriter::BeginRun(const RunHeader& run) {
   if (run.run_number > 1) out_ << '\n';
   if (!run.title.empty()) out_ << run.title << "\n\n";
   out_ << RunHeading(run);
-  const TimerValues& t = run.timer.values;
+  const TimerNumbers& t = run.timer.values;
   out_ << fmt::format("TIMER VARIABLES      {:<10}INTEGRATION      START TIME =  {}\n", run.method,
                       FormatCsmp(run.start_time));
   out_ << TimerNamesLine(run.system_names) << '\n';

@@ -34,18 +34,12 @@ std::string FormatRangeTable(double t0, double t1, const std::vector<RangeEntry>
 void RangeTable::BeginRun(const RunHeader& run) {
   entries_.clear();
   any_ = false;
-  for (const lang::RunDeck* deck : DecksInForce(run, listing_)) {
-    for (const lang::NameListCard& card : deck->ranges) {
-      for (const lang::NameRef& n : card.names) {
-        bool present = false;
-        for (const RangeEntry& e : entries_) present = present || e.name == n.name;
-        if (present) continue;
-        RangeEntry e;
-        e.name = n.name;
-        e.slot = program_.find(n.name);
-        entries_.push_back(std::move(e));
-      }
-    }
+  if (run.spec_index >= names_.size()) return;
+  for (const std::string& name : names_[run.spec_index]) {
+    RangeEntry e;
+    e.name = name;
+    e.slot = program_.find(name);
+    entries_.push_back(std::move(e));
   }
 }
 

@@ -15,7 +15,6 @@
 #include <string>
 #include <vector>
 
-#include "lang/ast.h"
 #include "runtime/output/output.h"
 
 namespace intgrl::runtime {
@@ -39,8 +38,10 @@ std::string FormatRangeTable(double t0, double t1, const std::vector<RangeEntry>
 
 class RangeTable : public Observer {
  public:
-  RangeTable(const lang::Listing& listing, const Program& program, std::ostream& out)
-      : listing_(listing), program_(program), out_(out) {}
+  // `names[i]`: the RANGE card names in force for the model's run
+  // specification i, each once, in card order.
+  RangeTable(std::vector<std::vector<std::string>> names, const Program& program, std::ostream& out)
+      : names_(std::move(names)), program_(program), out_(out) {}
   void BeginRun(const RunHeader& run) override;
   void Sample(const RunHeader& run, double time, const double* slots, bool print_point,
               bool save_point) override;
@@ -50,7 +51,7 @@ class RangeTable : public Observer {
   const std::vector<RangeEntry>& entries() const { return entries_; }
 
  private:
-  const lang::Listing& listing_;
+  std::vector<std::vector<std::string>> names_;
   const Program& program_;
   std::ostream& out_;
   std::vector<RangeEntry> entries_;

@@ -290,4 +290,27 @@ std::vector<std::string> GraphVariables(const std::vector<GraphSpec>& graphs) {
   return names;
 }
 
+std::vector<GraphSpec> KnownVariablesOnly(std::vector<GraphSpec> graphs,
+                                          const std::function<bool(const std::string&)>& known,
+                                          lang::DiagnosticSink& diags) {
+  std::vector<GraphSpec> out;
+  for (GraphSpec& g : graphs) {
+    if (!known(g.x_name)) {
+      diags.report(lang::DiagCode::GraphOption, g.span,
+                   "graph " + g.id + ": the X variable " + g.x_name +
+                       " is not a variable of the listing; the graph is not drawn");
+      continue;
+    }
+    auto unknown = [&](const CurveSpec& curve) {
+      if (known(curve.name)) return false;
+      diags.report(lang::DiagCode::GraphOption, curve.span,
+                   "graph " + g.id + ": " + curve.name + " is not a variable of the listing; its curve is left out");
+      return true;
+    };
+    g.curves.erase(std::remove_if(g.curves.begin(), g.curves.end(), unknown), g.curves.end());
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
 }  // namespace intgrl::runtime

@@ -14,6 +14,7 @@
 // docs/plotting.md lists every option and what it maps to.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -85,5 +86,12 @@ std::vector<GraphSpec> OutputCardGraphs(const std::vector<lang::RunDeck>& decks,
 
 // Every variable the graphs need, X variables first, each once.
 std::vector<std::string> GraphVariables(const std::vector<GraphSpec>& graphs);
+
+// `graphs` without what names a variable `known` does not accept: a graph
+// whose X variable is unknown is dropped, a curve of an unknown variable is
+// left out, each with a warning (W1018) at the name.
+std::vector<GraphSpec> KnownVariablesOnly(std::vector<GraphSpec> graphs,
+                                          const std::function<bool(const std::string&)>& known,
+                                          lang::DiagnosticSink& diags);
 
 }  // namespace intgrl::runtime

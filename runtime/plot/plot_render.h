@@ -5,6 +5,8 @@
 // returning, so plots drawn one after another in one process share nothing.
 #pragma once
 
+#include "intgrl/writers.h"
+
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -13,7 +15,7 @@
 
 namespace intgrl::runtime {
 
-enum class PlotFormat { Png, Svg, Pdf };
+using intgrl::PlotFormat;  // intgrl/writers.h
 
 // "png", "svg", "pdf" -> the format; false for anything else.
 bool ParsePlotFormat(const std::string& text, PlotFormat& out);

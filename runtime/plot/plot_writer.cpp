@@ -9,45 +9,22 @@
 
 namespace intgrl::runtime {
 
-PlotWriter::PlotWriter(const lang::Listing& listing, const Program& program, PlotRequest request,
-                       lang::DiagnosticSink& diags)
-    : listing_(listing), program_(program), request_(std::move(request)), diags_(diags) {}
+PlotWriter::PlotWriter(GraphsBySpec graphs, const Program& program, PlotRequest request)
+    : by_spec_(std::move(graphs)), program_(program), request_(std::move(request)) {}
 
-// The graphs of this run whose variables exist; a curve or graph naming a
-// variable the listing does not have is left out with a warning.
+// The graphs of this run: those of its specification asked for, and the
+// graph of chosen variables (--plot), whose names the caller has checked.
 std::vector<GraphSpec> PlotWriter::GraphsFor(const RunHeader& run) {
-  const std::vector<lang::RunDeck> decks =
-      run.cards != nullptr ? *run.cards
-                           : std::vector<lang::RunDeck>(listing_.runs.begin(),
-                                                        listing_.runs.begin() + static_cast<long>(std::min(run.deck + 1, listing_.runs.size())));
   std::vector<GraphSpec> all;
-  if (request_.graph_cards) all = ReadGraphSpecs(decks, diags_);
-  if (request_.output_cards) {
-    for (GraphSpec& g : OutputCardGraphs(decks, run.time_name())) all.push_back(std::move(g));
+  const std::size_t i = run.spec_index;
+  if (request_.graph_cards && i < by_spec_.graph_cards.size()) all = by_spec_.graph_cards[i];
+  if (request_.output_cards && i < by_spec_.output_cards.size()) {
+    for (const GraphSpec& g : by_spec_.output_cards[i]) all.push_back(g);
   }
   if (!request_.variables.empty()) {
     all.push_back(VariablesGraph("PLOT", request_.variables, request_.caption, run.time_name()));
   }
-  auto known = [&](const std::string& n) {
-    return n == run.time_name() || program_.find(n) < program_.slot_count;
-  };
-  std::vector<GraphSpec> out;
-  for (GraphSpec& g : all) {
-    if (!known(g.x_name)) {
-      diags_.report(lang::DiagCode::GraphOption, g.span,
-                    "graph " + g.id + ": the X variable " + g.x_name + " is not a variable of the listing; the graph is not drawn");
-      continue;
-    }
-    auto unknown = [&](const CurveSpec& c) {
-      if (known(c.name)) return false;
-      diags_.report(lang::DiagCode::GraphOption, c.span,
-                    "graph " + g.id + ": " + c.name + " is not a variable of the listing; its curve is left out");
-      return true;
-    };
-    g.curves.erase(std::remove_if(g.curves.begin(), g.curves.end(), unknown), g.curves.end());
-    out.push_back(std::move(g));
-  }
-  return out;
+  return all;
 }
 
 void PlotWriter::BeginRun(const RunHeader& run) {

@@ -13,8 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "lang/ast.h"
-#include "lang/diagnostic.h"
 #include "runtime/plot/graph_spec.h"
 #include "runtime/output/output.h"
 #include "runtime/plot/plot_render.h"
@@ -34,11 +32,17 @@ struct PlotRequest {
   PlotFormat format = PlotFormat::Png;
 };
 
+// The graphs of each of a model's run specifications (index:
+// RunInfo::spec_index), read from the cards in force when the listing was
+// loaded, their variables checked (KnownVariablesOnly).
+struct GraphsBySpec {
+  std::vector<std::vector<GraphSpec>> graph_cards;   // GRAPH and LABEL cards
+  std::vector<std::vector<GraphSpec>> output_cards;  // OUTPUT cards as graphs (--plots images)
+};
+
 class PlotWriter : public Observer {
  public:
-  // Warnings (a GRAPH variable the listing does not have) go to `diags`.
-  PlotWriter(const lang::Listing& listing, const Program& program, PlotRequest request,
-             lang::DiagnosticSink& diags);
+  PlotWriter(GraphsBySpec graphs, const Program& program, PlotRequest request);
 
   void BeginRun(const RunHeader& run) override;
   void Sample(const RunHeader& run, double time, const double* slots, bool print_point,
@@ -56,10 +60,9 @@ class PlotWriter : public Observer {
   std::string PathFor(const GraphSpec& graph, const RunHeader& run) const;
   std::string Footer(const RunHeader& run) const;
 
-  const lang::Listing& listing_;
+  GraphsBySpec by_spec_;
   const Program& program_;
   PlotRequest request_;
-  lang::DiagnosticSink& diags_;
 
   std::vector<GraphSpec> graphs_;        // this run's
   std::vector<std::uint32_t> slots_;     // of data_.names after TIME

@@ -13,7 +13,7 @@
 
 #include "lang/sema.h"
 #include "runtime/eval/model_state.h"
-#include "runtime/output/output.h"
+#include "runtime/run/observer.h"
 #include "runtime/compile/program.h"
 
 namespace intgrl::runtime {

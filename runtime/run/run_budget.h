@@ -15,13 +15,7 @@
 
 namespace intgrl::runtime {
 
-struct RunLimits {
-  long long max_steps = 0;        // accepted steps over all runs; 0: no limit
-  long long max_evaluations = 0;  // DERIVATIVE evaluations over all runs; 0: no limit
-  double timeout_seconds = 0.0;   // wall clock from the start of the first run; 0: no limit
-  // Set (to non-zero) by whoever handles SIGINT; the library only reads it.
-  const volatile std::sig_atomic_t* interrupted = nullptr;
-};
+using intgrl::RunLimits;
 
 // The clock and counters of one RunListing call.
 class RunBudget {

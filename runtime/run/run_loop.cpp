@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "runtime/compile/time_events.h"
 #include "runtime/eval/fault_check.h"
 #include "runtime/common/fp_flags.h"
 #include "runtime/common/number_format.h"
@@ -229,7 +230,7 @@ Loop::Loop(ModelState& model, const RunSetup& setup, const RunHeader& header, Ob
       blocks_set_states_(BlocksSetStates(model.program())),
       switching_outputs_(SwitchingBlockOutputs(model.program())),
       switching_before_(switching_outputs_.size()) {
-  const TimerPlan& plan = header.timer;
+  const RunTimer& plan = header.timer;
   delt_ = plan.values.delt;
   time_base_ = setup.time_base;
   last_tick_ = plan.steps;

@@ -20,7 +20,7 @@
 #include "runtime/solve/events.h"
 #include "runtime/eval/fault_check.h"
 #include "runtime/solve/integrator.h"
-#include "runtime/output/output.h"
+#include "runtime/run/observer.h"
 #include "runtime/run/run.h"
 
 namespace intgrl::runtime {

@@ -1,15 +1,10 @@
-// How the runs of a listing ended.
+// How the runs of a listing ended (intgrl/status.h, the public header).
 #pragma once
+
+#include "intgrl/status.h"
 
 namespace intgrl::runtime {
 
-enum class RunStatus {
-  Ok,
-  InputError,    // the listing asks for something that cannot run (no FINTIM, unknown METHOD)
-  RuntimeError,  // a run started and failed (a fault, DELMIN, the method failed)
-  StepLimit,     // --max-steps or --max-evaluations reached
-  Timeout,       // --timeout reached
-  Interrupted,   // SIGINT
-};
+using intgrl::RunStatus;
 
 }  // namespace intgrl::runtime

@@ -145,11 +145,16 @@ TimerValues ReadTimer(const std::vector<const lang::RunDeck*>& decks,
       }
     }
   }
+  ApplyTimerOverrides(t, overrides, names);
+  return t;
+}
+
+void ApplyTimerOverrides(TimerValues& t, const std::map<std::string, double>& overrides,
+                         const lang::SystemNames& names) {
   for (const auto& [name, value] : overrides) {
     if (double* f = Field(t, name, names)) *f = value;
     if (lang::SourceSpan* at = FieldSpan(t, name, names)) *at = {};
   }
-  return t;
 }
 
 bool PlanTimer(const TimerValues& in, lang::SourceSpan where, TimerPlan& plan,

@@ -45,6 +45,11 @@ TimerValues ReadTimer(const std::vector<const lang::RunDeck*>& decks,
                       const std::map<std::string, double>& overrides,
                       const lang::SystemNames& names, lang::DiagnosticSink& diags);
 
+// Sets the timer values `overrides` names (--set FINTIM=2): a value set
+// there was given on no card, so messages about it point at no card.
+void ApplyTimerOverrides(TimerValues& t, const std::map<std::string, double>& overrides,
+                         const lang::SystemNames& names);
+
 // Applies the defaults and adjustments; false (with a diagnostic) if the run
 // cannot be made, e.g. FINTIM missing or zero (message 110). Messages point
 // at the card that gave the value concerned, else at `where` (the card that

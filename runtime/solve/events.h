@@ -1,18 +1,6 @@
-// Time events and FINISH conditions: the discontinuities a run must land on
-// and the conditions that end it.
-//
-// Time events. A model switches at a time known in advance when it calls
-// STEP(P), RAMP(P) or SINE(P1,...) with a delay that does not depend on
-// TIME, or compares TIME with such an expression in DYNAMIC or DERIVATIVE
-// (the thesis's `IF (TIME.GT.(4.0*TAU1))`), or uses IMPULS(P1,P2) (every P2
-// from P1) or PULSE(P,X) (P after each trigger). FindTimeEvents lists those
-// expressions; the compiler evaluates them into Program::time_events after
-// INITIAL (so PARAM values and INITIAL's results are in force), and a memory
-// block may add an event of its own that holds its next switching time. The
-// run loop reads the slots before every step and makes every method land on
-// every event time exactly; at the event the model is evaluated just after
-// it (TIME is the next double up), and stages of the step that ends there
-// just before it (EvalWindow).
+// Event times at run time and FINISH conditions: the discontinuities a run
+// must land on (found by compile/time_events.h, evaluated into
+// Program::time_events) and the conditions that end it.
 //
 // FINISH name=limit (csmp-language.md 5.2): at the first test (TIME 0) the
 // side of the limit the variable is on is noted; the run stops as soon as
@@ -23,44 +11,14 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "lang/ast.h"
-#include "lang/diagnostic.h"
-#include "lang/sema.h"
+#include "lang/source.h"
 #include "runtime/solve/integrator.h"
 #include "runtime/compile/program.h"
 
 namespace intgrl::runtime {
-
-// ---- static time events (used by the compiler) ----
-
-struct TimeEventSource {
-  enum class Kind {
-    At,        // at `time`
-    Every,     // at `time` and every `period` after it (IMPULS(P1,P2))
-    PulseEnd,  // `time` (the width P) after the trigger of the PULSE block in `stmt`
-  };
-  Kind kind = Kind::At;
-  const lang::Expr* time = nullptr;    // independent of TIME
-  const lang::Expr* period = nullptr;  // Every
-  const lang::Stmt* stmt = nullptr;    // where it stands
-};
-
-// PULSE's hidden slots, in order (stdlib/blocks.cpp): on (nonzero while the
-// pulse is on), the trigger time, the output.
-constexpr std::uint32_t kPulseOnSlot = 0;
-constexpr std::uint32_t kPulseTriggerSlot = 1;
-
-// The time events of the DYNAMIC and DERIVATIVE statements; IMPULS's only
-// when `impuls` (StepControl::impuls_times_are_events).
-std::vector<TimeEventSource> FindTimeEvents(const lang::CheckedModel& model, bool impuls);
-
-// Whether DYNAMIC (the DSL/VS statements outside DERIVATIVE, once per step)
-// computes anything that changes during a run: it reads TIME, a state, a
-// block, or a variable that DERIVATIVE or DYNAMIC itself changes. If not, a
-// variable-step method need not stop at every DELT to run it.
-bool StepStartVaries(const Program& program);
 
 // The next event time after t (beyond the merge tolerance), or +infinity.
 double NextEventTime(const Program& program, const double* slots, double t, double tolerance);
@@ -80,11 +38,9 @@ struct FinishCondition {
 
 class FinishSet : public RootFunctions {
  public:
-  // Reads the FINISH cards in force (a later condition on the same variable
-  // replaces an earlier one). Reports unknown names and more than 10
-  // conditions (message 123); false if the run cannot start.
-  bool Read(const std::vector<const lang::RunDeck*>& decks, const Program& program,
-            lang::DiagnosticSink& diags);
+  FinishSet() = default;
+  // The conditions of the run's specification (run_specs.h ReadFinish).
+  explicit FinishSet(std::vector<FinishCondition> conditions) : conditions_(std::move(conditions)) {}
   bool empty() const { return conditions_.empty(); }
   // The first test: notes the sides. Returns the index of a condition
   // already met (the variable exactly at its limit), or -1.

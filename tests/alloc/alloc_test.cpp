@@ -13,7 +13,7 @@
 #include <new>
 #include <string>
 
-#include "intgrl/intgrl.h"
+#include "runtime/api/interpreter.h"
 
 namespace {
 std::atomic<long long> g_allocations{0};

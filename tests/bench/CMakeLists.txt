@@ -4,7 +4,7 @@ find_package(benchmark REQUIRED)
 
 # Per derivative evaluation (intgrl's compiled code vs the hand-written
 # reference) and the front end (parse + check + sort + compile).
-add_executable(intgrl_bench eval_bench.cpp frontend_bench.cpp bench_main.cpp)
+add_executable(intgrl_bench eval_bench.cpp frontend_bench.cpp run_setup_bench.cpp bench_main.cpp)
 target_link_libraries(intgrl_bench PRIVATE intgrl_core intgrl_reference benchmark::benchmark)
 target_compile_definitions(intgrl_bench PRIVATE INTGRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

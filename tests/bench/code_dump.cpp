@@ -6,7 +6,7 @@
 #include <string>
 
 #include "runtime/compile/compile.h"
-#include "intgrl/intgrl.h"
+#include "runtime/api/interpreter.h"
 
 namespace {
 

@@ -28,7 +28,7 @@
 #include "gimbal_reference.h"
 #include "runtime/compile/compile.h"
 #include "runtime/eval/eval.h"
-#include "intgrl/intgrl.h"
+#include "runtime/api/interpreter.h"
 #include "runtime/eval/jit.h"
 #include "runtime/eval/model_state.h"
 #include "runtime/compile/optimize.h"

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "intgrl/intgrl.h"
+#include "runtime/api/interpreter.h"
 #include "runtime/eval/jit.h"
 
 namespace intgrl::bench {

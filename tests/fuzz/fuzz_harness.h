@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "intgrl/intgrl.h"
+#include "runtime/api/interpreter.h"
 #include "runtime/output/output.h"
 
 namespace intgrl::fuzz {

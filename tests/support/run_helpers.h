@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/paths.h"
-#include "intgrl/intgrl.h"
+#include "runtime/api/interpreter.h"
 
 namespace intgrl::testing {
 

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "intgrl/intgrl.h"
+#include "runtime/api/interpreter.h"
 #include "tests/support/run_helpers.h"
 
 namespace intgrl {

@@ -43,7 +43,7 @@ Outputs RunWithWriters(Interpreter& in, std::vector<runtime::OutputVariable> col
   Outputs out;
   std::ostringstream csv, json;
   runtime::CsvWriter csv_writer(csv, false, columns);
-  runtime::JsonWriter json_writer(runtime::DataVariables(in.listing(), in.program(), {"MU"}), columns);
+  runtime::JsonWriter json_writer(in.parameters(), columns);
   runtime::SeriesRecorder recorder;
   runtime::ObserverList all;
   all.Add(&csv_writer);

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "tests/support/paths.h"
-#include "intgrl/intgrl.h"
+#include "runtime/api/interpreter.h"
 #include "tests/support/test_listings.h"
 
 namespace intgrl {

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "lang/limits.h"
-#include "intgrl/intgrl.h"
+#include "runtime/api/interpreter.h"
 
 namespace intgrl {
 namespace {

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "intgrl/intgrl.h"
+#include "runtime/api/interpreter.h"
 #include "tests/fuzz/fuzz_harness.h"
 #include "tests/support/run_helpers.h"
 

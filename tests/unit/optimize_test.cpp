@@ -137,10 +137,11 @@ Output RunProgram(const Interpreter& in, const runtime::Program& program, const 
   lang::DiagnosticSink diags;
   Output out;
   runtime::RunRequest request;
-  request.method = method;
   request.tier = tier;
   request.jit = std::move(jit);
-  out.status = runtime::RunListing(in.listing(), program, request, recorder, diags, &out.stats);
+  const std::vector<runtime::RunSpec> specs =
+      runtime::FinishRunSpecs(in.card_specs(), runtime::RunOverrides{{}, method}, program, diags);
+  out.status = runtime::RunSpecs(program, specs, request, recorder, diags, &out.stats);
   out.runs = std::move(recorder.runs());
   for (const lang::Diagnostic& d : diags.all()) out.messages.push_back(d.message);
   return out;

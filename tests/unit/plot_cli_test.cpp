@@ -118,7 +118,7 @@ TEST(PlotCli, PlotWriterDrawsTheSaveGridWithCaptions) {
   request.caption = {"V ALONE"};
   request.outdir = dir.path();
   request.stem = "osc";
-  runtime::PlotWriter plots(in.listing(), in.program(), request, diags);
+  runtime::PlotWriter plots(in.graphs(), in.program(), request);
   ASSERT_EQ(in.Run(plots), runtime::RunStatus::Ok);
   ASSERT_EQ(plots.files().size(), 3u);
   EXPECT_EQ(plots.files()[2], dir.file("osc_PLOT.png"));
@@ -135,7 +135,7 @@ TEST(PlotCli, PlotWriterDrawsTheSaveGridWithCaptions) {
       EXPECT_DOUBLE_EQ(c.x[10], 1.0);
     }
   }
-  EXPECT_TRUE(diags.all().empty());
+  EXPECT_TRUE(in.diagnostics().all().empty());  // no GRAPH or OUTPUT warning at load
 }
 
 // PAGE XYPLOT: the image plots V against X. X = cos t and V = -sin t, so
@@ -161,7 +161,7 @@ STOP
   request.output_cards = true;
   request.outdir = dir.path();
   request.stem = "xy";
-  runtime::PlotWriter plots(in.listing(), in.program(), request, diags);
+  runtime::PlotWriter plots(in.graphs(), in.program(), request);
   ASSERT_EQ(in.Run(plots), runtime::RunStatus::Ok);
   const auto& p = plots.plots();
   ASSERT_EQ(p.size(), 2u);

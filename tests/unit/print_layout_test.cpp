@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "intgrl/intgrl.h"
+#include "runtime/api/interpreter.h"
 #include "runtime/common/number_format.h"
 #include "runtime/output/print_layout.h"
 #include "runtime/compile/report.h"

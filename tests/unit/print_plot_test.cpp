@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "intgrl/intgrl.h"
+#include "runtime/api/interpreter.h"
 #include "runtime/common/number_format.h"
 #include "runtime/output/print_plot.h"
 #include "runtime/output/range_table.h"
@@ -50,7 +50,7 @@ TEST(PrintPlot, RampPointsSitAtTheirColumns) {
                             "OUTPUT X\nEND\n"))
       << in.RenderDiagnostics();
   std::ostringstream out;
-  runtime::PrintPlotWriter plots(in.listing(), in.program(), out);
+  runtime::PrintPlotWriter plots(in.print_plots(), in.program(), out);
   ASSERT_EQ(in.Run(plots), runtime::RunStatus::Ok) << in.RenderDiagnostics();
   std::vector<std::string> lines = Lines(out.str());
   ASSERT_GE(lines.size(), 14u) << out.str();
@@ -89,7 +89,7 @@ TEST(PrintPlot, TwoCurvesHaveTheirOwnLimitsAndValues) {
                             "TIMER FINTIM=1.0, OUTDEL=0.5, PRDEL=0.1\nOUTPUT X,Y\nEND\n"))
       << in.RenderDiagnostics();
   std::ostringstream out;
-  runtime::PrintPlotWriter plots(in.listing(), in.program(), out);
+  runtime::PrintPlotWriter plots(in.print_plots(), in.program(), out);
   ASSERT_EQ(in.Run(plots), runtime::RunStatus::Ok);
   std::vector<std::string> lines = Lines(out.str());
   ASSERT_EQ(lines.size(), 7u) << out.str();  // stored every OUTDEL: 3 rows
@@ -147,7 +147,7 @@ TEST(PrintPlot, CardsMakePlotsAndTables) {
   EXPECT_EQ(r[5].fixed[0]->low, 3.0);
 
   std::ostringstream out;
-  runtime::PrintPlotWriter plots(in.listing(), in.program(), out);
+  runtime::PrintPlotWriter plots(in.print_plots(), in.program(), out);
   ASSERT_EQ(in.Run(plots), runtime::RunStatus::Ok);
   std::string text = out.str();
   EXPECT_NE(text.find("\nTIME        X1          "), std::string::npos) << text;  // XYPLOT: X1 against TIME

@@ -50,7 +50,7 @@ TEST(RenameOutputs, PrintPlotHeadingIsTheNewTimeName) {
   Interpreter in;
   ASSERT_TRUE(Load(in));
   std::ostringstream out;
-  runtime::PrintPlotWriter plots(in.listing(), in.program(), out);
+  runtime::PrintPlotWriter plots(in.print_plots(), in.program(), out);
   ASSERT_TRUE(Ran(in, plots));
   const std::string text = out.str();
   EXPECT_TRUE(Has(text, "\nDISP        X\n")) << text;
@@ -76,7 +76,7 @@ END
 STOP
 )"));
   std::ostringstream out;
-  runtime::PrintPlotWriter plots(in.listing(), in.program(), out);
+  runtime::PrintPlotWriter plots(in.print_plots(), in.program(), out);
   ASSERT_TRUE(Ran(in, plots));
   const std::string text = out.str();
   EXPECT_TRUE(Has(text, "\nDISP        X\n")) << text;
@@ -161,7 +161,7 @@ TEST(RenameOutputs, ImagePlotXAxisIsTheNewTimeName) {
   request.variables = {"X"};
   request.outdir = ::testing::TempDir();
   request.stem = "renamed";
-  runtime::PlotWriter plots(in.listing(), in.program(), request, diags);
+  runtime::PlotWriter plots(in.graphs(), in.program(), request);
   ASSERT_TRUE(Ran(in, plots));
   ASSERT_EQ(plots.plots().size(), 1u);
   const runtime::PlotSpec& p = plots.plots()[0];

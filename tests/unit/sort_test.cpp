@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "intgrl/intgrl.h"
+#include "runtime/api/interpreter.h"
 #include "tests/support/test_listings.h"
 
 namespace intgrl {

@@ -11,7 +11,7 @@
 
 #include <string>
 
-#include "intgrl/intgrl.h"
+#include "runtime/api/interpreter.h"
 
 namespace intgrl {
 namespace {

@@ -4,14 +4,21 @@
 // Each stage reports into the session's DiagnosticSink; the pipeline stops
 // after the first stage that reported an error, and a model with errors is
 // never run.
-#include "intgrl/intgrl.h"
+#include "runtime/api/interpreter.h"
+
+#include <algorithm>
 
 #include <fmt/format.h>
 
 #include "lang/expand_blocks.h"
 #include "lang/macro.h"
 #include "lang/parser.h"
+#include "lang/run_decks.h"
 #include "lang/sort.h"
+#include "runtime/api/check_overrides.h"
+#include "runtime/api/data_variables.h"
+#include "runtime/plot/graph_spec.h"
+#include "runtime/solve/step_control.h"
 #include "runtime/compile/compile.h"
 #include "runtime/compile/optimize.h"
 #include "runtime/run/timer.h"
@@ -55,63 +62,62 @@ bool Interpreter::Build(std::uint32_t file_id) {
   if (diags_.has_errors()) return false;
   runtime::CompileOptions compile_options;
   compile_options.hex_float = options_.ibm_float;
+  compile_options.impuls_times_are_events = runtime::DefaultStepControl().impuls_times_are_events;
   program_ = std::make_unique<runtime::Program>(runtime::Compile(*model_, diags_, compile_options));
+  if (diags_.has_errors()) return false;
   if (!options_.ibm_float) runtime::Optimize(*program_);
   if (program_->find(lang::kDebugFlag) < program_->slot_count) {
     debug_ = std::make_unique<runtime::DebugLayout>(runtime::MakeDebugLayout(*model_, *program_));
   }
+  card_specs_ = runtime::ReadRunSpecs(*listing_, *program_, plan_, diags_);
+  specs_ = runtime::FinishRunSpecs(card_specs_, runtime::RunOverrides{options_.overrides, options_.method},
+                                   *program_, diags_);
+  ReadOutputSpecs();
   return !diags_.has_errors();
 }
 
-// --set may name a data-card value, a timer value, or a name the listing
-// reads but never sets. Anything a statement computes would be overwritten.
-// Timer values go by the listing's names: after RENAME FINTIM=FTIME it is
-// --set FTIME=2, as on the TIMER card, and FINTIM is an ordinary name (a
-// PARAM FINTIM of the listing could be set by it).
-void Interpreter::CheckOverrides() {
-  for (const auto& [name, value] : options_.overrides) {
-    if (runtime::IsTimerName(name, model_->system_names)) continue;
-    int id = model_->find(name);
-    if (id < 0) {
-      lang::Diagnostic& d = diags_.report(lang::DiagCode::UnknownOverride, {},
-                                          "--set " + name + ": the listing has no variable of that name");
-      if (const lang::RenameItem* r = RenameOf(name)) {
-        d.notes.push_back(lang::DiagNote{r->from.span, "RENAME calls " + name + " " + r->to.name +
-                                                           " in this listing: --set " + r->to.name + "=..."});
+// What the writers need of each run specification: the print-plots, RANGE
+// names and graphs of the cards in force (RESET applied), read and checked
+// now so that a misnamed GRAPH variable is reported by `check` too.
+void Interpreter::ReadOutputSpecs() {
+  const std::string& time_name = program_->system_name(runtime::SystemSlot::Time);
+  auto known = [&](const std::string& n) { return n == time_name || program_->find(n) < program_->slot_count; };
+  for (const runtime::RunSpec& spec : specs_) {
+    const std::vector<lang::RunDeck> cards = lang::CardsInForce(*listing_, spec.deck);
+    std::vector<const lang::RunDeck*> in_force;
+    for (const lang::RunDeck& d : cards) in_force.push_back(&d);
+    print_plots_.push_back(runtime::OutputRequests(in_force, time_name));
+    std::vector<std::string> names;
+    for (const lang::RunDeck& d : cards) {
+      for (const lang::NameListCard& card : d.ranges) {
+        for (const lang::NameRef& n : card.names) {
+          if (std::find(names.begin(), names.end(), n.name) == names.end()) names.push_back(n.name);
+        }
       }
-      continue;
     }
-    const lang::Symbol& s = model_->symbols[id];
-    bool settable = s.kind == lang::SymbolKind::Data || s.kind == lang::SymbolKind::Predefined ||
-                    (s.kind == lang::SymbolKind::Variable && !s.assigned);
-    if (settable) continue;
-    lang::Diagnostic& d = diags_.report(
-        lang::DiagCode::UnknownOverride, {},
-        "--set " + name + ": " + name +
-            (s.kind == lang::SymbolKind::State ? " is an integrator output; set its initial condition instead"
-                                               : " is computed by the listing, so a value set before the run would be overwritten"));
-    if (s.first_def.loc.valid()) d.notes.push_back(lang::DiagNote{s.first_def, name + " is set here"});
+    ranges_.push_back(std::move(names));
+    graphs_.graph_cards.push_back(runtime::KnownVariablesOnly(runtime::ReadGraphSpecs(cards, diags_), known, diags_));
+    graphs_.output_cards.push_back(
+        runtime::KnownVariablesOnly(runtime::OutputCardGraphs(cards, time_name), known, diags_));
   }
+  std::vector<std::string> set_names;
+  for (const auto& [name, value] : options_.overrides) set_names.push_back(name);
+  parameters_ = runtime::DataVariables(*listing_, *program_, set_names);
 }
 
-// The RENAME item that gave system variable `name` another name, or null.
-const lang::RenameItem* Interpreter::RenameOf(const std::string& name) const {
-  for (const lang::RenameItem& r : listing_->renames) {
-    if (r.from.name == name) return &r;
-  }
-  return nullptr;
+void Interpreter::CheckOverrides() { runtime::CheckOverrides(options_.overrides, *listing_, *model_, diags_); }
+
+runtime::RunRequest Interpreter::MakeRequest() const {
+  runtime::RunRequest request;
+  request.tier = options_.tier;
+  request.limits = options_.limits;
+  request.debug = debug_.get();
+  request.output_evaluation = model_->dialect == lang::Dialect::Csmp3;
+  return request;
 }
 
 runtime::RunStatus Interpreter::Run(runtime::Observer& observer, runtime::RunStats* stats) {
-  runtime::RunRequest request;
-  request.overrides = options_.overrides;
-  request.method = options_.method;
-  request.tier = options_.tier;
-  request.limits = options_.limits;
-  request.plan = plan_;
-  request.debug = debug_.get();
-  request.output_evaluation = model_->dialect == lang::Dialect::Csmp3;
-  return runtime::RunListing(*listing_, *program_, request, observer, diags_, stats);
+  return runtime::RunSpecs(*program_, specs_, MakeRequest(), observer, diags_, stats);
 }
 
 int Interpreter::planned_runs() const {

@@ -1,0 +1,137 @@
+// A loaded model: a listing parsed, checked, sorted and compiled once, with
+// the checked specification of each of its runs; immutable, so one Model
+// may be run any number of times, from any number of threads at once.
+//
+//   intgrl::LoadResult loaded = intgrl::LoadFile("examples/thesis/appendix_b_sine.csmp");
+//   if (!loaded) { std::cerr << intgrl::RenderAll(loaded.diagnostics); return 65; }
+//   intgrl::ResultsRecorder results;                       // results.h
+//   intgrl::RunOutcome outcome = loaded.model->Run({.set = {{"G1", 500.0}}}, results);
+//
+// Each Run makes its own state (slots, integrator, observers' data) from the
+// model; --set values, --method and timer values given to a Run apply to a
+// copy of the run specifications, without compiling again. docs/api.md
+// describes the whole interface.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "intgrl/diagnostic.h"
+#include "intgrl/observer.h"
+#include "intgrl/stats.h"
+#include "intgrl/status.h"
+
+namespace intgrl {
+
+enum class Dialect {
+  Auto,   // DSL/VS if the deck has a DERIVATIVE, CONTRL or SAVE card, CSMP III otherwise
+  Csmp3,
+  DslVs,
+};
+
+// `n*v` in a PARAM list: Stenstrom's increments (n more values, each v more
+// than the last) or the S/360 reading (v, n times).
+enum class NStar { Increment, Repeat };
+
+// The evaluator: interpret, compile to native code with LLVM before the run,
+// or (Auto) once a run turns out long.
+enum class Tier { Auto, Jit, Interp };
+
+struct LoadOptions {
+  Dialect dialect = Dialect::Auto;
+  bool cols72 = false;     // ignore card columns 73-80 (sequence numbers)
+  bool ibm_float = false;  // S/360 short hexadecimal REALs (docs/ibm-float.md)
+  NStar nstar = NStar::Increment;
+  // Overrides checked with the listing and in force for every Run: --set
+  // NAME=VALUE (CONST/PARAM/INCON, a name read but never set, or a timer
+  // value) and --method NAME.
+  std::map<std::string, double> set;
+  std::string method;
+};
+
+struct RunOptions {
+  // More overrides, on top of the load's (the same rules; a name given in
+  // both takes this value).
+  std::map<std::string, double> set;
+  std::string method;  // replaces the METHOD cards (and the load's --method)
+  Tier tier = Tier::Auto;
+  RunLimits limits;
+};
+
+struct RunOutcome {
+  RunStatus status = RunStatus::Ok;
+  RunStats stats;
+  // What the runs reported: warnings, and the error that ended a run.
+  std::vector<Diagnostic> diagnostics;
+};
+
+// A variable slot that no variable has.
+inline constexpr std::uint32_t kNoSlot = UINT32_MAX;
+
+class Model {
+ public:
+  struct Impl;
+  explicit Model(std::unique_ptr<Impl> impl);
+  ~Model();
+  Model(const Model&) = delete;
+  Model& operator=(const Model&) = delete;
+
+  // The load's warnings and notes (a listing with errors makes no Model).
+  const std::vector<Diagnostic>& diagnostics() const;
+  const std::string& name() const;  // the file, or the name given to LoadString
+
+  // Where each variable's value is in the slot array an Observer is given.
+  std::uint32_t slot(const std::string& name) const;  // kNoSlot if the listing has none
+  std::uint32_t slot_count() const;
+  std::vector<std::string> variable_names() const;
+  const SystemNames& system_names() const;  // TIME, DELT, ... as this listing calls them
+
+  // The data values (CONST, PARAM, INCON; every run's names) as the first
+  // run starts with them, then the first run's timer values, by the
+  // listing's names.
+  std::vector<std::pair<std::string, double>> parameters() const;
+  // The slots of the data names and of the load's --set names (the JSON
+  // writer reports their values at each run's first point).
+  const std::vector<OutputVariable>& parameter_slots() const;
+
+  // The runs planned (family members included); 0 when CALL RERUN may add
+  // runs at run time.
+  int planned_runs() const;
+
+  // The problems `options` would stop a Run with before it starts (a --set
+  // name the listing cannot take, an unknown METHOD, a timer that cannot be
+  // planned), as Run would report them; empty if it can start.
+  std::vector<Diagnostic> CheckOptions(const RunOptions& options) const;
+
+  // Runs every run of the listing, handing each output point to `observer`.
+  RunOutcome Run(const RunOptions& options, Observer& observer) const;
+
+  // The statements of every phase in the order they run; the translator's
+  // OUTPUT VARIABLE SEQUENCE report.
+  std::string DumpSorted() const;
+  std::string TranslatorReport() const;
+
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+struct LoadResult {
+  std::shared_ptr<const Model> model;    // null if the listing has errors or cannot be read
+  std::vector<Diagnostic> diagnostics;   // every message of the load, warnings included
+  bool unreadable = false;               // the file could not be read
+  explicit operator bool() const { return model != nullptr; }
+};
+
+LoadResult LoadFile(const std::string& path, const LoadOptions& options = {});
+// Whether this build has the LLVM JIT tier (INTGRL_JIT); without it
+// Tier::Jit interprets.
+bool JitAvailable();
+LoadResult LoadString(const std::string& name, const std::string& text, const LoadOptions& options = {});
+
+}  // namespace intgrl
