@@ -46,7 +46,7 @@ const std::vector<Tableau>& Table() {
        {0.0, 0.5, 0.5, 1.0},
        {{}, {0.5}, {0.0, 0.5}, {0.0, 0.0, 1.0}},
        {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0},
-       "classical fourth-order Runge-Kutta, fixed step, double-precision states"},
+       "classical fourth-order Runge-Kutta, fixed step, double-precision states", true},
       {"RK5", 5,
        {0.0, 0.25, 0.25, 0.5, 0.75, 1.0},
        {{},

@@ -18,6 +18,9 @@ struct Tableau {
   std::vector<std::vector<double>> a;  // a[i] has i entries
   std::vector<double> b;   // weights
   std::string_view doc;
+  // Under --ibm-float the states stay double precision ("Runge-Kutta double
+  // precision", RKSDP); the other rows round them to S/360 floats.
+  bool double_precision = false;
 
   int stages() const { return static_cast<int>(c.size()); }
 };

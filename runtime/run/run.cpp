@@ -232,7 +232,7 @@ RunStatus RunSequence::RunOne(const RunSpec& spec, bool rerun) {
     model_.BeginRun(spec.tables);
   }
   ApplyRunData(spec, rerun);
-  if (program_.hex_float) model_.BeginHexFloatRun(header.method != "RKSDP");
+  if (program_.hex_float) model_.BeginHexFloatRun(!spec.method->double_precision);
   if (rerun_slot_ < program_.slot_count) model_.slots()[rerun_slot_] = 0.0;
   SetSystemValues(model_, plan);
   setup.end = &last_end_;

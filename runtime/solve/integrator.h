@@ -10,7 +10,7 @@
 // run loop evaluates it again with KEEP = 1. An integrator knows nothing of
 // the AST, of output or of FINISH beyond the root functions it is handed.
 //
-// The methods (table in methods.cpp):
+// The methods (table in runtime/methods/method_table.cpp; integrators made in methods.cpp):
 //   fixed step     RECT TRAPZ SIMP RKSFX RKSDP RK5 (rk.cpp, tableau.cpp), ADAMS (adams.cpp)
 //   variable step  RKS (rks.cpp), MILNE (milne.cpp)
 //   stiff          STIFF (stiff.cpp), CVODE and CVODEADAMS (cvode.cpp)
@@ -23,6 +23,7 @@
 #include <string_view>
 #include <vector>
 
+#include "runtime/methods/method_table.h"
 #include "runtime/solve/memory_vars.h"
 #include "runtime/eval/model_state.h"
 #include "runtime/solve/stats.h"
@@ -158,26 +159,6 @@ class Integrator {
   IntegratorStats stats_;
 };
 
-// A METHOD intgrl can run.
-enum class MethodKind { RungeKutta, Adams, Rks, Milne, Stiff, CvodeBdf, CvodeAdams };
-
-struct MethodInfo {
-  std::string_view name;
-  MethodKind kind;
-  bool variable_step;
-  std::string_view doc;
-};
-
-// The method a METHOD card or --method names. CSMP III accepts
-// abbreviations (METHOD TRAP runs TRAPZ): a name that is not a method's
-// whole name but the beginning of exactly one, at least four letters long,
-// names that one. nullptr if there is none.
-const MethodInfo* FindMethod(std::string_view name);
-std::vector<const MethodInfo*> AllMethods();
-
 std::unique_ptr<Integrator> MakeIntegrator(const MethodInfo& method, const IntegratorSetup& setup);
-
-// Every METHOD name intgrl can run, for messages.
-std::string KnownMethods();
 
 }  // namespace intgrl::runtime

@@ -23,7 +23,7 @@ namespace {
 
 const Model& PdStep() {
   static const LoadResult loaded = LoadFile(std::string(INTGRL_SOURCE_DIR) + "/examples/thesis/appendix_a_pd_step.csmp",
-                                            LoadOptions{});
+                                            {});
   return *loaded.model;
 }
 
@@ -37,9 +37,16 @@ void RunWith(benchmark::State& state, const RunOptions& options) {
   }
 }
 
-void Run1000(benchmark::State& state) { RunWith(state, RunOptions{.tier = Tier::Interp}); }
-void Run1000Set(benchmark::State& state) { RunWith(state, RunOptions{.set = {{"K1", 15.0}}, .tier = Tier::Interp}); }
-void Run1(benchmark::State& state) { RunWith(state, RunOptions{.set = {{"FINTIM", 0.001}}, .tier = Tier::Interp}); }
+RunOptions Interpreted(std::map<std::string, double> set = {}) {
+  RunOptions o;
+  o.set = std::move(set);
+  o.tier = Tier::Interp;
+  return o;
+}
+
+void Run1000(benchmark::State& state) { RunWith(state, Interpreted()); }
+void Run1000Set(benchmark::State& state) { RunWith(state, Interpreted({{"K1", 15.0}})); }
+void Run1(benchmark::State& state) { RunWith(state, Interpreted({{"FINTIM", 0.001}})); }
 
 }  // namespace
 

@@ -37,14 +37,17 @@ class NoOutput : public Observer {
   void Sample(const RunInfo&, double, const double*, bool, bool) override {}
 };
 
+RunOptions With(std::string method, std::map<std::string, double> set = {}) {
+  RunOptions o;
+  o.method = std::move(method);
+  o.set = std::move(set);
+  return o;
+}
+
 // The overrides a user adds on the command line, good and bad.
 const std::vector<RunOptions> kVariants = {
-    RunOptions{},
-    RunOptions{.set = {}, .method = "RK5"},
-    RunOptions{.set = {}, .method = "CVODE"},
-    RunOptions{.set = {{"FINTIM", 0.05}}},
-    RunOptions{.set = {{"FINTIM", -1.0}}},
-    RunOptions{.set = {}, .method = "NOSUCHMETHOD"},
+    With(""), With("RK5"), With("CVODE"), With("", {{"FINTIM", 0.05}}), With("", {{"FINTIM", -1.0}}),
+    With("NOSUCHMETHOD"),
 };
 
 TEST(CheckRunAgree, AListingThatLoadsNeverHasARunRefused) {

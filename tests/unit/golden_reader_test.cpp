@@ -14,9 +14,9 @@
 #include "runtime/golden/printed_number.h"
 #include "runtime/golden/printout_reader.h"
 #include "runtime/golden/tolerance.h"
+#include "runtime/api/interpreter.h"
 #include "runtime/output/print_plot.h"
 #include "runtime/output/range_table.h"
-#include "intgrl/intgrl.h"
 
 namespace intgrl::golden {
 namespace {

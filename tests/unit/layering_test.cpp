@@ -30,7 +30,7 @@ const std::vector<std::string> kLayers = {"common", "methods", "compile", "eval"
 const std::set<std::string> kFeatures = {"golden"};
 
 std::vector<std::string> IncludesOf(const fs::path& file) {
-  static const std::regex include(R"(^\s*#\s*include\s*"([^"]+)")");
+  static const std::regex include(R"re(^\s*#\s*include\s*"([^"]+)")re");
   std::vector<std::string> out;
   std::ifstream in(file);
   std::string line;

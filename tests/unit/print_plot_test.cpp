@@ -177,7 +177,7 @@ TEST(RangeTable, SineMinimumAndMaximum) {
                             "TIMER FINTIM=4.0, PRDEL=0.1\nRANGE X, Y\nEND\n"))
       << in.RenderDiagnostics();
   std::ostringstream out;
-  runtime::RangeTable range(in.listing(), in.program(), out);
+  runtime::RangeTable range(in.ranges(), in.program(), out);
   ASSERT_EQ(in.Run(range), runtime::RunStatus::Ok) << in.RenderDiagnostics();
   ASSERT_EQ(range.entries().size(), 2u);
   const runtime::RangeEntry& x = range.entries()[0];

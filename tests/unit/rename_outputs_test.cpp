@@ -91,7 +91,7 @@ TEST(RenameOutputs, RangeTableTimeColumnsAreTheNewTimeName) {
   Interpreter in;
   ASSERT_TRUE(Load(in));
   std::ostringstream out;
-  runtime::RangeTable ranges(in.listing(), in.program(), out);
+  runtime::RangeTable ranges(in.ranges(), in.program(), out);
   ASSERT_TRUE(Ran(in, ranges));
   EXPECT_EQ(out.str(),
             "\nPROBLEM DURATION  0.0000E+00 TO  1.0000E+00\n"

@@ -17,7 +17,6 @@ class Recorder : public runtime::SeriesRecorder {
  public:
   void BeginRun(const runtime::RunHeader& run) override {
     headers.push_back(run);
-    headers.back().cards = nullptr;  // valid only until EndRun
     print_counts.push_back(run.print.size());
     SeriesRecorder::BeginRun(run);
   }
@@ -29,6 +28,7 @@ struct Runs {
   bool loaded = false;
   runtime::RunStatus status = runtime::RunStatus::InputError;
   std::vector<runtime::RunHeader> headers;
+  std::vector<std::size_t> decks;  // the deck each planned run is made from
   std::vector<runtime::Series> series;
   std::vector<std::size_t> print_counts;
   std::string diagnostics;
@@ -49,6 +49,7 @@ Runs RunDeck(const std::string& text, Options options = {}) {
     Recorder r;
     out.status = in.Run(r);
     out.headers = r.headers;
+    for (const runtime::RunSpec& s : in.run_specs()) out.decks.push_back(s.deck);
     out.print_counts = r.print_counts;
     out.series = std::move(r.runs());
   }
@@ -160,7 +161,7 @@ STOP
   EXPECT_EQ(Last(r.series[4], "Y"), 8.0);
   EXPECT_EQ(r.headers[4].run_number, 5);
   EXPECT_EQ(r.headers[4].run_count, 5);
-  EXPECT_EQ(r.headers[4].deck, 3u);
+  EXPECT_EQ(r.decks[r.headers[4].spec_index], 3u);
 }
 
 // The PRINT table heads each member with its value.
