@@ -10,7 +10,9 @@ namespace intgrl::testing {
 // A fragment of a listing made whole: an END card after its last card
 // (before a STOP, if it has one) unless a run card (END, CONTINUE) ends it
 // already, so that a test of the parser or the checker sees only the
-// diagnostics it is about, not W1019 for the missing END.
+// diagnostics it is about, not W1019 for the missing END; and with the END,
+// a TIMER card giving FINTIM when the fragment gives none, since a listing
+// whose run could not start is refused when it is loaded (E0110).
 inline std::string WithEndCard(const std::string& text) {
   std::istringstream in(text);
   std::string line, head, tail;
@@ -24,7 +26,8 @@ inline std::string WithEndCard(const std::string& text) {
     if (first == "STOP") at_stop = true;
     (at_stop ? tail : head) += line + "\n";
   }
-  return head + "END\n" + tail;
+  const bool has_timer = text.find("TIMER") != std::string::npos || text.find("CONTRL") != std::string::npos;
+  return head + (has_timer ? "" : "TIMER FINTIM=1.\n") + "END\n" + tail;
 }
 
 // Y' = -Y, Y(0) = 1: Y = EXP(-TIME). No segment cards: all DYNAMIC (CSMP III).

@@ -82,8 +82,9 @@ TEST(CsmpMessages, EveryMessageWithItsLocation) {
        DiagCode::BadTableEntries, Severity::Error, 1, 21},
       {"FUNCTION F=0.,1.,0.,3.\nY = AFGEN(F, TIME)\nTIMER FINTIM=1.\nEND\n",
        DiagCode::BadTableEntries, Severity::Error, 1, 18},
-      // 110: no FINTIM: at the END card that makes the run.
-      {"Y = INTGRL(0., 1.)\nPRINT Y\nEND\n", DiagCode::FintimZero, Severity::Error, 3, 1, true},
+      // 110: no FINTIM: at the END card that makes the run, when the
+      // listing is loaded (the run could not start, so `check` refuses it).
+      {"Y = INTGRL(0., 1.)\nPRINT Y\nEND\n", DiagCode::FintimZero, Severity::Error, 3, 1, false},
       // 113: a macro with one argument used with two: at the use.
       {"MACRO Z = F(X)\nZ = X\nENDMAC\nY = F(1., 2.)\nTIMER FINTIM=1.\nEND\n", DiagCode::MacroArguments,
        Severity::Error, 4, 5},
@@ -98,8 +99,8 @@ TEST(CsmpMessages, EveryMessageWithItsLocation) {
        Severity::Error, 4, 7},
       // 122: a number written wrong on a data card.
       {"PARAM X=A\nY = X\nTIMER FINTIM=1.\nEND\n", DiagCode::BadNumber, Severity::Error, 1, 9},
-      // 123: the eleventh FINISH condition.
-      {finish.c_str(), DiagCode::TooManyFinish, Severity::Error, 13, 69, true},
+      // 123: the eleventh FINISH condition, when the listing is loaded.
+      {finish.c_str(), DiagCode::TooManyFinish, Severity::Error, 13, 69, false},
       // 129: the same output name twice: a warning at the second.
       {"Y = 1.\nY = 2.\nTIMER FINTIM=1.\nEND\n", DiagCode::DuplicateOutput, Severity::Warning, 2, 1},
       // 130: a name never set is zero: a warning at its first use.

@@ -36,7 +36,7 @@ std::unique_ptr<Interpreter> Load(const std::string& text, Options options = {})
 
 bool Loads(const std::string& text) {
   Interpreter in;
-  bool ok = in.LoadString("model.csmp", text);
+  bool ok = in.LoadString("model.csmp", testing::WithEndCard(text));
   EXPECT_TRUE(ok) << in.RenderDiagnostics();
   return ok;
 }
@@ -110,7 +110,7 @@ TEST(Sema, NamesThatNeedNoDefinition) {
       "PARAM K=1.\nY = K\n",                       // data-card names are defined
       "INCON Y0=1.\nY = INTGRL(Y0, -Y)\n",
       "Y = X\nX = 1.\n",                           // set later in the section
-      "TITLE T\nY = 1.\nPRINT Y\nEND\nSTOP\n",
+      "TITLE T\nY = 1.\nPRINT Y\nTIMER FINTIM=1.\nEND\nSTOP\n",
   };
   for (const char* listing : listings) {
     SCOPED_TRACE(listing);

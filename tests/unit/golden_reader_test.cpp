@@ -261,8 +261,8 @@ std::string PrintTable(const std::string& listing) {
   EXPECT_TRUE(in.LoadString("t.csmp", listing)) << in.RenderDiagnostics();
   std::ostringstream out;
   runtime::PrintTableWriter table(out);
-  runtime::PrintPlotWriter plots(in.listing(), in.program(), out);
-  runtime::RangeTable ranges(in.listing(), in.program(), out);
+  runtime::PrintPlotWriter plots(in.print_plots(), in.program(), out);
+  runtime::RangeTable ranges(in.ranges(), in.program(), out);
   runtime::ObserverList observers;
   observers.Add(&table);
   observers.Add(&plots);

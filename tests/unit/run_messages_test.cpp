@@ -37,6 +37,16 @@ void ExpectRunMessage(const RunMessage& c) {
   testing::ExpectDiagnosticAt(in, c.code, c.severity, c.line, c.col);
 }
 
+// A listing whose run could not start is refused when it is loaded (so
+// `intgrl check` refuses it as `intgrl run` does), with the message at its
+// place.
+void ExpectLoadRefused(const char* listing, DiagCode code, std::uint32_t line, std::uint32_t col) {
+  SCOPED_TRACE(listing);
+  Interpreter in;
+  EXPECT_FALSE(in.LoadString("run.csmp", listing));
+  testing::ExpectDiagnosticAt(in, code, Severity::Error, line, col);
+}
+
 // Message 114: a TIMER name that is not a timer variable is ignored, at the name.
 TEST(RunMessages, IncorrectTimerVariableName114) {
   ExpectRunMessage({"X=INTGRL(1.,-X)\n"
@@ -121,10 +131,11 @@ TEST(RunMessages, MethodFailure1053) {
 
 // E1011 for error bounds: RELERR and ABSERR of X both zero leave no step
 // acceptable (csmp-language.md 5.4's test |error| <= ABSERR + RELERR*|X|
-// with a nonzero error), so the run cannot start; the message stands at the
-// name on the card that made the second bound zero.
+// with a nonzero error), so the run cannot start and the listing is refused
+// when it is loaded; the message stands at the name on the card that made
+// the second bound zero.
 TEST(RunMessages, BothErrorBoundsZero1011) {
-  ExpectRunMessage({"X=INTGRL(0.,1.)\n"
+  ExpectLoadRefused("X=INTGRL(0.,1.)\n"
                     "RELERR X=0.\n"
                     "ABSERR  X=0.\n"
                     "METHOD RKS\n"
@@ -132,9 +143,9 @@ TEST(RunMessages, BothErrorBoundsZero1011) {
                     "PRINT X\n"
                     "END\n"
                     "STOP\n",
-                    DiagCode::BadDataValue, Severity::Error, 3, 9, runtime::RunStatus::InputError});
+                    DiagCode::BadDataValue, 3, 9);
   // A name-less bound sets the default, and the card is where it came from.
-  ExpectRunMessage({"X=INTGRL(0.,1.)\n"
+  ExpectLoadRefused("X=INTGRL(0.,1.)\n"
                     "ABSERR 0.\n"
                     "RELERR X=0.\n"
                     "METHOD RKS\n"
@@ -142,7 +153,7 @@ TEST(RunMessages, BothErrorBoundsZero1011) {
                     "PRINT X\n"
                     "END\n"
                     "STOP\n",
-                    DiagCode::BadDataValue, Severity::Error, 2, 1, runtime::RunStatus::InputError});
+                    DiagCode::BadDataValue, 2, 1);
 }
 
 }  // namespace

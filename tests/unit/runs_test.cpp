@@ -387,7 +387,8 @@ TEST(Dialect, DerivativeContrlOrSaveMeanDslVs) {
   } cases[] = {
       {"X = INTGRL(0., 1.)\nTIMER FINTIM=1.\nEND\n", lang::Dialect::Csmp3},
       {"DYNAMIC\nDERIVATIVE\nX = INTGRL(0., 1.)\nCONTRL FINTIM=1.\nEND\n", lang::Dialect::DslVs},
-      {"DYNAMIC\nDERIVATIVE\nX = INTGRL(0., 1.)\nEND\nCONTRL FINTIM=1.\nEND\n", lang::Dialect::DslVs},
+      {"DYNAMIC\nDERIVATIVE\nX = INTGRL(0., 1.)\nTIMER FINTIM=1.\nEND\nCONTRL FINTIM=2.\nEND\n",
+       lang::Dialect::DslVs},
       {"DYNAMIC\nA = 1.\nCONTRL FINTIM=1.\nEND\n", lang::Dialect::DslVs},
       {"DYNAMIC\nA = 1.\nTIMER FINTIM=1.\nSAVE 0.1, A\nEND\n", lang::Dialect::DslVs},
   };
