@@ -45,6 +45,15 @@ if(INTGRL_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# The Python module (python/, docs/python.md; Debian's pybind11-dev and
+# python3-dev). Not under the sanitizers: a sanitized extension would need
+# the sanitizer runtime preloaded into the Python interpreter.
+if(INTGRL_SANITIZE OR INTGRL_FUZZ)
+  option(INTGRL_PYTHON "Build the Python module (python/)" OFF)
+else()
+  option(INTGRL_PYTHON "Build the Python module (python/)" ON)
+endif()
+
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 
@@ -83,6 +92,15 @@ function(intgrl_folder name)
     list(APPEND sources ${found})
   endforeach()
   add_library(intgrl_${name} OBJECT ${sources})
+  # The Python module is a shared object, so the engine's objects are
+  # compiled position-independent for it; the executables still link
+  # without PIE, so that costs them no start-up relocations
+  # (docs/performance.md has the measurement). No semantic interposition:
+  # -fPIC must not stop GCC inlining and cloning the engine's functions.
+  if(INTGRL_PYTHON)
+    set_target_properties(intgrl_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    target_compile_options(intgrl_${name} PRIVATE -fno-semantic-interposition)
+  endif()
   target_include_directories(intgrl_${name} PUBLIC ${INTGRL_INCLUDE_DIRS})
   target_link_libraries(intgrl_${name} PUBLIC fmt::fmt nlohmann_json::nlohmann_json)
   set(INTGRL_FOLDERS ${INTGRL_FOLDERS} intgrl_${name} PARENT_SCOPE)
@@ -145,6 +163,10 @@ endif()
 if(INTGRL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(INTGRL_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # cmake --install build --prefix P: the intgrl executable, the public headers

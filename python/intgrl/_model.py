@@ -1,0 +1,226 @@
+"""Loading listings and running them."""
+
+from __future__ import annotations
+
+import difflib
+import os
+
+from . import _intgrl
+from ._diagnostics import IntgrlError, diagnostics_from
+from ._result import result_from
+
+_DIALECTS = {None: "auto", "auto": "auto", "csmp3": "csmp3", "dslvs": "dslvs"}
+_NSTAR = ("increment", "repeat")
+_TIERS = (None, "auto", "jit", "interp")
+
+
+def _choice(what: str, value, allowed):
+    names = [a for a in allowed if a is not None]
+    if value in allowed:
+        return value
+    text = str(value).lower() if isinstance(value, str) else value
+    if text in allowed:
+        return text
+    near = difflib.get_close_matches(str(value).lower(), names, n=1)
+    hint = f"; did you mean {near[0]!r}?" if near else ""
+    raise ValueError(f"{what}={value!r} is not one of {', '.join(map(repr, names))}{hint}")
+
+
+def _load_args(dialect, ibm_float, cols72, nstar):
+    args = _intgrl.LoadArgs()
+    args.dialect = _DIALECTS[_choice("dialect", dialect, tuple(_DIALECTS))]
+    args.ibm_float = bool(ibm_float)
+    args.cols72 = bool(cols72)
+    args.nstar = _choice("nstar", nstar, _NSTAR)
+    return args
+
+
+def _finish_load(loaded, name, text, options):
+    handle, raw, unreadable = loaded
+    diagnostics = diagnostics_from(raw)
+    if handle is None:
+        what = "cannot read" if unreadable else "errors in"
+        raise IntgrlError(f"{what} {name}", diagnostics)
+    return Model(handle, text, options)
+
+
+def load(path, dialect=None, ibm_float=False, *, cols72=False, nstar="increment") -> "Model":
+    """Loads the listing in `path`: parses, checks, sorts and compiles it once.
+
+    dialect    None or "auto" (DSL/VS if the deck has a DERIVATIVE, CONTRL or
+               SAVE card, CSMP III otherwise), "csmp3" or "dslvs"
+    ibm_float  compute REALs as IBM System/360 short hexadecimal floats, to
+               match old printouts digit for digit (docs/ibm-float.md)
+    cols72     ignore card columns 73-80 (sequence numbers)
+    nstar      n*v in a PARAM list: "increment" (CSMP III) or "repeat" (S/360)
+
+    Raises IntgrlError (its .diagnostics say where) if the listing has
+    errors or cannot be read; the load's warnings are Model.diagnostics.
+    """
+    path = os.fspath(path)
+    options = dict(dialect=dialect, ibm_float=ibm_float, cols72=cols72, nstar=nstar)
+    args = _load_args(dialect, ibm_float, cols72, nstar)
+    loaded = _intgrl.load_file(path, args)
+    text = None
+    if loaded[0] is not None:
+        with open(path, encoding="latin-1", newline="") as f:
+            text = f.read()
+    return _finish_load(loaded, path, text, options)
+
+
+def loads(name, text, dialect=None, ibm_float=False, *, cols72=False, nstar="increment") -> "Model":
+    """Loads a listing from the string `text`; `name` is what its diagnostics
+    call the file. The options are load()'s."""
+    options = dict(dialect=dialect, ibm_float=ibm_float, cols72=cols72, nstar=nstar)
+    args = _load_args(dialect, ibm_float, cols72, nstar)
+    return _finish_load(_intgrl.load_string(name, text, args), name, text, options)
+
+
+def _upper_set(set):
+    if set is None:
+        return {}
+    out = {}
+    for name, value in dict(set).items():
+        try:
+            out[str(name).upper()] = float(value)
+        except (TypeError, ValueError):
+            raise TypeError(f"set: the value of {name} must be a number, not {value!r}") from None
+    return out
+
+
+class Model:
+    """A listing loaded once (intgrl.load, intgrl.loads), to be run any number
+    of times, from any number of threads at once: it is immutable, and each
+    run makes its own state.
+
+    m.name         the file, or the name given to loads()
+    m.diagnostics  the load's warnings (a list of Diagnostic)
+    m.parameters   {name: value} of the CONST, PARAM and INCON values and the
+                   first run's timer values (FINTIM, DELT, ...)
+    m.variables    every variable name of the listing
+    m.run(...)     runs it: a Result
+    m.sweep(...)   runs it over a grid, a list or random samples of values: a
+                   pandas DataFrame of metrics, one row per run
+    """
+
+    def __init__(self, handle, text, options):
+        self._handle = handle
+        self._text = text
+        self._options = options
+        self.diagnostics = diagnostics_from(handle.diagnostics)
+        self._time_name = handle.system_names[0]
+
+    def __repr__(self) -> str:
+        return f"<intgrl.Model {self.name!r}>"
+
+    def __reduce__(self):
+        # A Model travels (pickle, Dask) as its text and load options, and
+        # is loaded again where it arrives.
+        return (_reload, (self.name, self._text, self._options))
+
+    @property
+    def name(self) -> str:
+        return self._handle.name
+
+    @property
+    def parameters(self) -> dict:
+        """{name: value}: CONST, PARAM, INCON values as the first run starts
+        with them, then FINTIM, DELT, DELMIN, DELMAX, PRDEL, OUTDEL (by the
+        listing's names)."""
+        return dict(self._handle.parameters)
+
+    @property
+    def variables(self) -> list:
+        """Every variable of the listing (TIME included)."""
+        return list(self._handle.variable_names)
+
+    @property
+    def planned_runs(self) -> int:
+        """The runs the listing makes (0 when CALL RERUN may add runs)."""
+        return self._handle.planned_runs
+
+    @property
+    def text(self) -> str:
+        """The listing's text (what travels to Dask workers)."""
+        return self._text
+
+    def _check_vars(self, vars):
+        if vars is None:
+            return None
+        if isinstance(vars, str):
+            vars = [v for v in vars.replace(",", " ").split()]
+        names = []
+        known = set(self._handle.variable_names)
+        for v in vars:
+            key = str(v).upper()
+            if key not in known:
+                near = difflib.get_close_matches(key, sorted(known), n=3)
+                hint = f"; did you mean {', '.join(near)}?" if near else ""
+                raise KeyError(f"vars: {v} is not a variable of {self.name}{hint}")
+            if key != self._time_name and key not in names:
+                names.append(key)
+        return names
+
+    def run(self, set=None, method=None, vars=None, *, tier=None, max_steps=0, timeout=0.0):
+        """Runs every run of the listing and returns a Result.
+
+        set        {name: value}: CONST/PARAM/INCON values, a name the listing
+                   reads but never sets, or timer values (FINTIM, DELT, PRDEL,
+                   OUTDEL, DELMIN, DELMAX), as `intgrl run --set`
+        method     replaces the METHOD cards: "RKS", "RECT", "TRAPZ", "ADAMS",
+                   "SIMP", "RKSFX", "RKSDP", "RK5", "MILNE", "STIFF", "CVODE",
+                   "CVODEADAMS" (docs/methods.md)
+        vars       the variables to return (any of the listing's); None: the
+                   PRINT, SAVE and OUTPUT variables
+        tier       None/"auto", "jit" or "interp": the evaluator
+        max_steps  stop after this many accepted steps (0: no limit)
+        timeout    stop after this many seconds (0: no limit)
+
+        The GIL is released while it runs, so Python threads run models in
+        parallel; Ctrl-C (KeyboardInterrupt) stops it at its next step.
+        Raises IntgrlError for a name or method the listing cannot take, or
+        for a run that fails (its .result has the points computed before).
+        """
+        overrides = _upper_set(set)
+        method = "" if method is None else str(method).upper()
+        tier = _choice("tier", tier, _TIERS) or "auto"
+        keep = self._check_vars(vars)
+        raw = self._handle.run(overrides, method, keep or [], tier, int(max_steps), float(timeout))
+        diagnostics = diagnostics_from(raw["diagnostics"])
+        result = result_from(raw, keep, diagnostics, self._time_name)
+        status = raw["status"]
+        if status == "interrupted":
+            raise KeyboardInterrupt
+        if status != "ok":
+            errors = [d for d in diagnostics if d.severity == "error"]
+            first = errors[0].message if errors else status
+            raise IntgrlError(f"{self.name}: run failed ({status}): {first}", diagnostics, result)
+        return result
+
+    def sweep(self, grid=None, random=None, samples=None, seed=None, metrics=None, set=None, *,
+              list=None, method=None, jobs=None, client=None, tier=None):
+        """Runs the listing once per point of a sweep; a pandas DataFrame with
+        one row per run: RUN, the swept names, the metrics.
+
+        grid      {name: [values...]}: every combination (the first name the
+                  outermost loop), as `intgrl sweep --grid`
+        list      {name: [values...]}: values taken together (all lists the
+                  same length), as `--list`
+        random, samples, seed
+                  {name: "distribution"} sampled `samples` times from `seed`
+        metrics   {NAME: "reducer(expression)"}: one number per run, e.g.
+                  {"EMAX": "max(abs(THCOM-TH))"}
+        set       overrides for every run (as Model.run)
+        jobs      threads (None: one per core)
+        client    a dask.distributed Client: the runs go to its workers (the
+                  listing's text travels, each worker loads it once); the
+                  DataFrame is the same, row for row and bit for bit
+        """
+        from ._sweep import sweep
+
+        return sweep(self, grid=grid, list=list, random=random, samples=samples, seed=seed,
+                     metrics=metrics, set=set, method=method, jobs=jobs, client=client, tier=tier)
+
+
+def _reload(name, text, options):
+    return loads(name, text, **options)
