@@ -21,8 +21,29 @@ Runs release the GIL; Ctrl-C stops a run at its next step. docs/python.md
 in the intgrl sources describes the module.
 """
 
+import sys as _sys
+
+try:
+    import numpy as _numpy  # noqa: F401  (the results are numpy arrays)
+except ImportError as _e:
+    raise ImportError(
+        f"intgrl needs numpy, which {_sys.executable} does not have: use Debian's /usr/bin/python3 "
+        "with python3-numpy and python3-pandas (bash .ci/install-deps), or build intgrl with "
+        "-DPython3_EXECUTABLE=<a python3 that has them>") from _e
+
+try:
+    from ._intgrl import jit_available
+except ImportError as _e:
+    import glob as _glob
+    import os as _os
+
+    _built = [_os.path.basename(f) for f in _glob.glob(_os.path.join(_os.path.dirname(__file__), "_intgrl*.so"))]
+    raise ImportError(
+        f"intgrl's extension does not load in {_sys.executable} (Python "
+        f"{_sys.version_info.major}.{_sys.version_info.minor}); this package has {_built or 'none'}: "
+        "it is built for the Python cmake found (by default /usr/bin/python3)") from _e
+
 from ._diagnostics import Diagnostic, DiagnosticNote, IntgrlError
-from ._intgrl import jit_available
 from ._model import Model, load, loads
 from ._result import Result
 

@@ -161,6 +161,20 @@ class Model:
                 names.append(key)
         return names
 
+    def _check_set_names(self, overrides, what="set"):
+        """IntgrlError, with the nearest names, for a set= name the listing
+        does not have (the engine's diagnostic says it has none)."""
+        known = set(self._handle.variable_names) | set(self.parameters)
+        unknown = [n for n in overrides if n not in known]
+        if not unknown:
+            return
+        hints = []
+        for n in unknown:
+            near = difflib.get_close_matches(n, sorted(known), n=3)
+            hints.append(f"{n} is not a name of {self.name}" + (f"; did you mean {', '.join(near)}?" if near else ""))
+        problems = diagnostics_from(self._handle.check_options(overrides, ""))
+        raise IntgrlError(f"{what}: " + "; ".join(hints), problems)
+
     def run(self, set=None, method=None, vars=None, *, tier=None, max_steps=0, timeout=0.0):
         """Runs every run of the listing and returns a Result.
 
@@ -185,6 +199,7 @@ class Model:
         method = "" if method is None else str(method).upper()
         tier = _choice("tier", tier, _TIERS) or "auto"
         keep = self._check_vars(vars)
+        self._check_set_names(overrides)
         raw = self._handle.run(overrides, method, keep or [], tier, int(max_steps), float(timeout))
         diagnostics = diagnostics_from(raw["diagnostics"])
         result = result_from(raw, keep, diagnostics, self._time_name)

@@ -104,6 +104,8 @@ def _sweep(model, grid, lists, random, samples, seed, metrics, overrides, method
     overrides = _upper_set(overrides)
     method = "" if method is None else str(method).upper()
     tier = _choice("tier", tier, _TIERS) or "auto"
+    model._check_set_names(overrides)
+    model._check_set_names({n: 0.0 for n in names}, "sweep")
     problems = model._handle.check_options({**overrides, **{n: p for n, p in zip(names, points[0])}}, method)
     if problems:
         raise IntgrlError("sweep: the runs cannot start", diagnostics_from(problems))

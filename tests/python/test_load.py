@@ -46,7 +46,7 @@ def test_misspelled_name_in_set_is_named_with_a_suggestion(sine_model):
     with pytest.raises(intgrl.IntgrlError) as info:
         sine_model.run(set={"K11": 30})
     text = str(info.value)
-    assert "K11" in text and "K1" in text
+    assert "K11 is not a name" in text and "did you mean K1" in text
     assert info.value.diagnostics[0].severity == "error"
 
 
