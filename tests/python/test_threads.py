@@ -123,3 +123,13 @@ def test_sigint_to_a_python_process_ends_its_run():
         child.kill()
         raise
     assert child.returncode != 0 and "KeyboardInterrupt" in err
+
+
+def test_keyboard_interrupt_stops_a_sweep(sine_model):
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    timer.start()
+    start = time.perf_counter()
+    with pytest.raises(KeyboardInterrupt):
+        sine_model.sweep(grid={"MU": [0.1, 0.2, 0.3, 0.4]}, metrics={"E": "max(TH)"}, set=ENDLESS,
+                         jobs=2, tier="interp")
+    assert time.perf_counter() - start < 5.0
