@@ -72,3 +72,19 @@ def test_stats_count_the_steps(sine_model):
     r = sine_model.run()
     # FINTIM = 1.0 in fixed steps of DELT = 0.0001 (METHOD RK5): 10000 steps.
     assert r.stats["steps"] == 10000 and r.stats["runs"] == 1
+
+
+def test_ibm_float_equals_the_cli_csv(intgrl_binary, tmp_path):
+    # --ibm-float truncates every REAL to an S/360 short hexadecimal float:
+    # other numbers than the double run, the same ones as the command line.
+    out = tmp_path / "sine_ibm.csv"
+    subprocess.run([intgrl_binary, "run", str(SINE), "--ibm-float", "--csv", str(out)], check=True,
+                   stdout=subprocess.DEVNULL)
+    header, values = read_csv(out)
+    r = intgrl.load(SINE, ibm_float=True).run()
+    assert header == ["TIME"] + r.names
+    for j, name in enumerate(r.names, start=1):
+        assert np.array_equal(values[:, j], r[name]), name
+    double = intgrl.load(SINE).run()
+    assert not np.array_equal(double["TH"], r["TH"])
+    assert np.allclose(double["TH"], r["TH"], atol=1e-4)
