@@ -1,7 +1,9 @@
-"""How friction degrades tracking: a sweep of the friction coefficient MU
-of the thesis's model-reference listing (sine input, K1 = 30), one run per
-value on all cores, into a pandas table of the maximum tracking error and
-the error at the end of the run, and a plot of the table.
+"""Friction and tracking: a sweep of the gimbal's friction coefficient MU in
+the thesis's model-reference listing (sine input, K1 = 30), the reference
+model's MUM staying 0.3, one run per value on all cores, into a pandas table
+of the maximum tracking error and the error at the end of the run, and a
+plot of the table. (The error is least near MU = 0.15, not at MU = 0: the
+predicted torque compensates friction of the reference model's size.)
 
     PYTHONPATH=build/python /usr/bin/python3 examples/python/mu_sweep.py [OUTDIR]
 """
