@@ -117,6 +117,7 @@ intgrl_folder(output runtime/output)
 intgrl_folder(plot runtime/plot)
 intgrl_folder(api runtime/api)
 intgrl_folder(golden runtime/golden)
+intgrl_folder(sweep runtime/sweep)
 
 # The JIT tier (runtime/eval/jit.h, docs/performance.md): LLVM ORC from Debian's
 # llvm-14-dev, linked statically (component libraries): a binary linked to
@@ -148,6 +149,9 @@ target_link_libraries(intgrl_core
   PUBLIC fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::PLPLOT SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint ${INTGRL_LLVM_LIBS})
+# intgrl sweep's worker threads (runtime/sweep/sweep_runner.cpp).
+find_package(Threads REQUIRED)
+target_link_libraries(intgrl_core PUBLIC Threads::Threads)
 set_target_properties(intgrl_core PROPERTIES EXPORT_NAME intgrl OUTPUT_NAME intgrl)
 add_library(intgrl::intgrl ALIAS intgrl_core)
 

@@ -45,6 +45,15 @@ foreach(folder ${INTGRL_GOLDEN_FOLDERS})
     endif()
   endif()
 endforeach()
+# intgrl sweep on a real single-node Slurm (tests/cluster/slurm_test.sh):
+# skipped (exit 77) where Slurm is not installed or its daemons cannot
+# start; not run again under the sanitizers, whose build it would only
+# repeat at a slower pace.
+if(NOT INTGRL_SANITIZE AND NOT INTGRL_FUZZ)
+  add_test(NAME cluster.slurm
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:intgrl> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cluster.slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 RUN_SERIAL TRUE)
+endif()
 
 if(INTGRL_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -9,6 +9,7 @@
 #include "runtime/cli/exit_codes.h"
 #include "runtime/cli/run_command.h"
 #include "runtime/cli/test_command.h"
+#include "runtime/cli/sweep_command.h"
 
 int main(int argc, char** argv) {
   using namespace intgrl::cli;
@@ -22,6 +23,8 @@ int main(int argc, char** argv) {
   commands.push_back(MakeCheckCommand());
   commands.push_back(MakeDumpCommand());
   commands.push_back(MakeTestCommand());
+  commands.push_back(MakeSweepCommand());
+  commands.push_back(MakeMergeCommand());
 
   std::vector<CLI::App*> subcommands;
   for (const auto& command : commands) subcommands.push_back(command->Register(app));

@@ -1,0 +1,32 @@
+// One swept name and where its values come from: --grid NAME=FROM:TO:COUNT,
+// --list NAME=V1,V2,... or --random NAME=DIST.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "runtime/sweep/distribution.h"
+
+namespace intgrl::sweep {
+
+struct SweepAxis {
+  enum class Kind { Grid, List, Random };
+  Kind kind = Kind::Grid;
+  std::string name;            // upper case, as --set takes it
+  std::vector<double> values;  // Grid and List: every value, in order
+  Distribution distribution;   // Random
+  std::string option;          // the option as typed, for messages: "--grid K1=5:30:6"
+};
+
+// COUNT values from FROM to TO, both included. Value i is computed as
+// (FROM*(COUNT-1-i) + TO*i)/(COUNT-1), one rounding from the exact value, so
+// that 0:1:11 gives 0.3 and not 0.30000000000000004 as FROM + i*step would.
+std::vector<double> Linspace(double from, double to, int count);
+
+// Parse the text after the option name ("K1=5:30:6"); false, with `error`
+// set, when it is malformed.
+bool ParseGrid(const std::string& text, SweepAxis& out, std::string& error);
+bool ParseList(const std::string& text, SweepAxis& out, std::string& error);
+bool ParseRandom(const std::string& text, SweepAxis& out, std::string& error);
+
+}  // namespace intgrl::sweep
