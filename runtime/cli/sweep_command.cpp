@@ -3,6 +3,7 @@
 // and compiled once; its runs are made at every point of the run list on
 // -j threads, and each run's metrics become one row of the results table.
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <set>
@@ -202,6 +203,8 @@ bool DrawPlots(const SweepArgs& a, const std::vector<sweep::SweepAxis>& axes, co
   runtime::PlotFormat format = runtime::PlotFormat::Png;
   runtime::ParsePlotFormat(a.plot_format, format);
   std::string dir = a.outdir.empty() ? "." : a.outdir;
+  std::error_code made;
+  std::filesystem::create_directories(dir, made);  // a failure shows as the plot's own error
   for (const std::string& metric : Names(a.plot)) {
     runtime::PlotSpec spec;
     std::string listing = a.common.file.substr(a.common.file.find_last_of('/') + 1);

@@ -15,3 +15,8 @@ target_link_libraries(reference_run PRIVATE intgrl_reference)
 # Prints a stream before and after the optimizer.
 add_executable(code_dump code_dump.cpp)
 target_link_libraries(code_dump PRIVATE intgrl_core)
+
+# intgrl sweep against the same runs written by hand, and -j 1 against -j 2
+# (docs/performance.md, "Sweeps"): sweep_bench SOURCE_DIR [REPS].
+add_executable(sweep_bench sweep_bench.cpp)
+target_link_libraries(sweep_bench PRIVATE intgrl_core intgrl_reference)

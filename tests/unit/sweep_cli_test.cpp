@@ -229,7 +229,7 @@ TEST(SweepCli, MistakesAreUsageErrorsThatSayWhat) {
 TEST(SweepCli, RandomSweepIsTheSameForAnyJobsAndShards) {
   TempDir dir;
   std::string f = Write(dir, "decay.csmp", kDecay);
-  std::string sweep = "sweep " + f + " --random 'K=lognormal(0,0.3)' --samples 30 --seed 11 --lhs "
+  std::string sweep = "sweep " + f + " --random 'K=lognormal(0.5,0.2)' --samples 30 --seed 11 --lhs "
                       "--metric 'YF=final(Y)' --quiet ";
   ASSERT_EQ(RunIntgrl(sweep + "-j 1 --out " + (dir / "a.csv")).exit_status, 0);
   ASSERT_EQ(RunIntgrl(sweep + "-j 2 --shard 1/2 --out " + (dir / "b1.csv")).exit_status, 0);

@@ -143,7 +143,9 @@ TEST(SweepRandom, APointDependsOnItsIndexAloneSoShardsAndThreadsAgree) {
     Shard shard{k, 3};
     RunList fresh({Random("MU=normal(0.3,0.05)")}, r);
     for (long long i = 0; i < 50; ++i) {
-      if (shard.Contains(i)) EXPECT_EQ(fresh.Point(i), list.Point(i));
+      if (shard.Contains(i)) {
+        EXPECT_EQ(fresh.Point(i), list.Point(i));
+      }
     }
   }
   // Asking in reverse order gives the same values (no generator state).

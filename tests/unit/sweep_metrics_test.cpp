@@ -115,7 +115,7 @@ TEST_F(SweepMetricParse, MistakesAreLocatedWithACaretAndASuggestion) {
   EXPECT_FALSE(Parse({"E=maxx(Y)"}));
   EXPECT_NE(Messages().find("--metric:1:3: error[E1502]: MAXX is not a reducer; did you mean max?"), std::string::npos)
       << Messages();
-  EXPECT_NE(Messages().find("E=maxx(Y)\n  ^"), std::string::npos) << Messages();
+  EXPECT_NE(Messages().find("    1 | E=maxx(Y)\n      |   ^~~~"), std::string::npos) << Messages();
   EXPECT_FALSE(Parse({"E=max(abs(THX))"}));
   EXPECT_NE(Messages().find("--metric:1:11: error[E1501]: THX is not a variable of the listing"), std::string::npos)
       << Messages();
