@@ -190,6 +190,7 @@ file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/intgrlConfig.cmake.in @ONLY CONTENT 
 @INTGRL_PACKAGE_INIT@
 include(CMakeFindDependencyMacro)
 find_dependency(fmt)
+find_dependency(Threads)
 find_dependency(nlohmann_json 3)
 find_dependency(SUNDIALS COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint)
 find_dependency(PkgConfig)

@@ -15,7 +15,6 @@
 #include "runtime/cli/exit_codes.h"
 #include "runtime/cli/interrupt.h"
 #include "runtime/cli/sweep_command.h"
-#include "runtime/plot/plot_render.h"
 #include "runtime/sweep/metric.h"
 #include "runtime/sweep/results_writer.h"
 #include "runtime/sweep/run_list.h"
@@ -200,32 +199,29 @@ bool WriteJson(const std::string& path, const std::string& listing, const sweep:
 
 bool DrawPlots(const SweepArgs& a, const std::vector<sweep::SweepAxis>& axes, const sweep::ResultsWriter& results,
                std::string& error) {
-  runtime::PlotFormat format = runtime::PlotFormat::Png;
-  runtime::ParsePlotFormat(a.plot_format, format);
   std::string dir = a.outdir.empty() ? "." : a.outdir;
   std::error_code made;
   std::filesystem::create_directories(dir, made);  // a failure shows as the plot's own error
   for (const std::string& metric : Names(a.plot)) {
-    runtime::PlotSpec spec;
     std::string listing = a.common.file.substr(a.common.file.find_last_of('/') + 1);
-    if (!sweep::LayOutSweepPlot(axes, results.layout(), results.rows(), metric, "intgrl sweep " + listing, spec, error)) {
+    std::string path = dir + "/" + Stem(a.common.file) + "_" + metric + "." + a.plot_format;
+    if (!sweep::DrawSweepPlot(axes, results.layout(), results.rows(), metric, "intgrl sweep " + listing,
+                              a.plot_format, path, error)) {
       return false;
     }
-    std::string path = dir + "/" + Stem(a.common.file) + "_" + metric + "." + runtime::PlotFormatExtension(format);
-    if (!runtime::RenderPlot(spec, format, path, error)) return false;
     std::cout << path << "\n";
   }
   return true;
 }
 
-int StatusExit(runtime::RunStatus status) {
+int StatusExit(RunStatus status) {
   switch (status) {
-    case runtime::RunStatus::Ok: return kExitOk;
-    case runtime::RunStatus::InputError: return kExitDataError;
-    case runtime::RunStatus::RuntimeError: return kExitRuntime;
-    case runtime::RunStatus::StepLimit: return kExitStepLimit;
-    case runtime::RunStatus::Timeout: return kExitTimeout;
-    case runtime::RunStatus::Interrupted: return kExitInterrupted;
+    case RunStatus::Ok: return kExitOk;
+    case RunStatus::InputError: return kExitDataError;
+    case RunStatus::RuntimeError: return kExitRuntime;
+    case RunStatus::StepLimit: return kExitStepLimit;
+    case RunStatus::Timeout: return kExitTimeout;
+    case RunStatus::Interrupted: return kExitInterrupted;
   }
   return kExitRuntime;
 }
@@ -244,32 +240,37 @@ int RunSweepCommand(const CLI::App& cmd, SweepArgs& a) {
   }
   sweep::RunList list(axes, sweep::RandomOptions{a.samples, a.seed, a.lhs});
 
-  Options options = MakeOptions(a.common);
-  if (!ParseSettings(a.settings, options.overrides)) return kExitUsage;
-  options.method = a.method;
-  for (char& c : options.method) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  LoadOptions load = MakeLoadOptions(a.common);
+  if (!ParseSettings(a.settings, load.set)) return kExitUsage;
+  load.method = a.method;
+  for (char& c : load.method) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   for (const sweep::SweepAxis& axis : axes) {
-    if (options.overrides.count(axis.name) != 0) return Usage(axis.name + " is both --set and swept (" + axis.option + ")");
+    if (load.set.count(axis.name) != 0) return Usage(axis.name + " is both --set and swept (" + axis.option + ")");
   }
-  // The swept names are checked as --set checks its names: loaded with the
-  // first point's values, the listing refuses a name it cannot set.
-  Options checked = options;
+  int status = 0;
+  LoadResult loaded = Load(a.common.file, load, status);
+  if (!loaded) return status;
+  std::shared_ptr<const Model> model = loaded.model;
+  // The swept names are checked as --set checks its names: the first
+  // point's values given to the model, which refuses a name it cannot set.
+  RunOptions first_point;
   std::vector<double> first = list.Point(0);
-  for (std::size_t i = 0; i < axes.size(); ++i) checked.overrides[axes[i].name] = first[i];
-  Interpreter in(checked);
-  if (int status = Load(in, a.common.file); status >= 0) {
+  for (std::size_t i = 0; i < axes.size(); ++i) first_point.set[axes[i].name] = first[i];
+  std::vector<Diagnostic> refused = model->CheckOptions(first_point);
+  if (HasErrors(refused)) {
+    std::cerr << RenderAll(refused);
     // The messages say --set, the check being --set's: name the option too.
-    for (const lang::Diagnostic& d : in.diagnostics().all()) {
+    for (const Diagnostic& d : refused) {
       for (const sweep::SweepAxis& axis : axes) {
-        if (d.code == lang::DiagCode::UnknownOverride && d.message.rfind("--set " + axis.name + ":", 0) == 0) {
+        if (d.message.rfind("--set " + axis.name + ":", 0) == 0) {
           std::cerr << "intgrl sweep: " << axis.name << " is swept by " << axis.option
                     << "; a swept name must be one --set can set\n";
         }
       }
     }
-    return status;
+    return kExitDataError;
   }
-  int runs_per_point = in.planned_runs();
+  int runs_per_point = model->planned_runs();
   if (runs_per_point == 0) {
     std::cerr << "intgrl sweep: " << a.common.file
               << " calls RERUN, so how many runs it makes is known only as it runs; a sweep needs it known "
@@ -279,11 +280,9 @@ int RunSweepCommand(const CLI::App& cmd, SweepArgs& a) {
 
   std::vector<std::string> taken = {"RUN", "LISTING_RUN", "ERROR"};
   for (const sweep::SweepAxis& axis : axes) taken.push_back(axis.name);
-  lang::SourceManager metric_sources;
-  lang::DiagnosticSink metric_diags;
-  std::optional<std::vector<sweep::Metric>> metrics =
-      sweep::ParseMetrics(a.metrics, taken, in.program(), metric_sources, metric_diags);
-  for (const lang::Diagnostic& d : metric_diags.all()) std::cerr << lang::Render(d, metric_sources);
+  std::string metric_messages;
+  std::optional<std::vector<sweep::Metric>> metrics = sweep::ParseMetrics(a.metrics, taken, *model, metric_messages);
+  std::cerr << metric_messages;
   if (!metrics) return kExitUsage;
 
   sweep::TableLayout layout;
@@ -325,7 +324,9 @@ int RunSweepCommand(const CLI::App& cmd, SweepArgs& a) {
   settings.per_run.max_steps = a.max_steps;
   settings.interrupted = InstallInterruptHandler();
   settings.per_run.interrupted = settings.interrupted;
-  sweep::RunPoint engine(in, options);
+  RunOptions base;
+  base.tier = ParseTier(a.common.tier);
+  sweep::RunPoint engine(model, base);
   sweep::Progress progress(std::cerr, sweep::Progress::StyleFor(2, a.quiet),
                            static_cast<long long>(points.size()) * runs_per_point);
   sweep::SweepSummary summary = sweep::RunSweep(list, points, engine, *metrics, settings, results, progress);

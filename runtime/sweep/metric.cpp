@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "lang/expression_text.h"
+#include "runtime/api/model_impl.h"
 #include "runtime/sweep/nearest_name.h"
 
 namespace intgrl::sweep {
@@ -105,9 +106,11 @@ std::optional<Metric> ParseOne(const lang::SourceFile& file, const std::vector<s
 }  // namespace
 
 std::optional<std::vector<Metric>> ParseMetrics(const std::vector<std::string>& texts,
-                                                const std::vector<std::string>& taken,
-                                                const runtime::Program& program, lang::SourceManager& sources,
-                                                lang::DiagnosticSink& diags) {
+                                                const std::vector<std::string>& taken, const Model& model,
+                                                std::string& messages) {
+  const runtime::Program& program = model.impl().in.program();
+  lang::SourceManager sources;
+  lang::DiagnosticSink diags;
   std::vector<Metric> metrics;
   bool ok = true;
   for (const std::string& text : texts) {
@@ -119,6 +122,8 @@ std::optional<std::vector<Metric>> ParseMetrics(const std::vector<std::string>& 
       ok = false;
     }
   }
+  messages.clear();
+  for (const lang::Diagnostic& d : diags.all()) messages += lang::Render(d, sources);
   if (!ok) return std::nullopt;
   return metrics;
 }

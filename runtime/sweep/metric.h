@@ -16,7 +16,7 @@
 
 #include "lang/diagnostic.h"
 #include "lang/source.h"
-#include "runtime/compile/program.h"
+#include "intgrl/model.h"
 #include "runtime/sweep/metric_expr.h"
 #include "runtime/sweep/reducer.h"
 
@@ -29,13 +29,12 @@ struct Metric {
   MetricExpr expression;
 };
 
-// Parses every --metric text. Each becomes a source file named "--metric"
-// in `sources`, so that its diagnostics have a column and a caret. Empty,
-// with errors reported, if any is wrong; `taken` are the column names the
-// metrics may not reuse (RUN, the swept names).
+// Parses every --metric text. Each is read as a source file named
+// "--metric", so that its diagnostics have a column and a caret; they are
+// rendered into `messages`. Empty if any is wrong; `taken` are the column
+// names the metrics may not reuse (RUN, the swept names).
 std::optional<std::vector<Metric>> ParseMetrics(const std::vector<std::string>& texts,
-                                                const std::vector<std::string>& taken,
-                                                const runtime::Program& program, lang::SourceManager& sources,
-                                                lang::DiagnosticSink& diags);
+                                                const std::vector<std::string>& taken, const Model& model,
+                                                std::string& messages);
 
 }  // namespace intgrl::sweep

@@ -9,7 +9,7 @@
 #include <optional>
 #include <vector>
 
-#include "runtime/output/output.h"
+#include "runtime/run/observer.h"
 #include "runtime/sweep/metric.h"
 
 namespace intgrl::sweep {

@@ -18,9 +18,10 @@ struct SweepAxis {
   std::string option;          // the option as typed, for messages: "--grid K1=5:30:6"
 };
 
-// COUNT values from FROM to TO, both included. Value i is computed as
-// (FROM*(COUNT-1-i) + TO*i)/(COUNT-1), one rounding from the exact value, so
-// that 0:1:11 gives 0.3 and not 0.30000000000000004 as FROM + i*step would.
+// COUNT values from FROM to TO, both included exactly. Value i is computed
+// as (FROM*(COUNT-1-i) + TO*i)/(COUNT-1): with integer ends that is the
+// double nearest the exact value (0:1:11 gives 0.3, not the
+// 0.30000000000000004 of FROM + i*step).
 std::vector<double> Linspace(double from, double to, int count);
 
 // Parse the text after the option name ("K1=5:30:6"); false, with `error`

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "runtime/common/number_format.h"
+#include "runtime/plot/plot_render.h"
 
 namespace intgrl::sweep {
 namespace {
@@ -173,6 +174,16 @@ bool LayOutSweepPlot(const std::vector<SweepAxis>& axes, const TableLayout& layo
   Range(out.curves, false, lo, hi);
   out.y_axes.push_back(Axis(metric, lo, hi, runtime::kDefaultYLengthIn));
   return true;
+}
+
+bool DrawSweepPlot(const std::vector<SweepAxis>& axes, const TableLayout& layout, const ResultsFile& rows,
+                   const std::string& metric, const std::string& footer, const std::string& format,
+                   const std::string& path, std::string& error) {
+  runtime::PlotSpec spec;
+  if (!LayOutSweepPlot(axes, layout, rows, metric, footer, spec, error)) return false;
+  runtime::PlotFormat f = runtime::PlotFormat::Png;
+  runtime::ParsePlotFormat(format, f);
+  return runtime::RenderPlot(spec, f, path, error);
 }
 
 }  // namespace intgrl::sweep

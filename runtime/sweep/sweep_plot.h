@@ -27,4 +27,9 @@ bool LayOutSweepPlot(const std::vector<SweepAxis>& axes, const TableLayout& layo
                      const std::string& metric, const std::string& footer, runtime::PlotSpec& out,
                      std::string& error);
 
+// Lays out the plot and draws it into `path` in `format` (png, svg, pdf).
+bool DrawSweepPlot(const std::vector<SweepAxis>& axes, const TableLayout& layout, const ResultsFile& rows,
+                   const std::string& metric, const std::string& footer, const std::string& format,
+                   const std::string& path, std::string& error);
+
 }  // namespace intgrl::sweep

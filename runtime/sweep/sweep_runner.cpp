@@ -15,7 +15,7 @@ namespace {
 struct PointResult {
   std::vector<ResultRow> rows;
   bool failed = false;
-  runtime::RunStatus status = runtime::RunStatus::Ok;
+  RunStatus status = RunStatus::Ok;
   std::string error;
 };
 
@@ -25,7 +25,7 @@ struct PointResult {
 PointResult MakeRows(long long point, const std::vector<double>& values, const PointOutcome& outcome,
                      const MetricObserver& observer, int runs_per_point) {
   PointResult result;
-  result.failed = outcome.status != runtime::RunStatus::Ok;
+  result.failed = outcome.status != RunStatus::Ok;
   result.status = outcome.status;
   result.error = outcome.error;
   const auto& finished = observer.runs();
@@ -123,7 +123,7 @@ SweepSummary RunSweep(const RunList& list, const std::vector<long long>& points,
       for (std::size_t a = 0; a < point.size(); ++a) values[list.axes()[a].name] = point[a];
       observer.Clear();
       PointOutcome outcome = engine.Run(values, settings.per_run, observer);
-      if (outcome.status == runtime::RunStatus::Interrupted) {
+      if (outcome.status == RunStatus::Interrupted) {
         interrupted = true;
         break;
       }

@@ -17,7 +17,6 @@
 #include <string>
 #include <vector>
 
-#include "runtime/run/run_budget.h"
 #include "runtime/sweep/metric.h"
 #include "runtime/sweep/progress.h"
 #include "runtime/sweep/results_table.h"
@@ -37,7 +36,7 @@ struct SweepSettings {
   int jobs = 1;
   bool keep_going = false;
   int runs_per_point = 1;             // the runs the listing makes (families, END decks)
-  runtime::RunLimits per_run;         // --timeout, --max-steps, per run
+  RunLimits per_run;         // --timeout, --max-steps, per run
   const volatile std::sig_atomic_t* interrupted = nullptr;
 };
 
@@ -47,7 +46,7 @@ struct SweepSummary {
   bool interrupted = false;
   // The first failure: its RUN, values and error (stops the sweep without keep_going).
   bool stopped_by_failure = false;
-  runtime::RunStatus first_failure_status = runtime::RunStatus::Ok;
+  RunStatus first_failure_status = RunStatus::Ok;
   std::string first_failure;
 };
 

@@ -25,6 +25,7 @@
 
 #include "gimbal_reference.h"
 #include "intgrl/intgrl.h"
+#include "intgrl/model.h"
 #include "runtime/sweep/metric.h"
 #include "runtime/sweep/run_list.h"
 #include "runtime/sweep/run_point.h"
@@ -61,26 +62,23 @@ double Best(int reps, F f) {
 // Seconds for the whole sweep on `jobs` threads (load and compile included).
 double SweepSeconds(const Study& s, int jobs, int reps) {
   return Best(reps, [&] {
-    intgrl::Options options;
-    options.overrides = s.set;
-    options.tier = intgrl::runtime::Tier::Interp;
+    intgrl::LoadOptions load;
+    load.set = s.set;
     sw::SweepAxis axis;
     std::string error;
     if (!sw::ParseGrid(s.axis, axis, error)) std::abort();
     sw::RunList list({axis}, {});
-    intgrl::Options checked = options;
-    checked.overrides[axis.name] = axis.values[0];
-    intgrl::Interpreter in(checked);
-    if (!in.LoadFile(s.listing)) {
-      std::fprintf(stderr, "%s", in.RenderDiagnostics().c_str());
+    intgrl::LoadResult loaded = intgrl::LoadFile(s.listing, load);
+    if (!loaded) {
+      std::fprintf(stderr, "%s", intgrl::RenderAll(loaded.diagnostics).c_str());
       std::exit(1);
     }
-    intgrl::lang::SourceManager sources;
-    intgrl::lang::DiagnosticSink diags;
-    auto metrics = sw::ParseMetrics({"MAXE=max(abs(THE))"}, {"RUN", axis.name}, in.program(), sources, diags);
+    auto metrics = sw::ParseMetrics({"MAXE=max(abs(THE))"}, {"RUN", axis.name}, *loaded.model, error);
     std::vector<long long> points(static_cast<std::size_t>(list.size()));
     for (long long i = 0; i < list.size(); ++i) points[static_cast<std::size_t>(i)] = i;
-    sw::RunPoint engine(in, options);
+    intgrl::RunOptions base;
+    base.tier = intgrl::Tier::Interp;
+    sw::RunPoint engine(loaded.model, base);
     sw::SweepSettings settings;
     settings.jobs = jobs;
     Discard sink;

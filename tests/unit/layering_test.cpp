@@ -24,10 +24,11 @@ namespace fs = std::filesystem;
 
 // Lowest first: a folder may include the folders before it. The feature
 // folders after api (golden: `intgrl test`) are libraries of their own on
-// the engine, which the command line may use besides the public headers.
+// the engine, which the command line may use besides the public headers
+// (sweep: `intgrl sweep` and `intgrl merge`).
 const std::vector<std::string> kLayers = {"common", "methods", "compile", "eval", "solve", "run",
-                                          "output", "plot",    "api",     "golden"};
-const std::set<std::string> kFeatures = {"golden"};
+                                          "output", "plot",    "api",     "golden", "sweep"};
+const std::set<std::string> kFeatures = {"golden", "sweep"};
 
 std::vector<std::string> IncludesOf(const fs::path& file) {
   static const std::regex include(R"re(^\s*#\s*include\s*"([^"]+)")re");

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "intgrl/intgrl.h"
+#include "intgrl/model.h"
 #include "runtime/sweep/metric.h"
 #include "runtime/sweep/reducer.h"
 
@@ -63,7 +64,7 @@ TEST(SweepReducers, CrossingsAtALevelPointAndEmptySeries) {
 class SweepMetricParse : public ::testing::Test {
  protected:
   void SetUp() override {
-    ASSERT_TRUE(in_.LoadString("m.csmp", R"(TITLE M
+    LoadResult loaded = LoadString("m.csmp", R"(TITLE M
 STORAGE A(2)
 TABLE A(1-2)=5.,7.
 FIXED N
@@ -74,20 +75,17 @@ TIMER FINTIM=1.0, DELT=0.01, PRDEL=0.25
 PRINT Y
 END
 STOP
-)")) << in_.RenderDiagnostics();
+)");
+    ASSERT_TRUE(loaded) << RenderAll(loaded.diagnostics);
+    model_ = loaded.model;
   }
   std::optional<std::vector<Metric>> Parse(const std::vector<std::string>& texts) {
-    diags_ = lang::DiagnosticSink{};
-    return ParseMetrics(texts, {"RUN", "K"}, in_.program(), sources_, diags_);
+    return ParseMetrics(texts, {"RUN", "K"}, *model_, messages_);
   }
-  std::string Messages() const {
-    std::string out;
-    for (const lang::Diagnostic& d : diags_.all()) out += lang::Render(d, sources_);
-    return out;
-  }
-  Interpreter in_;
-  lang::SourceManager sources_;
-  lang::DiagnosticSink diags_;
+  const std::string& Messages() const { return messages_; }
+  std::uint32_t Slot(const std::string& name) const { return model_->slot(name); }
+  std::shared_ptr<const Model> model_;
+  std::string messages_;
 };
 
 TEST_F(SweepMetricParse, ExpressionsUseTheListingsArithmetic) {
@@ -96,11 +94,11 @@ TEST_F(SweepMetricParse, ExpressionsUseTheListingsArithmetic) {
   ASSERT_TRUE(m) << Messages();
   ASSERT_EQ(m->size(), 6u);
   EXPECT_EQ((*m)[0].name, "E");
-  std::vector<double> slots(in_.program().slot_count, 0.0);
-  slots[in_.program().find("Y")] = 0.25;
-  slots[in_.program().find("N")] = 3;
-  slots[in_.program().find("K")] = 1.5;
-  slots[in_.program().find("A(2)")] = 7;
+  std::vector<double> slots(model_->slot_count(), 0.0);
+  slots[Slot("Y")] = 0.25;
+  slots[Slot("N")] = 3;
+  slots[Slot("K")] = 1.5;
+  slots[Slot("A(2)")] = 7;
   EXPECT_EQ((*m)[0].expression.Evaluate(0, slots.data()), 1.5);
   EXPECT_EQ((*m)[1].expression.Evaluate(0, slots.data()), 1.0);  // INTEGER 3/2 is 1
   EXPECT_EQ((*m)[2].expression.Evaluate(0, slots.data()), 0.0);  // 1/2 is 0, as in FORTRAN
