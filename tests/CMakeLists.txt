@@ -71,6 +71,10 @@ endif()
 
 # The library built against as an installed package (examples/embed,
 # docs/api.md): install into a temporary prefix, build the example, run it.
-add_test(NAME embed_example
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/embed_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(embed_example PROPERTIES DEPENDS intgrl TIMEOUT 600)
+# Not in the sanitizer builds, whose library needs the sanitizers' runtime
+# linked into the example too.
+if(NOT (INTGRL_SANITIZE OR INTGRL_FUZZ))
+  add_test(NAME embed_example
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/embed_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(embed_example PROPERTIES TIMEOUT 600)
+endif()
