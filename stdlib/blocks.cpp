@@ -304,8 +304,8 @@ double Nlfgen(const double* a, double* s, const BlockContext& c) {
 }
 
 constexpr Block kBlocks[] = {
-#define BLOCK(name, lo, hi, kind, slots, impl, signature, doc) \
-  {#name, lo, hi, BlockKind::kind, slots, impl, signature, doc},
+#define BLOCK(name, lo, hi, kind, slots, impl, output, event, signature, doc) \
+  {#name, lo, hi, BlockKind::kind, slots, impl, signature, doc, BlockOutput::output, BlockTimeEvent::event},
 #include "stdlib/blocks.def"
 #undef BLOCK
 };

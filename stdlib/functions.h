@@ -32,6 +32,9 @@ struct Intrinsic {
 };
 
 enum class BlockKind { Integrator, ModeIntegrator, Expansion, Memory, Table };
+// blocks.def's output and time-event columns.
+enum class BlockOutput { Continuous, Switching };
+enum class BlockTimeEvent { NoTimeEvent, Periodic, PulseEnd };
 
 // A FUNCTION table as the run uses it.
 struct Table {
@@ -80,6 +83,8 @@ struct Block {
   BlockFn fn;
   std::string_view signature;
   std::string_view doc;
+  BlockOutput output;
+  BlockTimeEvent time_event;
 };
 
 // The hidden slots DELAY(N,P,X) needs for a given N.

@@ -70,4 +70,7 @@ struct Code {
 // evaluator reports it, runtime/eval/eval.h).
 enum class FaultKind : std::uint16_t { None, GotoLoop, Subscript, ImplIterations };
 
+// IMPL's iterations before it gives up with message 109 (csmp-language.md 7.1).
+constexpr int kImplMaxIterations = 100;
+
 }  // namespace intgrl::runtime

@@ -655,9 +655,13 @@ class Compiler {
     }
   }
 
-  // The first hidden slot of the PULSE block compiled from `s`.
+  // The first hidden slot of the pulse block (PULSE, blocks.def's PulseEnd
+  // row) compiled from `s`.
   std::uint32_t PulseState(const Stmt& s) const {
-    const stdlib::Block* pulse = stdlib::FindBlock("PULSE");
+    const stdlib::Block* pulse = nullptr;
+    for (const stdlib::Block& b : stdlib::AllBlocks()) {
+      if (b.time_event == stdlib::BlockTimeEvent::PulseEnd) pulse = &b;
+    }
     for (const Code* code : {&p_.step_start, &p_.derivative}) {
       for (std::size_t i = 0; i < code->instrs.size(); ++i) {
         const Instr& in = code->instrs[i];
@@ -749,7 +753,7 @@ class Compiler {
     Emit(Instr{Op::Mov, 0, y, fofy, 0});
     Emit(Instr{Op::Add, 0, count, count, ConstantSlot(1.0)});
     std::uint32_t more = NewTemp();
-    Emit(Instr{Op::Lt, 0, more, count, ConstantSlot(100.0)});
+    Emit(Instr{Op::Lt, 0, more, count, ConstantSlot(kImplMaxIterations)});
     Emit(Instr{Op::JumpIfZero, 0, 0, more, Here() + 2});
     Emit(Instr{Op::Jump, 0, 0, top, 0});
     Emit(Instr{Op::Fail, static_cast<std::uint16_t>(FaultKind::ImplIterations), 0, error, 0});

@@ -103,13 +103,15 @@ class EventFinder {
     if (f != nullptr && f->reads_time && !e.args.empty() && Fixed(*e.args[0])) {
       Add(TimeEventSource::Kind::At, e.args[0].get());
     }
-    // IMPULS(P1,P2): at P1 and every P2 after it.
-    if (impuls_ && e.name == "IMPULS" && e.args.size() == 2 && Fixed(*e.args[0]) &&
-        Fixed(*e.args[1])) {
+    // The blocks with time events of their own (blocks.def's column):
+    // IMPULS(P1,P2) at P1 and every P2 after it, PULSE(P,X) P after each
+    // trigger.
+    const stdlib::Block* b = stdlib::FindBlock(e.name);
+    if (b == nullptr || e.args.size() != 2 || !Fixed(*e.args[0])) return;
+    if (impuls_ && b->time_event == stdlib::BlockTimeEvent::Periodic && Fixed(*e.args[1])) {
       Add(TimeEventSource::Kind::Every, e.args[0].get(), e.args[1].get());
     }
-    // PULSE(P,X): P after each trigger.
-    if (e.name == "PULSE" && e.args.size() == 2 && Fixed(*e.args[0])) {
+    if (b->time_event == stdlib::BlockTimeEvent::PulseEnd) {
       Add(TimeEventSource::Kind::PulseEnd, e.args[0].get());
     }
   }

@@ -45,8 +45,8 @@ void ReportFault(const ModelState& model, int run, lang::DiagnosticSink& diags) 
       // CSMP message 109: EXCEEDED MAXIMUM ITERATIONS ON IMPLICIT LOOP.
       ReportAtStatement(diags, lang::DiagCode::ImplIterations, s,
                         fmt::format("exceeded maximum iterations on implicit loop: IMPL did not converge "
-                                    "in 100 iterations (last |Y-FOFY| = {}), {}",
-                                    FormatRoundTrip(f.what.value), where));
+                                    "in {} iterations (last |Y-FOFY| = {}), {}",
+                                    kImplMaxIterations, FormatRoundTrip(f.what.value), where));
       return;
     case ExecFault::Kind::None:
     case ExecFault::Kind::GotoLoop: break;
@@ -93,8 +93,8 @@ bool BlocksSetStates(const Program& p) {
 // model, after which a method with history starts again.
 std::vector<std::uint32_t> SwitchingBlockOutputs(const Program& p) {
   std::vector<stdlib::BlockFn> switching;
-  for (const char* name : {"IMPULS", "PULSE", "RST", "ZHOLD"}) {
-    if (const stdlib::Block* b = stdlib::FindBlock(name)) switching.push_back(b->fn);
+  for (const stdlib::Block& b : stdlib::AllBlocks()) {
+    if (b.output == stdlib::BlockOutput::Switching) switching.push_back(b.fn);
   }
   std::vector<std::uint32_t> out;
   for (const Code* code : {&p.step_start, &p.derivative}) {
