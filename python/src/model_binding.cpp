@@ -12,18 +12,6 @@ namespace py = pybind11;
 namespace intgrl::python {
 namespace {
 
-const char* StatusName(RunStatus status) {
-  switch (status) {
-    case RunStatus::Ok: return "ok";
-    case RunStatus::InputError: return "input-error";
-    case RunStatus::RuntimeError: return "runtime-error";
-    case RunStatus::StepLimit: return "step-limit";
-    case RunStatus::Timeout: return "timeout";
-    case RunStatus::Interrupted: return "interrupted";
-  }
-  return "runtime-error";
-}
-
 Tier ParseTier(const std::string& tier) {
   if (tier == "jit") return Tier::Jit;
   if (tier == "interp") return Tier::Interp;

@@ -62,18 +62,6 @@ void RunPoints(const PointJob& job, int jobs, const volatile std::sig_atomic_t* 
   for (std::thread& t : pool) t.join();
 }
 
-const char* StatusName(RunStatus status) {
-  switch (status) {
-    case RunStatus::Ok: return "ok";
-    case RunStatus::InputError: return "input-error";
-    case RunStatus::RuntimeError: return "runtime-error";
-    case RunStatus::StepLimit: return "step-limit";
-    case RunStatus::Timeout: return "timeout";
-    case RunStatus::Interrupted: return "interrupted";
-  }
-  return "runtime-error";
-}
-
 // Per point: (status, diagnostics, [(run_number, time, {name: column})]).
 py::list PointsToPython(std::vector<PointOutcome>& outcomes) {
   py::list out;

@@ -76,30 +76,6 @@ bool WantsPlots(const OutputArgs& out) {
          !out.plot_vars.empty();
 }
 
-const char* StatusName(RunStatus status) {
-  switch (status) {
-    case RunStatus::Ok: return "ok";
-    case RunStatus::InputError: return "input-error";
-    case RunStatus::RuntimeError: return "runtime-error";
-    case RunStatus::StepLimit: return "step-limit";
-    case RunStatus::Timeout: return "timeout";
-    case RunStatus::Interrupted: return "interrupted";
-  }
-  return "runtime-error";
-}
-
-int ExitStatus(RunStatus status) {
-  switch (status) {
-    case RunStatus::Ok: return kExitOk;
-    case RunStatus::InputError: return kExitDataError;
-    case RunStatus::RuntimeError: return kExitRuntime;
-    case RunStatus::StepLimit: return kExitStepLimit;
-    case RunStatus::Timeout: return kExitTimeout;
-    case RunStatus::Interrupted: return kExitInterrupted;
-  }
-  return kExitRuntime;
-}
-
 // Opens `path` for writing unless it is empty; false, with a message, if it
 // cannot be.
 bool OpenOutput(const std::string& path, std::ofstream& file) {
@@ -175,7 +151,7 @@ int RunListing(const CommonArgs& args, const std::vector<std::string>& settings,
     std::cerr << "intgrl: error writing " << output.csv_path << "\n";
     return kExitIoError;
   }
-  return ExitStatus(outcome.status);
+  return ExitCode(outcome.status);
 }
 
 class RunCommand : public Command {

@@ -214,18 +214,6 @@ bool DrawPlots(const SweepArgs& a, const std::vector<sweep::SweepAxis>& axes, co
   return true;
 }
 
-int StatusExit(RunStatus status) {
-  switch (status) {
-    case RunStatus::Ok: return kExitOk;
-    case RunStatus::InputError: return kExitDataError;
-    case RunStatus::RuntimeError: return kExitRuntime;
-    case RunStatus::StepLimit: return kExitStepLimit;
-    case RunStatus::Timeout: return kExitTimeout;
-    case RunStatus::Interrupted: return kExitInterrupted;
-  }
-  return kExitRuntime;
-}
-
 int RunSweepCommand(const CLI::App& cmd, SweepArgs& a) {
   std::string error;
   std::vector<sweep::SweepAxis> axes;
@@ -358,7 +346,7 @@ int RunSweepCommand(const CLI::App& cmd, SweepArgs& a) {
     std::cerr << "intgrl sweep: " << summary.first_failure << "\n"
               << "intgrl sweep: stopped at the first failed run (--keep-going records failures and goes on); "
               << results.rows().rows.size() << " rows" << where << "\n";
-    return StatusExit(summary.first_failure_status);
+    return ExitCode(summary.first_failure_status);
   }
   if (summary.failed_points > 0) {
     std::cerr << "intgrl sweep: " << summary.failed_points << " points had a failed run (ERROR column); the first: "

@@ -14,6 +14,16 @@ enum class RunStatus {
   Interrupted,   // SIGINT
 };
 
+// The status's name in JSON summaries and the Python module: "ok",
+// "input-error", "runtime-error", "step-limit", "timeout", "interrupted".
+const char* StatusName(RunStatus status);
+
+// The exit status the intgrl command ends with after runs that ended with
+// `status` (sysexits.h style, docs/diagnostics.md): 0, 65 (the listing has errors),
+// 70 (a run failed), 75 (a step limit), 124 (--timeout), 130 (SIGINT). A
+// program embedding the library may end the same way.
+int ExitCode(RunStatus status);
+
 // Bounds on a model's runs (--max-steps, --max-evaluations, --timeout,
 // SIGINT), checked once per accepted step. A run that hits one ends like a
 // run that fails: its message, the rows written so far, no TERMINAL, no
