@@ -73,15 +73,9 @@ bool ReadAxes(const CLI::App& cmd, const SweepArgs& a, std::vector<sweep::SweepA
       continue;
     }
     if (!ok) return false;
-    for (const sweep::SweepAxis& other : axes) {
-      if (other.name == axis.name) {
-        error = axis.name + " is swept twice (" + other.option + ", " + axis.option + ")";
-        return false;
-      }
-    }
     axes.push_back(std::move(axis));
   }
-  return true;
+  return sweep::CheckAxes(axes, error);
 }
 
 bool CheckRandomOptions(const SweepArgs& a, const std::vector<sweep::SweepAxis>& axes, std::string& error) {
@@ -329,7 +323,7 @@ int RunSweepCommand(const CLI::App& cmd, SweepArgs& a) {
     return kExitIoError;
   }
   if (a.out.empty() && a.json.empty()) {
-    std::cout << results.rows().header << "\n";
+    std::cout << sweep::HeaderLine(layout) << "\n";  // (the rows' header is set only by Open)
     for (const auto& [run, line] : results.rows().rows) std::cout << line << "\n";
   }
   if (!a.json.empty() && !WriteJson(a.json, a.common.file, layout, results.rows(), error)) {

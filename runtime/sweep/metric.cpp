@@ -5,6 +5,7 @@
 
 #include "lang/expression_text.h"
 #include "runtime/api/model_impl.h"
+#include "runtime/api/public_diagnostics.h"
 #include "runtime/sweep/nearest_name.h"
 
 namespace intgrl::sweep {
@@ -107,14 +108,14 @@ std::optional<Metric> ParseOne(const lang::SourceFile& file, const std::vector<s
 
 std::optional<std::vector<Metric>> ParseMetrics(const std::vector<std::string>& texts,
                                                 const std::vector<std::string>& taken, const Model& model,
-                                                std::string& messages) {
+                                                std::vector<Diagnostic>& diagnostics, const std::string& source_name) {
   const runtime::Program& program = model.impl().in.program();
   lang::SourceManager sources;
   lang::DiagnosticSink diags;
   std::vector<Metric> metrics;
   bool ok = true;
   for (const std::string& text : texts) {
-    const lang::SourceFile& file = *sources.file(sources.add("--metric", text));
+    const lang::SourceFile& file = *sources.file(sources.add(source_name, text));
     std::optional<Metric> m = ParseOne(file, taken, metrics, program, diags);
     if (m) {
       metrics.push_back(std::move(*m));
@@ -122,9 +123,17 @@ std::optional<std::vector<Metric>> ParseMetrics(const std::vector<std::string>& 
       ok = false;
     }
   }
-  messages.clear();
-  for (const lang::Diagnostic& d : diags.all()) messages += lang::Render(d, sources);
+  diagnostics = runtime::ToPublic(diags, sources);
   if (!ok) return std::nullopt;
+  return metrics;
+}
+
+std::optional<std::vector<Metric>> ParseMetrics(const std::vector<std::string>& texts,
+                                                const std::vector<std::string>& taken, const Model& model,
+                                                std::string& messages) {
+  std::vector<Diagnostic> diagnostics;
+  std::optional<std::vector<Metric>> metrics = ParseMetrics(texts, taken, model, diagnostics);
+  messages = RenderAll(diagnostics);
   return metrics;
 }
 

@@ -16,6 +16,7 @@
 
 #include "lang/diagnostic.h"
 #include "lang/source.h"
+#include "intgrl/diagnostic.h"
 #include "intgrl/model.h"
 #include "runtime/sweep/metric_expr.h"
 #include "runtime/sweep/reducer.h"
@@ -36,5 +37,11 @@ struct Metric {
 std::optional<std::vector<Metric>> ParseMetrics(const std::vector<std::string>& texts,
                                                 const std::vector<std::string>& taken, const Model& model,
                                                 std::string& messages);
+// The same, with the diagnostics as data (their rendered text is what
+// `messages` gets), each text read as a source file named `source_name`.
+std::optional<std::vector<Metric>> ParseMetrics(const std::vector<std::string>& texts,
+                                                const std::vector<std::string>& taken, const Model& model,
+                                                std::vector<Diagnostic>& diagnostics,
+                                                const std::string& source_name = "--metric");
 
 }  // namespace intgrl::sweep

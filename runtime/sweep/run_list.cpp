@@ -24,11 +24,39 @@ std::vector<std::uint32_t> Permutation(long long n, std::uint64_t key) {
 
 }  // namespace
 
+bool CheckAxes(const std::vector<SweepAxis>& axes, std::string& error) {
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    for (std::size_t b = 0; b < a; ++b) {
+      if (axes[b].name == axes[a].name) {
+        error = axes[a].name + " is swept twice (" + axes[b].option + ", " + axes[a].option + ")";
+        return false;
+      }
+    }
+    if (!axes[a].together) continue;
+    const SweepAxis* before = a > 0 ? &axes[a - 1] : nullptr;
+    if (axes[a].kind != SweepAxis::Kind::List || before == nullptr || before->kind != SweepAxis::Kind::List) {
+      error = axes[a].option + ": only a list of values can be taken together with the list before it";
+      return false;
+    }
+    if (before->values.size() != axes[a].values.size()) {
+      error = before->name + " and " + axes[a].name + " are taken together, value by value, but have " +
+              std::to_string(before->values.size()) + " and " + std::to_string(axes[a].values.size()) +
+              " values (" + before->option + ", " + axes[a].option + ")";
+      return false;
+    }
+  }
+  return true;
+}
+
 RunList::RunList(std::vector<SweepAxis> axes, RandomOptions random)
     : axes_(std::move(axes)), random_(random), random_ordinal_(axes_.size(), 0) {
   std::size_t random_count = 0;
   int random_factor = -1;
   for (std::size_t a = 0; a < axes_.size(); ++a) {
+    if (axes_[a].together) {  // a List paired with the List before it (CheckAxes)
+      factors_.back().axes.push_back(a);
+      continue;
+    }
     if (axes_[a].kind != SweepAxis::Kind::Random) {
       factors_.push_back(Factor{static_cast<long long>(axes_[a].values.size()), {a}});
       continue;

@@ -13,9 +13,13 @@
 // seed alone. With grids as well, every grid point sees the same samples
 // (sample is the point's random digit, not its RUN): common random numbers,
 // so that differences between grid points are not sampling noise.
+//
+// A List axis marked `together` joins the factor of the List axis before
+// it: the two take their values side by side (the library's paired lists).
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "runtime/sweep/sweep_axis.h"
@@ -28,10 +32,16 @@ struct RandomOptions {
   bool latin_hypercube = false;  // --lhs
 };
 
+// The axes' own consistency, before any run list is made: no name swept
+// twice, and a `together` List after a List of as many values. False, with
+// `error` set, at the first problem.
+bool CheckAxes(const std::vector<SweepAxis>& axes, std::string& error);
+
 class RunList {
  public:
-  // `axes` in the order the options were given; `random` is used when one
-  // of them is Random (the caller checks that samples > 0 then).
+  // `axes` in the order the options were given (CheckAxes passed); `random`
+  // is used when one of them is Random (the caller checks that samples > 0
+  // then).
   RunList(std::vector<SweepAxis> axes, RandomOptions random);
 
   long long size() const { return size_; }

@@ -16,6 +16,7 @@ PointOutcome RunPoint::Run(const std::map<std::string, double>& values, const Ru
     break;
   }
   if (outcome.status != RunStatus::Ok && outcome.error.empty()) outcome.error = "the run failed";
+  if (outcome.status != RunStatus::Ok) outcome.diagnostics = std::move(ran.diagnostics);
   return outcome;
 }
 

@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "intgrl/model.h"
 
@@ -21,6 +22,8 @@ struct PointOutcome {
   RunStatus status = RunStatus::Ok;
   // The first error, as one line: "FILE:LINE:COL: error[E0xxx]: message".
   std::string error;
+  // A failed run's diagnostics, as data (empty when it did not fail).
+  std::vector<Diagnostic> diagnostics;
 };
 
 class RunPoint {

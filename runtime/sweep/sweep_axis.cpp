@@ -41,25 +41,27 @@ std::vector<double> Linspace(double from, double to, int count) {
   return values;
 }
 
-bool ParseGrid(const std::string& text, SweepAxis& out, std::string& error) {
+bool ParseGrid(const std::string& text, SweepAxis& out, std::string& error, const std::string& option) {
   const std::string form = "NAME=FROM:TO:COUNT";
   std::string rest;
-  if (!SplitNameValue(text, "--grid", form, out, rest, error)) return false;
+  if (!SplitNameValue(text, option, form, out, rest, error)) return false;
   std::size_t c1 = rest.find(':');
   std::size_t c2 = c1 == std::string::npos ? c1 : rest.find(':', c1 + 1);
   double from = 0, to = 0, count = 0;
   if (c2 == std::string::npos || !ParseNumber(rest.substr(0, c1), from) ||
       !ParseNumber(rest.substr(c1 + 1, c2 - c1 - 1), to) || !ParseNumber(rest.substr(c2 + 1), count)) {
-    error = "--grid wants " + form + " (three numbers), not '" + text + "'";
+    error = option + " wants " + form + " (three numbers), not '" + text + "'";
     return false;
   }
   if (count < 1 || count != std::floor(count) || count > 1e9) {
-    error = "--grid " + text + ": COUNT must be a whole number from 1 up";
+    error = option + " " + text + ": COUNT must be a whole number from 1 up";
     return false;
   }
   if (count == 1 && from != to) {
-    error = "--grid " + text + ": one value cannot include both FROM and TO; use --list " + out.name + "=" +
-            rest.substr(0, c1) + " or a COUNT of 2 or more";
+    std::string one = option == "--grid" ? "--list " + out.name + "=" + rest.substr(0, c1)
+                                         : "the value " + rest.substr(0, c1) + " alone";
+    error = option + " " + text + ": one value cannot include both FROM and TO; use " + one +
+            " or a COUNT of 2 or more";
     return false;
   }
   out.kind = SweepAxis::Kind::Grid;
@@ -67,10 +69,10 @@ bool ParseGrid(const std::string& text, SweepAxis& out, std::string& error) {
   return true;
 }
 
-bool ParseList(const std::string& text, SweepAxis& out, std::string& error) {
+bool ParseList(const std::string& text, SweepAxis& out, std::string& error, const std::string& option) {
   const std::string form = "NAME=V1,V2,...";
   std::string rest;
-  if (!SplitNameValue(text, "--list", form, out, rest, error)) return false;
+  if (!SplitNameValue(text, option, form, out, rest, error)) return false;
   out.kind = SweepAxis::Kind::List;
   out.values.clear();
   std::size_t begin = 0;
@@ -79,7 +81,7 @@ bool ParseList(const std::string& text, SweepAxis& out, std::string& error) {
     std::string item = rest.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
     double v = 0;
     if (!ParseNumber(item, v)) {
-      error = "--list " + text + ": '" + item + "' is not a number (" + form + ")";
+      error = option + " " + text + ": '" + item + "' is not a number (" + form + ")";
       return false;
     }
     out.values.push_back(v);
@@ -89,13 +91,13 @@ bool ParseList(const std::string& text, SweepAxis& out, std::string& error) {
   return true;
 }
 
-bool ParseRandom(const std::string& text, SweepAxis& out, std::string& error) {
+bool ParseRandom(const std::string& text, SweepAxis& out, std::string& error, const std::string& option) {
   std::string rest;
-  if (!SplitNameValue(text, "--random", "NAME=DIST", out, rest, error)) return false;
+  if (!SplitNameValue(text, option, "NAME=DIST", out, rest, error)) return false;
   out.kind = SweepAxis::Kind::Random;
   std::string why;
   if (!ParseDistribution(rest, out.distribution, why)) {
-    error = "--random " + text + ": " + why;
+    error = option + " " + text + ": " + why;
     return false;
   }
   return true;

@@ -16,6 +16,10 @@ struct SweepAxis {
   std::vector<double> values;  // Grid and List: every value, in order
   Distribution distribution;   // Random
   std::string option;          // the option as typed, for messages: "--grid K1=5:30:6"
+  // List: taken together with the List axis just before it (as many
+  // values, value i with value i), instead of as one more factor of the
+  // product. The library's paired lists (intgrl/sweep.h); no CLI option.
+  bool together = false;
 };
 
 // COUNT values from FROM to TO, both included exactly. Value i is computed
@@ -25,9 +29,11 @@ struct SweepAxis {
 std::vector<double> Linspace(double from, double to, int count);
 
 // Parse the text after the option name ("K1=5:30:6"); false, with `error`
-// set, when it is malformed.
-bool ParseGrid(const std::string& text, SweepAxis& out, std::string& error);
-bool ParseList(const std::string& text, SweepAxis& out, std::string& error);
-bool ParseRandom(const std::string& text, SweepAxis& out, std::string& error);
+// set, when it is malformed. `option` is what the messages call the option
+// (the library's callers name their own, e.g. Python's "grid").
+bool ParseGrid(const std::string& text, SweepAxis& out, std::string& error, const std::string& option = "--grid");
+bool ParseList(const std::string& text, SweepAxis& out, std::string& error, const std::string& option = "--list");
+bool ParseRandom(const std::string& text, SweepAxis& out, std::string& error,
+                 const std::string& option = "--random");
 
 }  // namespace intgrl::sweep

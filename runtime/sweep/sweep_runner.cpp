@@ -17,6 +17,7 @@ struct PointResult {
   bool failed = false;
   RunStatus status = RunStatus::Ok;
   std::string error;
+  std::vector<Diagnostic> diagnostics;
 };
 
 // The rows of one point: one per run of the listing. A failed run's row has
@@ -28,6 +29,7 @@ PointResult MakeRows(long long point, const std::vector<double>& values, const P
   result.failed = outcome.status != RunStatus::Ok;
   result.status = outcome.status;
   result.error = outcome.error;
+  result.diagnostics = outcome.diagnostics;
   const auto& finished = observer.runs();
   auto ok_runs = static_cast<int>(finished.size());
   if (result.failed && ok_runs > 0) --ok_runs;  // EndRun is called for the run that failed too
@@ -148,12 +150,16 @@ SweepSummary RunSweep(const RunList& list, const std::vector<long long>& points,
           summary.stopped_by_failure = true;
           summary.first_failure_status = r.status;
           summary.first_failure = Describe(list, r.rows.front()) + ": " + r.error;
+          summary.first_failure_diagnostics = std::move(r.diagnostics);
         }
         continue;
       }
       if (r.failed) {
         ++summary.failed_points;
-        if (summary.first_failure.empty()) summary.first_failure = Describe(list, r.rows.front()) + ": " + r.error;
+        if (summary.first_failure.empty()) {
+          summary.first_failure = Describe(list, r.rows.front()) + ": " + r.error;
+          summary.first_failure_diagnostics = std::move(r.diagnostics);
+        }
       }
       sink.Write(r.rows);
       ++summary.points_done;

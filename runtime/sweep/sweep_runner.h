@@ -48,6 +48,7 @@ struct SweepSummary {
   bool stopped_by_failure = false;
   RunStatus first_failure_status = RunStatus::Ok;
   std::string first_failure;
+  std::vector<Diagnostic> first_failure_diagnostics;  // its run's diagnostics
 };
 
 SweepSummary RunSweep(const RunList& list, const std::vector<long long>& points, const RunPoint& engine,

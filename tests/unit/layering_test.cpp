@@ -2,8 +2,9 @@
 // public headers and the command line use nothing else: every
 // `#include "runtime/<folder>/..."` of a folder's files must name a folder
 // below it in kLayers (or itself), the public headers (runtime/include)
-// include only each other, and runtime/cli only the public headers, the
-// feature folders' and its own. A new folder must be placed here, which is the point: it says
+// include only each other, runtime/cli only the public headers, the
+// feature folders' and its own, and the Python module (python/src) only the
+// public headers and its own. A new folder must be placed here, which is the point: it says
 // what it may use.
 #include <filesystem>
 #include <fstream>
@@ -99,6 +100,19 @@ TEST(Layering, TheCommandLineUsesOnlyThePublicInterface) {
       const bool api = inc.rfind("intgrl/", 0) == 0;
       const bool feature = kFeatures.count(RuntimeFolder(inc)) > 0;
       EXPECT_TRUE(own || api || feature) << file << " includes " << inc;
+    }
+  }
+}
+
+TEST(Layering, ThePythonModuleUsesOnlyThePublicInterface) {
+  const fs::path dir = fs::path(test::SourceDir()) / "python/src";
+  std::vector<fs::path> files = FilesIn(dir);
+  ASSERT_FALSE(files.empty());
+  for (const fs::path& file : files) {
+    for (const std::string& inc : IncludesOf(file)) {
+      const bool own = inc.find('/') == std::string::npos && fs::exists(dir / inc);
+      const bool api = inc.rfind("intgrl/", 0) == 0;
+      EXPECT_TRUE(own || api) << file << " includes " << inc;
     }
   }
 }

@@ -94,6 +94,18 @@ TEST(SweepCli, TableHasRunSweptNamesAndMetricsWithClosedFormValues) {
   }
 }
 
+TEST(SweepCli, WithoutOutTheTableGoesToStdoutWithItsHeader) {
+  TempDir dir;
+  std::string f = Write(dir, "decay.csmp", kDecay);
+  ProcessResult r = RunIntgrl("sweep " + f + " --list K=1,2 --metric 'YF=final(Y)' --quiet");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  std::vector<std::string> lines = Lines(r.out);
+  ASSERT_EQ(lines.size(), 3u) << r.out;
+  EXPECT_EQ(lines[0], "RUN,K,YF");
+  EXPECT_EQ(Fields(lines[2])[1], "2");
+  EXPECT_NEAR(std::stod(Fields(lines[2])[2]), std::exp(-2.0), 1e-10);  // Y(1) = EXP(-K)
+}
+
 TEST(SweepCli, ThreadsShardsAndResumeGiveTheSameBytes) {
   TempDir dir;
   std::string f = Write(dir, "decay.csmp", kDecay);

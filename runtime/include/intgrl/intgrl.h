@@ -10,4 +10,5 @@
 #include "intgrl/results.h"
 #include "intgrl/stats.h"
 #include "intgrl/status.h"
+#include "intgrl/sweep.h"
 #include "intgrl/writers.h"
