@@ -11,11 +11,13 @@ load(path, ...), loads(name, text, ...)
     compile a listing once: a Model (immutable, thread-safe)
 Model.run(set=, method=, vars=)
     run it: a Result (numpy columns, .to_pandas(), .stats, .runs)
-Model.sweep(grid=, list=, random=, metrics=, jobs=, client=)
-    many runs: a pandas DataFrame, one row per run
+Model.sweep(grid=, random=, samples=, seed=, metrics=, set=, jobs=, client=)
+    many runs: a pandas DataFrame, one row per run, from the engine of
+    `intgrl sweep` (the same run list, metrics and RUN order, bit for bit)
 IntgrlError
     a listing with errors or a failed run; .diagnostics lists Diagnostic
-    (code, severity, file, line, column, message, notes)
+    (code, severity, file, line, column, message, notes); MetricError, a
+    sweep metric that does not parse (also a ValueError)
 
 Runs release the GIL; Ctrl-C stops a run at its next step. docs/python.md
 in the intgrl sources describes the module.
@@ -43,9 +45,9 @@ except ImportError as _e:
         f"{_sys.version_info.major}.{_sys.version_info.minor}); this package has {_built or 'none'}: "
         "it is built for the Python cmake found (by default /usr/bin/python3)") from _e
 
-from ._diagnostics import Diagnostic, DiagnosticNote, IntgrlError
+from ._diagnostics import Diagnostic, DiagnosticNote, IntgrlError, MetricError
 from ._model import Model, load, loads
 from ._result import Result
 
-__all__ = ["load", "loads", "Model", "Result", "Diagnostic", "DiagnosticNote", "IntgrlError",
+__all__ = ["load", "loads", "Model", "Result", "Diagnostic", "DiagnosticNote", "IntgrlError", "MetricError",
            "jit_available"]

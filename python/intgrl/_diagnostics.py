@@ -67,3 +67,11 @@ class IntgrlError(Exception):
         self.result = result
         rendered = "".join(str(d) if str(d).endswith("\n") else str(d) + "\n" for d in self.diagnostics)
         super().__init__(message + ("\n" + rendered.rstrip("\n") if rendered else ""))
+
+
+class MetricError(IntgrlError, ValueError):
+    """A sweep metric that does not parse or names what the listing lacks:
+    the command line's E1500-E1502, located in the metric's text (the file
+    "metrics", its line being NAME=REDUCER(expression)) with a caret and,
+    for a misspelt name or reducer, "did you mean". An IntgrlError (with
+    .diagnostics) and a ValueError (a wrong argument)."""

@@ -213,28 +213,64 @@ class Model:
         return result
 
     def sweep(self, grid=None, random=None, samples=None, seed=None, metrics=None, set=None, *,
-              list=None, method=None, jobs=None, client=None, tier=None):
-        """Runs the listing once per point of a sweep; a pandas DataFrame with
-        one row per run: RUN, the swept names, the metrics.
+              list=None, lhs=False, method=None, jobs=None, client=None, tier=None, keep_going=False,
+              max_steps=0, timeout=0.0):
+        """Runs the listing once per point of a run list; a pandas DataFrame
+        with one row per run: RUN, LISTING_RUN (when the listing makes
+        several runs itself), the swept names, the metrics, ERROR (under
+        keep_going).
 
-        grid      {name: [values...]}: every combination (the first name the
-                  outermost loop), as `intgrl sweep --grid`
-        list      {name: [values...]}: values taken together (all lists the
-                  same length), as `--list`
-        random, samples, seed
-                  {name: "distribution"} sampled `samples` times from `seed`
-        metrics   {NAME: "reducer(expression)"}: one number per run, e.g.
-                  {"EMAX": "max(abs(THCOM-TH))"}
-        set       overrides for every run (as Model.run)
-        jobs      threads (None: one per core)
-        client    a dask.distributed Client: the runs go to its workers (the
-                  listing's text travels, each worker loads it once); the
-                  DataFrame is the same, row for row and bit for bit
+        This is the engine of `intgrl sweep` (docs/sweeps.md): the same run
+        list, metric language, threads and RUN order, so the numbers equal
+        the command line's CSV bit for bit.
+
+        grid      {name: values}: every combination, the first name the
+                  outermost loop. values is a list of numbers (as `--list
+                  NAME=V1,V2,...`) or the text "FROM:TO:COUNT" (as `--grid`:
+                  COUNT values from FROM to TO, both ends exact)
+        list      {name: [values...]}: lists taken together, value i of each
+                  with value i of the others (all as long); one more factor
+                  after the grid's
+        random    {name: "distribution"}: "uniform(a,b)", "normal(m,s)",
+                  "lognormal(m,s)" (of the logarithm), "triangular(a,c,b)",
+                  as `--random`; the random names together are the innermost
+                  factor, of `samples` points, so every grid point gets the
+                  same draws
+        samples   how many points random= draws (`--samples`)
+        seed      the draws' seed (`--seed`, default 1): a point's values
+                  depend only on the seed and its index, so they are the
+                  command line's for the same seed, for any jobs or client
+        lhs       Latin hypercube sampling (`--lhs`)
+        metrics   {NAME: "REDUCER(expression)"}: one number per run, over its
+                  output points, e.g. {"EMAX": "max(abs(THCOM-TH))"}; the
+                  reducers max, min, mean, rms, final, at(T, e), integral,
+                  argmax, argmin, cross(e, level); the expression in the
+                  listing's syntax (`--metric`). A metric with no value
+                  (cross never crossing) is NaN
+        set       overrides for every run (as Model.run, `--set`)
+        method    replaces the METHOD cards in every run (`--method`)
+        jobs      threads (None: one per core), sharing the compiled model
+        client    a dask.distributed Client: chunks of points go to its
+                  workers (the listing's text travels, each worker loads it
+                  once); the DataFrame is the same, row for row and bit for
+                  bit
+        keep_going  record a failed run (empty metrics, the error in an
+                  ERROR column) and go on, instead of raising
+        max_steps, timeout
+                  bounds on each run (a run that reaches one fails)
+
+        Raises MetricError (an IntgrlError and a ValueError, with the
+        command line's diagnostics: caret, "did you mean") for a metric that
+        does not parse, IntgrlError for a swept or set name the listing
+        cannot take and for a failed run (its .result: the rows before it),
+        ValueError for malformed axes. The GIL is released while the runs
+        go; Ctrl-C (KeyboardInterrupt) stops them at their next step.
         """
         from ._sweep import sweep
 
-        return sweep(self, grid=grid, list=list, random=random, samples=samples, seed=seed,
-                     metrics=metrics, set=set, method=method, jobs=jobs, client=client, tier=tier)
+        return sweep(self, grid=grid, list=list, random=random, samples=samples, seed=seed, lhs=lhs,
+                     metrics=metrics, set=set, method=method, jobs=jobs, client=client, tier=tier,
+                     keep_going=keep_going, max_steps=max_steps, timeout=timeout)
 
 
 def _reload(name, text, options):

@@ -1,120 +1,168 @@
 """Model.sweep: many runs of one model, one row of metrics per run.
 
-INTERIM until issue 15's sweep engine (runtime/sweep/) lands: the points of
-grid and list axes are made here and run by the extension on a pool of C++
-threads (_intgrl.run_points, on Model::Run), and the metrics are reduced by
-_metrics.py. Random sampling is the sweep engine's and is refused until
-then. With a Dask client the points go to its workers in chunks.
+The sweep is the C++ engine of `intgrl sweep` (intgrl/sweep.h, bound as
+_intgrl.prepare_sweep): the run list (grids, lists, random draws from a
+seed), the metric language, the threads and the RUN order are that one
+implementation's, so a sweep here and the same sweep on the command line
+give the same rows, bit for bit. This file turns Python's arguments into
+the command line's axis texts and the engine's columns into a DataFrame;
+with a Dask client, it sends chunks of point indices to the workers, which
+run them with the same engine (a point's values depend only on its index
+and the seed, never on which worker runs it).
 """
 
 from __future__ import annotations
 
 import functools
-import itertools
+import math
 import os
 
 import numpy as np
 
 from . import _intgrl
-from ._diagnostics import IntgrlError, diagnostics_from
-from ._metrics import parse_metrics
-
-_BATCH = 256  # points run at once: bounds the columns held in memory
+from ._diagnostics import IntgrlError, MetricError, diagnostics_from
 
 
-def _axes(grid, list_):
-    """(names, points): the grid's product (first name outermost), then the
-    lists' values taken together, as one table of points."""
-    names, factors = [], []
+def _number_text(name, value, what):
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise TypeError(f"{what}: the values of {name} must be numbers, not {value!r}") from None
+    if not math.isfinite(v):
+        raise ValueError(f"{what}: {name} = {v} is not a finite number")
+    return repr(v)  # the shortest text that reads back as v: the engine gets v exactly
+
+
+def _values_text(name, values, what):
+    if isinstance(values, (str, bytes)) or not hasattr(values, "__iter__"):
+        raise TypeError(f"{what}: {name} needs a list of values, not {values!r}")
+    texts = [_number_text(name, v, what) for v in values]
+    if not texts:
+        raise ValueError(f"{what}: {name} has no values")
+    return f"{name}=" + ",".join(texts)
+
+
+def _axes(grid, lists, random):
+    """The engine's axes, (kind, NAME=text, together, option), outermost
+    first: the grid's names in order, the paired lists, then the random
+    names (one factor of `samples` points, the innermost loop)."""
+    axes = []
     for name, values in dict(grid or {}).items():
-        names.append(str(name).upper())
-        factors.append([(float(v),) for v in values])
-    if list_:
-        lists = {str(k).upper(): [float(v) for v in vs] for k, vs in dict(list_).items()}
-        lengths = {len(v) for v in lists.values()}
-        if len(lengths) != 1:
-            raise ValueError(f"list: every name needs as many values ({', '.join(f'{k}: {len(v)}' for k, v in lists.items())})")
-        names += list(lists)
-        factors.append(list(zip(*lists.values())))
-    if not names:
-        raise ValueError("sweep: give grid={NAME: [values]} or list={NAME: [values]}")
-    if len(set(names)) != len(names):
-        raise ValueError(f"sweep: a name is swept twice: {names}")
-    points = [tuple(itertools.chain.from_iterable(p)) for p in itertools.product(*factors)]
-    return names, points
+        key = str(name).upper()
+        if isinstance(values, str):  # "FROM:TO:COUNT", as --grid
+            axes.append(("grid", f"{key}={values}", False, "grid"))
+        else:  # the values themselves, as --list
+            axes.append(("list", _values_text(key, values, "grid"), False, "grid"))
+    for i, (name, values) in enumerate(dict(lists or {}).items()):
+        axes.append(("list", _values_text(str(name).upper(), values, "list"), i > 0, "list"))
+    for name, dist in dict(random or {}).items():
+        if not isinstance(dist, str):
+            raise TypeError(f"random: the distribution of {name} is text such as 'uniform(0.1,0.3)', "
+                            f"not {dist!r}")
+        axes.append(("random", f"{str(name).upper()}={dist}", False, "random"))
+    if not axes:
+        raise ValueError("sweep: give grid={NAME: [values] or 'FROM:TO:COUNT'}, list={NAME: [values]} or "
+                         "random={NAME: 'uniform(a,b)'} with samples=N")
+    return axes
 
 
-def _rows(handle, overrides, method, tier, names, points, metrics, jobs, first_run):
-    """The rows of `points`: [RUN, values..., metrics...] per run, in order."""
-    record = sorted({v for m in metrics for v in m.variables if v != "TIME"})
-    rows = []
-    run = first_run
-    for start in range(0, len(points), _BATCH):
-        batch = [list(p) for p in points[start:start + _BATCH]]
-        outcomes = _intgrl.run_points(handle, overrides, method, tier, names, batch, record, jobs)
-        for point, (status, raw, runs) in zip(batch, outcomes):
-            if status == "interrupted":
-                raise KeyboardInterrupt
-            if status != "ok":
-                values = ", ".join(f"{n}={v:g}" for n, v in zip(names, point))
-                diagnostics = diagnostics_from(raw)
-                errors = [d.message for d in diagnostics if d.severity == "error"]
-                raise IntgrlError(f"sweep: the run at {values} failed ({status}): "
-                                  f"{errors[0] if errors else status}", diagnostics)
-            for _, time, columns in runs:
-                rows.append([run] + point + [m.value(time, columns) for m in metrics])
-                run += 1
-    return rows
+def _random_options(random, samples, seed, lhs):
+    if random:
+        if samples is None:
+            raise ValueError("sweep: random= needs samples=N, how many points to draw")
+        if int(samples) != samples or samples < 1:
+            raise ValueError(f"sweep: samples={samples!r} must be a whole number from 1 up")
+    else:
+        for what, value in (("samples", samples), ("seed", seed)):
+            if value is not None:
+                raise ValueError(f"sweep: {what}= is for random=: no name is drawn at random")
+        if lhs:
+            raise ValueError("sweep: lhs=True is for random=: no name is drawn at random")
+    seed = 1 if seed is None else seed
+    if int(seed) != seed or not 0 <= seed < 2 ** 64:
+        raise ValueError(f"sweep: seed={seed!r} must be a whole number from 0 to 2**64-1")
+    return (0 if samples is None else int(samples)), int(seed), bool(lhs)
 
 
-def _frame(names, metrics, rows):
+def _metric_texts(metrics):
+    texts = []
+    for name, text in dict(metrics or {}).items():
+        if not isinstance(text, str):
+            raise TypeError(f"metrics: {name} must be text such as 'max(abs(THCOM-TH))', not {text!r}")
+        texts.append(f"{name}={text}")
+    return texts
+
+
+def _prepare(handle, spec):
+    """The engine's Sweep for `spec` (a dict of the engine's options), or
+    the error it was refused for."""
+    args = _intgrl.SweepArgs()
+    for key, value in spec.items():
+        setattr(args, key, value)
+    sweep, problem, message, raw = _intgrl.prepare_sweep(handle, args)
+    if sweep is not None:
+        return sweep
+    diagnostics = diagnostics_from(raw)
+    if problem == "metric":
+        raise MetricError(f"sweep: {message}", diagnostics)
+    if problem == "listing":
+        raise IntgrlError(f"sweep: {message}", diagnostics)
+    raise ValueError(f"sweep: {message}")
+
+
+def _frame(parts):
+    """One DataFrame from the engine's column dicts (one per chunk, in RUN
+    order)."""
     import pandas as pd
 
-    columns = ["RUN"] + names + [m.name for m in metrics]
-    df = pd.DataFrame(rows, columns=columns)
-    df["RUN"] = df["RUN"].astype(np.int64)
-    return df
+    order = parts[0]["order"]
+    data = {}
+    for name in order:
+        columns = [p["columns"][name] for p in parts]
+        if isinstance(columns[0], list):  # ERROR: text
+            data[name] = pd.Series([e for c in columns for e in c], dtype=object)
+        else:
+            data[name] = np.concatenate(columns) if len(columns) > 1 else columns[0]
+    return pd.DataFrame(data, columns=order)
 
 
-def sweep(model, *, grid, list, random, samples, seed, metrics, set, method, jobs, client, tier):
-    return _sweep(model, grid, list, random, samples, seed, metrics, set, method, jobs, client, tier)
+def _check_ended(parts, model):
+    """Raises for the first part (in RUN order) that did not end well: a
+    KeyboardInterrupt, or an IntgrlError with the rows made before."""
+    for i, part in enumerate(parts):
+        status = part["status"]
+        if status == "ok":
+            continue
+        if status == "interrupted":
+            raise KeyboardInterrupt
+        raise IntgrlError(f"sweep of {model.name}: {part['failure']} (stopped at the first failed run; "
+                          "keep_going=True records failures in an ERROR column and goes on)",
+                          diagnostics_from(part["diagnostics"]), _frame(parts[:i + 1]))
 
 
-def _sweep(model, grid, lists, random, samples, seed, metrics, overrides, method, jobs, client, tier):
+def sweep(model, *, grid, list, random, samples, seed, lhs, metrics, set, method, jobs, client, tier,
+          keep_going, max_steps, timeout):
     from ._model import _choice, _TIERS, _upper_set
 
-    if random is not None or samples is not None or seed is not None:
-        raise NotImplementedError("sweep: random=, samples= and seed= come with intgrl's sweep engine "
-                                  "(issue 15), which this build does not have yet; use grid= or list=")
-    names, points = _axes(grid, lists)
-    parsed = parse_metrics(metrics)
-    taken = {"RUN", *names}
-    for m in parsed:
-        if m.name in taken:
-            raise ValueError(f"metric {m.name}: the name is a column already (RUN or a swept name)")
-        taken.add(m.name)
-        known = set(model.variables)
-        for v in m.variables:
-            if v not in known:
-                import difflib
-
-                near = difflib.get_close_matches(v, sorted(known), n=3)
-                hint = f"; did you mean {', '.join(near)}?" if near else ""
-                raise ValueError(f"metric {m.name}: {v} is not a variable of {model.name}{hint}")
-    overrides = _upper_set(overrides)
-    method = "" if method is None else str(method).upper()
-    tier = _choice("tier", tier, _TIERS) or "auto"
+    axes = _axes(grid, list, random)
+    samples, seed, lhs = _random_options(random, samples, seed, lhs)
+    overrides = _upper_set(set)
     model._check_set_names(overrides)
-    model._check_set_names({n: 0.0 for n in names}, "sweep")
-    problems = model._handle.check_options({**overrides, **{n: p for n, p in zip(names, points[0])}}, method)
-    if problems:
-        raise IntgrlError("sweep: the runs cannot start", diagnostics_from(problems))
+    model._check_set_names({text.split("=", 1)[0]: 0.0 for _, text, _, _ in axes}, "sweep")
+    spec = dict(axes=axes, samples=samples, seed=seed, lhs=lhs, metrics=_metric_texts(metrics),
+                metric_source="metrics", set=overrides, method="" if method is None else str(method).upper(),
+                tier=_choice("tier", tier, _TIERS) or "auto", max_steps=int(max_steps), timeout=float(timeout),
+                keep_going=bool(keep_going))
+    handle = _prepare(model._handle, spec)
     if client is not None:
-        return _frame(names, parsed, _dask_rows(model, client, overrides, method, tier, names, points, metrics))
-    jobs = (os.cpu_count() or 1) if jobs is None else int(jobs)
-    if jobs < 1:
-        raise ValueError("jobs must be 1 or more")
-    return _frame(names, parsed, _rows(model._handle, overrides, method, tier, names, points, parsed, jobs, 1))
+        parts = _dask_parts(model, client, spec, handle.size)
+    else:
+        jobs = (os.cpu_count() or 1) if jobs is None else int(jobs)
+        if jobs < 1:
+            raise ValueError("jobs must be 1 or more")
+        parts = [handle.run(None, jobs)]
+    _check_ended(parts, model)
+    return _frame(parts)
 
 
 # ---- Dask ----
@@ -128,24 +176,20 @@ def _worker_model(name, text, options):
     return loads(name, text, **dict(options))
 
 
-def _dask_chunk(name, text, options, overrides, method, tier, names, points, metric_texts):
+def _dask_chunk(name, text, options, spec, points):
+    """A worker's share: the points given (0-based indices), run by the same
+    engine; the engine's column dict."""
     model = _worker_model(name, text, options)
-    metrics = parse_metrics(metric_texts)
-    return _rows(model._handle, overrides, method, tier, names, points, metrics, 1, 1)
+    return _prepare(model._handle, spec).run(points, 1)
 
 
-def _dask_rows(model, client, overrides, method, tier, names, points, metrics):
+def _dask_parts(model, client, spec, size):
     if model.text is None:
         raise ValueError("sweep: this model has no text to send to the workers")
     workers = max(1, len(client.scheduler_info().get("workers", {})))
-    size = max(1, -(-len(points) // (4 * workers)))
-    chunks = [points[i:i + size] for i in range(0, len(points), size)]
+    chunk = max(1, -(-size // (4 * workers)))
     options = tuple(sorted(model._options.items()))
-    futures = [client.submit(_dask_chunk, model.name, model.text, options, overrides, method, tier, names, chunk,
-                             dict(metrics or {}), pure=False) for chunk in chunks]
-    rows = []
-    for part in client.gather(futures):  # in submission order, whatever finished first
-        rows += part
-    for i, row in enumerate(rows):  # RUN counts over the whole sweep, as locally
-        row[0] = i + 1
-    return rows
+    futures = [client.submit(_dask_chunk, model.name, model.text, options, spec,
+                             [*range(start, min(start + chunk, size))], pure=False)
+               for start in range(0, size, chunk)]
+    return client.gather(futures)  # in submission order, whatever finished first

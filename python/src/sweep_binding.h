@@ -1,8 +1,8 @@
-// INTERIM, to be replaced by issue 15's sweep engine (runtime/sweep/) when
-// it lands: the metric language, the generators and the RUN order must be
-// that one C++ implementation's. Until then m.sweep runs grid and list
-// points here, on Model::Run with a pool of threads, and the package
-// reduces the recorded columns to metrics (intgrl/_sweep.py).
+// Model.sweep's engine: intgrl::Sweep (intgrl/sweep.h), the C++ sweep
+// engine `intgrl sweep` runs on, bound as _intgrl.prepare_sweep and
+// _intgrl.Sweep. The run list, the metrics, the threads and the RUN order
+// are that engine's; this binding only hands the options in and the rows
+// out, as numpy columns of a pandas DataFrame (intgrl/_sweep.py).
 #pragma once
 
 #include <pybind11/pybind11.h>
