@@ -74,7 +74,8 @@ def test_ten_thousand_runs_do_not_grow_the_process():
     # Y = K*TIME, so final(Y) = K at TIME = 1 (RKS is exact for a constant
     # rate, to rounding).
     assert np.allclose(s["YEND"].to_numpy(), s["K"].to_numpy(), rtol=1e-13, atol=1e-15)
-    # The 10,000 rows are 240 KB; the runs' columns are freed batch by batch.
+    # The 10,000 rows are 240 KB; no run's series is kept (the engine reduces
+    # the metrics while each run goes).
     assert grown < 8 * 1024, f"grew {grown} KiB"
 
 
