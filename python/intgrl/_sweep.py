@@ -50,7 +50,7 @@ def _axes(grid, lists, random):
     for name, values in dict(grid or {}).items():
         key = str(name).upper()
         if isinstance(values, str):  # "FROM:TO:COUNT", as --grid
-            axes.append(("grid", f"{key}={values}", False, "grid"))
+            axes.append(("grid", f"{key}={''.join(values.split())}", False, "grid"))
         else:  # the values themselves, as --list
             axes.append(("list", _values_text(key, values, "grid"), False, "grid"))
     for i, (name, values) in enumerate(dict(lists or {}).items()):

@@ -193,3 +193,9 @@ def test_dask_random_sweep_is_the_local_one(sine_model):
     # Chunks of point indices ran on two processes; the draws depend on the
     # index and the seed only, so the frame is the same bit for bit.
     assert remote.equals(local)
+
+
+def test_grid_text_may_have_blanks(sine_model):
+    # "FROM:TO:COUNT" with blanks is the same grid: 10, 25, 40.
+    s = sine_model.sweep(grid={"K1": " 10 : 40 : 3 "}, metrics={"E": "final(TH)"})
+    assert list(s["K1"]) == [10.0, 25.0, 40.0]
