@@ -91,26 +91,49 @@ struct Rewriter {
   }
 
   // True if `s` was rewritten into `out`.
-  bool Rewrite(Stmt& s, std::vector<StmtPtr>& out) {
-    if (s.kind != StmtKind::Assign || !s.value || s.value->kind != ExprKind::Call) return false;
-    const stdlib::Block* b = stdlib::FindBlock(s.value->name);
-    if (b == nullptr || b->kind != stdlib::BlockKind::Expansion) return false;
-    auto n = static_cast<int>(s.value->args.size());
-    std::size_t want_targets = b->name == "OUTSW" ? 2 : 1;
-    if (n < b->min_args || n > b->max_args || s.targets.size() != want_targets) {
-      diags.report(DiagCode::ArgumentCount, s.value->span,
-                   std::string(b->name) + " is used as " + std::string(b->signature));
-      return true;
-    }
-    if (b->name == "REALPL") Realpl(s, out);
-    if (b->name == "LEDLAG") Ledlag(s, out);
-    if (b->name == "CMPXPL") Cmpxpl(s, out);
-    if (b->name == "OUTSW") Outsw(s, out);
-    return true;
-  }
+  bool Rewrite(Stmt& s, std::vector<StmtPtr>& out);
 };
 
+// The rewrite of each of blocks.def's Expansion rows, by the row's name
+// (tests/unit/blocks_test.cpp checks that every such row has one).
+struct Expansion {
+  std::string_view block;
+  void (Rewriter::*rewrite)(Stmt& s, std::vector<StmtPtr>& out);
+};
+
+constexpr Expansion kExpansions[] = {
+    {"REALPL", &Rewriter::Realpl},
+    {"LEDLAG", &Rewriter::Ledlag},
+    {"CMPXPL", &Rewriter::Cmpxpl},
+    {"OUTSW", &Rewriter::Outsw},
+};
+
+const Expansion* FindExpansion(std::string_view block) {
+  for (const Expansion& e : kExpansions) {
+    if (e.block == block) return &e;
+  }
+  return nullptr;
+}
+
+bool Rewriter::Rewrite(Stmt& s, std::vector<StmtPtr>& out) {
+  if (s.kind != StmtKind::Assign || !s.value || s.value->kind != ExprKind::Call) return false;
+  const stdlib::Block* b = stdlib::FindBlock(s.value->name);
+  if (b == nullptr || b->kind != stdlib::BlockKind::Expansion) return false;
+  const Expansion* expansion = FindExpansion(b->name);
+  if (expansion == nullptr) return false;  // left to the checker, which refuses it
+  auto n = static_cast<int>(s.value->args.size());
+  if (n < b->min_args || n > b->max_args || s.targets.size() != static_cast<std::size_t>(b->outputs)) {
+    diags.report(DiagCode::ArgumentCount, s.value->span,
+                 std::string(b->name) + " is used as " + std::string(b->signature));
+    return true;
+  }
+  (this->*expansion->rewrite)(s, out);
+  return true;
+}
+
 }  // namespace
+
+bool HasExpansion(std::string_view block) { return FindExpansion(block) != nullptr; }
 
 void ExpandBlocks(Listing& listing, NameGenerator& names, DiagnosticSink& diags) {
   Rewriter rewriter{names, diags};

@@ -6,6 +6,8 @@
 // OUTSW, the one block with two outputs, becomes two INSW statements.
 #pragma once
 
+#include <string_view>
+
 #include "lang/ast.h"
 #include "lang/ast_util.h"
 #include "lang/diagnostic.h"
@@ -13,5 +15,8 @@
 namespace intgrl::lang {
 
 void ExpandBlocks(Listing& listing, NameGenerator& names, DiagnosticSink& diags);
+
+// Whether `block`, a name of blocks.def, has a rewrite here.
+bool HasExpansion(std::string_view block);
 
 }  // namespace intgrl::lang

@@ -13,8 +13,8 @@
 namespace intgrl::lang {
 namespace {
 
-// Y = IMPL(IC, P, FOFY). Its sort unit holds its loop too, so the compiler
-// (runtime/compile/compile.cpp) knows such a unit by its first statement.
+// Y = IMPL(IC, P, FOFY). Its sort unit holds its loop too and says so
+// (SortUnit::implicit_loop), for the compiler.
 bool IsImplStatement(const Stmt& s) {
   return s.kind == StmtKind::Assign && s.value && s.value->kind == ExprKind::Call &&
          s.value->name == "IMPL" && s.targets.size() == 1;
@@ -234,10 +234,12 @@ class Checker {
     return false;
   }
 
+  // Y = INTGRL(IC, X, N): the array form of the integrator (INTGRL is
+  // blocks.def's Integrator row).
   static bool IsArrayIntgrl(const Stmt& s) {
     const stdlib::Block* b = BlockOf(s);
-    return b != nullptr && b->name == "INTGRL" && s.value->args.size() == 3 && s.targets.size() == 1 &&
-           !s.index;
+    return b != nullptr && b->kind == stdlib::BlockKind::Integrator && s.value->args.size() == 3 &&
+           s.targets.size() == 1 && !s.index;
   }
 
   // A(k) or A(I) read in an expression: element k, or (for a subscript
@@ -487,6 +489,7 @@ class Checker {
       return std::find(unit.defs.begin(), unit.defs.end(), u) != unit.defs.end();
     });
     unit.label = "IMPL " + y;
+    unit.implicit_loop = true;
     out.units.push_back(std::move(unit));
     return last;
   }
@@ -706,7 +709,7 @@ class Checker {
                                       : " must stand in DYNAMIC or DERIVATIVE"));
       return;
     }
-    if (block.name == "DELAY") CheckDelayPoints(*call.args[0]);
+    if (block.state_slots == stdlib::kSlotsFromFirstArgument) CheckPointCount(block, *call.args[0]);
     for (const ExprPtr& a : call.args) UseExpr(*a, unit);
     unit.breaks_cycles = block.kind == stdlib::BlockKind::Memory;
   }
@@ -741,14 +744,16 @@ class Checker {
     }
   }
 
-  // DELAY(N,P,X): N, the number of points kept, is a whole number.
-  void CheckDelayPoints(const Expr& e) {
+  // DELAY(N,P,X): N, the number of points kept (and so of hidden slots), is
+  // a whole number written as a constant.
+  void CheckPointCount(const stdlib::Block& block, const Expr& e) {
     bool ok = e.kind == ExprKind::Number && e.number >= 1.0 && e.number <= 100000.0 &&
               e.number == static_cast<double>(static_cast<long>(e.number));
     if (!ok) {
       diags_.report(DiagCode::BadDataValue, e.span,
-                    "DELAY's first argument is the number of points kept, a whole number from 1 "
-                    "to 100000 written as a constant");
+                    std::string(block.name) +
+                        "'s first argument is the number of points kept, a whole number from 1 "
+                        "to 100000 written as a constant");
     }
   }
 
@@ -758,7 +763,7 @@ class Checker {
     if (!array_form && !ArityOk(block, call.args.size())) {
       diags_.report(DiagCode::ArgumentCount, call.span,
                     std::string(block.name) + " is used as " + std::string(block.signature) +
-                        (block.name == "INTGRL" ? " or Y=INTGRL(IC,X,N)" : ""));
+                        (block.kind == stdlib::BlockKind::Integrator ? " or Y=INTGRL(IC,X,N)" : ""));
       return;
     }
     if (const Expr& ic = *call.args[0]; ic.kind == ExprKind::Number && ic.span.length > kMaxLiteralLength) {

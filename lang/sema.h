@@ -77,6 +77,9 @@ struct SortUnit {
   // A memory block's output is known from its history: if the section has a
   // cycle, edges into this unit are dropped to break it (CSMP message 115).
   bool breaks_cycles = false;
+  // Y=IMPL(IC,P,FOFY) and its loop (csmp-language.md 7.1): the statements,
+  // the IMPL first, run in written order and repeat until Y converges.
+  bool implicit_loop = false;
 };
 
 struct CheckedSection {

@@ -304,8 +304,9 @@ double Nlfgen(const double* a, double* s, const BlockContext& c) {
 }
 
 constexpr Block kBlocks[] = {
-#define BLOCK(name, lo, hi, kind, slots, impl, output, event, signature, doc) \
-  {#name, lo, hi, BlockKind::kind, slots, impl, signature, doc, BlockOutput::output, BlockTimeEvent::event},
+#define BLOCK(name, lo, hi, outputs, kind, slots, impl, output, event, signature, doc) \
+  {#name, lo, hi, BlockKind::kind, slots, impl, signature, doc, BlockOutput::output, BlockTimeEvent::event, \
+   outputs},
 #include "stdlib/blocks.def"
 #undef BLOCK
 };

@@ -79,13 +79,19 @@ struct Block {
   int min_args;
   int max_args;
   BlockKind kind;
-  int state_slots;  // hidden slots per use; -1: depends on the arguments (DELAY)
+  int state_slots;  // hidden slots per use; kSlotsFromFirstArgument for DELAY
   BlockFn fn;
   std::string_view signature;
   std::string_view doc;
   BlockOutput output;
   BlockTimeEvent time_event;
+  int outputs;  // the names left of the '=': 2 for OUTSW, else 1
 };
+
+// A block's state_slots when its first argument, a whole number written as
+// a constant, is the number of points it keeps (DELAY(N,P,X)): it then has
+// DelayStateSlots(N) hidden slots.
+constexpr int kSlotsFromFirstArgument = -1;
 
 // The hidden slots DELAY(N,P,X) needs for a given N.
 int DelayStateSlots(int points);

@@ -553,7 +553,9 @@ class Compiler {
   // Hidden slots for one use of a memory or table block, reset at each run.
   std::uint32_t AllocateBlockState(const stdlib::Block& block, const Expr& call) {
     int count = block.state_slots;
-    if (count < 0) count = stdlib::DelayStateSlots(static_cast<int>(call.args[0]->number));
+    if (count == stdlib::kSlotsFromFirstArgument) {
+      count = stdlib::DelayStateSlots(static_cast<int>(call.args[0]->number));
+    }
     auto first = static_cast<std::uint32_t>(p_.slots.size());
     for (int i = 0; i < count; ++i) AddSlot("", lang::SymbolKind::Variable);
     if (block.kind == stdlib::BlockKind::Table) {
@@ -704,9 +706,7 @@ class Compiler {
       loops_.clear();
       for (const lang::SortUnit& unit : section.units) {
         // The checker makes Y=IMPL(...) and its loop one unit (lang/sema.cpp).
-        const Stmt& first = *unit.statements.front();
-        if (first.kind == StmtKind::Assign && first.value && first.value->kind == ExprKind::Call &&
-            first.value->name == "IMPL") {
+        if (unit.implicit_loop) {
           CompileImplicitLoop(unit);
           continue;
         }

@@ -32,9 +32,28 @@ const std::vector<MethodInfo>& Table() {
   return kMethods;
 }
 
+// CSMP's METHODs that intgrl cannot run, and why.
+struct MethodNotRun {
+  std::string_view name;
+  std::string_view why;
+};
+
+constexpr MethodNotRun kNotRun[] = {
+    {"CENTRL", "CENTRL calls a user-supplied FORTRAN integration routine, which intgrl cannot run"},
+};
+
 }  // namespace
 
 std::span<const MethodInfo> AllMethods() { return Table(); }
+
+const MethodInfo& DefaultMethod() { return Table().front(); }
+
+std::string_view WhyNotRun(std::string_view name) {
+  for (const MethodNotRun& m : kNotRun) {
+    if (m.name == name) return m.why;
+  }
+  return {};
+}
 
 const MethodInfo* FindMethod(std::string_view name) {
   for (const MethodInfo& m : AllMethods()) {

@@ -33,6 +33,14 @@ struct MethodInfo {
 const MethodInfo* FindMethod(std::string_view name);
 std::span<const MethodInfo> AllMethods();
 
+// The method of a run that no METHOD card or --method names: RKS, CSMP's
+// default.
+const MethodInfo& DefaultMethod();
+
+// Why intgrl does not run `name`, a METHOD of CSMP's it knows but has no row
+// for (CENTRL); empty for any other name.
+std::string_view WhyNotRun(std::string_view name);
+
 // Every METHOD name intgrl can run, for messages: "RKS, RECT, ...".
 std::string KnownMethods();
 

@@ -241,18 +241,17 @@ RunSpec ReadRunSpec(const lang::Listing& listing, const Program& program, const 
 }
 
 // The method a run uses: --method, else the last METHOD card in force, else
-// RKS, CSMP's default.
+// the default (RKS, CSMP's).
 void ChooseMethod(const RunOverrides& overrides, RunSpec& spec, lang::DiagnosticSink& diags) {
   if (!overrides.method.empty()) {
     spec.method_name = overrides.method;
     spec.method_span = spec.end_span;
   }
-  if (spec.method_name.empty()) spec.method_name = "RKS";
+  if (spec.method_name.empty()) spec.method_name = std::string(DefaultMethod().name);
   spec.method = FindMethod(spec.method_name);
   if (spec.method == nullptr) {
-    std::string why = spec.method_name == "CENTRL" ? " (CENTRL calls a user-supplied FORTRAN integration "
-                                                     "routine, which intgrl cannot run)"
-                                                   : "";
+    std::string_view not_run = WhyNotRun(spec.method_name);
+    std::string why = not_run.empty() ? "" : " (" + std::string(not_run) + ")";
     diags.report(lang::DiagCode::UnknownMethod, spec.method_span,
                  "METHOD " + spec.method_name + " is not implemented" + why + "; intgrl runs " +
                      KnownMethods());

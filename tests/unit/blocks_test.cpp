@@ -8,12 +8,15 @@
 // DELT grid (binary fractions such as 0.125, so that event times are exact),
 // never taken from intgrl. A row of the Series at TIME t holds the values of
 // the KEEP evaluation at t.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "lang/expand_blocks.h"
+#include "stdlib/functions.h"
 #include "tests/support/run_helpers.h"
 
 namespace intgrl::testing {
@@ -917,6 +920,25 @@ STOP
   });
   ExpectEveryRow(s, "N", [](double t) { return t <= 1.0 ? 1.0 : 0.0; });
   ExpectEveryRow(s, "A", [](double t) { return t > 1.0 ? 1.0 : 0.0; });
+}
+
+// The table's columns against what they describe: the outputs column is the
+// number of names left of the '=' in the row's own signature ("Y1,Y2=OUTSW"),
+// and every Expansion row has its rewrite (lang/expand_blocks.cpp).
+TEST(BlocksTable, OutputsMatchTheSignatureAndExpansionsHaveARewrite) {
+  for (const stdlib::Block& b : stdlib::AllBlocks()) {
+    std::string_view sig = b.signature;
+    EXPECT_EQ(lang::HasExpansion(b.name), b.kind == stdlib::BlockKind::Expansion) << b.name;
+    std::size_t eq = sig.find('=');
+    if (sig.starts_with("CALL ")) {  // CALL DEBUG(N,T): one hidden output, ZZDEBG
+      EXPECT_EQ(b.outputs, 1) << b.name;
+      continue;
+    }
+    ASSERT_NE(eq, std::string_view::npos) << b.name;
+    std::string_view left = sig.substr(0, eq);
+    int names = 1 + static_cast<int>(std::count(left.begin(), left.end(), ','));
+    EXPECT_EQ(b.outputs, names) << b.name;
+  }
 }
 
 }  // namespace
