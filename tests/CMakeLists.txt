@@ -7,7 +7,10 @@ include(GoogleTest)
 add_library(intgrl_reference STATIC reference/gimbal_reference.cpp)
 target_include_directories(intgrl_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reference)
 
-file(GLOB INTGRL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+# One test executable for the units (unit/) and the command line (cli/: the
+# tests that run the intgrl executable as a user does, tests/support/process.h).
+file(GLOB INTGRL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 # The build's paths are compiled into support/paths.cpp alone, so that the
 # other test sources do not depend on where the checkout is.
 add_library(intgrl_test_paths STATIC support/paths.cpp)

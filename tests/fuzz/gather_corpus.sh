@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Gathers the fuzz seed corpus into DIR without keeping copies in the
 # repository: the example listings, the regression inputs of
-# tests/fuzz/regressions/, and every listing the unit tests write as a raw
+# tests/fuzz/regressions/, and every listing the unit and CLI tests write as a raw
 # string literal R"(...)".
 #   tests/fuzz/gather_corpus.sh build-fuzz/corpus
 set -euo pipefail
@@ -12,7 +12,7 @@ find "$root/examples" -name '*.csmp' -exec cp {} "$out/" \;
 if [ -d "$root/tests/fuzz/regressions" ]; then
   find "$root/tests/fuzz/regressions" -type f -exec cp {} "$out/" \;
 fi
-for f in "$root"/tests/unit/*.cpp; do
+for f in "$root"/tests/unit/*.cpp "$root"/tests/cli/*.cpp; do
   awk -v out="$out" -v stem="$(basename "$f" .cpp)" '
     function flush() { n++; printf "%s", body > (out "/" stem "_" n ".csmp"); close(out "/" stem "_" n ".csmp") }
     {

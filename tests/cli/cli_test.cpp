@@ -99,7 +99,7 @@ TEST(Cli, SetOfAComputedNameIsAnErrorThatSaysWhere) {
   TempListing f("Y = INTGRL(1.0, -Y)\nZ = 2*Y\nMETHOD RK5\nTIMER FINTIM=1\nPRINT Z\nEND\n");
   ProcessResult r = RunIntgrl("run " + f.path() + " --set Z=1");
   EXPECT_EQ(r.exit_status, 65);
-  EXPECT_NE(r.err.find(":2:1: note"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(f.path() + ":2:1: note"), std::string::npos) << r.err;
 }
 
 TEST(Cli, MalformedSetIsAUsageError) {
@@ -148,7 +148,7 @@ TEST(Cli, RuntimeFailureKeepsTheRowsWrittenAndExits70) {
   ProcessResult r = RunIntgrl("run " + f.path() + " --quiet --csv " + csv);
   EXPECT_EQ(r.exit_status, 70) << r.err;
   EXPECT_NE(r.err.find("E1014"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find(":1:1:"), std::string::npos) << r.err;  // the INTGRL statement
+  EXPECT_NE(r.err.find(f.path() + ":1:1: "), std::string::npos) << r.err;  // the INTGRL statement
   std::string text = ReadFile(csv);
   EXPECT_EQ(text.substr(0, 7), "TIME,Y\n");
   EXPECT_EQ(text.back(), '\n');  // complete rows only
@@ -161,7 +161,7 @@ TEST(Cli, AGoToLoopThatNeverEndsStopsTheRun) {
                 "METHOD RK5\nTIMER FINTIM=1\nEND\n");
   ProcessResult r = RunIntgrl("run " + f.path());
   EXPECT_EQ(r.exit_status, 70) << r.err;
-  EXPECT_NE(r.err.find(":4:4: error[E1032]"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(f.path() + ":4:4: error[E1032]"), std::string::npos) << r.err;
 }
 
 TEST(Cli, DumpSortedShowsTheOrder) {
