@@ -5,7 +5,7 @@
 // refused before any run.
 //
 // The listing is Y' = -K*Y, Y(0) = 1 (RK5, DELT 0.01): final(Y) is EXP(-K*FINTIM)
-// to 1e-10, as tests/unit/sweep_cli_test.cpp derives.
+// to 1e-10, as tests/cli/sweep_cli_test.cpp derives.
 #include <cmath>
 
 #include <gtest/gtest.h>
