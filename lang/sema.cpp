@@ -612,7 +612,7 @@ class Checker {
                     "CALL RERUN may be used only in TERMINAL (message 100)");
       return;
     }
-    if (block != nullptr && block->name == "DEBUG") {
+    if (block != nullptr && block->kind == stdlib::BlockKind::Subroutine) {
       CheckDebug(s, unit);
       return;
     }
@@ -672,7 +672,8 @@ class Checker {
   // CALL DEBUG(N, T) (csmp-language.md 6.3): a subroutine call, which "must
   // be placed in a PROCEDURAL (NOSORT) section" [STEN]; a PROCEDURE body is
   // procedural too, and so is TERMINAL. An IF may control it. Its flag is
-  // not an output of the unit: it orders nothing.
+  // not an output of the unit: it orders nothing. DEBUG is blocks.def's one
+  // Subroutine row.
   void CheckDebug(const Stmt& s, SortUnit& unit) {
     if (s.targets[0].name != kDebugFlag || s.index) {
       diags_.report(DiagCode::MisplacedStatement, s.value->span,

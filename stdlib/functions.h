@@ -31,7 +31,7 @@ struct Intrinsic {
   bool reads_time = false;  // TIME is passed as the last argument (STEP, RAMP, SINE)
 };
 
-enum class BlockKind { Integrator, ModeIntegrator, Expansion, Memory, Table };
+enum class BlockKind { Integrator, ModeIntegrator, Expansion, Memory, Table, Subroutine };
 // blocks.def's output and time-event columns.
 enum class BlockOutput { Continuous, Switching };
 enum class BlockTimeEvent { NoTimeEvent, Periodic, PulseEnd };

@@ -10,6 +10,7 @@
 #include "runtime/api/model_impl.h"
 #include "runtime/api/public_diagnostics.h"
 #include "runtime/compile/report.h"
+#include "runtime/methods/method_table.h"
 
 namespace intgrl {
 namespace {
@@ -86,6 +87,8 @@ LoadResult LoadString(const std::string& name, const std::string& text, const Lo
 }
 
 bool JitAvailable() { return runtime::JitAvailable(); }
+
+std::string MethodNames() { return runtime::KnownMethods(); }
 
 Model::Model(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Model::~Model() = default;

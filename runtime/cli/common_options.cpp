@@ -31,9 +31,8 @@ void AddComputeOptions(CLI::App& cmd, ComputeArgs& args) {
   cmd.add_option("--set", args.settings, "NAME=VALUE: override a CONST/PARAM/INCON or timer value "
                                          "(FINTIM, DELT, PRDEL, OUTDEL, DELMIN, DELMAX); repeatable");
   cmd.add_option("--method", args.method,
-                 "integration method, replacing the METHOD card: RKS (the default), RECT, TRAPZ, "
-                 "ADAMS, SIMP, RKSFX, RKSDP, RK5, MILNE, STIFF, CVODE, CVODEADAMS "
-                 "(docs/methods.md)");
+                 "integration method, replacing the METHOD card: " + MethodNames() +
+                     " (the first is the default; docs/methods.md)");
   cmd.add_option("--max-steps", args.limits.max_steps, "stop after this many steps, over all runs (exit 75)")
       ->check(CLI::PositiveNumber);
   cmd.add_option("--max-evaluations", args.limits.max_evaluations,

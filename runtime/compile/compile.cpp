@@ -597,6 +597,7 @@ class Compiler {
         return;
       }
       case stdlib::BlockKind::Memory:
+      case stdlib::BlockKind::Subroutine:
       case stdlib::BlockKind::Table: {
         bool table = block.kind == stdlib::BlockKind::Table;
         std::uint32_t args = CompileBlockArguments(call, table);

@@ -924,13 +924,15 @@ STOP
 
 // The table's columns against what they describe: the outputs column is the
 // number of names left of the '=' in the row's own signature ("Y1,Y2=OUTSW"),
-// and every Expansion row has its rewrite (lang/expand_blocks.cpp).
+// a Subroutine row is a CALL, and every Expansion row has its rewrite
+// (lang/expand_blocks.cpp).
 TEST(BlocksTable, OutputsMatchTheSignatureAndExpansionsHaveARewrite) {
   for (const stdlib::Block& b : stdlib::AllBlocks()) {
     std::string_view sig = b.signature;
     EXPECT_EQ(lang::HasExpansion(b.name), b.kind == stdlib::BlockKind::Expansion) << b.name;
     std::size_t eq = sig.find('=');
-    if (sig.starts_with("CALL ")) {  // CALL DEBUG(N,T): one hidden output, ZZDEBG
+    EXPECT_EQ(sig.starts_with("CALL "), b.kind == stdlib::BlockKind::Subroutine) << b.name;
+    if (b.kind == stdlib::BlockKind::Subroutine) {  // CALL DEBUG(N,T): one hidden output, ZZDEBG
       EXPECT_EQ(b.outputs, 1) << b.name;
       continue;
     }

@@ -132,6 +132,9 @@ LoadResult LoadFile(const std::string& path, const LoadOptions& options = {});
 // Whether this build has the LLVM JIT tier (INTGRL_JIT); without it
 // Tier::Jit interprets.
 bool JitAvailable();
+// The METHOD names intgrl runs (docs/methods.md), the default (RKS) first:
+// "RKS, RECT, TRAPZ, ...".
+std::string MethodNames();
 LoadResult LoadString(const std::string& name, const std::string& text, const LoadOptions& options = {});
 
 }  // namespace intgrl
