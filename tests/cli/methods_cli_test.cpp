@@ -81,5 +81,31 @@ TEST(MethodsCli, FinishPrintsItsMessageAndEndsNormally) {
   EXPECT_NE(r.out.find("\n.693147 "), std::string::npos) << r.out;  // the last row
 }
 
+// ---- names ----
+
+TEST(MethodNames, AbbreviationsNameTheMethodAndTheBannerSaysWhich) {
+  std::string path = "/tmp/intgrl-methods-trap.csmp";
+  {
+    std::ofstream f(path);
+    f << "Y = INTGRL(1.0, -Y)\nMETHOD TRAP\nTIMER FINTIM=1.0, PRDEL=0.5\nPRINT Y\nEND\nSTOP\n";
+  }
+  ProcessResult r = RunIntgrl("run " + path);
+  EXPECT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_NE(r.out.find("TRAPZ     INTEGRATION"), std::string::npos) << r.out;
+  std::remove(path.c_str());
+}
+
+TEST(MethodNames, ADeckWithoutMethodRunsRks) {
+  std::string path = "/tmp/intgrl-methods-default.csmp";
+  {
+    std::ofstream f(path);
+    f << "Y = INTGRL(1.0, -Y)\nTIMER FINTIM=1.0, PRDEL=0.5\nPRINT Y\nEND\nSTOP\n";
+  }
+  ProcessResult r = RunIntgrl("run " + path);
+  EXPECT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_NE(r.out.find("RKS       INTEGRATION"), std::string::npos) << r.out;
+  std::remove(path.c_str());
+}
+
 }  // namespace
 }  // namespace intgrl::testing

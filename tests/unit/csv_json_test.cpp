@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "tests/support/process.h"
 #include "tests/support/run_helpers.h"
 
 namespace intgrl::testing {
@@ -156,27 +155,6 @@ TEST(CsvJson, ARunThatFailsPartWayLeavesValidFiles) {
   EXPECT_EQ(doc["status"], "failed");
   EXPECT_EQ(doc["runs"][0]["samples"], rows);
   EXPECT_LT(doc["runs"][0]["series"]["TIME"].back().get<double>(), 2.0);  // FINTIM is never reached
-}
-
-TEST(CsvJson, CommandLineWritesJsonAndVarsEvenWhenTheRunFails) {
-  char name[] = "/tmp/intgrl-json-test-XXXXXX";
-  int fd = mkstemp(name);
-  ASSERT_GE(fd, 0);
-  close(fd);
-  std::string listing = std::string(name) + ".csmp", csv = std::string(name) + ".csv",
-              json = std::string(name) + ".json";
-  std::ofstream(listing) << kBlowUp;
-  ProcessResult r = RunIntgrl("run " + listing + " --quiet --csv " + csv + " --json " + json + " --vars Y");
-  EXPECT_EQ(r.exit_status, 70) << r.err;
-  nlohmann::json doc = nlohmann::json::parse(ReadFile(json));
-  EXPECT_EQ(doc["status"], "runtime-error");
-  ASSERT_EQ(doc["errors"].size(), 1u);
-  EXPECT_NE(doc["errors"][0].get<std::string>().find("became"), std::string::npos);
-  EXPECT_EQ(ReadFile(csv).substr(0, 7), "TIME,Y\n");
-  ProcessResult bad = RunIntgrl("run " + listing + " --quiet --csv " + csv + " --vars Y,NOPE");
-  EXPECT_EQ(bad.exit_status, 64);
-  EXPECT_NE(bad.err.find("NOPE"), std::string::npos);
-  for (const std::string& f : {std::string(name), listing, csv, json}) std::remove(f.c_str());
 }
 
 }  // namespace

@@ -10,7 +10,6 @@
 // and its evaluation count per step against its stage count.
 #include <cmath>
 
-#include "tests/support/process.h"
 #include "tests/support/run_helpers.h"
 #include "tests/support/test_listings.h"
 
@@ -159,30 +158,6 @@ TEST(FixedStep, EvaluationsPerStepAreTheStagesPlusTheKeepPoint) {
 }
 
 // ---- names ----
-
-TEST(MethodNames, AbbreviationsNameTheMethodAndTheBannerSaysWhich) {
-  std::string path = "/tmp/intgrl-methods-trap.csmp";
-  {
-    std::ofstream f(path);
-    f << "Y = INTGRL(1.0, -Y)\nMETHOD TRAP\nTIMER FINTIM=1.0, PRDEL=0.5\nPRINT Y\nEND\nSTOP\n";
-  }
-  ProcessResult r = RunIntgrl("run " + path);
-  EXPECT_EQ(r.exit_status, 0) << r.err;
-  EXPECT_NE(r.out.find("TRAPZ     INTEGRATION"), std::string::npos) << r.out;
-  std::remove(path.c_str());
-}
-
-TEST(MethodNames, ADeckWithoutMethodRunsRks) {
-  std::string path = "/tmp/intgrl-methods-default.csmp";
-  {
-    std::ofstream f(path);
-    f << "Y = INTGRL(1.0, -Y)\nTIMER FINTIM=1.0, PRDEL=0.5\nPRINT Y\nEND\nSTOP\n";
-  }
-  ProcessResult r = RunIntgrl("run " + path);
-  EXPECT_EQ(r.exit_status, 0) << r.err;
-  EXPECT_NE(r.out.find("RKS       INTEGRATION"), std::string::npos) << r.out;
-  std::remove(path.c_str());
-}
 
 TEST(MethodNames, UnknownAndAmbiguousNamesAreRefused) {
   for (const char* name : {"CENTRL", "FROB", "RK", "CVOD"}) {
