@@ -88,6 +88,11 @@ struct Stmt {
   // For a statement made by expanding a macro or a block (REALPL, ...): the
   // call it came from; invalid for a statement written in the listing.
   SourceSpan expanded_at;
+  // An assignment whose first letters read like a card keyword, `PARM MU=.05`
+  // read as PARMMU=.05: the keyword (PARAM) and where those letters stand.
+  // The checker warns if nothing uses what it sets (message W1081).
+  std::string card_like;
+  SourceSpan card_like_span;
 };
 
 // CALL RERUN (TERMINAL only) is the statement `ZZRERN = 1`: the run control
@@ -322,6 +327,7 @@ struct Listing {
   std::uint32_t file_id = 0;
   bool has_derivative = false;  // a DERIVATIVE card: the DSL/VS dialect
   bool has_dslvs_cards = false; // a CONTRL or SAVE card, which only DSL/VS has
+  bool has_include = false;     // an INCLUDE card: intgrl's own file, not strict CSMP III
   Segment segments[kSegmentCount];
   std::vector<RunDeck> runs;    // at least one
   std::vector<NameRef> fixed;   // FIXED: integer variables

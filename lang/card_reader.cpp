@@ -38,7 +38,7 @@ void FindFirstWord(Card& card) {
   std::size_t i = 0;
   while (i < t.size() && IsBlank(t[i])) ++i;
   std::size_t begin = i;
-  while (i < t.size() && std::isalnum(static_cast<unsigned char>(t[i]))) ++i;
+  while (i < t.size() && (std::isalnum(static_cast<unsigned char>(t[i])) || t[i] == '_')) ++i;
   card.first_word.clear();
   for (std::size_t k = begin; k < i; ++k) {
     card.first_word += static_cast<char>(std::toupper(static_cast<unsigned char>(t[k])));
@@ -69,7 +69,49 @@ bool StatementTooLong(const Card& card, std::size_t adding, DiagnosticSink& diag
   return true;
 }
 
+// The first word of a line, upper-cased (for the line-level decisions).
+std::string LineFirstWord(std::string_view line) {
+  std::size_t i = 0;
+  while (i < line.size() && IsBlank(line[i])) ++i;
+  std::string word;
+  while (i < line.size() && std::isalnum(static_cast<unsigned char>(line[i]))) {
+    word += static_cast<char>(std::toupper(static_cast<unsigned char>(line[i++])));
+  }
+  return word;
+}
+
+// FORTRAN 90's end-of-line comment: the line up to a '!' outside quoted
+// strings. TITLE and LABEL text is free text and keeps its '!'.
+std::string_view WithoutBangComment(std::string_view line, bool continuing) {
+  if (!continuing) {
+    std::string first = LineFirstWord(line);
+    if (first == "TITLE" || first == "LABEL") return line;
+  }
+  char quote = 0;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    char c = line[i];
+    if (quote != 0) {
+      if (c == quote) quote = 0;
+    } else if (c == '\'' || c == '"') {
+      quote = c;
+    } else if (c == '!') {
+      return line.substr(0, i);
+    }
+  }
+  return line;
+}
+
 }  // namespace
+
+bool HasDslVsOrIntgrlCards(const SourceFile& file) {
+  for (std::uint32_t n = 1; n <= file.line_count(); ++n) {
+    std::string_view line = file.line(n);
+    if (!line.empty() && (line[0] == '*' || line[0] == '#')) continue;
+    std::string first = LineFirstWord(line);
+    if (first == "DERIVATIVE" || first == "CONTRL" || first == "SAVE" || first == "INCLUDE") return true;
+  }
+  return false;
+}
 
 SourceLoc LocatedText::loc(std::size_t i) const {
   if (i < locs.size()) return locs[i];
@@ -140,6 +182,7 @@ std::vector<Card> ReadCards(const SourceFile& file, const CardReaderOptions& opt
     // A '*' card is a comment, except straight after a card ending in '...':
     // the thesis continues `TH2DOT = (...SIN(TH) ...` on a card `*SIN(PH)))/...`.
     if (!continuing && !line.empty() && line[0] == '*') continue;
+    if (options.bang_comments) line = WithoutBangComment(line, continuing);
     std::size_t end = SignificantEnd(line);
     if (!continuing && end == 0) continue;
     bool continues = EndsWithContinuation(line, end);

@@ -47,7 +47,15 @@ struct Card {
 struct CardReaderOptions {
   // Ignore columns 73-80 (sequence numbers on punched decks).
   bool truncate_at_72 = false;
+  // '!' starts a comment to the end of the line, outside quoted strings
+  // (FORTRAN 90): DSL/VS decks and intgrl's own files, never strict CSMP III.
+  bool bang_comments = false;
 };
+
+// Whether a deck is DSL/VS or intgrl's own by its cards, before they are
+// read: a DERIVATIVE, CONTRL or SAVE card (the checker's rule for DSL/VS),
+// or an INCLUDE card (intgrl's). Decides `bang_comments` for --dialect auto.
+bool HasDslVsOrIntgrlCards(const SourceFile& file);
 
 // Reads every card of a file. A continuation that runs off the end of the file
 // is reported and the card kept as it is.

@@ -48,6 +48,21 @@ std::string Where(const SourceSpan& span, const SourceManager& sources) {
   return fmt::format("{}:{}:{}", file->name(), span.loc.line, span.loc.col);
 }
 
+// `note: included from model.csmp:12` for a place in an INCLUDE file, with
+// the INCLUDE card's line and caret; again for a file included from there.
+void RenderIncludedFrom(std::string& out, const SourceSpan& span, const SourceManager& sources) {
+  const SourceFile* file = sources.file(span.loc.file_id);
+  for (int depth = 0; file != nullptr && file->included_from().valid() && depth < 64; ++depth) {
+    SourceLoc at = file->included_from();
+    const SourceFile* from = sources.file(at.file_id);
+    if (from == nullptr) return;
+    out += fmt::format("{}:{}:{}: note: included from {}:{}\n", from->name(), at.line, at.col,
+                       from->name(), at.line);
+    RenderSpan(out, SourceSpan{at, 1}, sources);
+    file = from;
+  }
+}
+
 }  // namespace
 
 int DiagNumber(DiagCode code) { return kCodes[static_cast<int>(code)].number; }
@@ -79,6 +94,7 @@ std::string Render(const Diagnostic& diag, const SourceManager& sources) {
   std::string out = fmt::format("{}: {}[{}]: {}\n", Where(diag.span, sources),
                                 SeverityWord(diag.severity), DiagCodeName(diag.code), diag.message);
   RenderSpan(out, diag.span, sources);
+  RenderIncludedFrom(out, diag.span, sources);
   for (const DiagNote& note : diag.notes) {
     out += fmt::format("{}: note: {}\n", Where(note.span, sources), note.message);
     RenderSpan(out, note.span, sources);

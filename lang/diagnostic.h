@@ -55,6 +55,18 @@ class DiagnosticSink {
   void AddNoteSince(std::size_t first, const DiagNote& note) {
     for (std::size_t i = first; i < items_.size(); ++i) items_[i].notes.push_back(note);
   }
+  // --werror: every warning raised from index `first` on becomes an
+  // error (notes stay notes). Returns how many did.
+  std::size_t PromoteWarnings(std::size_t first = 0) {
+    std::size_t n = 0;
+    for (std::size_t i = first; i < items_.size(); ++i) {
+      if (items_[i].severity != Severity::Warning) continue;
+      items_[i].severity = Severity::Error;
+      ++errors_;
+      ++n;
+    }
+    return n;
+  }
   std::size_t error_count() const { return errors_; }
   bool has_errors() const { return errors_ > 0; }
 

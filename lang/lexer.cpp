@@ -121,7 +121,9 @@ std::vector<Token> Lex(std::string_view text) {
     std::size_t length = 0;
     if (IsAlpha(c)) {
       std::size_t j = i;
-      while (j < text.size() && IsAlnum(text[j])) ++j;
+      // '_' as in FORTRAN 90 names (THETA_DOT): the checker refuses it in
+      // a strict CSMP III deck (lang/sema.cpp).
+      while (j < text.size() && (IsAlnum(text[j]) || text[j] == '_')) ++j;
       emit(TokenKind::Name, i, j);
     } else if (IsDigit(c) || (c == '.' && i + 1 < text.size() && IsDigit(text[i + 1]))) {
       bool is_real = false;

@@ -2,10 +2,13 @@
 #include "lang/parser.h"
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string_view>
 
 #include "lang/array_cards.h"
+#include "lang/card_typos.h"
+#include "lang/include_cards.h"
 #include "lang/control_cards.h"
 #include "lang/limits.h"
 #include "lang/csmp_rules.h"
@@ -220,9 +223,14 @@ class DeckParser {
     if (kind == CardKind::Save || card.first_word == "CONTRL") listing_.has_dslvs_cards = true;
     std::size_t after = card.after_first_word;
     if (IsStructureKind(kind) && after_end_) {
-      diags_.report(DiagCode::OutOfSequence, FirstWordSpan(card),
+      // After END a misspelt data card (`PARM MU=0.05`) is read as a
+      // statement: name the card it looks like.
+      std::optional<CardTypo> typo = kind == CardKind::Statement ? LooksLikeCard(card) : std::nullopt;
+      diags_.report(DiagCode::OutOfSequence, typo ? typo->span : FirstWordSpan(card),
                     "the structure of a model cannot change after END; only data and control "
-                    "cards may follow it");
+                    "cards may follow it" +
+                        (typo ? "; " + typo->written + " is not a card: did you mean " + typo->keyword + "?"
+                              : std::string()));
       return;
     }
     switch (kind) {
@@ -476,6 +484,16 @@ class DeckParser {
     CloseOpenIfs();
     SourceSpan span = FirstWordSpan(card);
     int order = static_cast<int>(kind);
+    if (opened_by_typo_ && !segment_card_seen_) {
+      // `PARM MU=0.05` before INITIAL: the misspelt card, not INITIAL, is wrong.
+      diags_.report(DiagCode::UnknownStatement, opened_by_typo_->span,
+                    opened_by_typo_->written + " is not a card intgrl knows; read as the statement " +
+                        opened_by_typo_text_ + " it starts DYNAMIC before the " + SegmentName(kind) +
+                        " card; did you mean " + opened_by_typo_->keyword + "?");
+      opened_by_typo_.reset();
+      current_order_ = -1;
+    }
+    segment_card_seen_ = true;
     if (order < current_order_ || listing_.segment(kind).present) {
       diags_.report(DiagCode::OutOfSequence, span,
                     std::string("the ") + SegmentName(kind) + " card is out of sequence");
@@ -542,11 +560,37 @@ class DeckParser {
     }
   }
 
+  // A statement card that looks like a misspelt card (lang/card_typos.h).
+  // If it is no statement either (`CONTROL FINTIM=2.0, DELT=0.1`), the card
+  // is what was meant: one error naming it, not the statement parser's. If
+  // it is one, it is marked for the checker; standing before every segment
+  // card, it would start DYNAMIC there, so OpenSegment names the card.
+  bool OnCardTypo(const Card& card, const CardTypo& typo) {
+    if (!typo.separate) return false;
+    DiagnosticSink trial;
+    ParseStatementCard(card, trial);
+    if (!trial.has_errors()) return false;
+    diags_.report(DiagCode::UnknownStatement, typo.span,
+                  typo.written + " is not a card intgrl knows, and the card is no statement "
+                  "either; did you mean " + typo.keyword + "?");
+    return true;
+  }
+
   void OnStatement(const Card& card) {
     CheckContinuations(card, kMaxStatementContinuations, "a structure statement");
+    std::optional<CardTypo> typo = LooksLikeCard(card);
+    if (typo && OnCardTypo(card, *typo)) return;
     ParsedStatement ps = ParseStatementCard(card, diags_);
     switch (ps.kind) {
       case ParsedStatement::Kind::Statement:
+        if (typo && ps.stmt->kind == StmtKind::Assign) {
+          ps.stmt->card_like = typo->keyword;
+          ps.stmt->card_like_span = typo->span;
+          if (typo->separate && current_order_ < 0 && !seen_structure_ && !macro_ && open_.empty()) {
+            opened_by_typo_ = std::make_unique<CardTypo>(*typo);
+            opened_by_typo_text_ = ps.stmt->text;
+          }
+        }
         CurrentBody(card).push_back(std::move(ps.stmt));
         break;
       case ParsedStatement::Kind::IfThen: {
@@ -628,6 +672,11 @@ class DeckParser {
   int too_deep_ = 0;  // blocks opened beyond kMaxBlockNesting, not yet closed
   std::optional<MacroDef> macro_;  // the MACRO being read
   bool seen_structure_ = false;    // a structure statement outside a macro
+  bool segment_card_seen_ = false; // an INITIAL, DYNAMIC, DERIVATIVE or TERMINAL card
+  // The misspelt card that, read as a statement, opened DYNAMIC before any
+  // segment card (OpenSegment reports it if a segment card follows).
+  std::unique_ptr<CardTypo> opened_by_typo_;
+  std::string opened_by_typo_text_;
 };
 
 }  // namespace
@@ -635,6 +684,14 @@ class DeckParser {
 Listing Parse(const SourceFile& file, const ParseOptions& options, DiagnosticSink& diags) {
   std::vector<Card> cards = ReadCards(file, options.cards, diags);
   return DeckParser(file, options, diags).Run(cards);
+}
+
+Listing Parse(SourceManager& sources, std::uint32_t file_id, const ParseOptions& options,
+              DiagnosticSink& diags) {
+  Deck deck = ReadDeck(sources, file_id, options.cards, diags);
+  Listing listing = DeckParser(*sources.file(file_id), options, diags).Run(deck.cards);
+  listing.has_include = deck.has_include;
+  return listing;
 }
 
 }  // namespace intgrl::lang

@@ -18,5 +18,9 @@ struct ParseOptions {
 };
 
 Listing Parse(const SourceFile& file, const ParseOptions& options, DiagnosticSink& diags);
+// The same, with INCLUDE cards read in place (lang/include_cards.h); the
+// included files are added to `sources`.
+Listing Parse(SourceManager& sources, std::uint32_t file_id, const ParseOptions& options,
+              DiagnosticSink& diags);
 
 }  // namespace intgrl::lang

@@ -5,9 +5,12 @@
 #include <array>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "lang/array_cards.h"
 #include "lang/csmp_rules.h"
 #include "lang/limits.h"
+#include "lang/suggest.h"
 #include "stdlib/functions.h"
 
 namespace intgrl::lang {
@@ -36,7 +39,8 @@ class Checker {
     model_.dialect = dialect;
   }
 
-  CheckedModel Run() {
+  CheckedModel Run(bool dialect_forced) {
+    strict_csmp3_ = model_.dialect == Dialect::Csmp3 && (dialect_forced || !listing_.has_include);
     DeclareFixedSymbols();
     DeclareArrays();
     DeclareDataNames();
@@ -45,6 +49,9 @@ class Checker {
     FindIntegrators();
     for (int k = 0; k < kSegmentCount; ++k) CheckSegment(listing_.segments[k]);
     CheckOutputNames();
+    for (const Segment& seg : listing_.segments) {
+      for (const Section& section : seg.sections) WarnCardTypos(section.statements);
+    }
     ReportUndefined();
     CheckNameLengths();
     return std::move(model_);
@@ -602,8 +609,7 @@ class Checker {
   void CheckAssignment(const Stmt& s, SortUnit& unit, int if_depth) {
     const stdlib::Block* block = BlockOf(s);
     if (s.targets.size() != 1) {
-      diags_.report(DiagCode::Unsupported, s.targets[1].span,
-                    "statements with several outputs need a macro, and macros are not supported yet");
+      ReportNotAMacro(s);
       return;
     }
     const Target& target = s.targets[0];
@@ -638,6 +644,7 @@ class Checker {
       CheckBlockCall(s, *block, unit, if_depth);
     } else {
       UseExpr(*s.value, unit);
+      if (!TargetIsInteger(s)) WarnIntegerDivisions(*s.value);
     }
     if (s.index) {
       for (int id : ElementTargets(s, unit)) {
@@ -647,6 +654,95 @@ class Checker {
     }
     if (IsArray(target.name, target.span)) return;
     Define(Intern(target.name, SymbolKind::Variable), target, unit);
+  }
+
+  // `A, B = NAME(...)`: only a macro use has several outputs (its
+  // expansion replaced every use of a macro the listing defines).
+  void ReportNotAMacro(const Stmt& s) {
+    const bool call = s.value && s.value->kind == ExprKind::Call;
+    const std::string name = call ? s.value->name : "";
+    std::string message =
+        call ? name + " is not a macro of this listing, and only a macro use sets several outputs" +
+                   DidYouMean(name, MacroNames())
+             : "only a macro use, A, B = NAME(...), sets several outputs";
+    if (listing_.macros.empty()) message += " (no MACRO card defines one)";
+    SourceSpan at = call ? NameSpan(*s.value) : s.targets[1].span;
+    diags_.report(DiagCode::NotAMacro, at, message);
+  }
+
+  bool TargetIsInteger(const Stmt& s) const {
+    int id = model_.find(s.index ? ElementName(s.targets[0].name, 1) : s.targets[0].name);
+    return id >= 0 && model_.symbols[id].is_integer;
+  }
+
+  // FORTRAN's integer arithmetic: an integer constant, a FIXED variable, and
+  // + - * / ** of such.
+  bool IsIntegerExpr(const Expr& e) const {
+    switch (e.kind) {
+      case ExprKind::Number: return e.is_integer;
+      case ExprKind::Name: {
+        int id = model_.find(e.name);
+        return id >= 0 && model_.symbols[id].is_integer;
+      }
+      case ExprKind::Unary: return e.op != TokenKind::Not && IsIntegerExpr(*e.args[0]);
+      case ExprKind::Binary:
+        return IsArithmetic(e.op) && IsIntegerExpr(*e.args[0]) && IsIntegerExpr(*e.args[1]);
+      default: return false;
+    }
+  }
+
+  static bool IsArithmetic(TokenKind op) {
+    return op == TokenKind::Plus || op == TokenKind::Minus || op == TokenKind::Star ||
+           op == TokenKind::Slash || op == TokenKind::Power;
+  }
+
+  // The value of an expression of integer constants, if it is one.
+  static std::optional<long long> IntegerConstant(const Expr& e) {
+    if (e.kind == ExprKind::Number && e.is_integer && std::fabs(e.number) < 1e15) {
+      return static_cast<long long>(e.number);
+    }
+    if (e.kind == ExprKind::Unary && e.op != TokenKind::Not) {
+      std::optional<long long> v = IntegerConstant(*e.args[0]);
+      if (v && e.op == TokenKind::Minus) return -*v;
+      return v;
+    }
+    if (e.kind != ExprKind::Binary) return std::nullopt;
+    std::optional<long long> a = IntegerConstant(*e.args[0]), b = IntegerConstant(*e.args[1]);
+    if (!a || !b || std::llabs(*a) > 1000000000 || std::llabs(*b) > 1000000000) return std::nullopt;
+    switch (e.op) {
+      case TokenKind::Plus: return *a + *b;
+      case TokenKind::Minus: return *a - *b;
+      case TokenKind::Star: return *a * *b;
+      case TokenKind::Slash: return *b == 0 ? std::nullopt : std::optional<long long>(*a / *b);
+      default: return std::nullopt;
+    }
+  }
+
+  // W1083: `K2A = 2*(7/10)*K1` is 0, since 7/10 is FORTRAN's integer
+  // division. Warned in an expression whose result is REAL, where the
+  // author most likely meant the REAL quotient; not when both operands are
+  // FIXED variables (I/J is meant), and not when it divides exactly.
+  void WarnIntegerDivisions(const Expr& e) {
+    if (e.kind == ExprKind::Call && model_.find_array(e.name) != nullptr) return;  // a subscript
+    for (const ExprPtr& a : e.args) WarnIntegerDivisions(*a);
+    if (e.kind != ExprKind::Binary || e.op != TokenKind::Slash) return;
+    const Expr& num = *e.args[0];
+    const Expr& den = *e.args[1];
+    if (!IsIntegerExpr(num) || !IsIntegerExpr(den)) return;
+    if (num.kind == ExprKind::Name && den.kind == ExprKind::Name) return;
+    std::optional<long long> a = IntegerConstant(num), b = IntegerConstant(den);
+    if (a && b) {
+      if (*b == 0 || *a % *b == 0) return;  // x/0 is the run-time fault E1027
+      diags_.report(DiagCode::IntegerDivision, e.span,
+                    fmt::format("{}/{} divides integers, so it is {} (truncated), not {}; write {}./{}. "
+                                "for the REAL quotient",
+                                *a, *b, *a / *b, static_cast<double>(*a) / static_cast<double>(*b), *a, *b));
+      return;
+    }
+    diags_.report(DiagCode::IntegerDivision, e.span,
+                  "this division has integer operands, so its quotient is truncated to a whole "
+                  "number in a REAL expression; write a REAL constant (2. for 2) if the fraction "
+                  "is meant");
   }
 
   // The statement sets symbol `id` (its target is `target`).
@@ -663,10 +759,50 @@ class Checker {
           .notes.push_back(DiagNote{sym.first_def, "the INTGRL that sets it"});
       return false;
     }
+    if (sym.kind == SymbolKind::Data) WarnDataNameAssigned(id, target);
     sym.assigned = true;
     if (!sym.first_def.loc.valid()) sym.first_def = target.span;
     AddUnique(unit.defs, id);
     return true;
+  }
+
+  // W1082: a name given on a PARAM, CONST or INCON card and set by a
+  // statement too (a frequency FA reused for a friction torque): the card's
+  // value, a family's values and --set are overwritten where the statement
+  // runs. CSMP's translator has no message for it (csmp-language.md lists
+  // none). Once per name, at its first such statement. Not in TERMINAL,
+  // where changing a parameter before CALL RERUN is CSMP's search loop, and
+  // not for array elements, whose TABLE values statements are meant to
+  // change.
+  void WarnDataNameAssigned(int id, const Target& target) {
+    if (segment_ == SegmentKind::Terminal) return;
+    if (std::find(data_assigned_.begin(), data_assigned_.end(), id) != data_assigned_.end()) return;
+    data_assigned_.push_back(id);
+    const Symbol& sym = model_.symbols[id];
+    const char* card = DataCardOf(sym.name);
+    if (std::string_view(card) == "TABLE") return;
+    diags_.report(DiagCode::DataNameAssigned, target.span,
+                  sym.name + " is given on a " + card + " card and also set by this statement, "
+                  "which replaces the card's value (and any --set " + sym.name + ") when it runs")
+        .notes.push_back(DiagNote{sym.first_def, std::string("the ") + card + " card that gives " + sym.name});
+  }
+
+  // The kind of the first data card naming `name`.
+  const char* DataCardOf(const std::string& name) const {
+    for (const RunDeck& deck : listing_.runs) {
+      for (const DataCard& card : deck.data) {
+        for (const DataItem& item : card.items) {
+          if (item.name != name) continue;
+          switch (card.kind) {
+            case DataKind::Const: return "CONST";
+            case DataKind::Incon: return "INCON";
+            case DataKind::Table: return "TABLE";
+            default: return "PARAM";
+          }
+        }
+      }
+    }
+    return "PARAM";
   }
 
   // CALL DEBUG(N, T) (csmp-language.md 6.3): a subroutine call, which "must
@@ -848,8 +984,30 @@ class Checker {
                     e.name + " must be the whole right-hand side: " + std::string(block->signature));
       return;
     }
-    diags_.report(DiagCode::UnknownFunction, e.span,
-                  "unknown function " + e.name + " (or an array that no STORAGE card declares)");
+    diags_.report(DiagCode::UnknownFunction, NameSpan(e),
+                  "unknown function " + e.name + " (or an array that no STORAGE card declares)" +
+                      DidYouMean(e.name, CallableNames()));
+  }
+
+  // What a call may name: the library's functions and blocks, the listing's
+  // macros and arrays.
+  std::vector<std::string> CallableNames() const {
+    std::vector<std::string> names = MacroNames();
+    for (const stdlib::Intrinsic& f : stdlib::AllIntrinsics()) names.emplace_back(f.name);
+    for (const stdlib::Block& b : stdlib::AllBlocks()) names.emplace_back(b.name);
+    for (const ArrayInfo& a : model_.arrays) names.push_back(a.name);
+    return names;
+  }
+
+  // The name of a call, `FRICT` in `FRICT(A, B)`.
+  static SourceSpan NameSpan(const Expr& call) {
+    return SourceSpan{call.span.loc, static_cast<std::uint32_t>(call.name.size())};
+  }
+
+  std::vector<std::string> MacroNames() const {
+    std::vector<std::string> names;
+    for (const MacroDef& m : listing_.macros) names.push_back(m.name);
+    return names;
   }
 
   static std::string fmt_args(const std::string& name, int lo, int hi, int n) {
@@ -1012,13 +1170,44 @@ class Checker {
     if (CheckElementName(n.name, n.span)) UseName(n.name, n.span, ignored);
   }
 
+  // W1081: `PARM MU=0.05` read as PARMMU=0.05 (lang/card_typos.h). Only
+  // when nothing reads or prints what it sets: then the statement does
+  // nothing but lose the value meant for the card.
+  void WarnCardTypos(const std::vector<StmtPtr>& body) {
+    for (const StmtPtr& s : body) {
+      WarnCardTypos(s->body);
+      for (const IfBranch& br : s->branches) WarnCardTypos(br.body);
+      if (s->card_like.empty() || s->targets.size() != 1 || s->index) continue;
+      int id = model_.find(s->targets[0].name);
+      if (id < 0 || model_.symbols[id].first_use.loc.valid()) continue;
+      diags_.report(DiagCode::MisspelledCard, s->card_like_span,
+                    "this card is read as the statement " + s->text + ", and nothing uses " +
+                        s->targets[0].name + "; did you mean " + s->card_like + "?");
+    }
+  }
+
+  // '_' in names is FORTRAN 90 and DSL/VS (lang/lexer.cpp); a CSMP III deck
+  // has letters and digits only (message 111), unless it is one of intgrl's
+  // own files (it has an INCLUDE card) and the dialect was not forced.
+  void RefuseUnderscores() {
+    for (const Symbol& s : model_.symbols) {
+      if (s.name.find('_') == std::string::npos) continue;
+      SourceSpan at = s.first_def.loc.valid() ? s.first_def : s.first_use;
+      diags_.report(DiagCode::IllegalCharacter, at,
+                    "'_' in the name " + s.name + " is a DSL/VS extension; CSMP III names are "
+                    "letters and digits (CSMP message 111)");
+    }
+  }
+
   // Message 130: names read but never set are zero. PI is predefined.
   // Message 138, CSMP III only (lang/csmp_rules.h). Generated names (ZZnnnn)
   // and system names are within the limit. An array element's symbol is
   // named A(10), but the name the listing gives is the array's: that is the
   // one checked, once.
   void CheckNameLengths() {
-    if (model_.dialect != Dialect::Csmp3) return;
+    // intgrl's own files (an INCLUDE card) are held to neither rule.
+    if (!strict_csmp3_) return;
+    RefuseUnderscores();
     for (const ArrayInfo& a : model_.arrays) {
       if (a.name.size() <= kMaxNameLength) continue;
       diags_.report(DiagCode::NameTooLong, a.span,
@@ -1048,8 +1237,21 @@ class Checker {
         continue;
       }
       diags_.report(DiagCode::UndefinedName, s.first_use,
-                    s.name + " is used but never set; it is zero (CSMP message 130)");
+                    s.name + " is used but never set; it is zero (CSMP message 130)" +
+                        DidYouMean(s.name, KnownNames()));
     }
+  }
+
+  // The names a listing gives values to: what a misspelt name may have meant.
+  std::vector<std::string> KnownNames() const {
+    std::vector<std::string> names;
+    for (const Symbol& s : model_.symbols) {
+      if (s.name.back() == ')' || s.name.starts_with("ZZ")) continue;  // elements, generated names
+      if (s.kind != SymbolKind::Variable || s.assigned) names.push_back(s.name);
+    }
+    for (const ArrayInfo& a : model_.arrays) names.push_back(a.name);
+    names.push_back("PI");  // predefined unless the listing sets it
+    return names;
   }
 
   // Message 130 for an array: once, when it is read and no element of it is
@@ -1071,10 +1273,12 @@ class Checker {
   DiagnosticSink& diags_;
   CheckedModel model_;
   std::vector<std::string> table_names_;  // every FUNCTION card's table
+  std::vector<int> data_assigned_;        // data-card names W1082 has warned about
   std::size_t array_elements_ = 0;        // of the arrays declared so far
   SegmentKind segment_ = SegmentKind::Dynamic;
   bool in_procedure_ = false;
   bool sorted_section_ = false;  // the section being checked is sorted
+  bool strict_csmp3_ = false;    // CSMP III's own rules, no intgrl extensions
   const Stmt* implicit_loop_ = nullptr;  // the IMPL whose loop is being checked
 };
 
@@ -1117,7 +1321,7 @@ bool CheckedModel::is_system_name(const std::string& name) const {
 }
 
 CheckedModel Check(const Listing& listing, Dialect dialect, DiagnosticSink& diags) {
-  return Checker(listing, dialect, diags).Run();
+  return Checker(listing, dialect, diags).Run(dialect != Dialect::Auto);
 }
 
 }  // namespace intgrl::lang

@@ -43,6 +43,11 @@ std::uint32_t SourceManager::load(const std::string& path, std::string& error) {
   return add(path, text.str());
 }
 
+SourceFile* SourceManager::file(std::uint32_t id) {
+  if (id == 0 || id > files_.size()) return nullptr;
+  return &files_[id - 1];
+}
+
 const SourceFile* SourceManager::file(std::uint32_t id) const {
   if (id == 0 || id > files_.size()) return nullptr;
   return &files_[id - 1];

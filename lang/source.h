@@ -41,12 +41,17 @@ class SourceFile {
   std::size_t line_count() const { return line_starts_.size(); }
   // The text of line `line` (1-based) without its line terminator.
   std::string_view line(std::uint32_t line) const;
+  // Where the INCLUDE card that read this file stands; invalid for the
+  // listing itself.
+  SourceLoc included_from() const { return included_from_; }
+  void set_included_from(SourceLoc at) { included_from_ = at; }
 
  private:
   std::uint32_t id_;
   std::string name_;
   std::string text_;
   std::vector<std::size_t> line_starts_;
+  SourceLoc included_from_;
 };
 
 // Owns every source file of a session. Files are never removed, so the
@@ -59,6 +64,7 @@ class SourceManager {
   std::uint32_t load(const std::string& path, std::string& error);
 
   const SourceFile* file(std::uint32_t id) const;
+  SourceFile* file(std::uint32_t id);
 
  private:
   // A deque: adding a file (an INCLUDE read while others are being parsed)

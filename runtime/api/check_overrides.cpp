@@ -1,5 +1,7 @@
 #include "runtime/api/check_overrides.h"
 
+#include "lang/suggest.h"
+#include "runtime/run/run_spec.h"
 #include "runtime/run/timer.h"
 
 namespace intgrl::runtime {
@@ -13,6 +15,20 @@ const lang::RenameItem* RenameOf(const lang::Listing& listing, const std::string
   return nullptr;
 }
 
+// What --set may name: the data-card names, the timer values by the
+// listing's names, RELERR and ABSERR.
+std::vector<std::string> SettableNames(const lang::CheckedModel& model) {
+  std::vector<std::string> names;
+  for (const lang::Symbol& s : model.symbols) {
+    if (s.kind == lang::SymbolKind::Data) names.push_back(s.name);
+  }
+  for (const std::string& n : model.system_names) {
+    if (IsTimerName(n, model.system_names)) names.push_back(n);
+  }
+  for (const char* n : kErrorBoundNames) names.emplace_back(n);
+  return names;
+}
+
 }  // namespace
 
 // --set may name a data-card value, a timer value, or a name the listing
@@ -23,11 +39,12 @@ const lang::RenameItem* RenameOf(const lang::Listing& listing, const std::string
 void CheckOverrides(const std::map<std::string, double>& overrides, const lang::Listing& listing,
                     const lang::CheckedModel& model, lang::DiagnosticSink& diags) {
   for (const auto& [name, value] : overrides) {
-    if (IsTimerName(name, model.system_names)) continue;
+    if (IsTimerName(name, model.system_names) || IsErrorBoundName(name)) continue;
     int id = model.find(name);
     if (id < 0) {
       lang::Diagnostic& d = diags.report(lang::DiagCode::UnknownOverride, {},
-                                          "--set " + name + ": the listing has no variable of that name");
+                                          "--set " + name + ": the listing has no variable of that name" +
+                                              lang::DidYouMean(name, SettableNames(model)));
       if (const lang::RenameItem* r = RenameOf(listing, name)) {
         d.notes.push_back(lang::DiagNote{r->from.span, "RENAME calls " + name + " " + r->to.name +
                                                            " in this listing: --set " + r->to.name + "=..."});

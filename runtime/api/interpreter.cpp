@@ -22,6 +22,8 @@
 #include "runtime/compile/compile.h"
 #include "runtime/compile/optimize.h"
 #include "runtime/run/timer.h"
+#include "runtime/methods/method_names.h"
+#include "runtime/methods/method_table.h"
 
 namespace intgrl {
 
@@ -47,7 +49,13 @@ bool Interpreter::Build(std::uint32_t file_id) {
   lang::ParseOptions parse_options;
   parse_options.cards.truncate_at_72 = options_.truncate_at_72;
   parse_options.nstar = options_.nstar;
-  listing_ = std::make_unique<lang::Listing>(lang::Parse(*sources_.file(file_id), parse_options, diags_));
+  // '!' comments: DSL/VS and intgrl's own decks; a strict CSMP III deck
+  // keeps FORTRAN IV's rules ('!' is an illegal character there).
+  parse_options.cards.bang_comments =
+      options_.dialect == lang::Dialect::DslVs ||
+      (options_.dialect == lang::Dialect::Auto && lang::HasDslVsOrIntgrlCards(*sources_.file(file_id)));
+  listing_ = std::make_unique<lang::Listing>(lang::Parse(sources_, file_id, parse_options, diags_));
+  CheckMethodCards();
   if (diags_.has_errors()) return false;
   plan_ = runtime::PlanRuns(*listing_, diags_);
   if (diags_.has_errors()) return false;
@@ -59,6 +67,9 @@ bool Interpreter::Build(std::uint32_t file_id) {
   if (diags_.has_errors()) return false;
   if (!lang::SortModel(*model_, diags_) || diags_.has_errors()) return false;
   CheckOverrides();
+  FindHeldPerDelt();
+  // --werror: the warnings so far (the listing's; run-time ones come later).
+  if (options_.werror) diags_.PromoteWarnings();
   if (diags_.has_errors()) return false;
   runtime::CompileOptions compile_options;
   compile_options.hex_float = options_.ibm_float;
@@ -73,6 +84,7 @@ bool Interpreter::Build(std::uint32_t file_id) {
   specs_ = runtime::FinishRunSpecs(card_specs_, runtime::RunOverrides{options_.overrides, options_.method},
                                    *program_, diags_);
   ReadOutputSpecs();
+  if (options_.werror) diags_.PromoteWarnings();  // those of the run specifications
   return !diags_.has_errors();
 }
 
@@ -107,12 +119,52 @@ void Interpreter::ReadOutputSpecs() {
 
 void Interpreter::CheckOverrides() { runtime::CheckOverrides(options_.overrides, *listing_, *model_, diags_); }
 
+// A METHOD card naming no method is an error of the listing, found before any
+// run (`check` reports it), on every card, also one a later card or
+// --method replaces. CENTRL is a CSMP method intgrl cannot run: the run
+// specifications say so (runtime/run/run_specs.cpp).
+void Interpreter::CheckMethodCards() {
+  for (const lang::RunDeck& deck : listing_->runs) {
+    for (const lang::MethodCard& m : deck.methods) {
+      if (m.name.empty() || !runtime::WhyNotRun(m.name).empty() || runtime::FindMethod(m.name) != nullptr) continue;
+      diags_.report(lang::DiagCode::UnknownMethod, m.span, "METHOD " + runtime::UnknownMethodMessage(m.name));
+    }
+  }
+}
+
+// DSL/VS: the DYNAMIC statements (run once per step) whose outputs the
+// DERIVATIVE statements read; the run notes them under a variable-step
+// method (runtime/run/run.cpp, W1085).
+void Interpreter::FindHeldPerDelt() {
+  std::vector<bool> read(model_->symbols.size(), false);
+  for (const lang::CheckedSection& section : model_->phase(lang::Phase::Derivative)) {
+    for (const lang::SortUnit& unit : section.units) {
+      for (int u : unit.uses) read[u] = true;
+    }
+  }
+  for (const lang::CheckedSection& section : model_->phase(lang::Phase::StepStart)) {
+    for (const lang::SortUnit& unit : section.units) {
+      for (const lang::Stmt* s : unit.statements) {
+        bool feeds = false;
+        for (const lang::Target& t : s->targets) {
+          int id = model_->find(t.name);
+          feeds = feeds || (id >= 0 && read[id]);
+        }
+        if (!feeds) continue;
+        if (held_count_++ == 0) held_per_delt_ = s->span;
+      }
+    }
+  }
+}
+
 runtime::RunRequest Interpreter::MakeRequest() const {
   runtime::RunRequest request;
   request.tier = options_.tier;
   request.limits = options_.limits;
   request.debug = debug_.get();
   request.output_evaluation = model_->dialect == lang::Dialect::Csmp3;
+  request.held_per_delt = held_per_delt_;
+  request.held_count = held_count_;
   return request;
 }
 

@@ -43,6 +43,8 @@ struct Options {
   runtime::RunLimits limits;                  // --max-steps, --timeout, SIGINT
   // --nstar: `n*v` in PARAM lists, Stenstrom's increments (default) or repeats.
   lang::NStarReading nstar = lang::NStarReading::Increment;
+  // --werror: every warning found while loading is an error (nothing runs).
+  bool werror = false;
 };
 
 // The Interpreter's options for a public load and run (intgrl/model.h).
@@ -100,7 +102,9 @@ class Interpreter {
 
  private:
   bool Build(std::uint32_t file_id);
+  void CheckMethodCards();
   void CheckOverrides();
+  void FindHeldPerDelt();
   void ReadOutputSpecs();
 
   Options options_;
@@ -119,6 +123,8 @@ class Interpreter {
   runtime::GraphsBySpec graphs_;
   std::vector<runtime::OutputVariable> parameters_;
   bool file_unreadable_ = false;
+  lang::SourceSpan held_per_delt_;  // the first DYNAMIC statement DERIVATIVE reads (W1085)
+  int held_count_ = 0;
 };
 
 }  // namespace intgrl

@@ -10,6 +10,7 @@
 #include "runtime/api/model_impl.h"
 #include "runtime/api/public_diagnostics.h"
 #include "runtime/compile/report.h"
+#include "runtime/methods/method_names.h"
 #include "runtime/methods/method_table.h"
 
 namespace intgrl {
@@ -45,6 +46,7 @@ Options ToInterpreterOptions(const LoadOptions& o, const RunOptions& run) {
   options.nstar = o.nstar == NStar::Repeat ? lang::NStarReading::Repeat : lang::NStarReading::Increment;
   options.overrides = o.set;
   options.method = o.method;
+  options.werror = o.werror;
   return options;
 }
 
@@ -89,6 +91,10 @@ LoadResult LoadString(const std::string& name, const std::string& text, const Lo
 bool JitAvailable() { return runtime::JitAvailable(); }
 
 std::string MethodNames() { return runtime::KnownMethods(); }
+std::string MethodNameProblem(const std::string& name) {
+  if (name.empty() || !runtime::WhyNotRun(name).empty() || runtime::FindMethod(name) != nullptr) return "";
+  return runtime::UnknownMethodMessage(name);
+}
 
 Model::Model(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Model::~Model() = default;
@@ -158,6 +164,7 @@ RunOutcome Model::Run(const RunOptions& options, Observer& observer) const {
   runtime::RunRequest request = impl_->in.MakeRequest();
   request.tier = InternalTier(options.tier);
   request.limits = options.limits;
+  request.keep_going = options.keep_going;
   outcome.status = runtime::RunSpecs(impl_->in.program(), *specs, request, observer, sink, &outcome.stats);
   outcome.diagnostics = runtime::ToPublic(sink, impl_->in.sources());
   return outcome;

@@ -1,5 +1,6 @@
 #include "runtime/cli/check_command.h"
 
+#include <cctype>
 #include <iostream>
 
 #include "runtime/cli/common_options.h"
@@ -11,18 +12,33 @@ namespace {
 class CheckCommand : public Command {
  public:
   CLI::App* Register(CLI::App& app) override {
-    CLI::App* check = app.add_subcommand("check", "parse and check a listing without running it");
+    CLI::App* check = app.add_subcommand("check", "parse and check a listing without running it; "
+                                                  "prints ok when it may be run");
     AddCommon(*check, args_);
+    AddWerror(*check, args_);
+    check->add_option("--set", settings_, "NAME=VALUE: check that run would take it, as for run; repeatable")
+        ->allow_extra_args(false);
+    check->add_option("--method", method_, "check this integration method as run would take it");
+    check->add_flag("--quiet", quiet_, "print nothing on success (the exit status says it)");
     return check;
   }
   int Execute() override {
+    LoadOptions load = MakeLoadOptions(args_);
+    if (!ParseSettings(settings_, load.set)) return kExitUsage;
+    load.method = method_;
+    for (char& c : load.method) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    if (!CheckMethodOption(load.method)) return kExitUsage;
     int status = kExitOk;
-    Load(args_.file, MakeLoadOptions(args_), status);
+    Load(args_.file, load, status);
+    if (status == kExitOk && !quiet_) std::cout << "ok\n";
     return status;
   }
 
  private:
   CommonArgs args_;
+  std::vector<std::string> settings_;
+  std::string method_;
+  bool quiet_ = false;
 };
 
 class DumpCommand : public Command {

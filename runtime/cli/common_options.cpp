@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cstdlib>
 #include <iostream>
+#include <sstream>
 
 #include "runtime/cli/exit_codes.h"
 
@@ -28,8 +29,11 @@ void AddListingOptions(CLI::App& cmd, CommonArgs& args) {
 }
 
 void AddComputeOptions(CLI::App& cmd, ComputeArgs& args) {
-  cmd.add_option("--set", args.settings, "NAME=VALUE: override a CONST/PARAM/INCON or timer value "
-                                         "(FINTIM, DELT, PRDEL, OUTDEL, DELMIN, DELMAX); repeatable");
+  cmd.add_option("--set", args.settings, "NAME=VALUE: override a CONST/PARAM/INCON value (a family "
+                                         "variable: one run with this value), a timer value (FINTIM, "
+                                         "DELT, PRDEL, OUTDEL, DELMIN, DELMAX) or RELERR/ABSERR of "
+                                         "every integrator; repeatable")
+        ->allow_extra_args(false);
   cmd.add_option("--method", args.method,
                  "integration method, replacing the METHOD card: " + MethodNames() +
                      " (the first is the default; docs/methods.md)");
@@ -49,6 +53,18 @@ void AddTier(CLI::App& cmd, CommonArgs& args) {
       ->check(CLI::IsMember({"auto", "jit", "interp"}));
 }
 
+void AddWerror(CLI::App& cmd, CommonArgs& args) {
+  cmd.add_flag("--werror", args.werror,
+               "treat every warning about the listing as an error: report it and run nothing (exit 65)");
+}
+
+bool CheckMethodOption(const std::string& method) {
+  const std::string problem = MethodNameProblem(method);
+  if (problem.empty()) return true;
+  std::cerr << "intgrl: --method " << problem << "\n";
+  return false;
+}
+
 Tier ParseTier(const std::string& text) {
   if (text == "jit") return Tier::Jit;
   if (text == "interp") return Tier::Interp;
@@ -59,6 +75,7 @@ LoadOptions MakeLoadOptions(const CommonArgs& args) {
   LoadOptions o;
   o.dialect = args.dialect == "csmp3" ? Dialect::Csmp3 : args.dialect == "dslvs" ? Dialect::DslVs : Dialect::Auto;
   o.cols72 = args.cols72;
+  o.werror = args.werror;
   o.ibm_float = args.ibm_float;
   o.nstar = args.nstar == "repeat" ? NStar::Repeat : NStar::Increment;
   if (ParseTier(args.tier) == Tier::Jit && !JitAvailable()) {
@@ -92,7 +109,16 @@ bool ParseSettings(const std::vector<std::string>& settings, std::map<std::strin
 }
 
 LoadResult Load(const std::string& file, const LoadOptions& options, int& status) {
-  LoadResult loaded = LoadFile(file, options);
+  LoadResult loaded;
+  if (file == "-") {
+    // A listing piped in: INCLUDE paths are then relative to the directory
+    // intgrl runs in.
+    std::ostringstream text;
+    text << std::cin.rdbuf();
+    loaded = LoadString("<stdin>", text.str(), options);
+  } else {
+    loaded = LoadFile(file, options);
+  }
   std::cerr << RenderAll(loaded.diagnostics);
   status = loaded ? kExitOk : loaded.unreadable ? kExitNoInput : kExitDataError;
   return loaded;
@@ -115,6 +141,7 @@ std::vector<std::string> Names(const std::vector<std::string>& items) {
 }
 
 std::string Stem(const std::string& path) {
+  if (path == "-") return "stdin";
   std::string name = path.substr(path.find_last_of('/') + 1);
   std::size_t dot = name.find_last_of('.');
   return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);

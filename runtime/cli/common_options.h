@@ -20,6 +20,7 @@ struct CommonArgs {
   bool cols72 = false;
   bool ibm_float = false;
   std::string tier = "auto";  // run and plot: the evaluator
+  bool werror = false;        // --werror: warnings are errors
 };
 
 // FILE, --dialect, --cols72, --ibm-float, --nstar.
@@ -47,8 +48,17 @@ bool ParseSetting(const std::string& text, std::string& name, double& value);
 // Adds --set settings to `overrides`; false, with a message, if one is malformed.
 bool ParseSettings(const std::vector<std::string>& settings, std::map<std::string, double>& overrides);
 
-// Loads the listing and prints its diagnostics; `status` is the exit status
-// when it did not load (65, or 66 when it cannot be read).
+// --method NAME: false, with a usage message and a suggestion, if NAME is
+// no method at all (CENTRL, a CSMP method intgrl cannot run, is refused by
+// the load instead).
+bool CheckMethodOption(const std::string& method);
+
+// --werror, for the subcommands that check or run a listing.
+void AddWerror(CLI::App& cmd, CommonArgs& args);
+
+// Loads the listing (FILE `-`: standard input) and prints its diagnostics;
+// `status` is the exit status when it did not load (65, or 66 when it
+// cannot be read).
 LoadResult Load(const std::string& file, const LoadOptions& options, int& status);
 
 // Splits "A,B" items into upper-case names.

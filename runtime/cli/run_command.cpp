@@ -3,6 +3,7 @@
 #include "runtime/cli/run_command.h"
 
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <iostream>
@@ -76,6 +77,17 @@ bool WantsPlots(const OutputArgs& out) {
          !out.plot_vars.empty();
 }
 
+// --outdir DIR: made with its parents if it does not exist; false, with a
+// message, if it cannot be.
+bool MakeOutdir(const std::string& dir) {
+  if (dir.empty()) return true;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!ec) return true;
+  std::cerr << "intgrl: --outdir " << dir << ": cannot make the directory: " << ec.message() << "\n";
+  return false;
+}
+
 // Opens `path` for writing unless it is empty; false, with a message, if it
 // cannot be.
 bool OpenOutput(const std::string& path, std::ofstream& file) {
@@ -87,12 +99,14 @@ bool OpenOutput(const std::string& path, std::ofstream& file) {
 }
 
 int RunListing(const CommonArgs& args, const std::vector<std::string>& settings, const std::string& method,
-               const OutputArgs& output, bool quiet, bool stats, RunLimits limits) {
+               const OutputArgs& output, bool quiet, bool stats, RunLimits limits, bool keep_going = false) {
   LoadOptions load = MakeLoadOptions(args);
   if (!ParseSettings(settings, load.set)) return kExitUsage;
   load.method = method;
   for (char& c : load.method) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (!CheckMethodOption(load.method)) return kExitUsage;
   RunOptions options;
+  options.keep_going = keep_going;
   options.tier = ParseTier(args.tier);
   options.limits = limits;
   options.limits.interrupted = InstallInterruptHandler();
@@ -124,6 +138,7 @@ int RunListing(const CommonArgs& args, const std::vector<std::string>& settings,
     observers.Add(print_plots.get());
     observers.Add(ranges.get());
   }
+  if (WantsPlots(output) && !MakeOutdir(output.outdir)) return kExitIoError;
   if (csv.is_open()) observers.Add(csv_writer.get());
   if (json.is_open()) observers.Add(json_writer.get());
   if (WantsPlots(output)) observers.Add(plots.get());
@@ -171,13 +186,18 @@ class RunCommand : public Command {
         ->check(CLI::IsMember({"images"}));
     AddOutputOptions(*run, output_);
     run->add_flag("--quiet", quiet_, "do not print the PRINT table");
+    AddWerror(*run, args_);
+    run->add_flag("--keep-going", keep_going_,
+                  "when a run fails part-way (a fault such as a division by zero), report it and "
+                  "still make the runs after it; exit 70 if any failed");
     run->add_flag("--stats", stats_,
                   "print steps, rejected steps, evaluations, events and the method's own counters "
                   "(CVODE's) on stderr");
     return run;
   }
   int Execute() override {
-    return RunListing(args_, compute_.settings, compute_.method, output_, quiet_, stats_, compute_.limits);
+    return RunListing(args_, compute_.settings, compute_.method, output_, quiet_, stats_, compute_.limits,
+                      keep_going_);
   }
 
  private:
@@ -185,6 +205,7 @@ class RunCommand : public Command {
   ComputeArgs compute_;
   OutputArgs output_;
   bool quiet_ = false;
+  bool keep_going_ = false;
   bool stats_ = false;
 };
 
@@ -199,7 +220,8 @@ class PlotCommand : public Command {
     AddCommon(*plot, args_);
     AddTier(*plot, args_);
     plot->add_option("vars", output_.plot_vars, "the variables to draw (names, or A,B,...)")->required();
-    plot->add_option("--set", settings_, "NAME=VALUE: as for run; repeatable");
+    plot->add_option("--set", settings_, "NAME=VALUE: as for run; repeatable")
+        ->allow_extra_args(false);
     plot->add_option("--method", method_, "integration method, replacing the METHOD card");
     AddOutputOptions(*plot, output_);
     return plot;

@@ -361,7 +361,8 @@ class SweepCommand : public Command {
     SweepArgs& a = args_;
     AddCommon(*cmd_, a.common);
     AddTier(*cmd_, a.common);
-    cmd_->add_option("--set", a.settings, "NAME=VALUE: a fixed override for every run, as for run; repeatable");
+    cmd_->add_option("--set", a.settings, "NAME=VALUE: a fixed override for every run, as for run; repeatable")
+        ->allow_extra_args(false);
     cmd_->add_option("--method", a.method, "integration method, replacing the METHOD card");
     cmd_->add_option("--grid", a.grids, "NAME=FROM:TO:COUNT: COUNT values from FROM to TO, both included; "
                                         "repeatable, the first given is the outermost loop")

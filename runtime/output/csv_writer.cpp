@@ -1,8 +1,10 @@
 // CSV output: one header row, then one row per output point.
 //
-// Every row is built whole, then written and flushed in one piece: a run that
-// fails part-way (or a process that is stopped) leaves a file whose rows are
-// all complete.
+// Rows are built whole and held, then written in one piece at most once a
+// second while a run goes on, at the end of every run (also one that failed
+// part-way or was interrupted by SIGINT, which ends the run at a step) and
+// when the writer goes: the file never holds half a row, and a long run does
+// not make one write per row.
 #include "runtime/common/number_format.h"
 #include "runtime/output/output.h"
 
@@ -22,6 +24,15 @@ void CsvWriter::BeginRun(const RunHeader& run) {
   out_.flush();
 }
 
+void CsvWriter::EndRun(const RunHeader&) { Flush(); }
+
+void CsvWriter::Flush() {
+  if (!pending_.empty()) out_ << pending_;
+  pending_.clear();
+  out_.flush();
+  last_flush_ = std::chrono::steady_clock::now();
+}
+
 void CsvWriter::Sample(const RunHeader& run, double time, const double* slots, bool, bool) {
   std::string row;
   if (run_column_) row += std::to_string(run.run_number) + ",";
@@ -31,8 +42,8 @@ void CsvWriter::Sample(const RunHeader& run, double time, const double* slots, b
     row += FormatRoundTrip(slots[v.slot]);
   }
   row += '\n';
-  out_ << row;
-  out_.flush();
+  pending_ += row;
+  if (std::chrono::steady_clock::now() - last_flush_ >= std::chrono::seconds(1)) Flush();
 }
 
 }  // namespace intgrl::runtime

@@ -28,7 +28,9 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 // The timer values under the listing's names for them (RENAME).
-Json TimerJson(const RunTimer& t, const lang::SystemNames& names) {
+// "steps" is the steps the run took: FINTIM/DELT for a fixed-step method
+// run to the end, the method's own count for a variable-step one.
+Json TimerJson(const RunTimer& t, const lang::SystemNames& names, long long steps_taken) {
   using lang::NameOf;
   using lang::SystemName;
   Json j;
@@ -38,7 +40,7 @@ Json TimerJson(const RunTimer& t, const lang::SystemNames& names) {
   j[NameOf(names, SystemName::Delmax)] = t.values.delmax;
   j[NameOf(names, SystemName::Prdel)] = t.values.prdel;
   j[NameOf(names, SystemName::Outdel)] = t.values.outdel;
-  j["steps"] = t.steps;
+  j["steps"] = steps_taken;
   return j;
 }
 
@@ -62,6 +64,17 @@ void JsonWriter::Sample(const RunHeader&, double time, const double* slots, bool
   r.print_points.push_back(print_point);
 }
 
+// The steps the run took (CVODE's own, not FINTIM/DELT), and the data
+// values of a run that failed before its first sample.
+void JsonWriter::EndRun(const RunHeader& run) {
+  RunRecord& r = runs_.back();
+  r.header.steps_taken = run.steps_taken;
+  r.header.failed = run.failed;
+  if (r.times.empty() && run.slots != nullptr) {
+    for (const OutputVariable& p : parameters_) r.parameter_values.push_back(run.slots[p.slot]);
+  }
+}
+
 void JsonWriter::Write(std::ostream& out, const JsonSummary& summary) const {
   Json doc;
   doc["listing"] = summary.listing;
@@ -81,7 +94,9 @@ void JsonWriter::Write(std::ostream& out, const JsonSummary& summary) const {
     j["rerun"] = r.header.rerun;
     j["title"] = r.header.title;
     j["method"] = r.header.method;
-    j["timer"] = TimerJson(r.header.timer, r.header.system_names);
+    j["timer"] = TimerJson(r.header.timer, r.header.system_names, r.header.steps_taken);
+    if (r.header.failed) j["failed"] = true;
+    if (r.header.family_set) j["family_set"] = true;
     Json params = Json::object();
     for (std::size_t i = 0; i < r.parameter_values.size(); ++i) params[parameters_[i].name] = r.parameter_values[i];
     j["parameters"] = params;

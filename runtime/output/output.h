@@ -2,6 +2,7 @@
 // series, each an Observer (runtime/run/observer.h) of the run loop.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <ostream>
@@ -48,9 +49,13 @@ class CsvWriter : public Observer {
  public:
   CsvWriter(std::ostream& out, bool run_column, std::vector<OutputVariable> columns = {})
       : out_(out), run_column_(run_column), columns_(std::move(columns)) {}
+  ~CsvWriter() override { Flush(); }
   void BeginRun(const RunHeader& run) override;
   void Sample(const RunHeader& run, double time, const double* slots, bool print_point,
               bool save_point) override;
+  void EndRun(const RunHeader& run) override;
+  // Writes the rows held so far.
+  void Flush();
 
  private:
   const std::vector<OutputVariable>& ColumnsOf(const RunHeader& run) const;
@@ -59,6 +64,8 @@ class CsvWriter : public Observer {
   bool run_column_;
   std::vector<OutputVariable> columns_;
   bool header_written_ = false;
+  std::string pending_;  // whole rows not yet written
+  std::chrono::steady_clock::time_point last_flush_ = std::chrono::steady_clock::now();
 };
 
 using intgrl::JsonSummary;  // intgrl/writers.h
@@ -79,6 +86,7 @@ class JsonWriter : public Observer {
   void BeginRun(const RunHeader& run) override;
   void Sample(const RunHeader& run, double time, const double* slots, bool print_point,
               bool save_point) override;
+  void EndRun(const RunHeader& run) override;
   void Write(std::ostream& out, const JsonSummary& summary) const;
 
  private:

@@ -47,12 +47,16 @@ std::string TimerNamesLine(const lang::SystemNames& names) {
 
 // The run's heading when the listing makes more than one: its number, and
 // for a family member the variable's value, as GD-PORT's page headings show
-// it (csmp-language.md 2.7); a continued or rerun run says so.
+// it (csmp-language.md 2.7); a continued or rerun run says so. A family
+// that --set made one run still says which value it ran with.
 std::string RunHeading(const RunHeader& run) {
-  if (run.run_count == 1) return "";
+  if (run.run_count == 1 && !run.family_set) return "";
   std::string h = run.run_count > 1 ? fmt::format("RUN {} OF {}", run.run_number, run.run_count)
                                     : fmt::format("RUN {}", run.run_number);
-  if (!run.family_name.empty()) h += fmt::format("    {} = {}", run.family_name, FormatCsmp(run.family_value));
+  if (!run.family_name.empty()) {
+    h += fmt::format("    {} = {}{}", run.family_name, FormatCsmp(run.family_value),
+                     run.family_set ? " (--set)" : "");
+  }
   if (run.continued) h += "    CONTINUED";
   if (run.rerun) h += "    RERUN";
   return h + "\n\n";

@@ -108,6 +108,8 @@ class RunSequence {
 
  private:
   RunStatus RunOne(const RunSpec& spec, bool rerun);
+  void ReportKeptGoing(const RunSpec& spec);
+  void NoteHeldPerDelt(const MethodInfo& method, const TimerPlan& plan);
   bool RunTerminal(FaultCheck& faults, int run_number);
   bool Prepare(const RunSpec& spec, RunHeader& header, RunSetup& setup, TimerPlan& plan);
   void ApplyRunData(const RunSpec& spec, bool rerun);
@@ -126,13 +128,21 @@ class RunSequence {
   RunEnd last_end_;
   int run_number_ = 0;
   std::size_t planned_index_ = 0;
+  bool held_noted_ = false;  // W1085 was given
 };
 
 RunStatus RunSequence::RunAll(RunStats* stats_out) {
   RunStatus status = RunStatus::Ok;
+  bool any_failed = false;  // --keep-going: a run failed and the job went on
   for (planned_index_ = 0; planned_index_ < specs_.size() && status == RunStatus::Ok; ++planned_index_) {
     const RunSpec& spec = specs_[planned_index_];
     status = RunOne(spec, false);
+    if (status == RunStatus::RuntimeError && request_.keep_going) {
+      ReportKeptGoing(spec);
+      any_failed = true;
+      status = RunStatus::Ok;
+      continue;
+    }
     for (int reruns = 0; status == RunStatus::Ok && RerunAsked(); ++reruns) {
       if (reruns == kMaxReruns) {
         diags_.report(lang::DiagCode::RerunLimit, spec.end_span,
@@ -144,6 +154,7 @@ RunStatus RunSequence::RunAll(RunStats* stats_out) {
       status = RunOne(spec, true);
     }
   }
+  if (any_failed && status == RunStatus::Ok) status = RunStatus::RuntimeError;
   stats_.evaluations = model_.evaluations();
   if (const NativeCode* native = model_.native()) {
     stats_.jit_compiled = true;
@@ -154,6 +165,38 @@ RunStatus RunSequence::RunAll(RunStats* stats_out) {
   }
   if (stats_out != nullptr) *stats_out = stats_;
   return status;
+}
+
+// --keep-going: the run that failed, by number and family value, and that
+// the job goes on (its fault was reported at its statement already).
+void RunSequence::ReportKeptGoing(const RunSpec& spec) {
+  std::string which = fmt::format("run {}", run_number_);
+  if (!spec.family_name.empty()) which += fmt::format(" ({} = {})", spec.family_name, FormatRoundTrip(spec.family_value));
+  const bool more = planned_index_ + 1 < specs_.size();
+  diags_.report(lang::Severity::Note, lang::DiagCode::KeptGoing, spec.end_span,
+                which + " failed; its rows so far are kept" +
+                    (more ? " and the runs after it are still made (--keep-going)" : ""));
+}
+
+// W1085: in a DSL/VS deck DYNAMIC (outside DERIVATIVE) runs once per step,
+// at the step's start, and DERIVATIVE sees its values held for the whole
+// step. With a variable-step method the step is still DELT for DYNAMIC: the
+// method integrates within each DELT, and CVODE starts afresh at each. The
+// numbers follow the DSL rule; the note says so once per job.
+void RunSequence::NoteHeldPerDelt(const MethodInfo& method, const TimerPlan& plan) {
+  if (held_noted_ || !method.variable_step || !request_.held_per_delt.loc.valid()) return;
+  held_noted_ = true;
+  const double intervals = (plan.values.fintim - plan.start_time) / plan.values.delt;
+  const bool cvode = method.kind == MethodKind::CvodeBdf || method.kind == MethodKind::CvodeAdams;
+  const int n = request_.held_count;
+  diags_.report(lang::Severity::Note, lang::DiagCode::SampledPerDelt, request_.held_per_delt,
+                fmt::format("{} DYNAMIC statement{} outside DERIVATIVE feed{} DERIVATIVE: under {} "
+                            "{} sampled once per DELT = {} and held between ({} "
+                            "intervals to FINTIM){}",
+                            n, n == 1 ? "" : "s", n == 1 ? "s" : "", method.name,
+                            n == 1 ? "its value is" : "their values are", FormatRoundTrip(plan.values.delt),
+                            std::llround(intervals),
+                            cvode ? fmt::format(", and {} restarts at each of them", method.name) : ""));
 }
 
 // Whether TERMINAL did CALL RERUN (and clears the request). A CONTINUE run
@@ -221,6 +264,7 @@ RunStatus RunSequence::RunOne(const RunSpec& spec, bool rerun) {
   header.rerun = rerun;
   header.family_name = spec.family_name;
   header.family_value = spec.family_value;
+  header.family_set = spec.family_set;
   RunSetup setup;
   FinishSet finish(spec.finish);
   setup.finish = &finish;
@@ -238,7 +282,10 @@ RunStatus RunSequence::RunOne(const RunSpec& spec, bool rerun) {
   setup.end = &last_end_;
   // CALL DEBUG's dumps go to the print output before the row after them.
   DebugDumpWriter observer(observer_, model_, request_.debug);
+  header.slots = model_.slots();
+  NoteHeldPerDelt(*spec.method, plan);
   observer.BeginRun(header);
+  const long long steps_before = stats_.steps;
   // A CONTINUE run keeps TIME, the states and the block histories: no
   // INITIAL and no IC reload [GD-PORT, csmp-language.md 2.7].
   fp_flags::Clear();  // the first point's fault check covers INITIAL
@@ -250,6 +297,8 @@ RunStatus RunSequence::RunOne(const RunSpec& spec, bool rerun) {
   setup.faults = &faults;
   RunStatus ended = ok ? RunSteps(model_, setup, header, observer, diags_, stats_) : RunStatus::RuntimeError;
   if (ended == RunStatus::Ok && !RunTerminal(faults, header.run_number)) ended = RunStatus::RuntimeError;
+  header.steps_taken = stats_.steps - steps_before;
+  header.failed = ended != RunStatus::Ok;
   observer.EndRun(header);
   ++stats_.runs;
   return ended;

@@ -35,6 +35,14 @@ struct RunRequest {
   bool output_evaluation = false;
   // What CALL DEBUG's dumps list (debug_dump.h); null if the model has none.
   const DebugLayout* debug = nullptr;
+  // --keep-going: a run that fails part-way is reported and the next runs
+  // still made; the status is then RuntimeError if any failed.
+  bool keep_going = false;
+  // A DSL/VS DYNAMIC statement (outside DERIVATIVE) whose output DERIVATIVE
+  // reads, if any, and how many such statements there are: under a
+  // variable-step method the run says once that they are held per DELT.
+  lang::SourceSpan held_per_delt;
+  int held_count = 0;
 };
 
 

@@ -21,6 +21,12 @@
 
 namespace intgrl::runtime {
 
+// RELERR and ABSERR: --set names for the error bounds of every integrator.
+inline constexpr const char* kErrorBoundNames[2] = {"RELERR", "ABSERR"};
+inline bool IsErrorBoundName(const std::string& name) {
+  return name == kErrorBoundNames[0] || name == kErrorBoundNames[1];
+}
+
 // A value a run stores in a slot before INITIAL.
 struct SlotValue {
   std::uint32_t slot = 0;
@@ -33,6 +39,9 @@ struct RunSpec {
   bool continues = false;       // goes on from where the run before stopped
   std::string family_name;      // a family member: the variable with the list ...
   double family_value = 0.0;    // ... and its value in this run
+  std::size_t family_member = 0;  // which of the family's values (0: the first)
+  lang::SourceSpan family_span;   // the family's item on its data card
+  bool family_set = false;        // --set gave the family variable one value: its only run
   lang::SourceSpan end_span;    // the END or CONTINUE card: messages about defaults point here
   std::string title;
 

@@ -12,6 +12,7 @@
 
 #include "lang/run_decks.h"
 #include "runtime/common/number_format.h"
+#include "runtime/methods/method_names.h"
 #include "runtime/solve/step_control.h"
 
 namespace intgrl::runtime {
@@ -156,6 +157,8 @@ void ReadData(const lang::RunDeck& deck, const PlannedRun& run, const Program& p
   if (run.family == nullptr) return;
   spec.family_name = run.family->name;
   spec.family_value = run.family->values[run.member];
+  spec.family_member = run.member;
+  spec.family_span = run.family->span;
   std::uint32_t slot = program.find(run.family->name);
   if (slot < program.slot_count) spec.data.push_back(SlotValue{slot, DataValue(program, slot, spec.family_value)});
 }
@@ -250,11 +253,14 @@ void ChooseMethod(const RunOverrides& overrides, RunSpec& spec, lang::Diagnostic
   if (spec.method_name.empty()) spec.method_name = std::string(DefaultMethod().name);
   spec.method = FindMethod(spec.method_name);
   if (spec.method == nullptr) {
-    std::string_view not_run = WhyNotRun(spec.method_name);
-    std::string why = not_run.empty() ? "" : " (" + std::string(not_run) + ")";
-    diags.report(lang::DiagCode::UnknownMethod, spec.method_span,
-                 "METHOD " + spec.method_name + " is not implemented" + why + "; intgrl runs " +
-                     KnownMethods());
+    // --method is checked where it is given (the CLI: a usage error); a
+    // library caller's unknown name has no place in the listing. A method
+    // intgrl knows but does not run (CENTRL) says why, under its own name.
+    const bool from_card = overrides.method.empty();
+    const bool known_not_run = !WhyNotRun(spec.method_name).empty();
+    const std::string message = UnknownMethodMessage(spec.method_name);
+    diags.report(lang::DiagCode::UnknownMethod, from_card ? spec.method_span : lang::SourceSpan{},
+                 known_not_run ? message : (from_card ? "METHOD " : "--method ") + message);
     return;
   }
   spec.method_name = std::string(spec.method->name);
@@ -263,10 +269,46 @@ void ChooseMethod(const RunOverrides& overrides, RunSpec& spec, lang::Diagnostic
 // --set values that are not timer values, after the cards' data.
 void ApplyDataOverrides(const RunOverrides& overrides, const Program& program, RunSpec& spec) {
   for (const auto& [name, value] : overrides.values) {
-    if (IsTimerName(name, program.system_names())) continue;
+    if (IsTimerName(name, program.system_names()) || IsErrorBoundName(name)) continue;
     std::uint32_t slot = program.find(name);
     if (slot < program.slot_count) spec.data.push_back(SlotValue{slot, DataValue(program, slot, value)});
   }
+}
+
+// --set RELERR=... / ABSERR=...: the bound of every integrator, over the
+// cards, as --set FINTIM replaces the TIMER card's value.
+void ApplyErrorBoundOverrides(const RunOverrides& overrides, RunSpec& spec) {
+  for (int kind = 0; kind < 2; ++kind) {
+    auto it = overrides.values.find(kErrorBoundNames[kind]);
+    if (it == overrides.values.end()) continue;
+    std::vector<double>& bounds = kind == 0 ? spec.tolerances.relerr : spec.tolerances.abserr;
+    bounds.assign(bounds.size(), it->second);
+  }
+}
+
+// --set of a family variable: the family becomes one run with the value
+// set (its first member's, which carries the deck's data cards), and a note
+// at the family's card says so. False for the members dropped.
+bool ReplaceSetFamily(const RunOverrides& overrides, RunSpec& spec, std::size_t members,
+                      lang::DiagnosticSink& diags) {
+  if (spec.family_name.empty()) return true;
+  auto set = overrides.values.find(spec.family_name);
+  if (set == overrides.values.end()) return true;
+  if (spec.family_member != 0) return false;
+  spec.family_set = true;
+  spec.family_value = set->second;
+  diags.report(lang::DiagCode::FamilyReplaced, spec.family_span,
+               fmt::format("--set {0}={1} replaces the family of {2} values of {0} here: one run "
+                           "with {0} = {1}",
+                           spec.family_name, FormatRoundTrip(set->second), members));
+  return true;
+}
+
+// How many runs the family of `spec` has among `specs` (its deck's).
+std::size_t FamilySize(const std::vector<RunSpec>& specs, const RunSpec& spec) {
+  std::size_t n = 0;
+  for (const RunSpec& s : specs) n += s.deck == spec.deck && !s.family_name.empty() ? 1 : 0;
+  return n;
 }
 
 }  // namespace
@@ -287,16 +329,20 @@ std::vector<RunSpec> ReadRunSpecs(const lang::Listing& listing, const Program& p
 
 std::vector<RunSpec> FinishRunSpecs(const std::vector<RunSpec>& specs, const RunOverrides& overrides,
                                     const Program& program, lang::DiagnosticSink& diags) {
-  std::vector<RunSpec> out = specs;
+  std::vector<RunSpec> out;
   const lang::SystemNames names = program.system_names();
   lang::DiagnosticSink found;
-  for (RunSpec& spec : out) {
+  for (const RunSpec& card_spec : specs) {
+    RunSpec spec = card_spec;
+    if (!ReplaceSetFamily(overrides, spec, FamilySize(specs, card_spec), found)) continue;
     ChooseMethod(overrides, spec, found);
+    ApplyErrorBoundOverrides(overrides, spec);
     ApplyTimerOverrides(spec.timer, overrides.values, names);
     ApplyDataOverrides(overrides, program, spec);
     // A CONTINUE run's timer depends on where the run before it stops: it is
     // planned when the run starts.
     if (!spec.continues) PlanTimer(spec.timer, spec.end_span, spec.plan, found, names, 0.0);
+    out.push_back(std::move(spec));
   }
   ReportOnce(found, diags);
   return out;

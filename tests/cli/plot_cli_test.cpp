@@ -83,8 +83,9 @@ TEST(PlotCli, PlotSubcommandDrawsVariablesAgainstTime) {
                                 " NOPE --outdir " + dir.path());
   EXPECT_EQ(bad.exit_status, 64);
   EXPECT_NE(bad.err.find("NOPE"), std::string::npos);
+  // An --outdir that cannot be made (a missing one is made since issue 13).
   EXPECT_EQ(RunIntgrl("plot " + SourcePath("examples/thesis/appendix_a_pd_step.csmp") +
-                      " TH --outdir /nonexistent-dir").exit_status, 74);
+                      " TH --outdir /dev/null/plots").exit_status, 74);
 }
 
 // A list option takes one value per occurrence, so it may come before FILE.

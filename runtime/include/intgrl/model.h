@@ -51,6 +51,8 @@ struct LoadOptions {
   // value) and --method NAME.
   std::map<std::string, double> set;
   std::string method;
+  // Every warning about the listing is an error: the load fails (--werror).
+  bool werror = false;
 };
 
 struct RunOptions {
@@ -60,6 +62,9 @@ struct RunOptions {
   std::string method;  // replaces the METHOD cards (and the load's --method)
   Tier tier = Tier::Auto;
   RunLimits limits;
+  // A run that fails part-way is reported, its output so far kept, and the
+  // runs after it still made; the outcome is then RuntimeError.
+  bool keep_going = false;
 };
 
 struct RunOutcome {
@@ -135,6 +140,12 @@ bool JitAvailable();
 // The METHOD names intgrl runs (docs/methods.md), the default (RKS) first:
 // "RKS, RECT, TRAPZ, ...".
 std::string MethodNames();
+
+// "" when `name` is a METHOD intgrl knows (or CENTRL, which a load
+// refuses with its reason); otherwise why not, with the nearest names:
+// "RK4 is not an integration method intgrl knows; did you mean RKS, RK5 or
+// RKSFX? (intgrl runs ...)".
+std::string MethodNameProblem(const std::string& name);
 LoadResult LoadString(const std::string& name, const std::string& text, const LoadOptions& options = {});
 
 }  // namespace intgrl

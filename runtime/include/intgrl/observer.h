@@ -63,6 +63,15 @@ struct RunInfo {
   // per planned run: Model::run_specs); the writers keep what they need of
   // each, made when the listing was loaded.
   std::size_t spec_index = 0;
+  // The model's slots, valid during BeginRun (the run's data applied) and
+  // EndRun (the values it ended with, also when it failed).
+  const double* slots = nullptr;
+  // Set for EndRun: the integration steps this run took, and whether a
+  // fault or a limit stopped it part-way.
+  long long steps_taken = 0;
+  bool failed = false;
+  // The family variable was given by --set: one run with that value.
+  bool family_set = false;
 };
 
 class Observer {
