@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "runtime/output/output.h"
 #include "tests/support/run_helpers.h"
 
 namespace intgrl::testing {
@@ -155,6 +156,29 @@ TEST(CsvJson, ARunThatFailsPartWayLeavesValidFiles) {
   EXPECT_EQ(doc["status"], "failed");
   EXPECT_EQ(doc["runs"][0]["samples"], rows);
   EXPECT_LT(doc["runs"][0]["series"]["TIME"].back().get<double>(), 2.0);  // FINTIM is never reached
+}
+
+}  // namespace
+}  // namespace intgrl::testing
+
+namespace intgrl::testing {
+namespace {
+
+// The CSV writer holds whole rows and writes them at a run's end (or once a
+// second), not one write per row: three samples taken at once leave the
+// file with its header only until EndRun, then with every row.
+TEST(CsvBuffering, RowsAreHeldUntilTheRunEnds) {
+  std::ostringstream out;
+  runtime::CsvWriter csv(out, false);
+  runtime::RunHeader run;
+  run.system_names[0] = "TIME";
+  run.all = {runtime::OutputVariable{"X", 0}};
+  const double slots[1] = {0.5};
+  csv.BeginRun(run);
+  for (double t : {0.0, 0.1, 0.2}) csv.Sample(run, t, slots, true, true);
+  EXPECT_EQ(out.str(), "TIME,X\n");
+  csv.EndRun(run);
+  EXPECT_EQ(out.str(), "TIME,X\n0,0.5\n0.1,0.5\n0.2,0.5\n");
 }
 
 }  // namespace
