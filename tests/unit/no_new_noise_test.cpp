@@ -36,6 +36,25 @@ std::vector<std::filesystem::path> ThesisListings() {
   return out;
 }
 
+// Every listing of examples/ and tests/golden/ (the golden cases' CSMP III
+// and DSL/VS decks) loads clean under --werror too.
+TEST(NoNewNoise, TheExampleAndGoldenListingsLoadCleanUnderWerror) {
+  std::vector<std::filesystem::path> listings;
+  for (const char* dir : {"/examples", "/tests/golden"}) {
+    for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(test::SourceDir()) + dir)) {
+      if (e.path().extension() == ".csmp") listings.push_back(e.path());
+    }
+  }
+  std::sort(listings.begin(), listings.end());
+  ASSERT_GE(listings.size(), 10u);
+  for (const auto& p : listings) {
+    Options options;
+    options.werror = true;
+    Interpreter in(options);
+    EXPECT_TRUE(in.LoadFile(p.string())) << p << "\n" << in.RenderDiagnostics();
+  }
+}
+
 TEST(NoNewNoise, TheThesisListingsLoadCleanUnderWerror) {
   std::vector<std::filesystem::path> listings = ThesisListings();
   ASSERT_EQ(listings.size(), 6u);
@@ -84,7 +103,11 @@ TEST(NoNewNoise, NoTestListingDrawsAMistakeDiagnosticUnlessItIsAbout) {
   const std::set<std::string> about_mistakes = {"mistakes_test.cpp", "mistakes_cli_test.cpp",
                                                 "include_test.cpp", "no_new_noise_test.cpp"};
   int listings = 0;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(test::SourceDir()) + "/tests/unit")) {
+  std::vector<std::filesystem::directory_entry> sources;
+  for (const char* dir : {"/tests/unit", "/tests/cli"}) {
+    for (const auto& e : std::filesystem::directory_iterator(std::string(test::SourceDir()) + dir)) sources.push_back(e);
+  }
+  for (const auto& e : sources) {
     const std::string name = e.path().filename().string();
     if (e.path().extension() != ".cpp" || about_mistakes.contains(name)) continue;
     std::vector<std::string> texts = RawStrings(ReadText(e.path()));
