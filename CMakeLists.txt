@@ -118,6 +118,8 @@ intgrl_folder(plot runtime/plot)
 intgrl_folder(api runtime/api)
 intgrl_folder(golden runtime/golden)
 intgrl_folder(sweep runtime/sweep)
+# The analysis commands (docs/analysis.md): linearize, bode, trim, graph.
+intgrl_folder(analysis runtime/analysis)
 
 # The JIT tier (runtime/eval/jit.h, docs/performance.md): LLVM ORC from Debian's
 # llvm-14-dev, linked statically (component libraries): a binary linked to
@@ -136,6 +138,8 @@ endif()
 # Eigen; CVODE and CVODEADAMS are SUNDIALS CVODE (Debian libeigen3-dev,
 # libsundials-dev).
 target_link_libraries(intgrl_solve PRIVATE Eigen3::Eigen SUNDIALS::cvode)
+# The analysis library does its linear algebra with Eigen, as its headers show.
+target_link_libraries(intgrl_analysis PUBLIC Eigen3::Eigen)
 # Plots (docs/plotting.md): PLplot draws through its cairo drivers (Debian
 # libplplot-dev, plplot-driver-cairo).
 target_link_libraries(intgrl_plot PRIVATE PkgConfig::PLPLOT)
@@ -158,7 +162,7 @@ add_library(intgrl::intgrl ALIAS intgrl_core)
 # The command line: every .cpp of runtime/cli, on the public interface alone.
 file(GLOB INTGRL_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/cli/*.cpp)
 add_executable(intgrl ${INTGRL_CLI_SOURCES})
-target_link_libraries(intgrl PRIVATE intgrl_core CLI11::CLI11)
+target_link_libraries(intgrl PRIVATE intgrl_core CLI11::CLI11 Eigen3::Eigen)
 
 if(INTGRL_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -20,7 +20,7 @@ target_compile_definitions(intgrl_test_paths PRIVATE
   INTGRL_BINARY="$<TARGET_FILE:intgrl>")
 
 add_executable(intgrl_tests ${INTGRL_TEST_SOURCES})
-target_link_libraries(intgrl_tests PRIVATE intgrl_core intgrl_reference intgrl_test_paths EXPAT::EXPAT GTest::gtest_main)
+target_link_libraries(intgrl_tests PRIVATE intgrl_core intgrl_reference intgrl_test_paths EXPAT::EXPAT GTest::gtest_main Eigen3::Eigen)
 add_dependencies(intgrl_tests intgrl)
 # Under the sanitizers, the leaks of the font and driver caches of the
 # libraries PLplot draws with are not intgrl's (sanitizer/lsan.supp says

@@ -13,6 +13,7 @@
 #include "lang/expand_blocks.h"
 #include "lang/macro.h"
 #include "lang/parser.h"
+#include "lang/probe_parser.h"
 #include "lang/run_decks.h"
 #include "lang/sort.h"
 #include "runtime/api/check_overrides.h"
@@ -56,6 +57,12 @@ bool Interpreter::Build(std::uint32_t file_id) {
       (options_.dialect == lang::Dialect::Auto && lang::HasDslVsOrIntgrlCards(*sources_.file(file_id)));
   listing_ = std::make_unique<lang::Listing>(lang::Parse(sources_, file_id, parse_options, diags_));
   CheckMethodCards();
+  if (diags_.has_errors()) return false;
+  for (std::size_t k = 0; k < options_.probes.size(); ++k) {
+    const lang::Probe probe{lang::ProbeName(k), sources_.add(options_.probe_source, options_.probes[k])};
+    probe_names_.push_back(probe.name);
+    lang::AddProbe(*listing_, probe, sources_, diags_);
+  }
   if (diags_.has_errors()) return false;
   plan_ = runtime::PlanRuns(*listing_, diags_);
   if (diags_.has_errors()) return false;

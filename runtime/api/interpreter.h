@@ -45,6 +45,11 @@ struct Options {
   lang::NStarReading nstar = lang::NStarReading::Increment;
   // --werror: every warning found while loading is an error (nothing runs).
   bool werror = false;
+  // Expressions compiled into the model as the variables ZZT001, ZZT002, ...
+  // (lang/probe_parser.h): `intgrl trim`'s targets. Each is a source file of
+  // its own, named `probe_source`, for its diagnostics.
+  std::vector<std::string> probes;
+  std::string probe_source = "--target";
 };
 
 // The Interpreter's options for a public load and run (intgrl/model.h).
@@ -97,6 +102,13 @@ class Interpreter {
   // The run request of this session's options (tier, limits, dialect).
   runtime::RunRequest MakeRequest() const;
 
+  // Whether the listing got as far as a checked model: true after a load
+  // that failed only in sorting (an algebraic loop), which `intgrl graph`
+  // still draws.
+  bool has_model() const { return model_ != nullptr; }
+  // The variable names of Options::probes, in their order.
+  const std::vector<std::string>& probe_names() const { return probe_names_; }
+
   // The statements of every phase in the order they run, one per line.
   std::string DumpSorted() const;
 
@@ -125,6 +137,7 @@ class Interpreter {
   bool file_unreadable_ = false;
   lang::SourceSpan held_per_delt_;  // the first DYNAMIC statement DERIVATIVE reads (W1085)
   int held_count_ = 0;
+  std::vector<std::string> probe_names_;
 };
 
 }  // namespace intgrl

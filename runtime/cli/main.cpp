@@ -5,11 +5,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include "runtime/cli/bode_command.h"
 #include "runtime/cli/check_command.h"
 #include "runtime/cli/exit_codes.h"
+#include "runtime/cli/graph_command.h"
+#include "runtime/cli/linearize_command.h"
 #include "runtime/cli/run_command.h"
 #include "runtime/cli/test_command.h"
 #include "runtime/cli/sweep_command.h"
+#include "runtime/cli/trim_command.h"
 
 int main(int argc, char** argv) {
   using namespace intgrl::cli;
@@ -25,6 +29,10 @@ int main(int argc, char** argv) {
   commands.push_back(MakeTestCommand());
   commands.push_back(MakeSweepCommand());
   commands.push_back(MakeMergeCommand());
+  commands.push_back(MakeLinearizeCommand());
+  commands.push_back(MakeBodeCommand());
+  commands.push_back(MakeTrimCommand());
+  commands.push_back(MakeGraphCommand());
 
   std::vector<CLI::App*> subcommands;
   for (const auto& command : commands) subcommands.push_back(command->Register(app));

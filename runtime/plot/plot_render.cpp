@@ -136,11 +136,14 @@ void Frame(plstream& pls, const Page& g, const PlotSpec& p, const PlotAxis& y, d
 void DrawMainAxes(plstream& pls, const Page& g, const PlotSpec& p) {
   const PlotAxis& y = p.y_axes.front();
   Frame(pls, g, p, y);
+  // A logarithmic X axis ("l"): labels 10^k at the decades, minor ticks
+  // and grid lines at 2..9 times them.
+  const bool log = p.x_axis.logarithmic;
   pls.col0(2);
-  pls.box("g", p.x_axis.step, 0, "g", y.step, 0);
+  pls.box(log ? "ghl" : "g", p.x_axis.step, 0, "g", y.step, 0);
   pls.col0(1);
   bool right = p.y_axes.size() > 1;
-  pls.box("bcnst", p.x_axis.step, 0, right ? "bnstv" : "bcnstv", y.step, 0);
+  pls.box(log ? "bcnstl" : "bcnst", p.x_axis.step, 0, right ? "bnstv" : "bcnstv", y.step, 0);
   if (!right) pls.box("", 0, 0, "c", 0, 0);
   pls.mtex("b", 2.8, 0.5, 0.5, Escape(p.x_axis.title).c_str());
 }

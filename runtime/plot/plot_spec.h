@@ -20,6 +20,9 @@ struct PlotAxis {
   double step = 1.0;      // units per division (SC)
   int divisions = 1;      // number of divisions (NI)
   double length_in = 0.0; // drawn length in inches (LE)
+  // The X axis only: logarithmic, with low, step and the curves' x in
+  // log10 of the values (a Bode plot's frequency, decades: step 1).
+  bool logarithmic = false;
   double high() const { return low + step * divisions; }
 };
 

@@ -4,9 +4,9 @@
 #include <cctype>
 
 #include "lang/expression_text.h"
+#include "lang/suggest.h"
 #include "runtime/api/model_impl.h"
 #include "runtime/api/public_diagnostics.h"
-#include "runtime/sweep/nearest_name.h"
 
 namespace intgrl::sweep {
 namespace {
@@ -84,7 +84,7 @@ std::optional<Metric> ParseOne(const lang::SourceFile& file, const std::vector<s
   const ReducerInfo* r = FindReducer(e->name);
   if (r == nullptr) {
     diags.report(lang::DiagCode::MetricUnknownReducer, lang::SourceSpan{e->span.loc, static_cast<std::uint32_t>(e->name.size())},
-                 e->name + " is not a reducer" + DidYouMean(e->name, ReducerNames()) + " (the reducers are " +
+                 e->name + " is not a reducer" + lang::DidYouMean(e->name, ReducerNames()) + " (the reducers are " +
                      reducers + ")");
     return std::nullopt;
   }

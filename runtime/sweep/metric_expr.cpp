@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "lang/array_cards.h"
-#include "runtime/sweep/nearest_name.h"
+#include "lang/suggest.h"
 
 namespace intgrl::sweep {
 namespace {
@@ -83,7 +83,7 @@ int MetricExpr::Add(const lang::Expr& e, const runtime::Program& program, lang::
       std::uint32_t slot = program.find(e.name);
       if (slot >= program.slot_count) {
         diags.report(lang::DiagCode::MetricUnknownName, e.span,
-                     e.name + " is not a variable of the listing" + DidYouMean(e.name, VariableNames(program)));
+                     e.name + " is not a variable of the listing" + lang::DidYouMean(e.name, VariableNames(program)));
         break;
       }
       n.kind = NodeKind::Slot;

@@ -24,12 +24,12 @@ namespace {
 namespace fs = std::filesystem;
 
 // Lowest first: a folder may include the folders before it. The feature
-// folders after api (golden: `intgrl test`) are libraries of their own on
-// the engine, which the command line may use besides the public headers
-// (sweep: `intgrl sweep` and `intgrl merge`).
-const std::vector<std::string> kLayers = {"common", "methods", "compile", "eval", "solve", "run",
-                                          "output", "plot",    "api",     "golden", "sweep"};
-const std::set<std::string> kFeatures = {"golden", "sweep"};
+// folders after api (golden: `intgrl test`; analysis: linearize, bode, trim,
+// graph) are libraries of their own on the engine, which the command line may
+// use besides the public headers (sweep: `intgrl sweep` and `intgrl merge`).
+const std::vector<std::string> kLayers = {"common", "methods", "compile", "eval",  "solve",   "run",
+                                          "output", "plot",    "api",     "golden", "sweep", "analysis"};
+const std::set<std::string> kFeatures = {"golden", "sweep", "analysis"};
 
 std::vector<std::string> IncludesOf(const fs::path& file) {
   static const std::regex include(R"re(^\s*#\s*include\s*"([^"]+)")re");
