@@ -37,11 +37,14 @@ std::vector<std::filesystem::path> ThesisListings() {
 }
 
 // Every listing of examples/ and tests/golden/ (the golden cases' CSMP III
-// and DSL/VS decks) loads clean under --werror too.
+// and DSL/VS decks) loads clean under --werror too. A file of MACROs in a
+// macros/ folder (examples/seeker/macros/friction.csmp) is no listing of
+// its own: it is loaded, and checked, by the listings that INCLUDE it.
 TEST(NoNewNoise, TheExampleAndGoldenListingsLoadCleanUnderWerror) {
   std::vector<std::filesystem::path> listings;
   for (const char* dir : {"/examples", "/tests/golden"}) {
     for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(test::SourceDir()) + dir)) {
+      if (e.path().parent_path().filename() == "macros") continue;
       if (e.path().extension() == ".csmp") listings.push_back(e.path());
     }
   }

@@ -1,6 +1,12 @@
 // examples/seeker/: the unified single-axis listing is the thesis's
 // Appendix A and B listings, bit for bit, for each choice of control law
-// and command.
+// and command; the friction macros (macros/friction.csmp) against their
+// laws worked by hand; the two-axis gimbal against two single axes, its
+// invariants and the friction torque that body motion puts on it.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
 #include <gtest/gtest.h>
 
 #include "tests/support/run_helpers.h"
@@ -63,6 +69,153 @@ TEST(SeekerExamples, SingleAxisPdSteadyStateErrorIsFrictionOverGain) {
   RunOutput run = RunFile("examples/seeker/single_axis.csmp");
   ASSERT_EQ(run.status, runtime::RunStatus::Ok) << run.diagnostics;
   EXPECT_NEAR(Last(run.runs[0], "THE"), 0.3 / 15.0, 1e-4);
+}
+
+// The thesis's friction (SLIDER) under a prescribed angle
+// TH = 0.2*SIN(2*PI*TIME), MU = 0.3, DELTA = 0.05, so MU/DELTA = 6:
+// - first rise from rest: the spring stretches, F = 6*TH until TH = DELTA;
+// - after the peak at t = 0.25 (TH = 0.2, the slider DELTA behind): the
+//   spring unloads, F = 0.3 - 6*(0.2 - TH) until TH has come back 2*DELTA;
+// - in slip F is MU, plus at most MU*(the travel of one DELT)/DELTA
+//   = 0.3*(2*PI*0.2*1e-4)/0.05 = 7.5e-4 before the slider catches up;
+// - the work of the friction torque over one cycle in the steady loop (the
+//   parallelogram: the elastic branches cancel, each slip branch gives
+//   MU*(2*AMP - 2*DELTA)) is 4*MU*(AMP - DELTA) = 0.18, to within that
+//   relative lag (1e-3).
+TEST(SeekerExamples, SliderFrictionIsTheThesisStickSlipLoop) {
+  RunOutput run = RunFile("tests/seeker/slider_sine.csmp");
+  ASSERT_EQ(run.status, runtime::RunStatus::Ok) << run.diagnostics;
+  const runtime::Series& s = run.runs[0];
+  const int th = s.column("TH"), f = s.column("F");
+  for (std::size_t k = 0; k < s.rows.size(); ++k) {
+    const double t = s.times[k], angle = s.rows[k][th], torque = s.rows[k][f];
+    if (t < 0.25 && angle < 0.0499) EXPECT_NEAR(torque, 6.0 * angle, 1e-12) << t;
+    if (t > 0.25 && t < 0.5 && 0.2 - angle < 0.0999) EXPECT_NEAR(torque, 0.3 - 6.0 * (0.2 - angle), 1e-6) << t;
+    EXPECT_LE(std::abs(torque), 0.3 + 7.5e-4) << t;
+  }
+  const double work = ValueAt(s, "W", 1.25) - ValueAt(s, "W", 0.25);
+  EXPECT_NEAR(work, 4 * 0.3 * (0.2 - 0.05), 0.18 * 1e-3);
+}
+
+// DAHL in a steady slip at W = 1 from F = 0: dF/dt = SIGMA*(W - W*F/FC)
+// gives F = FC*(1 - EXP(-SIGMA*W*t/FC)) = 0.3*(1 - EXP(-20 t)); RK5 at
+// DELT = 0.001 (h*20 = 0.02) is far inside 1e-9 of it.
+TEST(SeekerExamples, DahlFrictionRisesExponentiallyToTheCoulombLevel) {
+  RunOutput run = RunFile("tests/seeker/dahl_slip.csmp");
+  ASSERT_EQ(run.status, runtime::RunStatus::Ok) << run.diagnostics;
+  const runtime::Series& s = run.runs[0];
+  ASSERT_GE(s.rows.size(), 50u);
+  for (std::size_t k = 0; k < s.rows.size(); ++k) {
+    EXPECT_NEAR(s.rows[k][s.column("F")], 0.3 * (1.0 - std::exp(-20.0 * s.times[k])), 1e-9) << s.times[k];
+  }
+}
+
+// The thesis's inertia IM + SM*R**2 of one axis, computed as its listing
+// does (R = SQRT(Y0**2 + Z0**2), X**2 a product): the two-axis listing's
+// JA0 and JY for a comparison with the single axis to the last bit.
+double ThesisInertia() {
+  const double r = std::sqrt(0.1 * 0.1 + 0.2 * 0.2);
+  return 0.0037 + 0.0003 * (r * r);
+}
+
+// Each axis of a run of the two-axis listing against a run of the single
+// axis: `a` (A, AE, TXA, FA or E, EE, TXE, FE) equals TH, THE, TX, F.
+void ExpectAxisIsSingleAxis(const RunOutput& two, const RunOutput& one, const std::string& axis) {
+  ASSERT_EQ(two.status, runtime::RunStatus::Ok) << two.diagnostics;
+  ASSERT_EQ(one.status, runtime::RunStatus::Ok) << one.diagnostics;
+  const runtime::Series &a = two.runs[0], &b = one.runs[0];
+  ASSERT_EQ(a.times, b.times);
+  const std::vector<std::pair<std::string, std::string>> pairs = {
+      {axis, "TH"}, {axis + "E", "THE"}, {"TX" + axis, "TX"}, {"F" + axis, "F"}};
+  for (const auto& [mine, theirs] : pairs) {
+    const int ca = a.column(mine), cb = b.column(theirs);
+    ASSERT_GE(ca, 0) << mine;
+    ASSERT_GE(cb, 0) << theirs;
+    for (std::size_t k = 0; k < a.rows.size(); ++k) {
+      ASSERT_EQ(a.rows[k][ca], b.rows[k][cb]) << mine << " at " << a.times[k];
+    }
+  }
+}
+
+// DJ = JX - JZ = 0 (an inner gimbal symmetric about its elevation axis)
+// and a still body: the coupling torques are 0, the azimuth inertia JA0,
+// the relative angles the angles, and each axis is the single-axis gimbal
+// with its own gains and command, bit for bit (x + 0 and x - 0 are x).
+TEST(SeekerExamples, TwoAxesWithoutCouplingAreTwoSingleAxes) {
+  const double j = ThesisInertia();
+  for (double ctrl : {1.0, 2.0}) {
+    RunOutput two = RunFile("examples/seeker/two_axis.csmp", {{"DJ", 0.0}, {"JA0", j}, {"JY", j}, {"CTRL", ctrl},
+                                                              {"INPUTE", 1.0}, {"K1E", 30.0}, {"MUE", 0.1}});
+    ExpectAxisIsSingleAxis(two, RunFile("examples/seeker/single_axis.csmp", {{"CTRL", ctrl}}), "A");
+    ExpectAxisIsSingleAxis(two,
+                           RunFile("examples/seeker/single_axis.csmp",
+                                   {{"CTRL", ctrl}, {"INPUT", 1.0}, {"K1", 30.0}, {"MU", 0.1}, {"THMAX", 0.1}}),
+                           "E");
+  }
+}
+
+// The unforced, frictionless coupled gimbal (K1 = 0 so K2 = 0, MU = 0,
+// DJ = 0.0012, started turning at A' = 2, E' = 1 from E = 0.3): its
+// Lagrangian does not depend on TIME or A, so the kinetic energy
+// KE = JA(E)*A'**2/2 + JY*E'**2/2 and the azimuth momentum HA = JA(E)*A'
+// are constant (d KE/dt = 0 needs both coupling torques with the signs
+// and factors Lagrange gives). RK5 at DELT = 0.001 keeps both to 1e-12;
+// the motion is not trivial: E moves by more than 1 rad.
+TEST(SeekerExamples, UnforcedCoupledGimbalKeepsItsEnergyAndMomentum) {
+  RunOutput run = RunFile("examples/seeker/two_axis.csmp", {{"K1A", 0.0}, {"K1E", 0.0}, {"MUA", 0.0}, {"MUE", 0.0},
+                                                            {"ADOT0", 2.0}, {"EDOT0", 1.0}, {"E0", 0.3}});
+  ASSERT_EQ(run.status, runtime::RunStatus::Ok) << run.diagnostics;
+  const runtime::Series& s = run.runs[0];
+  const double ke0 = s.rows[0][s.column("KE")], ha0 = s.rows[0][s.column("HA")];
+  // KE(0) = (0.003715 + 0.0012*SIN(0.3)**2)*4/2 + 0.003715/2, about 0.00950.
+  EXPECT_NEAR(ke0, (ThesisInertia() + 0.0012 * std::pow(std::sin(0.3), 2)) * 2.0 + ThesisInertia() / 2.0, 1e-15);
+  for (std::size_t k = 0; k < s.rows.size(); ++k) {
+    EXPECT_NEAR(s.rows[k][s.column("KE")], ke0, 1e-12 * ke0) << s.times[k];
+    EXPECT_NEAR(s.rows[k][s.column("HA")], ha0, 1e-12 * ha0) << s.times[k];
+  }
+  EXPECT_GT(Last(s, "E") - 0.3, 1.0);
+}
+
+// A frictionless gimbal stabilized by its rate gyro is isolated from the
+// body: with MU = 0 the bearings pass no torque, and the gimbal's angles
+// in space are the same, bit for bit, whether the body turns or not.
+TEST(SeekerExamples, FrictionlessGimbalIgnoresBodyMotion) {
+  const std::map<std::string, double> still = {{"MUA", 0.0}, {"MUE", 0.0}, {"INPUTA", 1.0}};
+  std::map<std::string, double> shaken = still;
+  for (const char* name : {"BA1", "BA2", "BA3", "BE1", "BE2", "BE3"}) shaken[name] = 0.5;
+  RunOutput a = RunFile("examples/seeker/two_axis.csmp", still), b = RunFile("examples/seeker/two_axis.csmp", shaken);
+  ASSERT_EQ(a.status, runtime::RunStatus::Ok) << a.diagnostics;
+  ASSERT_EQ(b.status, runtime::RunStatus::Ok) << b.diagnostics;
+  // The body does turn (at whole seconds every term of PSIA is back at 0).
+  EXPECT_GT(ValueAt(b.runs[0], "PSIA", 0.25), 0.05);
+  for (const char* name : {"A", "E", "AE", "EE"}) {
+    const int c = a.runs[0].column(name);
+    for (std::size_t k = 0; k < a.runs[0].rows.size(); ++k) {
+      ASSERT_EQ(a.runs[0].rows[k][c], b.runs[0].rows[k][c]) << name << " at " << a.runs[0].times[k];
+    }
+  }
+}
+
+// With friction, a slowly turning body (azimuth rate 1 rad/s at 0.5 Hz,
+// no command) drags the bearing through slip: the friction torque is +-MU,
+// which the PD loop balances at rest by K1*AE = +-MU, so the pointing
+// error swings between +MU/K1 and -MU/K1 = +-0.02 rad (the loop, about
+// 26 rad/s, follows a 3 rad/s disturbance quasi-statically and is
+// overdamped). The slider's one-DELT lag lets F exceed MU by at most
+// MU*(1 rad/s*0.001)/0.05, 2 %: the tolerance.
+TEST(SeekerExamples, BodyMotionThroughFrictionGivesAnErrorOfMuOverK1) {
+  RunOutput run = RunFile("examples/seeker/two_axis.csmp",
+                          {{"THMAXA", 0.0}, {"BA1", 1.0}, {"FB1", 0.5}, {"FINTIM", 3.0}});
+  ASSERT_EQ(run.status, runtime::RunStatus::Ok) << run.diagnostics;
+  const runtime::Series& s = run.runs[0];
+  double high = -1, low = 1;
+  for (std::size_t k = 0; k < s.rows.size(); ++k) {
+    if (s.times[k] < 1.0) continue;
+    high = std::max(high, s.rows[k][s.column("AE")]);
+    low = std::min(low, s.rows[k][s.column("AE")]);
+  }
+  EXPECT_NEAR(high, 0.3 / 15.0, 0.02 * 0.02);
+  EXPECT_NEAR(low, -0.3 / 15.0, 0.02 * 0.02);
 }
 
 }  // namespace
