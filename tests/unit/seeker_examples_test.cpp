@@ -218,5 +218,51 @@ TEST(SeekerExamples, BodyMotionThroughFrictionGivesAnErrorOfMuOverK1) {
   EXPECT_NEAR(low, -0.3 / 15.0, 0.02 * 0.02);
 }
 
+// The largest |NAME| at the recorded points with FROM <= TIME <= TO.
+double MaxAbs(const runtime::Series& s, const std::string& name, double from, double to) {
+  double m = 0;
+  for (std::size_t k = 0; k < s.rows.size(); ++k) {
+    if (s.times[k] >= from && s.times[k] <= to) m = std::max(m, std::abs(s.rows[k][s.column(name)]));
+  }
+  return m;
+}
+
+// Adaptive model-reference control (adaptive.csmp), the sine command of
+// Figs. 4.26 (MU = 0.1) and 4.29 (MU = 0.5), guess MUH0 = 0.3:
+// - Lyapunov: V = J*EM'**2/2 + K1*EM**2/2 + (MUHAT-MU)**2/(2*GAMMA) has
+//   V' = -K2*EM'**2, so V never rises (to rounding: 1e-15 against
+//   V(0) = 0.2**2/4000 = 1e-5) and the level learns: MUHAT ends within
+//   1e-3 of MU;
+// - with GAMMA = 0 (the fixed guess) the error equation
+//   J*EM'' + K2*EM' + K1*EM = (MU-MUH0)*PHI, |PHI| <= 1, is overdamped
+//   (damping ratio about SQRT(2)), its impulse response positive, so
+//   |EM| <= |MU-MUH0|/K1 = 0.2/15; it comes within 10 % of that, and the
+//   friction-prediction error F - FHAT is (MU-MUH0)*PHI, 0.2 in slip;
+// - after adapting (the last period, 1.6-2 s) the prediction error is
+//   below 0.01, EM below a hundredth of the fixed guess's, and the
+//   pointing error THCOM-TH below the fixed guess's.
+TEST(SeekerExamples, AdaptiveControlLearnsTheFrictionAndBeatsTheFixedGuess) {
+  for (double mu : {0.1, 0.5}) {
+    RunOutput adaptive = RunFile("examples/seeker/adaptive.csmp", {{"MU", mu}});
+    RunOutput fixed = RunFile("examples/seeker/adaptive.csmp", {{"MU", mu}, {"GAMMA", 0.0}});
+    ASSERT_EQ(adaptive.status, runtime::RunStatus::Ok) << adaptive.diagnostics;
+    ASSERT_EQ(fixed.status, runtime::RunStatus::Ok) << fixed.diagnostics;
+    const runtime::Series &a = adaptive.runs[0], &f = fixed.runs[0];
+    const int v = a.column("V");
+    EXPECT_NEAR(a.rows[0][v], 0.2 * 0.2 / 4000.0, 1e-18);
+    for (std::size_t k = 1; k < a.rows.size(); ++k) ASSERT_LE(a.rows[k][v], a.rows[k - 1][v] + 1e-15) << a.times[k];
+    EXPECT_NEAR(Last(a, "MUHAT"), mu, 1e-3);
+
+    const double bound = std::abs(mu - 0.3) / 15.0;
+    EXPECT_LE(MaxAbs(f, "EM", 0, 2), bound);
+    EXPECT_GE(MaxAbs(f, "EM", 0, 2), 0.9 * bound);
+    EXPECT_NEAR(MaxAbs(f, "FERR", 1.6, 2.0), 0.2, 1e-6);
+
+    EXPECT_LT(MaxAbs(a, "FERR", 1.6, 2.0), 0.01);
+    EXPECT_LT(MaxAbs(a, "EM", 1.6, 2.0), MaxAbs(f, "EM", 1.6, 2.0) / 100);
+    EXPECT_LT(MaxAbs(a, "THE", 1.6, 2.0), MaxAbs(f, "THE", 1.6, 2.0));
+  }
+}
+
 }  // namespace
 }  // namespace intgrl::testing
