@@ -2,10 +2,12 @@
 // pendulum at rest (hanging and inverted), the thesis gimbal without
 // friction (A and B by hand from its equations), and a nonlinear system of
 // two inputs and two outputs for B, C and D.
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
 
+#include <Eigen/Dense>
 #include <gtest/gtest.h>
 
 #include "runtime/analysis/linear_model.h"
@@ -194,6 +196,37 @@ TEST(AnalysisLinearize, ThesisGimbalWithoutFriction) {
   EXPECT_NEAR(modes[1].eigenvalue.real(), slow, 1e-6 * std::fabs(slow));
   EXPECT_NEAR(modes[2].eigenvalue.real(), fast, 1e-6 * std::fabs(fast));
   EXPECT_NEAR(modes[1].damping, 1.0, 1e-9);  // real and stable
+}
+
+// examples/seeker/actuator.csmp without friction or saturation: the gimbal
+// J*s**2*TH = TX, the current loop (TAUI*s + 1)*TX = K1*(THCOM-TH) - K2*WGY
+// and the rate gyro (s**2 + 2*ZG*WG*s + WG**2)*WGY = WG**2*s*TH close to
+//   J*s**2*(TAUI*s+1)*(s**2+2*ZG*WG*s+WG**2) + K1*(s**2+2*ZG*WG*s+WG**2)
+//     + K2*WG**2*s = 0,
+// a quintic; its roots (Eigen, the companion matrix) are the linearized
+// listing's eigenvalues, to 1e-6 of their size.
+TEST(AnalysisLinearize, SeekerActuatorPolesAreTheClosedLoopPolynomials) {
+  Linearized r = LinearizeFile("examples/seeker/actuator.csmp", {"THMAX"}, {"THE"}, 0.0,
+                               {{"MU", 0.0}, {"TXMAX", 1000.0}});
+  ASSERT_TRUE(r.ok) << r.diagnostics;
+  const double j = 0.0037 + 0.0003 * 0.05, k1 = 15.0, k2 = std::sqrt(8 * 0.0037 * 15.0);
+  const double tau = 0.001, wg = 1256.6, zg = 0.7;
+  // Coefficients of s**5 ... s**0.
+  const double b1 = 2 * zg * wg, b0 = wg * wg;
+  const std::vector<double> p = {j * tau, j * (1 + tau * b1), j * (b1 + tau * b0), j * b0 + k1, k1 * b1 + k2 * b0,
+                                 k1 * b0};
+  Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(5, 5);
+  for (int k = 0; k < 5; ++k) companion(0, k) = -p[k + 1] / p[0];
+  for (int k = 1; k < 5; ++k) companion(k, k - 1) = 1.0;
+  std::vector<std::complex<double>> roots;
+  for (const auto& e : Eigen::VectorXcd(companion.eigenvalues())) roots.push_back(e);
+  std::vector<analysis::Mode> modes = analysis::Modes(r.model.a);
+  ASSERT_EQ(modes.size(), 5u);
+  for (const analysis::Mode& m : modes) {
+    double nearest = 1e300;
+    for (const auto& root : roots) nearest = std::min(nearest, std::abs(root - m.eigenvalue));
+    EXPECT_LT(nearest, 1e-6 * std::abs(m.eigenvalue)) << m.eigenvalue;
+  }
 }
 
 TEST(AnalysisLinearize, ThesisGimbalAtLaterTimeSeesInitialThroughK1) {

@@ -264,5 +264,33 @@ TEST(SeekerExamples, AdaptiveControlLearnsTheFrictionAndBeatsTheFixedGuess) {
   }
 }
 
+// actuator.csmp: torque limit, current loop and rate gyro.
+// - Every part has unit gain at rest, so the PD step settles where the
+//   thesis's does: K1*THE = MU, THE = 0.3/15 = 0.02 (the gyro reads 0).
+// - Saturated start (MU = 0, TXMAX = 0.5 against a first command of
+//   K1*0.2 = 3): the limited command is 0.5, the current loop makes
+//   TX = 0.5*(1 - EXP(-t/TAUI)), and the gimbal from rest follows
+//   TH = (0.5/J)*(t**2/2 - TAUI*t + TAUI**2*(1 - EXP(-t/TAUI))) while
+//   the command stays above the limit (to t = 0.02: there TXC is about
+//   3 - 15*0.027 - K2*2.7, still 0.8). RK5 with DELT/TAUI = 0.1: 1e-9.
+TEST(SeekerExamples, ActuatorSettlesAtMuOverK1AndSaturatesAsWorkedOut) {
+  RunOutput settled = RunFile("examples/seeker/actuator.csmp");
+  ASSERT_EQ(settled.status, runtime::RunStatus::Ok) << settled.diagnostics;
+  EXPECT_NEAR(Last(settled.runs[0], "THE"), 0.3 / 15.0, 1e-4);
+  EXPECT_LE(MaxAbs(settled.runs[0], "TX", 0, 1), 2.0);
+
+  RunOutput run = RunFile("examples/seeker/actuator.csmp", {{"MU", 0.0}, {"TXMAX", 0.5}, {"FINTIM", 0.02}});
+  ASSERT_EQ(run.status, runtime::RunStatus::Ok) << run.diagnostics;
+  const runtime::Series& s = run.runs[0];
+  const double j = ThesisInertia(), tau = 0.001;
+  for (std::size_t k = 0; k < s.rows.size(); ++k) {
+    const double t = s.times[k];
+    EXPECT_GT(s.rows[k][s.column("TXC")], 0.5) << t;
+    EXPECT_NEAR(s.rows[k][s.column("TX")], 0.5 * (1 - std::exp(-t / tau)), 1e-9) << t;
+    const double th = 0.5 / j * (t * t / 2 - tau * t + tau * tau * (1 - std::exp(-t / tau)));
+    EXPECT_NEAR(s.rows[k][s.column("TH")], th, 1e-9) << t;
+  }
+}
+
 }  // namespace
 }  // namespace intgrl::testing
