@@ -292,5 +292,50 @@ TEST(SeekerExamples, ActuatorSettlesAtMuOverK1AndSaturatesAsWorkedOut) {
   }
 }
 
+// noise.csmp without noise or vibration is single_axis.csmp, bit for bit,
+// for each control law (TH + 0*GAUSS(...) is TH).
+TEST(SeekerExamples, NoiseListingWithoutNoiseIsTheSingleAxis) {
+  std::vector<std::string> names = kPlant;
+  names.push_back("TXPRED");
+  for (double ctrl : {1.0, 2.0, 3.0}) {
+    const std::map<std::string, double> set = {{"CTRL", ctrl}, {"INPUT", 1.0}, {"DELT", 0.0001}};
+    ExpectSameSeries(RunFile("examples/seeker/noise.csmp", set), RunFile("examples/seeker/single_axis.csmp", set),
+                     names);
+  }
+}
+
+// Position noise through the frictionless PD loop (MU = 0, step): the
+// measured angle's noise, NP = 0.01 held for each DELT = 0.001, is close
+// to white noise of two-sided density NP**2*DELT, and reaches TH through
+// the same closed loop as the command, K1/(J*s**2 + K2*s + K1), whose
+// integral of |H|**2 over frequency/(2*PI) is WN/(4*ZETA). So the error's
+// standard deviation in the steady state is
+//   NP*SQRT(DELT*WN/(4*ZETA)),  WN = SQRT(K1/J) = 63.5, ZETA = 1.41,
+// 0.00106 rad. Over 19.5 s (about 1,700 correlation times of the loop)
+// the sample's own scatter is about 2 %, and holding the noise for a
+// step (WN*DELT = 0.06) changes the density by a few %: 6 %. The mean is
+// zero (GAUSS's mean parameter) to within a fifth of the spread.
+TEST(SeekerExamples, PositionNoiseSpreadIsTheClosedLoopsNoiseBandwidth) {
+  RunOutput run = RunFile("examples/seeker/noise.csmp", {{"NP", 0.01}, {"MU", 0.0}, {"FINTIM", 20.0}});
+  ASSERT_EQ(run.status, runtime::RunStatus::Ok) << run.diagnostics;
+  const runtime::Series& s = run.runs[0];
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < s.rows.size(); ++k) {
+    if (s.times[k] <= 0.5) continue;
+    const double e = s.rows[k][s.column("THE")];
+    sum += e;
+    sum2 += e * e;
+    ++n;
+  }
+  ASSERT_GT(n, 19000);
+  const double mean = sum / n, spread = std::sqrt(sum2 / n - mean * mean);
+  const double j = ThesisInertia(), k1 = 15.0, k2 = std::sqrt(8 * 0.0037 * 15.0);
+  const double wn = std::sqrt(k1 / j), zeta = k2 / (2 * std::sqrt(k1 * j));
+  const double expected = 0.01 * std::sqrt(0.001 * wn / (4 * zeta));
+  EXPECT_NEAR(spread, expected, 0.06 * expected);
+  EXPECT_LT(std::abs(mean), 0.2 * expected);
+}
+
 }  // namespace
 }  // namespace intgrl::testing
