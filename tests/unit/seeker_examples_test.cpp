@@ -337,5 +337,24 @@ TEST(SeekerExamples, PositionNoiseSpreadIsTheClosedLoopsNoiseBandwidth) {
   EXPECT_LT(std::abs(mean), 0.2 * expected);
 }
 
+// Vibration VP*SIN(2*PI*FV*TIME) on the measured angle of the settled,
+// frictionless PD loop (MU = 0, step): the loop acts on TH + vibration, so
+// TH moves by the vibration through K1/(J*s**2 + K2*s + K1), and the true
+// error's steady amplitude is VP*|H(j*2*PI*FV)|. FV = 47 Hz lets the
+// 0.001 s points fall at every phase over the second from 1 to 2 s, so
+// their largest |THE| is the amplitude (to 1e-5); 0.5 %.
+TEST(SeekerExamples, PositionVibrationPassesThroughTheClosedLoop) {
+  RunOutput run = RunFile("examples/seeker/noise.csmp", {{"VP", 0.01}, {"FV", 47.0}, {"MU", 0.0}, {"FINTIM", 2.0}});
+  ASSERT_EQ(run.status, runtime::RunStatus::Ok) << run.diagnostics;
+  const runtime::Series& s = run.runs[0];
+  const double j = ThesisInertia(), k1 = 15.0, k2 = std::sqrt(8 * 0.0037 * 15.0), w = 2 * std::numbers::pi * 47.0;
+  const double gain = k1 / std::hypot(k1 - j * w * w, k2 * w);
+  double amplitude = 0;
+  for (std::size_t k = 0; k < s.rows.size(); ++k) {
+    if (s.times[k] >= 1.0) amplitude = std::max(amplitude, std::abs(s.rows[k][s.column("THE")]));
+  }
+  EXPECT_NEAR(amplitude, 0.01 * gain, 0.005 * 0.01 * gain);
+}
+
 }  // namespace
 }  // namespace intgrl::testing
