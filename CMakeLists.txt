@@ -106,7 +106,7 @@ function(intgrl_folder name)
   set(INTGRL_FOLDERS ${INTGRL_FOLDERS} intgrl_${name} PARENT_SCOPE)
 endfunction()
 
-intgrl_folder(lang lang stdlib)
+intgrl_folder(lang lang lang/fst stdlib)
 intgrl_folder(common runtime/common)
 intgrl_folder(methods runtime/methods)
 intgrl_folder(compile runtime/compile)

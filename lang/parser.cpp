@@ -694,4 +694,9 @@ Listing Parse(SourceManager& sources, std::uint32_t file_id, const ParseOptions&
   return listing;
 }
 
+Listing ParseCards(const SourceFile& file, const std::vector<Card>& cards, const ParseOptions& options,
+                   DiagnosticSink& diags) {
+  return DeckParser(file, options, diags).Run(cards);
+}
+
 }  // namespace intgrl::lang

@@ -23,4 +23,9 @@ Listing Parse(const SourceFile& file, const ParseOptions& options, DiagnosticSin
 Listing Parse(SourceManager& sources, std::uint32_t file_id, const ParseOptions& options,
               DiagnosticSink& diags);
 
+// The same for cards already read (and rewritten) by a dialect's front end
+// (lang/fst/): `cards` must come from `file`.
+Listing ParseCards(const SourceFile& file, const std::vector<Card>& cards, const ParseOptions& options,
+                   DiagnosticSink& diags);
+
 }  // namespace intgrl::lang

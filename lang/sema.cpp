@@ -574,6 +574,15 @@ class Checker {
     SortUnit inner;
     for (const StmtPtr& b : s.body) CheckStatement(*b, inner, 0);
     in_procedure_ = was_in_procedure;
+    // FST: a CALL passes by reference, so its subroutine may assign an
+    // INPUT argument; that changes the variable but does not set it for the
+    // sort (lang/fst/inline_calls.h).
+    if (model_.dialect == Dialect::Fst) {
+      for (const Target& t : s.inputs) {
+        int id = model_.find(t.name);
+        if (id >= 0) std::erase(inner.defs, id);
+      }
+    }
     for (int d : inner.defs) AddUnique(unit.defs, d);
     for (int u : inner.uses) {
       if (std::find(inner.defs.begin(), inner.defs.end(), u) == inner.defs.end()) AddUnique(unit.uses, u);

@@ -23,6 +23,7 @@ enum class Dialect {
   Auto,    // DSL/VS if the deck has a DERIVATIVE, CONTRL or SAVE card, CSMP III otherwise
   Csmp3,   // DYNAMIC sorted and evaluated at every derivative evaluation
   DslVs,   // DYNAMIC procedural once per step; DERIVATIVE at every evaluation
+  Fst,     // FST (lang/fst/): sorted like CSMP III; a CALL may change its inputs
 };
 
 enum class SymbolKind {

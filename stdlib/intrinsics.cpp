@@ -60,6 +60,10 @@ double Limit(const double* a, int) { return a[2] < a[0] ? a[0] : (a[2] > a[1] ? 
 double Fcnsw(const double* a, int) { return a[0] < 0.0 ? a[1] : (a[0] == 0.0 ? a[2] : a[3]); }
 // INSW at X1 = 0 gives X3 (GD-PORT: "less than vs greater than or equal to zero").
 double Insw(const double* a, int) { return a[0] < 0.0 ? a[1] : a[2]; }
+// FST's TTUTIL library (the FST 2.0 manual, appendix of standard functions).
+double Notnul(const double* a, int) { return a[0] != 0.0 ? a[0] : 1.0; }
+double Reaand(const double* a, int) { return a[0] > 0.0 && a[1] > 0.0 ? 1.0 : 0.0; }
+double Reanor(const double* a, int) { return a[0] <= 0.0 && a[1] <= 0.0 ? 1.0 : 0.0; }
 // COMPAR at X1 = X2 gives 1 (recollection of the manual; csmp-language.md 11.9).
 double Compar(const double* a, int) { return a[0] < a[1] ? 0.0 : 1.0; }
 double Deadsp(const double* a, int) {

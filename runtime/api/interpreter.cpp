@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "lang/expand_blocks.h"
+#include "lang/fst/fst_front_end.h"
 #include "lang/macro.h"
 #include "lang/parser.h"
 #include "lang/probe_parser.h"
@@ -46,16 +47,30 @@ bool Interpreter::LoadString(const std::string& name, const std::string& text) {
   return Build(sources_.add(name, text));
 }
 
-bool Interpreter::Build(std::uint32_t file_id) {
+// The listing read by its dialect's front end: FST's (lang/fst/) for a
+// .fst file, FST-only cards or --dialect fst; CSMP III's and DSL/VS's else.
+void Interpreter::ParseListing(std::uint32_t file_id) {
+  const lang::SourceFile& file = *sources_.file(file_id);
   lang::ParseOptions parse_options;
   parse_options.cards.truncate_at_72 = options_.truncate_at_72;
   parse_options.nstar = options_.nstar;
+  if (options_.dialect == lang::Dialect::Fst ||
+      (options_.dialect == lang::Dialect::Auto && lang::fst::LooksLikeFst(file))) {
+    fst_ = std::make_unique<lang::fst::FstSetup>();
+    listing_ = std::make_unique<lang::Listing>(lang::fst::ParseFst(sources_, file_id, parse_options, diags_, *fst_));
+    return;
+  }
   // '!' comments: DSL/VS and intgrl's own decks; a strict CSMP III deck
   // keeps FORTRAN IV's rules ('!' is an illegal character there).
   parse_options.cards.bang_comments =
       options_.dialect == lang::Dialect::DslVs ||
-      (options_.dialect == lang::Dialect::Auto && lang::HasDslVsOrIntgrlCards(*sources_.file(file_id)));
+      (options_.dialect == lang::Dialect::Auto && lang::HasDslVsOrIntgrlCards(file));
   listing_ = std::make_unique<lang::Listing>(lang::Parse(sources_, file_id, parse_options, diags_));
+}
+
+bool Interpreter::Build(std::uint32_t file_id) {
+  ParseListing(file_id);
+  const lang::Dialect dialect = fst_ ? lang::Dialect::Fst : options_.dialect;
   CheckMethodCards();
   if (diags_.has_errors()) return false;
   for (std::size_t k = 0; k < options_.probes.size(); ++k) {
@@ -70,7 +85,7 @@ bool Interpreter::Build(std::uint32_t file_id) {
   if (diags_.has_errors()) return false;
   lang::ExpandBlocks(*listing_, names_, diags_);
   if (diags_.has_errors()) return false;
-  model_ = std::make_unique<lang::CheckedModel>(lang::Check(*listing_, options_.dialect, diags_));
+  model_ = std::make_unique<lang::CheckedModel>(lang::Check(*listing_, dialect, diags_));
   if (diags_.has_errors()) return false;
   if (!lang::SortModel(*model_, diags_) || diags_.has_errors()) return false;
   CheckOverrides();
@@ -80,14 +95,21 @@ bool Interpreter::Build(std::uint32_t file_id) {
   if (diags_.has_errors()) return false;
   runtime::CompileOptions compile_options;
   compile_options.hex_float = options_.ibm_float;
+  compile_options.float32 = options_.float32 && !options_.ibm_float;
   compile_options.impuls_times_are_events = runtime::DefaultStepControl().impuls_times_are_events;
+  compile_options.time_events = fst_ == nullptr;
   program_ = std::make_unique<runtime::Program>(runtime::Compile(*model_, diags_, compile_options));
   if (diags_.has_errors()) return false;
-  if (!options_.ibm_float) runtime::Optimize(*program_);
+  if (!compile_options.hex_float && !compile_options.float32) runtime::Optimize(*program_);
   if (program_->find(lang::kDebugFlag) < program_->slot_count) {
     debug_ = std::make_unique<runtime::DebugLayout>(runtime::MakeDebugLayout(*model_, *program_));
   }
-  card_specs_ = runtime::ReadRunSpecs(*listing_, *program_, plan_, diags_);
+  runtime::CardReading reading;
+  if (fst_) {
+    reading.start_time = fst_->sttime.value_or(0.0);
+    reading.data_of_every_deck = true;
+  }
+  card_specs_ = runtime::ReadRunSpecs(*listing_, *program_, plan_, diags_, reading);
   specs_ = runtime::FinishRunSpecs(card_specs_, runtime::RunOverrides{options_.overrides, options_.method},
                                    *program_, diags_);
   ReadOutputSpecs();
@@ -172,6 +194,7 @@ runtime::RunRequest Interpreter::MakeRequest() const {
   request.output_evaluation = model_->dialect == lang::Dialect::Csmp3;
   request.held_per_delt = held_per_delt_;
   request.held_count = held_count_;
+  request.finish_at_steps = fst_ != nullptr;
   return request;
 }
 

@@ -20,6 +20,7 @@
 #include "lang/ast.h"
 #include "lang/ast_util.h"
 #include "lang/diagnostic.h"
+#include "lang/fst/fst_setup.h"
 #include "lang/sema.h"
 #include "lang/source.h"
 #include "runtime/compile/program.h"
@@ -39,6 +40,7 @@ struct Options {
   std::map<std::string, double> overrides;    // --set NAME=VALUE
   std::string method;                         // --method NAME
   bool ibm_float = false;                     // --ibm-float: S/360 short REALs (runtime/common/ibm_float.h)
+  bool float32 = false;                       // --float32: IEEE single REALs, as FST on a PC
   runtime::Tier tier = runtime::Tier::Auto;   // --tier: the evaluator (runtime/eval/jit.h)
   runtime::RunLimits limits;                  // --max-steps, --timeout, SIGINT
   // --nstar: `n*v` in PARAM lists, Stenstrom's increments (default) or repeats.
@@ -81,6 +83,9 @@ class Interpreter {
   const lang::Listing& listing() const { return *listing_; }
   const lang::CheckedModel& model() const { return *model_; }
   const runtime::Program& program() const { return *program_; }
+  // An FST listing's driver, start time, weather, ... (lang/fst/); null for
+  // CSMP III and DSL/VS.
+  const lang::fst::FstSetup* fst() const { return fst_.get(); }
 
   // The runs planned (family members included); 0 when CALL RERUN may add
   // runs, so the count is not known before they are made.
@@ -114,6 +119,7 @@ class Interpreter {
 
  private:
   bool Build(std::uint32_t file_id);
+  void ParseListing(std::uint32_t file_id);
   void CheckMethodCards();
   void CheckOverrides();
   void FindHeldPerDelt();
@@ -124,6 +130,7 @@ class Interpreter {
   lang::DiagnosticSink diags_;
   lang::NameGenerator names_;
   std::unique_ptr<lang::Listing> listing_;
+  std::unique_ptr<lang::fst::FstSetup> fst_;  // an FST listing (lang/fst/)
   std::unique_ptr<lang::CheckedModel> model_;
   std::unique_ptr<runtime::Program> program_;
   std::unique_ptr<runtime::DebugLayout> debug_;  // the model has CALL DEBUG

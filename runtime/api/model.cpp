@@ -21,6 +21,7 @@ lang::Dialect InternalDialect(Dialect d) {
     case Dialect::Auto: return lang::Dialect::Auto;
     case Dialect::Csmp3: return lang::Dialect::Csmp3;
     case Dialect::DslVs: return lang::Dialect::DslVs;
+    case Dialect::Fst: return lang::Dialect::Fst;
   }
   return lang::Dialect::Auto;
 }
@@ -43,6 +44,7 @@ Options ToInterpreterOptions(const LoadOptions& o, const RunOptions& run) {
   options.dialect = InternalDialect(o.dialect);
   options.truncate_at_72 = o.cols72;
   options.ibm_float = o.ibm_float;
+  options.float32 = o.float32;
   options.nstar = o.nstar == NStar::Repeat ? lang::NStarReading::Repeat : lang::NStarReading::Increment;
   options.overrides = o.set;
   options.method = o.method;
@@ -100,6 +102,7 @@ Model::Model(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Model::~Model() = default;
 
 const std::vector<Diagnostic>& Model::diagnostics() const { return impl_->diagnostics; }
+bool Model::fst() const { return impl_->in.fst() != nullptr; }
 const std::string& Model::name() const { return impl_->name; }
 
 std::uint32_t Model::slot(const std::string& name) const {

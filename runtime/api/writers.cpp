@@ -1,10 +1,12 @@
 // The public writers (intgrl/writers.h) over the runtime's observers.
 #include "intgrl/writers.h"
 
+#include "lang/fst/fst_front_end.h"
 #include "runtime/api/model_impl.h"
 #include "runtime/output/output.h"
 #include "runtime/output/print_plot.h"
 #include "runtime/output/range_table.h"
+#include "runtime/output/res_dat_writer.h"
 #include "runtime/plot/plot_writer.h"
 #include "runtime/run/run.h"
 
@@ -60,6 +62,12 @@ runtime::PlotRequest Request(const PlotOptions& o) {
 
 std::unique_ptr<Observer> MakePrintTable(std::ostream& out) {
   return std::make_unique<runtime::PrintTableWriter>(out);
+}
+
+std::unique_ptr<Observer> MakeResDatWriter(const Model& model, std::ostream& out) {
+  const lang::fst::FstSetup* fst = In(model).fst();
+  if (fst == nullptr) return nullptr;
+  return std::make_unique<runtime::ResDatWriter>(out, fst->ipform, lang::fst::InitiallyKnown(In(model).listing(), *fst));
 }
 
 std::unique_ptr<Observer> MakePrintPlots(const Model& model, std::ostream& out) {

@@ -8,20 +8,34 @@
 #include "runtime/cli/exit_codes.h"
 
 namespace intgrl::cli {
+namespace {
+
+Dialect ParseDialect(const std::string& text) {
+  if (text == "csmp3") return Dialect::Csmp3;
+  if (text == "dslvs") return Dialect::DslVs;
+  if (text == "fst") return Dialect::Fst;
+  return Dialect::Auto;
+}
+
+}  // namespace
 
 void AddCommon(CLI::App& cmd, CommonArgs& args) {
-  cmd.add_option("file", args.file, "the listing (a CSMP III or DSL/VS deck)")->required();
+  cmd.add_option("file", args.file, "the listing (a CSMP III, DSL/VS or FST deck)")->required();
   AddListingOptions(cmd, args);
 }
 
 void AddListingOptions(CLI::App& cmd, CommonArgs& args) {
   cmd.add_option("--dialect", args.dialect,
-                 "auto (DSL/VS if the deck has DERIVATIVE, CONTRL or SAVE), csmp3 or dslvs")
-      ->check(CLI::IsMember({"auto", "csmp3", "dslvs"}));
+                 "auto (FST for a .fst file or FST-only cards; DSL/VS if the deck has DERIVATIVE, "
+                 "CONTRL or SAVE), csmp3, dslvs or fst (docs/fst.md)")
+      ->check(CLI::IsMember({"auto", "csmp3", "dslvs", "fst"}));
   cmd.add_flag("--cols72", args.cols72, "ignore columns 73-80 of every card (sequence numbers)");
   cmd.add_flag("--ibm-float", args.ibm_float,
                "compute REALs as IBM System/360 short hexadecimal floats, truncated after every "
                "operation, to match old printouts digit for digit (docs/ibm-float.md)");
+  cmd.add_flag("--float32", args.float32,
+               "compute REALs as IEEE single-precision floats, rounded after every operation and "
+               "store, as FST's FORTRAN does on a PC (docs/fst.md)");
   cmd.add_option("--nstar", args.nstar,
                  "n*v in a PARAM list: increment (Stenstrom's CSMP III reading, the default: n more "
                  "values, each v more than the last) or repeat (S/360: v n times)")
@@ -73,10 +87,11 @@ Tier ParseTier(const std::string& text) {
 
 LoadOptions MakeLoadOptions(const CommonArgs& args) {
   LoadOptions o;
-  o.dialect = args.dialect == "csmp3" ? Dialect::Csmp3 : args.dialect == "dslvs" ? Dialect::DslVs : Dialect::Auto;
+  o.dialect = ParseDialect(args.dialect);
   o.cols72 = args.cols72;
   o.werror = args.werror;
   o.ibm_float = args.ibm_float;
+  o.float32 = args.float32;
   o.nstar = args.nstar == "repeat" ? NStar::Repeat : NStar::Increment;
   if (ParseTier(args.tier) == Tier::Jit && !JitAvailable()) {
     std::cerr << "intgrl: --tier jit: this build has no JIT (INTGRL_JIT=OFF); interpreting\n";

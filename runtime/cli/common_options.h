@@ -19,11 +19,12 @@ struct CommonArgs {
   std::string nstar = "increment";
   bool cols72 = false;
   bool ibm_float = false;
+  bool float32 = false;       // --float32: IEEE single REALs (FST)
   std::string tier = "auto";  // run and plot: the evaluator
   bool werror = false;        // --werror: warnings are errors
 };
 
-// FILE, --dialect, --cols72, --ibm-float, --nstar.
+// FILE, --dialect, --cols72, --ibm-float, --float32, --nstar.
 void AddCommon(CLI::App& cmd, CommonArgs& args);
 // The same without FILE (`intgrl test` reads them from a case's NAME.args).
 void AddListingOptions(CLI::App& cmd, CommonArgs& args);

@@ -21,6 +21,7 @@ namespace {
 struct OutputArgs {
   std::string csv_path;
   std::string json_path;
+  std::string res_path;                 // --res: an FST listing's RES.DAT table to this file
   std::vector<std::string> vars;        // --vars: CSV columns and JSON series
   std::vector<std::string> plot_vars;   // --plot, or the VARs of `intgrl plot`
   std::vector<std::string> labels;      // --label: caption of that graph
@@ -126,6 +127,14 @@ int RunListing(const CommonArgs& args, const std::vector<std::string>& settings,
       return kExitUsage;
     }
   }
+  // An FST listing prints FST's RES.DAT table instead of the PRINT table.
+  std::ofstream res_file;
+  if (!output.res_path.empty() && !model.fst()) {
+    std::cerr << "intgrl: --res writes the RES.DAT table of an FST listing; " << args.file << " is not one\n";
+    return kExitUsage;
+  }
+  if (!OpenOutput(output.res_path, res_file)) return kExitIoError;
+  std::unique_ptr<Observer> res = MakeResDatWriter(model, res_file.is_open() ? res_file : std::cout);
   ObserverList observers;
   std::unique_ptr<Observer> table = MakePrintTable(std::cout);
   std::unique_ptr<Observer> print_plots = MakePrintPlots(model, std::cout);  // OUTPUT, PRTPLT after each run
@@ -133,8 +142,9 @@ int RunListing(const CommonArgs& args, const std::vector<std::string>& settings,
   std::unique_ptr<Observer> csv_writer = MakeCsvWriter(csv, model.planned_runs() != 1, columns);
   std::unique_ptr<JsonOutput> json_writer = MakeJsonWriter(model, columns);
   std::unique_ptr<PlotOutput> plots = MakePlotWriter(model, MakePlotOptions(args, output));
+  if (res != nullptr && (!quiet || res_file.is_open())) observers.Add(res.get());
   if (!quiet) {
-    observers.Add(table.get());
+    if (res == nullptr) observers.Add(table.get());
     observers.Add(print_plots.get());
     observers.Add(ranges.get());
   }
@@ -162,6 +172,10 @@ int RunListing(const CommonArgs& args, const std::vector<std::string>& settings,
   for (const std::string& e : plots->errors()) std::cerr << "intgrl: " << e << "\n";
   if (!plots->errors().empty()) return kExitIoError;
   if (stats) std::cerr << FormatStats(outcome.stats);
+  if (res_file.is_open() && !res_file) {
+    std::cerr << "intgrl: error writing " << output.res_path << "\n";
+    return kExitIoError;
+  }
   if (csv.is_open() && !csv) {
     std::cerr << "intgrl: error writing " << output.csv_path << "\n";
     return kExitIoError;
@@ -176,6 +190,8 @@ class RunCommand : public Command {
     AddCommon(*run, args_);
     AddTier(*run, args_);
     AddComputeOptions(*run, compute_);
+    run->add_option("--res", output_.res_path,
+                    "FST listings: write the RES.DAT table to this file instead of stdout (docs/fst.md)");
     run->add_option("--csv", output_.csv_path, "write TIME and every PRINT/SAVE/OUTPUT variable to this CSV file");
     run->add_option("--vars", output_.vars, "A,B,...: the CSV columns and JSON series after TIME")
         ->allow_extra_args(false);

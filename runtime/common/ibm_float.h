@@ -19,4 +19,8 @@ namespace intgrl::runtime {
 // to report.
 double HexFloatTruncate(double v);
 
+// --float32: x rounded to the nearest IEEE single (FST's REAL on the PCs it
+// runs on), returned as a double.
+inline double Ieee32Round(double x) { return static_cast<double>(static_cast<float>(x)); }
+
 }  // namespace intgrl::runtime

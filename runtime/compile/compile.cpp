@@ -104,13 +104,14 @@ class Compiler {
   Program Run() {
     p_.table_names = model_.table_names;
     p_.hex_float = options_.hex_float;
+    p_.float32 = options_.float32;
     LayOutSlots();
     CompilePhase(lang::Phase::Initial, p_.initial);
     CompileInitialConditions();
     CompilePhase(lang::Phase::StepStart, p_.step_start);
     CompilePhase(lang::Phase::Derivative, p_.derivative);
     CompilePhase(lang::Phase::Terminal, p_.terminal);
-    CompileTimeEvents();
+    if (options_.time_events) CompileTimeEvents();
     PlaceTemporaries();
     return std::move(p_);
   }
@@ -201,13 +202,16 @@ class Compiler {
   // ---- expressions ----
 
   // A REAL value as the model's arithmetic stores it.
-  double RealValue(double v) const { return options_.hex_float ? HexFloatTruncate(v) : v; }
+  double RealValue(double v) const {
+    return options_.hex_float ? HexFloatTruncate(v) : options_.float32 ? Ieee32Round(v) : v;
+  }
 
   // Under --ibm-float a REAL result is truncated where it is made, as the
   // S/360 did after every floating-point instruction; INTEGER and LOGICAL
   // values are exact.
   Operand Rounded(Operand x) {
     if (options_.hex_float && x.type == Type::Real) Emit(Instr{Op::HexRound, 0, x.slot, x.slot, 0});
+    if (options_.float32 && x.type == Type::Real) Emit(Instr{Op::F32Round, 0, x.slot, x.slot, 0});
     return x;
   }
 

@@ -21,6 +21,13 @@ struct CompileOptions {
   // Whether IMPULS's impulse times are time events the run lands on
   // (StepControl::impuls_times_are_events, runtime/solve/step_control.h).
   bool impuls_times_are_events = false;
+  // --float32: the same with IEEE single rounding (FST's REAL on a PC).
+  bool float32 = false;
+  // Time events (IF (TIME.GT.T0), STEP, ...): steps land on them. FST has
+  // none: its drivers step on their own grid, so an FST model is compiled
+  // without them (an event at a step point would add an evaluation there,
+  // and a subroutine that counts its calls would see it).
+  bool time_events = true;
 };
 
 Program Compile(const lang::CheckedModel& model, lang::DiagnosticSink& diags,

@@ -78,7 +78,7 @@ void ForEachScalarRead(Instr& in, F f) {
     case Op::Call:
       if (in.b == 1) f(in.a);
       return;
-    case Op::Mov: case Op::Neg: case Op::Not: case Op::Trunc: case Op::HexRound: case Op::PowK:
+    case Op::Mov: case Op::Neg: case Op::Not: case Op::Trunc: case Op::HexRound: case Op::F32Round: case Op::PowK:
     case Op::JumpIfZero: case Op::Abs: case Op::Sqrt: case Op::Call1: case Op::Fail:
       f(in.a);
       return;

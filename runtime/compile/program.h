@@ -31,6 +31,8 @@ struct Program {
   // Compiled for --ibm-float (CompileOptions::hex_float): REALs are S/360
   // short floats, and ModelState truncates the data values and the states.
   bool hex_float = false;
+  // Compiled for --float32 (CompileOptions::float32): REALs are IEEE singles.
+  bool float32 = false;
 
   // Where each integrator's IC is computed before it is loaded into its state.
   std::vector<std::uint32_t> ic_slots;

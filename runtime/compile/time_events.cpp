@@ -173,7 +173,7 @@ bool StepStartVaries(const Program& p) {
         }
         break;
       case Op::JumpIfZero: case Op::Fail:
-      case Op::Neg: case Op::Not: case Op::Trunc: case Op::HexRound: case Op::Mov: case Op::PowK:
+      case Op::Neg: case Op::Not: case Op::Trunc: case Op::HexRound: case Op::F32Round: case Op::Mov: case Op::PowK:
         if (reads_changing(in.a)) return true;
         break;
       case Op::Load:

@@ -72,6 +72,7 @@ long long ExecuteInstrs(const Code& code, const Program& program, double* v, con
       case Op::Not: v[in.d] = v[in.a] == 0.0 ? 1.0 : 0.0; break;
       case Op::Trunc: v[in.d] = std::trunc(v[in.a]); break;
       case Op::HexRound: v[in.d] = HexFloatTruncate(v[in.a]); break;
+      case Op::F32Round: v[in.d] = Ieee32Round(v[in.a]); break;
       case Op::Call: v[in.d] = fns[in.aux](&v[in.a], static_cast<int>(in.b)); break;
       case Op::Block: {
         std::size_t events = env.events->size();
@@ -151,6 +152,7 @@ op_Or: v[ip->d] = (v[ip->a] != 0.0 || v[ip->b] != 0.0) ? 1.0 : 0.0; NEXT();
 op_Not: v[ip->d] = v[ip->a] == 0.0 ? 1.0 : 0.0; NEXT();
 op_Trunc: v[ip->d] = std::trunc(v[ip->a]); NEXT();
 op_HexRound: v[ip->d] = HexFloatTruncate(v[ip->a]); NEXT();
+op_F32Round: v[ip->d] = Ieee32Round(v[ip->a]); NEXT();
 op_Call: v[ip->d] = fns[ip->aux](&v[ip->a], static_cast<int>(ip->b)); NEXT();
 op_Block: {
   std::size_t events = env.events->size();

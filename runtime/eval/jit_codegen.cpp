@@ -296,6 +296,7 @@ bool PhaseEmitter::EmitInstr(std::size_t i) {
     case Op::Not: Store(in.d, Bool(b_.CreateFCmpOEQ(load(in.a), Zero()))); return true;
     case Op::Trunc: Store(in.d, Unary(llvm::Intrinsic::trunc, load(in.a))); return true;
     case Op::HexRound: Store(in.d, CallHexFloatTruncate(load(in.a))); return true;
+    case Op::F32Round: Store(in.d, b_.CreateFPExt(b_.CreateFPTrunc(load(in.a), b_.getFloatTy()), Double())); return true;
     case Op::Call: Store(in.d, CallIntrinsic(in.aux, in.a, in.b)); return true;
     case Op::Call1: Store(in.d, CallIntrinsic(in.aux, in.a, 1)); return true;
     case Op::Block: Store(in.d, CallBlockAt(i)); return true;

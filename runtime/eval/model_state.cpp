@@ -50,14 +50,15 @@ bool ModelState::Finish(const Code& code, long long at) {
 
 void ModelState::BeginHexFloatRun(bool single_precision_states) {
   truncate_states_ = single_precision_states;
+  round_ = program_.float32 ? &Ieee32Round : &HexFloatTruncate;
   for (std::uint32_t i = 0; i < program_.slot_count; ++i) {
     const SlotInfo& s = program_.slots[i];
-    if (s.kind == lang::SymbolKind::Data && !s.integer) slots_[i] = HexFloatTruncate(slots_[i]);
+    if (s.kind == lang::SymbolKind::Data && !s.integer) slots_[i] = round_(slots_[i]);
   }
 }
 
 void ModelState::TruncateStates() {
-  for (std::uint32_t i = 0; i < program_.state_count; ++i) slots_[i] = HexFloatTruncate(slots_[i]);
+  for (std::uint32_t i = 0; i < program_.state_count; ++i) slots_[i] = round_(slots_[i]);
 }
 
 }  // namespace intgrl::runtime

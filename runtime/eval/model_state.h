@@ -73,7 +73,8 @@ class ModelState {
 
   long long evaluations() const { return evaluations_; }
 
-  // --ibm-float (Program::hex_float): truncates the REAL data values now set
+  // --ibm-float (Program::hex_float) or --float32 (Program::float32; IEEE
+  // single rounding instead): truncates the REAL data values now set
   // (CONST, PARAM, INCON, --set) to S/360 short floats and, if
   // `single_precision_states`, makes every evaluation truncate the states
   // first, so what the integrator stores is a REAL*4. RKSDP, "Runge-Kutta
@@ -108,6 +109,7 @@ class ModelState {
   ExecFault exec_fault_;
   long long evaluations_ = 0;
   bool truncate_states_ = false;
+  double (*round_)(double) = nullptr;  // --ibm-float or --float32 rounding
   Fault fault_;
   std::unique_ptr<NativeCode> native_;
   NativeFn native_derivative_ = nullptr;

@@ -223,7 +223,7 @@ void RunSequence::ApplyRunData(const RunSpec& spec, bool rerun) {
 }
 
 TimeBase RunSequence::TimeBaseFor(const RunSpec& spec, double delt) const {
-  if (!spec.continues) return {};
+  if (!spec.continues) return TimeBase{0, spec.plan.start_time};
   if (last_end_.on_grid && last_end_.delt == delt) {
     return TimeBase{last_end_.base.base_ticks + last_end_.ticks, last_end_.base.offset};
   }
@@ -247,6 +247,7 @@ bool RunSequence::Prepare(const RunSpec& spec, RunHeader& header, RunSetup& setu
   setup.integrator.roots = setup.finish->empty() ? nullptr : setup.finish;
   setup.time_base = TimeBaseFor(spec, plan.values.delt);
   setup.output_evaluation = request_.output_evaluation;
+  setup.finish_at_steps = request_.finish_at_steps;
   setup.budget = &budget_;
   return true;
 }
@@ -276,7 +277,7 @@ RunStatus RunSequence::RunOne(const RunSpec& spec, bool rerun) {
     model_.BeginRun(spec.tables);
   }
   ApplyRunData(spec, rerun);
-  if (program_.hex_float) model_.BeginHexFloatRun(!spec.method->double_precision);
+  if (program_.hex_float || program_.float32) model_.BeginHexFloatRun(!spec.method->double_precision);
   if (rerun_slot_ < program_.slot_count) model_.slots()[rerun_slot_] = 0.0;
   SetSystemValues(model_, plan);
   setup.end = &last_end_;

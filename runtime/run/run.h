@@ -33,6 +33,8 @@ struct RunRequest {
   RunLimits limits;
   // CSMP III: DYNAMIC once more at each output time (run_loop.h).
   bool output_evaluation = false;
+  // FST: FINISH is tested at the step points only (run_loop.h).
+  bool finish_at_steps = false;
   // What CALL DEBUG's dumps list (debug_dump.h); null if the model has none.
   const DebugLayout* debug = nullptr;
   // --keep-going: a run that fails part-way is reported and the next runs

@@ -158,7 +158,8 @@ class Loop {
   double Interpolate(std::uint32_t i, double s, double h) const;
   void SetInterpolated(double t);
   double LocateCrossing(int condition);
-  bool StopAt(double t, int condition, bool interpolate);
+  // `evaluate`: the model is evaluated at t first (false: the slots hold that evaluation).
+  bool StopAt(double t, int condition, bool interpolate, bool evaluate = true);
   bool Fail(const StepResult& r);
   bool ReportChattering(int which, int count, bool in_window, double h);
 
@@ -412,14 +413,14 @@ double Loop::LocateCrossing(int condition) {
 
 // Ends the run at t for FINISH condition i: the model at t (from the step's
 // interpolant, or as the method left it), a last row, the message.
-bool Loop::StopAt(double t, int condition, bool interpolate) {
+bool Loop::StopAt(double t, int condition, bool interpolate, bool evaluate) {
   const FinishCondition& c = finish_->at(condition);
   if (interpolate) SetInterpolated(t);
   t_ = t;  // where the run stopped, for a CONTINUE run after it
   model_.system(SystemSlot::Time) = t;
   model_.system(SystemSlot::Keep) = 1.0;
   WatchFlags();
-  if (!model_.Run(program_.step_start) || !Evaluate(t, true)) {
+  if (evaluate && (!model_.Run(program_.step_start) || !Evaluate(t, true))) {
     ReportFault(model_, header_.run_number, diags_);
     return false;
   }
@@ -549,6 +550,14 @@ bool Loop::FinishInStep() {
   for (int i = 0; i < finish_->count(); ++i) met_[i] = finish_->MetAt(i, model_.slots()) ? 1 : 0;
   int first = -1;
   double when = t_;
+  if (setup_.finish_at_steps) {
+    // FST tests its FINISH conditions at the step points: the run ends at
+    // the step that meets one, whose evaluation is the last row.
+    for (int i = 0; i < finish_->count() && first < 0; ++i) {
+      if (met_[i]) first = i;
+    }
+    return StopAt(t_, first, false, false);
+  }
   for (int i = 0; i < finish_->count(); ++i) {
     if (!met_[i]) continue;
     double at = LocateCrossing(i);

@@ -57,6 +57,9 @@ struct RunSetup {
   // CSMP III: one more evaluation (KEEP = 0) after each output row, for
   // the next step's first stage (run_loop.cpp, EvaluateAfterOutput).
   bool output_evaluation = false;
+  // FST: FINISH stops at the first step point that meets it, not at the
+  // crossing located inside the step.
+  bool finish_at_steps = false;
 };
 
 // Runs one run from its start time (TIME 0 with INITIAL and the initial

@@ -50,6 +50,7 @@ struct RunSpec {
   std::string method_name;
   lang::SourceSpan method_span;  // the METHOD card, or end_span for the default
   TimerValues timer;             // as given: cards, PRINT/SAVE intervals, then overrides
+  double start_time = 0.0;       // TIME where a run that continues none starts: 0 (FST: STTIME)
   TimerPlan plan;                // after defaults and adjustments (a CONTINUE run: planned when it starts)
   Tolerances tolerances;         // RELERR and ABSERR per state
   std::vector<FinishCondition> finish;

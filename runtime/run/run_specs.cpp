@@ -143,17 +143,23 @@ std::vector<stdlib::Table> ReadTables(const std::vector<const lang::RunDeck*>& d
 // The data a run stores before INITIAL: the deck's data cards (the first
 // member of a family only: PARAM values are set once [STEN 2.6], later
 // members change the family's variable alone), then the family's value.
-void ReadData(const lang::RunDeck& deck, const PlannedRun& run, const Program& program, RunSpec& spec) {
-  if (run.family == nullptr || run.member == 0 || run.continues) {
-    for (const lang::DataCard& card : deck.data) {
-      for (const lang::DataItem& item : card.items) {
-        std::uint32_t slot = program.find(item.name);
-        if (slot < program.slot_count && !item.values.empty()) {
-          spec.data.push_back(SlotValue{slot, DataValue(program, slot, item.values.front())});
-        }
+void ReadDeckData(const lang::RunDeck& deck, const Program& program, RunSpec& spec) {
+  for (const lang::DataCard& card : deck.data) {
+    for (const lang::DataItem& item : card.items) {
+      std::uint32_t slot = program.find(item.name);
+      if (slot < program.slot_count && !item.values.empty()) {
+        spec.data.push_back(SlotValue{slot, DataValue(program, slot, item.values.front())});
       }
     }
   }
+}
+
+void ReadData(const lang::Listing& listing, const PlannedRun& run, const Program& program,
+              const CardReading& reading, RunSpec& spec) {
+  if (reading.data_of_every_deck && !run.continues) {
+    for (std::size_t d = 0; d < run.deck; ++d) ReadDeckData(listing.runs[d], program, spec);
+  }
+  if (run.family == nullptr || run.member == 0 || run.continues) ReadDeckData(listing.runs[run.deck], program, spec);
   if (run.family == nullptr) return;
   spec.family_name = run.family->name;
   spec.family_value = run.family->values[run.member];
@@ -223,8 +229,9 @@ void ReportOnce(const lang::DiagnosticSink& from, lang::DiagnosticSink& into) {
 }
 
 RunSpec ReadRunSpec(const lang::Listing& listing, const Program& program, const PlannedRun& run,
-                    lang::DiagnosticSink& diags) {
+                    const CardReading& reading, lang::DiagnosticSink& diags) {
   RunSpec spec;
+  spec.start_time = reading.start_time;
   spec.deck = run.deck;
   spec.continues = run.continues;
   spec.end_span = listing.runs[run.deck].end_span;
@@ -239,7 +246,7 @@ RunSpec ReadRunSpec(const lang::Listing& listing, const Program& program, const 
   ReadTolerances(decks, program, DefaultStepControl(), spec.tolerances, diags);
   spec.finish = ReadFinish(in_force, program, diags);
   spec.tables = ReadTables(decks, program);
-  ReadData(listing.runs[run.deck], run, program, spec);
+  ReadData(listing, run, program, reading, spec);
   return spec;
 }
 
@@ -318,11 +325,12 @@ double DataValue(const Program& program, std::uint32_t slot, double v) {
 }
 
 std::vector<RunSpec> ReadRunSpecs(const lang::Listing& listing, const Program& program,
-                                  const std::vector<PlannedRun>& plan, lang::DiagnosticSink& diags) {
+                                  const std::vector<PlannedRun>& plan, lang::DiagnosticSink& diags,
+                                  const CardReading& reading) {
   std::vector<RunSpec> specs;
   specs.reserve(plan.size());
   lang::DiagnosticSink found;
-  for (const PlannedRun& run : plan) specs.push_back(ReadRunSpec(listing, program, run, found));
+  for (const PlannedRun& run : plan) specs.push_back(ReadRunSpec(listing, program, run, reading, found));
   ReportOnce(found, diags);
   return specs;
 }
@@ -341,7 +349,7 @@ std::vector<RunSpec> FinishRunSpecs(const std::vector<RunSpec>& specs, const Run
     ApplyDataOverrides(overrides, program, spec);
     // A CONTINUE run's timer depends on where the run before it stops: it is
     // planned when the run starts.
-    if (!spec.continues) PlanTimer(spec.timer, spec.end_span, spec.plan, found, names, 0.0);
+    if (!spec.continues) PlanTimer(spec.timer, spec.end_span, spec.plan, found, names, spec.start_time);
     out.push_back(std::move(spec));
   }
   ReportOnce(found, diags);

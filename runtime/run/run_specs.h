@@ -28,10 +28,22 @@ struct RunOverrides {
   std::string method;
 };
 
+// Where a dialect reads its run cards otherwise than CSMP III (docs/fst.md).
+struct CardReading {
+  // FST's TIMER STTIME: TIME at the start of every run that continues none.
+  double start_time = 0.0;
+  // FST reads every parameter again at the start of a rerun set: each run
+  // applies the data cards of every deck up to its own, so what a
+  // subroutine did to a parameter in the run before (LINGRA's MOWING counts
+  // its cuts in the PARAM INCUT) is undone.
+  bool data_of_every_deck = false;
+};
+
 // One spec per planned run, from the cards alone. False-free: problems are
 // reported into `diags`; the caller checks has_errors().
 std::vector<RunSpec> ReadRunSpecs(const lang::Listing& listing, const Program& program,
-                                  const std::vector<PlannedRun>& plan, lang::DiagnosticSink& diags);
+                                  const std::vector<PlannedRun>& plan, lang::DiagnosticSink& diags,
+                                  const CardReading& reading = {});
 
 // Copies of `specs` with `overrides` applied, the METHOD chosen and the
 // timer planned. A --set of a family's variable is a value like any other

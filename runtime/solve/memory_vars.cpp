@@ -64,7 +64,7 @@ std::vector<std::string> MemoryVariableNames(const Program& program) {
     switch (in.op) {
       case Op::Jump: break;
       case Op::JumpIfZero: read(in.a); break;
-      case Op::Neg: case Op::Not: case Op::Trunc: case Op::HexRound: case Op::Mov: case Op::PowK: read(in.a); break;
+      case Op::Neg: case Op::Not: case Op::Trunc: case Op::HexRound: case Op::F32Round: case Op::Mov: case Op::PowK: read(in.a); break;
       case Op::Call:
         for (std::uint32_t k = 0; k < in.b; ++k) read(in.a + k);
         break;

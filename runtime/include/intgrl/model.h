@@ -28,9 +28,11 @@
 namespace intgrl {
 
 enum class Dialect {
-  Auto,   // DSL/VS if the deck has a DERIVATIVE, CONTRL or SAVE card, CSMP III otherwise
+  Auto,   // FST for a .fst file or FST-only cards; else DSL/VS if the deck has a
+          // DERIVATIVE, CONTRL or SAVE card, CSMP III otherwise
   Csmp3,
   DslVs,
+  Fst,    // Wageningen's FORTRAN Simulation Translator (docs/fst.md)
 };
 
 // `n*v` in a PARAM list: Stenstrom's increments (n more values, each v more
@@ -45,6 +47,7 @@ struct LoadOptions {
   Dialect dialect = Dialect::Auto;
   bool cols72 = false;     // ignore card columns 73-80 (sequence numbers)
   bool ibm_float = false;  // S/360 short hexadecimal REALs (docs/ibm-float.md)
+  bool float32 = false;    // IEEE single REALs, rounded after every operation (FST on a PC; docs/fst.md)
   NStar nstar = NStar::Increment;
   // Overrides checked with the listing and in force for every Run: --set
   // NAME=VALUE (CONST/PARAM/INCON, a name read but never set, or a timer
@@ -88,6 +91,9 @@ class Model {
   // The load's warnings and notes (a listing with errors makes no Model).
   const std::vector<Diagnostic>& diagnostics() const;
   const std::string& name() const;  // the file, or the name given to LoadString
+  // An FST listing (docs/fst.md): its printed output is FST's RES.DAT table
+  // (MakeResDatWriter, writers.h) instead of the PRINT table.
+  bool fst() const;
 
   // Where each variable's value is in the slot array an Observer is given.
   std::uint32_t slot(const std::string& name) const;  // kNoSlot if the listing has none

@@ -16,6 +16,10 @@ namespace intgrl {
 
 // The PRINT table: title, timer banner, TIME and the PRINT names.
 std::unique_ptr<Observer> MakePrintTable(std::ostream& out);
+// An FST listing's RES.DAT table (Model::fst(); docs/fst.md): a header
+// block per run and rerun set, TIME and the PRINT names at STTIME and every
+// PRDEL, in FST's IPFORM layout. Null for a listing that is not FST.
+std::unique_ptr<Observer> MakeResDatWriter(const Model& model, std::ostream& out);
 // OUTPUT and PRTPLT print-plots and tables after each run.
 std::unique_ptr<Observer> MakePrintPlots(const Model& model, std::ostream& out);
 // RANGE tables after each run.

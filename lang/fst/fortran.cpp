@@ -1,0 +1,664 @@
+// Fixed-form FORTRAN 77 subprograms (see fortran.h).
+#include "lang/fst/fortran.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+
+#include "lang/ast_util.h"
+#include "lang/card_reader.h"
+#include "lang/statement_parser.h"
+
+namespace intgrl::lang::fst {
+namespace {
+
+constexpr int kFirstGeneratedLabel = 100000;  // above FORTRAN's 99999
+
+bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+bool IsCommentLine(std::string_view line) {
+  if (line.empty()) return true;
+  char c = line[0];
+  if (c == 'C' || c == 'c' || c == '*' || c == '!') return true;
+  for (char ch : line) {
+    if (!IsBlank(ch)) return ch == '!';
+  }
+  return true;
+}
+
+bool IsContinuation(std::string_view line) { return line.size() > 5 && !IsBlank(line[5]) && line[5] != '0'; }
+
+void AppendLine(LocatedText& out, std::string_view line, std::size_t from, std::uint32_t file_id, std::uint32_t n) {
+  // A `!` outside a string ends the line's text.
+  char quote = 0;
+  for (std::size_t i = from; i < line.size(); ++i) {
+    char c = line[i];
+    if (quote == 0 && c == '!') break;
+    if (quote != 0 && c == quote) quote = 0;
+    else if (quote == 0 && (c == '\'' || c == '"')) quote = c;
+    out.text += c == '\t' ? ' ' : c;
+    out.locs.push_back(SourceLoc{file_id, n, static_cast<std::uint32_t>(i + 1)});
+  }
+  out.end_loc = SourceLoc{file_id, n, static_cast<std::uint32_t>(line.size() + 1)};
+}
+
+// Fixed-form lines to statements: the label columns, then the text.
+std::vector<Card> ReadStatements(const SourceFile& file, std::uint32_t first_line) {
+  std::vector<Card> out;
+  for (std::uint32_t n = first_line; n <= file.line_count(); ++n) {
+    std::string_view line = file.line(n);
+    if (IsCommentLine(line)) continue;
+    if (IsContinuation(line) && !out.empty()) {
+      AppendLine(out.back().raw, line, 6, file.id(), n);
+      continue;
+    }
+    Card c;
+    std::string head(line.substr(0, std::min<std::size_t>(5, line.size())));
+    for (std::size_t i = 0; i < head.size(); ++i) {
+      c.raw.text += head[i] == '\t' ? ' ' : head[i];
+      c.raw.locs.push_back(SourceLoc{file.id(), n, static_cast<std::uint32_t>(i + 1)});
+    }
+    if (line.size() > 5) {
+      c.raw.text += ' ';
+      c.raw.locs.push_back(SourceLoc{file.id(), n, 6});
+      AppendLine(c.raw, line, 6, file.id(), n);
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+std::optional<double> ToNumber(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  std::string t = s;
+  for (char& c : t) {
+    if (c == 'D') c = 'E';  // 1.D0
+  }
+  char* end = nullptr;
+  double v = std::strtod(t.c_str(), &end);
+  if (*end != '\0' || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+// Top-level comma split of a squeezed text.
+std::vector<LocatedText> SplitCommas(const LocatedText& t) {
+  std::vector<LocatedText> out;
+  int depth = 0;
+  char quote = 0;
+  std::size_t begin = 0;
+  for (std::size_t i = 0; i < t.text.size(); ++i) {
+    char c = t.text[i];
+    if (quote != 0) {
+      if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == '\'') quote = c;
+    else if (c == '(') ++depth;
+    else if (c == ')') --depth;
+    else if (c == ',' && depth == 0) {
+      out.push_back(t.substr(begin, i));
+      begin = i + 1;
+    }
+  }
+  if (begin < t.text.size()) out.push_back(t.substr(begin));
+  return out;
+}
+
+bool HasTopLevelEquals(const std::string& s) {
+  int depth = 0;
+  char quote = 0;
+  for (char c : s) {
+    if (quote != 0) {
+      if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == '\'') quote = c;
+    else if (c == '(') ++depth;
+    else if (c == ')') --depth;
+    else if (c == '=' && depth == 0) return true;
+  }
+  return false;
+}
+
+bool IsName(std::string_view s) {
+  if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
+  for (char c : s) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  }
+  return true;
+}
+
+struct TypeWord {
+  std::string_view word;
+  FortranType type;
+};
+constexpr TypeWord kTypeWords[] = {{"DOUBLEPRECISION", FortranType::Real}, {"REAL", FortranType::Real},
+                                   {"INTEGER", FortranType::Integer}, {"LOGICAL", FortranType::Logical},
+                                   {"CHARACTER", FortranType::Character}};
+
+// The type word a declaration starts with, and its length (with *n).
+std::optional<FortranType> TypePrefix(const std::string& s, std::size_t& length) {
+  for (const TypeWord& w : kTypeWords) {
+    if (!s.starts_with(w.word)) continue;
+    length = w.word.size();
+    if (length < s.size() && s[length] == '*') {
+      ++length;
+      while (length < s.size() && std::isdigit(static_cast<unsigned char>(s[length]))) ++length;
+    }
+    return w.type;
+  }
+  return std::nullopt;
+}
+
+class FortranParser {
+ public:
+  FortranParser(const SourceFile& file, DiagnosticSink& diags) : file_(file), diags_(diags) {}
+
+  std::vector<Subprogram> Run(std::uint32_t first_line) {
+    for (const Card& card : ReadStatements(file_, first_line)) OnStatement(card);
+    if (current_) {
+      diags_.report(DiagCode::FortranSyntax, current_->span, current_->name + " has no END");
+      Finish();
+    }
+    return std::move(out_);
+  }
+
+ private:
+  Diagnostic& Error(DiagCode code, SourceSpan span, std::string message) {
+    return diags_.report(code, span, std::move(message));
+  }
+
+  void OnStatement(const Card& card) {
+    LocatedText s = card.Squeezed();
+    int label = 0;
+    std::size_t body = 0;
+    while (body < s.text.size() && std::isdigit(static_cast<unsigned char>(s.text[body])) && body < 5) ++body;
+    if (body > 0 && body < s.text.size()) label = std::atoi(s.text.substr(0, body).c_str());
+    LocatedText text = s.substr(body);
+    if (text.text.empty()) return;
+    if (!current_) {
+      StartSubprogram(text);
+      return;
+    }
+    const std::string& t = text.text;
+    if (t == "END" || t == "ENDSUBROUTINE" || t == "ENDFUNCTION") return Finish();
+    if (t.starts_with("IMPLICIT")) return Implicit(text);
+    std::size_t type_length = 0;
+    if (!HasTopLevelEquals(t) && !t.starts_with("FUNCTION")) {
+      if (std::optional<FortranType> type = TypePrefix(t, type_length)) {
+        return Declare(text.substr(type_length), *type, true);
+      }
+      if (t.starts_with("DIMENSION")) return Declare(text.substr(9), FortranType::Real, false);
+      if (t.starts_with("DATA")) return Data(text.substr(4));
+      if (t == "SAVE" || t.starts_with("SAVE")) return;  // every local is kept (fortran.h)
+      if (t.starts_with("EXTERNAL") || t.starts_with("INTRINSIC")) return;
+    }
+    if (t.starts_with("PARAMETER(")) return Parameter(text);
+    if (std::size_t close = LogicalIfEnd(t); close != 0) {
+      std::string rest = t.substr(close + 1);
+      for (std::string_view word : {"STOP", "RETURN", "CALL", "WRITE", "PRINT", "READ"}) {
+        if (rest.starts_with(word) && !HasTopLevelEquals(rest)) return SplitLogicalIf(text, close, label);
+      }
+    }
+    Dispatch(card, text, label);
+  }
+
+  // Where the condition of `IF (...) statement` ends, or 0.
+  static std::size_t LogicalIfEnd(const std::string& t) {
+    if (!t.starts_with("IF(")) return 0;
+    int depth = 0;
+    for (std::size_t i = 2; i < t.size(); ++i) {
+      if (t[i] == '(') ++depth;
+      if (t[i] == ')' && --depth == 0) return i;
+    }
+    return 0;
+  }
+
+  static Card SqueezedCard(LocatedText text) {
+    Card c;
+    c.raw = std::move(text);
+    return c;
+  }
+
+  // IF (c) STOP / RETURN / CALL ...: read as IF (c) THEN, the statement, END IF.
+  void SplitLogicalIf(const LocatedText& text, std::size_t close, int label) {
+    LocatedText head = text.substr(0, close + 1);
+    for (char c : std::string("THEN")) {
+      head.text += c;
+      head.locs.push_back(text.loc(close));
+    }
+    if (label != 0) {
+      LocatedText numbered;
+      for (char c : std::to_string(label)) {
+        numbered.text += c;
+        numbered.locs.push_back(text.loc(0));
+      }
+      numbered.text += head.text;
+      numbered.locs.insert(numbered.locs.end(), head.locs.begin(), head.locs.end());
+      head = numbered;
+    }
+    Executable(SqueezedCard(head));
+    LocatedText body = text.substr(close + 1);
+    Dispatch(SqueezedCard(body), body, 0);
+    LocatedText end;
+    for (char c : std::string("ENDIF")) {
+      end.text += c;
+      end.locs.push_back(text.loc(close));
+    }
+    Executable(SqueezedCard(end));
+  }
+
+  void Dispatch(const Card& card, const LocatedText& text, int label) {
+    const std::string& t = text.text;
+    if (t == "RETURN") return Add(Goto(current_->return_label, text.span(0, t.size()), label, "RETURN"));
+    if (t.starts_with("STOP") && !HasTopLevelEquals(t)) return Stop(text, label);
+    if (t.starts_with("CALL") && !HasTopLevelEquals(t)) return Call(text, label);
+    if (t == "ENDDO") return EndDo(text, label);
+    for (std::string_view word : {"WRITE", "PRINT", "READ", "OPEN", "CLOSE", "FORMAT", "COMMON",
+                                  "EQUIVALENCE", "ENTRY", "INQUIRE", "REWIND", "BACKSPACE", "PAUSE",
+                                  "ASSIGN", "BLOCKDATA"}) {
+      if (t.starts_with(word) && !HasTopLevelEquals(t)) {
+        Error(DiagCode::FortranUnsupported, text.span(0, word.size()),
+              std::string(word) + " statements are not supported in FORTRAN subprograms yet");
+        return;
+      }
+    }
+    if (t.starts_with("DO") && !HasTopLevelEquals(t.substr(0, 2)) && IsUnlabelledDo(t)) {
+      return StartDo(card, text, label);
+    }
+    Executable(card);
+  }
+
+  // SUBROUTINE NAME(args) / [type] FUNCTION NAME(args)
+  void StartSubprogram(const LocatedText& text) {
+    const std::string& t = text.text;
+    Subprogram sp;
+    std::size_t at = 0;
+    if (t.starts_with("SUBROUTINE")) {
+      at = 10;
+    } else {
+      std::size_t type_length = 0;
+      if (TypePrefix(t, type_length)) at = type_length;
+      if (t.compare(at, 8, "FUNCTION") != 0) {
+        Error(DiagCode::FortranSyntax, text.span(0, t.size()),
+              "after STOP come FORTRAN subprograms; this line is neither SUBROUTINE nor FUNCTION");
+        return;
+      }
+      at += 8;
+      sp.is_function = true;
+    }
+    std::size_t open = t.find('(', at);
+    std::string name = t.substr(at, open == std::string::npos ? std::string::npos : open - at);
+    if (!IsName(name)) {
+      Error(DiagCode::FortranSyntax, text.span(at, t.size()), "expected the subprogram's name");
+      return;
+    }
+    sp.name = name;
+    sp.span = text.span(at, at + name.size());
+    if (open != std::string::npos) {
+      if (t.back() != ')') {
+        Error(DiagCode::FortranSyntax, text.span(open, t.size()), "expected ')' after the arguments");
+        return;
+      }
+      for (const LocatedText& a : SplitCommas(text.substr(open + 1, t.size() - 1))) {
+        if (!IsName(a.text)) {
+          Error(DiagCode::FortranSyntax, a.span(0, a.text.size()), "a dummy argument is a name");
+          continue;
+        }
+        sp.dummies.push_back(Target{a.text, a.span(0, a.text.size())});
+      }
+    }
+    for (const Subprogram& other : out_) {
+      if (other.name == sp.name) {
+        Error(DiagCode::FortranSyntax, sp.span, sp.name + " is defined twice")
+            .notes.push_back(DiagNote{other.span, "the first definition"});
+      }
+    }
+    sp.return_label = next_label_++;
+    current_ = std::move(sp);
+    blocks_.clear();
+  }
+
+  void Finish() {
+    for (OpenBlock& b : blocks_) {
+      Error(DiagCode::UnbalancedIf, b.span, b.is_do ? "DO has no matching ENDDO" : "IF (...) THEN has no matching END IF");
+    }
+    blocks_.clear();
+    auto end = std::make_unique<Stmt>();
+    end->kind = StmtKind::Continue;
+    end->label = current_->return_label;
+    end->span = current_->span;
+    end->text = "END";
+    current_->body.push_back(std::move(end));
+    out_.push_back(std::move(*current_));
+    current_.reset();
+  }
+
+  // IMPLICIT NONE; IMPLICIT REAL (A-H,O-Z), INTEGER (I-N)
+  void Implicit(const LocatedText& text) {
+    const std::string& t = text.text;
+    if (t == "IMPLICITNONE") {
+      current_->implicit_none = true;
+      return;
+    }
+    LocatedText rest = text.substr(8);
+    for (const LocatedText& spec : SplitCommas(rest)) {
+      std::size_t length = 0;
+      std::optional<FortranType> type = TypePrefix(spec.text, length);
+      if (!type || length >= spec.text.size() || spec.text[length] != '(' || spec.text.back() != ')') {
+        Error(DiagCode::FortranSyntax, spec.span(0, spec.text.size()),
+              "IMPLICIT is written IMPLICIT NONE or IMPLICIT REAL (A-Z)");
+        continue;
+      }
+      for (const LocatedText& range : SplitCommas(spec.substr(length + 1, spec.text.size() - 1))) {
+        const std::string& r = range.text;
+        bool ok = (r.size() == 1 && std::isalpha(static_cast<unsigned char>(r[0]))) ||
+                  (r.size() == 3 && r[1] == '-' && std::isalpha(static_cast<unsigned char>(r[0])) &&
+                   std::isalpha(static_cast<unsigned char>(r[2])) && r[0] <= r[2]);
+        if (!ok) {
+          Error(DiagCode::FortranSyntax, range.span(0, r.size()), "expected a letter or a range of letters, A-Z");
+          continue;
+        }
+        for (char c = r[0]; c <= r.back(); ++c) current_->implicit[c] = *type;
+      }
+    }
+  }
+
+  // REAL A, B(3), C(N); DIMENSION X(10)
+  void Declare(const LocatedText& list, FortranType type, bool typed) {
+    for (const LocatedText& item : SplitCommas(list)) {
+      std::size_t open = item.text.find('(');
+      std::string name = item.text.substr(0, open);
+      if (!IsName(name)) {
+        Error(DiagCode::FortranSyntax, item.span(0, item.text.size()), "expected a name in the declaration");
+        continue;
+      }
+      if (typed) current_->declared[name] = type;
+      if (open == std::string::npos) continue;
+      if (item.text.back() != ')') {
+        Error(DiagCode::FortranSyntax, item.span(open, item.text.size()), "expected ')' after the bounds");
+        continue;
+      }
+      FortranArray a;
+      a.span = item.span(0, name.size());
+      for (const LocatedText& dim : SplitCommas(item.substr(open + 1, item.text.size() - 1))) {
+        SourceSpan at = dim.span(0, dim.text.size());
+        if (dim.text.find(':') != std::string::npos) {
+          Error(DiagCode::FortranUnsupported, at, "array bounds other than 1:n are not supported");
+          continue;
+        }
+        if (std::optional<double> v = ToNumber(dim.text)) {
+          a.dims.push_back(MakeNumber(*v, at));
+        } else if (IsName(dim.text) || dim.text == "*") {
+          a.dims.push_back(MakeName(dim.text, at));
+        } else {
+          Error(DiagCode::FortranUnsupported, at, "an array bound is a number or a dummy argument");
+        }
+      }
+      if (a.dims.size() > 1) {
+        Error(DiagCode::FortranUnsupported, a.span, name + " has " + std::to_string(a.dims.size()) +
+                                                        " dimensions; only one-dimensional arrays are supported");
+        continue;
+      }
+      current_->arrays[name] = std::move(a);
+    }
+  }
+
+  // Values of a DATA list: numbers, with n*v repeats.
+  bool DataValues(const LocatedText& list, std::vector<double>& out) {
+    for (const LocatedText& v : SplitCommas(list)) {
+      std::size_t star = v.text.find('*');
+      double count = 1;
+      std::string number = v.text;
+      if (star != std::string::npos) {
+        std::optional<double> n = ToNumber(v.text.substr(0, star));
+        if (!n || *n < 1 || *n != std::floor(*n)) {
+          Error(DiagCode::FortranSyntax, v.span(0, star), "a DATA repeat count is a whole number");
+          return false;
+        }
+        count = *n;
+        number = v.text.substr(star + 1);
+      }
+      std::optional<double> x = number == ".TRUE." ? 1.0 : number == ".FALSE." ? 0.0 : ToNumber(number);
+      if (!x) {
+        Error(DiagCode::FortranUnsupported, v.span(0, v.text.size()), "a DATA value is a number or .TRUE./.FALSE.");
+        return false;
+      }
+      for (int k = 0; k < count; ++k) out.push_back(*x);
+    }
+    return true;
+  }
+
+  // DATA A /1./, B, C /2., 3./
+  void Data(const LocatedText& text) {
+    std::size_t i = 0;
+    const std::string& t = text.text;
+    while (i < t.size()) {
+      if (t[i] == ',') ++i;
+      std::size_t slash = t.find('/', i);
+      std::size_t close = slash == std::string::npos ? std::string::npos : t.find('/', slash + 1);
+      if (close == std::string::npos) {
+        Error(DiagCode::FortranSyntax, text.span(i, t.size()), "DATA is written DATA NAME /values/");
+        return;
+      }
+      std::vector<double> values;
+      if (!DataValues(text.substr(slash + 1, close), values)) return;
+      std::size_t used = 0;
+      for (const LocatedText& n : SplitCommas(text.substr(i, slash))) {
+        if (!IsName(n.text)) {
+          Error(DiagCode::FortranUnsupported, n.span(0, n.text.size()),
+                "DATA names whole variables or arrays here, not " + n.text);
+          return;
+        }
+        std::size_t length = 1;
+        if (auto a = current_->arrays.find(n.text); a != current_->arrays.end()) {
+          const Expr& d = *a->second.dims[0];
+          length = d.kind == ExprKind::Number ? static_cast<std::size_t>(d.number) : 0;
+        }
+        if (length == 0 || used + length > values.size()) {
+          Error(DiagCode::FortranSyntax, n.span(0, n.text.size()), "DATA gives too few values for " + n.text);
+          return;
+        }
+        current_->data.push_back(DataInit{n.text, std::vector<double>(values.begin() + used, values.begin() + used + length),
+                                          n.span(0, n.text.size())});
+        used += length;
+      }
+      if (used != values.size()) {
+        Error(DiagCode::FortranSyntax, text.span(slash, close + 1), "DATA gives more values than the names hold");
+      }
+      i = close + 1;
+    }
+  }
+
+  // PARAMETER (N=3, X=1.5)
+  void Parameter(const LocatedText& text) {
+    const std::string& t = text.text;
+    if (t.back() != ')') {
+      Error(DiagCode::FortranSyntax, text.span(0, t.size()), "PARAMETER is written PARAMETER (NAME=value)");
+      return;
+    }
+    for (const LocatedText& item : SplitCommas(text.substr(10, t.size() - 1))) {
+      std::size_t eq = item.text.find('=');
+      std::optional<double> v = eq == std::string::npos ? std::nullopt : ToNumber(item.text.substr(eq + 1));
+      if (!v || !IsName(item.text.substr(0, eq))) {
+        Error(DiagCode::FortranUnsupported, item.span(0, item.text.size()),
+              "a PARAMETER value is a number here (NAME=3.5)");
+        continue;
+      }
+      current_->data.push_back(DataInit{item.text.substr(0, eq), {*v}, item.span(0, eq)});
+    }
+  }
+
+  StmtPtr Goto(int target, SourceSpan span, int label, std::string text) {
+    auto s = std::make_unique<Stmt>();
+    s->kind = StmtKind::Goto;
+    s->goto_target = target;
+    s->target_span = span;
+    s->span = span;
+    s->label = label;
+    s->text = std::move(text);
+    return s;
+  }
+
+  // STOP ['message']: ZZSTOP = FSTSTOP(k).
+  void Stop(const LocatedText& text, int label) {
+    SourceSpan span = text.span(0, 4);
+    std::string message = text.text.substr(4);
+    if (message.size() >= 2 && message.front() == '\'' && message.back() == '\'') {
+      message = message.substr(1, message.size() - 2);
+    }
+    std::vector<ExprPtr> args;
+    args.push_back(MakeNumber(stop_count_++, span));
+    StmtPtr s = MakeAssignment("ZZSTOP", MakeCall(kStopFunction, std::move(args), span), span, "STOP " + message);
+    s->label = label;
+    Add(std::move(s));
+  }
+
+  // CALL NAME(args): a Procedure marker the inliner replaces.
+  void Call(const LocatedText& text, int label) {
+    const std::string& t = text.text;
+    std::size_t open = t.find('(');
+    std::string name = t.substr(4, open == std::string::npos ? std::string::npos : open - 4);
+    auto s = std::make_unique<Stmt>();
+    s->kind = StmtKind::Procedure;
+    s->block_name = name;
+    s->span = text.span(4, 4 + name.size());
+    s->label = label;
+    s->text = t;
+    if (open != std::string::npos && t.back() == ')') {
+      for (const LocatedText& a : SplitCommas(text.substr(open + 1, t.size() - 1))) {
+        if (!IsName(a.text)) {
+          Error(DiagCode::FortranUnsupported, a.span(0, a.text.size()),
+                "intgrl passes only variable and array names to subroutines, not " + a.text);
+          return;
+        }
+        s->inputs.push_back(Target{a.text, a.span(0, a.text.size())});
+      }
+    }
+    Add(std::move(s));
+  }
+
+  static bool IsUnlabelledDo(const std::string& t) {
+    // DOI=1,N (no statement number after DO)
+    return t.size() > 2 && std::isalpha(static_cast<unsigned char>(t[2])) && t.find('=') != std::string::npos &&
+           t.find(',') != std::string::npos;
+  }
+
+  // DO I=1,N ... ENDDO: a generated statement number closes the loop.
+  void StartDo(const Card& card, const LocatedText& text, int label) {
+    int target = next_label_++;
+    LocatedText numbered;
+    std::string prefix = (label ? std::to_string(label) : "") + "DO" + std::to_string(target);
+    for (char c : prefix) {
+      numbered.text += c;
+      numbered.locs.push_back(text.loc(0));
+    }
+    LocatedText rest = text.substr(2);
+    numbered.text += rest.text;
+    numbered.locs.insert(numbered.locs.end(), rest.locs.begin(), rest.locs.end());
+    numbered.end_loc = text.end_loc;
+    Card c;
+    c.raw = numbered;
+    Executable(c);
+    blocks_.push_back(OpenBlock{true, text.span(0, 2), {}, target});
+    (void)card;
+  }
+
+  void EndDo(const LocatedText& text, int label) {
+    if (blocks_.empty() || !blocks_.back().is_do) {
+      Error(DiagCode::UnbalancedIf, text.span(0, text.text.size()), "ENDDO without a DO");
+      return;
+    }
+    int target = blocks_.back().do_label;
+    blocks_.pop_back();
+    auto s = std::make_unique<Stmt>();
+    s->kind = StmtKind::Continue;
+    s->label = target;
+    s->span = text.span(0, text.text.size());
+    s->text = "ENDDO";
+    if (label) {
+      auto l = std::make_unique<Stmt>();
+      l->kind = StmtKind::Continue;
+      l->label = label;
+      l->span = s->span;
+      l->text = "CONTINUE";
+      Add(std::move(l));
+    }
+    Add(std::move(s));
+  }
+
+  void Executable(const Card& card) {
+    ParsedStatement ps = ParseStatementCard(card, diags_);
+    switch (ps.kind) {
+      case ParsedStatement::Kind::Statement: Add(std::move(ps.stmt)); break;
+      case ParsedStatement::Kind::IfThen: {
+        auto s = std::make_unique<Stmt>();
+        s->kind = StmtKind::BlockIf;
+        s->span = ps.span;
+        s->label = ps.label;
+        s->text = card.Squeezed().text;
+        s->branches.push_back(IfBranch{std::move(ps.condition), ps.span, {}});
+        blocks_.push_back(OpenBlock{false, ps.span, std::move(s), 0});
+        break;
+      }
+      case ParsedStatement::Kind::ElseIf:
+      case ParsedStatement::Kind::Else:
+        if (blocks_.empty() || blocks_.back().is_do) {
+          Error(DiagCode::UnbalancedIf, ps.span, "ELSE without a matching IF (...) THEN");
+          break;
+        }
+        blocks_.back().stmt->branches.push_back(IfBranch{std::move(ps.condition), ps.span, {}});
+        break;
+      case ParsedStatement::Kind::EndIf: {
+        if (blocks_.empty() || blocks_.back().is_do) {
+          Error(DiagCode::UnbalancedIf, ps.span, "END IF without a matching IF (...) THEN");
+          break;
+        }
+        StmtPtr s = std::move(blocks_.back().stmt);
+        blocks_.pop_back();
+        Add(std::move(s));
+        break;
+      }
+      case ParsedStatement::Kind::Invalid: break;
+    }
+  }
+
+  void Add(StmtPtr s) {
+    for (auto it = blocks_.rbegin(); it != blocks_.rend(); ++it) {
+      if (!it->is_do) {
+        it->stmt->branches.back().body.push_back(std::move(s));
+        return;
+      }
+    }
+    current_->body.push_back(std::move(s));
+  }
+
+  struct OpenBlock {
+    bool is_do = false;
+    SourceSpan span;
+    StmtPtr stmt;  // the block IF
+    int do_label = 0;
+  };
+
+  const SourceFile& file_;
+  DiagnosticSink& diags_;
+  std::vector<Subprogram> out_;
+  std::optional<Subprogram> current_;
+  std::vector<OpenBlock> blocks_;
+  int next_label_ = kFirstGeneratedLabel;
+  int stop_count_ = 0;
+};
+
+}  // namespace
+
+FortranType Subprogram::TypeOf(const std::string& name) const {
+  if (auto d = declared.find(name); d != declared.end()) return d->second;
+  if (auto i = implicit.find(name[0]); i != implicit.end()) return i->second;
+  return name[0] >= 'I' && name[0] <= 'N' ? FortranType::Integer : FortranType::Real;
+}
+
+std::vector<Subprogram> ParseFortran(const SourceFile& file, std::uint32_t first_line, DiagnosticSink& diags) {
+  return FortranParser(file, diags).Run(first_line);
+}
+
+}  // namespace intgrl::lang::fst

@@ -1,0 +1,92 @@
+// What an FST listing says beyond the CSMP cards it shares with CSMP III:
+// the driver, the start time and output format, the weather station, the
+// subroutine interfaces and the FORTRAN subprograms after STOP.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lang/ast.h"
+#include "lang/source.h"
+
+namespace intgrl::lang::fst {
+
+// DEFINE_CALL NAME(INPUT, OUTPUT, ...): how each argument is used.
+enum class ArgKind { Input, Output, InputArray, IntegerInput, String };
+
+struct CallDef {
+  std::string name;
+  SourceSpan span;
+  std::vector<ArgKind> kinds;
+};
+
+// WEATHER WTRDIR='dir'; CNTR='NLD'; ISTN=1; IYEAR=1990 (items merged over
+// every WEATHER card).
+struct WeatherSpec {
+  bool present = false;
+  SourceSpan span;  // the first WEATHER card
+  std::string wtrdir, cntr;
+  int istn = 0, iyear = 0;
+  SourceSpan wtrdir_at, cntr_at, istn_at, iyear_at;
+};
+
+// A FORTRAN declaration of one name in a subprogram.
+enum class FortranType { Real, Integer, Logical, Character };
+
+struct FortranArray {
+  std::vector<ExprPtr> dims;  // upper bounds (lower bound 1), numbers or dummy names
+  SourceSpan span;
+};
+
+struct DataInit {
+  std::string name;  // a scalar or a whole array
+  std::vector<double> values;
+  SourceSpan span;
+};
+
+// SUBROUTINE NAME(dummies) ... END, or [type] FUNCTION NAME(dummies) ... END.
+struct Subprogram {
+  bool is_function = false;
+  std::string name;
+  SourceSpan span;
+  std::vector<Target> dummies;
+  std::map<std::string, FortranType> declared;     // explicit type statements
+  std::map<char, FortranType> implicit;            // IMPLICIT letter -> type (empty map, implicit_none false: default)
+  bool implicit_none = false;
+  std::map<std::string, FortranArray> arrays;      // DIMENSION or a typed declaration with bounds
+  std::vector<DataInit> data;                      // DATA and PARAMETER values
+  std::vector<StmtPtr> body;                       // executable statements, RETURN as GO TO kReturnLabel
+  int return_label = 0;                            // the label of the CONTINUE that ends the body
+
+  FortranType TypeOf(const std::string& name) const;
+};
+
+struct FstSetup {
+  std::string driver = "EUDRIV";
+  SourceSpan driver_at;
+  double delmax = 0.0, eps = 0.0;  // RKDRIV's
+  std::optional<double> sttime;
+  SourceSpan sttime_at;
+  int ipform = 5;
+  WeatherSpec weather;
+  std::vector<CallDef> calls;
+  std::vector<Subprogram> subprograms;
+  std::string listing_dir;  // the folder of the listing, for a relative WTRDIR
+
+  const CallDef* find_call(const std::string& name) const {
+    for (const CallDef& c : calls) {
+      if (c.name == name) return &c;
+    }
+    return nullptr;
+  }
+  const Subprogram* find_subprogram(const std::string& name) const {
+    for (const Subprogram& s : subprograms) {
+      if (s.name == name) return &s;
+    }
+    return nullptr;
+  }
+};
+
+}  // namespace intgrl::lang::fst
