@@ -5,6 +5,8 @@
 // exist; CSV columns FREQ_HZ,MAG_DB,PHASE_DEG; DIR/<listing>_bode.png.
 #include "runtime/cli/bode_command.h"
 
+#include <cmath>
+
 #include <filesystem>
 #include <iostream>
 
@@ -27,6 +29,14 @@ std::string Csv(const std::vector<analysis::FrequencyPoint>& r) {
                        RoundTrip(p.phase_deg));
   }
   return out;
+}
+
+// |G| = 0 at every point: the output does not depend on the input at all.
+bool NoResponse(const std::vector<analysis::FrequencyPoint>& response) {
+  for (const analysis::FrequencyPoint& p : response) {
+    if (!std::isinf(p.magnitude_db) || p.magnitude_db > 0) return false;
+  }
+  return !response.empty();
 }
 
 std::string Summary(const analysis::LoopMargins& m, double f0, double f1) {
@@ -97,6 +107,15 @@ class BodeCommand : public Command {
     PrintDiagnostics(in, diags);
     if (!ok) return kExitRuntime;
     const auto response = analysis::FrequencyResponse(model, 0, 0, f0_, f1_, points_);
+    if (NoResponse(response)) {
+      // A blank plot and a CSV of -inf would look like a result.
+      std::cerr << fmt::format("intgrl bode: {} does not respond to {} in the model linearized at {} = {}: "
+                               "G is zero at every frequency (no path from the input to the output; "
+                               "`intgrl linearize` shows B, C and D)\n",
+                               request.outputs[0], request.inputs[0],
+                               in.program().system_name(runtime::SystemSlot::Time), RoundTrip(point.time));
+      return kExitDataError;
+    }
     const analysis::LoopMargins margins = analysis::FindMargins(model, 0, 0, response);
     const std::string& time_name = in.program().system_name(runtime::SystemSlot::Time);
     const std::string at = fmt::format("{} = {}", time_name, RoundTrip(point.time));

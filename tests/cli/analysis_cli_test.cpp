@@ -3,6 +3,7 @@
 // their exit statuses (README's table).
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <sstream>
 
@@ -101,6 +102,18 @@ TEST(AnalysisCli, BodeBadRangeIsAUsageError) {
   ProcessResult r = RunIntgrl("bode " + Listing("mass_spring_damper.csmp") + " --input F --output X --from 10 --to 1");
   EXPECT_EQ(r.exit_status, 64);
   EXPECT_TRUE(Has(r.err, "must be above --from")) << r.err;
+}
+
+// An input the output does not depend on: G = 0 at every frequency, which
+// is said, not drawn as an empty plot and a CSV of -inf.
+TEST(AnalysisCli, BodeOfAnInputThatDoesNotReachTheOutputIsAnError) {
+  const std::string path = TempPath("no_path.csmp");
+  std::ofstream(path) << "TITLE NO PATH\nPARAM F=1.0, K=4.0\nX = INTGRL(1.0, V)\nV = INTGRL(0.0, -K*X)\n"
+                         "TIMER FINTIM=1.0, DELT=0.01\nPRINT X\nEND\nSTOP\n";
+  ProcessResult r = RunIntgrl("bode " + path + " --input F --output X --from 0.1 --to 10");
+  EXPECT_EQ(r.exit_status, 65) << r.err;
+  EXPECT_TRUE(Has(r.err, "X does not respond to F")) << r.err;
+  std::filesystem::remove(path);
 }
 
 TEST(AnalysisCli, TrimPrintsAndWritesTheValues) {
