@@ -783,8 +783,12 @@ class Checker {
   // where changing a parameter before CALL RERUN is CSMP's search loop, and
   // not for array elements, whose TABLE values statements are meant to
   // change.
+  // Nor in FST's subroutines: an INPUT passed by reference and updated
+  // there (LINGRA's cut counter INCUT, a PARAM) is how FST models keep
+  // state, not a slip.
   void WarnDataNameAssigned(int id, const Target& target) {
     if (segment_ == SegmentKind::Terminal) return;
+    if (model_.dialect == Dialect::Fst && in_procedure_) return;
     if (std::find(data_assigned_.begin(), data_assigned_.end(), id) != data_assigned_.end()) return;
     data_assigned_.push_back(id);
     const Symbol& sym = model_.symbols[id];

@@ -278,6 +278,17 @@ TEST(FstFortran, StopIsAcceptedWithAWarning) {
   EXPECT_NE(r.diagnostics.find("'X TOO LARGE'"), std::string::npos) << r.diagnostics;
 }
 
+// A PARAM passed as INPUT and updated by the subroutine (LINGRA's cut
+// counter INCUT) is FST's way of keeping state: no W1082 for it. X = 7
+// counted up once: Y = 8.
+TEST(FstFortran, ASubroutineUpdatingAParamIsNotWarned) {
+  FstRun r = RunFst(OneCall("      X = X + 1.\n      Y = X\n"));
+  ASSERT_TRUE(r.loaded) << r.diagnostics;
+  EXPECT_FALSE(r.has(DiagCode::DataNameAssigned)) << r.diagnostics;
+  ASSERT_FALSE(r.runs.empty());
+  EXPECT_DOUBLE_EQ(At(r.runs[0], "Y", 0), 8.0);
+}
+
 TEST(FstFortran, DataVariablesMayNotBeAssigned) {
   FstRun r = RunFst(OneCall("      DATA C /1./\n      C = C + 1.\n      Y = C\n"));
   EXPECT_FALSE(r.loaded);
