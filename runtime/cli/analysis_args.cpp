@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "intgrl/status.h"
+#include "runtime/analysis/linear_model.h"
 #include "runtime/cli/exit_codes.h"
 
 namespace intgrl::cli {
@@ -36,16 +38,21 @@ void PrintDiagnostics(const Interpreter& in, const lang::DiagnosticSink& diags) 
   for (const lang::Diagnostic& d : diags.all()) std::cerr << lang::Render(d, in.sources());
 }
 
-int ExitStatus(runtime::RunStatus status) {
-  switch (status) {
-    case runtime::RunStatus::Ok: return kExitOk;
-    case runtime::RunStatus::InputError: return kExitDataError;
-    case runtime::RunStatus::RuntimeError: return kExitRuntime;
-    case runtime::RunStatus::StepLimit: return kExitStepLimit;
-    case runtime::RunStatus::Timeout: return kExitTimeout;
-    case runtime::RunStatus::Interrupted: return kExitInterrupted;
+bool LinearizeAt(const Interpreter& in, const NamedOptions& names, double at,
+                 const analysis::LinearizeRequest& request, analysis::OperatingPoint& point,
+                 analysis::LinearModel& model, int& status) {
+  const bool inputs_ok = CheckNames(in, names.command, names.inputs, request.inputs, analysis::NameRole::Input);
+  const bool outputs_ok = CheckNames(in, names.command, names.outputs, request.outputs, analysis::NameRole::Output);
+  if (!inputs_ok || !outputs_ok) {
+    status = kExitUsage;
+    return false;
   }
-  return kExitRuntime;
+  if (!FindPoint(in, at, point, status)) return false;
+  lang::DiagnosticSink diags;
+  const bool ok = analysis::Linearize(in, point, request, model, diags);
+  PrintDiagnostics(in, diags);
+  if (!ok) status = kExitRuntime;
+  return ok;
 }
 
 bool FindPoint(const Interpreter& in, double at, analysis::OperatingPoint& point, int& status) {
@@ -55,7 +62,7 @@ bool FindPoint(const Interpreter& in, double at, analysis::OperatingPoint& point
   runtime::RunStatus run = runtime::RunStatus::Ok;
   const bool ok = analysis::FindOperatingPoint(in, request, point, diags, &run);
   PrintDiagnostics(in, diags);
-  if (!ok) status = ExitStatus(run);
+  if (!ok) status = ExitCode(run);
   return ok;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/analysis/linear_model.h"
 #include "runtime/analysis/names.h"
 #include "runtime/analysis/operating_point.h"
 #include "runtime/cli/common_options.h"
@@ -27,12 +28,24 @@ bool CheckNames(const Interpreter& in, const std::string& command, const std::st
 // Prints diagnostics (rendered with their source lines).
 void PrintDiagnostics(const Interpreter& in, const lang::DiagnosticSink& diags);
 
-// The exit status for a run that ended so (as `intgrl run` exits).
-int ExitStatus(runtime::RunStatus status);
-
 // The operating point at --at T, with its diagnostics printed; false if
 // there is none (the status to exit with in `status`).
 bool FindPoint(const Interpreter& in, double at, analysis::OperatingPoint& point, int& status);
+
+// The command and option names a message about --inputs/--outputs uses.
+struct NamedOptions {
+  std::string command;  // "bode"
+  std::string inputs;   // "--input"
+  std::string outputs;  // "--output"
+};
+
+// Checks the request's names, finds the operating point at TIME `at` and
+// linearizes there, printing every diagnostic; false, with the exit status
+// in `status`, if any step fails (64 for a name, as FindPoint, 70 for the
+// linearization).
+bool LinearizeAt(const Interpreter& in, const NamedOptions& names, double at,
+                 const analysis::LinearizeRequest& request, analysis::OperatingPoint& point,
+                 analysis::LinearModel& model, int& status);
 
 // Writes `text` to `path`; false, with "intgrl: cannot write PATH", if it cannot.
 bool WriteTextFile(const std::string& path, const std::string& text);

@@ -95,17 +95,10 @@ class BodeCommand : public Command {
       std::cerr << "intgrl bode: --input and --output take one name each\n";
       return kExitUsage;
     }
-    const bool inputs_ok = CheckNames(in, "bode", "--input", request.inputs, analysis::NameRole::Input);
-    const bool outputs_ok = CheckNames(in, "bode", "--output", request.outputs, analysis::NameRole::Output);
-    if (!inputs_ok || !outputs_ok) return kExitUsage;
     int status = kExitOk;
     analysis::OperatingPoint point;
-    if (!FindPoint(in, at_, point, status)) return status;
-    lang::DiagnosticSink diags;
     analysis::LinearModel model;
-    const bool ok = analysis::Linearize(in, point, request, model, diags);
-    PrintDiagnostics(in, diags);
-    if (!ok) return kExitRuntime;
+    if (!LinearizeAt(in, {"bode", "--input", "--output"}, at_, request, point, model, status)) return status;
     const auto response = analysis::FrequencyResponse(model, 0, 0, f0_, f1_, points_);
     if (NoResponse(response)) {
       // A blank plot and a CSV of -inf would look like a result.

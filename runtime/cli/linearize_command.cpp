@@ -39,17 +39,10 @@ class LinearizeCommand : public Command {
     Interpreter in(options);
     if (int status = LoadListing(in, common_.file); status >= 0) return status;
     analysis::LinearizeRequest request{Names(inputs_), Names(outputs_)};
-    const bool inputs_ok = CheckNames(in, "linearize", "--inputs", request.inputs, analysis::NameRole::Input);
-    const bool outputs_ok = CheckNames(in, "linearize", "--outputs", request.outputs, analysis::NameRole::Output);
-    if (!inputs_ok || !outputs_ok) return kExitUsage;
     int status = kExitOk;
     analysis::OperatingPoint point;
-    if (!FindPoint(in, at_, point, status)) return status;
-    lang::DiagnosticSink diags;
     analysis::LinearModel model;
-    const bool ok = analysis::Linearize(in, point, request, model, diags);
-    PrintDiagnostics(in, diags);
-    if (!ok) return kExitRuntime;
+    if (!LinearizeAt(in, {"linearize", "--inputs", "--outputs"}, at_, request, point, model, status)) return status;
     const std::vector<analysis::Mode> modes = analysis::Modes(model.a);
     const std::string& time_name = in.program().system_name(runtime::SystemSlot::Time);
     std::cout << fmt::format("linear model of {} at {} = {} (run 1): dx/dt = A x + B u, y = C x + D u\n\n",
