@@ -144,11 +144,11 @@ LocatedText LocatedText::substr(std::size_t begin, std::size_t end) const {
   return out;
 }
 
-LocatedText Card::Squeezed(std::size_t begin) const {
+LocatedText Squeeze(const LocatedText& text, std::size_t begin) {
   LocatedText out;
   char quote = 0;
-  for (std::size_t i = begin; i < raw.text.size(); ++i) {
-    char c = raw.text[i];
+  for (std::size_t i = begin; i < text.text.size(); ++i) {
+    char c = text.text[i];
     if (quote != 0) {
       if (c == quote) quote = 0;
     } else if (c == '\'' || c == '"') {
@@ -159,11 +159,13 @@ LocatedText Card::Squeezed(std::size_t begin) const {
       c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     }
     out.text += c;
-    out.locs.push_back(raw.locs[i]);
+    out.locs.push_back(text.locs[i]);
   }
-  out.end_loc = raw.loc(raw.text.size());
+  out.end_loc = text.loc(text.text.size());
   return out;
 }
+
+LocatedText Card::Squeezed(std::size_t begin) const { return Squeeze(raw, begin); }
 
 std::vector<Card> ReadCards(const SourceFile& file, const CardReaderOptions& options,
                             DiagnosticSink& diags) {

@@ -30,6 +30,11 @@ struct LocatedText {
   LocatedText substr(std::size_t begin, std::size_t end = std::string::npos) const;
 };
 
+// `text` from character `begin` on with the blanks outside quotes removed
+// and the letters outside quotes in upper case, each character keeping its
+// location (blanks are insignificant in CSMP, DSL/VS and FST alike).
+LocatedText Squeeze(const LocatedText& text, std::size_t begin = 0);
+
 struct Card {
   // The joined significant text, continuation marks removed, blanks kept.
   LocatedText raw;

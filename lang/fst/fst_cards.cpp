@@ -37,28 +37,6 @@ LocatedText Trim(const LocatedText& t) {
   return t.substr(b, e);
 }
 
-// Blanks removed outside quotes, upper case outside quotes.
-LocatedText Squeeze(const LocatedText& t) {
-  LocatedText out;
-  char quote = 0;
-  for (std::size_t i = 0; i < t.text.size(); ++i) {
-    char c = t.text[i];
-    if (quote != 0) {
-      if (c == quote) quote = 0;
-    } else if (c == '\'' || c == '"') {
-      quote = c;
-    } else if (IsBlank(c)) {
-      continue;
-    } else {
-      c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    }
-    out.text += c;
-    out.locs.push_back(t.locs[i]);
-  }
-  out.end_loc = t.end_loc;
-  return out;
-}
-
 // Splits at the separators that stand outside parentheses and quotes.
 std::vector<LocatedText> SplitTopLevel(const LocatedText& t, std::string_view seps) {
   std::vector<LocatedText> out;
