@@ -189,6 +189,7 @@ void Interpreter::FindHeldPerDelt() {
 runtime::RunRequest Interpreter::MakeRequest() const {
   runtime::RunRequest request;
   request.tier = options_.tier;
+  request.jit.code_cache = options_.code_cache;
   request.limits = options_.limits;
   request.debug = debug_.get();
   request.output_evaluation = model_->dialect == lang::Dialect::Csmp3;

@@ -42,6 +42,7 @@ struct Options {
   bool ibm_float = false;                     // --ibm-float: S/360 short REALs (runtime/common/ibm_float.h)
   bool float32 = false;                       // --float32: IEEE single REALs, as FST on a PC
   runtime::Tier tier = runtime::Tier::Auto;   // --tier: the evaluator (runtime/eval/jit.h)
+  bool code_cache = false;                    // the JIT's code cache (RunOptions::code_cache)
   runtime::RunLimits limits;                  // --max-steps, --timeout, SIGINT
   // --nstar: `n*v` in PARAM lists, Stenstrom's increments (default) or repeats.
   lang::NStarReading nstar = lang::NStarReading::Increment;

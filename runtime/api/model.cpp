@@ -40,6 +40,7 @@ runtime::Tier InternalTier(Tier t) {
 Options ToInterpreterOptions(const LoadOptions& o, const RunOptions& run) {
   Options options;
   options.tier = InternalTier(run.tier);
+  options.code_cache = run.code_cache;
   options.limits = run.limits;
   options.dialect = InternalDialect(o.dialect);
   options.truncate_at_72 = o.cols72;
@@ -166,6 +167,7 @@ RunOutcome Model::Run(const RunOptions& options, Observer& observer) const {
   }
   runtime::RunRequest request = impl_->in.MakeRequest();
   request.tier = InternalTier(options.tier);
+  request.jit.code_cache = options.code_cache;
   request.limits = options.limits;
   request.keep_going = options.keep_going;
   outcome.status = runtime::RunSpecs(impl_->in.program(), *specs, request, observer, sink, &outcome.stats);

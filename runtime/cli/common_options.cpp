@@ -65,6 +65,10 @@ void AddTier(CLI::App& cmd, CommonArgs& args) {
                  "the evaluator: auto (the default: interpret, compile to native code with LLVM "
                  "once a run is long), jit (compile before the run) or interp (never compile)")
       ->check(CLI::IsMember({"auto", "jit", "interp"}));
+  cmd.add_flag("--no-cache", args.no_cache,
+               "do not load native code compiled by an earlier run from the code cache "
+               "($XDG_CACHE_HOME/intgrl, else ~/.cache/intgrl), nor store any there; INTGRL_NO_CACHE=1 "
+               "does the same");
 }
 
 void AddWerror(CLI::App& cmd, CommonArgs& args) {

@@ -21,6 +21,7 @@ struct CommonArgs {
   bool ibm_float = false;
   bool float32 = false;       // --float32: IEEE single REALs (FST)
   std::string tier = "auto";  // run and plot: the evaluator
+  bool no_cache = false;      // --no-cache: the JIT neither loads nor stores compiled code
   bool werror = false;        // --werror: warnings are errors
 };
 
@@ -28,7 +29,7 @@ struct CommonArgs {
 void AddCommon(CLI::App& cmd, CommonArgs& args);
 // The same without FILE (`intgrl test` reads them from a case's NAME.args).
 void AddListingOptions(CLI::App& cmd, CommonArgs& args);
-// --tier, for the subcommands that run a listing.
+// --tier and --no-cache, for the subcommands that run a listing.
 void AddTier(CLI::App& cmd, CommonArgs& args);
 
 LoadOptions MakeLoadOptions(const CommonArgs& args);

@@ -109,6 +109,7 @@ int RunListing(const CommonArgs& args, const std::vector<std::string>& settings,
   RunOptions options;
   options.keep_going = keep_going;
   options.tier = ParseTier(args.tier);
+  options.code_cache = !args.no_cache;
   options.limits = limits;
   options.limits.interrupted = InstallInterruptHandler();
   int load_status = 0;

@@ -308,6 +308,7 @@ int RunSweepCommand(const CLI::App& cmd, SweepArgs& a) {
   settings.per_run.interrupted = settings.interrupted;
   RunOptions base;
   base.tier = ParseTier(a.common.tier);
+  base.code_cache = !a.common.no_cache;
   sweep::RunPoint engine(model, base);
   sweep::Progress progress(std::cerr, sweep::Progress::StyleFor(2, a.quiet),
                            static_cast<long long>(points.size()) * runs_per_point);

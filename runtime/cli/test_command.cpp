@@ -62,6 +62,7 @@ bool FillCaseOptions(const RunArgs& a, golden::CaseInput& input) {
   input.load = MakeLoadOptions(a.common);
   input.load.method = Upper(a.compute.method);
   input.run.tier = ParseTier(a.common.tier);
+  input.run.code_cache = !a.common.no_cache;
   input.run.limits = a.compute.limits;
   for (const std::string& s : a.compute.settings) {
     std::string name;

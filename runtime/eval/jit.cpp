@@ -5,11 +5,18 @@
 // FP operation fusion is Strict (no multiply-add is formed, even where the
 // CPU has FMA), no unsafe-math option is on, and the IR has no fast-math
 // flags (jit_codegen.cpp).
+//
+// With JitOptions::code_cache the objects go through the code cache
+// (jit_object_cache.h): the phases' module and each step's are looked up by
+// the hash of their IR before LLVM does any work, and stored once compiled.
+// The code calls the interpreter's C++ functions by name, each defined at
+// its address in this process, so an object is the same in every process.
 #include "runtime/eval/jit.h"
 
 #include <chrono>
 #include <mutex>
 
+#include <llvm/ExecutionEngine/Orc/CompileUtils.h>
 #include <llvm/ExecutionEngine/Orc/ExecutionUtils.h>
 #include <llvm/ExecutionEngine/Orc/JITTargetMachineBuilder.h>
 #include <llvm/ExecutionEngine/Orc/LLJIT.h>
@@ -19,13 +26,15 @@
 #include <llvm/Target/TargetMachine.h>
 
 #include "runtime/eval/jit_codegen.h"
+#include "runtime/eval/jit_object_cache.h"
 #include "runtime/methods/tableau.h"
 
 namespace intgrl::runtime {
 
 struct NativeCode::Engine {
+  std::unique_ptr<JitObjectCache> cache;  // before jit: the JIT's compiler holds it
   std::unique_ptr<llvm::orc::LLJIT> jit;
-  std::unique_ptr<llvm::TargetMachine> target;  // for the optimizer of later modules
+  llvm::orc::JITTargetMachineBuilder machine;
 };
 
 namespace {
@@ -89,6 +98,48 @@ void OptimizeModule(llvm::Module& module, llvm::TargetMachine& machine) {
 
 std::string Message(llvm::Error error) { return llvm::toString(std::move(error)); }
 
+// An LLJIT whose compiler asks `cache` first and tells it what it compiled.
+llvm::Expected<std::unique_ptr<llvm::orc::LLJIT>> MakeJit(const llvm::orc::JITTargetMachineBuilder& machine,
+                                                         JitObjectCache* cache) {
+  using Compiler = llvm::orc::IRCompileLayer::IRCompiler;
+  auto jit = llvm::orc::LLJITBuilder()
+      .setJITTargetMachineBuilder(machine)
+      .setCompileFunctionCreator(
+          [cache](llvm::orc::JITTargetMachineBuilder builder) -> llvm::Expected<std::unique_ptr<Compiler>> {
+            auto target = builder.createTargetMachine();
+            if (!target) return target.takeError();
+            return std::make_unique<llvm::orc::TMOwningSimpleCompiler>(std::move(*target), cache);
+          })
+      .create();
+  // A module that fails to link (a cached object LLVM refuses) fails its
+  // lookup, which says why; the session need not print it as well.
+  if (jit) (*jit)->getExecutionSession().setErrorReporter([](llvm::Error error) { llvm::consumeError(std::move(error)); });
+  return jit;
+}
+
+// Defines the C++ functions the code calls (ExternalSymbols) at their
+// addresses here, and libm's for what the CPU has no instruction for.
+llvm::Error DefineExternals(llvm::orc::LLJIT& jit, const Program& program) {
+  llvm::orc::MangleAndInterner mangle(jit.getExecutionSession(), jit.getDataLayout());
+  llvm::orc::SymbolMap symbols;
+  for (const auto& [name, address] : ExternalSymbols(program)) {
+    symbols[mangle(name)] = llvm::JITEvaluatedSymbol(
+        llvm::pointerToJITTargetAddress(address), llvm::JITSymbolFlags::Exported | llvm::JITSymbolFlags::Callable);
+  }
+  if (auto error = jit.getMainJITDylib().define(llvm::orc::absoluteSymbols(std::move(symbols)))) return error;
+  auto process = llvm::orc::DynamicLibrarySearchGenerator::GetForCurrentProcess(jit.getDataLayout().getGlobalPrefix());
+  if (!process) return process.takeError();
+  jit.getMainJITDylib().addGenerator(std::move(*process));
+  return llvm::Error::success();
+}
+
+// The address of `symbol`, or an error.
+llvm::Expected<std::uintptr_t> Address(llvm::orc::LLJIT& jit, const std::string& symbol) {
+  auto found = jit.lookup(symbol);
+  if (!found) return found.takeError();
+  return static_cast<std::uintptr_t>(found->getAddress());
+}
+
 }  // namespace
 
 NativeCode::~NativeCode() = default;
@@ -117,30 +168,46 @@ NativeStepFn NativeCode::StepFor(const Tableau& tableau) {
 // several times the phases' compile time.
 NativeStepFn NativeCode::CompileStep(const Tableau& tableau) {
   if (engine_ == nullptr || fns_[kDerivativePhase] == nullptr) return nullptr;
-  auto context = std::make_unique<llvm::LLVMContext>();
-  auto module = std::make_unique<llvm::Module>("intgrl_step", *context);
-  module->setDataLayout(engine_->jit->getDataLayout());
-  module->setTargetTriple(engine_->jit->getTargetTriple().str());
-  auto* derivative_type = llvm::FunctionType::get(
-      llvm::Type::getInt64Ty(*context),
-      {llvm::Type::getDoublePtrTy(*context), llvm::Type::getInt8PtrTy(*context)}, false);
-  auto* derivative = llvm::Function::Create(derivative_type, llvm::Function::ExternalLinkage,
-                                            kPhaseTable[kDerivativePhase].symbol, *module);
-  const std::string symbol = "intgrl_step_" + std::string(tableau.name);
-  if (!EmitRungeKuttaStep(*module, symbol, tableau, *program_, derivative)) return nullptr;
-  // No IR pipeline: the emitter writes SSA values with no memory traffic
-  // but the slots', which is what the pipeline would make of it, and it
-  // costs more than a quarter of the step's compile time.
-  if (auto error = engine_->jit->addIRModule(llvm::orc::ThreadSafeModule(std::move(module), std::move(context)))) {
-    fallbacks_.push_back("step of METHOD " + std::string(tableau.name) + ": " + Message(std::move(error)));
-    return nullptr;
+  const std::string method(tableau.name);
+  const std::string symbol = "intgrl_step_" + method;
+  std::string why;
+  // A cached object LLVM cannot link is removed, from the JIT and from the
+  // cache, and the step compiled.
+  for (bool read_cache : {true, false}) {
+    auto context = std::make_unique<llvm::LLVMContext>();
+    auto module = std::make_unique<llvm::Module>("intgrl_step", *context);
+    module->setDataLayout(engine_->jit->getDataLayout());
+    module->setTargetTriple(engine_->jit->getTargetTriple().str());
+    auto* derivative_type = llvm::FunctionType::get(
+        llvm::Type::getInt64Ty(*context),
+        {llvm::Type::getDoublePtrTy(*context), llvm::Type::getInt8PtrTy(*context)}, false);
+    auto* derivative = llvm::Function::Create(derivative_type, llvm::Function::ExternalLinkage,
+                                              kPhaseTable[kDerivativePhase].symbol, *module);
+    if (!EmitRungeKuttaStep(*module, symbol, tableau, *program_, derivative)) return nullptr;
+    // No IR pipeline: the emitter writes SSA values with no memory traffic
+    // but the slots', which is what the pipeline would make of it, and it
+    // costs more than a quarter of the step's compile time.
+    const std::string key = CacheKey(*module, engine_->machine, "step-" + method, "none");
+    module->setModuleIdentifier(key);
+    const bool cached = read_cache && engine_->cache->Find(key);
+    llvm::orc::ResourceTrackerSP tracker = engine_->jit->getMainJITDylib().createResourceTracker();
+    llvm::Error error =
+        engine_->jit->addIRModule(tracker, llvm::orc::ThreadSafeModule(std::move(module), std::move(context)));
+    if (!error) {
+      auto address = Address(*engine_->jit, symbol);
+      if (address) {
+        (cached ? objects_loaded_ : objects_compiled_) += 1;
+        return reinterpret_cast<NativeStepFn>(*address);
+      }
+      error = address.takeError();
+    }
+    why = Message(std::move(error));
+    llvm::consumeError(tracker->remove());
+    if (!cached) break;
+    engine_->cache->Remove(key);
   }
-  auto address = engine_->jit->lookup(symbol);
-  if (!address) {
-    fallbacks_.push_back("step of METHOD " + std::string(tableau.name) + ": " + Message(address.takeError()));
-    return nullptr;
-  }
-  return reinterpret_cast<NativeStepFn>(static_cast<std::uintptr_t>(address->getAddress()));
+  fallbacks_.push_back("step of METHOD " + method + ": " + why);
+  return nullptr;
 }
 
 std::vector<std::string> NativeCode::native_steps() const {
@@ -158,6 +225,13 @@ int NativeCode::native_phases() const {
 }
 
 std::unique_ptr<NativeCode> NativeCode::Compile(const Program& program, const JitOptions& options) {
+  return CompileWith(program, options, true);
+}
+
+// `read_cache` false: a cached object of these phases failed to link, so
+// they are compiled (and the entry stored again).
+std::unique_ptr<NativeCode> NativeCode::CompileWith(const Program& program, const JitOptions& options,
+                                                    bool read_cache) {
   auto start = std::chrono::steady_clock::now();
   std::unique_ptr<NativeCode> native(new NativeCode);
   native->program_ = &program;
@@ -170,15 +244,11 @@ std::unique_ptr<NativeCode> NativeCode::Compile(const Program& program, const Ji
   InitializeLlvm();
   auto machine = HostMachine();
   if (!machine) return fail(Message(machine.takeError()));
-  auto target = machine->createTargetMachine();
-  if (!target) return fail(Message(target.takeError()));
-  auto jit = llvm::orc::LLJITBuilder().setJITTargetMachineBuilder(*machine).create();
+  auto cache = std::make_unique<JitObjectCache>(options.code_cache ? CodeCache::FromEnvironment() : std::nullopt);
+  native->cache_directory_ = cache->directory();
+  auto jit = MakeJit(*machine, cache.get());
   if (!jit) return fail(Message(jit.takeError()));
-  // Code generation may call libm for what the CPU has no instruction for.
-  auto process = llvm::orc::DynamicLibrarySearchGenerator::GetForCurrentProcess(
-      (*jit)->getDataLayout().getGlobalPrefix());
-  if (!process) return fail(Message(process.takeError()));
-  (*jit)->getMainJITDylib().addGenerator(std::move(*process));
+  if (auto error = DefineExternals(**jit, program)) return fail(Message(std::move(error)));
 
   auto context = std::make_unique<llvm::LLVMContext>();
   auto module = std::make_unique<llvm::Module>("intgrl", *context);
@@ -190,17 +260,31 @@ std::unique_ptr<NativeCode> NativeCode::Compile(const Program& program, const Ji
     emitted[p] = EmitPhase(*module, kPhaseTable[p].symbol, program.*kPhaseTable[p].code, program, options, why);
     if (!emitted[p]) native->fallbacks_.push_back(std::string(kPhaseTable[p].name) + ": " + why);
   }
-  OptimizeModule(*module, **target);
+  const std::string key = CacheKey(*module, *machine, "phases", "O1");
+  module->setModuleIdentifier(key);
+  const bool cached = read_cache && cache->Find(key);
+  if (!cached) {
+    auto target = machine->createTargetMachine();
+    if (!target) return fail(Message(target.takeError()));
+    OptimizeModule(*module, **target);
+  }
+  auto retry = [&](llvm::Error error) {
+    if (!cached) return fail(Message(std::move(error)));
+    llvm::consumeError(std::move(error));
+    cache->Remove(key);
+    return CompileWith(program, options, false);
+  };
   if (auto error = (*jit)->addIRModule(llvm::orc::ThreadSafeModule(std::move(module), std::move(context)))) {
-    return fail(Message(std::move(error)));
+    return retry(std::move(error));
   }
   for (int p = 0; p < kPhases; ++p) {
     if (!emitted[p]) continue;
-    auto symbol = (*jit)->lookup(kPhaseTable[p].symbol);
-    if (!symbol) return fail(Message(symbol.takeError()));
-    native->fns_[p] = reinterpret_cast<NativeFn>(static_cast<std::uintptr_t>(symbol->getAddress()));
+    auto address = Address(**jit, kPhaseTable[p].symbol);
+    if (!address) return retry(address.takeError());
+    native->fns_[p] = reinterpret_cast<NativeFn>(*address);
   }
-  native->engine_ = std::make_unique<Engine>(Engine{std::move(*jit), std::move(*target)});
+  (cached ? native->objects_loaded_ : native->objects_compiled_) += 1;
+  native->engine_ = std::make_unique<Engine>(Engine{std::move(cache), std::move(*jit), std::move(*machine)});
   native->compile_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return native;
 }

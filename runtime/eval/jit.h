@@ -65,6 +65,10 @@ constexpr std::uint32_t kMaxNativeStepStates = 64;
 struct JitOptions {
   // Opcodes to treat as unknown, so that tests can exercise the fallback.
   std::vector<Op> refuse;
+  // Load compiled objects from, and store them in, the code cache of the
+  // environment (code_cache.h: $XDG_CACHE_HOME/intgrl unless
+  // INTGRL_NO_CACHE). Off unless asked for: the public RunOptions asks.
+  bool code_cache = false;
 };
 
 // The native functions of one program's phases and the JIT that owns them.
@@ -90,19 +94,30 @@ class NativeCode {
   std::vector<std::string> native_steps() const;
   // Why each interpreted phase is: "DERIVATIVE: opcode Xyz", or LLVM's error.
   const std::vector<std::string>& fallbacks() const { return fallbacks_; }
+  // Compiling and loading together: LLVM's work, or the cache's.
   double compile_seconds() const { return compile_seconds_; }
+  // The objects (the phases' module, each native step) loaded from the code
+  // cache and compiled; the cache's directory, "" if it was not used.
+  int objects_loaded() const { return objects_loaded_; }
+  int objects_compiled() const { return objects_compiled_; }
+  const std::string& cache_directory() const { return cache_directory_; }
 
   struct Engine;  // the LLVM side (jit.cpp)
 
  private:
   NativeCode() = default;
   NativeStepFn CompileStep(const Tableau& tableau);
+  static std::unique_ptr<NativeCode> CompileWith(const Program& program, const JitOptions& options,
+                                                 bool read_cache);
   static constexpr int kPhases = 6;
   const Program* program_ = nullptr;
   std::array<NativeFn, kPhases> fns_{};
   std::vector<std::pair<const Tableau*, NativeStepFn>> steps_;
   std::vector<std::string> fallbacks_;
   double compile_seconds_ = 0.0;
+  int objects_loaded_ = 0;
+  int objects_compiled_ = 0;
+  std::string cache_directory_;
   std::unique_ptr<Engine> engine_;
 };
 

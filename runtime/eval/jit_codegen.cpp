@@ -11,9 +11,12 @@
 // get pointers into it) touch it while a phase runs. An intrinsic gets a
 // copy of its arguments on the stack, as a pointer that is not into the
 // slot array, so LLVM may keep slot values in registers across the call.
-// Functions are called at their addresses in this process: the intrinsics
-// and blocks of Program::functions and Program::blocks, std::pow,
-// stdlib::PowInteger and HexFloatTruncate, as the interpreter calls them.
+// The C++ functions the interpreter calls (the intrinsics and blocks of
+// Program::functions and Program::blocks, std::pow, stdlib::PowInteger,
+// HexFloatTruncate) are called by name, "intgrl_function_3" and the like:
+// the JIT defines each name at its address in this process
+// (ExternalSymbols), so the compiled object holds no address of this
+// process and the code cache can give it to the next one.
 #include "runtime/eval/jit_codegen.h"
 
 #include <algorithm>
@@ -30,6 +33,14 @@ namespace intgrl::runtime {
 namespace {
 
 constexpr std::uint32_t kNoTarget = 0xffffffffu;
+
+constexpr const char* kCallBlockSymbol = "intgrl_call_block";
+constexpr const char* kStopRunSymbol = "intgrl_stop_run";
+constexpr const char* kPowSymbol = "intgrl_pow";
+constexpr const char* kPowIntegerSymbol = "intgrl_pow_integer";
+constexpr const char* kHexFloatTruncateSymbol = "intgrl_hex_float_truncate";
+std::string FunctionSymbol(std::size_t i) { return "intgrl_function_" + std::to_string(i); }
+std::string BlockSymbol(std::size_t i) { return "intgrl_block_" + std::to_string(i); }
 
 // A block's call as eval.cpp makes it: the context from TIME and KEEP, and
 // the statement of a message the block raised.
@@ -100,7 +111,9 @@ class PhaseEmitter {
   llvm::Value* Zero() { return llvm::ConstantFP::get(Double(), 0.0); }
   llvm::Value* Unary(llvm::Intrinsic::ID id, llvm::Value* x) { return b_.CreateUnaryIntrinsic(id, x); }
   llvm::Value* Arith(char op, llvm::Value* x, llvm::Value* y);
-  llvm::Value* Address(const void* p, llvm::FunctionType* type);
+  llvm::Value* Callee(const std::string& name, llvm::FunctionType* type) {
+    return module_.getOrInsertFunction(name, type).getCallee();
+  }
   llvm::Value* CallIntrinsic(std::uint32_t fn, std::uint32_t first, std::uint32_t count);
   llvm::Value* CallBlockAt(std::size_t i);
   llvm::Value* CallPowInteger(llvm::Value* base, llvm::Value* exponent);
@@ -217,18 +230,12 @@ llvm::Value* PhaseEmitter::Arith(char op, llvm::Value* x, llvm::Value* y) {
   }
 }
 
-llvm::Value* PhaseEmitter::Address(const void* p, llvm::FunctionType* type) {
-  auto address = static_cast<std::uint64_t>(reinterpret_cast<std::uintptr_t>(p));
-  return llvm::ConstantExpr::getIntToPtr(b_.getInt64(address), type->getPointerTo());
-}
-
 llvm::Value* PhaseEmitter::CallIntrinsic(std::uint32_t fn, std::uint32_t first, std::uint32_t count) {
   for (std::uint32_t k = 0; k < count; ++k) {
     b_.CreateStore(Load(first + k), b_.CreateConstInBoundsGEP1_64(Double(), args_, k));
   }
   auto* type = llvm::FunctionType::get(Double(), {DoublePtr(), b_.getInt32Ty()}, false);
-  const void* address = reinterpret_cast<const void*>(program_.functions[fn]);
-  return b_.CreateCall(type, Address(address, type), {args_, b_.getInt32(count)});
+  return b_.CreateCall(type, Callee(FunctionSymbol(fn), type), {args_, b_.getInt32(count)});
 }
 
 llvm::Value* PhaseEmitter::CallBlockAt(std::size_t i) {
@@ -236,11 +243,11 @@ llvm::Value* PhaseEmitter::CallBlockAt(std::size_t i) {
   llvm::Type* u32 = b_.getInt32Ty();
   llvm::Type* ptr = b_.getInt8PtrTy();
   auto* type = llvm::FunctionType::get(Double(), {ptr, DoublePtr(), u32, u32, ptr, u32, u32, u32}, false);
-  const void* block = reinterpret_cast<const void*>(program_.blocks[in.aux]);
-  llvm::Value* block_ptr = llvm::ConstantExpr::getIntToPtr(
-      b_.getInt64(static_cast<std::uint64_t>(reinterpret_cast<std::uintptr_t>(block))), ptr);
+  // The block's function is CallBlock's argument, not called here.
+  llvm::Value* block_ptr = b_.CreatePointerCast(
+      Callee(BlockSymbol(in.aux), llvm::FunctionType::get(b_.getVoidTy(), false)), ptr);
   std::uint32_t statement = code_.statement_of[Origin(i)];
-  return b_.CreateCall(type, Address(reinterpret_cast<const void*>(&CallBlock), type),
+  return b_.CreateCall(type, Callee(kCallBlockSymbol, type),
                        {block_ptr, v_, b_.getInt32(in.a), b_.getInt32(in.b), env_,
                         b_.getInt32(program_.system_slot(SystemSlot::Time)),
                         b_.getInt32(program_.system_slot(SystemSlot::Keep)), b_.getInt32(statement)});
@@ -248,20 +255,17 @@ llvm::Value* PhaseEmitter::CallBlockAt(std::size_t i) {
 
 llvm::Value* PhaseEmitter::CallPowInteger(llvm::Value* base, llvm::Value* exponent) {
   auto* type = llvm::FunctionType::get(Double(), {Double(), b_.getInt64Ty()}, false);
-  double (*fn)(double, long long) = &stdlib::PowInteger;
-  return b_.CreateCall(type, Address(reinterpret_cast<const void*>(fn), type), {base, exponent});
+  return b_.CreateCall(type, Callee(kPowIntegerSymbol, type), {base, exponent});
 }
 
 llvm::Value* PhaseEmitter::CallHexFloatTruncate(llvm::Value* x) {
   auto* type = llvm::FunctionType::get(Double(), {Double()}, false);
-  double (*fn)(double) = &HexFloatTruncate;
-  return b_.CreateCall(type, Address(reinterpret_cast<const void*>(fn), type), {x});
+  return b_.CreateCall(type, Callee(kHexFloatTruncateSymbol, type), {x});
 }
 
 llvm::Value* PhaseEmitter::CallPow(llvm::Value* x, llvm::Value* y) {
   auto* type = llvm::FunctionType::get(Double(), {Double(), Double()}, false);
-  double (*fn)(double, double) = &std::pow;
-  return b_.CreateCall(type, Address(reinterpret_cast<const void*>(fn), type), {x, y});
+  return b_.CreateCall(type, Callee(kPowSymbol, type), {x, y});
 }
 
 bool PhaseEmitter::EmitInstr(std::size_t i) {
@@ -395,7 +399,7 @@ void PhaseEmitter::EmitJump(std::size_t i) {
 void PhaseEmitter::EmitStop(ExecFault::Kind kind, llvm::Value* value, std::uint32_t origin) {
   auto* type = llvm::FunctionType::get(
       b_.getInt64Ty(), {b_.getInt8PtrTy(), b_.getInt64Ty(), Double(), b_.getInt64Ty()}, false);
-  b_.CreateRet(b_.CreateCall(type, Address(reinterpret_cast<const void*>(&StopRun), type),
+  b_.CreateRet(b_.CreateCall(type, Callee(kStopRunSymbol, type),
                              {env_, b_.getInt64(static_cast<std::uint64_t>(kind)), value,
                               b_.getInt64(origin)}));
 }
@@ -434,6 +438,26 @@ llvm::Value* PhaseEmitter::ElementPtr(std::size_t i, std::uint32_t first) {
 }
 
 }  // namespace
+
+std::vector<std::pair<std::string, const void*>> ExternalSymbols(const Program& program) {
+  double (*pow)(double, double) = &std::pow;
+  double (*pow_integer)(double, long long) = &stdlib::PowInteger;
+  double (*hex_float_truncate)(double) = &HexFloatTruncate;
+  std::vector<std::pair<std::string, const void*>> symbols = {
+      {kCallBlockSymbol, reinterpret_cast<const void*>(&CallBlock)},
+      {kStopRunSymbol, reinterpret_cast<const void*>(&StopRun)},
+      {kPowSymbol, reinterpret_cast<const void*>(pow)},
+      {kPowIntegerSymbol, reinterpret_cast<const void*>(pow_integer)},
+      {kHexFloatTruncateSymbol, reinterpret_cast<const void*>(hex_float_truncate)},
+  };
+  for (std::size_t i = 0; i < program.functions.size(); ++i) {
+    symbols.emplace_back(FunctionSymbol(i), reinterpret_cast<const void*>(program.functions[i]));
+  }
+  for (std::size_t i = 0; i < program.blocks.size(); ++i) {
+    symbols.emplace_back(BlockSymbol(i), reinterpret_cast<const void*>(program.blocks[i]));
+  }
+  return symbols;
+}
 
 bool EmitPhase(llvm::Module& module, const std::string& name, const Code& code,
                const Program& program, const JitOptions& options, std::string& why) {

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <llvm/IR/Module.h>
 
@@ -17,6 +19,12 @@ namespace intgrl::runtime {
 // generator does not know; `why` then names it.
 bool EmitPhase(llvm::Module& module, const std::string& name, const Code& code,
                const Program& program, const JitOptions& options, std::string& why);
+
+// The C++ functions the phases call, by the names the IR calls them, and
+// their addresses in this process: the intrinsics and blocks of `program`,
+// std::pow and the interpreter's helpers. The JIT defines every one, so the
+// compiled code depends only on its IR and not on where this process is.
+std::vector<std::pair<std::string, const void*>> ExternalSymbols(const Program& program);
 
 // Adds to `module` the function `name` with the NativeStepFn signature
 // (jit.h): one step of the fixed-step method `tableau`, calling

@@ -80,8 +80,15 @@ std::string FormatStats(const RunStats& s) {
                        m.cvode_root_evaluations, m.cvode_last_order);
   }
   if (s.jit_compiled) {
-    out += fmt::format("JIT: {} of 6 phases native, compiled in {:.1f} ms\n", s.native_phases,
-                       s.jit_seconds * 1e3);
+    const bool hit = s.jit_objects_loaded > 0 && s.jit_objects_compiled == 0;
+    out += fmt::format("JIT: {} of 6 phases native, {} in {:.1f} ms\n", s.native_phases,
+                       hit ? "cache hit, loaded" : "compiled", s.jit_seconds * 1e3);
+    if (s.jit_cache_directory.empty()) {
+      out += "JIT: code cache off\n";
+    } else {
+      out += fmt::format("JIT: code cache {}: {} object{} loaded, {} compiled\n", s.jit_cache_directory,
+                         s.jit_objects_loaded, s.jit_objects_loaded == 1 ? "" : "s", s.jit_objects_compiled);
+    }
     for (const std::string& m : s.native_steps) out += "JIT: native step of METHOD " + m + "\n";
     for (const std::string& f : s.jit_fallbacks) out += "JIT: interpreted: " + f + "\n";
   }
@@ -162,6 +169,9 @@ RunStatus RunSequence::RunAll(RunStats* stats_out) {
     stats_.native_steps = native->native_steps();
     stats_.jit_seconds = native->compile_seconds();
     stats_.jit_fallbacks = native->fallbacks();
+    stats_.jit_objects_loaded = native->objects_loaded();
+    stats_.jit_objects_compiled = native->objects_compiled();
+    stats_.jit_cache_directory = native->cache_directory();
   }
   if (stats_out != nullptr) *stats_out = stats_;
   return status;

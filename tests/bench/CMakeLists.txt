@@ -20,3 +20,13 @@ target_link_libraries(code_dump PRIVATE intgrl_core)
 # (docs/performance.md, "Sweeps"): sweep_bench SOURCE_DIR [REPS].
 add_executable(sweep_bench sweep_bench.cpp)
 target_link_libraries(sweep_bench PRIVATE intgrl_core intgrl_reference)
+
+# The JIT's code cache, whole process: the first run of a listing (compile
+# and store) against the second (load), docs/performance.md, "The code
+# cache": cache_bench INTGRL SOURCE_DIR [REPS] [EXTRA ARGS...].
+add_executable(cache_bench cache_bench.cpp)
+
+# What an intgrl process costs before it does anything: `intgrl --help` and
+# a short run, CPU of the child (docs/performance.md, "Start-up"):
+# startup_bench INTGRL SOURCE_DIR [REPS].
+add_executable(startup_bench startup_bench.cpp)

@@ -2,6 +2,10 @@
 // prints the same table; --stats says what the JIT compiled.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
+#include <unistd.h>
+
 #include "runtime/eval/jit.h"
 #include "tests/support/process.h"
 #include "tests/support/run_helpers.h"
@@ -22,10 +26,11 @@ TEST(TierCli, EveryTierPrintsTheSameTable) {
 }
 
 TEST(TierCli, StatsSayWhatTheJitCompiled) {
-  ProcessResult jit = RunIntgrl("run " + kListing + " --tier jit --stats --quiet");
+  ProcessResult jit = RunIntgrl("run " + kListing + " --tier jit --stats --quiet --no-cache");
   ASSERT_EQ(jit.exit_status, 0) << jit.err;
   if (runtime::JitAvailable()) {
     EXPECT_NE(jit.err.find("JIT: 6 of 6 phases native, compiled in "), std::string::npos) << jit.err;
+    EXPECT_NE(jit.err.find("JIT: code cache off\n"), std::string::npos) << jit.err;
   } else {
     EXPECT_NE(jit.err.find("this build has no JIT"), std::string::npos) << jit.err;
   }
@@ -35,6 +40,39 @@ TEST(TierCli, StatsSayWhatTheJitCompiled) {
     ASSERT_EQ(r.exit_status, 0) << r.err;
     EXPECT_EQ(r.err.find("JIT:"), std::string::npos) << tier << ": " << r.err;
   }
+}
+
+// The second process loads what the first compiled (docs/performance.md,
+// "The code cache"), and prints the same table.
+TEST(TierCli, TheSecondRunLoadsFromTheCodeCache) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "no JIT in this build";
+  const std::filesystem::path home =
+      std::filesystem::temp_directory_path() / ("intgrl-cli-cache-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(home);
+  const std::string run = "run " + kListing + " --tier jit --stats";
+  // The child inherits the variables.
+  ::setenv("XDG_CACHE_HOME", home.c_str(), 1);
+  ::unsetenv("INTGRL_NO_CACHE");
+  ProcessResult first = RunIntgrl(run);
+  ProcessResult second = RunIntgrl(run);
+  ::setenv("INTGRL_NO_CACHE", "1", 1);
+  ProcessResult off = RunIntgrl(run);
+  ::unsetenv("INTGRL_NO_CACHE");
+  ::unsetenv("XDG_CACHE_HOME");
+  std::filesystem::remove_all(home);
+  ASSERT_EQ(first.exit_status, 0) << first.err;
+  ASSERT_EQ(second.exit_status, 0) << second.err;
+  ASSERT_EQ(off.exit_status, 0) << off.err;
+  const std::string directory = (home / "intgrl").string();
+  EXPECT_NE(first.err.find("compiled in "), std::string::npos) << first.err;
+  EXPECT_NE(first.err.find("JIT: code cache " + directory + ": 0 objects loaded, 2 compiled"), std::string::npos)
+      << first.err;
+  EXPECT_NE(second.err.find("JIT: 6 of 6 phases native, cache hit, loaded in "), std::string::npos) << second.err;
+  EXPECT_NE(second.err.find("JIT: code cache " + directory + ": 2 objects loaded, 0 compiled"), std::string::npos)
+      << second.err;
+  EXPECT_NE(off.err.find("JIT: code cache off"), std::string::npos) << off.err;
+  EXPECT_EQ(second.out, first.out);
+  EXPECT_EQ(off.out, first.out);
 }
 
 TEST(TierCli, AnUnknownTierIsAUsageError) {

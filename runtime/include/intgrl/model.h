@@ -64,6 +64,12 @@ struct RunOptions {
   std::map<std::string, double> set;
   std::string method;  // replaces the METHOD cards (and the load's --method)
   Tier tier = Tier::Auto;
+  // The JIT loads the code it compiled for the same listing in an earlier
+  // process from $XDG_CACHE_HOME/intgrl, and stores what it compiles there
+  // (docs/performance.md, "The code cache"); false: it neither reads nor
+  // writes it (--no-cache). INTGRL_NO_CACHE in the environment, or a
+  // directory that cannot be written, turns it off too.
+  bool code_cache = true;
   RunLimits limits;
   // A run that fails part-way is reported, its output so far kept, and the
   // runs after it still made; the outcome is then RuntimeError.

@@ -52,8 +52,13 @@ struct RunStats {
   bool jit_compiled = false;
   int native_phases = 0;
   std::vector<std::string> native_steps;  // the fixed-step methods stepped natively
-  double jit_seconds = 0.0;
+  double jit_seconds = 0.0;  // compiling, or loading from the code cache
   std::vector<std::string> jit_fallbacks;
+  // The code cache (docs/performance.md): objects (the phases, each native
+  // step) loaded from it and compiled; its directory, "" if it was off.
+  int jit_objects_loaded = 0;
+  int jit_objects_compiled = 0;
+  std::string jit_cache_directory;
 };
 
 }  // namespace intgrl
