@@ -30,6 +30,7 @@ struct Cost {
 
 // Runs `argv` with XDG_CACHE_HOME = `cache_home`, stdout to /dev/null.
 Cost RunOnce(const std::vector<std::string>& args, const fs::path& cache_home) {
+  std::fflush(stdout);  // or the child would print what is buffered again
   const auto start = std::chrono::steady_clock::now();
   const pid_t pid = fork();
   if (pid == 0) {

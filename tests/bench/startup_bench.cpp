@@ -18,6 +18,7 @@
 namespace {
 
 double ChildCpu(const std::vector<std::string>& args) {
+  std::fflush(stdout);  // or the child would print what is buffered again
   const pid_t pid = fork();
   if (pid == 0) {
     if (std::freopen("/dev/null", "w", stdout) == nullptr) _exit(127);
