@@ -63,6 +63,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense
              sunnonlinsolfixedpoint)
+# The lanes of a lane group are fibers (runtime/run/lane_group.h; Debian
+# libboost-context-dev).
+find_package(Boost 1.74 REQUIRED COMPONENTS context)
 # (LLVM's package configuration checks its system libraries with C.)
 enable_language(C)
 find_package(LLVM 14 CONFIG QUIET HINTS /usr/lib/llvm-14/lib/cmake/llvm)
@@ -130,7 +133,7 @@ if(INTGRL_JIT)
   llvm_map_components_to_libnames(INTGRL_LLVM_LIBS orcjit native passes)
   target_include_directories(intgrl_eval SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
 else()
-  foreach(f jit.cpp jit_codegen.cpp jit_step.cpp jit_object_cache.cpp)
+  foreach(f jit.cpp jit_codegen.cpp jit_step.cpp jit_object_cache.cpp lane_codegen.cpp lane_step.cpp)
     set_source_files_properties(${PROJECT_SOURCE_DIR}/runtime/eval/${f} PROPERTIES HEADER_FILE_ONLY ON)
   endforeach()
 endif()
@@ -143,6 +146,7 @@ target_link_libraries(intgrl_analysis PUBLIC Eigen3::Eigen)
 # Plots (docs/plotting.md): PLplot draws through its cairo drivers (Debian
 # libplplot-dev, plplot-driver-cairo).
 target_link_libraries(intgrl_plot PRIVATE PkgConfig::PLPLOT)
+target_link_libraries(intgrl_run PRIVATE Boost::context)
 
 add_library(intgrl_core STATIC)
 foreach(folder IN LISTS INTGRL_FOLDERS)
@@ -152,7 +156,7 @@ target_include_directories(intgrl_core PUBLIC ${INTGRL_INCLUDE_DIRS} $<INSTALL_I
 target_link_libraries(intgrl_core
   PUBLIC fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::PLPLOT SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
-          SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint ${INTGRL_LLVM_LIBS})
+          SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint Boost::context ${INTGRL_LLVM_LIBS})
 # intgrl sweep's worker threads (runtime/sweep/sweep_runner.cpp).
 find_package(Threads REQUIRED)
 target_link_libraries(intgrl_core PUBLIC Threads::Threads)
@@ -197,6 +201,7 @@ find_dependency(fmt)
 find_dependency(Threads)
 find_dependency(nlohmann_json 3)
 find_dependency(SUNDIALS COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint)
+find_dependency(Boost 1.74 COMPONENTS context)
 find_dependency(PkgConfig)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
 if(@INTGRL_JIT@)

@@ -156,22 +156,29 @@ std::vector<Diagnostic> Model::CheckOptions(const RunOptions& options) const {
 }
 
 RunOutcome Model::Run(const RunOptions& options, Observer& observer) const {
+  return impl_->Run(options, observer, nullptr, nullptr);
+}
+
+RunOutcome Model::Impl::Run(const RunOptions& options, Observer& observer,
+                            std::shared_ptr<runtime::NativeCode> native, runtime::LaneHook* lanes) const {
   RunOutcome outcome;
   lang::DiagnosticSink sink;
   std::vector<runtime::RunSpec> own;
-  const std::vector<runtime::RunSpec>* specs = impl_->SpecsFor(options, sink, own);
+  const std::vector<runtime::RunSpec>* specs = SpecsFor(options, sink, own);
   if (specs == nullptr) {
     outcome.status = RunStatus::InputError;
-    outcome.diagnostics = runtime::ToPublic(sink, impl_->in.sources());
+    outcome.diagnostics = runtime::ToPublic(sink, in.sources());
     return outcome;
   }
-  runtime::RunRequest request = impl_->in.MakeRequest();
+  runtime::RunRequest request = in.MakeRequest();
+  request.native = std::move(native);
+  request.lanes = lanes;
   request.tier = InternalTier(options.tier);
   request.jit.code_cache = options.code_cache;
   request.limits = options.limits;
   request.keep_going = options.keep_going;
-  outcome.status = runtime::RunSpecs(impl_->in.program(), *specs, request, observer, sink, &outcome.stats);
-  outcome.diagnostics = runtime::ToPublic(sink, impl_->in.sources());
+  outcome.status = runtime::RunSpecs(in.program(), *specs, request, observer, sink, &outcome.stats);
+  outcome.diagnostics = runtime::ToPublic(sink, in.sources());
   return outcome;
 }
 

@@ -20,6 +20,10 @@ struct Model::Impl {
   const std::vector<runtime::RunSpec>* SpecsFor(const RunOptions& options, lang::DiagnosticSink& sink,
                                                 std::vector<runtime::RunSpec>& own) const;
   void SpecsFor(const RunOptions& options, lang::DiagnosticSink& sink) const;
+  // Model::Run, with the native code of a sweep's runs and the lane group
+  // this run is a lane of (runtime/run/lane_group.h); both may be null.
+  RunOutcome Run(const RunOptions& options, Observer& observer, std::shared_ptr<runtime::NativeCode> native,
+                 runtime::LaneHook* lanes) const;
 
   Interpreter in;
   std::string name;

@@ -3,6 +3,7 @@
 // and compiled once; its runs are made at every point of the run list on
 // -j threads, and each run's metrics become one row of the results table.
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -46,7 +47,22 @@ struct SweepArgs {
   std::string outdir;
   std::string plot_format = "png";
   bool quiet = false;
+  std::string lanes = "auto";
+  bool stats = false;
 };
+
+// --lanes: "auto" (0) or 1..16.
+bool ParseLanes(const std::string& text, int& lanes) {
+  if (text == "auto") {
+    lanes = 0;
+    return true;
+  }
+  char* end = nullptr;
+  long n = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || n < 1 || n > 16) return false;
+  lanes = static_cast<int>(n);
+  return true;
+}
 
 int Usage(const std::string& message) {
   std::cerr << "intgrl sweep: " << message << "\n";
@@ -309,7 +325,11 @@ int RunSweepCommand(const CLI::App& cmd, SweepArgs& a) {
   RunOptions base;
   base.tier = ParseTier(a.common.tier);
   base.code_cache = !a.common.no_cache;
-  sweep::RunPoint engine(model, base);
+  int lanes = 0;
+  if (!ParseLanes(a.lanes, lanes)) return Usage("--lanes " + a.lanes + ": give auto or a number of lanes from 1 to 16");
+  sweep::RunPoint engine(model, base, lanes);
+  if (a.stats) std::cerr << "intgrl sweep: " << engine.lanes().description << ", on " << settings.jobs << " thread"
+                         << (settings.jobs == 1 ? "" : "s") << "\n";
   sweep::Progress progress(std::cerr, sweep::Progress::StyleFor(2, a.quiet),
                            static_cast<long long>(points.size()) * runs_per_point);
   sweep::SweepSummary summary = sweep::RunSweep(list, points, engine, *metrics, settings, results, progress);
@@ -397,6 +417,10 @@ class SweepCommand : public Command {
     cmd_->add_option("--plot-format", a.plot_format, "png (default), svg or pdf")
         ->check(CLI::IsMember({"png", "svg", "pdf"}));
     cmd_->add_flag("--quiet", a.quiet, "no progress on stderr");
+    cmd_->add_option("--lanes", a.lanes,
+                     "auto (default: 4 with AVX2, 8 with AVX-512) or N: runs made at once per thread, one per SIMD "
+                     "lane, for fixed-step methods; 1: none");
+    cmd_->add_flag("--stats", a.stats, "say on stderr whether the runs are made in lanes, and if not why");
     return cmd_;
   }
   int Execute() override { return RunSweepCommand(*cmd_, args_); }

@@ -152,6 +152,7 @@ NativeFn NativeCode::For(const Code& code) const {
 }
 
 NativeStepFn NativeCode::StepFor(const Tableau& tableau) {
+  std::lock_guard lock(steps_mutex_);
   for (const auto& [t, fn] : steps_) {
     if (t == &tableau) return fn;
   }
@@ -208,6 +209,69 @@ NativeStepFn NativeCode::CompileStep(const Tableau& tableau) {
   }
   fallbacks_.push_back("step of METHOD " + method + ": " + why);
   return nullptr;
+}
+
+const LaneStep& NativeCode::LaneStepFor(const Tableau& tableau, int width) {
+  std::lock_guard lock(steps_mutex_);
+  for (const LaneEntry& e : lane_steps_) {
+    if (e.tableau == &tableau && e.step->width == width) return *e.step;
+  }
+  auto start = std::chrono::steady_clock::now();
+  auto step = std::make_unique<LaneStep>(CompileLaneStep(tableau, width));
+  compile_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  lane_steps_.push_back(LaneEntry{&tableau, std::move(step)});
+  return *lane_steps_.back().step;
+}
+
+// The lane step's module holds its own DERIVATIVE over vectors (it calls
+// nothing of the phases' module) and goes through O1: the masks of IF
+// branches are simplified there (lane_codegen.cpp).
+LaneStep NativeCode::CompileLaneStep(const Tableau& tableau, int width) {
+  LaneStep step;
+  step.width = width;
+  if (engine_ == nullptr) {
+    step.why_not = "the JIT is not available";
+    return step;
+  }
+  const std::string method(tableau.name);
+  const std::string symbol = "intgrl_lanes_" + method + "_" + std::to_string(width);
+  for (bool read_cache : {true, false}) {
+    auto context = std::make_unique<llvm::LLVMContext>();
+    auto module = std::make_unique<llvm::Module>("intgrl_lanes", *context);
+    module->setDataLayout(engine_->jit->getDataLayout());
+    module->setTargetTriple(engine_->jit->getTargetTriple().str());
+    LaneLayout layout;
+    if (!EmitLaneStep(*module, symbol, tableau, *program_, width, layout, step.why_not)) return step;
+    const std::string key = CacheKey(*module, engine_->machine, "lanes-" + method, "O1");
+    module->setModuleIdentifier(key);
+    const bool cached = read_cache && engine_->cache->Find(key);
+    if (!cached) {
+      auto target = engine_->machine.createTargetMachine();
+      if (!target) {
+        step.why_not = Message(target.takeError());
+        return step;
+      }
+      OptimizeModule(*module, **target);
+    }
+    llvm::orc::ResourceTrackerSP tracker = engine_->jit->getMainJITDylib().createResourceTracker();
+    llvm::Error error =
+        engine_->jit->addIRModule(tracker, llvm::orc::ThreadSafeModule(std::move(module), std::move(context)));
+    if (!error) {
+      auto address = Address(*engine_->jit, symbol);
+      if (address) {
+        (cached ? objects_loaded_ : objects_compiled_) += 1;
+        step.fn = reinterpret_cast<LaneStepFn>(*address);
+        step.slots = std::move(layout.slots);
+        return step;
+      }
+      error = address.takeError();
+    }
+    step.why_not = Message(std::move(error));
+    llvm::consumeError(tracker->remove());
+    if (!cached) break;
+    engine_->cache->Remove(key);
+  }
+  return step;
 }
 
 std::vector<std::string> NativeCode::native_steps() const {

@@ -16,6 +16,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -62,6 +63,25 @@ using NativeStepFn = long long (*)(double* v, const ExecEnv* env, double t, doub
 // code, a line per state and stage term.
 constexpr std::uint32_t kMaxNativeStepStates = 64;
 
+// W fixed steps of one method at once, one run per SIMD lane (lane_step.cpp,
+// lane_codegen.cpp). The slots are lane-interleaved: slot s of lane l is
+// vs[s*W + l], for the slots LaneStep::slots lists (the others are not
+// touched); t, h, lo and hi hold W values, a lane's step start, step and
+// evaluation window. Each lane's arithmetic is its scalar step's, operation
+// for operation, so a lane gives the scalar run's bits. It cannot fault:
+// code that can (GO TO loops, arrays, blocks) has no lane step.
+using LaneStepFn = void (*)(double* vs, const double* t, const double* h, const double* lo, const double* hi);
+
+// The lane step of one method and width, or why there is none.
+struct LaneStep {
+  LaneStepFn fn = nullptr;
+  int width = 0;
+  // The slots the step reads or writes, ascending: what a lane group copies
+  // into the interleaved array before the step and back after it.
+  std::vector<std::uint32_t> slots;
+  std::string why_not;  // fn == nullptr: "DERIVATIVE has a GO TO loop", ...
+};
+
 struct JitOptions {
   // Opcodes to treat as unknown, so that tests can exercise the fallback.
   std::vector<Op> refuse;
@@ -89,6 +109,10 @@ class NativeCode {
   // first call, or nullptr (no native DERIVATIVE, or too many states).
   NativeStepFn StepFor(const Tableau& tableau);
 
+  // The lane step of `tableau` for `width` lanes, compiled at the first
+  // call. Safe to call from several threads (as StepFor is).
+  const LaneStep& LaneStepFor(const Tableau& tableau, int width);
+
   int native_phases() const;
   // The fixed-step methods whose step has been compiled, by name.
   std::vector<std::string> native_steps() const;
@@ -107,12 +131,19 @@ class NativeCode {
  private:
   NativeCode() = default;
   NativeStepFn CompileStep(const Tableau& tableau);
+  LaneStep CompileLaneStep(const Tableau& tableau, int width);
   static std::unique_ptr<NativeCode> CompileWith(const Program& program, const JitOptions& options,
                                                  bool read_cache);
   static constexpr int kPhases = 6;
   const Program* program_ = nullptr;
   std::array<NativeFn, kPhases> fns_{};
   std::vector<std::pair<const Tableau*, NativeStepFn>> steps_;
+  struct LaneEntry {
+    const Tableau* tableau;
+    std::unique_ptr<LaneStep> step;
+  };
+  std::vector<LaneEntry> lane_steps_;
+  std::mutex steps_mutex_;  // steps_ and lane_steps_: a sweep's threads share one NativeCode
   std::vector<std::string> fallbacks_;
   double compile_seconds_ = 0.0;
   int objects_loaded_ = 0;

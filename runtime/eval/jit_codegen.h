@@ -34,4 +34,18 @@ std::vector<std::pair<std::string, const void*>> ExternalSymbols(const Program& 
 bool EmitRungeKuttaStep(llvm::Module& module, const std::string& name, const Tableau& tableau,
                         const Program& program, llvm::Function* derivative);
 
+// What a lane step touches (lane_codegen.cpp): every slot its DERIVATIVE
+// reads or writes, the states, the derivatives, TIME and KEEP, ascending.
+struct LaneLayout {
+  std::vector<std::uint32_t> slots;
+};
+
+// Adds to `module` the function `name` with the LaneStepFn signature
+// (jit.h): one step of the fixed-step method `tableau` for `width` lanes,
+// with a DERIVATIVE over vectors of its own. False, adding nothing, with
+// `why` saying why, for code the vector form cannot express (a GO TO loop,
+// arrays, blocks, --ibm-float) or more than kMaxNativeStepStates states.
+bool EmitLaneStep(llvm::Module& module, const std::string& name, const Tableau& tableau, const Program& program,
+                  int width, LaneLayout& layout, std::string& why);
+
 }  // namespace intgrl::runtime

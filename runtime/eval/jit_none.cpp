@@ -12,6 +12,17 @@ NativeFn NativeCode::For(const Code&) const { return nullptr; }
 
 NativeStepFn NativeCode::StepFor(const Tableau&) { return nullptr; }
 
+const LaneStep& NativeCode::LaneStepFor(const Tableau&, int width) {
+  std::lock_guard lock(steps_mutex_);
+  if (lane_steps_.empty()) {
+    auto step = std::make_unique<LaneStep>();
+    step->width = width;
+    step->why_not = "this build has no JIT (INTGRL_JIT=OFF)";
+    lane_steps_.push_back(LaneEntry{nullptr, std::move(step)});
+  }
+  return *lane_steps_.front().step;
+}
+
 int NativeCode::native_phases() const { return 0; }
 
 std::vector<std::string> NativeCode::native_steps() const { return {}; }

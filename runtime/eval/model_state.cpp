@@ -5,13 +5,19 @@
 
 namespace intgrl::runtime {
 
-ModelState::ModelState(const Program& program, Tier tier, JitOptions jit)
-    : program_(program), slots_(program.initial_values), jit_options_(std::move(jit)) {
+ModelState::ModelState(const Program& program, Tier tier, JitOptions jit, std::shared_ptr<NativeCode> shared,
+                       LaneHook* lanes)
+    : program_(program), slots_(program.initial_values), lanes_(lanes), jit_options_(std::move(jit)) {
   env_.tables = &tables_;
   env_.events = &block_events_;
   env_.fault = &exec_fault_;
   env_.dumps = &debug_dumps_;
   env_.slot_count = program.slot_count;
+  if (shared != nullptr) {
+    native_ = std::move(shared);
+    native_derivative_ = native_->For(program_.derivative);
+    return;
+  }
   if (tier == Tier::Jit) CompileNative();
   if (tier == Tier::Auto) compile_at_ = kJitAfterEvaluations;
 }

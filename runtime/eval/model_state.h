@@ -15,12 +15,31 @@
 
 namespace intgrl::runtime {
 
+class ModelState;
+
+// A lane group's side of a run's fixed steps (runtime/run/lane_group.h): a
+// run made in a lane hands each step of a fixed-step Runge-Kutta method to
+// it, to be made together with the other lanes' steps.
+class LaneHook {
+ public:
+  virtual ~LaneHook() = default;
+  // One step of `tableau` from TIME t over h, the stage times clamped to
+  // [lo, hi], as the native step makes it; the evaluations are counted.
+  // False if this lane's step cannot be made with the others (the caller
+  // then steps alone).
+  virtual bool Step(ModelState& model, const Tableau& tableau, double t, double h, double lo, double hi) = 0;
+};
+
 // The model's slots and its derivative evaluation.
 class ModelState {
  public:
   // `tier` chooses the evaluator (jit.h): Jit compiles the program's
   // phases here, Auto once kJitAfterEvaluations evaluations are made.
-  explicit ModelState(const Program& program, Tier tier = Tier::Interp, JitOptions jit = {});
+  // `shared`: the native code another state compiled for the same program
+  // (a sweep compiles once for all its runs), used instead of `tier`;
+  // `lanes`: the lane group the fixed steps go to (null: none).
+  explicit ModelState(const Program& program, Tier tier = Tier::Interp, JitOptions jit = {},
+                      std::shared_ptr<NativeCode> shared = nullptr, LaneHook* lanes = nullptr);
   ~ModelState();
 
   // Starts a run: block histories are cleared (variables keep their values,
@@ -72,6 +91,12 @@ class ModelState {
   bool Run(const Code& code);
 
   long long evaluations() const { return evaluations_; }
+  // Counts evaluations made elsewhere (a lane step's stages).
+  void CountEvaluations(long long n) { evaluations_ += n; }
+  LaneHook* lanes() const { return lanes_; }
+  // Whether a lane step may stand for this state's steps: not under
+  // --ibm-float or --float32 (the states are rounded at every evaluation).
+  bool lanes_allowed() const { return lanes_ != nullptr && !truncate_states_; }
 
   // --ibm-float (Program::hex_float) or --float32 (Program::float32; IEEE
   // single rounding instead): truncates the REAL data values now set
@@ -111,7 +136,8 @@ class ModelState {
   bool truncate_states_ = false;
   double (*round_)(double) = nullptr;  // --ibm-float or --float32 rounding
   Fault fault_;
-  std::unique_ptr<NativeCode> native_;
+  std::shared_ptr<NativeCode> native_;
+  LaneHook* lanes_ = nullptr;
   NativeFn native_derivative_ = nullptr;
   JitOptions jit_options_;
   long long compile_at_ = -1;  // the evaluation that compiles natively (Tier::Auto)

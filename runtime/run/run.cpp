@@ -108,7 +108,7 @@ class RunSequence {
   RunSequence(const Program& program, const std::vector<RunSpec>& specs, const RunRequest& request,
               Observer& observer, lang::DiagnosticSink& diags)
       : program_(program), specs_(specs), request_(request), observer_(observer), diags_(diags),
-        budget_(request.limits), model_(program, request.tier, request.jit),
+        budget_(request.limits), model_(program, request.tier, request.jit, request.native, request.lanes),
         rerun_slot_(program.find(lang::kRerunFlag)) {}
 
   RunStatus RunAll(RunStats* stats_out);

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <string>
 
 #include "lang/diagnostic.h"
@@ -24,11 +25,16 @@
 namespace intgrl::runtime {
 
 struct DebugLayout;
+class LaneHook;
 
 struct RunRequest {
   // --tier: the evaluator (jit.h).
   Tier tier = Tier::Auto;
   JitOptions jit;
+  // Native code compiled once for every run of a sweep (used instead of
+  // `tier`), and the lane group whose lane this run is (lane_group.h).
+  std::shared_ptr<NativeCode> native;
+  LaneHook* lanes = nullptr;
   // --max-steps, --max-evaluations, --timeout, SIGINT.
   RunLimits limits;
   // CSMP III: DYNAMIC once more at each output time (run_loop.h).

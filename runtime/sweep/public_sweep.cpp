@@ -135,7 +135,7 @@ std::unique_ptr<Sweep> Sweep::Prepare(std::shared_ptr<const Model> model, const 
 
   RunOptions base = o.run;
   base.limits = RunLimits{};  // RunPoint is given the per-run limits at each run
-  auto impl = std::make_unique<Impl>(std::move(list), std::move(*metrics), sweep::RunPoint(model, base));
+  auto impl = std::make_unique<Impl>(std::move(list), std::move(*metrics), sweep::RunPoint(model, base, o.lanes));
   impl->per_run = o.run.limits;
   impl->per_run.interrupted = nullptr;
   impl->runs_per_point = runs_per_point;
@@ -153,6 +153,7 @@ int Sweep::runs_per_point() const { return impl_->runs_per_point; }
 const std::vector<std::string>& Sweep::swept() const { return impl_->swept; }
 const std::vector<std::string>& Sweep::metrics() const { return impl_->metric_names; }
 std::vector<double> Sweep::Point(long long index) const { return impl_->list.Point(index); }
+std::string Sweep::lanes() const { return impl_->engine.lanes().description; }
 
 SweepResults Sweep::Run(int jobs, const volatile std::sig_atomic_t* interrupted) const {
   std::vector<long long> points(static_cast<std::size_t>(size()));

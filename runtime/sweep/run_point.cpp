@@ -1,13 +1,18 @@
 #include "runtime/sweep/run_point.h"
 
+#include "runtime/api/model_impl.h"
+
 namespace intgrl::sweep {
 
+RunPoint::RunPoint(std::shared_ptr<const Model> model, RunOptions base, int lanes)
+    : model_(std::move(model)), base_(std::move(base)), lanes_(PlanLanes(*model_, base_, lanes)) {}
+
 PointOutcome RunPoint::Run(const std::map<std::string, double>& values, const RunLimits& limits,
-                           Observer& observer) const {
+                           Observer& observer, runtime::LaneHook* lane) const {
   RunOptions options = base_;
   for (const auto& [name, value] : values) options.set[name] = value;
   options.limits = limits;
-  RunOutcome ran = model_->Run(options, observer);
+  RunOutcome ran = model_->impl().Run(options, observer, lanes_.native, lanes_.width > 0 ? lane : nullptr);
   PointOutcome outcome;
   outcome.status = ran.status;
   for (const Diagnostic& d : ran.diagnostics) {

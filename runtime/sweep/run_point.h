@@ -7,6 +7,10 @@
 // run specifications with the point's values (no recompiling) and runs
 // them, and may be called from many threads at once: each call has its own
 // state and diagnostics.
+//
+// For a fixed-step method the runs are made in lanes (lane_plan.h): the
+// model is compiled natively once here, and each run is a lane of a lane
+// group (runtime/run/lane_group.h) that makes W runs' steps at once.
 #pragma once
 
 #include <map>
@@ -15,6 +19,11 @@
 #include <vector>
 
 #include "intgrl/model.h"
+#include "runtime/sweep/lane_plan.h"
+
+namespace intgrl::runtime {
+class LaneHook;
+}
 
 namespace intgrl::sweep {
 
@@ -28,14 +37,20 @@ struct PointOutcome {
 
 class RunPoint {
  public:
-  // `base`: --method, the tier (the --set values are the model's load options).
-  RunPoint(std::shared_ptr<const Model> model, RunOptions base) : model_(std::move(model)), base_(std::move(base)) {}
+  // `base`: --method, the tier (the --set values are the model's load
+  // options). `lanes`: the lane width asked for (0: the CPU's, 1: none).
+  RunPoint(std::shared_ptr<const Model> model, RunOptions base, int lanes = 0);
 
-  PointOutcome Run(const std::map<std::string, double>& values, const RunLimits& limits, Observer& observer) const;
+  // `lane`: the lane group this run is a lane of (a sweep worker's), or null.
+  PointOutcome Run(const std::map<std::string, double>& values, const RunLimits& limits, Observer& observer,
+                   runtime::LaneHook* lane = nullptr) const;
+
+  const LanePlan& lanes() const { return lanes_; }
 
  private:
   std::shared_ptr<const Model> model_;
   RunOptions base_;
+  LanePlan lanes_;
 };
 
 }  // namespace intgrl::sweep

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "runtime/common/number_format.h"
+#include "runtime/run/lane_group.h"
 #include "runtime/sweep/metric_observer.h"
 
 namespace intgrl::sweep {
@@ -115,7 +116,9 @@ SweepSummary RunSweep(const RunList& list, const std::vector<long long>& points,
   std::atomic<bool> interrupted{false};
   auto signalled = [&] { return settings.interrupted != nullptr && *settings.interrupted != 0; };
 
-  auto work = [&] {
+  // Takes the next point and runs it, until none is left or the sweep
+  // stops; `lane`: the lane group the runs are lanes of, or null.
+  auto take_points = [&](runtime::LaneHook* lane) {
     MetricObserver observer(metrics);
     std::map<std::string, double> values;
     while (!stop.load() && !signalled()) {
@@ -124,7 +127,7 @@ SweepSummary RunSweep(const RunList& list, const std::vector<long long>& points,
       std::vector<double> point = list.Point(points[i]);
       for (std::size_t a = 0; a < point.size(); ++a) values[list.axes()[a].name] = point[a];
       observer.Clear();
-      PointOutcome outcome = engine.Run(values, settings.per_run, observer);
+      PointOutcome outcome = engine.Run(values, settings.per_run, observer, lane);
       if (outcome.status == RunStatus::Interrupted) {
         interrupted = true;
         break;
@@ -132,6 +135,17 @@ SweepSummary RunSweep(const RunList& list, const std::vector<long long>& points,
       PointResult result = MakeRows(points[i], point, outcome, observer, settings.runs_per_point);
       if (result.failed && !settings.keep_going) stop = true;
       board.Put(i, std::move(result));
+    }
+  };
+  // Each thread runs a lane group when the plan has lanes: every lane takes
+  // points as a thread would, and a lane whose points are done is masked out.
+  const LanePlan& plan = engine.lanes();
+  auto work = [&] {
+    if (plan.width > 0) {
+      runtime::LaneGroup group(*plan.native, plan.width);
+      group.Run([&](int) { take_points(&group); });
+    } else {
+      take_points(nullptr);
     }
     board.WorkerDone();
   };

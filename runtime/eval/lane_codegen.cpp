@@ -1,0 +1,397 @@
+// DERIVATIVE over vectors (lane_codegen.h): W runs of one model at once,
+// one per SIMD lane.
+//
+// Each instruction becomes its scalar IR (jit_codegen.cpp) on <W x double>
+// values: the same IEEE operation on the same operands in the same order in
+// every lane, with no fast-math flag, so each lane gets its scalar run's
+// bits. Control flow becomes data flow: the stream is emitted as one
+// straight-line block in which every instruction runs for all lanes, and a
+// lane mask says which lanes are at it. A jump adds the lanes that take it
+// to its target's mask; a store is a select of the new value and the old
+// one under the mask, so a lane that did not take a branch keeps its
+// values, as CSMP's COMMON storage does (the friction sliders THS and XS).
+// Only forward jumps have this form; a GO TO loop (a backward jump) has
+// none, and neither have arrays (computed subscripts), blocks with memory
+// and --ibm-float: the lane group runs such a model as scalar runs.
+//
+// The C++ functions (the intrinsics, std::pow, stdlib::PowInteger) are
+// called once per lane, by the names the scalar code calls them
+// (ExternalSymbols), so each lane's value is the scalar run's.
+#include "runtime/eval/lane_codegen.h"
+
+#include <algorithm>
+
+#include <llvm/IR/IRBuilder.h>
+#include <llvm/IR/Intrinsics.h>
+#include <llvm/IR/Verifier.h>
+
+#include "stdlib/functions.h"
+
+namespace intgrl::runtime {
+namespace {
+
+std::string FunctionSymbol(std::size_t i) { return "intgrl_function_" + std::to_string(i); }
+constexpr const char* kPowSymbol = "intgrl_pow";
+constexpr const char* kPowIntegerSymbol = "intgrl_pow_integer";
+
+std::uint32_t ForwardTarget(const Instr& in) {
+  switch (in.op) {
+    case Op::Jump: return in.a;
+    case Op::JumpIfZero: return in.b;
+    case Op::JumpIfNotLt: case Op::JumpIfNotLe: case Op::JumpIfNotEq:
+    case Op::JumpIfNotNe: case Op::JumpIfNotGt: case Op::JumpIfNotGe:
+    case Op::JumpIfNotAbsLt: case Op::JumpIfNotAbsGt:
+      return in.aux;
+    default: return UINT32_MAX;
+  }
+}
+
+// The name of a block function, for the reason a model has no lane step.
+std::string BlockName(stdlib::BlockFn fn) {
+  for (const stdlib::Block& b : stdlib::AllBlocks()) {
+    if (b.fn == fn) return std::string(b.name);
+  }
+  return "a block";
+}
+
+class LaneEmitter {
+ public:
+  LaneEmitter(llvm::Module& module, const Program& program, int width)
+      : module_(module),
+        b_(module.getContext()),
+        program_(program),
+        code_(program.derivative),
+        stream_(code_.run.empty() ? code_.instrs : code_.run),
+        width_(static_cast<unsigned>(width)) {}
+
+  llvm::Function* Emit(LaneLayout& layout, std::string& why);
+
+ private:
+  bool Check(std::string& why) const;
+  bool EmitInstr(std::size_t i);
+  bool EmitControl(std::size_t i);
+  bool EmitFused(const Instr& in);
+
+  llvm::Type* Double() { return b_.getDoubleTy(); }
+  llvm::Type* Vector() { return llvm::FixedVectorType::get(Double(), width_); }
+  llvm::Value* Splat(double x) { return llvm::ConstantFP::get(Vector(), x); }
+  // Slot s of every lane, as a pointer to W doubles.
+  llvm::Value* SlotPtr(std::uint32_t s) {
+    return b_.CreateBitCast(b_.CreateConstInBoundsGEP1_64(Double(), vs_, std::uint64_t{s} * width_),
+                            Vector()->getPointerTo());
+  }
+  llvm::Value* Read(std::uint32_t s);
+  void Write(std::uint32_t s, llvm::Value* x);
+  llvm::Value* Bool(llvm::Value* c) { return b_.CreateSelect(c, Splat(1.0), Splat(0.0)); }
+  llvm::Value* Unary(llvm::Intrinsic::ID id, llvm::Value* x) { return b_.CreateUnaryIntrinsic(id, x); }
+  llvm::Value* Arith(char op, llvm::Value* x, llvm::Value* y);
+  llvm::Value* CallIntrinsic(std::uint32_t fn, std::uint32_t first, std::uint32_t count);
+  llvm::Value* CallPow(llvm::Value* x, llvm::Value* y);
+  llvm::Value* CallPowInteger(llvm::Value* base, llvm::Value* exponent);
+  void CompareAndJump(std::size_t i, llvm::Value* condition);
+  void JumpIf(std::uint32_t target, llvm::Value* condition);
+
+  static bool AllTrue(llvm::Value* m) {
+    auto* c = llvm::dyn_cast_or_null<llvm::Constant>(m);
+    return c != nullptr && c->isAllOnesValue();
+  }
+  llvm::Value* And(llvm::Value* m, llvm::Value* c) { return AllTrue(m) ? c : b_.CreateAnd(m, c); }
+  llvm::Value* Or(llvm::Value* a, llvm::Value* b);
+
+  llvm::Module& module_;
+  llvm::IRBuilder<> b_;
+  const Program& program_;
+  const Code& code_;
+  const std::vector<Instr>& stream_;
+  const unsigned width_;
+  llvm::Function* fn_ = nullptr;
+  llvm::Value* vs_ = nullptr;
+  llvm::Value* args_ = nullptr;
+  std::vector<llvm::Value*> current_;  // each slot's value now, or null: not read yet
+  std::vector<char> written_;
+  std::vector<char> touched_;
+  std::vector<llvm::Value*> incoming_;  // the lanes that jump to instruction i, or null
+  llvm::Value* live_ = nullptr;         // the lanes at this instruction; null: none
+};
+
+// Refuses what the vector form cannot express.
+bool LaneEmitter::Check(std::string& why) const {
+  for (std::size_t i = 0; i < stream_.size(); ++i) {
+    const Instr& in = stream_[i];
+    const std::uint32_t t = ForwardTarget(in);
+    if (t != UINT32_MAX && (t <= i || t > stream_.size())) {
+      why = "DERIVATIVE has a GO TO loop (a jump back)";
+      return false;
+    }
+    switch (in.op) {
+      case Op::Load: case Op::Store: case Op::Fail:
+        why = "DERIVATIVE uses an array element with a computed subscript";
+        return false;
+      case Op::Block:
+        why = "DERIVATIVE calls " +
+              (in.aux < program_.blocks.size() ? BlockName(program_.blocks[in.aux]) : std::string("a block")) +
+              ", a block with memory of its own";
+        return false;
+      case Op::HexRound:
+        why = "--ibm-float truncates every value to a System/360 float";
+        return false;
+      default: break;
+    }
+    const bool calls = in.op == Op::Call || in.op == Op::Call1 ||
+                       (in.op >= Op::Call1AddL && in.op <= Op::Call1DivR);
+    if (calls && in.aux >= program_.functions.size()) {
+      why = "a function the program does not have";
+      return false;
+    }
+  }
+  return true;
+}
+
+llvm::Function* LaneEmitter::Emit(LaneLayout& layout, std::string& why) {
+  if (!Check(why)) return nullptr;
+  llvm::LLVMContext& ctx = module_.getContext();
+  auto* type = llvm::FunctionType::get(b_.getVoidTy(), {llvm::Type::getDoublePtrTy(ctx)}, false);
+  fn_ = llvm::Function::Create(type, llvm::Function::InternalLinkage, "intgrl_lane_derivative", module_);
+  fn_->addFnAttr(llvm::Attribute::NoUnwind);
+  // Called at every stage: one copy, as the scalar step calls its DERIVATIVE.
+  fn_->addFnAttr(llvm::Attribute::NoInline);
+  fn_->addParamAttr(0, llvm::Attribute::NoAlias);
+  vs_ = fn_->getArg(0);
+  b_.SetInsertPoint(llvm::BasicBlock::Create(ctx, "entry", fn_));
+  std::uint32_t max_args = 1;
+  for (const Instr& in : stream_) {
+    if (in.op == Op::Call) max_args = std::max(max_args, in.b);
+  }
+  args_ = b_.CreateAlloca(Double(), b_.getInt32(max_args));
+  current_.assign(program_.slot_count, nullptr);
+  written_.assign(program_.slot_count, 0);
+  touched_.assign(program_.slot_count, 0);
+  incoming_.assign(stream_.size() + 1, nullptr);
+  live_ = llvm::Constant::getAllOnesValue(llvm::FixedVectorType::get(b_.getInt1Ty(), width_));
+  for (std::size_t i = 0; i < stream_.size(); ++i) {
+    live_ = Or(live_, incoming_[i]);
+    if (live_ == nullptr) continue;  // no lane reaches it
+    if (!EmitInstr(i)) {
+      why = std::string("DERIVATIVE has opcode ") + OpName(stream_[i].op) + ", which lanes do not know";
+      fn_->eraseFromParent();
+      return nullptr;
+    }
+  }
+  for (std::uint32_t s = 0; s < program_.slot_count; ++s) {
+    if (!written_[s]) continue;
+    b_.CreateAlignedStore(current_[s], SlotPtr(s), llvm::Align(8));
+  }
+  b_.CreateRetVoid();
+  std::string errors;
+  llvm::raw_string_ostream out(errors);
+  if (llvm::verifyFunction(*fn_, &out)) {
+    why = "invalid IR: " + out.str();
+    fn_->eraseFromParent();
+    return nullptr;
+  }
+  for (std::uint32_t s = 0; s < program_.slot_count; ++s) {
+    if (touched_[s]) layout.slots.push_back(s);
+  }
+  return fn_;
+}
+
+llvm::Value* LaneEmitter::Or(llvm::Value* a, llvm::Value* b) {
+  if (a == nullptr) return b;
+  if (b == nullptr) return a;
+  if (AllTrue(a)) return a;
+  if (AllTrue(b)) return b;
+  return b_.CreateOr(a, b);
+}
+
+llvm::Value* LaneEmitter::Read(std::uint32_t s) {
+  if (current_[s] == nullptr) {
+    touched_[s] = 1;
+    current_[s] = b_.CreateAlignedLoad(Vector(), SlotPtr(s), llvm::Align(8));
+  }
+  return current_[s];
+}
+
+// The store of a lane at this instruction; the other lanes keep the value.
+void LaneEmitter::Write(std::uint32_t s, llvm::Value* x) {
+  current_[s] = AllTrue(live_) ? x : b_.CreateSelect(live_, x, Read(s));
+  written_[s] = 1;
+  touched_[s] = 1;
+}
+
+llvm::Value* LaneEmitter::Arith(char op, llvm::Value* x, llvm::Value* y) {
+  switch (op) {
+    case '+': return b_.CreateFAdd(x, y);
+    case '-': return b_.CreateFSub(x, y);
+    case '*': return b_.CreateFMul(x, y);
+    default: return b_.CreateFDiv(x, y);
+  }
+}
+
+// The intrinsic of each lane, with that lane's arguments.
+llvm::Value* LaneEmitter::CallIntrinsic(std::uint32_t fn, std::uint32_t first, std::uint32_t count) {
+  auto* type = llvm::FunctionType::get(Double(), {llvm::Type::getDoublePtrTy(module_.getContext()), b_.getInt32Ty()},
+                                       false);
+  llvm::FunctionCallee callee = module_.getOrInsertFunction(FunctionSymbol(fn), type);
+  std::vector<llvm::Value*> operands;
+  for (std::uint32_t k = 0; k < count; ++k) operands.push_back(Read(first + k));
+  llvm::Value* result = llvm::UndefValue::get(Vector());
+  for (unsigned l = 0; l < width_; ++l) {
+    for (std::uint32_t k = 0; k < count; ++k) {
+      b_.CreateStore(b_.CreateExtractElement(operands[k], l), b_.CreateConstInBoundsGEP1_64(Double(), args_, k));
+    }
+    llvm::Value* r = b_.CreateCall(callee, {args_, b_.getInt32(count)});
+    result = b_.CreateInsertElement(result, r, l);
+  }
+  return result;
+}
+
+llvm::Value* LaneEmitter::CallPow(llvm::Value* x, llvm::Value* y) {
+  auto* type = llvm::FunctionType::get(Double(), {Double(), Double()}, false);
+  llvm::FunctionCallee callee = module_.getOrInsertFunction(kPowSymbol, type);
+  llvm::Value* result = llvm::UndefValue::get(Vector());
+  for (unsigned l = 0; l < width_; ++l) {
+    llvm::Value* r = b_.CreateCall(callee, {b_.CreateExtractElement(x, l), b_.CreateExtractElement(y, l)});
+    result = b_.CreateInsertElement(result, r, l);
+  }
+  return result;
+}
+
+// `exponent`: W i64 values.
+llvm::Value* LaneEmitter::CallPowInteger(llvm::Value* base, llvm::Value* exponent) {
+  auto* type = llvm::FunctionType::get(Double(), {Double(), b_.getInt64Ty()}, false);
+  llvm::FunctionCallee callee = module_.getOrInsertFunction(kPowIntegerSymbol, type);
+  llvm::Value* result = llvm::UndefValue::get(Vector());
+  for (unsigned l = 0; l < width_; ++l) {
+    llvm::Value* r =
+        b_.CreateCall(callee, {b_.CreateExtractElement(base, l), b_.CreateExtractElement(exponent, l)});
+    result = b_.CreateInsertElement(result, r, l);
+  }
+  return result;
+}
+
+bool LaneEmitter::EmitInstr(std::size_t i) {
+  const Instr& in = stream_[i];
+  auto load = [&](std::uint32_t s) { return Read(s); };
+  auto* i64s = llvm::FixedVectorType::get(b_.getInt64Ty(), width_);
+  switch (in.op) {
+    case Op::Mov: Write(in.d, load(in.a)); return true;
+    case Op::Add: Write(in.d, Arith('+', load(in.a), load(in.b))); return true;
+    case Op::Sub: Write(in.d, Arith('-', load(in.a), load(in.b))); return true;
+    case Op::Mul: Write(in.d, Arith('*', load(in.a), load(in.b))); return true;
+    case Op::Div: Write(in.d, Arith('/', load(in.a), load(in.b))); return true;
+    case Op::IDiv: Write(in.d, Unary(llvm::Intrinsic::trunc, Arith('/', load(in.a), load(in.b)))); return true;
+    case Op::Neg: Write(in.d, b_.CreateFNeg(load(in.a))); return true;
+    case Op::Pow: Write(in.d, CallPow(load(in.a), load(in.b))); return true;
+    case Op::PowK:
+      Write(in.d, CallPowInteger(load(in.a), llvm::ConstantInt::get(i64s, static_cast<std::uint64_t>(static_cast<std::int64_t>(
+                                                                              static_cast<std::int32_t>(in.b))))));
+      return true;
+    case Op::PowI: Write(in.d, CallPowInteger(load(in.a), b_.CreateFPToSI(load(in.b), i64s))); return true;
+    case Op::Lt: Write(in.d, Bool(b_.CreateFCmpOLT(load(in.a), load(in.b)))); return true;
+    case Op::Le: Write(in.d, Bool(b_.CreateFCmpOLE(load(in.a), load(in.b)))); return true;
+    case Op::Eq: Write(in.d, Bool(b_.CreateFCmpOEQ(load(in.a), load(in.b)))); return true;
+    case Op::Ne: Write(in.d, Bool(b_.CreateFCmpUNE(load(in.a), load(in.b)))); return true;
+    case Op::Gt: Write(in.d, Bool(b_.CreateFCmpOGT(load(in.a), load(in.b)))); return true;
+    case Op::Ge: Write(in.d, Bool(b_.CreateFCmpOGE(load(in.a), load(in.b)))); return true;
+    case Op::And:
+      Write(in.d, Bool(b_.CreateAnd(b_.CreateFCmpUNE(load(in.a), Splat(0.0)), b_.CreateFCmpUNE(load(in.b), Splat(0.0)))));
+      return true;
+    case Op::Or:
+      Write(in.d, Bool(b_.CreateOr(b_.CreateFCmpUNE(load(in.a), Splat(0.0)), b_.CreateFCmpUNE(load(in.b), Splat(0.0)))));
+      return true;
+    case Op::Not: Write(in.d, Bool(b_.CreateFCmpOEQ(load(in.a), Splat(0.0)))); return true;
+    case Op::Trunc: Write(in.d, Unary(llvm::Intrinsic::trunc, load(in.a))); return true;
+    case Op::F32Round:
+      Write(in.d, b_.CreateFPExt(b_.CreateFPTrunc(load(in.a), llvm::FixedVectorType::get(b_.getFloatTy(), width_)),
+                                 Vector()));
+      return true;
+    case Op::Call: Write(in.d, CallIntrinsic(in.aux, in.a, in.b)); return true;
+    case Op::Call1: Write(in.d, CallIntrinsic(in.aux, in.a, 1)); return true;
+    case Op::Abs: Write(in.d, Unary(llvm::Intrinsic::fabs, load(in.a))); return true;
+    case Op::Sqrt: Write(in.d, Unary(llvm::Intrinsic::sqrt, load(in.a))); return true;
+    case Op::Mov2:
+      Write(in.d, load(in.a));
+      Write(in.b, load(in.aux));
+      return true;
+    case Op::AbsLt: Write(in.d, Bool(b_.CreateFCmpOLT(Unary(llvm::Intrinsic::fabs, load(in.a)), load(in.b)))); return true;
+    case Op::AbsGt: Write(in.d, Bool(b_.CreateFCmpOGT(Unary(llvm::Intrinsic::fabs, load(in.a)), load(in.b)))); return true;
+    case Op::DivAbs: Write(in.d, Arith('/', load(in.b), Unary(llvm::Intrinsic::fabs, load(in.a)))); return true;
+    default: return EmitControl(i) || EmitFused(in);
+  }
+}
+
+// The lanes at this instruction for which `condition` holds go to `target`;
+// the others go on.
+void LaneEmitter::JumpIf(std::uint32_t target, llvm::Value* condition) {
+  incoming_[target] = Or(incoming_[target], And(live_, condition));
+  live_ = And(live_, b_.CreateNot(condition));
+}
+
+bool LaneEmitter::EmitControl(std::size_t i) {
+  const Instr& in = stream_[i];
+  switch (in.op) {
+    case Op::Jump:
+      incoming_[in.a] = Or(incoming_[in.a], live_);
+      live_ = nullptr;
+      return true;
+    case Op::JumpIfZero: JumpIf(in.b, b_.CreateFCmpOEQ(Read(in.a), Splat(0.0))); return true;
+    case Op::Halt: live_ = nullptr; return true;
+    case Op::JumpIfNotLt: CompareAndJump(i, b_.CreateFCmpOLT(Read(in.a), Read(in.b))); return true;
+    case Op::JumpIfNotLe: CompareAndJump(i, b_.CreateFCmpOLE(Read(in.a), Read(in.b))); return true;
+    case Op::JumpIfNotEq: CompareAndJump(i, b_.CreateFCmpOEQ(Read(in.a), Read(in.b))); return true;
+    case Op::JumpIfNotNe: CompareAndJump(i, b_.CreateFCmpUNE(Read(in.a), Read(in.b))); return true;
+    case Op::JumpIfNotGt: CompareAndJump(i, b_.CreateFCmpOGT(Read(in.a), Read(in.b))); return true;
+    case Op::JumpIfNotGe: CompareAndJump(i, b_.CreateFCmpOGE(Read(in.a), Read(in.b))); return true;
+    case Op::JumpIfNotAbsLt:
+      CompareAndJump(i, b_.CreateFCmpOLT(Unary(llvm::Intrinsic::fabs, Read(in.a)), Read(in.b)));
+      return true;
+    case Op::JumpIfNotAbsGt:
+      CompareAndJump(i, b_.CreateFCmpOGT(Unary(llvm::Intrinsic::fabs, Read(in.a)), Read(in.b)));
+      return true;
+    default: return false;
+  }
+}
+
+// v[d] = the condition; on to the next instruction where it holds, else to aux.
+void LaneEmitter::CompareAndJump(std::size_t i, llvm::Value* condition) {
+  const Instr& in = stream_[i];
+  Write(in.d, Bool(condition));
+  JumpIf(in.aux, b_.CreateNot(condition));
+}
+
+bool LaneEmitter::EmitFused(const Instr& in) {
+  switch (in.op) {
+#define CALL1_THEN(second, op)                                                \
+  case Op::Call1##second##L:                                                  \
+    Write(in.d, Arith(#op[0], CallIntrinsic(in.aux, in.a, 1), Read(in.b)));   \
+    return true;                                                              \
+  case Op::Call1##second##R:                                                  \
+    Write(in.d, Arith(#op[0], Read(in.b), CallIntrinsic(in.aux, in.a, 1)));   \
+    return true;
+    CALL1_THEN(Add, +)
+    CALL1_THEN(Sub, -)
+    CALL1_THEN(Mul, *)
+    CALL1_THEN(Div, /)
+#undef CALL1_THEN
+#define FUSE(name, first, second, op1, op2)                                              \
+  case Op::name##L:                                                                      \
+    Write(in.d, Arith(#op2[0], Arith(#op1[0], Read(in.a), Read(in.b)), Read(in.aux)));   \
+    return true;                                                                         \
+  case Op::name##R:                                                                      \
+    Write(in.d, Arith(#op2[0], Read(in.aux), Arith(#op1[0], Read(in.a), Read(in.b))));   \
+    return true;
+#include "runtime/compile/fused_ops.def"
+#undef FUSE
+    default: return false;
+  }
+}
+
+}  // namespace
+
+llvm::Function* EmitLaneDerivative(llvm::Module& module, const Program& program, int width, LaneLayout& layout,
+                                   std::string& why) {
+  LaneEmitter emitter(module, program, width);
+  return emitter.Emit(layout, why);
+}
+
+}  // namespace intgrl::runtime

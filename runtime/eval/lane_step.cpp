@@ -1,0 +1,142 @@
+// One fixed step of an explicit Runge-Kutta method for W lanes at once
+// (jit_codegen.h: EmitLaneStep).
+//
+// The scalar native step (jit_step.cpp) over <W x double>: each stage's
+// states y0 + h * (0 + a_i0*k_0 + a_i1*k_1 + ...) summed in j order, TIME
+// the window's clamp of t + c_i*h, KEEP 0, then the vector DERIVATIVE
+// (lane_codegen.cpp). t, h and the window are each lane's own, so lanes
+// whose steps were shortened to land on their own events still step
+// together. No fast-math flag: every lane's value is its scalar step's.
+#include <llvm/IR/IRBuilder.h>
+#include <llvm/IR/Verifier.h>
+
+#include "runtime/eval/lane_codegen.h"
+
+namespace intgrl::runtime {
+namespace {
+
+class LaneStepEmitter {
+ public:
+  LaneStepEmitter(llvm::Module& module, const Tableau& tableau, const Program& program, int width,
+                  llvm::Function* derivative)
+      : module_(module), b_(module.getContext()), tableau_(tableau), program_(program),
+        width_(static_cast<unsigned>(width)), derivative_(derivative), n_(program.state_count) {}
+
+  bool Emit(const std::string& name);
+
+ private:
+  llvm::Type* Double() { return b_.getDoubleTy(); }
+  llvm::Type* Vector() { return llvm::FixedVectorType::get(Double(), width_); }
+  llvm::Value* Splat(double x) { return llvm::ConstantFP::get(Vector(), x); }
+  llvm::Value* SlotPtr(std::uint32_t s) {
+    return b_.CreateBitCast(b_.CreateConstInBoundsGEP1_64(Double(), vs_, std::uint64_t{s} * width_),
+                            Vector()->getPointerTo());
+  }
+  llvm::Value* LoadSlot(std::uint32_t s) { return b_.CreateAlignedLoad(Vector(), SlotPtr(s), llvm::Align(8)); }
+  void StoreSlot(std::uint32_t s, llvm::Value* x) { b_.CreateAlignedStore(x, SlotPtr(s), llvm::Align(8)); }
+  llvm::Value* LoadLanes(llvm::Value* p) {
+    return b_.CreateAlignedLoad(Vector(), b_.CreateBitCast(p, Vector()->getPointerTo()), llvm::Align(8));
+  }
+
+  void SetStates(const std::vector<double>& w);
+  void SetTime(double c);
+
+  llvm::Module& module_;
+  llvm::IRBuilder<> b_;
+  const Tableau& tableau_;
+  const Program& program_;
+  const unsigned width_;
+  llvm::Function* derivative_;
+  const std::uint32_t n_;
+  llvm::Value *vs_ = nullptr, *t_ = nullptr, *h_ = nullptr, *lo_ = nullptr, *hi_ = nullptr;
+  std::vector<llvm::Value*> y0_;
+  std::vector<std::vector<llvm::Value*>> k_;  // k_[stage][state]
+};
+
+bool LaneStepEmitter::Emit(const std::string& name) {
+  llvm::LLVMContext& ctx = module_.getContext();
+  llvm::Type* dptr = llvm::Type::getDoublePtrTy(ctx);
+  auto* type = llvm::FunctionType::get(b_.getVoidTy(), {dptr, dptr, dptr, dptr, dptr}, false);
+  llvm::Function* fn = llvm::Function::Create(type, llvm::Function::ExternalLinkage, name, module_);
+  fn->addFnAttr(llvm::Attribute::NoUnwind);
+  fn->addParamAttr(0, llvm::Attribute::NoAlias);
+  vs_ = fn->getArg(0);
+  b_.SetInsertPoint(llvm::BasicBlock::Create(ctx, "entry", fn));
+  t_ = LoadLanes(fn->getArg(1));
+  h_ = LoadLanes(fn->getArg(2));
+  lo_ = LoadLanes(fn->getArg(3));
+  hi_ = LoadLanes(fn->getArg(4));
+  k_.assign(static_cast<std::size_t>(tableau_.stages()), {});
+  for (std::uint32_t q = 0; q < n_; ++q) {
+    y0_.push_back(LoadSlot(q));
+    k_[0].push_back(LoadSlot(n_ + q));
+  }
+  for (int i = 1; i < tableau_.stages(); ++i) {
+    SetStates(tableau_.a[i]);
+    SetTime(tableau_.c[i]);
+    b_.CreateCall(derivative_, {vs_});
+    for (std::uint32_t q = 0; q < n_; ++q) k_[i].push_back(LoadSlot(n_ + q));
+  }
+  SetStates(tableau_.b);
+  b_.CreateRetVoid();
+  std::string errors;
+  llvm::raw_string_ostream out(errors);
+  if (llvm::verifyFunction(*fn, &out)) {
+    fn->eraseFromParent();
+    return false;
+  }
+  return true;
+}
+
+// The states y0 + h * sum_j w[j] k_j, each sum from zero in j order.
+void LaneStepEmitter::SetStates(const std::vector<double>& w) {
+  for (std::uint32_t q = 0; q < n_; ++q) {
+    llvm::Value* acc = Splat(0.0);
+    for (std::size_t j = 0; j < w.size(); ++j) acc = b_.CreateFAdd(acc, b_.CreateFMul(Splat(w[j]), k_[j][q]));
+    StoreSlot(q, b_.CreateFAdd(y0_[q], b_.CreateFMul(h_, acc)));
+  }
+}
+
+// TIME = EvalWindow::At(t + c*h) in each lane, KEEP = 0.
+void LaneStepEmitter::SetTime(double c) {
+  llvm::Value* t = b_.CreateFAdd(t_, b_.CreateFMul(Splat(c), h_));
+  llvm::Value* upper = b_.CreateSelect(b_.CreateFCmpOGT(t, hi_), hi_, t);
+  llvm::Value* clamped = b_.CreateSelect(b_.CreateFCmpOLT(t, lo_), lo_, upper);
+  StoreSlot(program_.system_slot(SystemSlot::Time), clamped);
+  StoreSlot(program_.system_slot(SystemSlot::Keep), Splat(0.0));
+}
+
+}  // namespace
+
+bool EmitLaneStep(llvm::Module& module, const std::string& name, const Tableau& tableau, const Program& program,
+                  int width, LaneLayout& layout, std::string& why) {
+  if (program.state_count > kMaxNativeStepStates) {
+    why = "the model has more than " + std::to_string(kMaxNativeStepStates) + " states";
+    return false;
+  }
+  if (program.hex_float || program.float32) {
+    why = program.hex_float ? "--ibm-float truncates the states at every evaluation"
+                            : "--float32 rounds the states at every evaluation";
+    return false;
+  }
+  llvm::Function* derivative = EmitLaneDerivative(module, program, width, layout, why);
+  if (derivative == nullptr) return false;
+  LaneStepEmitter emitter(module, tableau, program, width, derivative);
+  if (!emitter.Emit(name)) {
+    why = "invalid IR for the step";
+    return false;
+  }
+  // The step reads and writes the states, the derivatives, TIME and KEEP.
+  std::vector<char> in(program.slot_count, 0);
+  for (std::uint32_t s : layout.slots) in[s] = 1;
+  for (std::uint32_t s = 0; s < 2 * program.state_count; ++s) in[s] = 1;
+  in[program.system_slot(SystemSlot::Time)] = 1;
+  in[program.system_slot(SystemSlot::Keep)] = 1;
+  layout.slots.clear();
+  for (std::uint32_t s = 0; s < program.slot_count; ++s) {
+    if (in[s]) layout.slots.push_back(s);
+  }
+  return true;
+}
+
+}  // namespace intgrl::runtime

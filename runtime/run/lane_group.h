@@ -1,0 +1,77 @@
+// W runs of one model at once, one per SIMD lane (docs/performance.md,
+// "Lanes").
+//
+// Each lane is a fiber (Boost.Context) that makes whole runs, as a thread
+// would: the run loop, its events, FINISH, output and TERMINAL are the
+// scalar code, per lane. Only the fixed steps are made together: a run's
+// ExplicitRungeKutta::Step hands its step to the group (LaneHook) and the
+// fiber waits; when every lane still running has handed one over, the
+// group copies the lanes' slots into one lane-interleaved array, makes all
+// their steps in one call of the lane step (NativeCode::LaneStepFor: the
+// phases and the step over <W x double>), copies the slots back and
+// resumes the lanes. A lane whose task has ended (no run left) is masked
+// out: its column is not copied back, and the others go on.
+//
+// Each lane's arithmetic is its scalar step's, so every run gives the bits
+// it gives alone, whatever W is and whichever lane it is in. One group
+// lives on one thread; a sweep's threads each run a group.
+#pragma once
+
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runtime/eval/model_state.h"
+
+namespace intgrl::runtime {
+
+// The lane width for doubles this CPU has: 8 with AVX-512F, 4 with AVX2
+// (or AVX), 2 with SSE2 only.
+int HostLaneWidth();
+
+class LaneGroup final : public LaneHook {
+ public:
+  // `native`: the compiled code every lane's runs share (its lane steps are
+  // compiled at the first step of each method).
+  LaneGroup(NativeCode& native, int width);
+  ~LaneGroup() override;
+  LaneGroup(const LaneGroup&) = delete;
+  LaneGroup& operator=(const LaneGroup&) = delete;
+
+  // Runs task(lane) for every lane, each in its own fiber, until all have
+  // returned. An exception a task throws is rethrown here, after the others
+  // ended.
+  void Run(const std::function<void(int lane)>& task);
+
+  bool Step(ModelState& model, const Tableau& tableau, double t, double h, double lo, double hi) override;
+
+  int width() const { return width_; }
+  // Lane steps made, and the group steps they were made in (lane_steps /
+  // group_steps / width is how full the lanes were).
+  long long lane_steps() const { return lane_steps_; }
+  long long group_steps() const { return group_steps_; }
+  // Why a method's steps were made alone, once per method: "RK5: ...".
+  const std::vector<std::string>& scalar_reasons() const { return scalar_reasons_; }
+
+ private:
+  struct Lane;
+  const LaneStep& StepOf(const Tableau& tableau);
+  void StepPosted();
+  void StepTogether(const Tableau& tableau, const LaneStep& step);
+
+  NativeCode& native_;
+  const int width_;
+  std::vector<Lane> lanes_;
+  int current_ = -1;  // the lane whose fiber runs
+  std::vector<double> interleaved_;  // slot s of lane l at [s*width + l]
+  std::vector<double> t_, h_, lo_, hi_;
+  std::vector<std::pair<const Tableau*, const LaneStep*>> steps_;
+  long long lane_steps_ = 0;
+  long long group_steps_ = 0;
+  std::vector<std::string> scalar_reasons_;
+};
+
+}  // namespace intgrl::runtime

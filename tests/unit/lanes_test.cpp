@@ -1,0 +1,333 @@
+// Lanes (runtime/run/lane_group.h): W runs of one model made at once, one
+// per SIMD lane, against the same runs made one at a time by the reference
+// interpreter. Each lane's arithmetic is its scalar run's, operation for
+// operation, so every expected value here is the scalar run's own output,
+// bit for bit: the status, the messages, the step and evaluation counts and
+// every output row. Where a test also states a number (a FINISH time, a
+// level an IF holds a state at), it is derived in the test from the model's
+// equations.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "intgrl/sweep.h"
+#include "runtime/eval/jit.h"
+#include "runtime/run/lane_group.h"
+#include "runtime/run/run.h"
+#include "runtime/run/run_specs.h"
+#include "tests/support/process.h"
+#include "tests/support/run_helpers.h"
+
+namespace intgrl::testing {
+namespace {
+
+// One run of a listing with its overrides (--set values, --method).
+struct Job {
+  std::map<std::string, double> set;
+  std::string method;
+};
+
+struct Output {
+  runtime::RunStatus status = runtime::RunStatus::Ok;
+  std::vector<runtime::Series> runs;
+  runtime::RunStats stats;
+  std::vector<std::string> messages;
+};
+
+Output RunJob(const Interpreter& in, const Job& job, const runtime::RunRequest& request) {
+  runtime::SeriesRecorder recorder;
+  lang::DiagnosticSink diags;
+  Output out;
+  const std::vector<runtime::RunSpec> specs =
+      runtime::FinishRunSpecs(in.card_specs(), runtime::RunOverrides{job.set, job.method}, in.program(), diags);
+  out.status = runtime::RunSpecs(in.program(), specs, request, recorder, diags, &out.stats);
+  out.runs = std::move(recorder.runs());
+  for (const lang::Diagnostic& d : diags.all()) out.messages.push_back(d.message);
+  return out;
+}
+
+// The job alone, interpreted.
+Output Scalar(const Interpreter& in, const Job& job) {
+  runtime::RunRequest request = in.MakeRequest();
+  request.tier = runtime::Tier::Interp;
+  return RunJob(in, job, request);
+}
+
+// What a lane group of `width` made of `jobs`: lane l takes jobs l, l +
+// width, ... in order (so the same job sits in another lane for another
+// width), each run a lane of the group.
+struct LaneOutputs {
+  std::vector<Output> outputs;
+  long long lane_steps = 0;
+  long long group_steps = 0;
+  std::vector<std::string> scalar_reasons;
+};
+
+LaneOutputs Lanes(const Interpreter& in, const std::vector<Job>& jobs, int width) {
+  std::shared_ptr<runtime::NativeCode> native = runtime::NativeCode::Compile(in.program());
+  runtime::LaneGroup group(*native, width);
+  LaneOutputs out;
+  out.outputs.resize(jobs.size());
+  group.Run([&](int lane) {
+    runtime::RunRequest request = in.MakeRequest();
+    request.native = native;
+    request.lanes = &group;
+    for (std::size_t j = static_cast<std::size_t>(lane); j < jobs.size(); j += static_cast<std::size_t>(width)) {
+      out.outputs[j] = RunJob(in, jobs[j], request);
+    }
+  });
+  out.lane_steps = group.lane_steps();
+  out.group_steps = group.group_steps();
+  out.scalar_reasons = group.scalar_reasons();
+  return out;
+}
+
+bool SameBits(double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; }
+
+void ExpectSame(const Output& ref, const Output& got, const std::string& what) {
+  SCOPED_TRACE(what);
+  EXPECT_EQ(ref.status, got.status);
+  EXPECT_EQ(ref.messages, got.messages);
+  EXPECT_EQ(ref.stats.steps, got.stats.steps);
+  EXPECT_EQ(ref.stats.evaluations, got.stats.evaluations);
+  EXPECT_EQ(ref.stats.finish_stops, got.stats.finish_stops);
+  ASSERT_EQ(ref.runs.size(), got.runs.size());
+  for (std::size_t r = 0; r < ref.runs.size(); ++r) {
+    const runtime::Series& a = ref.runs[r];
+    const runtime::Series& b = got.runs[r];
+    ASSERT_EQ(a.times.size(), b.times.size()) << "run " << r + 1;
+    for (std::size_t k = 0; k < a.times.size(); ++k) {
+      ASSERT_TRUE(SameBits(a.times[k], b.times[k])) << "run " << r + 1 << " row " << k;
+      for (std::size_t j = 0; j < a.rows[k].size(); ++j) {
+        ASSERT_TRUE(SameBits(a.rows[k][j], b.rows[k][j]))
+            << a.names[j] << " at TIME " << a.times[k] << ": " << a.rows[k][j] << " vs " << b.rows[k][j];
+      }
+    }
+  }
+}
+
+void LoadText(Interpreter& in, const std::string& text) { ASSERT_TRUE(in.LoadString("lanes.csmp", text)); }
+
+// Each job of `jobs` made in lanes of `width` is its scalar run.
+void ExpectLanesAreScalar(const Interpreter& in, const std::vector<Job>& jobs, int width, const std::string& what) {
+  LaneOutputs lanes = Lanes(in, jobs, width);
+  EXPECT_TRUE(lanes.scalar_reasons.empty()) << what << ": " << lanes.scalar_reasons.front();
+  EXPECT_GT(lanes.lane_steps, 0) << what;
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    ExpectSame(Scalar(in, jobs[j]), lanes.outputs[j], what + ", job " + std::to_string(j) + ", W " + std::to_string(width));
+  }
+}
+
+const char* const kFixedStepMethods[] = {"RECT", "TRAPZ", "SIMP", "RKSFX", "RKSDP", "RK5"};
+
+class LanesOnThesisListings : public ::testing::TestWithParam<std::string> {};
+
+// Every thesis listing under every fixed-step method, four lanes, each job
+// with its own FINTIM and DELT: the lanes step with their own h and end
+// at different times (a lane whose run ended is masked out).
+TEST_P(LanesOnThesisListings, EveryFixedStepMethodGivesTheScalarBits) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  Interpreter in;
+  ASSERT_TRUE(in.LoadFile(SourcePath("examples/thesis/" + GetParam() + ".csmp")));
+  for (const char* method : kFixedStepMethods) {
+    std::vector<Job> jobs;
+    for (int j = 0; j < 5; ++j) {
+      jobs.push_back(Job{{{"FINTIM", 0.1 + 0.05 * j}, {"DELT", j % 2 == 0 ? 0.001 : 0.0005}}, method});
+    }
+    ExpectLanesAreScalar(in, jobs, 4, GetParam() + " " + method);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Thesis, LanesOnThesisListings,
+                         ::testing::Values("appendix_a_pd_sine", "appendix_a_pd_step", "appendix_a_pid_sine",
+                                           "appendix_a_pid_step", "appendix_b_sine", "appendix_b_step"));
+
+// Appendix B's MU x K1 grid: the friction sliders' memory variables THS and
+// XS are each lane's own, and the sliders stick and slip at different times
+// in different lanes. W = 1, 2 and 4, and the job order reversed (so each
+// job sits in other lanes): every run is its scalar run, whatever its lane.
+TEST(Lanes, AppendixBGridIsTheScalarRunsForAnyWidthAndLane) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  Interpreter in;
+  ASSERT_TRUE(in.LoadFile(SourcePath("examples/thesis/appendix_b_sine.csmp")));
+  std::vector<Job> jobs;
+  for (double mu : {0.05, 0.2, 0.5}) {
+    for (double k1 : {10.0, 25.0, 40.0}) jobs.push_back(Job{{{"MU", mu}, {"K1", k1}, {"FINTIM", 0.3}}, "RK5"});
+  }
+  for (int width : {1, 2, 4}) ExpectLanesAreScalar(in, jobs, width, "grid");
+  std::vector<Job> reversed(jobs.rbegin(), jobs.rend());
+  ExpectLanesAreScalar(in, reversed, 4, "grid reversed");
+  ExpectLanesAreScalar(in, reversed, 3, "grid reversed");
+}
+
+// FINISH at a different time in each lane: X = R*TIME reaches 0.5 at TIME
+// 0.5/R, so with R = 1, 2, 4, 8 the lanes stop at 0.5, 0.25, 0.125 and
+// 0.0625 while the others go on.
+TEST(Lanes, FinishStopsEachLaneAtItsOwnTime) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  Interpreter in;
+  LoadText(in, R"(TITLE FINISH PER LANE
+PARAM R=1.0
+X = INTGRL(0.0, R)
+FINISH X = 0.5
+METHOD RK5
+TIMER FINTIM=2.0, DELT=0.01, PRDEL=0.01
+PRINT X
+END
+STOP
+)");
+  std::vector<Job> jobs;
+  for (double r : {1.0, 2.0, 4.0, 8.0}) jobs.push_back(Job{{{"R", r}}, ""});
+  LaneOutputs lanes = Lanes(in, jobs, 4);
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    ExpectSame(Scalar(in, jobs[j]), lanes.outputs[j], "R " + std::to_string(jobs[j].set["R"]));
+    const runtime::Series& s = lanes.outputs[j].runs.at(0);
+    const double r = jobs[j].set["R"];
+    EXPECT_NEAR(s.times.back(), 0.5 / r, 1e-9) << "R " << r;
+    EXPECT_NEAR(s.rows.back().at(0), 0.5, 1e-9) << "R " << r;
+    EXPECT_EQ(lanes.outputs[j].stats.finish_stops, 1);
+  }
+  EXPECT_GT(lanes.lane_steps, 0);
+  // The lanes end at different steps: fewer lane steps than 4 per group step.
+  EXPECT_LT(lanes.lane_steps, 4 * lanes.group_steps);
+}
+
+// An IF that sends lanes different ways at the same time: X rises at rate 1
+// until it passes C, then stays. With DELT = 0.01 and RECT, X is k*0.01
+// after step k, so X ends at the first multiple of 0.01 at or above C.
+TEST(Lanes, LanesTakeDifferentIfBranches) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  Interpreter in;
+  LoadText(in, R"(TITLE IF PER LANE
+PARAM C=0.5
+DERIVATIVE
+NOSORT
+      IF (X .LT. C) THEN
+         D = 1.0
+      ELSE
+         D = 0.0
+      ENDIF
+      X = INTGRL(0.0, D)
+METHOD RECT
+TIMER FINTIM=1.0, DELT=0.01, PRDEL=0.1
+PRINT X, D
+END
+STOP
+)");
+  std::vector<Job> jobs;
+  for (double c : {0.105, 0.305, 0.505, 0.705}) jobs.push_back(Job{{{"C", c}}, ""});
+  LaneOutputs lanes = Lanes(in, jobs, 4);
+  EXPECT_TRUE(lanes.scalar_reasons.empty());
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    ExpectSame(Scalar(in, jobs[j]), lanes.outputs[j], "C " + std::to_string(jobs[j].set["C"]));
+    const double c = jobs[j].set["C"];
+    EXPECT_NEAR(lanes.outputs[j].runs.at(0).rows.back().at(0), std::ceil(c / 0.01) * 0.01, 1e-9) << "C " << c;
+    EXPECT_EQ(lanes.outputs[j].runs.at(0).rows.back().at(1), 0.0) << "C " << c;
+  }
+}
+
+// A GO TO loop has no vector form: the group makes those steps alone, says
+// why, and the runs are still the scalar runs.
+TEST(Lanes, AGoToLoopIsSteppedAloneWithTheReason) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  Interpreter in;
+  LoadText(in, R"(TITLE GO TO LOOP
+PARAM K=3.0
+DERIVATIVE
+NOSORT
+      N = 0
+30    N = N + 1
+      IF (N .LT. 4) GO TO 30
+      X = INTGRL(0.0, K*N)
+METHOD RK5
+TIMER FINTIM=0.5, DELT=0.01, PRDEL=0.1
+PRINT X, N
+END
+STOP
+)");
+  std::vector<Job> jobs = {Job{{{"K", 1.0}}, ""}, Job{{{"K", 2.0}}, ""}};
+  LaneOutputs lanes = Lanes(in, jobs, 4);
+  ASSERT_EQ(lanes.scalar_reasons.size(), 1u);
+  EXPECT_NE(lanes.scalar_reasons[0].find("GO TO loop"), std::string::npos) << lanes.scalar_reasons[0];
+  EXPECT_EQ(lanes.lane_steps, 0);
+  for (std::size_t j = 0; j < jobs.size(); ++j) ExpectSame(Scalar(in, jobs[j]), lanes.outputs[j], "K");
+  // X = 4*K*TIME.
+  EXPECT_NEAR(lanes.outputs[1].runs.at(0).rows.back().at(0), 4.0 * 2.0 * 0.5, 1e-9);
+}
+
+// A listing of several runs with TERMINAL, each run a lane's: the runs of
+// the listing follow each other in the lane as they do alone.
+TEST(Lanes, SeveralRunsOfAListingInALane) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  Interpreter in;
+  LoadText(in, R"(TITLE SEVERAL RUNS, TERMINAL
+PARAM G=1.0, M=2.0
+INITIAL
+      GM = G*M
+      R = SQRT(GM)
+DYNAMIC
+      P = GM*COS(TIME)
+DERIVATIVE
+      A = (P - R*V - GM*X)/(M + 0.5)
+      V = INTGRL(1.0, A)
+      X = INTGRL(0.0, V)
+TERMINAL
+      Q = X + V
+METHOD RK5
+TIMER FINTIM=1.0, DELT=0.01, PRDEL=0.1
+PRINT A, V, X, P, R
+END
+PARAM G=3.0
+END
+PARAM M=0.5
+END
+STOP
+)");
+  std::vector<Job> jobs;
+  for (double g : {0.5, 1.0, 1.5}) jobs.push_back(Job{{{"G", g}}, ""});
+  ExpectLanesAreScalar(in, jobs, 2, "runs");
+}
+
+// The public sweep: the same rows with lanes of 1, 2 and 4 (Appendix B, a
+// MU x K1 grid, max |THE| and the final THE).
+TEST(Lanes, SweepRowsAreTheSameForAnyLaneWidth) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  LoadOptions load;
+  LoadResult loaded = LoadFile(SourcePath("examples/thesis/appendix_b_sine.csmp"), load);
+  ASSERT_TRUE(loaded.model != nullptr);
+  std::vector<std::vector<SweepRow>> results;
+  for (int lanes : {1, 2, 4}) {
+    SweepOptions o;
+    o.axes = {{SweepAxisOption::Kind::List, "MU=0.1,0.3", false, ""}, {SweepAxisOption::Kind::Grid, "K1=10:40:5", false, ""}};
+    o.metrics = {"EMAX=max(abs(THE))", "EEND=final(THE)"};
+    o.run.set["FINTIM"] = 0.2;
+    o.lanes = lanes;
+    SweepProblem problem;
+    std::unique_ptr<Sweep> s = Sweep::Prepare(loaded.model, o, problem);
+    ASSERT_TRUE(s != nullptr) << problem.message;
+    if (lanes == 1) {
+      EXPECT_NE(s->lanes().find("not used"), std::string::npos) << s->lanes();
+    } else {
+      EXPECT_EQ(s->lanes(), "lanes: " + std::to_string(lanes) + " runs per lane group (METHOD RK5)");
+    }
+    SweepResults r = s->Run(2);
+    ASSERT_EQ(r.status, RunStatus::Ok) << r.failure;
+    ASSERT_EQ(r.rows.size(), 10u);
+    results.push_back(r.rows);
+  }
+  for (std::size_t k = 1; k < results.size(); ++k) {
+    for (std::size_t i = 0; i < results[0].size(); ++i) {
+      for (std::size_t m = 0; m < 2; ++m) {
+        ASSERT_TRUE(results[0][i].metrics[m].has_value());
+        EXPECT_TRUE(SameBits(*results[0][i].metrics[m], *results[k][i].metrics[m])) << "row " << i;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace intgrl::testing
