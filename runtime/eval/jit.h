@@ -89,6 +89,10 @@ struct JitOptions {
   // environment (code_cache.h: $XDG_CACHE_HOME/intgrl unless
   // INTGRL_NO_CACHE). Off unless asked for: the public RunOptions asks.
   bool code_cache = false;
+  // Tier::Auto, for tests: at the first accepted point after this many
+  // evaluations, wait for the background compile instead of going on
+  // interpreting, so that the switch falls where the test wants it.
+  long long wait_for_background_at = -1;
 };
 
 // The native functions of one program's phases and the JIT that owns them.

@@ -16,6 +16,7 @@ ModelState::ModelState(const Program& program, Tier tier, JitOptions jit, std::s
   if (shared != nullptr) {
     native_ = std::move(shared);
     native_derivative_ = native_->For(program_.derivative);
+    native_from_ = 0;
     return;
   }
   if (tier == Tier::Jit) CompileNative();
@@ -26,9 +27,42 @@ ModelState::~ModelState() = default;
 
 // Native and interpreted code give the same bits on the same slots, so the
 // switch may come at any evaluation.
-void ModelState::CompileNative() {
-  native_ = NativeCode::Compile(program_, jit_options_);
+void ModelState::CompileNative() { Adopt(NativeCode::Compile(program_, jit_options_)); }
+
+void ModelState::Adopt(std::unique_ptr<NativeCode> native) {
+  native_ = std::move(native);
   native_derivative_ = native_->For(program_.derivative);
+  native_from_ = evaluations_;
+}
+
+void ModelState::ExpectRun(long long evaluations, const Tableau* step) {
+  expected_step_ = step;
+  if (compile_at_ > evaluations_ && evaluations >= kJitAfterEvaluations) StartBackgroundCompile();
+}
+
+// Without LLVM there is nothing to wait for: the empty NativeCode is made
+// here.
+void ModelState::StartBackgroundCompile() {
+  compile_at_ = -1;
+  if (native_ != nullptr || background_ != nullptr) return;
+  if (!JitAvailable()) {
+    CompileNative();
+    return;
+  }
+  background_ = std::make_unique<BackgroundCompile>(program_, jit_options_, expected_step_);
+}
+
+void ModelState::AdoptIfReady() {
+  const long long wait_at = jit_options_.wait_for_background_at;
+  if (!background_->Ready() && (wait_at < 0 || evaluations_ < wait_at)) return;
+  Adopt(background_->Take());
+  background_.reset();
+}
+
+void ModelState::WaitForNativeCode() {
+  if (background_ == nullptr) return;
+  background_->Wait();
+  AdoptIfReady();
 }
 
 void ModelState::BeginRun(std::vector<stdlib::Table> tables) {

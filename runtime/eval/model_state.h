@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "runtime/eval/background_compile.h"
 #include "runtime/eval/eval.h"
 #include "runtime/eval/jit.h"
 #include "runtime/compile/program.h"
@@ -34,7 +35,10 @@ class LaneHook {
 class ModelState {
  public:
   // `tier` chooses the evaluator (jit.h): Jit compiles the program's
-  // phases here, Auto once kJitAfterEvaluations evaluations are made.
+  // phases here; Auto compiles them on a second thread when a run is
+  // expected to make kJitAfterEvaluations evaluations (ExpectRun), or once
+  // it has made them, and switches to them at the first accepted point
+  // after they are ready.
   // `shared`: the native code another state compiled for the same program
   // (a sweep compiles once for all its runs), used instead of `tier`;
   // `lanes`: the lane group the fixed steps go to (null: none).
@@ -48,6 +52,12 @@ class ModelState {
   // Goes on with the run before (a CONTINUE run): block histories are kept;
   // the FUNCTION tables of the new run are installed.
   void ContinueRun(std::vector<stdlib::Table> tables) { tables_ = std::move(tables); }
+
+  // A run is about to make about `evaluations` DERIVATIVE evaluations with
+  // the fixed-step method `step` (nullptr for any other): under Tier::Auto a
+  // run long enough to pay for the compile starts it now, in the
+  // background, with that method's native step.
+  void ExpectRun(long long evaluations, const Tableau* step);
 
   const Program& program() const { return program_; }
   double* slots() { return slots_.data(); }
@@ -68,7 +78,9 @@ class ModelState {
     double* v = slots_.data();
     v[program_.system_slot(SystemSlot::Time)] = time;
     v[program_.system_slot(SystemSlot::Keep)] = keep ? 1.0 : 0.0;
-    if (++evaluations_ == compile_at_) CompileNative();
+    if (++evaluations_ == compile_at_) StartBackgroundCompile();
+    // At an accepted point (KEEP = 1), between steps.
+    if (keep && background_ != nullptr) AdoptIfReady();
     const long long at = native_derivative_ != nullptr
                              ? native_derivative_(v, &env_)
                              : Execute(program_.derivative, program_, v, env_);
@@ -107,6 +119,12 @@ class ModelState {
   void BeginHexFloatRun(bool single_precision_states);
   // The native code of the phases, once compiled; nullptr before.
   const NativeCode* native() const { return native_.get(); }
+  // The evaluation from which native code ran: 0 for Tier::Jit, -1 if none.
+  long long native_from() const { return native_from_; }
+  // Whether a background compile was still running (its code unused).
+  bool compiling() const { return background_ != nullptr; }
+  // Waits for a background compile and switches to its code at once.
+  void WaitForNativeCode();
 
   // Messages blocks raised since the last call (AFGEN out of range, ...).
   std::vector<stdlib::BlockEvent>& block_events() { return block_events_; }
@@ -140,9 +158,16 @@ class ModelState {
   LaneHook* lanes_ = nullptr;
   NativeFn native_derivative_ = nullptr;
   JitOptions jit_options_;
-  long long compile_at_ = -1;  // the evaluation that compiles natively (Tier::Auto)
+  long long compile_at_ = -1;  // the evaluation that starts the compile (Tier::Auto)
+  long long native_from_ = -1;
+  const Tableau* expected_step_ = nullptr;  // the method of the run ExpectRun announced
+  // Declared last: destroyed first, so its thread ends before what it reads.
+  std::unique_ptr<BackgroundCompile> background_;
 
   void CompileNative();
+  void StartBackgroundCompile();
+  void AdoptIfReady();
+  void Adopt(std::unique_ptr<NativeCode> native);
   void TruncateStates();
   bool Finish(const Code& code, long long at);
 };

@@ -89,9 +89,14 @@ std::string FormatStats(const RunStats& s) {
       out += fmt::format("JIT: code cache {}: {} object{} loaded, {} compiled\n", s.jit_cache_directory,
                          s.jit_objects_loaded, s.jit_objects_loaded == 1 ? "" : "s", s.jit_objects_compiled);
     }
+    if (s.jit_native_from > 0) {
+      out += fmt::format("JIT: compiled in the background; native from evaluation {} of {}\n", s.jit_native_from,
+                         s.evaluations);
+    }
     for (const std::string& m : s.native_steps) out += "JIT: native step of METHOD " + m + "\n";
     for (const std::string& f : s.jit_fallbacks) out += "JIT: interpreted: " + f + "\n";
   }
+  if (s.jit_unfinished) out += "JIT: the job ended before the background compile did; it was interpreted\n";
   return out;
 }
 
@@ -117,6 +122,7 @@ class RunSequence {
   RunStatus RunOne(const RunSpec& spec, bool rerun);
   void ReportKeptGoing(const RunSpec& spec);
   void NoteHeldPerDelt(const MethodInfo& method, const TimerPlan& plan);
+  void ExpectEvaluations(const MethodInfo& method, const TimerPlan& plan);
   bool RunTerminal(FaultCheck& faults, int run_number);
   bool Prepare(const RunSpec& spec, RunHeader& header, RunSetup& setup, TimerPlan& plan);
   void ApplyRunData(const RunSpec& spec, bool rerun);
@@ -163,8 +169,10 @@ RunStatus RunSequence::RunAll(RunStats* stats_out) {
   }
   if (any_failed && status == RunStatus::Ok) status = RunStatus::RuntimeError;
   stats_.evaluations = model_.evaluations();
+  stats_.jit_unfinished = model_.compiling();
   if (const NativeCode* native = model_.native()) {
     stats_.jit_compiled = true;
+    stats_.jit_native_from = model_.native_from();
     stats_.native_phases = native->native_phases();
     stats_.native_steps = native->native_steps();
     stats_.jit_seconds = native->compile_seconds();
@@ -186,6 +194,16 @@ void RunSequence::ReportKeptGoing(const RunSpec& spec) {
   diags_.report(lang::Severity::Note, lang::DiagCode::KeptGoing, spec.end_span,
                 which + " failed; its rows so far are kept" +
                     (more ? " and the runs after it are still made (--keep-going)" : ""));
+}
+
+// Tells the model how long the run will be, so that Tier::Auto can start
+// compiling at once for a long one. A fixed-step Runge-Kutta method makes a
+// DERIVATIVE evaluation per stage of each DELT; for the others DELT is the
+// planned output spacing and one evaluation per DELT is a floor.
+void RunSequence::ExpectEvaluations(const MethodInfo& method, const TimerPlan& plan) {
+  const bool fixed_rk = method.kind == MethodKind::RungeKutta && !method.variable_step && method.tableau != nullptr;
+  const long long per_step = fixed_rk ? method.tableau->stages() : 1;
+  model_.ExpectRun(plan.steps * per_step, fixed_rk ? method.tableau : nullptr);
 }
 
 // W1085: in a DSL/VS deck DYNAMIC (outside DERIVATIVE) runs once per step,
@@ -295,6 +313,7 @@ RunStatus RunSequence::RunOne(const RunSpec& spec, bool rerun) {
   DebugDumpWriter observer(observer_, model_, request_.debug);
   header.slots = model_.slots();
   NoteHeldPerDelt(*spec.method, plan);
+  ExpectEvaluations(*spec.method, plan);
   observer.BeginRun(header);
   const long long steps_before = stats_.steps;
   // A CONTINUE run keeps TIME, the states and the block histories: no

@@ -358,10 +358,7 @@ TEST(JitTier, AnOpcodeItDoesNotKnowIsInterpreted) {
   EXPECT_EQ(native->fallbacks()[0], "DERIVATIVE: opcode ?");
 }
 
-// Tier::Auto interprets, and compiles natively at the 300,000th
-// evaluation, in the middle of a run: the run gives the interpreter's bits.
-TEST(JitTier, AutoCompilesALongRunAndAgrees) {
-  const std::string text = R"(TITLE A LONG RUN
+const char* const kLongRun = R"(TITLE A LONG RUN
 PARAM W=3.0, Z=0.1
 DERIVATIVE
       A = -2.0*Z*W*V - W*W*X + SIN(TIME)
@@ -373,26 +370,80 @@ PRINT A, V, X
 END
 STOP
 )";
+
+// Tier::Auto: a run planned to make more than kJitAfterEvaluations
+// evaluations (RK5's 6 stages x 100,000 steps) starts compiling on a
+// second thread at once and goes on interpreting; it switches to native
+// code at an accepted point once the code is ready. The test makes it wait
+// at the first accepted point after evaluation 3,000 so the switch falls
+// there: the run gives the interpreter's bits, with the native RK5 step.
+TEST(JitTier, AutoCompilesInTheBackgroundAndSwitchesMidRun) {
   Interpreter in;
-  ASSERT_TRUE(in.LoadString("long.csmp", text));
+  ASSERT_TRUE(in.LoadString("long.csmp", kLongRun));
   const Output ref = RunProgram(in, in.program(), "");
   ASSERT_GT(ref.stats.evaluations, runtime::kJitAfterEvaluations);
-  const Output automatic = RunProgram(in, in.program(), "", runtime::Tier::Auto);
+  runtime::JitOptions jit;
+  jit.wait_for_background_at = 3'000;
+  const Output automatic = RunProgram(in, in.program(), "", runtime::Tier::Auto, jit);
   ExpectSame(ref, automatic);
   EXPECT_EQ(automatic.stats.jit_compiled, runtime::JitAvailable());
+  EXPECT_FALSE(automatic.stats.jit_unfinished);
   if (runtime::JitAvailable()) {
     EXPECT_EQ(automatic.stats.native_phases, 6);
+    // Accepted points come every DELT (6 evaluations, and the one at the
+    // point itself): the switch is within a step of evaluation 3,000.
+    EXPECT_GE(automatic.stats.jit_native_from, 3'000);
+    EXPECT_LE(automatic.stats.jit_native_from, 3'000 + 7);
+    EXPECT_EQ(automatic.stats.native_steps, std::vector<std::string>{"RK5"});
   }
-  // A short run never compiles: Tier::Auto is the Interpreter's default.
+}
+
+// A run not planned to be long (FINTIM = 1 announces 60,000 evaluations)
+// that turns out long (CONTINUE runs after it, here: a second run deck
+// that goes on to FINTIM = 10) starts its compile at the 300,000th
+// evaluation, and agrees.
+TEST(JitTier, AutoStartsCompilingAtTheThresholdWhenTheRunsGrowLong) {
+  std::string text = kLongRun;
+  text.replace(text.find("FINTIM=10.0"), 11, "FINTIM=1.0");
+  text.replace(text.find("END\nSTOP"), 8, "END\nTIMER FINTIM=3.0\nCONTINUE\nTIMER FINTIM=6.0\nCONTINUE\nTIMER FINTIM=9.0\nCONTINUE\nSTOP");
+  Interpreter in;
+  ASSERT_TRUE(in.LoadString("grow.csmp", text)) << text;
+  const Output ref = RunProgram(in, in.program(), "");
+  ASSERT_EQ(ref.runs.size(), 4u);
+  runtime::JitOptions jit;
+  jit.wait_for_background_at = runtime::kJitAfterEvaluations;
+  const Output automatic = RunProgram(in, in.program(), "", runtime::Tier::Auto, jit);
+  ExpectSame(ref, automatic);
+  if (runtime::JitAvailable()) {
+    EXPECT_TRUE(automatic.stats.jit_compiled);
+    EXPECT_GE(automatic.stats.jit_native_from, runtime::kJitAfterEvaluations);
+    EXPECT_LE(automatic.stats.jit_native_from, runtime::kJitAfterEvaluations + 7);
+  }
+}
+
+// Without waiting, wherever the switch falls (or if the compile is not done
+// when the run ends), the results are the interpreter's.
+TEST(JitTier, AutoAgreesWhereverTheSwitchFalls) {
+  Interpreter in;
+  ASSERT_TRUE(in.LoadString("long.csmp", kLongRun));
+  const Output ref = RunProgram(in, in.program(), "");
+  const Output automatic = RunProgram(in, in.program(), "", runtime::Tier::Auto);
+  ExpectSame(ref, automatic);
+  EXPECT_NE(automatic.stats.jit_compiled, automatic.stats.jit_unfinished);
+}
+
+// A short run never compiles: Tier::Auto is the Interpreter's default.
+TEST(JitTier, AutoDoesNotCompileAShortRun) {
   Options options;
   options.overrides["FINTIM"] = 1.0;
   Interpreter short_run(options);
-  ASSERT_TRUE(short_run.LoadString("long.csmp", text));
+  ASSERT_TRUE(short_run.LoadString("long.csmp", kLongRun));
   runtime::SeriesRecorder recorder;
   runtime::RunStats stats;
   EXPECT_EQ(short_run.Run(recorder, &stats), runtime::RunStatus::Ok);
   EXPECT_LT(stats.evaluations, runtime::kJitAfterEvaluations);
   EXPECT_FALSE(stats.jit_compiled);
+  EXPECT_FALSE(stats.jit_unfinished);
 }
 
 // The optimizer removes work: Appendix B's DERIVATIVE runs fewer than half

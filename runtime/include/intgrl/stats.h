@@ -59,6 +59,11 @@ struct RunStats {
   int jit_objects_loaded = 0;
   int jit_objects_compiled = 0;
   std::string jit_cache_directory;
+  // Tier::Auto compiles on a second thread and switches at an accepted
+  // point: the evaluation native code ran from (0 when it ran from the
+  // start, -1 if never), and whether the job ended with the compile unused.
+  long long jit_native_from = -1;
+  bool jit_unfinished = false;
 };
 
 }  // namespace intgrl

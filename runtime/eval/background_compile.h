@@ -1,0 +1,42 @@
+// Tier::Auto's compile on a second thread: the interpreter goes on while
+// LLVM compiles the program's phases (and the native step of the run's
+// method), and the model switches to the native code when it is ready
+// (ModelState). Native and interpreted code give the same bits, so where
+// the switch falls changes nothing in the results.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <thread>
+
+#include "runtime/eval/jit.h"
+
+namespace intgrl::runtime {
+
+class BackgroundCompile {
+ public:
+  // Starts compiling `program` (which must outlive this object) and, if
+  // `step` is given, the native step of that fixed-step method. If no
+  // thread can be started, compiles here and now instead.
+  BackgroundCompile(const Program& program, JitOptions options, const Tableau* step);
+  // Waits for the compile: LLVM's work cannot be abandoned half-way.
+  ~BackgroundCompile();
+  BackgroundCompile(const BackgroundCompile&) = delete;
+  BackgroundCompile& operator=(const BackgroundCompile&) = delete;
+
+  bool Ready() const { return ready_.load(std::memory_order_acquire); }
+  // The compiled code, once Ready(); the thread is joined first.
+  std::unique_ptr<NativeCode> Take();
+  // Blocks until the compile is done (tests, and a caller that wants the
+  // native code now).
+  void Wait();
+
+ private:
+  void Compile(const Program& program, const JitOptions& options, const Tableau* step);
+
+  std::unique_ptr<NativeCode> result_;
+  std::atomic<bool> ready_{false};
+  std::thread thread_;
+};
+
+}  // namespace intgrl::runtime
