@@ -49,10 +49,17 @@ trap 'rm -rf "$work"' EXIT
 # each --tier (auto is the default) and the hand-written program.
 whole_intgrl=("$intgrl" run "$listing" --set FINTIM=$fintim --set PRDEL=$prdel --set OUTDEL=$prdel --quiet)
 whole_reference=("$reference" $fintim $prdel)
+# The code cache (docs/performance.md) is a private one, primed once, so
+# that "jit, warm cache" loads every object and the others compile.
+export XDG_CACHE_HOME="$work/cache"
+"$intgrl" run "$listing" --set FINTIM=$prdel --set PRDEL=$prdel --set OUTDEL=$prdel --quiet --tier jit > /dev/null
+declare -A config=([interp]="--tier interp" [jit]="--tier jit --no-cache" [jit_warm]="--tier jit"
+                   [auto]="--tier auto --no-cache")
 for ((i = 0; i < reps; ++i)); do
-  for tier in interp jit auto; do
-    /usr/bin/time -f "%e %U %S" -o "$work/t" "${whole_intgrl[@]}" --tier $tier > /dev/null
-    cat "$work/t" >> "$work/intgrl_$tier.times"
+  for name in interp jit jit_warm auto; do
+    # shellcheck disable=SC2086
+    /usr/bin/time -f "%e %U %S" -o "$work/t" "${whole_intgrl[@]}" ${config[$name]} > /dev/null
+    cat "$work/t" >> "$work/intgrl_$name.times"
   done
   /usr/bin/time -f "%e %U %S" -o "$work/t" "${whole_reference[@]}" > /dev/null
   cat "$work/t" >> "$work/reference.times"
@@ -104,10 +111,13 @@ for tier, label in [("Raw", "compiled code, reference tier"), ("Threaded", "thre
         row(f"derivative evaluation: {label}", median[key][0], ref_eval, "ns",
             "<= 1.3x" if tier in ("Optimized", "Evaluate", "Jit", "JitEvaluate") else "")
 cpu_r, wall_r = times("reference.times")
-for tier in ("interp", "jit", "auto"):
-    cpu_i, wall_i = times(f"intgrl_{tier}.times")
-    row(f"whole run FINTIM={fintim} --tier {tier} (CPU)", cpu_i, cpu_r, "s", "<= 1.3x")
-    row(f"whole run FINTIM={fintim} --tier {tier} (wall)", wall_i, wall_r, "s", "")
+for name, label, target in [("interp", "--tier interp", "<= 1.3x"),
+                            ("jit", "--tier jit, compiling (--no-cache)", "<= 1.1x"),
+                            ("jit_warm", "--tier jit, warm code cache", "<= 1.05x"),
+                            ("auto", "--tier auto (background compile, --no-cache)", "<= 1.1x")]:
+    cpu_i, wall_i = times(f"intgrl_{name}.times")
+    row(f"whole run FINTIM={fintim} {label} (CPU)", cpu_i, cpu_r, "s", target)
+    row(f"whole run FINTIM={fintim} {label} (wall)", wall_i, wall_r, "s", "")
 def ir(name):
     path = os.path.join(work, name)
     return float(open(path).read() or 0) if os.path.exists(path) else 0
