@@ -37,3 +37,5 @@ add_executable(startup_bench startup_bench.cpp)
 add_executable(heat_reference heat_reference.cpp)
 target_link_libraries(heat_reference PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixband
                                              SUNDIALS::sunlinsolband)
+# g++ -O2, as the issue's hand-written program (after the build type's -O3).
+target_compile_options(heat_reference PRIVATE -O2)

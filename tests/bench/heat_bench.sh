@@ -8,7 +8,8 @@
 # DELMAX 1E-5, so that the number of steps is set by FINTIM). Each run
 # makes about 1E7 (RK5) or 5E6 (BDF) cell-steps, at least 20 steps. All rows come from this one run: per repetition every
 # N and both programs are run one after another (interleaved), and the
-# table quotes medians of CPU time (user + system) and of peak RSS.
+# table quotes medians of CPU time (user + system) and of peak RSS. intgrl
+# runs with --no-cache: every run compiles, as the first run of a listing does.
 #
 # Builds nothing: configure with -DINTGRL_BUILD_BENCHMARKS=ON and build.
 # Usage: tests/bench/heat_bench.sh [BUILD_DIR] [--repetitions N] [--sizes "10 100"]
@@ -73,13 +74,13 @@ for ((r = 0; r < reps; ++r)); do
     for m in $methods; do
       if [ "$m" = rk5 ]; then
         delt=$(delt_of "$n"); steps=$(steps_for "$n" 10000000); fintim=$(times_of "$delt" "$steps")
-        timed "$work/intgrl_${m}_$n" "$intgrl" run "$listing" --tier "$tier" --quiet --stats \
+        timed "$work/intgrl_${m}_$n" "$intgrl" run "$listing" --tier "$tier" --no-cache --quiet --stats \
           --set DELT="$delt" --set FINTIM="$fintim" --set PRDEL="$fintim"
         timed "$work/hand_${m}_$n" "$reference" "$n" rk5 "$fintim" "$delt"
         echo "$steps" > "$work/steps_${m}_$n"
       else
         fintim=$(times_of "$bdf_delmax" "$(steps_for "$n" 5000000)")
-        timed "$work/intgrl_${m}_$n" "$intgrl" run "$listing" --tier "$tier" --quiet --stats --method CVODE \
+        timed "$work/intgrl_${m}_$n" "$intgrl" run "$listing" --tier "$tier" --no-cache --quiet --stats --method CVODE \
           --set RELERR=1e-6 --set ABSERR=1e-9 --set DELMAX=$bdf_delmax --set FINTIM="$fintim" --set PRDEL="$fintim"
         sed -n 's/^CVODE: steps \([0-9]*\).*/\1/p' "$work/err" > "$work/steps_${m}_$n"
         timed "$work/hand_${m}_$n" "$reference" "$n" bdf "$fintim" 1e-6 1e-9 "$bdf_delmax"

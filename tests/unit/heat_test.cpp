@@ -13,11 +13,9 @@
 // decays as exp(-K (pi/XL)^2 t); lambda differs from K (pi/XL)^2 by
 // K pi^4 dx^2/(12 XL^4) to first order, which the last test checks.
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 
-#include "tests/support/run_helpers.h"
+#include "tests/support/heat_listing.h"
 
 namespace intgrl::testing {
 namespace {
@@ -25,20 +23,8 @@ namespace {
 constexpr double kPi = 3.14159265358979;  // intgrl's PI, which the listing uses
 
 // The listing with NC interior points, every U(i) printed.
-std::string HeatListing(int n) {
-  std::ifstream file(SourcePath("examples/heat/heat.csmp"));
-  std::stringstream text;
-  text << file.rdbuf();
-  std::string s = text.str();
-  auto replace = [&s](const std::string& from, const std::string& to) {
-    std::size_t at = s.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) s.replace(at, from.size(), to);
-  };
-  replace("PARAM NC=100", "PARAM NC=" + std::to_string(n));
-  replace("INTGRL(UIC,UDOT,100)", "INTGRL(UIC,UDOT," + std::to_string(n) + ")");
-  replace("PRINT U1", "PRINT U1,U(1-" + std::to_string(n) + ")");
-  return s;
+std::string AllCellsListing(int n) {
+  return HeatListing(n, "U1,U(1-" + std::to_string(n) + ")");
 }
 
 double Lambda(int n) {
@@ -73,13 +59,13 @@ void ExpectModeDecay(const RunOutput& out, int n, double tol) {
 // (lambda*DELT)^6/720 per step) is far below rounding; what is left is the
 // rounding of 5,000 steps.
 TEST(HeatEquation, Rk5FollowsTheSemiDiscreteModeAtTenCells) {
-  ExpectModeDecay(RunText(HeatListing(10)), 10, 1e-12);
+  ExpectModeDecay(RunText(AllCellsListing(10)), 10, 1e-12);
 }
 
 // CVODE's BDF to RELERR 1E-8, ABSERR 1E-12: its global error is a small
 // multiple of the tolerance.
 TEST(HeatEquation, CvodeFollowsTheSemiDiscreteModeAtTenCells) {
-  ExpectModeDecay(RunText(HeatListing(10), {{"RELERR", 1e-8}, {"ABSERR", 1e-12}}, "CVODE"), 10, 1e-6);
+  ExpectModeDecay(RunText(AllCellsListing(10), {{"RELERR", 1e-8}, {"ABSERR", 1e-12}}, "CVODE"), 10, 1e-6);
 }
 
 // With more cells the semi-discrete rate approaches the continuous
@@ -88,7 +74,7 @@ TEST(HeatEquation, CvodeFollowsTheSemiDiscreteModeAtTenCells) {
 // and RK5 reproduces the discrete rate.
 TEST(HeatEquation, ApproachesTheContinuousDecayAsCellsAreAdded) {
   const int n = 100;
-  RunOutput out = RunText(HeatListing(n));
+  RunOutput out = RunText(AllCellsListing(n));
   ASSERT_EQ(out.status, runtime::RunStatus::Ok) << out.diagnostics;
   const runtime::Series& s = out.runs.front();
   const double dx = 1.0 / (n + 1);
