@@ -44,7 +44,7 @@ struct LaneLayout {
 // (jit.h): one step of the fixed-step method `tableau` for `width` lanes,
 // with a DERIVATIVE over vectors of its own. False, adding nothing, with
 // `why` saying why, for code the vector form cannot express (a GO TO loop,
-// arrays, blocks, --ibm-float) or more than kMaxNativeStepStates states.
+// arrays, blocks, --ibm-float) or more than kStraightLineStepStates states.
 bool EmitLaneStep(llvm::Module& module, const std::string& name, const Tableau& tableau, const Program& program,
                   int width, LaneLayout& layout, std::string& why);
 

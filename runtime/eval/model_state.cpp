@@ -8,8 +8,8 @@
 namespace intgrl::runtime {
 namespace {
 
-// Tier::Auto compiles after kJitAfterEvaluations evaluations of a model of
-// up to 64 states. An evaluation of a larger model does work in proportion
+// Tier::Auto compiles after kJitAfterEvaluations evaluations (made or
+// expected) of a model of up to 64 states. An evaluation of a larger model does work in proportion
 // to its states (each one's derivative is computed) while compiling does
 // not grow with them (the loops of jit_loops.h and jit_step.cpp), so it
 // compiles after as many times fewer evaluations: the heat equation of
@@ -54,7 +54,7 @@ void ModelState::Adopt(std::unique_ptr<NativeCode> native) {
 
 void ModelState::ExpectRun(long long evaluations, const Tableau* step) {
   expected_step_ = step;
-  if (compile_at_ > evaluations_ && evaluations >= kJitAfterEvaluations) StartBackgroundCompile();
+  if (compile_at_ > evaluations_ && evaluations >= AutoCompileAt(program_.state_count)) StartBackgroundCompile();
 }
 
 // Without LLVM there is nothing to wait for: the empty NativeCode is made
