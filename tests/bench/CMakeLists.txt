@@ -30,12 +30,3 @@ add_executable(cache_bench cache_bench.cpp)
 # a short run, CPU of the child (docs/performance.md, "Start-up"):
 # startup_bench INTGRL SOURCE_DIR [REPS].
 add_executable(startup_bench startup_bench.cpp)
-
-# The 1-D heat equation of examples/heat/heat.csmp written by hand (RK5, and
-# CVODE BDF with the band solver), against which tests/bench/heat_bench.sh
-# times intgrl as the model grows (docs/performance.md, "Large models").
-add_executable(heat_reference heat_reference.cpp)
-target_link_libraries(heat_reference PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixband
-                                             SUNDIALS::sunlinsolband)
-# g++ -O2, as the issue's hand-written program (after the build type's -O3).
-target_compile_options(heat_reference PRIVATE -O2)
