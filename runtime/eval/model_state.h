@@ -121,7 +121,8 @@ class ModelState {
   const NativeCode* native() const { return native_.get(); }
   // The evaluation from which native code ran: 0 for Tier::Jit, -1 if none.
   long long native_from() const { return native_from_; }
-  // Whether a background compile was still running (its code unused).
+  // Whether a background compile was started and its code not switched to
+  // (still compiling, or ready after the last accepted point).
   bool compiling() const { return background_ != nullptr; }
   // Waits for a background compile and switches to its code at once.
   void WaitForNativeCode();

@@ -96,7 +96,7 @@ std::string FormatStats(const RunStats& s) {
     for (const std::string& m : s.native_steps) out += "JIT: native step of METHOD " + m + "\n";
     for (const std::string& f : s.jit_fallbacks) out += "JIT: interpreted: " + f + "\n";
   }
-  if (s.jit_unfinished) out += "JIT: the job ended before the background compile did; it was interpreted\n";
+  if (s.jit_unfinished) out += "JIT: the job ended before it switched to the code compiled in the background; it was interpreted\n";
   return out;
 }
 

@@ -25,8 +25,10 @@ target_link_libraries(sweep_bench PRIVATE intgrl_core intgrl_reference)
 # and store) against the second (load), docs/performance.md, "The code
 # cache": cache_bench INTGRL SOURCE_DIR [REPS] [EXTRA ARGS...].
 add_executable(cache_bench cache_bench.cpp)
+target_include_directories(cache_bench PRIVATE ${PROJECT_SOURCE_DIR})
 
 # What an intgrl process costs before it does anything: `intgrl --help` and
 # a short run, CPU of the child (docs/performance.md, "Start-up"):
 # startup_bench INTGRL SOURCE_DIR [REPS].
 add_executable(startup_bench startup_bench.cpp)
+target_include_directories(startup_bench PRIVATE ${PROJECT_SOURCE_DIR})

@@ -7,10 +7,6 @@
 //   cache_bench INTGRL SOURCE_DIR [REPS] [EXTRA ARGS...]
 //
 // e.g. cache_bench build/intgrl . 9 --set FINTIM=100
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -19,42 +15,20 @@
 #include <string>
 #include <vector>
 
+#include "tests/bench/child_cost.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Cost {
-  double cpu = 0.0;
-  double wall = 0.0;
-};
+using intgrl::bench::ChildCost;
 
-// Runs `argv` with XDG_CACHE_HOME = `cache_home`, stdout to /dev/null.
-Cost RunOnce(const std::vector<std::string>& args, const fs::path& cache_home) {
-  std::fflush(stdout);  // or the child would print what is buffered again
-  const auto start = std::chrono::steady_clock::now();
-  const pid_t pid = fork();
-  if (pid == 0) {
+// Runs `args` with XDG_CACHE_HOME = `cache_home`.
+ChildCost RunOnce(const std::vector<std::string>& args, const fs::path& cache_home) {
+  return intgrl::bench::RunChild(args, [&] {
     ::setenv("XDG_CACHE_HOME", cache_home.c_str(), 1);
     ::unsetenv("INTGRL_NO_CACHE");
-    if (std::freopen("/dev/null", "w", stdout) == nullptr) _exit(127);
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  rusage usage{};
-  wait4(pid, &status, 0, &usage);
-  Cost c;
-  c.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  c.cpu = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-          static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::fprintf(stderr, "cache_bench: %s exited with status %d\n", args[0].c_str(), status);
-    std::exit(1);
-  }
-  return c;
+  });
 }
 
 double Median(std::vector<double> x) {
@@ -82,9 +56,9 @@ int main(int argc, char** argv) {
   for (int r = 0; r < reps; ++r) {
     const fs::path home = root / std::to_string(r);
     fs::create_directories(home);
-    const Cost cold = RunOnce(args, home);
-    const Cost warm = RunOnce(args, home);
-    const Cost off = RunOnce(no_cache, home);
+    const ChildCost cold = RunOnce(args, home);
+    const ChildCost warm = RunOnce(args, home);
+    const ChildCost off = RunOnce(no_cache, home);
     cold_cpu.push_back(cold.cpu);
     cold_wall.push_back(cold.wall);
     warm_cpu.push_back(warm.cpu);

@@ -5,39 +5,17 @@
 // steps), median and minimum of REPS.
 //
 //   startup_bench INTGRL SOURCE_DIR [REPS]
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "tests/bench/child_cost.h"
+
 namespace {
 
-double ChildCpu(const std::vector<std::string>& args) {
-  std::fflush(stdout);  // or the child would print what is buffered again
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (std::freopen("/dev/null", "w", stdout) == nullptr) _exit(127);
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  rusage usage{};
-  wait4(pid, &status, 0, &usage);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::fprintf(stderr, "startup_bench: %s exited with status %d\n", args[0].c_str(), status);
-    std::exit(1);
-  }
-  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-         static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
-}
+double ChildCpu(const std::vector<std::string>& args) { return intgrl::bench::RunChild(args).cpu; }
 
 void Report(const char* what, const std::vector<std::string>& args, int reps) {
   std::vector<double> cpu;
