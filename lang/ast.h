@@ -101,6 +101,10 @@ inline constexpr const char* kRerunFlag = "ZZRERN";
 // CALL DEBUG(N, T) is the statement `ZZDEBG = DEBUG(N, T)`, a call of the
 // DEBUG block (stdlib/blocks.def); the dumps leave this variable out.
 inline constexpr const char* kDebugFlag = "ZZDEBG";
+// STOP in a FORTRAN subprogram (FST, lang/fst/fortran.h) is the statement
+// `ZZSTOP = 1`: the compiler makes it a run-time error that ends the run
+// there, reported with the statement's text ("STOP 'message'").
+inline constexpr const char* kStopFlag = "ZZSTOP";
 
 // ---- Structure -------------------------------------------------------------
 

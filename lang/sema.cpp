@@ -631,6 +631,12 @@ class Checker {
       CheckDebug(s, unit);
       return;
     }
+    if (target.name == kStopFlag) {
+      // FORTRAN's STOP (FST subprograms): ends the run; it sets nothing
+      // the sort orders, and stands in the PROCEDURE of its CALL.
+      model_.symbols[Intern(kStopFlag, SymbolKind::Variable)].assigned = true;
+      return;
+    }
     if (IsImplStatement(s)) {
       if (implicit_loop_ != &s) {
         diags_.report(DiagCode::BlockMisplaced, s.value->span,

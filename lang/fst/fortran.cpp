@@ -274,11 +274,13 @@ class FortranParser {
     const std::string& t = text.text;
     Subprogram sp;
     std::size_t at = 0;
+    std::optional<FortranType> type;  // of a FUNCTION's result, when given before FUNCTION
     if (t.starts_with("SUBROUTINE")) {
       at = 10;
     } else {
       std::size_t type_length = 0;
-      if (TypePrefix(t, type_length)) at = type_length;
+      type = TypePrefix(t, type_length);
+      if (type) at = type_length;
       if (t.compare(at, 8, "FUNCTION") != 0) {
         Error(DiagCode::FortranSyntax, text.span(0, t.size()),
               "after STOP come FORTRAN subprograms; this line is neither SUBROUTINE nor FUNCTION");
@@ -295,6 +297,7 @@ class FortranParser {
     }
     sp.name = name;
     sp.span = text.span(at, at + name.size());
+    if (sp.is_function && type) sp.declared[name] = *type;  // REAL FUNCTION F(X): the result's type
     if (open != std::string::npos) {
       if (t.back() != ')') {
         Error(DiagCode::FortranSyntax, text.span(open, t.size()), "expected ')' after the arguments");
@@ -500,16 +503,12 @@ class FortranParser {
     return s;
   }
 
-  // STOP ['message']: ZZSTOP = FSTSTOP(k).
+  // STOP ['message']: the statement ZZSTOP = 1 (lang::kStopFlag), a
+  // run-time error reported with the statement's text.
   void Stop(const LocatedText& text, int label) {
-    SourceSpan span = text.span(0, 4);
     std::string message = text.text.substr(4);
-    if (message.size() >= 2 && message.front() == '\'' && message.back() == '\'') {
-      message = message.substr(1, message.size() - 2);
-    }
-    std::vector<ExprPtr> args;
-    args.push_back(MakeNumber(stop_count_++, span));
-    StmtPtr s = MakeAssignment("ZZSTOP", MakeCall(kStopFunction, std::move(args), span), span, "STOP " + message);
+    std::string shown = message.empty() ? "STOP" : "STOP " + message;
+    StmtPtr s = MakeAssignment(kStopFlag, MakeNumber(1.0, text.span(0, 4)), text.span(0, text.text.size()), shown);
     s->label = label;
     Add(std::move(s));
   }
@@ -646,7 +645,6 @@ class FortranParser {
   std::optional<Subprogram> current_;
   std::vector<OpenBlock> blocks_;
   int next_label_ = kFirstGeneratedLabel;
-  int stop_count_ = 0;
 };
 
 }  // namespace

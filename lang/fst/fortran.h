@@ -12,7 +12,7 @@
 // compilers did), PARAMETER, EXTERNAL/INTRINSIC (ignored), assignments,
 // logical IF, block IF / ELSE IF / ELSE / END IF, DO with a label or ENDDO,
 // CONTINUE, GO TO, RETURN, CALL of another subprogram of the file, STOP
-// (a run-time error, E1106) and END. Anything else is a located error
+// (the statement ZZSTOP = 1, lang::kStopFlag: a run-time error, E1106) and END. Anything else is a located error
 // naming the statement (E1103).
 #pragma once
 
@@ -26,9 +26,5 @@ namespace intgrl::lang::fst {
 
 // The subprograms of lines first_line.. of `file`.
 std::vector<Subprogram> ParseFortran(const SourceFile& file, std::uint32_t first_line, DiagnosticSink& diags);
-
-// `STOP 'message'` becomes a call of this function: the statement
-// ZZSTOP = FSTSTOP(n), n the index of the message in the StopMessages.
-inline constexpr const char* kStopFunction = "FSTSTOP";
 
 }  // namespace intgrl::lang::fst

@@ -133,7 +133,8 @@ class Rewriter {
 
   RewrittenCards Run(const std::vector<Card>& cards) {
     for (const Card& c : cards) {
-      if (FstKeyword(c) == "DEFINE_CALL") DefineCall(c);
+      if (FstKeyword(c) == "DEFINE_CALL") DefineInterface(c, "DEFINE_CALL", setup_.calls);
+      if (FstKeyword(c) == "DEFINE_FUNCTION") DefineInterface(c, "DEFINE_FUNCTION", setup_.functions);
       if (FstKeyword(c) == "ARRAY_SIZE") ArraySize(c);
     }
     for (const Card& c : cards) {
@@ -165,8 +166,7 @@ class Rewriter {
   }
 
   void OnCard(const std::string& key, const Card& c) {
-    if (key == "DEFINE_CALL" || key == "ARRAY_SIZE") return;  // read first
-    if (key == "DEFINE_FUNCTION") return DefineFunction(c);
+    if (key == "DEFINE_CALL" || key == "DEFINE_FUNCTION" || key == "ARRAY_SIZE") return;  // read first
     if (key == "TRANSLATION_GENERAL") return Translation(c);
     if (key == "TRANSLATION_FSE") {
       diags_.report(DiagCode::FortranUnsupported, KeywordSpan(c),
@@ -185,13 +185,12 @@ class Rewriter {
     out_.cards.push_back(c);
   }
 
-  // DEFINE_CALL NAME(INPUT, OUTPUT, ...)
-  void DefineCall(const Card& c) {
+  // DEFINE_CALL NAME(INPUT, OUTPUT, ...), DEFINE_FUNCTION NAME(INPUT, ...)
+  void DefineInterface(const Card& c, const std::string& card, std::vector<CallDef>& defs) {
     LocatedText s = Squeeze(Rest(c));
     std::size_t open = s.text.find('(');
     if (open == std::string::npos || open == 0 || s.text.back() != ')') {
-      diags_.report(DiagCode::Syntax, s.span(0, s.text.size()),
-                    "DEFINE_CALL is written DEFINE_CALL NAME(INPUT, ..., OUTPUT)");
+      diags_.report(DiagCode::Syntax, s.span(0, s.text.size()), card + " is written " + card + " NAME(INPUT, ...)");
       return;
     }
     CallDef def;
@@ -210,20 +209,17 @@ class Rewriter {
       }
       if (!found) {
         diags_.report(DiagCode::BadDataValue, k.span(0, k.text.size()),
-                      "'" + k.text + "' is not an argument kind; DEFINE_CALL knows INPUT, OUTPUT, "
+                      "'" + k.text + "' is not an argument kind; " + card + " knows INPUT, OUTPUT, "
                       "INPUT_ARRAY, INTEGER_INPUT and STRING");
       }
     }
-    if (setup_.find_call(def.name) != nullptr) {
-      diags_.report(DiagCode::FstCall, def.span, "DEFINE_CALL " + def.name + " is given twice");
-      return;
+    for (const CallDef& other : defs) {
+      if (other.name == def.name) {
+        diags_.report(DiagCode::FstCall, def.span, card + " " + def.name + " is given twice");
+        return;
+      }
     }
-    setup_.calls.push_back(std::move(def));
-  }
-
-  void DefineFunction(const Card& c) {
-    diags_.report(DiagCode::FortranUnsupported, KeywordSpan(c),
-                  "DEFINE_FUNCTION (a user FORTRAN FUNCTION called from the model) is not supported yet");
+    defs.push_back(std::move(def));
   }
 
   // TRANSLATION_GENERAL DRIVER='EUDRIV' [; DELMAX=..; EPS=..; TRACE=..]

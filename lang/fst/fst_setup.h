@@ -13,7 +13,8 @@
 
 namespace intgrl::lang::fst {
 
-// DEFINE_CALL NAME(INPUT, OUTPUT, ...): how each argument is used.
+// DEFINE_CALL NAME(INPUT, OUTPUT, ...) or DEFINE_FUNCTION NAME(INPUT, ...):
+// how each argument is used.
 enum class ArgKind { Input, Output, InputArray, IntegerInput, String };
 
 struct CallDef {
@@ -72,11 +73,18 @@ struct FstSetup {
   int ipform = 5;
   WeatherSpec weather;
   std::vector<CallDef> calls;
+  std::vector<CallDef> functions;  // DEFINE_FUNCTION NAME(INPUT, ...)
   std::vector<Subprogram> subprograms;
   std::string listing_dir;  // the folder of the listing, for a relative WTRDIR
 
   const CallDef* find_call(const std::string& name) const {
     for (const CallDef& c : calls) {
+      if (c.name == name) return &c;
+    }
+    return nullptr;
+  }
+  const CallDef* find_function(const std::string& name) const {
+    for (const CallDef& c : functions) {
       if (c.name == name) return &c;
     }
     return nullptr;

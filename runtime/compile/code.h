@@ -68,7 +68,7 @@ struct Code {
 
 // Why an execution stopped early (Op::Fail's operand names one; the
 // evaluator reports it, runtime/eval/eval.h).
-enum class FaultKind : std::uint16_t { None, GotoLoop, Subscript, ImplIterations };
+enum class FaultKind : std::uint16_t { None, GotoLoop, Subscript, ImplIterations, Stop };
 
 // IMPL's iterations before it gives up with message 109 (csmp-language.md 7.1).
 constexpr int kImplMaxIterations = 100;

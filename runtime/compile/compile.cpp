@@ -526,6 +526,11 @@ class Compiler {
       CompileElementAssignment(s);
       return;
     }
+    if (s.targets[0].name == lang::kStopFlag) {
+      // FORTRAN's STOP: the run ends here (run_loop.cpp reports the statement).
+      Emit(Instr{Op::Fail, static_cast<std::uint16_t>(FaultKind::Stop), 0, ConstantSlot(0.0), 0});
+      return;
+    }
     std::uint32_t target = SlotOf(s.targets[0].name);
     Type want = TypeOfSymbol(s.targets[0].name);
     if (want == Type::Integer) {

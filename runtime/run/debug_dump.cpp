@@ -115,7 +115,7 @@ bool IsParameter(const lang::Symbol& s) {
 
 bool IsOutput(const lang::Symbol& s) {
   return s.kind == lang::SymbolKind::Variable && s.assigned && s.name != lang::kDebugFlag &&
-         s.name != lang::kRerunFlag;
+         s.name != lang::kRerunFlag && s.name != lang::kStopFlag;
 }
 
 // The value as the PRINT table prints it, in a pair: name in 6, value

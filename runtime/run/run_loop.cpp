@@ -48,6 +48,12 @@ void ReportFault(const ModelState& model, int run, lang::DiagnosticSink& diags) 
                                     "in {} iterations (last |Y-FOFY| = {}), {}",
                                     kImplMaxIterations, FormatRoundTrip(f.what.value), where));
       return;
+    case ExecFault::Kind::Stop:
+      // FORTRAN's STOP in a subprogram: s.text is STOP or STOP 'message'.
+      ReportAtStatement(diags, lang::DiagCode::FortranStop, s, fmt::format("{} at {} = {} in run {}: the run ends here", s.text,
+                                                model.program().system_name(SystemSlot::Time),
+                                                FormatRoundTrip(f.time), run));
+      return;
     case ExecFault::Kind::None:
     case ExecFault::Kind::GotoLoop: break;
   }

@@ -271,12 +271,7 @@ TEST(FstFortran, ImplicitNoneNeedsDeclarations) {
   EXPECT_NE(r.diagnostics.find("Z is used in SUB but not declared"), std::string::npos) << r.diagnostics;
 }
 
-TEST(FstFortran, StopIsAcceptedWithAWarning) {
-  FstRun r = RunFst(OneCall("      IF (X .GT. 100.) STOP 'X TOO LARGE'\n      Y = X\n"));
-  ASSERT_TRUE(r.loaded) << r.diagnostics;
-  EXPECT_TRUE(r.has(DiagCode::FortranStop)) << r.diagnostics;
-  EXPECT_NE(r.diagnostics.find("'X TOO LARGE'"), std::string::npos) << r.diagnostics;
-}
+// STOP: tests/unit/fst_fortran_stop_test.cpp.
 
 // A PARAM passed as INPUT and updated by the subroutine (LINGRA's cut
 // counter INCUT) is FST's way of keeping state: no W1082 for it. X = 7
