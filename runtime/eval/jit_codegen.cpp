@@ -28,6 +28,7 @@
 #include <llvm/IR/Verifier.h>
 
 #include "runtime/common/ibm_float.h"
+#include "runtime/eval/vector_math.h"
 
 namespace intgrl::runtime {
 namespace {
@@ -456,6 +457,7 @@ std::vector<std::pair<std::string, const void*>> ExternalSymbols(const Program& 
   for (std::size_t i = 0; i < program.blocks.size(); ++i) {
     symbols.emplace_back(BlockSymbol(i), reinterpret_cast<const void*>(program.blocks[i]));
   }
+  for (auto& symbol : VectorMathSymbols()) symbols.push_back(std::move(symbol));
   return symbols;
 }
 

@@ -22,7 +22,8 @@ bool EmitPhase(llvm::Module& module, const std::string& name, const Code& code,
 
 // The C++ functions the phases call, by the names the IR calls them, and
 // their addresses in this process: the intrinsics and blocks of `program`,
-// std::pow and the interpreter's helpers. The JIT defines every one, so the
+// std::pow, the interpreter's helpers and SLEEF's functions for the lanes
+// (vector_math.h). The JIT defines every one, so the
 // compiled code depends only on its IR and not on where this process is.
 std::vector<std::pair<std::string, const void*>> ExternalSymbols(const Program& program);
 

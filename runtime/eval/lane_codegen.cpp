@@ -5,8 +5,9 @@
 // values: the same IEEE operation on the same operands in the same order in
 // every lane, with no fast-math flag, so each lane gets its scalar run's
 // bits. Control flow becomes data flow: the stream is emitted as one
-// straight-line block in which every instruction runs for all lanes, and a
-// lane mask says which lanes are at it. A jump adds the lanes that take it
+// straight-line block in which every instruction runs for all lanes (the
+// only branches are around SIN's and COS's calls for large arguments,
+// CallVector), and a lane mask says which lanes are at it. A jump adds the lanes that take it
 // to its target's mask; a store is a select of the new value and the old
 // one under the mask, so a lane that did not take a branch keeps its
 // values, as CSMP's COMMON storage does (the friction sliders THS and XS).
@@ -14,9 +15,16 @@
 // none, and neither have arrays (computed subscripts), blocks with memory
 // and --ibm-float: the lane group runs such a model as scalar runs.
 //
-// The C++ functions (the intrinsics, std::pow, stdlib::PowInteger) are
-// called once per lane, by the names the scalar code calls them
-// (ExternalSymbols), so each lane's value is the scalar run's.
+// SIN, COS, EXP, ALOG, ALOG10, ATAN, TANH, ATAN2 and X**Y are SLEEF's
+// vector functions (vector_math.h), called for all lanes at once: within
+// an ulp of glibc's, which the scalar run calls, and the same bits in every
+// lane and for every W, so a lane's run is deterministic but equals its
+// scalar run only within the rounding those differences grow to
+// (docs/performance.md, "Lanes: vector math"). SQRT is the vector square
+// root, exact as std::sqrt is. The other C++ functions (the other
+// intrinsics, stdlib::PowInteger, and all of them on a CPU without AVX2 and
+// FMA) are called once per lane, by the names the scalar code calls them
+// (ExternalSymbols): there each lane's value is the scalar run's.
 #include "runtime/eval/lane_codegen.h"
 
 #include <algorithm>
@@ -25,6 +33,7 @@
 #include <llvm/IR/Intrinsics.h>
 #include <llvm/IR/Verifier.h>
 
+#include "runtime/eval/vector_math.h"
 #include "stdlib/functions.h"
 
 namespace intgrl::runtime {
@@ -62,7 +71,8 @@ class LaneEmitter {
         program_(program),
         code_(program.derivative),
         stream_(code_.run.empty() ? code_.instrs : code_.run),
-        width_(static_cast<unsigned>(width)) {}
+        width_(static_cast<unsigned>(width)),
+        vector_calls_(PlanVectorCalls(width, VectorMathWidths())) {}
 
   llvm::Function* Emit(LaneLayout& layout, std::string& why);
 
@@ -87,6 +97,9 @@ class LaneEmitter {
   llvm::Value* Arith(char op, llvm::Value* x, llvm::Value* y);
   llvm::Value* CallIntrinsic(std::uint32_t fn, std::uint32_t first, std::uint32_t count);
   llvm::Value* CallPow(llvm::Value* x, llvm::Value* y);
+  llvm::Value* CallVector(const VectorFunction& f, const std::vector<llvm::Value*>& operands);
+  llvm::Value* CallChunks(llvm::FunctionCallee callee, const std::vector<llvm::Value*>& operands);
+  llvm::Value* Lanes(llvm::Value* x, unsigned first, unsigned count);
   llvm::Value* CallPowInteger(llvm::Value* base, llvm::Value* exponent);
   void CompareAndJump(std::size_t i, llvm::Value* condition);
   void JumpIf(std::uint32_t target, llvm::Value* condition);
@@ -104,6 +117,7 @@ class LaneEmitter {
   const Code& code_;
   const std::vector<Instr>& stream_;
   const unsigned width_;
+  const VectorCalls vector_calls_;  // how SLEEF's functions take the lanes
   llvm::Function* fn_ = nullptr;
   llvm::Value* vs_ = nullptr;
   llvm::Value* args_ = nullptr;
@@ -227,13 +241,96 @@ llvm::Value* LaneEmitter::Arith(char op, llvm::Value* x, llvm::Value* y) {
   }
 }
 
-// The intrinsic of each lane, with that lane's arguments.
+// `count` lanes of `x` from lane `first` on, as a vector (a double when
+// count is 1); past the last lane, copies of lane 0 (a valid argument).
+llvm::Value* LaneEmitter::Lanes(llvm::Value* x, unsigned first, unsigned count) {
+  if (count == 1) return b_.CreateExtractElement(x, first);
+  if (first == 0 && count == width_) return x;
+  std::vector<int> mask;
+  for (unsigned j = 0; j < count; ++j) mask.push_back(first + j < width_ ? static_cast<int>(first + j) : 0);
+  return b_.CreateShuffleVector(x, mask);
+}
+
+// `operands` (W lanes each) through SLEEF's function `f` of
+// vector_calls_.width values, vector_calls_.calls times; null where there
+// is no such function (the caller then calls the scalar one per lane). A
+// function with argument classes (SIN, COS) is called once per class some
+// lane is in (vector_math.h): the first class always, the others behind a
+// branch that only a lane beyond the first class takes.
+llvm::Value* LaneEmitter::CallVector(const VectorFunction& f, const std::vector<llvm::Value*>& operands) {
+  if (f.symbol.empty() || f.arguments != static_cast<int>(operands.size())) return nullptr;
+  const unsigned w = static_cast<unsigned>(vector_calls_.width);
+  llvm::Type* chunk = w == 1 ? Double() : llvm::FixedVectorType::get(Double(), w);
+  auto* type = llvm::FunctionType::get(chunk, std::vector<llvm::Type*>(operands.size(), chunk), false);
+  llvm::FunctionCallee callee = module_.getOrInsertFunction(f.symbol, type);
+  // SLEEF's functions are pure: LLVM may share or move their calls.
+  if (auto* decl = llvm::dyn_cast<llvm::Function>(callee.getCallee())) {
+    decl->addFnAttr(llvm::Attribute::NoUnwind);
+    decl->addFnAttr(llvm::Attribute::ReadNone);
+  }
+  if (f.classes.empty() || operands.size() != 1) return CallChunks(callee, operands);
+  llvm::Value* x = operands[0];
+  llvm::Value* magnitude = Unary(llvm::Intrinsic::fabs, x);
+  llvm::Value* earlier = nullptr;  // the lanes of the classes before this one
+  llvm::Value* result = nullptr;
+  for (std::size_t k = 0; k <= f.classes.size(); ++k) {
+    // |x| below the class's upper bound (the last class: any, NaN
+    // included), and in no earlier class.
+    llvm::Value* in = k < f.classes.size()
+                          ? b_.CreateFCmpOLT(magnitude, Splat(f.classes[k]))
+                          : llvm::Constant::getAllOnesValue(llvm::FixedVectorType::get(b_.getInt1Ty(), width_));
+    if (earlier != nullptr) in = b_.CreateAnd(in, b_.CreateNot(earlier));
+    earlier = earlier == nullptr ? in : b_.CreateOr(earlier, in);
+    llvm::Value* argument = b_.CreateSelect(in, x, Splat(k == 0 ? 0.0 : f.classes[k - 1]));
+    if (k == 0) {
+      result = CallChunks(callee, {argument});
+      continue;
+    }
+    llvm::Value* any = b_.CreateICmpNE(b_.CreateBitCast(in, b_.getIntNTy(width_)), b_.getIntN(width_, 0));
+    llvm::LLVMContext& ctx = module_.getContext();
+    llvm::BasicBlock* before = b_.GetInsertBlock();
+    llvm::BasicBlock* call = llvm::BasicBlock::Create(ctx, "argument_class", fn_);
+    llvm::BasicBlock* joined = llvm::BasicBlock::Create(ctx, "argument_class_done", fn_);
+    b_.CreateCondBr(any, call, joined);
+    b_.SetInsertPoint(call);
+    llvm::Value* merged = b_.CreateSelect(in, CallChunks(callee, {argument}), result);
+    llvm::BasicBlock* after = b_.GetInsertBlock();
+    b_.CreateBr(joined);
+    b_.SetInsertPoint(joined);
+    llvm::PHINode* phi = b_.CreatePHI(Vector(), 2);
+    phi->addIncoming(result, before);
+    phi->addIncoming(merged, after);
+    result = phi;
+  }
+  return result;
+}
+
+// One class's calls: the lanes in chunks of vector_calls_.width.
+llvm::Value* LaneEmitter::CallChunks(llvm::FunctionCallee callee, const std::vector<llvm::Value*>& operands) {
+  const unsigned w = static_cast<unsigned>(vector_calls_.width);
+  llvm::Value* result = llvm::UndefValue::get(Vector());
+  for (unsigned c = 0; c < static_cast<unsigned>(vector_calls_.calls); ++c) {
+    std::vector<llvm::Value*> args;
+    for (llvm::Value* x : operands) args.push_back(Lanes(x, c * w, w));
+    llvm::Value* r = b_.CreateCall(callee, args);
+    for (unsigned j = 0; j < w && c * w + j < width_; ++j) {
+      result = b_.CreateInsertElement(result, w == 1 ? r : b_.CreateExtractElement(r, j), c * w + j);
+    }
+  }
+  return result;
+}
+
+// The intrinsic of each lane, with that lane's arguments: SLEEF's vector
+// function where there is one, else the scalar function once per lane.
 llvm::Value* LaneEmitter::CallIntrinsic(std::uint32_t fn, std::uint32_t first, std::uint32_t count) {
+  std::vector<llvm::Value*> operands;
+  for (std::uint32_t k = 0; k < count; ++k) operands.push_back(Read(first + k));
+  const stdlib::IntrinsicFn f = program_.functions[fn];
+  if (f == stdlib::FindIntrinsic("SQRT")->fn) return Unary(llvm::Intrinsic::sqrt, operands[0]);
+  if (llvm::Value* v = CallVector(VectorMathFunction(f, vector_calls_.width), operands)) return v;
   auto* type = llvm::FunctionType::get(Double(), {llvm::Type::getDoublePtrTy(module_.getContext()), b_.getInt32Ty()},
                                        false);
   llvm::FunctionCallee callee = module_.getOrInsertFunction(FunctionSymbol(fn), type);
-  std::vector<llvm::Value*> operands;
-  for (std::uint32_t k = 0; k < count; ++k) operands.push_back(Read(first + k));
   llvm::Value* result = llvm::UndefValue::get(Vector());
   for (unsigned l = 0; l < width_; ++l) {
     for (std::uint32_t k = 0; k < count; ++k) {
@@ -246,6 +343,7 @@ llvm::Value* LaneEmitter::CallIntrinsic(std::uint32_t fn, std::uint32_t first, s
 }
 
 llvm::Value* LaneEmitter::CallPow(llvm::Value* x, llvm::Value* y) {
+  if (llvm::Value* v = CallVector(VectorPowFunction(vector_calls_.width), {x, y})) return v;
   auto* type = llvm::FunctionType::get(Double(), {Double(), Double()}, false);
   llvm::FunctionCallee callee = module_.getOrInsertFunction(kPowSymbol, type);
   llvm::Value* result = llvm::UndefValue::get(Vector());

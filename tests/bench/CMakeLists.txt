@@ -32,3 +32,22 @@ target_include_directories(cache_bench PRIVATE ${PROJECT_SOURCE_DIR})
 # startup_bench INTGRL SOURCE_DIR [REPS].
 add_executable(startup_bench startup_bench.cpp)
 target_include_directories(startup_bench PRIVATE ${PROJECT_SOURCE_DIR})
+
+# The vector math the lanes could call, SLEEF against glibc's libmvec and
+# scalar libm: accuracy and speed (docs/performance.md, "Lanes: vector
+# math"): vector_math_bench [Google Benchmark options]. Needs AVX-512F.
+add_executable(vector_math_bench vector_math_bench.cpp)
+target_compile_options(vector_math_bench PRIVATE -mavx2 -mfma -mavx512f)
+target_link_libraries(vector_math_bench PRIVATE PkgConfig::SLEEF mvec benchmark::benchmark)
+
+# The hand-written runs as an engineer would build them: g++ -O2
+# -march=native (the flags given last win over the build type's).
+add_library(intgrl_reference_native STATIC ${PROJECT_SOURCE_DIR}/tests/reference/gimbal_reference.cpp)
+target_include_directories(intgrl_reference_native PUBLIC ${PROJECT_SOURCE_DIR}/tests/reference)
+target_compile_options(intgrl_reference_native PRIVATE -O2 -march=native)
+
+# Issue 16's sweep targets: lanes on one and two threads against the
+# hand-written runs (docs/performance.md, "Lanes: the sweep targets"):
+# lanes_bench SOURCE_DIR [REPS].
+add_executable(lanes_bench lanes_bench.cpp)
+target_link_libraries(lanes_bench PRIVATE intgrl_core intgrl_reference_native)

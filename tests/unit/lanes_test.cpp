@@ -1,14 +1,21 @@
 // Lanes (runtime/run/lane_group.h): W runs of one model made at once, one
 // per SIMD lane, against the same runs made one at a time by the reference
 // interpreter. Each lane's arithmetic is its scalar run's, operation for
-// operation, so every expected value here is the scalar run's own output,
-// bit for bit: the status, the messages, the step and evaluation counts and
-// every output row. Where a test also states a number (a FINISH time, a
-// level an IF holds a state at), it is derived in the test from the model's
-// equations.
+// operation, except the transcendental functions, which the lanes take from
+// SLEEF (runtime/eval/vector_math.h) and the scalar run from glibc. So where
+// a model's results do not depend on them, every expected value here is the
+// scalar run's own output, bit for bit: the status, the messages, the step
+// and evaluation counts and every output row. Where they do (the thesis
+// listings with a nonzero ZM, below), the lanes are compared with each other
+// bit for bit, for every W and lane position, and with the scalar run to
+// 1e-12 of each variable's range. Where a test also states a number (a
+// FINISH time, a level an IF holds a state at), it is derived in the test
+// from the model's equations.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -16,6 +23,7 @@
 
 #include "intgrl/sweep.h"
 #include "runtime/eval/jit.h"
+#include "runtime/eval/vector_math.h"
 #include "runtime/run/lane_group.h"
 #include "runtime/run/run.h"
 #include "runtime/run/run_specs.h"
@@ -128,7 +136,10 @@ class LanesOnThesisListings : public ::testing::TestWithParam<std::string> {};
 
 // Every thesis listing under every fixed-step method, four lanes, each job
 // with its own FINTIM and DELT: the lanes step with their own h and end
-// at different times (a lane whose run ended is masked out).
+// at different times (a lane whose run ended is masked out). The listings
+// call SIN and COS in DERIVATIVE, but only in a term multiplied by
+// Z2DOT, which is 0 since ZM = 0: the results depend on no transcendental
+// function, and the lanes give the scalar bits.
 TEST_P(LanesOnThesisListings, EveryFixedStepMethodGivesTheScalarBits) {
   if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
   Interpreter in;
@@ -145,6 +156,126 @@ TEST_P(LanesOnThesisListings, EveryFixedStepMethodGivesTheScalarBits) {
 INSTANTIATE_TEST_SUITE_P(Thesis, LanesOnThesisListings,
                          ::testing::Values("appendix_a_pd_sine", "appendix_a_pd_step", "appendix_a_pid_sine",
                                            "appendix_a_pid_step", "appendix_b_sine", "appendix_b_step"));
+
+// The largest difference between two runs' outputs, each variable's
+// relative to the largest magnitude it takes in `ref` (a variable that
+// crosses zero has no relative error at the crossing).
+double RelativeDifference(const Output& ref, const Output& got) {
+  double worst = 0;
+  EXPECT_EQ(ref.runs.size(), got.runs.size());
+  for (std::size_t r = 0; r < ref.runs.size() && r < got.runs.size(); ++r) {
+    const runtime::Series& a = ref.runs[r];
+    const runtime::Series& b = got.runs[r];
+    EXPECT_EQ(a.times.size(), b.times.size());
+    if (a.times.size() != b.times.size()) return INFINITY;
+    for (std::size_t j = 0; j < a.names.size(); ++j) {
+      double scale = 0;
+      for (const auto& row : a.rows) scale = std::max(scale, std::fabs(row[j]));
+      for (std::size_t k = 0; k < a.rows.size(); ++k) {
+        const double d = std::fabs(a.rows[k][j] - b.rows[k][j]);
+        if (d > 0) worst = std::max(worst, scale > 0 ? d / scale : INFINITY);
+      }
+    }
+  }
+  return worst;
+}
+
+// `jobs` in lanes: each run gives the same bits for W = 1, 2, 3, 4 and 8
+// in whichever lane it is (SLEEF's variants of every width are one
+// algorithm), and is its scalar run within 1e-12 of each variable's range
+// (issue 16's bound). Returns the largest relative difference from the
+// scalar runs, which the test prints: the figure docs/performance.md states.
+double ExpectDeterministicLanesNearScalar(const Interpreter& in, const std::vector<Job>& jobs, const std::string& what) {
+  const LaneOutputs reference = Lanes(in, jobs, 4);
+  EXPECT_TRUE(reference.scalar_reasons.empty()) << what;
+  double worst = 0;
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    const double d = RelativeDifference(Scalar(in, jobs[j]), reference.outputs[j]);
+    EXPECT_LE(d, 1e-12) << what << ", job " << j;
+    worst = std::max(worst, d);
+  }
+  std::printf("%s, %s: lanes against the scalar runs, largest relative difference %.3g\n", what.c_str(),
+              runtime::VectorMathWidths().empty() ? "no vector math (per-lane glibc)" : "SLEEF", worst);
+  // Job j in lane j % W; the jobs reversed put them in other lanes again.
+  for (int width : {1, 2, 3, 8}) {
+    const LaneOutputs lanes = Lanes(in, jobs, width);
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+      ExpectSame(reference.outputs[j], lanes.outputs[j], what + ", W " + std::to_string(width) + ", job " + std::to_string(j));
+    }
+  }
+  const std::vector<Job> reversed(jobs.rbegin(), jobs.rend());
+  const LaneOutputs lanes = Lanes(in, reversed, 3);
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    ExpectSame(reference.outputs[jobs.size() - 1 - j], lanes.outputs[j], what + ", reversed, W 3, job " + std::to_string(j));
+  }
+  return worst;
+}
+
+// Every vectorized function in DERIVATIVE, where the results depend on
+// them: a pendulum swinging up to 3 rad (SIN), driven through COS, damped
+// through EXP, and a state P integrating ATAN, ATAN2, TANH, ALOG, ALOG10 and
+// a real power of TH and OM. SLEEF's values, within an ulp of glibc's, make
+// the lanes' runs differ from the scalar ones in the last bits. COS(20*TH)
+// is beyond 15 in some lanes and not in others at the same step (A = 0.5
+// keeps it below 10): the lanes' SIN and COS argument classes mix
+// (vector_math.h), and each lane still gets the same bits in any lane.
+TEST(Lanes, VectorMathIsDeterministicAndWithin1e12OfScalar) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  Interpreter in;
+  LoadText(in, R"(TITLE VECTOR MATH IN EVERY LANE
+PARAM A=2.0, C=0.1
+DERIVATIVE
+      OM = INTGRL(0.0, -SIN(TH) - C*OM*EXP(-TIME) + 0.01*COS(3.0*TH) + 0.001*COS(20.0*TH))
+      TH = INTGRL(A, OM)
+      P = INTGRL(0.0, ATAN(OM) + ATAN2(TH, 1.5) + TANH(OM) + ALOG(2.0 + TH*TH) + ALOG10(3.0 + OM*OM) + ...
+          (1.5 + SIN(TH))**1.3)
+METHOD RK5
+TIMER FINTIM=5.0, DELT=0.01, PRDEL=0.1
+PRINT TH, OM, P
+END
+STOP
+)");
+  std::vector<Job> jobs;
+  for (double a : {0.5, 1.0, 2.0, 3.0}) jobs.push_back(Job{{{"A", a}}, ""});
+  const double worst = ExpectDeterministicLanesNearScalar(in, jobs, "pendulum");
+  // SLEEF is in use: the runs are not all the scalar bits.
+  if (!runtime::VectorMathWidths().empty()) {
+    EXPECT_GT(worst, 0.0);
+  }
+}
+
+// The thesis listings with a nonzero ZM (the platform's linear
+// acceleration, 386.1 in/s^2 = 1 g): the gimbal torque then depends on
+// COS(TH) and SIN(TH) at every stage. A whole run of each (its own FINTIM,
+// DELT and METHOD) at four K1 values.
+class LanesWithVectorMath : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(LanesWithVectorMath, AnyWidthAndLaneGiveTheSameBitsWithin1e12OfScalar) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  Interpreter in;
+  ASSERT_TRUE(in.LoadFile(SourcePath("examples/thesis/" + GetParam() + ".csmp")));
+  std::vector<Job> jobs;
+  for (double k1 : {5.0, 15.0, 25.0, 40.0}) jobs.push_back(Job{{{"ZM", 386.1}, {"K1", k1}}, ""});
+  ExpectDeterministicLanesNearScalar(in, jobs, GetParam() + ", ZM = 1 g");
+}
+
+INSTANTIATE_TEST_SUITE_P(Thesis, LanesWithVectorMath,
+                         ::testing::Values("appendix_a_pd_sine", "appendix_a_pd_step", "appendix_a_pid_sine",
+                                           "appendix_a_pid_step", "appendix_b_sine", "appendix_b_step"));
+
+// How the lanes go through SLEEF's widths: one call of the smallest width
+// that holds them, else calls of the largest.
+TEST(Lanes, VectorCallsCoverEveryLane) {
+  const std::vector<int> avx512 = {1, 2, 4, 8}, avx2 = {1, 2, 4};
+  EXPECT_EQ(runtime::PlanVectorCalls(1, avx512).width, 1);
+  EXPECT_EQ(runtime::PlanVectorCalls(3, avx512).width, 4);
+  EXPECT_EQ(runtime::PlanVectorCalls(3, avx512).calls, 1);
+  EXPECT_EQ(runtime::PlanVectorCalls(8, avx512).width, 8);
+  EXPECT_EQ(runtime::PlanVectorCalls(8, avx2).width, 4);
+  EXPECT_EQ(runtime::PlanVectorCalls(8, avx2).calls, 2);
+  EXPECT_EQ(runtime::PlanVectorCalls(7, avx2).calls, 2);
+  EXPECT_EQ(runtime::PlanVectorCalls(4, {}).calls, 0);
+}
 
 // Appendix B's MU x K1 grid: the friction sliders' memory variables THS and
 // XS are each lane's own, and the sliders stick and slip at different times
@@ -196,7 +327,8 @@ STOP
   EXPECT_LT(lanes.lane_steps, 4 * lanes.group_steps);
 }
 
-// An IF that sends lanes different ways at the same time: X rises at rate 1
+// An IF that sends lanes different ways at the same time (a model with no
+// transcendental function: the lanes give the scalar bits): X rises at rate 1
 // until it passes C, then stays. With DELT = 0.01 and RECT, X is k*0.01
 // after step k, so X ends at the first multiple of 0.01 at or above C.
 TEST(Lanes, LanesTakeDifferentIfBranches) {
