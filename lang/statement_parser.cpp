@@ -8,6 +8,8 @@
 #include <cctype>
 #include <string>
 
+#include "lang/ast_util.h"
+
 namespace intgrl::lang {
 namespace {
 
@@ -84,7 +86,10 @@ StmtPtr NewStmt(StmtKind kind, SourceSpan span, const std::string& text) {
   return s;
 }
 
-// assignment -> NAME { ',' NAME } '=' expr | NAME '(' expr ')' '=' expr
+// assignment -> NAME { ',' NAME } '=' expr | NAME '(' expr { ',' expr } ')' '=' expr
+// With more than one subscript (a FORTRAN subprogram's array, lang/fst/),
+// the index is the element reference NAME(expr, ...) itself; the checker
+// refuses it for the model's one-dimensional arrays.
 StmtPtr ParseAssignment(TokenCursor& cur, SourceSpan span, const std::string& text) {
   StmtPtr s = NewStmt(StmtKind::Assign, span, text);
   if (cur.peek(1).kind == TokenKind::LParen) {
@@ -92,6 +97,12 @@ StmtPtr ParseAssignment(TokenCursor& cur, SourceSpan span, const std::string& te
     s->targets.push_back(Target{std::string(name.text), cur.span(name)});
     cur.next();
     s->index = ParseExpression(cur);
+    if (cur.at(TokenKind::Comma)) {
+      std::vector<ExprPtr> subscripts;
+      subscripts.push_back(std::move(s->index));
+      while (cur.accept(TokenKind::Comma)) subscripts.push_back(ParseExpression(cur));
+      s->index = MakeCall(s->targets[0].name, std::move(subscripts), s->targets[0].span);
+    }
     cur.expect(TokenKind::RParen, "')' after the subscript");
   } else {
     do {

@@ -7,6 +7,7 @@
 
 #include "lang/ast_util.h"
 #include "lang/card_reader.h"
+#include "lang/limits.h"
 #include "lang/statement_parser.h"
 
 namespace intgrl::lang::fst {
@@ -384,27 +385,40 @@ class FortranParser {
       }
       FortranArray a;
       a.span = item.span(0, name.size());
-      for (const LocatedText& dim : SplitCommas(item.substr(open + 1, item.text.size() - 1))) {
-        SourceSpan at = dim.span(0, dim.text.size());
-        if (dim.text.find(':') != std::string::npos) {
-          Error(DiagCode::FortranUnsupported, at, "array bounds other than 1:n are not supported");
-          continue;
+      std::vector<LocatedText> dims = SplitCommas(item.substr(open + 1, item.text.size() - 1));
+      bool ok = true;
+      for (std::size_t k = 0; k < dims.size(); ++k) {
+        const LocatedText& dim = dims[k];
+        std::size_t colon = dim.text.find(':');
+        FortranBound b;
+        if (colon != std::string::npos) {
+          b.lower = Bound(dim.substr(0, colon), false);
+          if (!b.lower) ok = false;
         }
-        if (std::optional<double> v = ToNumber(dim.text)) {
-          a.dims.push_back(MakeNumber(*v, at));
-        } else if (IsName(dim.text) || dim.text == "*") {
-          a.dims.push_back(MakeName(dim.text, at));
-        } else {
-          Error(DiagCode::FortranUnsupported, at, "an array bound is a number or a dummy argument");
-        }
+        b.upper = Bound(colon == std::string::npos ? dim : dim.substr(colon + 1), k + 1 == dims.size());
+        if (!b.upper) ok = false;
+        a.dims.push_back(std::move(b));
       }
-      if (a.dims.size() > 1) {
-        Error(DiagCode::FortranUnsupported, a.span, name + " has " + std::to_string(a.dims.size()) +
-                                                        " dimensions; only one-dimensional arrays are supported");
+      if (a.dims.size() > kMaxFortranDimensions) {
+        Error(DiagCode::FortranUnsupported, a.span,
+              name + " has " + std::to_string(a.dims.size()) + " dimensions; FORTRAN 77 allows at most 7");
         continue;
       }
+      if (!ok) continue;
       current_->arrays[name] = std::move(a);
     }
+  }
+
+  // One bound: a number, or a name (a PARAMETER or a dummy argument); `*`
+  // for the upper bound of the last dimension (assumed size).
+  ExprPtr Bound(const LocatedText& text, bool may_be_assumed) {
+    SourceSpan at = text.span(0, text.text.size());
+    std::optional<double> v = ToNumber(text.text);
+    if (v && *v == std::floor(*v) && std::fabs(*v) <= static_cast<double>(kMaxArrayElements)) return MakeNumber(*v, at);
+    if (IsName(text.text) || (may_be_assumed && text.text == "*")) return MakeName(text.text, at);
+    Error(DiagCode::FortranUnsupported, at,
+          "an array bound is a whole number, a PARAMETER or a dummy argument (or * for the last upper bound)");
+    return nullptr;
   }
 
   // Values of a DATA list: numbers, with n*v repeats.
@@ -455,8 +469,8 @@ class FortranParser {
         }
         std::size_t length = 1;
         if (auto a = current_->arrays.find(n.text); a != current_->arrays.end()) {
-          const Expr& d = *a->second.dims[0];
-          length = d.kind == ExprKind::Number ? static_cast<std::size_t>(d.number) : 0;
+          std::optional<long> size = current_->ConstantSize(a->second);
+          length = size && *size > 0 ? static_cast<std::size_t>(*size) : 0;
         }
         if (length == 0 || used + length > values.size()) {
           Error(DiagCode::FortranSyntax, n.span(0, n.text.size()), "DATA gives too few values for " + n.text);
@@ -653,6 +667,28 @@ FortranType Subprogram::TypeOf(const std::string& name) const {
   if (auto d = declared.find(name); d != declared.end()) return d->second;
   if (auto i = implicit.find(name[0]); i != implicit.end()) return i->second;
   return name[0] >= 'I' && name[0] <= 'N' ? FortranType::Integer : FortranType::Real;
+}
+
+std::optional<long> Subprogram::ConstantBound(const Expr& bound) const {
+  if (bound.kind == ExprKind::Number) return static_cast<long>(bound.number);
+  for (const DataInit& d : data) {
+    if (d.name == bound.name && d.values.size() == 1 && d.values[0] == std::floor(d.values[0]) && !arrays.contains(d.name)) {
+      return static_cast<long>(d.values[0]);
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<long> Subprogram::ConstantSize(const FortranArray& array) const {
+  long size = 1;
+  for (const FortranBound& b : array.dims) {
+    std::optional<long> lower = b.lower ? ConstantBound(*b.lower) : 1L;
+    std::optional<long> upper = ConstantBound(*b.upper);
+    if (!lower || !upper || *upper < *lower) return std::nullopt;
+    size *= *upper - *lower + 1;
+    if (size > static_cast<long>(kMaxArrayElements)) return size;  // too large; no overflow past here
+  }
+  return size;
 }
 
 std::vector<Subprogram> ParseFortran(const SourceFile& file, std::uint32_t first_line, DiagnosticSink& diags) {

@@ -36,9 +36,23 @@ struct WeatherSpec {
 // A FORTRAN declaration of one name in a subprogram.
 enum class FortranType { Real, Integer, Logical, Character };
 
+// One dimension's bounds, lower:upper; each a number, a PARAMETER or a
+// dummy argument (adjustable bounds); upper `*` (a Name) in the last
+// dimension of a dummy array: its size is the actual array's.
+struct FortranBound {
+  ExprPtr lower;  // null: 1
+  ExprPtr upper;
+};
+
+// Up to 7 dimensions, stored column-major (the first subscript varies
+// fastest) in one STORAGE array, as FORTRAN lays them out.
+inline constexpr std::size_t kMaxFortranDimensions = 7;
+
 struct FortranArray {
-  std::vector<ExprPtr> dims;  // upper bounds (lower bound 1), numbers or dummy names
+  std::vector<FortranBound> dims;
   SourceSpan span;
+  // One dimension from 1: element k is the STORAGE array's element k.
+  bool is_plain() const { return dims.size() == 1 && !dims[0].lower; }
 };
 
 struct DataInit {
@@ -62,6 +76,10 @@ struct Subprogram {
   int return_label = 0;                            // the label of the CONTINUE that ends the body
 
   FortranType TypeOf(const std::string& name) const;
+  // A bound's value when it is a number or a PARAMETER of the subprogram.
+  std::optional<long> ConstantBound(const Expr& bound) const;
+  // The number of elements of a local array whose bounds are all constant.
+  std::optional<long> ConstantSize(const FortranArray& array) const;
 };
 
 struct FstSetup {

@@ -4,6 +4,7 @@
 #include "lang/ast_util.h"
 #include "lang/fst/fortran.h"
 #include "lang/fst/inliner.h"
+#include "lang/limits.h"
 
 namespace intgrl::lang::fst {
 namespace {
@@ -102,15 +103,22 @@ void Inliner::DeclareLocals(Copy& c) {
       CheckActualArray(c, name, array);
       continue;
     }
-    const Expr& d = *array.dims[0];
-    if (d.kind != ExprKind::Number || d.number < 1) {
+    std::optional<long> size = c.sub->ConstantSize(array);
+    if (!size) {
       diags_.report(DiagCode::FortranUnsupported, array.span,
-                    "a local array needs a constant size; " + name + "'s is not");
+                    "a local array needs constant bounds (numbers or PARAMETERs, upper >= lower); " + name +
+                        "'s are not");
+      continue;
+    }
+    if (*size > static_cast<long>(kMaxArrayElements)) {
+      diags_.report(DiagCode::ArrayTooLarge, array.span,
+                    name + " has " + std::to_string(*size) + " elements; an array holds at most " +
+                        std::to_string(kMaxArrayElements));
       continue;
     }
     std::string local = c.prefix + name;
     c.names[name] = local;
-    listing_.storage.push_back(ArrayDecl{local, static_cast<int>(d.number), array.span});
+    listing_.storage.push_back(ArrayDecl{local, static_cast<int>(*size), array.span});
   }
   for (const auto& [name, type] : c.sub->declared) {
     if (type == FortranType::Character) {
@@ -194,11 +202,6 @@ void Inliner::CopyStmt(const Stmt& s, Copy& c, std::vector<StmtPtr>& out, int de
   o->label = MoveLabel(s.label, c);
   if (s.kind == StmtKind::Goto || s.kind == StmtKind::Do) o->goto_target = MoveLabel(s.goto_target, c);
   for (int& l : o->labels) l = MoveLabel(l, c);
-  for (Target& t : o->targets) {
-    if (t.name == kStopFlag) continue;  // STOP: the translator's flag, not a local
-    CheckNotData(c, t);
-    t.name = Rename(c, t.name);
-  }
   o->body.clear();
   for (const StmtPtr& b : s.body) CopyStmt(*b, c, o->body, depth);
   for (std::size_t i = 0; i < s.branches.size(); ++i) {
@@ -206,6 +209,11 @@ void Inliner::CopyStmt(const Stmt& s, Copy& c, std::vector<StmtPtr>& out, int de
     for (const StmtPtr& b : s.branches[i].body) CopyStmt(*b, c, o->branches[i].body, depth);
   }
   FunctionValues needs = TakeOutReferences(*o, c, depth);
+  for (Target& t : o->targets) {
+    if (t.name == kStopFlag) continue;  // STOP: the translator's flag, not a local
+    CheckNotData(c, t);
+    t.name = Rename(c, t.name);
+  }
   Place(std::move(needs.statements), std::move(o), out);
 }
 

@@ -141,17 +141,19 @@ ExprPtr Inliner::CopyExpr(const Expr& e, Copy& c, FunctionValues& needs, int dep
       diags_.report(DiagCode::FortranUnsupported, e.span, e.name + " is a SUBROUTINE; use CALL " + e.name);
     }
   }
+  if (element) return CopyElement(e, c, needs, depth);
   ExprPtr out = CloneExpr(e);
   out->args.clear();
   if (e.kind == ExprKind::Name && e.name != "PI") out->name = Rename(c, e.name);
-  if (element) out->name = Rename(c, e.name);
   for (const ExprPtr& a : e.args) out->args.push_back(CopyExpr(*a, c, needs, depth));
   return out;
 }
 
 FunctionValues Inliner::TakeOutReferences(Stmt& s, Copy& c, int depth) {
   FunctionValues needs;
-  for (ExprPtr* e : {&s.value, &s.index, &s.condition}) {
+  // The index first, while the target still has the subprogram's name.
+  if (s.index) s.index = CopyElementIndex(s.targets[0].name, *s.index, c, needs, depth);
+  for (ExprPtr* e : {&s.value, &s.condition}) {
     if (*e) *e = CopyExpr(**e, c, needs, depth);
   }
   for (ExprPtr& a : s.args) a = CopyExpr(*a, c, needs, depth);

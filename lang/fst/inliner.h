@@ -4,7 +4,9 @@
 //                         labels, DATA)
 //   inline_functions.cpp  references to a FUNCTION in expressions: the
 //                         function's copy runs before the statement that
-//                         uses its value (function_calls in docs/fst.md)
+//                         uses its value
+//   fortran_arrays.cpp    elements of multi-dimensional arrays and arrays
+//                         with lower bounds, column-major in one STORAGE array
 #pragma once
 
 #include <map>
@@ -68,6 +70,15 @@ class Inliner {
   void CheckNotData(const Copy& c, const Target& t);
   void CopyStmt(const Stmt& s, Copy& c, std::vector<StmtPtr>& out, int depth);
   void CopyCall(const Stmt& s, Copy& c, std::vector<StmtPtr>& out, int depth);
+
+  // ---- fortran_arrays.cpp ----
+  // A(I, J) read in a subprogram: the STORAGE element its bounds give.
+  ExprPtr CopyElement(const Expr& e, Copy& c, FunctionValues& needs, int depth);
+  // The subscript of `array(index) = ...` (index the element reference
+  // itself when there are several subscripts) as the STORAGE element.
+  ExprPtr CopyElementIndex(const std::string& array, const Expr& index, Copy& c, FunctionValues& needs, int depth);
+  ExprPtr ElementNumber(const std::string& array, const FortranArray& a, const std::vector<const Expr*>& subscripts,
+                        SourceSpan at, Copy& c, FunctionValues& needs, int depth);
 
   // ---- inline_functions.cpp ----
   // DEFINE_FUNCTION cards against the FUNCTIONs after STOP.

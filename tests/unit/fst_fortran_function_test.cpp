@@ -2,55 +2,15 @@
 // docs/fst.md): referenced from the model's statements and from other
 // subprograms, DEFINE_FUNCTION. The expected numbers are worked out by hand
 // in the comments: EUDRIV is Euler, so a state after n steps is a product.
-#include <cmath>
 #include <cstring>
 
 #include "runtime/eval/jit.h"
-#include "tests/support/run_helpers.h"
+#include "tests/support/fst_run.h"
 
 namespace intgrl::testing {
 namespace {
 
 using lang::DiagCode;
-
-struct FstRun {
-  bool loaded = false;
-  runtime::RunStatus status = runtime::RunStatus::InputError;
-  std::vector<runtime::Series> runs;
-  std::string diagnostics;
-  std::vector<lang::Diagnostic> all;
-  bool has(DiagCode code) const {
-    for (const lang::Diagnostic& d : all) {
-      if (d.code == code) return true;
-    }
-    return false;
-  }
-};
-
-FstRun RunFst(const std::string& text, runtime::Tier tier = runtime::Tier::Interp) {
-  Options options;
-  options.tier = tier;
-  Interpreter in(options);
-  FstRun out;
-  out.loaded = in.LoadString("model.fst", text);
-  if (out.loaded) {
-    runtime::SeriesRecorder r;
-    out.status = in.Run(r);
-    out.runs = std::move(r.runs());
-  }
-  out.diagnostics = in.RenderDiagnostics();
-  out.all = in.diagnostics().all();
-  return out;
-}
-
-double At(const runtime::Series& s, const std::string& name, double time) {
-  std::vector<double> v = s.values(name);
-  for (std::size_t k = 0; k < s.times.size(); ++k) {
-    if (std::fabs(s.times[k] - time) < 1e-9) return v.at(k);
-  }
-  ADD_FAILURE() << "no sample of " << name << " at " << time;
-  return NAN;
-}
 
 // Every kind of FUNCTION and reference:
 //   X' = RATE(X, A) = -X/2 from X = 1: X(t) = 0.5^t (a REAL FUNCTION inside
@@ -154,8 +114,8 @@ bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 TEST(FstFunction, BothTiersGiveTheSameBits) {
   if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
-  FstRun interp = RunFst(kFunctions, runtime::Tier::Interp);
-  FstRun jit = RunFst(kFunctions, runtime::Tier::Jit);
+  FstRun interp = RunFst(kFunctions, "model.fst", runtime::Tier::Interp);
+  FstRun jit = RunFst(kFunctions, "model.fst", runtime::Tier::Jit);
   ASSERT_EQ(interp.status, runtime::RunStatus::Ok) << interp.diagnostics;
   ASSERT_EQ(jit.status, runtime::RunStatus::Ok) << jit.diagnostics;
   const runtime::Series& a = interp.runs.at(0);
@@ -171,9 +131,8 @@ TEST(FstFunction, BothTiersGiveTheSameBits) {
 // A FUNCTION referenced in a subprogram's ELSE IF, a function referencing
 // another, and one in INITIAL: Z = TWICE(3.) = SQUARE(3) + SQUARE(2) = 13.
 TEST(FstFunction, FunctionsReferenceFunctionsAndRunInInitial) {
-  std::string text = kFunctions;
-  text.replace(text.find("DYNAMIC\n"), 8, "INITIAL\n   Z = TWICE(3.)\nDYNAMIC\n");
-  text.replace(text.find("PRINT X,"), 8, "PRINT Z, X,");
+  std::string text = Edited(kFunctions, {{"DYNAMIC\n", "INITIAL\n   Z = TWICE(3.)\nDYNAMIC\n"},
+                                          {"PRINT X,", "PRINT Z, X,"}});
   text += "      REAL FUNCTION TWICE(U)\n      TWICE = SQUARE(U) + SQUARE(2.)\n      END\n";
   FstRun r = RunFst(text);
   ASSERT_TRUE(r.loaded) << r.diagnostics;
@@ -183,53 +142,30 @@ TEST(FstFunction, FunctionsReferenceFunctionsAndRunInInitial) {
 }
 
 // Misuse: located errors.
-FstRun WithEdit(const std::string& from, const std::string& to) {
-  std::string text = kFunctions;
-  std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return RunFst(text);
+void ExpectRefusedWith(const std::string& from, const std::string& to, const std::vector<std::string>& parts) {
+  ExpectRefused(Edited(kFunctions, {{from, to}}), parts);
 }
 
 TEST(FstFunction, WrongArgumentCountIsLocated) {
-  FstRun r = WithEdit("SQUARE(X + 1.)", "SQUARE(X, 1.)");
-  EXPECT_FALSE(r.loaded);
-  EXPECT_TRUE(r.has(DiagCode::ArgumentCount)) << r.diagnostics;
-  EXPECT_TRUE(Has(r.diagnostics, "model.fst:15:9")) << r.diagnostics;
-  EXPECT_TRUE(Has(r.diagnostics, "SQUARE is given 2 arguments; FUNCTION SQUARE has 1")) << r.diagnostics;
+  ExpectRefusedWith("SQUARE(X + 1.)", "SQUARE(X, 1.)",
+                    {"model.fst:15:9", "E1004", "SQUARE is given 2 arguments; FUNCTION SQUARE has 1"});
 }
 
 TEST(FstFunction, DefineFunctionIsChecked) {
-  FstRun count = WithEdit("DEFINE_FUNCTION RATE(INPUT, INPUT)", "DEFINE_FUNCTION RATE(INPUT)");
-  EXPECT_FALSE(count.loaded);
-  EXPECT_TRUE(Has(count.diagnostics, "model.fst:1:17")) << count.diagnostics;
-  EXPECT_TRUE(Has(count.diagnostics, "DEFINE_FUNCTION RATE gives 1 arguments; FUNCTION RATE has 2"))
-      << count.diagnostics;
-
-  FstRun missing = WithEdit("DEFINE_FUNCTION RATE(INPUT, INPUT)", "DEFINE_FUNCTION RATS(INPUT, INPUT)");
-  EXPECT_FALSE(missing.loaded);
-  EXPECT_TRUE(Has(missing.diagnostics, "no FUNCTION RATS follows STOP")) << missing.diagnostics;
-
-  FstRun kind = WithEdit("DEFINE_FUNCTION ASUM(INPUT_ARRAY, INTEGER_INPUT)", "DEFINE_FUNCTION ASUM(INPUT, INTEGER_INPUT)");
-  EXPECT_FALSE(kind.loaded);
-  EXPECT_TRUE(Has(kind.diagnostics, "model.fst:17:13")) << kind.diagnostics;
-  EXPECT_TRUE(Has(kind.diagnostics, "argument 1 of ASUM is a whole array (DEFINE_FUNCTION says INPUT)"))
-      << kind.diagnostics;
-
-  FstRun scalar = WithEdit("S = ASUM(W, N)", "S = ASUM(A, N)");
-  EXPECT_FALSE(scalar.loaded);
-  EXPECT_TRUE(Has(scalar.diagnostics, "argument 1 of ASUM is not an ARRAY of the model")) << scalar.diagnostics;
+  ExpectRefusedWith("DEFINE_FUNCTION RATE(INPUT, INPUT)", "DEFINE_FUNCTION RATE(INPUT)",
+                    {"model.fst:1:17", "E1105", "DEFINE_FUNCTION RATE gives 1 arguments; FUNCTION RATE has 2"});
+  ExpectRefusedWith("DEFINE_FUNCTION RATE(INPUT, INPUT)", "DEFINE_FUNCTION RATS(INPUT, INPUT)",
+                    {"model.fst:1:17", "no FUNCTION RATS follows STOP"});
+  ExpectRefusedWith("DEFINE_FUNCTION ASUM(INPUT_ARRAY, INTEGER_INPUT)", "DEFINE_FUNCTION ASUM(INPUT, INTEGER_INPUT)",
+                    {"model.fst:17:13", "argument 1 of ASUM is a whole array (DEFINE_FUNCTION says INPUT)"});
+  ExpectRefusedWith("S = ASUM(W, N)", "S = ASUM(A, N)",
+                    {"model.fst:17:13", "argument 1 of ASUM is not an ARRAY of the model"});
 }
 
 TEST(FstFunction, SubroutineAndFunctionAreNotInterchangeable) {
-  FstRun sub = WithEdit("L = LIMIT(0., 1., 5.)", "L = PICK(X, C, Y)");
-  EXPECT_FALSE(sub.loaded);
-  EXPECT_TRUE(Has(sub.diagnostics, "model.fst:19:8")) << sub.diagnostics;
-  EXPECT_TRUE(Has(sub.diagnostics, "PICK is a SUBROUTINE; use CALL PICK")) << sub.diagnostics;
-
-  FstRun fn = WithEdit("        Y = 1.\n", "        CALL SQUARE(Y)\n");
-  EXPECT_FALSE(fn.loaded);
-  EXPECT_TRUE(Has(fn.diagnostics, "SQUARE is a FUNCTION; CALL needs a SUBROUTINE")) << fn.diagnostics;
+  ExpectRefusedWith("L = LIMIT(0., 1., 5.)", "L = PICK(X, C, Y)",
+                    {"model.fst:19:8", "PICK is a SUBROUTINE; use CALL PICK"});
+  ExpectRefusedWith("        Y = 1.\n", "        CALL SQUARE(Y)\n", {"SQUARE is a FUNCTION; CALL needs a SUBROUTINE"});
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 
 #include "runtime/eval/jit.h"
 #include "tests/support/process.h"
-#include "tests/support/run_helpers.h"
+#include "tests/support/fst_run.h"
 
 namespace intgrl::testing {
 namespace {
@@ -34,29 +34,10 @@ STOP
       END
 )";
 
-struct StopRun {
-  runtime::RunStatus status = runtime::RunStatus::InputError;
-  std::vector<runtime::Series> runs;
-  runtime::RunStats stats;
-  std::string diagnostics;
-};
-
-StopRun RunStop(const std::string& text, runtime::Tier tier) {
-  Options options;
-  options.tier = tier;
-  Interpreter in(options);
-  StopRun out;
-  if (in.LoadString("model.fst", text)) {
-    runtime::SeriesRecorder r;
-    out.status = in.Run(r, &out.stats);
-    out.runs = std::move(r.runs());
-  }
-  out.diagnostics = in.RenderDiagnostics();
-  return out;
-}
+FstRun RunStop(const std::string& text, runtime::Tier tier) { return RunFst(text, "model.fst", tier); }
 
 TEST(FstStop, EndsTheRunWithTheMessageAndTheFortranLocation) {
-  StopRun r = RunStop(kStop, runtime::Tier::Interp);
+  FstRun r = RunStop(kStop, runtime::Tier::Interp);
   EXPECT_EQ(r.status, runtime::RunStatus::RuntimeError) << r.diagnostics;
   EXPECT_TRUE(Has(r.diagnostics, "model.fst:14:22")) << r.diagnostics;
   EXPECT_TRUE(Has(r.diagnostics, "E1106")) << r.diagnostics;
@@ -76,7 +57,7 @@ TEST(FstStop, EndsTheRunWithTheMessageAndTheFortranLocation) {
 TEST(FstStop, PlainStopToo) {
   std::string text = kStop;
   text.replace(text.find(" 'X is too large'"), 17, "");
-  StopRun r = RunStop(text, runtime::Tier::Interp);
+  FstRun r = RunStop(text, runtime::Tier::Interp);
   EXPECT_EQ(r.status, runtime::RunStatus::RuntimeError) << r.diagnostics;
   EXPECT_TRUE(Has(r.diagnostics, "STOP at TIME = 3 in run 1: the run ends here")) << r.diagnostics;
 }
@@ -84,7 +65,7 @@ TEST(FstStop, PlainStopToo) {
 TEST(FstStop, NotReachedIsNoError) {
   std::string text = kStop;
   text.replace(text.find("X .GT. 5."), 9, "X .GT. 50");
-  StopRun r = RunStop(text, runtime::Tier::Interp);
+  FstRun r = RunStop(text, runtime::Tier::Interp);
   EXPECT_EQ(r.status, runtime::RunStatus::Ok) << r.diagnostics;
   EXPECT_FALSE(Has(r.diagnostics, "E1106")) << r.diagnostics;
   EXPECT_EQ(r.runs.at(0).times.size(), 6u);
@@ -92,8 +73,8 @@ TEST(FstStop, NotReachedIsNoError) {
 
 TEST(FstStop, TheJitStopsAsInterpreted) {
   if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
-  StopRun ref = RunStop(kStop, runtime::Tier::Interp);
-  StopRun jit = RunStop(kStop, runtime::Tier::Jit);
+  FstRun ref = RunStop(kStop, runtime::Tier::Interp);
+  FstRun jit = RunStop(kStop, runtime::Tier::Jit);
   EXPECT_GT(jit.stats.native_phases, 0);
   EXPECT_EQ(ref.status, jit.status);
   EXPECT_EQ(ref.diagnostics, jit.diagnostics);

@@ -5,49 +5,12 @@
 #include <filesystem>
 #include <fstream>
 
-#include "tests/support/run_helpers.h"
+#include "tests/support/fst_run.h"
 
 namespace intgrl::testing {
 namespace {
 
 using lang::DiagCode;
-
-struct FstRun {
-  bool loaded = false;
-  runtime::RunStatus status = runtime::RunStatus::InputError;
-  std::vector<runtime::Series> runs;
-  std::string diagnostics;
-  std::vector<lang::Diagnostic> all;
-  bool has(DiagCode code) const {
-    for (const lang::Diagnostic& d : all) {
-      if (d.code == code) return true;
-    }
-    return false;
-  }
-};
-
-FstRun RunFst(const std::string& text, const std::string& name = "model.fst") {
-  Interpreter in;
-  FstRun out;
-  out.loaded = in.LoadString(name, text);
-  if (out.loaded) {
-    runtime::SeriesRecorder r;
-    out.status = in.Run(r);
-    out.runs = std::move(r.runs());
-  }
-  out.diagnostics = in.RenderDiagnostics();
-  out.all = in.diagnostics().all();
-  return out;
-}
-
-double At(const runtime::Series& s, const std::string& name, double time) {
-  std::vector<double> v = s.values(name);
-  for (std::size_t k = 0; k < s.times.size(); ++k) {
-    if (std::fabs(s.times[k] - time) < 1e-9) return v.at(k);
-  }
-  ADD_FAILURE() << "no sample at " << time;
-  return NAN;
-}
 
 // Euler decay from STTIME = 1: X(1) = 1, X(t) = (1 - K*DELT)^(t-1) = 0.5^(t-1).
 constexpr const char* kDecay = R"(TITLE decay
