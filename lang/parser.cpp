@@ -123,12 +123,13 @@ class DeckParser {
       const Card& card = cards[k];
       if (stopped_) {
         // STOP ends the CSMP input; what stands between it and ENDJOB is
-        // FORTRAN subprograms [STEN], which intgrl cannot run.
+        // FORTRAN subprograms [STEN], read by lang/fst/csmp_subprograms.h.
+        // After ENDJOB nothing belongs to the job.
         if (Classify(card) == CardKind::Endjob) {
           CheckEndjob(card);
-        } else {
+        } else if (ended_) {
           diags_.report(Severity::Warning, DiagCode::MisplacedStatement, FirstWordSpan(card),
-                        "cards after STOP are ignored (FORTRAN subprograms are not supported)");
+                        "cards after ENDJOB are ignored");
         }
         break;
       }
@@ -282,7 +283,7 @@ class DeckParser {
           for (RenameItem& r : ParseRenameCard(card, after, diags_)) listing_.renames.push_back(r);
         }); break;
       case CardKind::Stop: CloseOpenIfs(); stopped_ = true; break;
-      case CardKind::Endjob: CheckEndjob(card); CloseOpenIfs(); stopped_ = true; break;
+      case CardKind::Endjob: CheckEndjob(card); CloseOpenIfs(); stopped_ = ended_ = true; break;
       case CardKind::Deck:
         diags_.report(DiagCode::IgnoredCard, FirstWordSpan(card),
                       "DECK is ignored: it has CSMP punch the FORTRAN deck it translates the "
@@ -664,7 +665,8 @@ class DeckParser {
   SegmentKind current_ = SegmentKind::Dynamic;
   int current_order_ = -1;
   bool after_end_ = false;
-  bool stopped_ = false;
+  bool stopped_ = false;  // STOP or ENDJOB read
+  bool ended_ = false;    // ENDJOB read
   std::size_t named_ = 0;         // what the data and output cards name (CountNames)
   bool too_many_named_ = false;
   bool continued_ = false;  // the last card was CONTINUE

@@ -10,6 +10,7 @@
 #include "lang/array_cards.h"
 #include "lang/csmp_rules.h"
 #include "lang/limits.h"
+#include "lang/statement_parser.h"
 #include "lang/suggest.h"
 #include "stdlib/functions.h"
 
@@ -569,6 +570,14 @@ class Checker {
   // assigns, and reads its declared inputs and whatever it reads before
   // setting it. Its statements run in written order, with their own labels.
   void CheckProcedure(const Stmt& s, SortUnit& unit) {
+    if (IsUserCall(s)) {
+      // Not replaced by the FORTRAN after STOP (lang/fst/csmp_subprograms.h).
+      diags_.report(DiagCode::Unsupported, s.span,
+                    "CALL " + s.block_name + ": no SUBROUTINE " + s.block_name +
+                        " follows STOP; intgrl runs the FORTRAN subroutines after STOP (called from a "
+                        "PROCEDURE or a NOSORT section) and knows CALL RERUN and CALL DEBUG(N, T)");
+      return;
+    }
     bool was_in_procedure = in_procedure_;
     in_procedure_ = true;
     SortUnit inner;

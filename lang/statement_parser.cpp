@@ -217,15 +217,38 @@ StmtPtr ParseCallDebug(TokenCursor& cur, SourceSpan span, const std::string& tex
   return s;
 }
 
-// CALL name[(args)]: one entry per subroutine intgrl knows.
+// CALL NAME(A, B): a user SUBROUTINE's CALL (IsUserCall), which
+// the FORTRAN after STOP replaces (lang/fst/csmp_subprograms.h); the
+// checker refuses one left standing (E1009). Its arguments are names.
+StmtPtr ParseUserCall(TokenCursor& cur, SourceSpan span, const std::string& text) {
+  const Token& t = cur.next();
+  StmtPtr s = NewStmt(StmtKind::Procedure, span, text);
+  s->block_name = std::string(t.text.substr(4));
+  if (cur.accept(TokenKind::LParen)) {
+    do {
+      const Token& a = cur.peek();
+      if (a.kind != TokenKind::Name || (cur.peek(1).kind != TokenKind::Comma && cur.peek(1).kind != TokenKind::RParen)) {
+        cur.error(DiagCode::Unsupported, "intgrl passes only variable and array names to subroutines");
+        return nullptr;
+      }
+      cur.next();
+      s->inputs.push_back(Target{std::string(a.text), cur.span(a)});
+    } while (cur.accept(TokenKind::Comma));
+    if (!cur.expect(TokenKind::RParen, "')' after the arguments")) return nullptr;
+  }
+  if (!cur.at_end()) {
+    cur.error(DiagCode::Syntax, "unexpected text after CALL " + s->block_name + "(...)");
+    return nullptr;
+  }
+  return s;
+}
+
+// CALL name[(args)]: RERUN and DEBUG are intgrl's; any other a user's.
 StmtPtr ParseCall(TokenCursor& cur, SourceSpan span, const std::string& text) {
   const std::string_view name = cur.peek().text.substr(4);
   if (name == "RERUN") return ParseCallRerun(cur, span, text);
   if (name == "DEBUG") return ParseCallDebug(cur, span, text);
-  cur.error(DiagCode::Unsupported, "CALL " + std::string(name) +
-                                       ": intgrl runs no FORTRAN subroutines; it knows CALL RERUN "
-                                       "and CALL DEBUG(N, T)");
-  return nullptr;
+  return ParseUserCall(cur, span, text);
 }
 
 // simple-statement -> assignment | 'GOTO' label | 'CONTINUE'
@@ -313,6 +336,10 @@ ParsedStatement ParseStatementCard(const Card& card, DiagnosticSink& diags) {
   }
   if (out.stmt) out.stmt->label = out.label;
   return out;
+}
+
+bool IsUserCall(const Stmt& s) {
+  return s.kind == StmtKind::Procedure && s.targets.empty() && s.text.starts_with("CALL");
 }
 
 }  // namespace intgrl::lang

@@ -18,4 +18,9 @@ struct ParsedStatement {
 
 ParsedStatement ParseStatementCard(const Card& card, DiagnosticSink& diags);
 
+// CALL NAME(args) of a user SUBROUTINE as the parsers leave it (a PROCEDURE
+// without outputs whose text is the CALL), for the FORTRAN after STOP to
+// replace (lang/fst/); the checker refuses one left standing.
+bool IsUserCall(const Stmt& s);
+
 }  // namespace intgrl::lang

@@ -43,11 +43,22 @@ void AppendLine(LocatedText& out, std::string_view line, std::size_t from, std::
   out.end_loc = SourceLoc{file_id, n, static_cast<std::uint32_t>(line.size() + 1)};
 }
 
-// Fixed-form lines to statements: the label columns, then the text.
+// ENDJOB (a CSMP card, free form): the end of the job.
+bool IsEndjob(std::string_view line) {
+  std::size_t i = line.find_first_not_of(" \t");
+  if (i == std::string_view::npos || line.size() - i < 6) return false;
+  std::string word(line.substr(i, 6));
+  for (char& c : word) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return word == "ENDJOB" && (line.size() - i == 6 || IsBlank(line[i + 6]));
+}
+
+// Fixed-form lines to statements: the label columns, then the text. ENDJOB
+// ends them.
 std::vector<Card> ReadStatements(const SourceFile& file, std::uint32_t first_line) {
   std::vector<Card> out;
   for (std::uint32_t n = first_line; n <= file.line_count(); ++n) {
     std::string_view line = file.line(n);
+    if (IsEndjob(line)) break;
     if (IsCommentLine(line)) continue;
     if (IsContinuation(line) && !out.empty()) {
       AppendLine(out.back().raw, line, 6, file.id(), n);

@@ -5,18 +5,28 @@
 #include "lang/fst/fortran.h"
 #include "lang/fst/inliner.h"
 #include "lang/limits.h"
+#include "lang/statement_parser.h"
 
 namespace intgrl::lang::fst {
 namespace {
 
 constexpr int kLabelStride = 1000000;  // per copy; a subprogram's labels stay below it
 
+// Whether the checker sorts the sections of `kind` (lang/sema.cpp): TERMINAL
+// never; in a DSL/VS listing only DERIVATIVE (DYNAMIC when there is none).
+bool SegmentSorts(const Listing& listing, SegmentKind kind) {
+  if (kind == SegmentKind::Terminal) return false;
+  if (!listing.has_derivative && !listing.has_dslvs_cards) return true;
+  return kind == (listing.has_derivative ? SegmentKind::Derivative : SegmentKind::Dynamic);
+}
+
 }  // namespace
 
 void Inliner::Run() {
   CheckFunctionInterfaces();
   for (Segment& seg : listing_.segments) {
-    for (Section& section : seg.sections) VisitModel(section.statements, section.sorted);
+    bool sorts = SegmentSorts(listing_, seg.kind);
+    for (Section& section : seg.sections) VisitModel(section.statements, section.sorted && sorts);
   }
 }
 
@@ -25,6 +35,10 @@ void Inliner::Run() {
 void Inliner::VisitModel(std::vector<StmtPtr>& list, bool sorted) {
   std::vector<StmtPtr> out;
   for (StmtPtr& s : list) {
+    if (IsUserCall(*s)) {
+      UserCall(*s, sorted, out);
+      continue;
+    }
     const CallSite* site = s->kind == StmtKind::Procedure ? SiteAt(s->span.loc) : nullptr;
     if (site == nullptr) {
       ModelStatement(std::move(s), sorted, out);
@@ -37,6 +51,22 @@ void Inliner::VisitModel(std::vector<StmtPtr>& list, bool sorted) {
     out.push_back(std::move(s));
   }
   list = std::move(out);
+}
+
+// CALL SUB(A, B) written in the model (CSMP III, or FST inside an IF): in
+// place in a PROCEDURE or a NOSORT section; a sorted section cannot place
+// it (nothing says which arguments it sets).
+void Inliner::UserCall(const Stmt& s, bool sorted, std::vector<StmtPtr>& out) {
+  if (sorted) {
+    diags_.report(DiagCode::FstCall, s.span,
+                  "CALL " + s.block_name + " stands in a sorted section, where nothing says which of its "
+                  "arguments it sets: put it in a PROCEDURE whose header names them (PROCEDURE Y = BLK(X)) "
+                  "or in a NOSORT section");
+    return;
+  }
+  Copy model;
+  model.call = s.span;
+  CopyCall(s, model, out, -1);
 }
 
 const CallSite* Inliner::SiteAt(SourceLoc loc) const {

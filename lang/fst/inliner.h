@@ -53,6 +53,7 @@ class Inliner {
  private:
   // ---- inline_calls.cpp ----
   void VisitModel(std::vector<StmtPtr>& list, bool sorted);
+  void UserCall(const Stmt& s, bool sorted, std::vector<StmtPtr>& out);
   const CallSite* SiteAt(SourceLoc loc) const;
   // A fresh copy of `sub`: its prefix (SUB. or SUB#n.) and label offset.
   Copy StartCopy(const Subprogram& sub, SourceSpan call);

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "lang/expand_blocks.h"
+#include "lang/fst/csmp_subprograms.h"
 #include "lang/fst/fst_front_end.h"
 #include "lang/macro.h"
 #include "lang/parser.h"
@@ -66,6 +67,7 @@ void Interpreter::ParseListing(std::uint32_t file_id) {
       options_.dialect == lang::Dialect::DslVs ||
       (options_.dialect == lang::Dialect::Auto && lang::HasDslVsOrIntgrlCards(file));
   listing_ = std::make_unique<lang::Listing>(lang::Parse(sources_, file_id, parse_options, diags_));
+  lang::fst::AddCsmpSubprograms(*listing_, file, diags_);
 }
 
 bool Interpreter::Build(std::uint32_t file_id) {

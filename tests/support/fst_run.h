@@ -1,4 +1,5 @@
-// Running small FST listings in the tests of the FST dialect (tests/unit/fst_*).
+// Running small FST listings in the tests of the FST dialect (tests/unit/fst_*)
+// and of FORTRAN after STOP (tests/unit/csmp_fortran_subprograms_test.cpp).
 #pragma once
 
 #include <cmath>
@@ -65,8 +66,9 @@ inline std::string Edited(std::string text, const std::vector<std::pair<std::str
 
 // `text` is refused (nothing runs) with diagnostics holding each of
 // `parts` (a location such as "model.fst:15:9", a code, the message).
-inline void ExpectRefused(const std::string& text, const std::vector<std::string>& parts) {
-  FstRun r = RunFst(text);
+inline void ExpectRefused(const std::string& text, const std::vector<std::string>& parts,
+                          const std::string& name = "model.fst") {
+  FstRun r = RunFst(text, name);
   EXPECT_FALSE(r.loaded);
   for (const std::string& part : parts) EXPECT_TRUE(Has(r.diagnostics, part)) << part << " in\n" << r.diagnostics;
 }

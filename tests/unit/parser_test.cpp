@@ -383,7 +383,7 @@ TEST(StatementParser, Errors) {
       // CONTINUE without a statement number is the run card: the first run
       // has nothing to continue.
       {"      CONTINUE", DiagCode::MisplacedStatement, 1, 7},
-      {"      CALL OUTPUT(X)", DiagCode::Unsupported, 1, 7},
+      {"      CALL OUTPUT(X+1)", DiagCode::Unsupported, 1, 19},
       {"      CALL RERUN(1)", DiagCode::Syntax, 1, 17},
       {"      A(1 = 2.", DiagCode::UnknownStatement, 1, 7},
   };
@@ -533,20 +533,25 @@ TEST(DeckParser, MissingEndAndEmptyListing) {
   EXPECT_TRUE(diags.all().empty()) << Summary(diags);
 }
 
-TEST(DeckParser, CardsAfterStopAreIgnoredWithAWarning) {
-  for (const char* stop : {"STOP", "ENDJOB"}) {
-    SCOPED_TRACE(stop);
-    auto p = ParseText(std::string("X = 1.\nEND\n") + stop +
-                       "\n      SUBROUTINE F(A)\n      A = 1.\n      RETURN\n");
-    EXPECT_FALSE(p->diags.has_errors()) << Summary(p->diags);
-    ASSERT_EQ(p->diags.all().size(), 1u) << Summary(p->diags);
-    const Diagnostic& d = p->diags.all()[0];
-    EXPECT_EQ(d.code, DiagCode::MisplacedStatement);
-    EXPECT_EQ(d.severity, Severity::Warning);
-    EXPECT_EQ(d.span.loc.line, 4u);
-    EXPECT_EQ(d.span.loc.col, 7u);
-    EXPECT_EQ(DumpSegment(p->listing), "X=1");
-  }
+// What follows ENDJOB is not the job's: ignored with a warning.
+TEST(DeckParser, CardsAfterEndjobAreIgnoredWithAWarning) {
+  auto p = ParseText("X = 1.\nEND\nENDJOB\n      SUBROUTINE F(A)\n      A = 1.\n      RETURN\n");
+  EXPECT_FALSE(p->diags.has_errors()) << Summary(p->diags);
+  ASSERT_EQ(p->diags.all().size(), 1u) << Summary(p->diags);
+  const Diagnostic& d = p->diags.all()[0];
+  EXPECT_EQ(d.code, DiagCode::MisplacedStatement);
+  EXPECT_EQ(d.severity, Severity::Warning);
+  EXPECT_EQ(d.span.loc.line, 4u);
+  EXPECT_EQ(d.span.loc.col, 7u);
+  EXPECT_EQ(DumpSegment(p->listing), "X=1");
+}
+
+// What follows STOP is FORTRAN subprograms, which the deck parser leaves to
+// lang/fst/csmp_subprograms.h (tests/unit/csmp_fortran_subprograms_test.cpp).
+TEST(DeckParser, FortranAfterStopIsNotTheDeckParsers) {
+  auto p = ParseText("X = 1.\nEND\nSTOP\n      SUBROUTINE F(A)\n      A = 1.\n      RETURN\n");
+  EXPECT_TRUE(p->diags.all().empty()) << Summary(p->diags);
+  EXPECT_EQ(DumpSegment(p->listing), "X=1");
 }
 
 // ---- Data and control cards --------------------------------------------------

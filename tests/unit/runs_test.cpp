@@ -422,12 +422,10 @@ TEST(Deck, EndjobAfterStopIsNotAnIgnoredCard) {
   Runs r = RunDeck("Y = 1.\nTIMER FINTIM=1.\nPRINT Y\nEND\nSTOP\nENDJOB\n");
   ASSERT_TRUE(r.loaded);
   EXPECT_EQ(r.first(DiagCode::MisplacedStatement), nullptr) << r.diagnostics;
-  Runs f = RunDeck("Y = 1.\nTIMER FINTIM=1.\nPRINT Y\nEND\nSTOP\n      SUBROUTINE F\nENDJOB\n");
-  const lang::Diagnostic* d = f.first(DiagCode::MisplacedStatement);
-  ASSERT_NE(d, nullptr);
-  EXPECT_EQ(d->severity, lang::Severity::Warning);
-  EXPECT_EQ(d->span.loc.line, 6u);
-  EXPECT_EQ(d->span.loc.col, 7u);
+  // A subprogram between STOP and ENDJOB is read as FORTRAN (docs/fst.md).
+  Runs f = RunDeck("Y = 1.\nTIMER FINTIM=1.\nPRINT Y\nEND\nSTOP\n      SUBROUTINE F\n      END\nENDJOB\n");
+  ASSERT_TRUE(f.loaded) << f.diagnostics;
+  EXPECT_EQ(f.first(DiagCode::MisplacedStatement), nullptr) << f.diagnostics;
 }
 
 }  // namespace
