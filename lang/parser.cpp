@@ -292,7 +292,8 @@ class DeckParser {
       case CardKind::Common:
         diags_.report(DiagCode::IgnoredCard, FirstWordSpan(card),
                       "COMMON is ignored: it shares storage with user-written FORTRAN "
-                      "subprograms, which intgrl does not run");
+                      "subprograms, and the subprograms intgrl runs share none (COMMON is refused "
+                      "in them)");
         break;
       case CardKind::Data: break;  // read by SkipUserData
       case CardKind::Enddata:
@@ -312,8 +313,8 @@ class DeckParser {
                   "job per listing)");
   }
 
-  // DATA ... ENDDATA: cards that user-written FORTRAN reads, which intgrl
-  // does not run. The cards up to ENDDATA are skipped unread (they need not
+  // DATA ... ENDDATA: cards that user-written FORTRAN READs, which intgrl
+  // does not support. The cards up to ENDDATA are skipped unread (they need not
   // be CSMP), so the cards after it are still checked; with no ENDDATA after
   // it, only the DATA card is refused. Returns the last card skipped.
   std::size_t SkipUserData(const std::vector<Card>& cards, std::size_t data) {
@@ -321,11 +322,11 @@ class DeckParser {
     while (end < cards.size() && Classify(cards[end]) != CardKind::Enddata) ++end;
     const bool closed = end < cards.size();
     diags_.report(DiagCode::UserFortranData, FirstWordSpan(cards[data]),
-                  closed ? "DATA ... ENDDATA is data for user-written FORTRAN, which intgrl does "
-                           "not run; the cards up to ENDDATA (line " +
+                  closed ? "DATA ... ENDDATA is data for user-written FORTRAN to READ, which intgrl "
+                           "does not support; the cards up to ENDDATA (line " +
                                std::to_string(cards[end].raw.loc(0).line) + ") are not read"
-                         : "DATA cards are data for user-written FORTRAN, which intgrl does not "
-                           "run; no ENDDATA follows, so the cards after this one are read as usual");
+                         : "DATA cards are data for user-written FORTRAN to READ, which intgrl does "
+                           "not support; no ENDDATA follows, so the cards after this one are read as usual");
     return closed ? end : data;
   }
 

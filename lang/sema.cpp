@@ -195,17 +195,18 @@ class Checker {
   }
 
   // MEMORY / HISTORY (csmp-language.md 4.5): storage for user-written
-  // memory subprograms in FORTRAN, which intgrl does not run (cards after
-  // STOP are ignored). The named storage is declared as an array (a name
-  // without a size: a scalar) so a listing that reads it still checks; a
-  // warning says that no subprogram will update it.
+  // memory subprograms in FORTRAN, which the CSMP translator calls on its
+  // own and intgrl does not (it runs the subprograms after STOP only where
+  // the listing calls them). The named storage is declared as an array (a
+  // name without a size: a scalar) so a listing that reads it still checks;
+  // a warning says that no memory subprogram will update it.
   void DeclareMemory(const MemoryDecl& m) {
     const char* card = m.history ? "HISTORY" : "MEMORY";
     if (m.item.length > 0) DeclareArray(m.item.name, m.item.length, m.item.span);
     diags_.report(Severity::Warning, DiagCode::Unsupported, m.item.span,
                   std::string(card) + " declares storage for a user-written FORTRAN memory "
-                  "subprogram; intgrl runs no FORTRAN subprograms, so only the listing's own "
-                  "statements set " + m.item.name);
+                  "subprogram, which intgrl does not call; only the listing's statements (and the "
+                  "subroutines they CALL) set " + m.item.name);
   }
 
   // A name on a data card or a FIXED card that is a whole array: an error.
