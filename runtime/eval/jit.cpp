@@ -262,6 +262,7 @@ LaneStep NativeCode::CompileLaneStep(const Tableau& tableau, int width) {
         (cached ? objects_loaded_ : objects_compiled_) += 1;
         step.fn = reinterpret_cast<LaneStepFn>(*address);
         step.slots = std::move(layout.slots);
+        step.written = std::move(layout.written);
         return step;
       }
       error = address.takeError();

@@ -68,7 +68,9 @@ constexpr std::uint32_t kMaxNativeStepStates = 64;
 // vs[s*W + l], for the slots LaneStep::slots lists (the others are not
 // touched); t, h, lo and hi hold W values, a lane's step start, step and
 // evaluation window. Each lane's arithmetic is its scalar step's, operation
-// for operation, so a lane gives the scalar run's bits. It cannot fault:
+// for operation, but for the vector math (vector_math.h): a lane gives the
+// same bits for any W and lane position, and the scalar run's bits where
+// the run does not depend on SLEEF's functions. It cannot fault:
 // code that can (GO TO loops, arrays, blocks) has no lane step.
 using LaneStepFn = void (*)(double* vs, const double* t, const double* h, const double* lo, const double* hi);
 
@@ -76,9 +78,13 @@ using LaneStepFn = void (*)(double* vs, const double* t, const double* h, const 
 struct LaneStep {
   LaneStepFn fn = nullptr;
   int width = 0;
-  // The slots the step reads or writes, ascending: what a lane group copies
-  // into the interleaved array before the step and back after it.
+  // The slots whose values the step needs, ascending: what a lane group
+  // copies into the interleaved array before the step (a slot DERIVATIVE
+  // writes before it reads it in every lane is not copied in: the step
+  // never reads what the array held); and those the step writes, what the
+  // group copies back after it.
   std::vector<std::uint32_t> slots;
+  std::vector<std::uint32_t> written;
   std::string why_not;  // fn == nullptr: "DERIVATIVE has a GO TO loop", ...
 };
 

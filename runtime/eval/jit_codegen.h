@@ -35,10 +35,12 @@ std::vector<std::pair<std::string, const void*>> ExternalSymbols(const Program& 
 bool EmitRungeKuttaStep(llvm::Module& module, const std::string& name, const Tableau& tableau,
                         const Program& program, llvm::Function* derivative);
 
-// What a lane step touches (lane_codegen.cpp): every slot its DERIVATIVE
-// reads or writes, the states, the derivatives, TIME and KEEP, ascending.
+// What a lane step touches (lane_codegen.cpp), ascending: the slots whose
+// values it needs (what its DERIVATIVE reads before writing it, the states,
+// the derivatives, TIME and KEEP), and those it writes.
 struct LaneLayout {
   std::vector<std::uint32_t> slots;
+  std::vector<std::uint32_t> written;
 };
 
 // Adds to `module` the function `name` with the LaneStepFn signature

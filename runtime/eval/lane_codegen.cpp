@@ -123,7 +123,7 @@ class LaneEmitter {
   llvm::Value* args_ = nullptr;
   std::vector<llvm::Value*> current_;  // each slot's value now, or null: not read yet
   std::vector<char> written_;
-  std::vector<char> touched_;
+  std::vector<char> loaded_;  // read before this call writes it: the value must be copied in
   std::vector<llvm::Value*> incoming_;  // the lanes that jump to instruction i, or null
   llvm::Value* live_ = nullptr;         // the lanes at this instruction; null: none
 };
@@ -179,7 +179,7 @@ llvm::Function* LaneEmitter::Emit(LaneLayout& layout, std::string& why) {
   args_ = b_.CreateAlloca(Double(), b_.getInt32(max_args));
   current_.assign(program_.slot_count, nullptr);
   written_.assign(program_.slot_count, 0);
-  touched_.assign(program_.slot_count, 0);
+  loaded_.assign(program_.slot_count, 0);
   incoming_.assign(stream_.size() + 1, nullptr);
   live_ = llvm::Constant::getAllOnesValue(llvm::FixedVectorType::get(b_.getInt1Ty(), width_));
   for (std::size_t i = 0; i < stream_.size(); ++i) {
@@ -204,7 +204,8 @@ llvm::Function* LaneEmitter::Emit(LaneLayout& layout, std::string& why) {
     return nullptr;
   }
   for (std::uint32_t s = 0; s < program_.slot_count; ++s) {
-    if (touched_[s]) layout.slots.push_back(s);
+    if (loaded_[s]) layout.slots.push_back(s);
+    if (written_[s]) layout.written.push_back(s);
   }
   return fn_;
 }
@@ -219,7 +220,7 @@ llvm::Value* LaneEmitter::Or(llvm::Value* a, llvm::Value* b) {
 
 llvm::Value* LaneEmitter::Read(std::uint32_t s) {
   if (current_[s] == nullptr) {
-    touched_[s] = 1;
+    loaded_[s] = 1;
     current_[s] = b_.CreateAlignedLoad(Vector(), SlotPtr(s), llvm::Align(8));
   }
   return current_[s];
@@ -229,7 +230,6 @@ llvm::Value* LaneEmitter::Read(std::uint32_t s) {
 void LaneEmitter::Write(std::uint32_t s, llvm::Value* x) {
   current_[s] = AllTrue(live_) ? x : b_.CreateSelect(live_, x, Read(s));
   written_[s] = 1;
-  touched_[s] = 1;
 }
 
 llvm::Value* LaneEmitter::Arith(char op, llvm::Value* x, llvm::Value* y) {

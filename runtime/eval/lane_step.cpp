@@ -126,15 +126,18 @@ bool EmitLaneStep(llvm::Module& module, const std::string& name, const Tableau& 
     why = "invalid IR for the step";
     return false;
   }
-  // The step reads and writes the states, the derivatives, TIME and KEEP.
-  std::vector<char> in(program.slot_count, 0);
+  // The step reads and writes the states, the derivatives, TIME and KEEP,
+  // besides what DERIVATIVE reads and writes.
+  std::vector<char> in(program.slot_count, 0), out(program.slot_count, 0);
   for (std::uint32_t s : layout.slots) in[s] = 1;
-  for (std::uint32_t s = 0; s < 2 * program.state_count; ++s) in[s] = 1;
-  in[program.system_slot(SystemSlot::Time)] = 1;
-  in[program.system_slot(SystemSlot::Keep)] = 1;
+  for (std::uint32_t s : layout.written) out[s] = 1;
+  for (std::uint32_t s = 0; s < 2 * program.state_count; ++s) in[s] = out[s] = 1;
+  for (SystemSlot s : {SystemSlot::Time, SystemSlot::Keep}) in[program.system_slot(s)] = out[program.system_slot(s)] = 1;
   layout.slots.clear();
+  layout.written.clear();
   for (std::uint32_t s = 0; s < program.slot_count; ++s) {
     if (in[s]) layout.slots.push_back(s);
+    if (out[s]) layout.written.push_back(s);
   }
   return true;
 }

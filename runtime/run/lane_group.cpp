@@ -153,7 +153,7 @@ void LaneGroup::StepTogether(const Tableau& tableau, const LaneStep& step) {
   for (int i : members) {
     Lane& lane = lanes_[static_cast<std::size_t>(i)];
     double* v = lane.model->slots();
-    for (std::uint32_t s : step.slots) v[s] = vs[s * w + static_cast<std::size_t>(i)];
+    for (std::uint32_t s : step.written) v[s] = vs[s * w + static_cast<std::size_t>(i)];
     lane.model->CountEvaluations(stage_evaluations);
     lane.stepped = true;
   }

@@ -8,12 +8,14 @@
 // fiber waits; when every lane still running has handed one over, the
 // group copies the lanes' slots into one lane-interleaved array, makes all
 // their steps in one call of the lane step (NativeCode::LaneStepFor: the
-// phases and the step over <W x double>), copies the slots back and
-// resumes the lanes. A lane whose task has ended (no run left) is masked
+// phases and the step over <W x double>), copies the slots the step wrote
+// back and resumes the lanes. A lane whose task has ended (no run left) is masked
 // out: its column is not copied back, and the others go on.
 //
-// Each lane's arithmetic is its scalar step's, so every run gives the bits
-// it gives alone, whatever W is and whichever lane it is in. One group
+// Each lane's arithmetic is its scalar step's but for the vector math
+// (runtime/eval/vector_math.h), so every run gives the same bits whatever W
+// is and whichever lane it is in, and the bits it gives alone where it does
+// not depend on SLEEF's functions. One group
 // lives on one thread; a sweep's threads each run a group.
 #pragma once
 
