@@ -131,12 +131,9 @@ intgrl_folder(analysis runtime/analysis)
 if(INTGRL_JIT)
   set_source_files_properties(${PROJECT_SOURCE_DIR}/runtime/eval/jit_none.cpp PROPERTIES HEADER_FILE_ONLY ON)
   llvm_map_components_to_libnames(INTGRL_LLVM_LIBS orcjit native passes)
-  # The lanes' vector math (runtime/eval/vector_math.h): SLEEF (Debian
-  # libsleef-dev).
-  pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
   target_include_directories(intgrl_eval SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
 else()
-  foreach(f jit.cpp jit_codegen.cpp jit_step.cpp jit_object_cache.cpp lane_codegen.cpp lane_step.cpp vector_math.cpp)
+  foreach(f jit.cpp jit_codegen.cpp jit_step.cpp jit_object_cache.cpp lane_codegen.cpp lane_step.cpp)
     set_source_files_properties(${PROJECT_SOURCE_DIR}/runtime/eval/${f} PROPERTIES HEADER_FILE_ONLY ON)
   endforeach()
 endif()
@@ -160,9 +157,10 @@ target_link_libraries(intgrl_core
   PUBLIC fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::PLPLOT SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint Boost::context ${INTGRL_LLVM_LIBS})
-if(INTGRL_JIT)
-  target_link_libraries(intgrl_core PRIVATE PkgConfig::SLEEF)
-endif()
+# The lanes' vector math (runtime/eval/vector_math.h): SLEEF (Debian
+# libsleef-dev), whose functions the JIT's lane code calls.
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
+target_link_libraries(intgrl_core PRIVATE PkgConfig::SLEEF)
 # intgrl sweep's worker threads (runtime/sweep/sweep_runner.cpp).
 find_package(Threads REQUIRED)
 target_link_libraries(intgrl_core PUBLIC Threads::Threads)
@@ -213,8 +211,8 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
 if(@INTGRL_JIT@)
   enable_language(C)
   find_dependency(LLVM 14 CONFIG HINTS /usr/lib/llvm-14/lib/cmake/llvm)
-  pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 endif()
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 include("${CMAKE_CURRENT_LIST_DIR}/intgrlTargets.cmake")
 ]])
 configure_package_config_file(${PROJECT_BINARY_DIR}/intgrlConfig.cmake.in
