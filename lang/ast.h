@@ -105,6 +105,10 @@ inline constexpr const char* kDebugFlag = "ZZDEBG";
 // `ZZSTOP = 1`: the compiler makes it a run-time error that ends the run
 // there, reported with the statement's text ("STOP 'message'").
 inline constexpr const char* kStopFlag = "ZZSTOP";
+// WRITE and PRINT in a FORTRAN subprogram (FST, lang/fst/fortran_io.h) are
+// the statement `ZZWRIT = FSTWRT(k, n, values)`, a call of the FSTWRT
+// block; like ZZDEBG, the variable orders nothing and is never printed.
+inline constexpr const char* kWriteFlag = "ZZWRIT";
 
 // ---- Structure -------------------------------------------------------------
 

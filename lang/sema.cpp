@@ -9,6 +9,7 @@
 
 #include "lang/array_cards.h"
 #include "lang/csmp_rules.h"
+#include "lang/fst/output_statement.h"
 #include "lang/limits.h"
 #include "lang/statement_parser.h"
 #include "lang/suggest.h"
@@ -837,12 +838,16 @@ class Checker {
   // CALL DEBUG(N, T) (csmp-language.md 6.3): a subroutine call, which "must
   // be placed in a PROCEDURAL (NOSORT) section" [STEN]; a PROCEDURE body is
   // procedural too, and so is TERMINAL. An IF may control it. Its flag is
-  // not an output of the unit: it orders nothing. DEBUG is blocks.def's one
-  // Subroutine row.
+  // not an output of the unit: it orders nothing. The other Subroutine row
+  // of blocks.def, FSTWRT, is a FORTRAN WRITE or PRINT (lang/fst/fortran_io.h),
+  // always in the PROCEDURE of its subroutine's CALL, with its own flag.
   void CheckDebug(const Stmt& s, SortUnit& unit) {
-    if (s.targets[0].name != kDebugFlag || s.index) {
+    const bool write = s.value->name == fst::kWriteBlock;
+    const char* flag = write ? kWriteFlag : kDebugFlag;
+    if (s.targets[0].name != flag || s.index) {
       diags_.report(DiagCode::MisplacedStatement, s.value->span,
-                    "DEBUG is a subroutine: write CALL DEBUG(N, T)");
+                    write ? "FSTWRT is how intgrl writes a FORTRAN WRITE statement; it is not a function"
+                          : "DEBUG is a subroutine: write CALL DEBUG(N, T)");
       return;
     }
     if (sorted_section_ && !in_procedure_) {
@@ -851,7 +856,7 @@ class Checker {
       return;
     }
     for (const ExprPtr& a : s.value->args) UseExpr(*a, unit);
-    model_.symbols[Intern(kDebugFlag, SymbolKind::Variable)].assigned = true;
+    model_.symbols[Intern(flag, SymbolKind::Variable)].assigned = true;
   }
 
   // Y = block(...) for a memory or table block (the expansion blocks were

@@ -34,6 +34,16 @@ double Debug(const double* a, double* s, const BlockContext& c) {
   return s[0];
 }
 
+// WRITE and PRINT (FST's FORTRAN subprograms): statement a[0]'s a[1]
+// values, copied for the print output as CALL DEBUG's dumps are; the run
+// renders them with the statement's layout (runtime/run/fortran_write.h).
+double FortranWrite(const double* a, double*, const BlockContext& c) {
+  if (c.dumps == nullptr) return 0.0;
+  const auto n = static_cast<std::size_t>(a[1]);
+  c.dumps->push_back(DebugSnapshot{0, std::vector<double>(a + 2, a + 2 + n), static_cast<int>(a[0])});
+  return 0.0;
+}
+
 // MODINT(IC,X1,X2,X3): `state` is the integrator's own state slot; the
 // result is its derivative. The reset takes effect at a KEEP point.
 double Modint(const double* a, double* state, const BlockContext& c) {

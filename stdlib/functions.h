@@ -52,9 +52,12 @@ struct BlockEvent {
 
 // A copy of every slot of the model, made by CALL DEBUG (csmp-language.md
 // 6.3) where it stands; the run prints it (runtime/run/debug_dump.h).
+// FST's WRITE and PRINT statements use the same channel: `slots` then holds
+// the statement's values and `output_statement` its number.
 struct DebugSnapshot {
   int number = 0;  // the dump's number in the run: 1 .. N
   std::vector<double> slots;
+  int output_statement = -1;  // a WRITE or PRINT statement (lang/fst/output_statement.h)
 };
 
 // What a block sees besides its arguments and its own hidden slots.

@@ -21,11 +21,12 @@ std::uint32_t StopLine(const SourceFile& file) {
   return 0;
 }
 
-void AddCsmpSubprograms(Listing& listing, const SourceFile& file, DiagnosticSink& diags) {
+void AddCsmpSubprograms(Listing& listing, const SourceFile& file, DiagnosticSink& diags,
+                        std::vector<OutputStatement>& writes) {
   std::uint32_t stop = StopLine(file);
   if (stop == 0) return;
   FstSetup setup;
-  setup.subprograms = ParseFortran(file, stop + 1, diags);
+  setup.subprograms = ParseFortran(file, stop + 1, diags, writes);
   // Without subprograms a CALL is left to the checker, which refuses it (E1009).
   if (!setup.subprograms.empty()) InlineCalls(listing, setup, {}, diags);
 }

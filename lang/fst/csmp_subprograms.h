@@ -11,6 +11,7 @@
 
 #include "lang/ast.h"
 #include "lang/diagnostic.h"
+#include "lang/fst/output_statement.h"
 #include "lang/source.h"
 
 namespace intgrl::lang::fst {
@@ -19,7 +20,9 @@ namespace intgrl::lang::fst {
 std::uint32_t StopLine(const SourceFile& file);
 
 // Reads the subprograms after `file`'s STOP card, if there are any, and
-// replaces the listing's CALLs of them and references to them.
-void AddCsmpSubprograms(Listing& listing, const SourceFile& file, DiagnosticSink& diags);
+// replaces the listing's CALLs of them and references to them; their WRITE
+// and PRINT statements go to `writes` (fortran_io.h).
+void AddCsmpSubprograms(Listing& listing, const SourceFile& file, DiagnosticSink& diags,
+                        std::vector<OutputStatement>& writes);
 
 }  // namespace intgrl::lang::fst

@@ -7,6 +7,8 @@
 
 #include "lang/ast_util.h"
 #include "lang/card_reader.h"
+#include "lang/fst/fortran_io.h"
+#include "lang/fst/fortran_text.h"
 #include "lang/limits.h"
 #include "lang/statement_parser.h"
 
@@ -92,52 +94,11 @@ std::optional<double> ToNumber(const std::string& s) {
   return v;
 }
 
-// Top-level comma split of a squeezed text.
+// Top-level comma split of a squeezed text; nothing after a last comma.
 std::vector<LocatedText> SplitCommas(const LocatedText& t) {
-  std::vector<LocatedText> out;
-  int depth = 0;
-  char quote = 0;
-  std::size_t begin = 0;
-  for (std::size_t i = 0; i < t.text.size(); ++i) {
-    char c = t.text[i];
-    if (quote != 0) {
-      if (c == quote) quote = 0;
-      continue;
-    }
-    if (c == '\'') quote = c;
-    else if (c == '(') ++depth;
-    else if (c == ')') --depth;
-    else if (c == ',' && depth == 0) {
-      out.push_back(t.substr(begin, i));
-      begin = i + 1;
-    }
-  }
-  if (begin < t.text.size()) out.push_back(t.substr(begin));
+  std::vector<LocatedText> out = SplitTopLevel(t, ",");
+  if (out.back().text.empty()) out.pop_back();
   return out;
-}
-
-bool HasTopLevelEquals(const std::string& s) {
-  int depth = 0;
-  char quote = 0;
-  for (char c : s) {
-    if (quote != 0) {
-      if (c == quote) quote = 0;
-      continue;
-    }
-    if (c == '\'') quote = c;
-    else if (c == '(') ++depth;
-    else if (c == ')') --depth;
-    else if (c == '=' && depth == 0) return true;
-  }
-  return false;
-}
-
-bool IsName(std::string_view s) {
-  if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
-  for (char c : s) {
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
-  }
-  return true;
 }
 
 struct TypeWord {
@@ -164,7 +125,8 @@ std::optional<FortranType> TypePrefix(const std::string& s, std::size_t& length)
 
 class FortranParser {
  public:
-  FortranParser(const SourceFile& file, DiagnosticSink& diags) : file_(file), diags_(diags) {}
+  FortranParser(const SourceFile& file, DiagnosticSink& diags, std::vector<OutputStatement>& writes)
+      : file_(file), diags_(diags), io_(diags, writes) {}
 
   std::vector<Subprogram> Run(std::uint32_t first_line) {
     for (const Card& card : ReadStatements(file_, first_line)) OnStatement(card);
@@ -266,7 +228,18 @@ class FortranParser {
     if (t.starts_with("STOP") && !HasTopLevelEquals(t)) return Stop(text, label);
     if (t.starts_with("CALL") && !HasTopLevelEquals(t)) return Call(text, label);
     if (t == "ENDDO") return EndDo(text, label);
-    for (std::string_view word : {"WRITE", "PRINT", "READ", "OPEN", "CLOSE", "FORMAT", "COMMON",
+    if (OutputStatements::IsOutputStatement(t)) {
+      if (StmtPtr s = io_.Read(card, text, label, *current_)) Add(std::move(s));
+      return;
+    }
+    for (std::string_view word : {"WRITE", "PRINT", "FORMAT"}) {
+      if (t.starts_with(word) && !HasTopLevelEquals(t)) {
+        Error(DiagCode::FortranSyntax, text.span(0, word.size()),
+              std::string(word) + " is written WRITE (*,*) list, PRINT *, list or label FORMAT (...)");
+        return;
+      }
+    }
+    for (std::string_view word : {"READ", "OPEN", "CLOSE", "COMMON",
                                   "EQUIVALENCE", "ENTRY", "INQUIRE", "REWIND", "BACKSPACE", "PAUSE",
                                   "ASSIGN", "BLOCKDATA"}) {
       if (t.starts_with(word) && !HasTopLevelEquals(t)) {
@@ -303,7 +276,7 @@ class FortranParser {
     }
     std::size_t open = t.find('(', at);
     std::string name = t.substr(at, open == std::string::npos ? std::string::npos : open - at);
-    if (!IsName(name)) {
+    if (!IsFortranName(name)) {
       Error(DiagCode::FortranSyntax, text.span(at, t.size()), "expected the subprogram's name");
       return;
     }
@@ -316,7 +289,7 @@ class FortranParser {
         return;
       }
       for (const LocatedText& a : SplitCommas(text.substr(open + 1, t.size() - 1))) {
-        if (!IsName(a.text)) {
+        if (!IsFortranName(a.text)) {
           Error(DiagCode::FortranSyntax, a.span(0, a.text.size()), "a dummy argument is a name");
           continue;
         }
@@ -335,6 +308,7 @@ class FortranParser {
   }
 
   void Finish() {
+    io_.EndSubprogram();
     for (OpenBlock& b : blocks_) {
       Error(DiagCode::UnbalancedIf, b.span, b.is_do ? "DO has no matching ENDDO" : "IF (...) THEN has no matching END IF");
     }
@@ -384,7 +358,7 @@ class FortranParser {
     for (const LocatedText& item : SplitCommas(list)) {
       std::size_t open = item.text.find('(');
       std::string name = item.text.substr(0, open);
-      if (!IsName(name)) {
+      if (!IsFortranName(name)) {
         Error(DiagCode::FortranSyntax, item.span(0, item.text.size()), "expected a name in the declaration");
         continue;
       }
@@ -426,7 +400,7 @@ class FortranParser {
     SourceSpan at = text.span(0, text.text.size());
     std::optional<double> v = ToNumber(text.text);
     if (v && *v == std::floor(*v) && std::fabs(*v) <= static_cast<double>(kMaxArrayElements)) return MakeNumber(*v, at);
-    if (IsName(text.text) || (may_be_assumed && text.text == "*")) return MakeName(text.text, at);
+    if (IsFortranName(text.text) || (may_be_assumed && text.text == "*")) return MakeName(text.text, at);
     Error(DiagCode::FortranUnsupported, at,
           "an array bound is a whole number, a PARAMETER or a dummy argument (or * for the last upper bound)");
     return nullptr;
@@ -473,7 +447,7 @@ class FortranParser {
       if (!DataValues(text.substr(slash + 1, close), values)) return;
       std::size_t used = 0;
       for (const LocatedText& n : SplitCommas(text.substr(i, slash))) {
-        if (!IsName(n.text)) {
+        if (!IsFortranName(n.text)) {
           Error(DiagCode::FortranUnsupported, n.span(0, n.text.size()),
                 "DATA names whole variables or arrays here, not " + n.text);
           return;
@@ -508,7 +482,7 @@ class FortranParser {
     for (const LocatedText& item : SplitCommas(text.substr(10, t.size() - 1))) {
       std::size_t eq = item.text.find('=');
       std::optional<double> v = eq == std::string::npos ? std::nullopt : ToNumber(item.text.substr(eq + 1));
-      if (!v || !IsName(item.text.substr(0, eq))) {
+      if (!v || !IsFortranName(item.text.substr(0, eq))) {
         Error(DiagCode::FortranUnsupported, item.span(0, item.text.size()),
               "a PARAMETER value is a number here (NAME=3.5)");
         continue;
@@ -551,7 +525,7 @@ class FortranParser {
     s->text = t;
     if (open != std::string::npos && t.back() == ')') {
       for (const LocatedText& a : SplitCommas(text.substr(open + 1, t.size() - 1))) {
-        if (!IsName(a.text)) {
+        if (!IsFortranName(a.text)) {
           Error(DiagCode::FortranUnsupported, a.span(0, a.text.size()),
                 "intgrl passes only variable and array names to subroutines, not " + a.text);
           return;
@@ -666,6 +640,7 @@ class FortranParser {
 
   const SourceFile& file_;
   DiagnosticSink& diags_;
+  OutputStatements io_;
   std::vector<Subprogram> out_;
   std::optional<Subprogram> current_;
   std::vector<OpenBlock> blocks_;
@@ -702,8 +677,9 @@ std::optional<long> Subprogram::ConstantSize(const FortranArray& array) const {
   return size;
 }
 
-std::vector<Subprogram> ParseFortran(const SourceFile& file, std::uint32_t first_line, DiagnosticSink& diags) {
-  return FortranParser(file, diags).Run(first_line);
+std::vector<Subprogram> ParseFortran(const SourceFile& file, std::uint32_t first_line, DiagnosticSink& diags,
+                                     std::vector<OutputStatement>& writes) {
+  return FortranParser(file, diags, writes).Run(first_line);
 }
 
 }  // namespace intgrl::lang::fst

@@ -11,8 +11,9 @@
 // DATA, SAVE (every local keeps its value between calls anyway, as FST's
 // compilers did), PARAMETER, EXTERNAL/INTRINSIC (ignored), assignments,
 // logical IF, block IF / ELSE IF / ELSE / END IF, DO with a label or ENDDO,
-// CONTINUE, GO TO, RETURN, CALL of another subprogram of the file, STOP
-// (the statement ZZSTOP = 1, lang::kStopFlag: a run-time error, E1106) and END. Anything else is a located error
+// CONTINUE, GO TO, RETURN, CALL of another subprogram of the file, WRITE,
+// PRINT and FORMAT (fortran_io.h), STOP (the statement ZZSTOP = 1,
+// lang::kStopFlag: a run-time error, E1106) and END. Anything else is a located error
 // naming the statement (E1103).
 #pragma once
 
@@ -24,7 +25,9 @@
 
 namespace intgrl::lang::fst {
 
-// The subprograms of lines first_line.. of `file`.
-std::vector<Subprogram> ParseFortran(const SourceFile& file, std::uint32_t first_line, DiagnosticSink& diags);
+// The subprograms of lines first_line.. of `file`; their WRITE and PRINT
+// statements go to `writes`.
+std::vector<Subprogram> ParseFortran(const SourceFile& file, std::uint32_t first_line, DiagnosticSink& diags,
+                                     std::vector<OutputStatement>& writes);
 
 }  // namespace intgrl::lang::fst

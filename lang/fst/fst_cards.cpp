@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "lang/fst/fortran_text.h"
+
 namespace intgrl::lang::fst {
 namespace {
 
@@ -35,30 +37,6 @@ LocatedText Trim(const LocatedText& t) {
   while (b < e && IsBlank(t.text[b])) ++b;
   while (e > b && IsBlank(t.text[e - 1])) --e;
   return t.substr(b, e);
-}
-
-// Splits at the separators that stand outside parentheses and quotes.
-std::vector<LocatedText> SplitTopLevel(const LocatedText& t, std::string_view seps) {
-  std::vector<LocatedText> out;
-  int depth = 0;
-  char quote = 0;
-  std::size_t begin = 0;
-  for (std::size_t i = 0; i < t.text.size(); ++i) {
-    char c = t.text[i];
-    if (quote != 0) {
-      if (c == quote) quote = 0;
-      continue;
-    }
-    if (c == '\'' || c == '"') quote = c;
-    else if (c == '(') ++depth;
-    else if (c == ')') --depth;
-    else if (depth == 0 && seps.find(c) != std::string_view::npos) {
-      out.push_back(t.substr(begin, i));
-      begin = i + 1;
-    }
-  }
-  out.push_back(t.substr(begin));
-  return out;
 }
 
 Card MakeCard(LocatedText raw) {

@@ -90,7 +90,7 @@ Listing ParseFst(SourceManager& sources, std::uint32_t file_id, const ParseOptio
   RewrittenCards rewritten = RewriteFstCards(cards, setup, diags);
   Listing listing = ParseCards(file, rewritten.cards, options, diags);
   if (rewritten.stop_line > 0) {
-    setup.subprograms = ParseFortran(file, static_cast<std::uint32_t>(rewritten.stop_line + 1), diags);
+    setup.subprograms = ParseFortran(file, static_cast<std::uint32_t>(rewritten.stop_line + 1), diags, setup.writes);
   }
   AddArrays(listing, rewritten);
   AddFinishStatements(listing, rewritten, diags);

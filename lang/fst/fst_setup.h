@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "lang/ast.h"
+#include "lang/fst/output_statement.h"
 #include "lang/source.h"
 
 namespace intgrl::lang::fst {
@@ -93,6 +94,7 @@ struct FstSetup {
   std::vector<CallDef> calls;
   std::vector<CallDef> functions;  // DEFINE_FUNCTION NAME(INPUT, ...)
   std::vector<Subprogram> subprograms;
+  std::vector<OutputStatement> writes;  // the WRITE and PRINT statements, by FSTWRT's first argument
   std::string listing_dir;  // the folder of the listing, for a relative WTRDIR
 
   const CallDef* find_call(const std::string& name) const {

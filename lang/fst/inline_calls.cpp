@@ -240,7 +240,7 @@ void Inliner::CopyStmt(const Stmt& s, Copy& c, std::vector<StmtPtr>& out, int de
   }
   FunctionValues needs = TakeOutReferences(*o, c, depth);
   for (Target& t : o->targets) {
-    if (t.name == kStopFlag) continue;  // STOP: the translator's flag, not a local
+    if (t.name == kStopFlag || t.name == kWriteFlag) continue;  // STOP, WRITE: the translator's flags, not locals
     CheckNotData(c, t);
     t.name = Rename(c, t.name);
   }

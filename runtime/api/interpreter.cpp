@@ -67,7 +67,7 @@ void Interpreter::ParseListing(std::uint32_t file_id) {
       options_.dialect == lang::Dialect::DslVs ||
       (options_.dialect == lang::Dialect::Auto && lang::HasDslVsOrIntgrlCards(file));
   listing_ = std::make_unique<lang::Listing>(lang::Parse(sources_, file_id, parse_options, diags_));
-  lang::fst::AddCsmpSubprograms(*listing_, file, diags_);
+  lang::fst::AddCsmpSubprograms(*listing_, file, diags_, csmp_writes_);
 }
 
 bool Interpreter::Build(std::uint32_t file_id) {
@@ -198,6 +198,8 @@ runtime::RunRequest Interpreter::MakeRequest() const {
   request.held_per_delt = held_per_delt_;
   request.held_count = held_count_;
   request.finish_at_steps = fst_ != nullptr;
+  // The text of the FORTRAN subprograms' WRITE and PRINT statements.
+  request.writes = fst_ != nullptr ? &fst_->writes : &csmp_writes_;
   return request;
 }
 

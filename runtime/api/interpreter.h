@@ -132,6 +132,9 @@ class Interpreter {
   lang::NameGenerator names_;
   std::unique_ptr<lang::Listing> listing_;
   std::unique_ptr<lang::fst::FstSetup> fst_;  // an FST listing (lang/fst/)
+  // A CSMP III or DSL/VS listing's FORTRAN WRITE and PRINT statements
+  // (lang/fst/csmp_subprograms.h); an FST listing's are in fst_.
+  std::vector<lang::fst::OutputStatement> csmp_writes_;
   std::unique_ptr<lang::CheckedModel> model_;
   std::unique_ptr<runtime::Program> program_;
   std::unique_ptr<runtime::DebugLayout> debug_;  // the model has CALL DEBUG

@@ -45,6 +45,16 @@ class Plots : public Forwarding<PlotOutput, runtime::PlotWriter> {
   const std::vector<std::string>& errors() const override { return writer_.errors(); }
 };
 
+class TextWriter : public Observer {
+ public:
+  explicit TextWriter(std::ostream& out) : out_(out) {}
+  void Sample(const RunInfo&, double, const double*, bool, bool) override {}
+  void Text(const RunInfo&, const std::string& text) override { out_ << text; }
+
+ private:
+  std::ostream& out_;
+};
+
 runtime::PlotRequest Request(const PlotOptions& o) {
   runtime::PlotRequest r;
   r.graph_cards = o.graph_cards;
@@ -69,6 +79,8 @@ std::unique_ptr<Observer> MakeResDatWriter(const Model& model, std::ostream& out
   if (fst == nullptr) return nullptr;
   return std::make_unique<runtime::ResDatWriter>(out, fst->ipform, lang::fst::InitiallyKnown(In(model).listing(), *fst));
 }
+
+std::unique_ptr<Observer> MakeTextWriter(std::ostream& out) { return std::make_unique<TextWriter>(out); }
 
 std::unique_ptr<Observer> MakePrintPlots(const Model& model, std::ostream& out) {
   return std::make_unique<runtime::PrintPlotWriter>(In(model).print_plots(), In(model).program(), out);

@@ -136,6 +136,9 @@ int RunListing(const CommonArgs& args, const std::vector<std::string>& settings,
   }
   if (!OpenOutput(output.res_path, res_file)) return kExitIoError;
   std::unique_ptr<Observer> res = MakeResDatWriter(model, res_file.is_open() ? res_file : std::cout);
+  // What the FORTRAN subprograms WRITE goes to stdout where it is made, as
+  // on FST's console: between the RES.DAT rows when the table is on stdout.
+  std::unique_ptr<Observer> text = MakeTextWriter(std::cout);
   ObserverList observers;
   std::unique_ptr<Observer> table = MakePrintTable(std::cout);
   std::unique_ptr<Observer> print_plots = MakePrintPlots(model, std::cout);  // OUTPUT, PRTPLT after each run
@@ -144,6 +147,7 @@ int RunListing(const CommonArgs& args, const std::vector<std::string>& settings,
   std::unique_ptr<JsonOutput> json_writer = MakeJsonWriter(model, columns);
   std::unique_ptr<PlotOutput> plots = MakePlotWriter(model, MakePlotOptions(args, output));
   if (res != nullptr && (!quiet || res_file.is_open())) observers.Add(res.get());
+  if (res != nullptr && !quiet) observers.Add(text.get());
   if (!quiet) {
     if (res == nullptr) observers.Add(table.get());
     observers.Add(print_plots.get());

@@ -37,6 +37,7 @@
 #include <fmt/format.h>
 
 #include "runtime/common/number_format.h"
+#include "runtime/run/fortran_write.h"
 
 namespace intgrl::runtime {
 namespace {
@@ -115,7 +116,7 @@ bool IsParameter(const lang::Symbol& s) {
 
 bool IsOutput(const lang::Symbol& s) {
   return s.kind == lang::SymbolKind::Variable && s.assigned && s.name != lang::kDebugFlag &&
-         s.name != lang::kRerunFlag && s.name != lang::kStopFlag;
+         s.name != lang::kWriteFlag && s.name != lang::kRerunFlag && s.name != lang::kStopFlag;
 }
 
 // The value as the PRINT table prints it, in a pair: name in 6, value
@@ -222,9 +223,11 @@ void DebugDumpWriter::EndRun(const RunHeader& run) {
 void DebugDumpWriter::Flush(const RunHeader& run) {
   std::vector<stdlib::DebugSnapshot>& dumps = model_.debug_dumps();
   if (dumps.empty()) return;
-  if (layout_ != nullptr) {
-    for (const stdlib::DebugSnapshot& d : dumps) {
-      next_.Text(run, FormatDebugDump(*layout_, model_.program(), d, samples_ + 1));
+  for (const stdlib::DebugSnapshot& d : dumps) {
+    if (d.output_statement < 0) {
+      if (layout_ != nullptr) next_.Text(run, FormatDebugDump(*layout_, model_.program(), d, samples_ + 1));
+    } else if (writes_ != nullptr && static_cast<std::size_t>(d.output_statement) < writes_->size()) {
+      next_.Text(run, RenderOutputStatement((*writes_)[static_cast<std::size_t>(d.output_statement)], d.slots));
     }
   }
   dumps.clear();

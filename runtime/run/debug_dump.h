@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "lang/fst/output_statement.h"
 #include "lang/sema.h"
 #include "runtime/eval/model_state.h"
 #include "runtime/run/observer.h"
@@ -45,11 +46,14 @@ std::string FormatDebugDump(const DebugLayout& layout, const Program& program,
                             const stdlib::DebugSnapshot& dump, int output);
 
 // Passes every call on to `next`, and before each sample and at the end of
-// the run writes the dumps the model made since (Observer::Text).
+// the run writes the dumps the model made since (Observer::Text), and the
+// text of the FST WRITE and PRINT statements it executed (same channel,
+// runtime/run/fortran_write.h).
 class DebugDumpWriter : public Observer {
  public:
-  DebugDumpWriter(Observer& next, ModelState& model, const DebugLayout* layout)
-      : next_(next), model_(model), layout_(layout) {}
+  DebugDumpWriter(Observer& next, ModelState& model, const DebugLayout* layout,
+                  const std::vector<lang::fst::OutputStatement>* writes = nullptr)
+      : next_(next), model_(model), layout_(layout), writes_(writes) {}
   void BeginRun(const RunHeader& run) override;
   void Sample(const RunHeader& run, double time, const double* slots, bool print_point,
               bool save_point) override;
@@ -62,6 +66,7 @@ class DebugDumpWriter : public Observer {
   Observer& next_;
   ModelState& model_;
   const DebugLayout* layout_;  // null: the model has no CALL DEBUG
+  const std::vector<lang::fst::OutputStatement>* writes_;  // null: no WRITE statements
   int samples_ = 0;            // output points written in this run
 };
 

@@ -310,7 +310,7 @@ RunStatus RunSequence::RunOne(const RunSpec& spec, bool rerun) {
   SetSystemValues(model_, plan);
   setup.end = &last_end_;
   // CALL DEBUG's dumps go to the print output before the row after them.
-  DebugDumpWriter observer(observer_, model_, request_.debug);
+  DebugDumpWriter observer(observer_, model_, request_.debug, request_.writes);
   header.slots = model_.slots();
   NoteHeldPerDelt(*spec.method, plan);
   ExpectEvaluations(*spec.method, plan);

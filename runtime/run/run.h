@@ -14,6 +14,7 @@
 #include <string>
 
 #include "lang/diagnostic.h"
+#include "lang/fst/output_statement.h"
 #include "runtime/eval/jit.h"
 #include "runtime/run/observer.h"
 #include "runtime/compile/program.h"
@@ -43,6 +44,10 @@ struct RunRequest {
   bool finish_at_steps = false;
   // What CALL DEBUG's dumps list (debug_dump.h); null if the model has none.
   const DebugLayout* debug = nullptr;
+  // FST: the layouts of the WRITE and PRINT statements of its FORTRAN
+  // subprograms (lang/fst/output_statement.h); their text goes to the
+  // observers as CALL DEBUG's dumps do (Observer::Text). Null: none.
+  const std::vector<lang::fst::OutputStatement>* writes = nullptr;
   // --keep-going: a run that fails part-way is reported and the next runs
   // still made; the status is then RuntimeError if any failed.
   bool keep_going = false;

@@ -168,11 +168,11 @@ TEST(Fst, ArgumentsPassByReferenceAndKeepValues) {
 
 TEST(Fst, UnsupportedFortranIsALocatedError) {
   std::string text = kByReference;
-  text.replace(text.find("      DONE = 1."), 15, "      WRITE (*,*) Y");
+  text.replace(text.find("      DONE = 1."), 15, "      READ (*,*) Y");
   FstRun r = RunFst(text);
   EXPECT_FALSE(r.loaded);
   EXPECT_TRUE(r.has(DiagCode::FortranUnsupported)) << r.diagnostics;
-  EXPECT_NE(r.diagnostics.find("WRITE statements are not supported"), std::string::npos) << r.diagnostics;
+  EXPECT_NE(r.diagnostics.find("READ statements are not supported"), std::string::npos) << r.diagnostics;
   EXPECT_NE(r.diagnostics.find("model.fst:20:7"), std::string::npos) << r.diagnostics;
 }
 

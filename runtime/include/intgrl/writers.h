@@ -20,6 +20,11 @@ std::unique_ptr<Observer> MakePrintTable(std::ostream& out);
 // block per run and rerun set, TIME and the PRINT names at STTIME and every
 // PRDEL, in FST's IPFORM layout. Null for a listing that is not FST.
 std::unique_ptr<Observer> MakeResDatWriter(const Model& model, std::ostream& out);
+// The text the model writes while it runs (Observer::Text: the WRITE and
+// PRINT statements of an FST listing's FORTRAN subprograms, CALL DEBUG's
+// dumps), each piece as it comes; nothing else. `intgrl run` writes an FST
+// listing's to stdout (docs/fst.md); the PRINT table writes its own.
+std::unique_ptr<Observer> MakeTextWriter(std::ostream& out);
 // OUTPUT and PRTPLT print-plots and tables after each run.
 std::unique_ptr<Observer> MakePrintPlots(const Model& model, std::ostream& out);
 // RANGE tables after each run.

@@ -1,0 +1,53 @@
+// The text of FORTRAN and FST statements (fortran_text.h).
+#include "lang/fst/fortran_text.h"
+
+#include <cctype>
+
+namespace intgrl::lang::fst {
+namespace {
+
+// The first of `chars` at or after `from` that stands outside parentheses
+// and quotes (the scan starts at depth 0, outside a string), or npos.
+std::size_t FindTopLevel(std::string_view s, std::string_view chars, std::size_t from) {
+  int depth = 0;
+  char quote = 0;
+  for (std::size_t i = from; i < s.size(); ++i) {
+    const char c = s[i];
+    if (quote != 0) {
+      if (c == quote) quote = 0;
+    } else if (c == '\'' || c == '"') {
+      quote = c;
+    } else if (c == '(') {
+      ++depth;
+    } else if (c == ')') {
+      --depth;
+    } else if (depth == 0 && chars.find(c) != std::string_view::npos) {
+      return i;
+    }
+  }
+  return std::string_view::npos;
+}
+
+}  // namespace
+
+std::vector<LocatedText> SplitTopLevel(const LocatedText& t, std::string_view seps) {
+  std::vector<LocatedText> out;
+  std::size_t begin = 0;
+  for (std::size_t at; (at = FindTopLevel(t.text, seps, begin)) != std::string_view::npos; begin = at + 1) {
+    out.push_back(t.substr(begin, at));
+  }
+  out.push_back(t.substr(begin));
+  return out;
+}
+
+bool HasTopLevelEquals(std::string_view s) { return FindTopLevel(s, "=", 0) != std::string_view::npos; }
+
+bool IsFortranName(std::string_view s) {
+  if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
+  for (char c : s) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  }
+  return true;
+}
+
+}  // namespace intgrl::lang::fst

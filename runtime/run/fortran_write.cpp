@@ -1,0 +1,172 @@
+// WRITE and PRINT output in gfortran's layout (fortran_write.h). Every
+// layout here was checked against gfortran 12 on small programs (the
+// expected strings in tests/unit/fst_write_test.cpp are its output). The
+// digits come from printf, which rounds the binary value correctly and a
+// tie to even, as gfortran does.
+#include "runtime/run/fortran_write.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+namespace intgrl::runtime {
+namespace {
+
+using lang::fst::Edit;
+using lang::fst::OutputOp;
+using lang::fst::ValueType;
+
+std::string Stars(int width) { return std::string(static_cast<std::size_t>(std::max(width, 0)), '*'); }
+
+std::string RightJustify(const std::string& s, int width) {
+  const auto w = static_cast<std::size_t>(std::max(width, 0));
+  if (s.size() > w) return Stars(width);
+  return std::string(w - s.size(), ' ') + s;
+}
+
+// Infinity and NaN as gfortran writes them: Infinity, or Inf where that
+// does not fit, or asterisks.
+std::string NonFinite(double x, int width) {
+  if (std::isnan(x)) return RightJustify("NaN", width);
+  const std::string sign = x < 0 ? "-" : "";
+  if (sign.size() + 8 <= static_cast<std::size_t>(std::max(width, 0))) return RightJustify(sign + "Infinity", width);
+  return RightJustify(sign + "Inf", width);
+}
+
+std::string Printf(const char* format, int precision, double x) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, format, precision, x);
+  return buf;
+}
+
+// The decimal exponent of |x| rounded to `digits` significant digits.
+int RoundedExponent(double x, int digits) {
+  std::string e = Printf("%.*e", std::max(digits - 1, 0), std::fabs(x));
+  return std::atoi(std::strchr(e.c_str(), 'e') + 1);
+}
+
+double Single(double x) { return static_cast<double>(static_cast<float>(x)); }
+
+}  // namespace
+
+std::string EditI(double v, int width, int min_digits) {
+  if (!std::isfinite(v) || std::fabs(v) >= 9.2e18) return Stars(width);
+  const long long n = static_cast<long long>(std::trunc(v));
+  if (min_digits == 0 && n == 0) return std::string(static_cast<std::size_t>(std::max(width, 0)), ' ');
+  std::string digits = std::to_string(n < 0 ? -n : n);
+  if (min_digits > static_cast<int>(digits.size())) {
+    digits = std::string(static_cast<std::size_t>(min_digits) - digits.size(), '0') + digits;
+  }
+  return RightJustify((n < 0 ? "-" : "") + digits, width);
+}
+
+std::string EditF(double x, int width, int decimals) {
+  if (!std::isfinite(x)) return NonFinite(x, width);
+  std::string s = Printf("%#.*f", decimals, x);
+  // The zero before the point is optional: gfortran leaves it out where
+  // the field would not hold it (F4.3 of 0.5 is .500).
+  if (static_cast<int>(s.size()) > width) {
+    if (s.starts_with("0.")) s.erase(0, 1);
+    else if (s.starts_with("-0.")) s.erase(1, 1);
+  }
+  return RightJustify(s, width);
+}
+
+std::string EditE(double x, int width, int digits, char letter) {
+  if (!std::isfinite(x)) return NonFinite(x, width);
+  // 0.d1d2...dd times 10**exponent
+  std::string mantissa(static_cast<std::size_t>(std::max(digits, 0)), '0');
+  int exponent = 0;
+  if (x != 0.0) {
+    std::string e = Printf("%.*e", std::max(digits - 1, 0), std::fabs(x));
+    std::string all;
+    for (char c : e.substr(0, e.find('e'))) {
+      if (c != '.') all += c;
+    }
+    mantissa = all.substr(0, static_cast<std::size_t>(std::max(digits, 0)));
+    exponent = std::atoi(e.c_str() + e.find('e') + 1) + 1;
+  }
+  char exp[16];
+  const int magnitude = std::abs(exponent);
+  if (magnitude <= 99) {
+    std::snprintf(exp, sizeof exp, "%c%c%02d", letter, exponent < 0 ? '-' : '+', magnitude);
+  } else if (magnitude <= 999) {
+    std::snprintf(exp, sizeof exp, "%c%03d", exponent < 0 ? '-' : '+', magnitude);
+  } else {
+    return Stars(width);
+  }
+  std::string s = std::string(std::signbit(x) ? "-" : "") + "0." + mantissa + exp;
+  if (static_cast<int>(s.size()) > width) {
+    if (s.starts_with("0.")) s.erase(0, 1);
+    else if (s.starts_with("-0.")) s.erase(1, 1);
+  }
+  return RightJustify(s, width);
+}
+
+std::string EditG(double x, int width, int digits) {
+  if (!std::isfinite(x)) return NonFinite(x, width);
+  // F editing when 0.1 <= |x| < 10**d after rounding to d digits (and for
+  // zero), with the four blanks an exponent would take; E editing otherwise.
+  int exponent = x == 0.0 ? 0 : RoundedExponent(x, digits);
+  if (x == 0.0 || (exponent >= -1 && exponent < digits)) {
+    int decimals = x == 0.0 ? digits - 1 : digits - 1 - exponent;
+    std::string f = EditF(x, width - 4, std::max(decimals, 0));
+    if (f.find('*') != std::string::npos) return Stars(width);
+    return f + "    ";
+  }
+  return EditE(x, width, digits);
+}
+
+std::string ListReal(double x) {
+  // gfortran's list-directed REAL(4): 16 columns, nine significant digits.
+  const double f = Single(x);
+  if (!std::isfinite(f)) return NonFinite(f, 16);
+  int exponent = f == 0.0 ? 0 : RoundedExponent(f, 9);
+  if (f == 0.0 || (exponent >= -1 && exponent < 9)) {
+    return Printf("%#12.*f", f == 0.0 ? 8 : 8 - exponent, f) + "    ";
+  }
+  return Printf("%16.*E", 8, f);
+}
+
+std::string ListInteger(double v) { return EditI(v, 11, -1); }
+
+std::string RenderOutputStatement(const lang::fst::OutputStatement& statement, const std::vector<double>& values) {
+  std::string out;
+  int skip = 0;  // nX blanks not yet written: only if something follows in the record
+  auto put = [&](const std::string& s) {
+    out.append(static_cast<std::size_t>(skip), ' ');
+    skip = 0;
+    out += s;
+  };
+  for (const OutputOp& op : statement.ops) {
+    switch (op.kind) {
+      case OutputOp::Kind::Text: put(op.text); break;
+      case OutputOp::Kind::Skip: skip += op.width; break;
+      case OutputOp::Kind::NewRecord:
+        skip = 0;
+        out += '\n';
+        break;
+      case OutputOp::Kind::Value: {
+        const double v = op.value < values.size() ? values[op.value] : 0.0;
+        if (op.type == ValueType::Logical) {
+          put(op.edit == Edit::List ? (v != 0.0 ? "T" : "F") : RightJustify(v != 0.0 ? "T" : "F", op.width));
+          break;
+        }
+        const double x = op.type == ValueType::Real ? Single(v) : v;
+        switch (op.edit) {
+          case Edit::List: put(op.type == ValueType::Integer ? ListInteger(v) : ListReal(v)); break;
+          case Edit::I: put(EditI(x, op.width, op.digits)); break;
+          case Edit::F: put(EditF(x, op.width, op.digits)); break;
+          case Edit::E: put(EditE(x, op.width, op.digits, 'E')); break;
+          case Edit::D: put(EditE(x, op.width, op.digits, 'D')); break;
+          case Edit::G: put(EditG(x, op.width, op.digits)); break;
+        }
+        break;
+      }
+    }
+  }
+  return out + '\n';
+}
+
+}  // namespace intgrl::runtime
