@@ -179,7 +179,7 @@ int RunTests(const TestArgs& args, const volatile std::sig_atomic_t* interrupted
   for (const std::string& path : search.unreadable) std::cerr << "intgrl test: cannot read " << path << "\n";
   if (!search.unreadable.empty()) return kExitNoInput;
   if (search.cases.empty()) {
-    std::cerr << "intgrl test: no test cases (a listing with NAME.out or NAME.csv beside it) in";
+    std::cerr << "intgrl test: no test cases (a listing with NAME.out, NAME.res or NAME.csv beside it) in";
     for (const std::string& p : args.paths) std::cerr << " " << p;
     std::cerr << (search.without_expected > 0 ? "; --update writes NAME.csv for each listing\n" : "\n");
     return kExitNoInput;
@@ -211,7 +211,7 @@ class TestCommand : public Command {
  public:
   CLI::App* Register(CLI::App& app) override {
     CLI::App* test = app.add_subcommand(
-        "test", "check listings against printouts (NAME.out) or CSV files (NAME.csv) beside them");
+        "test", "check listings against printouts (NAME.out), FST RES.DAT tables (NAME.res) or CSV files (NAME.csv) beside them");
     AddTestOptions(test, args_);
     return test;
   }

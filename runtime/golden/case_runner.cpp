@@ -14,7 +14,10 @@
 #include "runtime/golden/csv_reader.h"
 #include "runtime/golden/printout_reader.h"
 #include "runtime/golden/recorder.h"
+#include "runtime/golden/res_dat_reader.h"
+#include "lang/fst/fst_front_end.h"
 #include "runtime/output/print_plot.h"
+#include "runtime/output/res_dat_writer.h"
 #include "runtime/output/range_table.h"
 
 namespace intgrl::golden {
@@ -47,6 +50,14 @@ std::string RunErrors(const Interpreter& in, std::size_t from) {
   return text;
 }
 
+// An expected file by its extension: NAME.csv, NAME.res (FST's RES.DAT) or
+// NAME.out (a printout).
+ExpectedRead ReadExpected(const std::string& path, const std::string& text, const std::string& time_name) {
+  if (IsCsv(path)) return ReadExpectedCsv(text, time_name);
+  if (IsResDatPath(path)) return ReadResDat(text, time_name);
+  return ReadPrintout(text, time_name);
+}
+
 // An expected file read for the listing's TIME name.
 struct ExpectedFile {
   std::string path;
@@ -66,7 +77,7 @@ bool ReadExpectedFiles(const CaseInput& input, const Interpreter& in, const Tole
       result.summary = "cannot read " + path;
       return false;
     }
-    ExpectedFile file{path, IsCsv(path) ? ReadExpectedCsv(text, time_name) : ReadPrintout(text, time_name), {}};
+    ExpectedFile file{path, ReadExpected(path, text, time_name), {}};
     if (!file.read.errors.empty()) {
       result.outcome = Outcome::Unreadable;
       result.summary = "cannot read the values of " + path;
@@ -87,8 +98,8 @@ bool ReadExpectedFiles(const CaseInput& input, const Interpreter& in, const Tole
 void Check(const CaseInput& input, const CaseSettings& settings, Interpreter& in, CaseResult& result) {
   if (input.test.expected.empty()) {
     result.outcome = Outcome::Unreadable;
-    result.summary = "no expected file " + input.test.name + ".out or " + input.test.name +
-                     ".csv (--update writes one)";
+    result.summary = "no expected file " + input.test.name + ".out, " + input.test.name + ".res or " +
+                     input.test.name + ".csv (--update writes one)";
     return;
   }
   std::vector<ExpectedFile> files;
@@ -166,7 +177,7 @@ void Update(const CaseInput& input, Interpreter& in, CaseResult& result) {
   if (paths.empty()) paths.push_back(input.test.name + ".csv");
   std::vector<runtime::OutputVariable> columns;
   if (!CsvColumns(input, in, columns, result)) return;
-  std::ostringstream printout, csv;
+  std::ostringstream printout, csv, res;
   runtime::PrintTableWriter table(printout);
   runtime::PrintPlotWriter print_plots(in.print_plots(), in.program(), printout);
   runtime::RangeTable ranges(in.ranges(), in.program(), printout);
@@ -176,6 +187,13 @@ void Update(const CaseInput& input, Interpreter& in, CaseResult& result) {
   observers.Add(&print_plots);
   observers.Add(&ranges);
   observers.Add(&csv_writer);
+  // An FST listing's NAME.res: its RES.DAT table as `intgrl run` prints it.
+  std::unique_ptr<runtime::ResDatWriter> res_writer;
+  if (in.fst() != nullptr) {
+    res_writer = std::make_unique<runtime::ResDatWriter>(res, in.fst()->ipform,
+                                                         lang::fst::InitiallyKnown(in.listing(), *in.fst()));
+    observers.Add(res_writer.get());
+  }
   const std::size_t before = in.diagnostics().all().size();
   if (in.Run(observers) != runtime::RunStatus::Ok) {
     result.outcome = Outcome::Failed;
@@ -184,7 +202,8 @@ void Update(const CaseInput& input, Interpreter& in, CaseResult& result) {
     return;
   }
   for (const std::string& path : paths) {
-    if (!WriteIfChanged(path, IsCsv(path) ? csv.str() : printout.str(), result)) return;
+    const std::string text = IsCsv(path) ? csv.str() : IsResDatPath(path) && res_writer ? res.str() : printout.str();
+    if (!WriteIfChanged(path, text, result)) return;
   }
   result.outcome = result.written.empty() ? Outcome::Unchanged : Outcome::Updated;
 }

@@ -24,7 +24,7 @@ TestCase CaseOf(const fs::path& listing) {
   stem.replace_extension();
   c.name = stem.string();
   std::error_code ec;
-  for (const char* extension : {".out", ".csv"}) {
+  for (const char* extension : {".out", ".res", ".csv"}) {
     fs::path expected = stem;
     expected += extension;
     if (fs::is_regular_file(expected, ec)) c.expected.push_back(expected.string());

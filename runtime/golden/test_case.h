@@ -1,6 +1,6 @@
 // Finding test cases: a case is a listing with an expected file beside it
-// of the same stem, NAME.out (a printout) or NAME.csv (a CSV as `intgrl run
-// --csv` writes it), and optionally NAME.args, extra `intgrl run` options
+// of the same stem, NAME.out (a printout), NAME.res (an FST RES.DAT table)
+// or NAME.csv (a CSV as `intgrl run --csv` writes it), and optionally NAME.args, extra `intgrl run` options
 // for the case on one line.
 //
 // A PATH is a listing (any extension, as `intgrl run` takes any) or a folder,
@@ -15,7 +15,7 @@ namespace intgrl::golden {
 struct TestCase {
   std::string name;                   // the listing's path without its extension
   std::string listing;
-  std::vector<std::string> expected;  // the NAME.out and NAME.csv that exist
+  std::vector<std::string> expected;  // the NAME.out, NAME.res and NAME.csv that exist
   std::string args;                   // NAME.args, or empty
 };
 

@@ -147,7 +147,7 @@ TEST(TestCommand, ExitStatusForListingErrorsAndUnreadableFiles) {
   dir.Write("alone.csmp", kDecay);
   r = RunIntgrl("test " + dir.file("alone.csmp"));
   EXPECT_EQ(r.exit_status, 66);
-  EXPECT_TRUE(Has(r.out, "no expected file " + dir.file("alone") + ".out or")) << r.out;
+  EXPECT_TRUE(Has(r.out, "no expected file " + dir.file("alone") + ".out, " + dir.file("alone") + ".res or")) << r.out;
   TempDir empty;
   r = RunIntgrl("test " + empty.path());
   EXPECT_EQ(r.exit_status, 66);
