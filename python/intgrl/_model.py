@@ -9,7 +9,7 @@ from . import _intgrl
 from ._diagnostics import IntgrlError, diagnostics_from
 from ._result import result_from
 
-_DIALECTS = {None: "auto", "auto": "auto", "csmp3": "csmp3", "dslvs": "dslvs"}
+_DIALECTS = {None: "auto", "auto": "auto", "csmp3": "csmp3", "dslvs": "dslvs", "fst": "fst"}
 _NSTAR = ("increment", "repeat")
 _TIERS = (None, "auto", "jit", "interp")
 
@@ -26,10 +26,13 @@ def _choice(what: str, value, allowed):
     raise ValueError(f"{what}={value!r} is not one of {', '.join(map(repr, names))}{hint}")
 
 
-def _load_args(dialect, ibm_float, cols72, nstar):
+def _load_args(dialect, ibm_float, cols72, nstar, float32):
     args = _intgrl.LoadArgs()
     args.dialect = _DIALECTS[_choice("dialect", dialect, tuple(_DIALECTS))]
+    if ibm_float and float32:
+        raise ValueError("ibm_float=True and float32=True ask for two different REALs; choose one")
     args.ibm_float = bool(ibm_float)
+    args.float32 = bool(float32)
     args.cols72 = bool(cols72)
     args.nstar = _choice("nstar", nstar, _NSTAR)
     return args
@@ -44,13 +47,16 @@ def _finish_load(loaded, name, text, options):
     return Model(handle, text, options)
 
 
-def load(path, dialect=None, ibm_float=False, *, cols72=False, nstar="increment") -> "Model":
+def load(path, dialect=None, ibm_float=False, *, cols72=False, nstar="increment", float32=False) -> "Model":
     """Loads the listing in `path`: parses, checks, sorts and compiles it once.
 
-    dialect    None or "auto" (DSL/VS if the deck has a DERIVATIVE, CONTRL or
-               SAVE card, CSMP III otherwise), "csmp3" or "dslvs"
+    dialect    None or "auto" (FST for a .fst file or FST-only cards; else
+               DSL/VS if the deck has a DERIVATIVE, CONTRL or SAVE card, CSMP
+               III otherwise), "csmp3", "dslvs" or "fst" (docs/fst.md)
     ibm_float  compute REALs as IBM System/360 short hexadecimal floats, to
                match old printouts digit for digit (docs/ibm-float.md)
+    float32    compute REALs as IEEE single floats, rounded after every
+               operation and store, as FST's FORTRAN on a PC (docs/fst.md)
     cols72     ignore card columns 73-80 (sequence numbers)
     nstar      n*v in a PARAM list: "increment" (CSMP III) or "repeat" (S/360)
 
@@ -58,8 +64,8 @@ def load(path, dialect=None, ibm_float=False, *, cols72=False, nstar="increment"
     errors or cannot be read; the load's warnings are Model.diagnostics.
     """
     path = os.fspath(path)
-    options = dict(dialect=dialect, ibm_float=ibm_float, cols72=cols72, nstar=nstar)
-    args = _load_args(dialect, ibm_float, cols72, nstar)
+    options = dict(dialect=dialect, ibm_float=ibm_float, cols72=cols72, nstar=nstar, float32=float32)
+    args = _load_args(dialect, ibm_float, cols72, nstar, float32)
     loaded = _intgrl.load_file(path, args)
     text = None
     if loaded[0] is not None:
@@ -68,11 +74,11 @@ def load(path, dialect=None, ibm_float=False, *, cols72=False, nstar="increment"
     return _finish_load(loaded, path, text, options)
 
 
-def loads(name, text, dialect=None, ibm_float=False, *, cols72=False, nstar="increment") -> "Model":
+def loads(name, text, dialect=None, ibm_float=False, *, cols72=False, nstar="increment", float32=False) -> "Model":
     """Loads a listing from the string `text`; `name` is what its diagnostics
     call the file. The options are load()'s."""
-    options = dict(dialect=dialect, ibm_float=ibm_float, cols72=cols72, nstar=nstar)
-    args = _load_args(dialect, ibm_float, cols72, nstar)
+    options = dict(dialect=dialect, ibm_float=ibm_float, cols72=cols72, nstar=nstar, float32=float32)
+    args = _load_args(dialect, ibm_float, cols72, nstar, float32)
     return _finish_load(_intgrl.load_string(name, text, args), name, text, options)
 
 

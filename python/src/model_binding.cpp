@@ -63,8 +63,12 @@ py::dict RunDict(RunResult&& r) {
 
 LoadOptions MakeLoadOptions(const LoadArgs& args) {
   LoadOptions o;
-  o.dialect = args.dialect == "csmp3" ? Dialect::Csmp3 : args.dialect == "dslvs" ? Dialect::DslVs : Dialect::Auto;
+  o.dialect = args.dialect == "csmp3"   ? Dialect::Csmp3
+              : args.dialect == "dslvs" ? Dialect::DslVs
+              : args.dialect == "fst"   ? Dialect::Fst
+                                        : Dialect::Auto;
   o.ibm_float = args.ibm_float;
+  o.float32 = args.float32;
   o.cols72 = args.cols72;
   o.nstar = args.nstar == "repeat" ? NStar::Repeat : NStar::Increment;
   return o;
@@ -125,6 +129,7 @@ void BindModel(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("dialect", &LoadArgs::dialect)
       .def_readwrite("ibm_float", &LoadArgs::ibm_float)
+      .def_readwrite("float32", &LoadArgs::float32)
       .def_readwrite("cols72", &LoadArgs::cols72)
       .def_readwrite("nstar", &LoadArgs::nstar);
 

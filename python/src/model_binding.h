@@ -13,8 +13,9 @@
 namespace intgrl::python {
 
 struct LoadArgs {
-  std::string dialect = "auto";  // auto, csmp3, dslvs
+  std::string dialect = "auto";  // auto, csmp3, dslvs, fst
   bool ibm_float = false;
+  bool float32 = false;
   bool cols72 = false;
   std::string nstar = "increment";  // increment, repeat
 };
