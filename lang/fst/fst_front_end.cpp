@@ -19,11 +19,25 @@ std::string Upper(std::string s) {
 }
 
 // EUDRIV is CSMP's RECT: rates from the states at TIME, then every state
-// advances by DELT. RKDRIV is adaptive Runge-Kutta: RKS here.
+// advances by DELT. RKDRIV is METHOD RKDRIV (runtime/solve/rkdriv.cpp),
+// TRANSLATION_GENERAL's EPS its RELERR and DELMAX its DELMAX; DELT is its
+// first step.
 void AddMethod(Listing& listing, const FstSetup& setup) {
   RunDeck& first = listing.runs.front();
   if (!first.methods.empty()) return;
-  first.methods.push_back(MethodCard{setup.driver == "RKDRIV" ? "RKS" : "RECT", setup.driver_at});
+  const bool rk = setup.driver == "RKDRIV";
+  first.methods.push_back(MethodCard{rk ? "RKDRIV" : "RECT", setup.driver_at});
+  if (!rk) return;
+  if (setup.eps > 0.0) {
+    first.error_bounds.push_back(ErrorBoundCard{true, setup.driver_at, {ErrorBoundItem{NameRef{}, setup.eps}}});
+  }
+  if (setup.delmax > 0.0) {
+    DataItem delmax;
+    delmax.name = "DELMAX";
+    delmax.span = setup.driver_at;
+    delmax.values = {setup.delmax};
+    first.timers.push_back(TimerCard{setup.driver_at, {delmax}});
+  }
 }
 
 // The 0/1 variables of FST's FINISH conditions, computed in DYNAMIC.

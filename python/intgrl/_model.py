@@ -188,8 +188,8 @@ class Model:
                    reads but never sets, or timer values (FINTIM, DELT, PRDEL,
                    OUTDEL, DELMIN, DELMAX), as `intgrl run --set`
         method     replaces the METHOD cards: "RKS", "RECT", "TRAPZ", "ADAMS",
-                   "SIMP", "RKSFX", "RKSDP", "RK5", "MILNE", "STIFF", "CVODE",
-                   "CVODEADAMS" (docs/methods.md)
+                   "SIMP", "RKSFX", "RKSDP", "RK5", "MILNE", "RKDRIV", "STIFF",
+                   "CVODE", "CVODEADAMS" (docs/methods.md)
         vars       the variables to return (any of the listing's); None: the
                    PRINT, SAVE and OUTPUT variables
         tier       None/"auto", "jit" or "interp": the evaluator

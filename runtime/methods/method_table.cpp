@@ -22,6 +22,8 @@ const std::vector<MethodInfo>& Table() {
     for (const Tableau& t : AllTableaux()) rows.push_back(RungeKuttaRow(t));
     rows.push_back({"ADAMS", MethodKind::Adams, false, "second-order Adams-Bashforth, fixed step"});
     rows.push_back({"MILNE", MethodKind::Milne, true, "Milne predictor-corrector, variable step"});
+    rows.push_back({"RKDRIV", MethodKind::Rkdriv, true,
+                    "FST's adaptive Runge-Kutta: RK4 step doubling, Numerical Recipes' ODEINT/RKQC, variable step"});
     rows.push_back({"STIFF", MethodKind::Stiff, true, "TR-BDF2, implicit, variable step, for stiff problems"});
     rows.push_back({"CVODE", MethodKind::CvodeBdf, true,
                     "SUNDIALS CVODE, BDF with Newton iteration, for stiff problems"});

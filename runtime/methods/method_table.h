@@ -13,7 +13,7 @@
 
 namespace intgrl::runtime {
 
-enum class MethodKind { RungeKutta, Adams, Rks, Milne, Stiff, CvodeBdf, CvodeAdams };
+enum class MethodKind { RungeKutta, Adams, Rks, Milne, Stiff, CvodeBdf, CvodeAdams, Rkdriv };
 
 struct MethodInfo {
   std::string_view name;

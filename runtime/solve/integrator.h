@@ -12,7 +12,7 @@
 //
 // The methods (table in runtime/methods/method_table.cpp; integrators made in methods.cpp):
 //   fixed step     RECT TRAPZ SIMP RKSFX RKSDP RK5 (rk.cpp, tableau.cpp), ADAMS (adams.cpp)
-//   variable step  RKS (rks.cpp), MILNE (milne.cpp)
+//   variable step  RKS (rks.cpp), MILNE (milne.cpp), RKDRIV (rkdriv.cpp)
 //   stiff          STIFF (stiff.cpp), CVODE and CVODEADAMS (cvode.cpp)
 #pragma once
 

@@ -35,6 +35,7 @@ std::unique_ptr<Integrator> MakeIntegrator(const MethodInfo& method, const Integ
     case MethodKind::Adams: return std::make_unique<AdamsBashforth2>(setup.n);
     case MethodKind::Rks: return std::make_unique<Rks>(setup);
     case MethodKind::Milne: return std::make_unique<Milne>(setup);
+    case MethodKind::Rkdriv: return std::make_unique<Rkdriv>(setup);
     case MethodKind::Stiff: return std::make_unique<Stiff>(setup);
     case MethodKind::CvodeBdf: return std::make_unique<Cvode>(setup, true);
     case MethodKind::CvodeAdams: return std::make_unique<Cvode>(setup, false);

@@ -1,4 +1,4 @@
-// Internal to runtime/: the variable-step methods RKS and MILNE, and what
+// Internal to runtime/: the variable-step methods RKS, MILNE and RKDRIV, and what
 // they share with STIFF (the error ratio, the stiffness probe used when a
 // step falls below DELMIN).
 //
@@ -45,6 +45,25 @@ class Rks : public Integrator {
   double h_ = 0.0;
   std::vector<double> err_;
   std::vector<double> f0_;
+  MemoryBuffer memory_;
+};
+
+// METHOD RKDRIV: FST's driver as its documentation gives it, Numerical
+// Recipes' ODEINT/RKQC (RK4 step doubling, Richardson extrapolation).
+class Rkdriv : public Integrator {
+ public:
+  explicit Rkdriv(const IntegratorSetup& setup);
+  void Start(StepModel& model, double t, bool input_change) override;
+  StepResult Step(StepModel& model, const StepRequest& request) override;
+  bool variable_step() const override { return true; }
+
+ private:
+  void Restore(StepModel& model);
+
+  IntegratorSetup setup_;
+  ExplicitRungeKutta rk4_;
+  double h_ = 0.0;  // the next step to try (RKQC's HNEXT, at most DELMAX)
+  std::vector<double> y0_, f0_, yscal_, half_;
   MemoryBuffer memory_;
 };
 
