@@ -62,7 +62,7 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense
-             sunnonlinsolfixedpoint)
+             sunmatrixband sunlinsolband sunnonlinsolfixedpoint)
 # The lanes of a lane group are fibers (runtime/run/lane_group.h; Debian
 # libboost-context-dev).
 find_package(Boost 1.74 REQUIRED COMPONENTS context)
@@ -133,7 +133,7 @@ if(INTGRL_JIT)
   llvm_map_components_to_libnames(INTGRL_LLVM_LIBS orcjit native passes)
   target_include_directories(intgrl_eval SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
 else()
-  foreach(f jit.cpp jit_codegen.cpp jit_step.cpp jit_object_cache.cpp lane_codegen.cpp lane_step.cpp)
+  foreach(f jit.cpp jit_codegen.cpp jit_loops.cpp jit_step.cpp jit_object_cache.cpp lane_codegen.cpp lane_step.cpp)
     set_source_files_properties(${PROJECT_SOURCE_DIR}/runtime/eval/${f} PROPERTIES HEADER_FILE_ONLY ON)
   endforeach()
 endif()
@@ -156,7 +156,8 @@ target_include_directories(intgrl_core PUBLIC ${INTGRL_INCLUDE_DIRS} $<INSTALL_I
 target_link_libraries(intgrl_core
   PUBLIC fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::PLPLOT SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
-          SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint Boost::context ${INTGRL_LLVM_LIBS})
+          SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband
+          SUNDIALS::sunnonlinsolfixedpoint Boost::context ${INTGRL_LLVM_LIBS})
 # The lanes' vector math (runtime/eval/vector_math.h): SLEEF (Debian
 # libsleef-dev), whose functions the JIT's lane code calls.
 pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
@@ -204,7 +205,8 @@ include(CMakeFindDependencyMacro)
 find_dependency(fmt)
 find_dependency(Threads)
 find_dependency(nlohmann_json 3)
-find_dependency(SUNDIALS COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint)
+find_dependency(SUNDIALS COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense sunmatrixband sunlinsolband
+                sunnonlinsolfixedpoint)
 find_dependency(Boost 1.74 COMPONENTS context)
 find_dependency(PkgConfig)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)

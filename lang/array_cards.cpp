@@ -71,11 +71,12 @@ bool ParseTableValues(TokenCursor& cur, std::vector<double>& values) {
     bool is_integer = false;
     if (!ParseSignedNumber(cur, v, is_integer)) return false;
     if (repeat < 1 || repeat > kMaxArrayLength) {
-      cur.error(DiagCode::BadTableEntry, "a repeat count is 1 to 65535");
+      cur.error(DiagCode::BadTableEntry, "a repeat count is 1 to " + std::to_string(kMaxArrayLength));
       return false;
     }
     if (values.size() + static_cast<std::size_t>(repeat) > kMaxArrayElements) {
-      cur.error(DiagCode::ArrayTooLarge, "one TABLE item gives at most 65535 values");
+      cur.error(DiagCode::ArrayTooLarge,
+                "one TABLE item gives at most " + std::to_string(kMaxArrayElements) + " values");
       return false;
     }
     values.insert(values.end(), static_cast<std::size_t>(repeat), v);

@@ -28,9 +28,9 @@ bool AppendStarValues(TokenCursor& cur, DataItem& item, NStarReading reading) {
     cur.error_at(DiagCode::BadDataValue, count_token, "the count before '*' must be at least 1");
     return false;
   }
-  if (item.values.size() + static_cast<std::size_t>(count) > kMaxArrayElements) {
+  if (item.values.size() + static_cast<std::size_t>(count) > kMaxDataValues) {
     cur.error_at(DiagCode::BadDataValue, count_token,
-                 "a list of values has at most " + std::to_string(kMaxArrayElements) + " values");
+                 "a list of values has at most " + std::to_string(kMaxDataValues) + " values");
     return false;
   }
   if (reading == NStarReading::Increment && item.values.empty()) {
@@ -92,9 +92,9 @@ std::vector<DataItem> ParseItems(TokenCursor& cur, const char* card_name,
     if (cur.failed()) return items;
     // Each list's counts are bounded; so are all the card's lists together.
     values += item.values.size();
-    if (values > kMaxArrayElements) {
+    if (values > kMaxDataValues) {
       cur.diags().report(DiagCode::BadDataValue, item.span,
-                         "one card gives at most " + std::to_string(kMaxArrayElements) + " values");
+                         "one card gives at most " + std::to_string(kMaxDataValues) + " values");
       return items;
     }
     items.push_back(std::move(item));

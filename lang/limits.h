@@ -40,20 +40,27 @@ constexpr int kMaxMacroDepth = 16;
 // How many statements macro expansion may produce in all (E1022).
 constexpr std::size_t kMaxExpandedStatements = 100000;
 
-// Elements of one array (E1026). An array's length travels in 16 bits of
-// the Load and Store instructions (runtime/compile/opcodes.def). The same bound holds
-// for what one card may name or give through a count: the elements of its
-// ranges, C(1-500), and the values of its repeat counts, 500*0. (E1026; a
-// count on a data card is E1011). Without it a short card would stand for
+// Elements of one array (E1026). An array's length travels in the 32-bit
+// aux operand of the Load and Store instructions (runtime/compile/code.h), so
+// the bound is not the code's but the front end's: every element is a named
+// variable (a symbol, a slot and their names). The same bound holds for what
+// one card may name or fill through its ranges, C(1-500), and TABLE's
+// repeat counts, 500*0. (E1026). Without it a short card would stand for
 // billions of names or values.
-constexpr std::size_t kMaxArrayElements = 65535;
+constexpr std::size_t kMaxArrayElements = 1000000;
+
+// Values one data card (PARAM, CONST, INCON) gives, through its repeat
+// counts as well, PARAM K=(1.,500*2.) (E1011): a family of runs, not an
+// array, so far fewer.
+constexpr std::size_t kMaxDataValues = 65535;
 
 // Elements of all arrays of a listing together, and the names and values of
-// all its data, TABLE and output cards together (E1026). Each element is a
-// named variable (a symbol, a slot and their names: some 300 bytes), each
-// name on a card a string, so this bounds what a listing of short cards with
-// long ranges can ask for to well under 100 MB (four arrays of the largest
-// size).
-constexpr std::size_t kMaxTotalArrayElements = 262144;
+// all its data, TABLE and output cards together (E1026). Each element costs
+// the front end, the compiled program and the slot array about 600 bytes
+// (measured: `intgrl check` of the heat equation of examples/heat with
+// 100,000 cells, three arrays, peaks at 186 MB), so this bounds what a
+// listing can ask for to about 600 MB: one array of the largest size, or
+// the heat equation's three arrays at 333,333 cells.
+constexpr std::size_t kMaxTotalArrayElements = 1000000;
 
 }  // namespace intgrl::lang

@@ -25,10 +25,6 @@ bool IsImplStatement(const Stmt& s) {
          s.value->name == "IMPL" && s.targets.size() == 1;
 }
 
-void AddUnique(std::vector<int>& v, int id) {
-  if (std::find(v.begin(), v.end(), id) == v.end()) v.push_back(id);
-}
-
 class Checker {
  public:
   Checker(const Listing& listing, Dialect dialect, DiagnosticSink& diags)
@@ -179,9 +175,15 @@ class Checker {
   void DeclareIntgrlArrays(const Stmt& s) {
     const Expr& call = *s.value;
     std::optional<long> n = ConstantSubscript(*call.args[2]);
-    if (!n || *n < 1 || *n > 65535 || call.args[2]->kind != ExprKind::Number) {
+    if (!n || *n < 1 || call.args[2]->kind != ExprKind::Number) {
       diags_.report(DiagCode::BadStorage, call.args[2]->span,
                     "the array form INTGRL(IC,X,N) needs N, the number of elements, as a whole number");
+      return;
+    }
+    if (static_cast<std::size_t>(*n) > kMaxArrayElements) {
+      diags_.report(DiagCode::ArrayTooLarge, call.args[2]->span,
+                    "an array has 1 to " + std::to_string(kMaxArrayElements) + " elements, not " +
+                        std::to_string(*n));
       return;
     }
     if (call.args[1]->kind != ExprKind::Name) {
@@ -271,7 +273,7 @@ class Checker {
   void UseSymbol(int id, SourceSpan span, SortUnit& unit) {
     Symbol& s = model_.symbols[id];
     if (!s.first_use.loc.valid()) s.first_use = span;
-    AddUnique(unit.uses, id);
+    unit.uses.add(id);
   }
 
   // The symbols `A(k) = ...` sets: one, or all for a computed subscript.
@@ -491,13 +493,11 @@ class Checker {
     implicit_loop_ = nullptr;
     const std::string& y = impl.targets[0].name;
     int y_id = model_.find(y);
-    if (y_id < 0 || std::find(unit.uses.begin(), unit.uses.end(), y_id) == unit.uses.end()) {
+    if (y_id < 0 || !unit.uses.contains(y_id)) {
       diags_.report(DiagCode::ImplStructure, impl.targets[0].span,
                     "the loop of IMPL must read its output " + y + " on the right of an '='");
     }
-    std::erase_if(unit.uses, [&](int u) {
-      return std::find(unit.defs.begin(), unit.defs.end(), u) != unit.defs.end();
-    });
+    unit.uses.erase_if([&](int u) { return unit.defs.contains(u); });
     unit.label = "IMPL " + y;
     unit.implicit_loop = true;
     out.units.push_back(std::move(unit));
@@ -565,7 +565,7 @@ class Checker {
     }
     sym.assigned = true;
     if (!sym.first_def.loc.valid()) sym.first_def = var.span;
-    AddUnique(unit.defs, id);
+    unit.defs.add(id);
   }
 
   // A PROCEDURE is one unit: it sets its declared outputs and whatever it
@@ -591,12 +591,12 @@ class Checker {
     if (model_.dialect == Dialect::Fst) {
       for (const Target& t : s.inputs) {
         int id = model_.find(t.name);
-        if (id >= 0) std::erase(inner.defs, id);
+        if (id >= 0) inner.defs.erase(id);
       }
     }
-    for (int d : inner.defs) AddUnique(unit.defs, d);
+    for (int d : inner.defs) unit.defs.add(d);
     for (int u : inner.uses) {
-      if (std::find(inner.defs.begin(), inner.defs.end(), u) == inner.defs.end()) AddUnique(unit.uses, u);
+      if (!inner.defs.contains(u)) unit.uses.add(u);
     }
     // A header name that is an array (STORAGE, or made by an array INTGRL)
     // stands for all of its elements.
@@ -605,7 +605,7 @@ class Checker {
         Symbol& sym = model_.symbols[id];
         sym.assigned = true;
         if (!sym.first_def.loc.valid()) sym.first_def = t.span;
-        AddUnique(unit.defs, id);
+        unit.defs.add(id);
       }
     }
     for (const Target& t : s.inputs) {
@@ -788,7 +788,7 @@ class Checker {
     if (sym.kind == SymbolKind::Data) WarnDataNameAssigned(id, target);
     sym.assigned = true;
     if (!sym.first_def.loc.valid()) sym.first_def = target.span;
-    AddUnique(unit.defs, id);
+    unit.defs.add(id);
     return true;
   }
 
@@ -995,7 +995,7 @@ class Checker {
     int id = Intern(name, SymbolKind::Variable);
     Symbol& s = model_.symbols[id];
     if (!s.first_use.loc.valid()) s.first_use = span;
-    AddUnique(unit.uses, id);
+    unit.uses.add(id);
   }
 
   void CheckCall(const Expr& e, SortUnit& unit) {
@@ -1065,7 +1065,7 @@ class Checker {
         }
       }
       for (int d : u.defs) {
-        if (std::find(u.uses.begin(), u.uses.end(), d) != u.uses.end()) {
+        if (u.uses.contains(d)) {
           // Message 115 is about the input: point at where the name is read.
           diags_.report(DiagCode::InputSameAsOutput, UseSpan(u, d),
                         model_.symbols[d].name +

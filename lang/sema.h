@@ -16,6 +16,7 @@
 #include "lang/ast.h"
 #include "lang/csmp_rules.h"
 #include "lang/diagnostic.h"
+#include "lang/id_list.h"
 
 namespace intgrl::lang {
 
@@ -71,8 +72,8 @@ struct ArrayInfo {
 // one), or a whole procedural section.
 struct SortUnit {
   std::vector<const Stmt*> statements;
-  std::vector<int> defs;  // symbols it sets (an INTGRL sets none: its output is a state)
-  std::vector<int> uses;  // symbols it reads
+  IdList defs;  // symbols it sets (an INTGRL sets none: its output is a state)
+  IdList uses;  // symbols it reads
   SourceSpan span;
   std::string label;      // for cycle messages and dumps
   // A memory block's output is known from its history: if the section has a

@@ -18,7 +18,7 @@ struct Graph {
 // The name unit `from` sets that unit `to` reads: what the edge stands for.
 int LinkingSymbol(const SortUnit& from, const SortUnit& to) {
   for (int d : from.defs) {
-    if (std::find(to.uses.begin(), to.uses.end(), d) != to.uses.end()) return d;
+    if (to.uses.contains(d)) return d;
   }
   return from.defs.empty() ? -1 : from.defs.front();
 }

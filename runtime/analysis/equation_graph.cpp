@@ -186,7 +186,7 @@ class Builder {
   // A symbol `from` sets and `to` reads, or -1.
   static int Links(const lang::SortUnit& from, const lang::SortUnit& to) {
     for (int d : from.defs) {
-      if (std::find(to.uses.begin(), to.uses.end(), d) != to.uses.end()) return d;
+      if (to.uses.contains(d)) return d;
     }
     return -1;
   }

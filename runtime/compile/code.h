@@ -25,9 +25,13 @@ enum class Op : std::uint16_t {
 
 const char* OpName(Op op);
 
+// aux is as wide as a slot number: it holds an array's length (Load, Store),
+// a function's index (Call, Block) or, in the optimizer's superinstructions,
+// a third operand slot or a jump target, none of which fits 16 bits in a
+// model of 100,000 cells.
 struct Instr {
   Op op;
-  std::uint16_t aux = 0;  // the intrinsic's index for Call
+  std::uint32_t aux = 0;
   std::uint32_t d = 0;
   std::uint32_t a = 0;
   std::uint32_t b = 0;

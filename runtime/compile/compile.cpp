@@ -357,7 +357,7 @@ class Compiler {
     }
     Operand index = CompileExpr(*e.args[0], std::nullopt);
     std::uint32_t d = Target(dest);
-    Emit(Instr{Op::Load, static_cast<std::uint16_t>(a.length), d, ElementSlot(a, 1), index.slot});
+    Emit(Instr{Op::Load, static_cast<std::uint32_t>(a.length), d, ElementSlot(a, 1), index.slot});
     return Operand{d, ElementType(a)};
   }
 
@@ -378,7 +378,7 @@ class Compiler {
       v = Operand{t, Type::Integer};
     }
     Operand index = CompileExpr(*s.index, std::nullopt);
-    Emit(Instr{Op::Store, static_cast<std::uint16_t>(a.length), ElementSlot(a, 1), v.slot, index.slot});
+    Emit(Instr{Op::Store, static_cast<std::uint32_t>(a.length), ElementSlot(a, 1), v.slot, index.slot});
   }
 
   std::uint32_t FunctionIndex(const stdlib::Intrinsic* f) {
@@ -408,7 +408,7 @@ class Compiler {
       Emit(Instr{Op::Mov, 0, arg_slots.back(), p_.system_slot(SystemSlot::Time), 0});
     }
     std::uint32_t d = Target(dest);
-    Emit(Instr{Op::Call, static_cast<std::uint16_t>(FunctionIndex(f)), d, first,
+    Emit(Instr{Op::Call, static_cast<std::uint32_t>(FunctionIndex(f)), d, first,
                static_cast<std::uint32_t>(count)});
     return Rounded(Operand{d, ResultTypeOf(*f, all_int)});
   }
@@ -420,7 +420,7 @@ class Compiler {
     std::uint32_t args = CompileBlockArguments(e, true);
     std::uint32_t state = AllocateBlockState(block, e);
     std::uint32_t d = Target(dest);
-    Emit(Instr{Op::Block, static_cast<std::uint16_t>(BlockIndex(block.fn)), d, args, state});
+    Emit(Instr{Op::Block, static_cast<std::uint32_t>(BlockIndex(block.fn)), d, args, state});
     return Rounded(Operand{d, Type::Real});
   }
 
@@ -600,7 +600,7 @@ class Compiler {
       case stdlib::BlockKind::ModeIntegrator: {
         // MODINT computes Y's derivative and may reset Y itself.
         std::uint32_t args = CompileBlockArguments(call, false);
-        Emit(Instr{Op::Block, static_cast<std::uint16_t>(BlockIndex(block.fn)),
+        Emit(Instr{Op::Block, static_cast<std::uint32_t>(BlockIndex(block.fn)),
                    p_.derivative_slot(target), args, target});
         Rounded(Operand{p_.derivative_slot(target), Type::Real});
         return;
@@ -611,7 +611,7 @@ class Compiler {
         bool table = block.kind == stdlib::BlockKind::Table;
         std::uint32_t args = CompileBlockArguments(call, table);
         std::uint32_t state = AllocateBlockState(block, call);
-        Emit(Instr{Op::Block, static_cast<std::uint16_t>(BlockIndex(block.fn)), target, args, state});
+        Emit(Instr{Op::Block, static_cast<std::uint32_t>(BlockIndex(block.fn)), target, args, state});
         Rounded(Operand{target, TypeOfSymbol(s.targets[0].name)});
         return;
       }
@@ -753,8 +753,8 @@ class Compiler {
     const std::uint32_t abs = FunctionIndex(stdlib::FindIntrinsic("ABS"));
     std::uint32_t diff = NewTemp(), error = NewTemp(), size = NewTemp(), bound = NewTemp(), done = NewTemp();
     Emit(Instr{Op::Sub, 0, diff, y, fofy});
-    Emit(Instr{Op::Call, static_cast<std::uint16_t>(abs), error, diff, 1});
-    Emit(Instr{Op::Call, static_cast<std::uint16_t>(abs), size, y, 1});
+    Emit(Instr{Op::Call, static_cast<std::uint32_t>(abs), error, diff, 1});
+    Emit(Instr{Op::Call, static_cast<std::uint32_t>(abs), size, y, 1});
     Emit(Instr{Op::Mul, 0, bound, p.slot, size});
     Emit(Instr{Op::Le, 0, done, error, bound});
     Emit(Instr{Op::JumpIfZero, 0, 0, done, Here() + 2});
@@ -766,7 +766,7 @@ class Compiler {
     Emit(Instr{Op::Lt, 0, more, count, ConstantSlot(kImplMaxIterations)});
     Emit(Instr{Op::JumpIfZero, 0, 0, more, Here() + 2});
     Emit(Instr{Op::Jump, 0, 0, top, 0});
-    Emit(Instr{Op::Fail, static_cast<std::uint16_t>(FaultKind::ImplIterations), 0, error, 0});
+    Emit(Instr{Op::Fail, static_cast<std::uint32_t>(FaultKind::ImplIterations), 0, error, 0});
     code_->instrs[to_end].a = Here();
   }
 

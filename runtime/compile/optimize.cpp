@@ -17,8 +17,9 @@ namespace intgrl::runtime {
 namespace {
 
 constexpr std::uint32_t kNoTarget = std::numeric_limits<std::uint32_t>::max();
-// Superinstructions keep a third slot or a jump target in Instr::aux.
-constexpr std::uint32_t kMaxAux = 0xFFFF;
+// Superinstructions keep a third slot or a jump target in Instr::aux, as
+// wide as a slot number.
+constexpr std::uint32_t kMaxAux = 0xFFFFFFFFu;
 
 struct Node {
   Instr in;
@@ -159,28 +160,60 @@ std::vector<bool> Leaders(const Nodes& nodes) {
 }
 
 // The temporaries live after each node (live_out), by backward dataflow.
-// Nothing is live at the end of a stream.
-std::vector<SlotSet> LiveOut(const Nodes& nodes, const SlotSet& temps, std::uint32_t slot_count) {
+// Nothing is live at the end of a stream. The sets have a bit per
+// temporary, numbered in slot order, not a bit per slot: a model of 100,000
+// cells has hundreds of thousands of slots and a few dozen temporaries, and
+// a set per node over every slot grew as the square of the model.
+class Liveness {
+ public:
+  Liveness(const Nodes& nodes, const SlotSet& temps, std::uint32_t slot_count);
+  // Whether temporary `slot` is live after node i (false for any other slot).
+  bool after(std::size_t i, std::uint32_t slot) const {
+    return slot < dense_.size() && dense_[slot] != kNoTarget && out_[i].has(dense_[slot]);
+  }
+  const std::vector<std::uint32_t>& temporaries() const { return slots_; }
+
+ private:
+  // The dense numbers of the temporaries in [first, end), as [lo, hi).
+  void DenseRange(std::uint32_t first, std::uint32_t end, std::uint32_t& lo, std::uint32_t& hi) const {
+    lo = static_cast<std::uint32_t>(std::lower_bound(slots_.begin(), slots_.end(), first) - slots_.begin());
+    hi = static_cast<std::uint32_t>(std::lower_bound(slots_.begin(), slots_.end(), end) - slots_.begin());
+  }
+  std::vector<std::uint32_t> dense_;  // by slot: its number among the temporaries, or kNoTarget
+  std::vector<std::uint32_t> slots_;  // by number: the temporary's slot, ascending
+  std::vector<SlotSet> out_;
+};
+
+Liveness::Liveness(const Nodes& nodes, const SlotSet& temps, std::uint32_t slot_count)
+    : dense_(slot_count, kNoTarget) {
+  for (std::uint32_t s = 0; s < slot_count; ++s) {
+    if (!temps.has(s)) continue;
+    dense_[s] = static_cast<std::uint32_t>(slots_.size());
+    slots_.push_back(s);
+  }
   const std::size_t n = nodes.size();
-  std::vector<SlotSet> in(n + 1, SlotSet(slot_count)), out(n, SlotSet(slot_count));
+  const std::size_t count = slots_.size();
+  auto number = [&](std::uint32_t s) { return s < dense_.size() ? dense_[s] : kNoTarget; };
+  std::vector<SlotSet> in(n + 1, SlotSet(count));
+  out_.assign(n, SlotSet(count));
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t i = n; i-- > 0;) {
       const Node& node = nodes[i];
-      SlotSet live(slot_count);
+      SlotSet live(count);
       if (node.in.op != Op::Jump) live.add_all(in[i + 1]);
       if (node.target != kNoTarget) live.add_all(in[node.target]);
-      out[i] = live;
-      if (WritesDestination(node.in.op) && temps.has(node.in.d)) live.remove(node.in.d);
+      out_[i] = live;
+      if (WritesDestination(node.in.op) && number(node.in.d) != kNoTarget) live.remove(number(node.in.d));
       Instr copy = node.in;
       ForEachScalarRead(copy, [&](std::uint32_t& s) {
-        if (temps.has(s)) live.add(s);
+        if (number(s) != kNoTarget) live.add(number(s));
       });
       std::uint32_t first = 0, end = 0;
       if (ArrayRead(node.in, slot_count, first, end)) {
-        for (std::uint32_t s = first; s < end && s < slot_count; ++s) {
-          if (temps.has(s)) live.add(s);
-        }
+        std::uint32_t lo = 0, hi = 0;
+        DenseRange(first, end, lo, hi);
+        for (std::uint32_t t = lo; t < hi; ++t) live.add(t);
       }
       if (!(live == in[i])) {
         in[i] = live;
@@ -188,7 +221,6 @@ std::vector<SlotSet> LiveOut(const Nodes& nodes, const SlotSet& temps, std::uint
       }
     }
   }
-  return out;
 }
 
 // ---- which slots are temporaries ----
@@ -232,18 +264,16 @@ SlotSet FindTemporaries(Program& p) {
   for (Code* code : Streams(p)) {
     Nodes nodes = Decode(*code);
     if (nodes.empty()) continue;
-    std::vector<SlotSet> out = LiveOut(nodes, temps, p.slot_count);
-    // live_in of node 0, rebuilt from its live_out.
-    SlotSet live = out[0];
-    Node first = nodes[0];
-    if (WritesDestination(first.in.op) && temps.has(first.in.d)) live.remove(first.in.d);
-    ForEachScalarRead(first.in, [&](std::uint32_t& s) { live.add(s); });
+    // A candidate live on entry to a stream is read before it is written.
+    const Liveness live(nodes, temps, p.slot_count);
+    Instr first = nodes[0].in;
     std::uint32_t a = 0, end = 0;
-    if (ArrayRead(first.in, p.slot_count, a, end)) {
-      for (std::uint32_t s = a; s < end && s < p.slot_count; ++s) live.add(s);
-    }
-    for (std::uint32_t s = 0; s < p.slot_count; ++s) {
-      if (live.has(s)) temps.remove(s);
+    const bool reads_array = ArrayRead(first, p.slot_count, a, end);
+    for (std::uint32_t s : live.temporaries()) {
+      bool live_in = live.after(0, s) && !(WritesDestination(first.op) && first.d == s);
+      ForEachScalarRead(first, [&](std::uint32_t& r) { live_in = live_in || r == s; });
+      if (reads_array && s >= a && s < end) live_in = true;
+      if (live_in) temps.remove(s);
     }
   }
   return temps;
@@ -299,11 +329,11 @@ bool DropTrivialJumps(Nodes& nodes) {
 
 // Drops pure instructions whose temporary nobody reads; true if any.
 bool DropDeadCode(Nodes& nodes, const SlotSet& temps, std::uint32_t slot_count) {
-  std::vector<SlotSet> out = LiveOut(nodes, temps, slot_count);
+  const Liveness live(nodes, temps, slot_count);
   bool any = false;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const Instr& in = nodes[i].in;
-    if (IsPure(in) && temps.has(in.d) && !out[i].has(in.d)) {
+    if (IsPure(in) && temps.has(in.d) && !live.after(i, in.d)) {
       nodes[i].removed = true;
       any = true;
     }
@@ -364,7 +394,7 @@ std::uint32_t AddHiddenSlot(Program& p, std::vector<Change>& change, Change c) {
 // its own basic block before it is written again. `end` receives the end of
 // that range.
 bool UsesStayInBlock(const Nodes& nodes, std::size_t i, const std::vector<bool>& leader,
-                     const std::vector<SlotSet>& out, std::uint32_t slot_count, std::size_t& end) {
+                     const Liveness& live, std::uint32_t slot_count, std::size_t& end) {
   const std::uint32_t t = nodes[i].in.d;
   std::size_t j = i + 1;
   for (; j < nodes.size() && !leader[j]; ++j) {
@@ -376,7 +406,7 @@ bool UsesStayInBlock(const Nodes& nodes, std::size_t i, const std::vector<bool>&
     }
   }
   end = j;
-  return !out[j - 1].has(t);
+  return !live.after(j - 1, t);
 }
 
 // Moves DERIVATIVE's values that change at most once per step or run to
@@ -384,7 +414,7 @@ bool UsesStayInBlock(const Nodes& nodes, std::size_t i, const std::vector<bool>&
 void Hoist(Program& p, Nodes& derivative, Nodes& initial, Nodes& step_start, const SlotSet& temps) {
   std::vector<Change> change = ChangeOf(p, temps);
   std::vector<bool> leader = Leaders(derivative);
-  std::vector<SlotSet> out = LiveOut(derivative, temps, p.slot_count);
+  const Liveness live(derivative, temps, p.slot_count);
   Nodes per_run, per_step;
   for (std::size_t i = 0; i < derivative.size(); ++i) {
     Node& n = derivative[i];
@@ -394,7 +424,7 @@ void Hoist(Program& p, Nodes& derivative, Nodes& initial, Nodes& step_start, con
     Change c = Change::PerRun;
     ForEachScalarRead(n.in, [&](std::uint32_t& s) { c = std::min(c, change[s]); });
     std::size_t end = 0;
-    if (c == Change::Always || !UsesStayInBlock(derivative, i, leader, out, p.slot_count, end)) {
+    if (c == Change::Always || !UsesStayInBlock(derivative, i, leader, live, p.slot_count, end)) {
       continue;
     }
     const std::uint32_t t = n.in.d;
@@ -465,7 +495,7 @@ bool FusePair(const Instr& x, const Instr& y, bool dead, Instr& fused) {
     bool left = y.a == t;
     std::uint32_t other = left ? y.b : y.a;
     if (other > kMaxAux) return false;
-    fused = Instr{FusedArithmetic(x.op, y.op, left), static_cast<std::uint16_t>(other), y.d, x.a, x.b};
+    fused = Instr{FusedArithmetic(x.op, y.op, left), static_cast<std::uint32_t>(other), y.d, x.a, x.b};
     return true;
   }
   if (x.op == Op::Call1 && IsArithmetic(y.op) && dead && (y.a == t) != (y.b == t)) {
@@ -482,7 +512,7 @@ bool FusePair(const Instr& x, const Instr& y, bool dead, Instr& fused) {
     return true;
   }
   if (x.op == Op::Mov && y.op == Op::Mov && y.a <= kMaxAux) {
-    fused = Instr{Op::Mov2, static_cast<std::uint16_t>(y.a), x.d, x.a, y.d};
+    fused = Instr{Op::Mov2, static_cast<std::uint32_t>(y.a), x.d, x.a, y.d};
     return true;
   }
   return false;
@@ -491,7 +521,7 @@ bool FusePair(const Instr& x, const Instr& y, bool dead, Instr& fused) {
 void Fuse(Nodes& nodes, const SlotSet& temps, std::uint32_t slot_count) {
   if (nodes.size() >= kMaxAux) return;  // jump targets must fit in aux
   std::vector<bool> leader = Leaders(nodes);
-  std::vector<SlotSet> out = LiveOut(nodes, temps, slot_count);
+  const Liveness live(nodes, temps, slot_count);
   for (std::size_t i = 0; i + 1 < nodes.size(); ++i) {
     Node& x = nodes[i];
     Node& y = nodes[i + 1];
@@ -499,7 +529,7 @@ void Fuse(Nodes& nodes, const SlotSet& temps, std::uint32_t slot_count) {
     // IF (ABS(X).GT.Y): ABS, the comparison and the jump in one.
     if (x.in.op == Op::Abs && (y.in.op == Op::Lt || y.in.op == Op::Gt) && i + 2 < nodes.size() &&
         !leader[i + 2] && nodes[i + 2].in.op == Op::JumpIfZero && nodes[i + 2].in.a == y.in.d &&
-        y.in.a == x.in.d && y.in.b != x.in.d && temps.has(x.in.d) && !out[i + 1].has(x.in.d)) {
+        y.in.a == x.in.d && y.in.b != x.in.d && temps.has(x.in.d) && !live.after(i + 1, x.in.d)) {
       Op op = y.in.op == Op::Lt ? Op::JumpIfNotAbsLt : Op::JumpIfNotAbsGt;
       x.in = Instr{op, 0, y.in.d, x.in.a, y.in.b};
       x.target = nodes[i + 2].target;
@@ -516,7 +546,7 @@ void Fuse(Nodes& nodes, const SlotSet& temps, std::uint32_t slot_count) {
       ++i;
       continue;
     }
-    const bool dead = temps.has(x.in.d) && !out[i + 1].has(x.in.d);
+    const bool dead = temps.has(x.in.d) && !live.after(i + 1, x.in.d);
     Instr fused;
     if (FusePair(x.in, y.in, dead, fused)) {
       x.in = fused;
@@ -536,7 +566,7 @@ void Encode(const Nodes& nodes, Code& code) {
     Instr in = n.in;
     if (in.op == Op::Jump) in.a = n.target;
     if (in.op == Op::JumpIfZero) in.b = n.target;
-    if (IsCompareAndJump(in.op)) in.aux = static_cast<std::uint16_t>(n.target);
+    if (IsCompareAndJump(in.op)) in.aux = static_cast<std::uint32_t>(n.target);
     code.run.push_back(in);
     code.run_origin.push_back(n.origin);
   }

@@ -28,7 +28,7 @@ stdlib::BlockContext ContextOf(const Program& program, const double* v, const Ex
 
 // Element k of an array of `length` elements, or -1 (the fault recorded)
 // if k = trunc(subscript) is outside 1..length.
-inline long long Element(double subscript, std::uint16_t length, const ExecEnv& env) {
+inline long long Element(double subscript, std::uint32_t length, const ExecEnv& env) {
   double k = std::trunc(subscript);
   if (k >= 1.0 && k <= static_cast<double>(length)) return static_cast<long long>(k) - 1;
   if (env.fault != nullptr) *env.fault = ExecFault{ExecFault::Kind::Subscript, subscript};

@@ -59,9 +59,10 @@ struct Tableau;
 using NativeStepFn = long long (*)(double* v, const ExecEnv* env, double t, double h, double lo, double hi,
                                    double* y0, double* k, long long* evaluations);
 
-// Models with more states than this have no native step: it is straight-line
-// code, a line per state and stage term.
-constexpr std::uint32_t kMaxNativeStepStates = 64;
+// Up to this many states the native step is straight-line code, a line per
+// state and stage term; beyond, a loop over the states per stage (the same
+// operations per state), so that its size does not grow with the model.
+constexpr std::uint32_t kStraightLineStepStates = 64;
 
 // W fixed steps of one method at once, one run per SIMD lane (lane_step.cpp,
 // lane_codegen.cpp). The slots are lane-interleaved: slot s of lane l is

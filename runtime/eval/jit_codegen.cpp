@@ -28,6 +28,7 @@
 #include <llvm/IR/Verifier.h>
 
 #include "runtime/common/ibm_float.h"
+#include "runtime/eval/jit_loops.h"
 #include "runtime/eval/vector_math.h"
 
 namespace intgrl::runtime {
@@ -183,12 +184,19 @@ bool PhaseEmitter::Emit(const std::string& name, const JitOptions& options, std:
   jumps_ = b_.CreateAlloca(b_.getInt64Ty());
   b_.CreateStore(b_.getInt64(0), jumps_);
   MakeBlocks();
+  std::vector<bool> starts_block(stream_.size() + 1);
+  for (std::size_t i = 0; i < starts_block.size(); ++i) starts_block[i] = blocks_[i] != nullptr;
   for (std::size_t i = 0; i <= stream_.size(); ++i) {
     if (blocks_[i] != nullptr) {
       if (b_.GetInsertBlock()->getTerminator() == nullptr) b_.CreateBr(blocks_[i]);
       b_.SetInsertPoint(blocks_[i]);
     }
     if (i == stream_.size()) break;
+    if (CopyRun run = FindCopyRun(stream_, i, starts_block); run.count > 0) {
+      EmitCopyLoop(b_, fn_, v_, run);
+      i += run.instructions - 1;
+      continue;
+    }
     if (!EmitInstr(i)) {
       why = std::string("opcode ") + OpName(stream_[i].op);
       fn_->eraseFromParent();
@@ -433,8 +441,14 @@ llvm::Value* PhaseEmitter::ElementPtr(std::size_t i, std::uint32_t first) {
   b_.SetInsertPoint(out_of_range);
   EmitStop(ExecFault::Kind::Subscript, subscript, Origin(i));
   b_.SetInsertPoint(element);
-  llvm::Value* index = b_.CreateAdd(b_.CreateFPToSI(k, b_.getInt64Ty()),
-                                    b_.getInt64(static_cast<std::uint64_t>(first) - 1));
+  // k - 1 is in [0, aux) here. Saying so with a umin that changes nothing
+  // lets LLVM's alias analysis see that the element is none of the slots
+  // outside the array (the temporaries, a DO loop's variable), which it may
+  // then keep in registers across a Store in a loop.
+  llvm::Value* offset = b_.CreateBinaryIntrinsic(
+      llvm::Intrinsic::umin, b_.CreateSub(b_.CreateFPToSI(k, b_.getInt64Ty()), b_.getInt64(1)),
+      b_.getInt64(static_cast<std::uint64_t>(in.aux) - 1));
+  llvm::Value* index = b_.CreateAdd(offset, b_.getInt64(first));
   return b_.CreateInBoundsGEP(Double(), v_, index);
 }
 

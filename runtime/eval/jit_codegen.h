@@ -29,9 +29,9 @@ std::vector<std::pair<std::string, const void*>> ExternalSymbols(const Program& 
 
 // Adds to `module` the function `name` with the NativeStepFn signature
 // (jit.h): one step of the fixed-step method `tableau`, calling
-// `derivative` (the module's native DERIVATIVE) at every stage. False,
-// adding nothing, for a model with more than kMaxNativeStepStates states:
-// the step is straight-line code, a line per state and term.
+// `derivative` (the module's native DERIVATIVE) at every stage, for any
+// number of states (straight-line code up to kStraightLineStepStates, loops
+// over the states beyond). False, adding nothing, if the IR is invalid.
 bool EmitRungeKuttaStep(llvm::Module& module, const std::string& name, const Tableau& tableau,
                         const Program& program, llvm::Function* derivative);
 
@@ -47,7 +47,7 @@ struct LaneLayout {
 // (jit.h): one step of the fixed-step method `tableau` for `width` lanes,
 // with a DERIVATIVE over vectors of its own. False, adding nothing, with
 // `why` saying why, for code the vector form cannot express (a GO TO loop,
-// arrays, blocks, --ibm-float) or more than kMaxNativeStepStates states.
+// arrays, blocks, --ibm-float) or more than kStraightLineStepStates states.
 bool EmitLaneStep(llvm::Module& module, const std::string& name, const Tableau& tableau, const Program& program,
                   int width, LaneLayout& layout, std::string& why);
 

@@ -9,7 +9,10 @@
 // coefficient and every addition of zero: the values are the C++ stepper's,
 // bit for bit. What it gains is what the C++ loop cannot know: the number
 // of states and the coefficients are constants, and there is no call per stage but
-// the derivative's.
+// the derivative's. Up to kStraightLineStepStates states each state's
+// operations are written out; beyond, each pass over the states is a loop
+// doing the same operations per state, so the code's size and its compile
+// time do not grow with the model.
 #include <llvm/IR/IRBuilder.h>
 #include <llvm/IR/Verifier.h>
 
@@ -32,6 +35,20 @@ class StepEmitter {
   llvm::Value* At(llvm::Value* base, std::uint64_t i) { return b_.CreateConstInBoundsGEP1_64(Double(), base, i); }
   llvm::Value* LoadAt(llvm::Value* base, std::uint64_t i) { return b_.CreateLoad(Double(), At(base, i)); }
   void StoreAt(llvm::Value* base, std::uint64_t i, llvm::Value* x) { b_.CreateStore(x, At(base, i)); }
+  // The same with the state q a value (the loop form) and a constant offset.
+  llvm::Value* At(llvm::Value* base, llvm::Value* q, std::uint64_t offset) {
+    return b_.CreateInBoundsGEP(Double(), base, b_.CreateAdd(q, b_.getInt64(offset)));
+  }
+  llvm::Value* LoadAt(llvm::Value* base, llvm::Value* q, std::uint64_t offset) {
+    return b_.CreateLoad(Double(), At(base, q, offset));
+  }
+  void StoreAt(llvm::Value* base, llvm::Value* q, std::uint64_t offset, llvm::Value* x) {
+    b_.CreateStore(x, At(base, q, offset));
+  }
+  // Calls body(q) for q = 0 .. n-1: written out per state for a small
+  // model, a loop over q for a large one.
+  template <typename Body>
+  void ForEachState(Body body);
 
   void SaveStart();
   void SetStates(const std::vector<double>& w);
@@ -86,12 +103,33 @@ bool StepEmitter::Emit(const std::string& name) {
   return true;
 }
 
+template <typename Body>
+void StepEmitter::ForEachState(Body body) {
+  if (n_ <= kStraightLineStepStates) {
+    for (std::uint32_t q = 0; q < n_; ++q) body(b_.getInt64(q));
+    return;
+  }
+  llvm::LLVMContext& ctx = module_.getContext();
+  llvm::BasicBlock* before = b_.GetInsertBlock();
+  llvm::BasicBlock* loop = llvm::BasicBlock::Create(ctx, "states", fn_);
+  llvm::BasicBlock* after = llvm::BasicBlock::Create(ctx, "states_done", fn_);
+  b_.CreateBr(loop);
+  b_.SetInsertPoint(loop);
+  llvm::PHINode* q = b_.CreatePHI(b_.getInt64Ty(), 2);
+  q->addIncoming(b_.getInt64(0), before);
+  body(q);
+  llvm::Value* next = b_.CreateAdd(q, b_.getInt64(1));
+  q->addIncoming(next, b_.GetInsertBlock());
+  b_.CreateCondBr(b_.CreateICmpULT(next, b_.getInt64(n_)), loop, after);
+  b_.SetInsertPoint(after);
+}
+
 // y0 = y and k_0 = the derivatives of the evaluation before the step.
 void StepEmitter::SaveStart() {
-  for (std::uint32_t q = 0; q < n_; ++q) {
-    StoreAt(y0_, q, LoadAt(v_, q));
-    StoreAt(k_, q, LoadAt(v_, n_ + q));
-  }
+  ForEachState([&](llvm::Value* q) {
+    StoreAt(y0_, q, 0, LoadAt(v_, q, 0));
+    StoreAt(k_, q, 0, LoadAt(v_, q, n_));
+  });
 }
 
 // The states y0 + h * sum_j w[j] k_j, each sum from zero in j order. y0
@@ -100,14 +138,14 @@ void StepEmitter::SaveStart() {
 // DERIVATIVE calls would each be spilled and reloaded anyway, and the
 // register allocator's work on them doubled the step's compile time.
 void StepEmitter::SetStates(const std::vector<double>& w) {
-  for (std::uint32_t q = 0; q < n_; ++q) {
+  ForEachState([&](llvm::Value* q) {
     llvm::Value* acc = Constant(0.0);
     for (std::size_t j = 0; j < w.size(); ++j) {
-      llvm::Value* rate = LoadAt(k_, static_cast<std::uint64_t>(j) * n_ + q);
+      llvm::Value* rate = LoadAt(k_, q, static_cast<std::uint64_t>(j) * n_);
       acc = b_.CreateFAdd(acc, b_.CreateFMul(Constant(w[j]), rate));
     }
-    StoreAt(v_, q, b_.CreateFAdd(LoadAt(y0_, q), b_.CreateFMul(h_, acc)));
-  }
+    StoreAt(v_, q, 0, b_.CreateFAdd(LoadAt(y0_, q, 0), b_.CreateFMul(h_, acc)));
+  });
 }
 
 // TIME = EvalWindow::At(t + c*h), KEEP = 0.
@@ -135,14 +173,16 @@ void StepEmitter::EvaluateStage(int stage) {
   b_.SetInsertPoint(fault);
   b_.CreateRet(at);
   b_.SetInsertPoint(next);
-  for (std::uint32_t q = 0; q < n_; ++q) StoreAt(k_, static_cast<std::uint64_t>(stage) * n_ + q, LoadAt(v_, n_ + q));
+  ForEachState([&](llvm::Value* q) {
+    StoreAt(k_, q, static_cast<std::uint64_t>(stage) * n_, LoadAt(v_, q, n_));
+  });
 }
 
 }  // namespace
 
 bool EmitRungeKuttaStep(llvm::Module& module, const std::string& name, const Tableau& tableau,
                         const Program& program, llvm::Function* derivative) {
-  if (program.state_count > kMaxNativeStepStates || derivative == nullptr) return false;
+  if (derivative == nullptr) return false;
   StepEmitter emitter(module, tableau, program, derivative);
   return emitter.Emit(name);
 }

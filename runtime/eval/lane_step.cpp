@@ -110,8 +110,10 @@ void LaneStepEmitter::SetTime(double c) {
 
 bool EmitLaneStep(llvm::Module& module, const std::string& name, const Tableau& tableau, const Program& program,
                   int width, LaneLayout& layout, std::string& why) {
-  if (program.state_count > kMaxNativeStepStates) {
-    why = "the model has more than " + std::to_string(kMaxNativeStepStates) + " states";
+  // The lane step is straight-line code, a line per state and term (the
+  // scalar step's loops for larger models, jit_step.cpp, are not here).
+  if (program.state_count > kStraightLineStepStates) {
+    why = "the model has more than " + std::to_string(kStraightLineStepStates) + " states";
     return false;
   }
   if (program.hex_float || program.float32) {

@@ -1,9 +1,26 @@
 // The model's run-time state.
 #include "runtime/eval/model_state.h"
 
+#include <algorithm>
+
 #include "runtime/common/ibm_float.h"
 
 namespace intgrl::runtime {
+namespace {
+
+// Tier::Auto compiles after kJitAfterEvaluations evaluations (made or
+// expected) of a model of up to 64 states. An evaluation of a larger model does work in proportion
+// to its states (each one's derivative is computed) while compiling does
+// not grow with them (the loops of jit_loops.h and jit_step.cpp), so it
+// compiles after as many times fewer evaluations: the heat equation of
+// 10,000 cells (examples/heat) after 1,923, not after the 300,000 that
+// take about 90 s to interpret.
+long long AutoCompileAt(std::uint32_t states) {
+  const long long per_evaluation = std::max<long long>(1, states / 64);
+  return std::max<long long>(1, kJitAfterEvaluations / per_evaluation);
+}
+
+}  // namespace
 
 ModelState::ModelState(const Program& program, Tier tier, JitOptions jit, std::shared_ptr<NativeCode> shared,
                        LaneHook* lanes)
@@ -20,7 +37,7 @@ ModelState::ModelState(const Program& program, Tier tier, JitOptions jit, std::s
     return;
   }
   if (tier == Tier::Jit) CompileNative();
-  if (tier == Tier::Auto) compile_at_ = kJitAfterEvaluations;
+  if (tier == Tier::Auto) compile_at_ = AutoCompileAt(program.state_count);
 }
 
 ModelState::~ModelState() = default;
@@ -37,7 +54,7 @@ void ModelState::Adopt(std::unique_ptr<NativeCode> native) {
 
 void ModelState::ExpectRun(long long evaluations, const Tableau* step) {
   expected_step_ = step;
-  if (compile_at_ > evaluations_ && evaluations >= kJitAfterEvaluations) StartBackgroundCompile();
+  if (compile_at_ > evaluations_ && evaluations >= AutoCompileAt(program_.state_count)) StartBackgroundCompile();
 }
 
 // Without LLVM there is nothing to wait for: the empty NativeCode is made

@@ -79,6 +79,7 @@ std::string FormatStats(const RunStats& s) {
                        m.cvode_steps, m.cvode_rhs_evaluations, m.cvode_error_test_failures,
                        m.cvode_root_evaluations, m.cvode_last_order);
   }
+  if (!m.cvode_linear_solver.empty()) out += "CVODE: linear solver " + m.cvode_linear_solver + "\n";
   if (s.jit_compiled) {
     const bool hit = s.jit_objects_loaded > 0 && s.jit_objects_compiled == 0;
     out += fmt::format("JIT: {} of 6 phases native, {} in {:.1f} ms\n", s.native_phases,
@@ -272,6 +273,7 @@ bool RunSequence::Prepare(const RunSpec& spec, RunHeader& header, RunSetup& setu
   header.start_time = plan.start_time;
   header.timer = PublicTimer(plan);
   PrepareMethod(spec, plan, setup.integrator, program_.state_count);
+  if (request_.step_control != nullptr) setup.integrator.control = request_.step_control;
   setup.integrator.roots = setup.finish->empty() ? nullptr : setup.finish;
   setup.time_base = TimeBaseFor(spec, plan.values.delt);
   setup.output_evaluation = request_.output_evaluation;

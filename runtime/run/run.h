@@ -22,6 +22,7 @@
 #include "runtime/run/run_status.h"
 #include "runtime/run/run_spec.h"
 #include "runtime/solve/stats.h"
+#include "runtime/solve/step_control.h"
 
 namespace intgrl::runtime {
 
@@ -56,6 +57,9 @@ struct RunRequest {
   // variable-step method the run says once that they are held per DELT.
   lang::SourceSpan held_per_delt;
   int held_count = 0;
+  // The methods' constants (step_control.h); null: DefaultStepControl().
+  // Tests change one to compare two choices (CVODE's dense and band solvers).
+  const StepControl* step_control = nullptr;
 };
 
 

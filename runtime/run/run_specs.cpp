@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 #include <tuple>
+#include <unordered_set>
 
 #include <fmt/format.h>
 
@@ -36,13 +37,15 @@ const lang::OutputCard* LastOutput(const std::vector<lang::RunDeck>& decks, lang
   return last;
 }
 
+// The card's names that are not in `out` yet, in the card's order. A set
+// answers "already there": a card may name 100,000 array elements.
 void AddVariables(const lang::OutputCard* card, const Program& program,
                   std::vector<OutputVariable>& out) {
   if (card == nullptr) return;
+  std::unordered_set<std::string> present;
+  for (const OutputVariable& v : out) present.insert(v.name);
   for (const lang::NameRef& n : card->names) {
-    bool present = false;
-    for (const OutputVariable& v : out) present = present || v.name == n.name;
-    if (!present) out.push_back(OutputVariable{n.name, program.find(n.name)});
+    if (present.insert(n.name).second) out.push_back(OutputVariable{n.name, program.find(n.name)});
   }
 }
 

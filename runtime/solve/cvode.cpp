@@ -16,11 +16,15 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_band.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <fmt/format.h>
+
+#include "runtime/eval/state_dependencies.h"
 
 namespace intgrl::runtime {
 namespace {
@@ -70,6 +74,52 @@ T* check(T* handle, const char* call) {
   return handle;
 }
 
+// Below this many states the dense solver costs next to nothing, and a
+// model's few states are seldom banded.
+constexpr std::uint32_t kMinBandStates = 32;
+
+// The Newton systems' solver: band, with the bandwidths of DERIVATIVE's
+// dependencies (state_dependencies.h), when the band holds at most a quarter
+// of each row (CVODE's difference-quotient Jacobian then takes lower + upper
+// + 1 evaluations instead of one per state, and the factorisation
+// n*lower*(lower + upper) operations instead of n^3/3); dense otherwise.
+struct LinearSolverChoice {
+  bool band = false;
+  std::uint32_t lower = 0, upper = 0;
+  std::string description;  // for --stats
+};
+
+LinearSolverChoice ChooseLinearSolver(StepModel& model, const StepControl& control) {
+  const Program& program = model.model().program();
+  const std::uint32_t n = program.state_count;
+  LinearSolverChoice c;
+  if (!control.cvode_band_solver) {
+    c.description = "dense (the band solver is off)";
+    return c;
+  }
+  if (n < kMinBandStates) {
+    c.description = fmt::format("dense ({} states, fewer than {})", n, kMinBandStates);
+    return c;
+  }
+  StateDependencies d = TraceStateDependencies(program, model.model().slots());
+  if (!d.known) {
+    c.description = "dense (the Jacobian's structure is not known: " + d.why_unknown + ")";
+    return c;
+  }
+  const std::uint64_t width = std::uint64_t{d.lower} + d.upper + 1;
+  if (4 * width > n) {
+    c.description = fmt::format("dense (the Jacobian's band, lower bandwidth {}, upper {}, is wider than a "
+                                "quarter of its {} columns)", d.lower, d.upper, n);
+    return c;
+  }
+  c.band = true;
+  c.lower = d.lower;
+  c.upper = d.upper;
+  c.description = fmt::format("band, lower bandwidth {}, upper {} (from DERIVATIVE's dependencies; {} states)",
+                              d.lower, d.upper, n);
+  return c;
+}
+
 }  // namespace
 
 struct Cvode::Impl {
@@ -91,7 +141,26 @@ struct Cvode::Impl {
   std::string setup_error;  // a SUNDIALS call failed while setting up
   bool initialized = false;
   double last_h = 0.0;
+  std::string linear_solver_description;  // BDF's, for --stats
   IntegratorStats folded;  // counters of the CVODE runs before the last re-initialisation
+
+  // With the band solver CVODE's vector y is a copy of the model's state
+  // slots, not the slots themselves: its difference-quotient Jacobian
+  // evaluates at a perturbed copy of y (the dense one perturbs y in place),
+  // and that evaluation writes the copy into the state slots, which must
+  // not change CVODE's y. The states are copied in before CVODE starts and
+  // out after every step.
+  bool own_states = false;
+  void LoadStates(StepModel& m) {
+    if (!own_states) return;
+    double* to = N_VGetArrayPointer(y.get());
+    for (std::uint32_t i = 0; i < m.n(); ++i) to[i] = m.y()[i];
+  }
+  void StoreStates(StepModel& m) {
+    if (!own_states) return;
+    const double* from = N_VGetArrayPointer(y.get());
+    for (std::uint32_t i = 0; i < m.n(); ++i) m.y()[i] = from[i];
+  }
 
   // Evaluates the model at (t, y) from the committed memory; false on a fault.
   bool Evaluate(double t, N_Vector yv) {
@@ -175,7 +244,16 @@ struct Cvode::Impl {
     SUNContext ctx = nullptr;
     check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
     context.reset(ctx);
-    y.reset(check(N_VMake_Serial(static_cast<sunindextype>(s.n), m.y(), ctx), "N_VMake_Serial"));
+    // The solver is chosen first: the band solver's vector is not the
+    // model's state slots (own_states).
+    const LinearSolverChoice solver = bdf ? ChooseLinearSolver(m, *s.control) : LinearSolverChoice{};
+    own_states = solver.band;
+    if (own_states) {
+      y.reset(check(N_VNew_Serial(static_cast<sunindextype>(s.n), ctx), "N_VNew_Serial"));
+      LoadStates(m);
+    } else {
+      y.reset(check(N_VMake_Serial(static_cast<sunindextype>(s.n), m.y(), ctx), "N_VMake_Serial"));
+    }
     mem.reset(check(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx), "CVodeCreate"));
     void* cv = mem.get();
     check(CVodeSetErrHandlerFn(cv, Error, this), "CVodeSetErrHandlerFn");
@@ -187,8 +265,16 @@ struct Cvode::Impl {
     check(CVodeSetMaxHnilWarns(cv, -1), "CVodeSetMaxHnilWarns");
     const auto n = static_cast<sunindextype>(s.n);
     if (bdf) {
-      matrix.reset(check(SUNDenseMatrix(n, n, ctx), "SUNDenseMatrix"));
-      linear_solver.reset(check(SUNLinSol_Dense(y.get(), matrix.get(), ctx), "SUNLinSol_Dense"));
+      linear_solver_description = solver.description;
+      if (solver.band) {
+        const auto lower = static_cast<sunindextype>(solver.lower);
+        const auto upper = static_cast<sunindextype>(solver.upper);
+        matrix.reset(check(SUNBandMatrix(n, upper, lower, ctx), "SUNBandMatrix"));
+        linear_solver.reset(check(SUNLinSol_Band(y.get(), matrix.get(), ctx), "SUNLinSol_Band"));
+      } else {
+        matrix.reset(check(SUNDenseMatrix(n, n, ctx), "SUNDenseMatrix"));
+        linear_solver.reset(check(SUNLinSol_Dense(y.get(), matrix.get(), ctx), "SUNLinSol_Dense"));
+      }
       check(CVodeSetLinearSolver(cv, linear_solver.get(), matrix.get()), "CVodeSetLinearSolver");
     } else {
       nonlinear_solver.reset(check(SUNNonlinSol_FixedPoint(y.get(), 0, ctx), "SUNNonlinSol_FixedPoint"));
@@ -222,6 +308,7 @@ void Cvode::Start(StepModel& model, double t, bool input_change) {
     }
     c.Fold();
     ++stats_.restarts;
+    c.LoadStates(model);
     check(CVodeReInit(c.mem.get(), t, c.y.get()), "CVodeReInit");
     const bool reuse = input_change && setup_.control->cvode_reuse_step_after_input_change;
     check(CVodeSetInitStep(c.mem.get(), reuse ? c.last_h : 0.0), "CVodeSetInitStep");
@@ -245,6 +332,7 @@ StepResult Cvode::Step(StepModel& model, const StepRequest& request) {
   CVodeSetStopTime(cv, request.t_end);
   double reached = request.t;
   int flag = CVode(cv, request.t_end, c.y.get(), &reached, CV_ONE_STEP);
+  c.StoreStates(model);
   model.RestoreMemory(c.committed);
   double h = 0.0;
   CVodeGetLastStep(cv, &h);
@@ -291,6 +379,7 @@ IntegratorStats Cvode::stats() const {
   IntegratorStats s = c.folded;
   c.folded = before;
   s.restarts = stats_.restarts;
+  s.cvode_linear_solver = c.linear_solver_description;
   return s;
 }
 

@@ -57,6 +57,11 @@ struct StepControl {
   // by an event), CVODE starts again with its last step size instead of
   // estimating a new first step.
   bool cvode_reuse_step_after_input_change = true;
+  // CVODE's BDF solves its Newton systems with SUNDIALS' band solver when
+  // DERIVATIVE's dependencies make the Jacobian banded and narrow
+  // (runtime/solve/band_structure.h); false: always the dense solver (the
+  // tests compare the two).
+  bool cvode_band_solver = true;
 
   // ---- events ----
   // Whether IMPULS(P1,P2)'s impulse times P1 + k*P2 are time events the run

@@ -51,3 +51,12 @@ target_compile_options(intgrl_reference_native PRIVATE -O2 -march=native)
 # lanes_bench SOURCE_DIR [REPS].
 add_executable(lanes_bench lanes_bench.cpp)
 target_link_libraries(lanes_bench PRIVATE intgrl_core intgrl_reference_native)
+
+# The 1-D heat equation of examples/heat/heat.csmp written by hand (RK5, and
+# CVODE BDF with the band solver), against which tests/bench/heat_bench.sh
+# times intgrl as the model grows (docs/performance.md, "Large models").
+add_executable(heat_reference heat_reference.cpp)
+target_link_libraries(heat_reference PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixband
+                                             SUNDIALS::sunlinsolband)
+# g++ -O2, as the issue's hand-written program (after the build type's -O3).
+target_compile_options(heat_reference PRIVATE -O2)

@@ -207,8 +207,9 @@ TEST(Limits, ElementRangesOnOneCardBeyondTheLimitAreE1026AtTheRange) {
 TEST(Limits, NamesOnAllCardsBeyondTheTotalAreE1026AtTheCardThatPassesIt) {
   const std::size_t per_card = lang::kMaxArrayElements;
   const std::size_t fit = lang::kMaxTotalArrayElements / per_card;
-  std::string text = "STORAGE A(65535)\nY = A(1)\n";
-  text += Repeat("PRINT A(1-65535)\n", fit + 3);
+  const std::string size = std::to_string(per_card);
+  std::string text = "STORAGE A(" + size + ")\nY = A(1)\n";
+  text += Repeat("PRINT A(1-" + size + ")\n", fit + 3);
   text += "END\n";
   ExpectLimit(text, DiagCode::ArrayTooLarge, static_cast<std::uint32_t>(3 + fit), 1);
 }

@@ -18,6 +18,7 @@
 #include "runtime/solve/integrator.h"
 #include "runtime/eval/jit.h"
 #include "runtime/compile/optimize.h"
+#include "tests/support/heat_listing.h"
 #include "tests/support/process.h"
 #include "tests/support/run_helpers.h"
 
@@ -262,6 +263,83 @@ INSTANTIATE_TEST_SUITE_P(Methods, OptimizerTiers,
                          [](const auto& info) {
                            return info.param.empty() ? std::string("ListingMethod") : info.param;
                          });
+
+// The heat equation of examples/heat at 150 cells (DELT = 2E-5 times the
+// largest eigenvalue 4*151^2 is 1.8, inside RKSFX's and RK5's stability
+// intervals): the array INTGRL's copies (150 of them per phase, which the
+// JIT writes as loops), the
+// stencil's computed subscripts in a PROCEDURE's DO loop (Load and Store in
+// a loop), and 150 states, more than the straight-line native step's 64, so
+// the native step's loops over the states. Every tier and the native code
+// of either stream give the reference interpreter's bits, RK5 and RKSFX
+// stepped natively; CVODE's band solver too.
+TEST(JitTier, ArraysAndDoLoopsOfALargeModelAgreeBitForBit) {
+  Interpreter in;
+  ASSERT_TRUE(in.LoadString("heat.csmp", HeatListing(150, "U1,U(1-150)"))) << in.RenderDiagnostics();
+  ASSERT_EQ(in.program().state_count, 150u);
+  ASSERT_GT(in.program().state_count, runtime::kStraightLineStepStates);
+  lang::DiagnosticSink diags;
+  const runtime::Program raw = runtime::Compile(in.model(), diags);
+  for (const std::string method : {"RK5", "RKSFX", "CVODE"}) {
+    SCOPED_TRACE(method);
+    const Output ref = RunProgram(in, raw, method);
+    ASSERT_EQ(ref.status, runtime::RunStatus::Ok);
+    ASSERT_EQ(ref.runs.front().times.size(), 3u);
+    for (const Tier& tier : kTiers) {
+      SCOPED_TRACE(tier.name);
+      runtime::Program p = raw;
+      runtime::Optimize(p, tier.options);
+      ExpectSame(ref, RunProgram(in, p, method));
+    }
+    if (!runtime::JitAvailable()) continue;
+    for (const runtime::Program* p : {&in.program(), &raw}) {
+      SCOPED_TRACE(p == &raw ? "JIT of Code::instrs" : "JIT of Code::run");
+      const Output jit = RunProgram(in, *p, method, runtime::Tier::Jit);
+      ExpectSame(ref, jit);
+      EXPECT_EQ(jit.stats.native_phases, 6);
+      EXPECT_EQ(jit.stats.jit_fallbacks, std::vector<std::string>{});
+      if (method != "CVODE") EXPECT_EQ(jit.stats.native_steps, std::vector<std::string>{method});
+    }
+  }
+}
+
+// 65 states, one past the straight-line native step: the loop form from
+// its first size on, against the C++ step.
+TEST(JitTier, NativeStepOfOneStatePastTheStraightLineFormAgrees) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  const int n = static_cast<int>(runtime::kStraightLineStepStates) + 1;
+  Interpreter in;
+  ASSERT_TRUE(in.LoadString("heat.csmp", HeatListing(n, "U1,U(" + std::to_string(n) + ")")))
+      << in.RenderDiagnostics();
+  for (const std::string method : {"RK5", "RECT", "SIMP"}) {
+    SCOPED_TRACE(method);
+    const Output ref = RunProgram(in, in.program(), method);
+    const Output jit = RunProgram(in, in.program(), method, runtime::Tier::Jit);
+    ExpectSame(ref, jit);
+    EXPECT_EQ(jit.stats.native_steps, std::vector<std::string>{method});
+  }
+}
+
+// A stencil that reads one cell past the end (DO 20 I=2,NC reads U(NC+1)
+// at its last pass): both tiers stop at the same statement, with the same
+// message (the subscript, the array, the statement) and status, after the
+// same evaluations.
+TEST(JitTier, ASubscriptPastTheEndOfALargeArrayStopsAsInterpreted) {
+  std::string text = HeatListing(200);
+  const std::string loop = "DO 20 I=2,NM1";
+  ASSERT_NE(text.find(loop), std::string::npos);
+  text.replace(text.find(loop), loop.size(), "DO 20 I=2,NC");
+  Interpreter in;
+  ASSERT_TRUE(in.LoadString("heat.csmp", text)) << in.RenderDiagnostics();
+  const Output ref = RunProgram(in, in.program(), "RK5");
+  ASSERT_EQ(ref.status, runtime::RunStatus::RuntimeError);
+  ASSERT_FALSE(ref.messages.empty());
+  EXPECT_TRUE(Has(ref.messages.front(), "201")) << ref.messages.front();
+  if (!runtime::JitAvailable()) return;
+  const Output jit = RunProgram(in, in.program(), "RK5", runtime::Tier::Jit);
+  ExpectSame(ref, jit);
+  EXPECT_EQ(jit.stats.native_phases, 6);
+}
 
 // --ibm-float programs (HexRound after every REAL operation, states
 // truncated at every evaluation): native code gives the interpreter's bits.

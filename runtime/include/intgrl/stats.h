@@ -22,6 +22,9 @@ struct IntegratorStats {
   long long cvode_error_test_failures = 0;
   long long cvode_root_evaluations = 0;
   int cvode_last_order = 0;
+  // CVODE BDF's linear solver and why: "dense (...)" or "band, lower
+  // bandwidth L, upper U (...)"; the last run's.
+  std::string cvode_linear_solver;
 
   IntegratorStats& operator+=(const IntegratorStats& o) {
     rejected += o.rejected;
@@ -35,6 +38,7 @@ struct IntegratorStats {
     cvode_error_test_failures += o.cvode_error_test_failures;
     cvode_root_evaluations += o.cvode_root_evaluations;
     if (o.cvode_last_order != 0) cvode_last_order = o.cvode_last_order;
+    if (!o.cvode_linear_solver.empty()) cvode_linear_solver = o.cvode_linear_solver;
     return *this;
   }
 };
