@@ -1,5 +1,6 @@
 // The intgrl command line: one subcommand per file (command.h); the exit
 // statuses are in exit_codes.h.
+#include <iostream>
 #include <memory>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "runtime/cli/test_command.h"
 #include "runtime/cli/sweep_command.h"
 #include "runtime/cli/trim_command.h"
+#include "runtime/cli/usage_hint.h"
 
 int main(int argc, char** argv) {
   using namespace intgrl::cli;
@@ -40,6 +42,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
+    std::cerr << UsageHint(app, e);
     return code == 0 ? kExitOk : kExitUsage;
   }
   for (std::size_t i = 0; i < commands.size(); ++i) {

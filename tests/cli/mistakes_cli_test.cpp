@@ -66,6 +66,41 @@ TEST(CliMistakes, AnUnknownMethodOptionIsAUsageErrorWithASuggestion) {
   EXPECT_EQ(r.out, "");
 }
 
+// CLI11 says only "The following argument was not expected"; the user is
+// told the option or subcommand they meant, and nothing runs.
+TEST(CliMistakes, AMisspeltOptionIsNamedWithASuggestion) {
+  TempDir d;
+  const std::string file = d.Write("f.csmp", kFamily);
+  ProcessResult r = RunIntgrl("run " + file + " --metod RK5");
+  EXPECT_EQ(r.exit_status, 64);
+  EXPECT_TRUE(Has(r.err, "unknown option --metod; did you mean --method?")) << r.err;
+  EXPECT_EQ(r.out, "");
+
+  r = RunIntgrl("run " + file + " --tire=jit");
+  EXPECT_EQ(r.exit_status, 64);
+  EXPECT_TRUE(Has(r.err, "unknown option --tire; did you mean --tier?")) << r.err;
+
+  r = RunIntgrl("sweep " + file + " --lane 4");
+  EXPECT_EQ(r.exit_status, 64);
+  EXPECT_TRUE(Has(r.err, "did you mean --lanes?")) << r.err;
+}
+
+TEST(CliMistakes, AMisspeltSubcommandIsNamedWithASuggestion) {
+  TempDir d;
+  ProcessResult r = RunIntgrl("rnu " + d.Write("f.csmp", kFamily));
+  EXPECT_EQ(r.exit_status, 64);
+  EXPECT_TRUE(Has(r.err, "unknown command rnu; did you mean run?")) << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
+TEST(CliMistakes, AnOptionFarFromEveryNameGetsNoGuess) {
+  TempDir d;
+  ProcessResult r = RunIntgrl("run " + d.Write("f.csmp", kFamily) + " --zzzzzzzz");
+  EXPECT_EQ(r.exit_status, 64);
+  EXPECT_TRUE(Has(r.err, "--zzzzzzzz")) << r.err;
+  EXPECT_FALSE(Has(r.err, "did you mean")) << r.err;
+}
+
 // --set takes one NAME=VALUE per use, so the listing may follow it: before
 // that, `run --set MU=0.2 f.csmp` took f.csmp as a second setting and said
 // "file is required".
