@@ -47,21 +47,11 @@ CopyRun FindCopyRun(const std::vector<Instr>& stream, std::size_t i, const std::
 }
 
 void EmitCopyLoop(llvm::IRBuilder<>& b, llvm::Function* fn, llvm::Value* v, const CopyRun& run) {
-  llvm::LLVMContext& ctx = b.getContext();
-  llvm::BasicBlock* before = b.GetInsertBlock();
-  llvm::BasicBlock* body = llvm::BasicBlock::Create(ctx, "copy", fn);
-  llvm::BasicBlock* after = llvm::BasicBlock::Create(ctx, "copied", fn);
-  b.CreateBr(body);
-  b.SetInsertPoint(body);
-  llvm::PHINode* k = b.CreatePHI(b.getInt64Ty(), 2);
-  k->addIncoming(b.getInt64(0), before);
-  llvm::Value* from = b.CreateInBoundsGEP(b.getDoubleTy(), v, b.CreateAdd(k, b.getInt64(run.source)));
-  llvm::Value* to = b.CreateInBoundsGEP(b.getDoubleTy(), v, b.CreateAdd(k, b.getInt64(run.dest)));
-  b.CreateStore(b.CreateLoad(b.getDoubleTy(), from), to);
-  llvm::Value* next = b.CreateAdd(k, b.getInt64(1));
-  k->addIncoming(next, body);
-  b.CreateCondBr(b.CreateICmpULT(next, b.getInt64(run.count)), body, after);
-  b.SetInsertPoint(after);
+  EmitCountedLoop(b, fn, run.count, "copy", "copied", [&](llvm::Value* k) {
+    llvm::Value* from = b.CreateInBoundsGEP(b.getDoubleTy(), v, b.CreateAdd(k, b.getInt64(run.source)));
+    llvm::Value* to = b.CreateInBoundsGEP(b.getDoubleTy(), v, b.CreateAdd(k, b.getInt64(run.dest)));
+    b.CreateStore(b.CreateLoad(b.getDoubleTy(), from), to);
+  });
 }
 
 }  // namespace intgrl::runtime

@@ -33,6 +33,27 @@ constexpr std::uint32_t kMinCopyRun = 16;
 // false), or a run of count 0.
 CopyRun FindCopyRun(const std::vector<Instr>& stream, std::size_t i, const std::vector<bool>& starts_block);
 
+// Emits `body(k)` for k = 0 .. count-1 (count > 0) as one loop at b's
+// insertion point, its blocks named `name` and `done`, and leaves b after
+// it. `body` may emit blocks of its own.
+template <typename Body>
+void EmitCountedLoop(llvm::IRBuilder<>& b, llvm::Function* fn, std::uint64_t count, const char* name,
+                     const char* done, Body body) {
+  llvm::LLVMContext& ctx = b.getContext();
+  llvm::BasicBlock* before = b.GetInsertBlock();
+  llvm::BasicBlock* loop = llvm::BasicBlock::Create(ctx, name, fn);
+  llvm::BasicBlock* after = llvm::BasicBlock::Create(ctx, done, fn);
+  b.CreateBr(loop);
+  b.SetInsertPoint(loop);
+  llvm::PHINode* k = b.CreatePHI(b.getInt64Ty(), 2);
+  k->addIncoming(b.getInt64(0), before);
+  body(static_cast<llvm::Value*>(k));
+  llvm::Value* next = b.CreateAdd(k, b.getInt64(1));
+  k->addIncoming(next, b.GetInsertBlock());
+  b.CreateCondBr(b.CreateICmpULT(next, b.getInt64(count)), loop, after);
+  b.SetInsertPoint(after);
+}
+
 // Emits the loop of `run` over the slot array v at b's insertion point and
 // leaves b after it.
 void EmitCopyLoop(llvm::IRBuilder<>& b, llvm::Function* fn, llvm::Value* v, const CopyRun& run);

@@ -17,6 +17,7 @@
 #include <llvm/IR/Verifier.h>
 
 #include "runtime/eval/jit_codegen.h"
+#include "runtime/eval/jit_loops.h"
 
 namespace intgrl::runtime {
 namespace {
@@ -109,19 +110,7 @@ void StepEmitter::ForEachState(Body body) {
     for (std::uint32_t q = 0; q < n_; ++q) body(b_.getInt64(q));
     return;
   }
-  llvm::LLVMContext& ctx = module_.getContext();
-  llvm::BasicBlock* before = b_.GetInsertBlock();
-  llvm::BasicBlock* loop = llvm::BasicBlock::Create(ctx, "states", fn_);
-  llvm::BasicBlock* after = llvm::BasicBlock::Create(ctx, "states_done", fn_);
-  b_.CreateBr(loop);
-  b_.SetInsertPoint(loop);
-  llvm::PHINode* q = b_.CreatePHI(b_.getInt64Ty(), 2);
-  q->addIncoming(b_.getInt64(0), before);
-  body(q);
-  llvm::Value* next = b_.CreateAdd(q, b_.getInt64(1));
-  q->addIncoming(next, b_.GetInsertBlock());
-  b_.CreateCondBr(b_.CreateICmpULT(next, b_.getInt64(n_)), loop, after);
-  b_.SetInsertPoint(after);
+  EmitCountedLoop(b_, fn_, n_, "states", "states_done", body);
 }
 
 // y0 = y and k_0 = the derivatives of the evaluation before the step.
