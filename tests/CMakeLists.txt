@@ -4,7 +4,8 @@ find_package(GTest REQUIRED)
 find_package(EXPAT REQUIRED)
 include(GoogleTest)
 
-add_library(intgrl_reference STATIC reference/gimbal_reference.cpp)
+add_library(intgrl_reference STATIC reference/gimbal_reference.cpp reference/cabo_weather.cpp
+            reference/sucros1_reference.cpp reference/maize_reference.cpp)
 target_include_directories(intgrl_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reference)
 
 # One test executable for the units (unit/) and the command line (cli/: the

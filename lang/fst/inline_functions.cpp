@@ -144,7 +144,7 @@ ExprPtr Inliner::CopyExpr(const Expr& e, Copy& c, FunctionValues& needs, int dep
   if (element) return CopyElement(e, c, needs, depth);
   ExprPtr out = CloneExpr(e);
   out->args.clear();
-  if (e.kind == ExprKind::Name && e.name != "PI") out->name = Rename(c, e.name);
+  if (e.kind == ExprKind::Name) out->name = Rename(c, e.name);
   for (const ExprPtr& a : e.args) out->args.push_back(CopyExpr(*a, c, needs, depth));
   return out;
 }

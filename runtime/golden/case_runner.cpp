@@ -168,13 +168,15 @@ bool WriteIfChanged(const std::string& path, const std::string& text, CaseResult
   return true;
 }
 
-// --update: one run writes both forms (the printout as `intgrl run` prints
-// it, the CSV as `--csv` writes it); each expected file gets its own.
-// Nothing is written from a run that failed, so a fault cannot replace
-// good expectations with a truncated table.
+// --update: one run writes every form (the printout as `intgrl run` prints
+// it, the CSV as `--csv` writes it, an FST listing's RES.DAT table); each
+// expected file gets its own. A case without one gets NAME.csv, or NAME.res
+// for an FST listing (the table FST users compare). Nothing is written from
+// a run that failed, so a fault cannot replace good expectations with a
+// truncated table.
 void Update(const CaseInput& input, Interpreter& in, CaseResult& result) {
   std::vector<std::string> paths = input.test.expected;
-  if (paths.empty()) paths.push_back(input.test.name + ".csv");
+  if (paths.empty()) paths.push_back(input.test.name + (in.fst() != nullptr ? ".res" : ".csv"));
   std::vector<runtime::OutputVariable> columns;
   if (!CsvColumns(input, in, columns, result)) return;
   std::ostringstream printout, csv, res;

@@ -194,6 +194,23 @@ TEST(TestCommand, UpdateRewritesAPrintoutAsIntgrlRunPrintsIt) {
   EXPECT_EQ(RunIntgrl("test " + dir.path()).exit_status, 0);
 }
 
+// An FST listing without an expected file gets its RES.DAT table, NAME.res,
+// as `intgrl run` prints it. EUDRIV is Euler: X(1) = 1 - K = 0.9 and X(2) =
+// 0.81 exactly, so the table's values can be checked by eye.
+TEST(TestCommand, UpdateWritesResDatForAnFstListingWithoutExpectedFile) {
+  TempDir dir;
+  dir.Write("decay.fst", "TITLE DECAY\nINCON XI=1.\nPARAM K=0.1\nDYNAMIC\nX = INTGRL(XI, RX)\nRX = -K*X\n"
+                         "TIMER STTIME=0.; FINTIM=2.; DELT=1.; PRDEL=1.\nPRINT X\nEND\n");
+  ProcessResult r = RunIntgrl("test --update " + dir.path());
+  EXPECT_EQ(r.exit_status, 0) << r.out;
+  EXPECT_EQ(r.out, "UPDATED " + dir.file("decay.res") + "\n0 passed, 0 failed, 1 files updated, 0 unchanged\n");
+  const std::string res = ReadFile(dir.file("decay.res"));
+  EXPECT_EQ(res, RunIntgrl("run " + dir.file("decay.fst")).out);
+  EXPECT_TRUE(Has(res, "0.90000")) << res;
+  EXPECT_TRUE(Has(res, "0.81000")) << res;
+  EXPECT_EQ(RunIntgrl("test " + dir.path()).exit_status, 0);
+}
+
 // Parallel cases report in case order, as one at a time does.
 TEST(TestCommand, JobsKeepTheOrder) {
   TempDir dir;

@@ -7,7 +7,10 @@
 // printed five digits agree exactly in most cells; the tolerance is the
 // largest difference measured (NEWBIO, a sum of +-244 kg/ha that cancels to
 // 0.069 on day 11, single-precision rounding ~1e-5) with a margin.
-// RC-P is checked against hand-worked values (its steady unfertilised pool).
+// RC-P is checked against hand-worked values (its steady unfertilised pool);
+// SUCROS1 and the maize model against the same models written by hand in C++
+// (tests/reference/sucros1_reference.h, maize_reference.h), at every row.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +19,8 @@
 
 #include "lang/fst/fst_front_end.h"
 #include "runtime/output/res_dat_writer.h"
+#include "maize_reference.h"
+#include "sucros1_reference.h"
 #include "tests/support/run_helpers.h"
 
 namespace intgrl::testing {
@@ -162,31 +167,66 @@ TEST(FstReference, RcpRunsThreeRunsWithHandCheckedValues) {
   EXPECT_NEAR(r.runs()[2].values("RECPU")[4], 0.5 * 5.0, 1e-9);  // UPTLPU = FRL1*LPI = 0.5
 }
 
-TEST(FstReference, SucrosAndMaizeRunToTheirEnd) {
-  const fs::path sucros = Reference() / "sucros1-springwheat" / "s97-1.fst";
-  if (!fs::exists(sucros)) GTEST_SKIP() << sucros << " is absent";
+// Every recorded row of intgrl's run against the hand-written model at the
+// same TIME, every PRINT variable: both compute in double with the listing's
+// written order of operations and the same libm, so they agree to rounding
+// (measured: all 759 SUCROS1 and 2655 maize values bit for bit). The check
+// found that a subprogram's own PI (ASTRO's PI = 3.141592654) was read as the
+// model's predefined PI, a difference of 1e-10 in DAYL.
+void ExpectRowsMatch(const runtime::Series& s, const std::vector<reference::CropRow>& expected,
+                     double rtol) {
+  std::map<double, const reference::CropRow*> by_time;
+  for (const reference::CropRow& row : expected) by_time[row.time] = &row;
+  ASSERT_FALSE(s.times.empty());
+  EXPECT_DOUBLE_EQ(s.times.back(), expected.back().time) << "the run ends where the reference does";
+  int compared = 0;
+  for (std::size_t k = 0; k < s.times.size(); ++k) {
+    auto it = by_time.find(s.times[k]);
+    ASSERT_NE(it, by_time.end()) << "intgrl recorded TIME " << s.times[k] << ", the reference has no such point";
+    for (const auto& [name, want] : it->second->values) {
+      const int j = s.column(name);
+      ASSERT_GE(j, 0) << name << " is not recorded";
+      const double got = s.rows[k][static_cast<std::size_t>(j)];
+      EXPECT_NEAR(got, want, rtol * std::max(1.0, std::fabs(want))) << name << " at TIME " << s.times[k];
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 100);
+}
+
+TEST(FstReference, SucrosAgreesWithAHandWrittenSucros) {
+  const fs::path dir = Reference() / "sucros1-springwheat";
+  if (!fs::exists(dir)) GTEST_SKIP() << dir << " is absent";
   Interpreter in;
-  ASSERT_TRUE(in.LoadFile(sucros.string())) << in.RenderDiagnostics();
+  ASSERT_TRUE(in.LoadFile((dir / "s97-1.fst").string())) << in.RenderDiagnostics();
   runtime::SeriesRecorder r;
   ASSERT_EQ(in.Run(r), runtime::RunStatus::Ok) << in.RenderDiagnostics();
+  const std::vector<reference::CropRow> expected =
+      reference::RunSucros1(reference::ReadCaboWeather((dir / "NLD1.990").string()));
   const runtime::Series& s = r.runs().at(0);
-  // FINISH DVS > 2. ends the run at the first step point past DVS 2.
+  // FINISH DVS > 2. ends the run at the first step point past DVS 2 (day 240),
+  // which the hand-written model finds on its own.
   EXPECT_GT(s.values("DVS").back(), 2.0);
   EXPECT_LT(s.values("DVS")[s.times.size() - 2], 2.0);
   EXPECT_DOUBLE_EQ(s.times.front(), 80.0);
+  ExpectRowsMatch(s, expected, 1e-12);
   // The carbon balance check of the model itself stays below its FINISH
   // limit all season (CHKDIF > 0.001 would have stopped the run).
   for (double v : s.values("CHKDIF")) EXPECT_LT(std::fabs(v), 1e-3);
+}
 
-  const fs::path maize = Reference() / "waterstress-maize-tz" / "MaizePurestand_Water-Stress.fst";
+TEST(FstReference, MaizeAgreesWithAHandWrittenMaize) {
+  const fs::path dir = Reference() / "waterstress-maize-tz";
+  if (!fs::exists(dir)) GTEST_SKIP() << dir << " is absent";
   Interpreter m;
-  ASSERT_TRUE(m.LoadFile(maize.string())) << m.RenderDiagnostics();
-  runtime::SeriesRecorder mr;
-  ASSERT_EQ(m.Run(mr), runtime::RunStatus::Ok) << m.RenderDiagnostics();
-  const runtime::Series& ms = mr.runs().at(0);
-  EXPECT_DOUBLE_EQ(ms.times.back(), 177.0);
+  ASSERT_TRUE(m.LoadFile((dir / "MaizePurestand_Water-Stress.fst").string())) << m.RenderDiagnostics();
+  runtime::SeriesRecorder r;
+  ASSERT_EQ(m.Run(r), runtime::RunStatus::Ok) << m.RenderDiagnostics();
+  const runtime::Series& s = r.runs().at(0);
+  EXPECT_DOUBLE_EQ(s.times.back(), 177.0);
+  ExpectRowsMatch(s, reference::RunMaize(reference::ReadCaboWeather((dir / "TZ2.019").string())), 1e-12);
   // BALANCE is the model's own water-balance check: zero to rounding.
-  for (double v : ms.values("BALANCE")) EXPECT_NEAR(v, 0.0, 1e-9);
+  for (double v : s.values("BALANCE")) EXPECT_NEAR(v, 0.0, 1e-9);
 }
 
 }  // namespace

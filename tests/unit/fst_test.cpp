@@ -234,6 +234,13 @@ TEST(FstFortran, ImplicitNoneNeedsDeclarations) {
   EXPECT_NE(r.diagnostics.find("Z is used in SUB but not declared"), std::string::npos) << r.diagnostics;
 }
 
+// PI in a subprogram is a local like any other: SUCROS1's ASTRO sets PI =
+// 3.141592654 and uses that value, not intgrl's predefined PI of the model
+// (3.14159265358979, which differs in the 10th digit).
+TEST(FstFortran, PiInASubprogramIsItsOwnLocal) {
+  EXPECT_DOUBLE_EQ(YOf(OneCall("      PI = 3.141592654\n      Y = PI * X\n")), 3.141592654 * 7.0);
+}
+
 // STOP: tests/unit/fst_fortran_stop_test.cpp.
 
 // A PARAM passed as INPUT and updated by the subroutine (LINGRA's cut
