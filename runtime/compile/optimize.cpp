@@ -40,10 +40,6 @@ class SlotSet {
   }
   void add(std::uint32_t s) { words_[s / 64] |= std::uint64_t{1} << (s % 64); }
   void remove(std::uint32_t s) { words_[s / 64] &= ~(std::uint64_t{1} << (s % 64)); }
-  void add_all(const SlotSet& o) {
-    for (std::size_t i = 0; i < words_.size(); ++i) words_[i] |= o.words_[i];
-  }
-  bool operator==(const SlotSet&) const = default;
 
  private:
   std::vector<std::uint64_t> words_;
@@ -163,26 +159,64 @@ std::vector<bool> Leaders(const Nodes& nodes) {
 // Nothing is live at the end of a stream. The sets have a bit per
 // temporary, numbered in slot order, not a bit per slot: a model of 100,000
 // cells has hundreds of thousands of slots and a few dozen temporaries, and
-// a set per node over every slot grew as the square of the model.
+// a set per node over every slot grew as the square of the model. The sets
+// of all nodes are rows of one table (no allocation per node: a stream of
+// 100,000 copies made 300,000 small vectors per pass).
 class Liveness {
  public:
   Liveness(const Nodes& nodes, const SlotSet& temps, std::uint32_t slot_count);
   // Whether temporary `slot` is live after node i (false for any other slot).
   bool after(std::size_t i, std::uint32_t slot) const {
-    return slot < dense_.size() && dense_[slot] != kNoTarget && out_[i].has(dense_[slot]);
+    if (slot >= dense_.size() || dense_[slot] == kNoTarget) return false;
+    const std::uint32_t t = dense_[slot];
+    return ((out_[i * words_ + t / 64] >> (t % 64)) & 1u) != 0;
   }
   const std::vector<std::uint32_t>& temporaries() const { return slots_; }
 
  private:
+  using Word = std::uint64_t;
   // The dense numbers of the temporaries in [first, end), as [lo, hi).
   void DenseRange(std::uint32_t first, std::uint32_t end, std::uint32_t& lo, std::uint32_t& hi) const {
     lo = static_cast<std::uint32_t>(std::lower_bound(slots_.begin(), slots_.end(), first) - slots_.begin());
     hi = static_cast<std::uint32_t>(std::lower_bound(slots_.begin(), slots_.end(), end) - slots_.begin());
   }
+  // Node i's live_in from its successors' (`in`, a row per node and one for
+  // the end) into `live`, its live_out into out_.
+  void Transfer(const Node& node, std::size_t i, const std::vector<Word>& in, std::uint32_t slot_count,
+                Word* live);
   std::vector<std::uint32_t> dense_;  // by slot: its number among the temporaries, or kNoTarget
   std::vector<std::uint32_t> slots_;  // by number: the temporary's slot, ascending
-  std::vector<SlotSet> out_;
+  std::size_t words_ = 0;             // per set
+  std::vector<Word> out_;             // node i's set: words [i * words_, (i + 1) * words_)
 };
+
+void Liveness::Transfer(const Node& node, std::size_t i, const std::vector<Word>& in,
+                        std::uint32_t slot_count, Word* live) {
+  auto number = [&](std::uint32_t s) { return s < dense_.size() ? dense_[s] : kNoTarget; };
+  auto add = [&](std::uint32_t t) { live[t / 64] |= Word{1} << (t % 64); };
+  std::fill(live, live + words_, Word{0});
+  if (node.in.op != Op::Jump) {
+    for (std::size_t w = 0; w < words_; ++w) live[w] |= in[(i + 1) * words_ + w];
+  }
+  if (node.target != kNoTarget) {
+    for (std::size_t w = 0; w < words_; ++w) live[w] |= in[node.target * words_ + w];
+  }
+  std::copy(live, live + words_, out_.begin() + static_cast<std::ptrdiff_t>(i * words_));
+  if (WritesDestination(node.in.op) && number(node.in.d) != kNoTarget) {
+    const std::uint32_t t = number(node.in.d);
+    live[t / 64] &= ~(Word{1} << (t % 64));
+  }
+  Instr copy = node.in;
+  ForEachScalarRead(copy, [&](std::uint32_t& s) {
+    if (number(s) != kNoTarget) add(number(s));
+  });
+  std::uint32_t first = 0, end = 0;
+  if (ArrayRead(node.in, slot_count, first, end)) {
+    std::uint32_t lo = 0, hi = 0;
+    DenseRange(first, end, lo, hi);
+    for (std::uint32_t t = lo; t < hi; ++t) add(t);
+  }
+}
 
 Liveness::Liveness(const Nodes& nodes, const SlotSet& temps, std::uint32_t slot_count)
     : dense_(slot_count, kNoTarget) {
@@ -192,31 +226,18 @@ Liveness::Liveness(const Nodes& nodes, const SlotSet& temps, std::uint32_t slot_
     slots_.push_back(s);
   }
   const std::size_t n = nodes.size();
-  const std::size_t count = slots_.size();
-  auto number = [&](std::uint32_t s) { return s < dense_.size() ? dense_[s] : kNoTarget; };
-  std::vector<SlotSet> in(n + 1, SlotSet(count));
-  out_.assign(n, SlotSet(count));
+  words_ = (slots_.size() + 63) / 64;
+  out_.assign(n * words_, Word{0});
+  if (words_ == 0) return;  // no temporaries: nothing is ever live
+  std::vector<Word> in((n + 1) * words_, Word{0});
+  std::vector<Word> live(words_);
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t i = n; i-- > 0;) {
-      const Node& node = nodes[i];
-      SlotSet live(count);
-      if (node.in.op != Op::Jump) live.add_all(in[i + 1]);
-      if (node.target != kNoTarget) live.add_all(in[node.target]);
-      out_[i] = live;
-      if (WritesDestination(node.in.op) && number(node.in.d) != kNoTarget) live.remove(number(node.in.d));
-      Instr copy = node.in;
-      ForEachScalarRead(copy, [&](std::uint32_t& s) {
-        if (number(s) != kNoTarget) live.add(number(s));
-      });
-      std::uint32_t first = 0, end = 0;
-      if (ArrayRead(node.in, slot_count, first, end)) {
-        std::uint32_t lo = 0, hi = 0;
-        DenseRange(first, end, lo, hi);
-        for (std::uint32_t t = lo; t < hi; ++t) live.add(t);
-      }
-      if (!(live == in[i])) {
-        in[i] = live;
+      Transfer(nodes[i], i, in, slot_count, live.data());
+      auto row = in.begin() + static_cast<std::ptrdiff_t>(i * words_);
+      if (!std::equal(live.begin(), live.end(), row)) {
+        std::copy(live.begin(), live.end(), row);
         changed = true;
       }
     }
