@@ -250,11 +250,11 @@ const std::vector<std::uint32_t>& FaultCheck::SlotsAfter(std::span<const Code* c
   return scan_[mask];
 }
 
-bool FaultCheck::Check(const ModelState& model, std::span<const Code* const> phases, double time,
-                       int run, lang::DiagnosticSink& diags) {
+bool FaultCheck::Check(const ModelState& model, std::span<const Code* const> phases,
+                       const std::vector<std::uint32_t>& scan, double time, int run, lang::DiagnosticSink& diags) {
   const double* v = model.slots();
   if (!fixed_.empty()) CheckIntegers(model, time, run, diags);
-  const std::uint32_t bad = FirstNonFinite(v, SlotsAfter(phases));
+  const std::uint32_t bad = FirstNonFinite(v, scan);
   if (bad == UINT32_MAX && !fp_flags::Raised()) return true;
   // Replay on a copy: the run's own slots and block messages stay as they are.
   return !Locate(model, std::vector<double>(v, v + program_.slot_count), phases, bad, time, run, diags);

@@ -41,7 +41,16 @@ class FaultCheck {
   // fault reported, if a variable is not finite; warns (W1031, once per
   // variable and run) about a FIXED variable beyond INTEGER*4.
   bool Check(const ModelState& model, std::span<const Code* const> phases, double time, int run,
-             lang::DiagnosticSink& diags);
+             lang::DiagnosticSink& diags) {
+    return Check(model, phases, SlotsAfter(phases), time, run, diags);
+  }
+  // The same with `scan`, the slots to scan after `phases`, looked up once
+  // (SlotsAfter) by a caller that checks after the same phases at every step.
+  bool Check(const ModelState& model, std::span<const Code* const> phases, const std::vector<std::uint32_t>& scan,
+             double time, int run, lang::DiagnosticSink& diags);
+  // The slots Check scans after `phases` ran: the states and the named
+  // slots they assign (every named slot after INITIAL).
+  const std::vector<std::uint32_t>& SlotsAfter(std::span<const Code* const> phases) const;
   // After TERMINAL, which started from the slots `before`: the same check,
   // the fault located by replaying TERMINAL from `before` (its statements
   // may read what they write, so the slots it left would replay wrongly).
@@ -55,7 +64,6 @@ class FaultCheck {
   bool Locate(const ModelState& model, std::vector<double> start, std::span<const Code* const> phases,
               std::uint32_t bad, double time, int run, lang::DiagnosticSink& diags) const;
   std::vector<char> ScanMarks(unsigned mask, const std::vector<char>& named) const;
-  const std::vector<std::uint32_t>& SlotsAfter(std::span<const Code* const> phases) const;
   void CheckIntegers(const ModelState& model, double time, int run, lang::DiagnosticSink& diags);
   void ReportUnlocated(const ModelState& model, std::uint32_t slot, double time, int run,
                        lang::DiagnosticSink& diags) const;

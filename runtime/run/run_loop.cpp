@@ -7,6 +7,7 @@
 #include "runtime/run/run_loop.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -17,6 +18,7 @@
 #include "runtime/eval/fault_check.h"
 #include "runtime/common/fp_flags.h"
 #include "runtime/common/number_format.h"
+#include "runtime/solve/rk.h"
 
 namespace intgrl::runtime {
 
@@ -158,6 +160,8 @@ class Loop {
   bool Accept(double reached, const Target& g);
   bool FinishInStep();
   bool TakeStep();
+  bool PlainBreakpoint(double t);
+  bool RunPlainSteps();
   bool WithinBudget();
   bool ReportNoProgress(const StepResult& r);
   void SaveForFinish();
@@ -182,6 +186,9 @@ class Loop {
   bool first_point_ = true;  // the next KEEP = 1 evaluation is the run's first
   SwitchTracker switches_;
   std::unique_ptr<Integrator> integrator_;
+  // The integrator when it is an explicit Runge-Kutta stepper, whose steps
+  // between output points RunPlainSteps() makes; nullptr otherwise.
+  ExplicitRungeKutta* plain_;
   StepModel step_model_;
   FinishSet* finish_;
   std::vector<std::uint32_t> step_start_writes_;
@@ -190,6 +197,10 @@ class Loop {
   bool blocks_set_states_;
   std::vector<std::uint32_t> switching_outputs_;
   std::vector<double> switching_before_;
+  // The phases run at a breakpoint after the first, and the slots the fault
+  // scan looks at after them.
+  std::array<const Code*, 2> breakpoint_phases_;
+  const std::vector<std::uint32_t>& breakpoint_scan_;
   // FINISH: all slots at the last accepted point, and the states and
   // derivatives at the current one while a crossing is located.
   std::vector<double> previous_;
@@ -228,6 +239,7 @@ Loop::Loop(ModelState& model, const RunSetup& setup, const RunHeader& header, Ob
       faults_(*setup.faults),
       switches_(model.program(), control_),
       integrator_(MakeIntegrator(*setup.method, setup.integrator)),
+      plain_(setup.method->variable_step ? nullptr : dynamic_cast<ExplicitRungeKutta*>(integrator_.get())),
       step_model_(model, memory_,
                   setup.method->variable_step && !switches_.empty() ? &switches_ : nullptr),
       finish_(setup.finish != nullptr && !setup.finish->empty() ? setup.finish : nullptr),
@@ -236,7 +248,9 @@ Loop::Loop(ModelState& model, const RunSetup& setup, const RunHeader& header, Ob
       states_before_(model.state_count()),
       blocks_set_states_(BlocksSetStates(model.program())),
       switching_outputs_(SwitchingBlockOutputs(model.program())),
-      switching_before_(switching_outputs_.size()) {
+      switching_before_(switching_outputs_.size()),
+      breakpoint_phases_{&model.program().step_start, &model.program().derivative},
+      breakpoint_scan_(faults_.SlotsAfter(breakpoint_phases_)) {
   const RunTimer& plan = header.timer;
   delt_ = plan.values.delt;
   time_base_ = setup.time_base;
@@ -646,6 +660,55 @@ bool Loop::TakeStep() {
   return true;
 }
 
+// Breakpoint() at a grid point without an event, for a method that keeps
+// no history (an explicit Runge-Kutta stepper, whose Start() does nothing,
+// so a jump made by a block or a new DYNAMIC value needs no notice):
+// DYNAMIC, the KEEP = 1 evaluation and the fault scan after it.
+bool Loop::PlainBreakpoint(double t) {
+  after_event_ = t;
+  window_lo_ = -kInf;
+  model_.system(SystemSlot::Time) = t;
+  model_.system(SystemSlot::Keep) = 1.0;
+  fp_flags::Clear();
+  if (!model_.Run(program_.step_start) || !model_.Evaluate(t, true)) return false;
+  return faults_.Check(model_, breakpoint_phases_, breakpoint_scan_, t, header_.run_number, diags_);
+}
+
+// The steps of an explicit Runge-Kutta method up to the next output point
+// (a PRINT or SAVE row, or FINTIM), each what TakeStep() does for a step
+// from one grid point to the next with no event, no row and no restart,
+// in the same order, without the bookkeeping such a step does not need.
+// Returns at that output point's step, before an event, after a FINISH
+// stop, or false on a fault or a limit; TakeStep() goes on from there.
+bool Loop::RunPlainSteps() {
+  if (plain_ == nullptr || !at_tick_ || model_.lanes_allowed()) return true;
+  const RunTimer& timer = header_.timer;
+  const long long end = std::min({(tick_ / timer.print_every + 1) * timer.print_every,
+                                  (tick_ / timer.save_every + 1) * timer.save_every, last_tick_});
+  while (tick_ + 1 < end) {
+    const Target g = NextTarget();
+    if (!g.is_tick || !std::isnan(g.event_time) || !(g.time > t_)) return true;
+    if (!WithinBudget()) return false;
+    const EvalWindow window{window_lo_, kInf};
+    if (finish_ != nullptr) SaveForFinish();
+    if (!plain_->Advance(step_model_, t_, delt_, window)) {
+      ReportFault(model_, header_.run_number, diags_);
+      return false;
+    }
+    ++stats_.steps;
+    step_window_ = window;
+    if (!model_.block_events().empty()) ReportBlockEvents(model_, diags_);
+    t_ = g.time;
+    tick_ = g.tick;
+    if (!PlainBreakpoint(t_)) {
+      ReportFault(model_, header_.run_number, diags_);
+      return false;
+    }
+    if (finish_ != nullptr && finish_->Met(model_.slots()) >= 0) return FinishInStep();
+  }
+  return true;
+}
+
 bool Loop::Run() {
   const double t0 = TickTime(0);
   t_ = t0;
@@ -670,6 +733,8 @@ bool Loop::Run() {
   input_changed_ = false;
   state_reset_ = false;
   while (!(at_tick_ && tick_ == last_tick_)) {
+    if (!RunPlainSteps()) return false;
+    if (stopped_) return true;
     if (!WithinBudget() || !TakeStep()) return false;
     if (stopped_) return true;
   }
