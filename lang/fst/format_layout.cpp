@@ -30,6 +30,7 @@ const char* TypeName(ValueType t) {
     case ValueType::Integer: return "INTEGER";
     case ValueType::Real: return "REAL";
     case ValueType::Logical: return "LOGICAL";
+    case ValueType::Character: return "CHARACTER";
   }
   return "REAL";
 }
@@ -250,25 +251,28 @@ void Expand(const std::vector<FormatNode>& nodes, Expanded& out, bool top) {
   }
 }
 
-// A[w] of a string: its first w characters, or it right-justified in w.
-std::string AEdit(const std::string& s, int width) {
-  if (width == 0) return s;
-  auto w = static_cast<std::size_t>(width);
-  if (s.size() >= w) return s.substr(0, w);
-  return std::string(w - s.size(), ' ') + s;
-}
-
 // The data descriptor `d` takes `item`: the op, or an error.
 bool Take(const FormatNode& d, const OutputItem& item, std::vector<OutputOp>& ops, DiagnosticSink& diags) {
   std::string what = item.shown + (item.is_string ? " is a string" : std::string(" is ") + TypeName(item.type));
-  if (item.is_string || d.letter == 'A') {
-    if (!item.is_string || d.letter != 'A') {
+  const bool character = item.is_string || item.type == ValueType::Character;
+  if (character || d.letter == 'A') {
+    if (!character || d.letter != 'A') {
       diags.report(DiagCode::FortranSyntax, d.span,
-                   what + "; " + (item.is_string ? "a string is written with A" : "A writes strings only"))
+                   what + "; " + (character ? "a CHARACTER value is written with A" : "A writes CHARACTER values only"))
           .notes.push_back(DiagNote{item.span, "the item"});
       return false;
     }
-    ops.push_back(OutputOp{OutputOp::Kind::Text, AEdit(item.text, d.width)});
+    if (item.is_string) {
+      ops.push_back(OutputOp{OutputOp::Kind::Text, EditA(item.text, d.width)});
+      return true;
+    }
+    OutputOp op;
+    op.kind = OutputOp::Kind::Value;
+    op.value = item.value;
+    op.type = ValueType::Character;
+    op.edit = Edit::A;
+    op.width = d.width;
+    ops.push_back(std::move(op));
     return true;
   }
   bool fits = d.letter == 'I' ? item.type == ValueType::Integer : item.type == ValueType::Real;
@@ -313,10 +317,18 @@ bool HasData(const Expanded& e, std::size_t from) {
 
 }  // namespace
 
+std::string EditA(const std::string& s, int width) {
+  if (width == 0) return s;
+  auto w = static_cast<std::size_t>(width);
+  if (s.size() >= w) return s.substr(0, w);
+  return std::string(w - s.size(), ' ') + s;
+}
+
 void LayOutList(const std::vector<OutputItem>& items, std::vector<OutputOp>& ops) {
-  bool after_string = false;
+  bool after_string = false;  // a CHARACTER value after a CHARACTER value gets no blank (gfortran)
   for (const OutputItem& item : items) {
-    if (!(item.is_string && after_string)) ops.push_back(OutputOp{OutputOp::Kind::Text, " "});
+    const bool character = item.is_string || item.type == ValueType::Character;
+    if (!(character && after_string)) ops.push_back(OutputOp{OutputOp::Kind::Text, " "});
     if (item.is_string) {
       ops.push_back(OutputOp{OutputOp::Kind::Text, item.text});
     } else {
@@ -326,7 +338,7 @@ void LayOutList(const std::vector<OutputItem>& items, std::vector<OutputOp>& ops
       op.type = item.type;
       ops.push_back(std::move(op));
     }
-    after_string = item.is_string;
+    after_string = character;
   }
 }
 

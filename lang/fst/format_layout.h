@@ -3,7 +3,7 @@
 //
 // List-directed (gfortran, checked against its output): a blank starts
 // the record and stands before every item but a string that follows a
-// string; an INTEGER is I11, a REAL is edited in 16 columns with nine
+// string (a CHARACTER value is one too); an INTEGER is I11, a REAL is edited in 16 columns with nine
 // significant digits (F form with four trailing blanks for 0.1 <= |x| <
 // 1E9 and zero, else 1PE16.8), a LOGICAL is T or F.
 //
@@ -34,6 +34,10 @@ struct OutputItem {
 };
 
 void LayOutList(const std::vector<OutputItem>& items, std::vector<OutputOp>& ops);
+
+// A[w] output of `s`: its first w characters, or it right-justified in w
+// (w = 0: A without a width, the whole value).
+std::string EditA(const std::string& s, int width);
 
 // `format` runs from its `(` to its `)`, blanks kept (they matter in strings
 // and Hollerith). False, with a located error, if the format is malformed,

@@ -7,6 +7,7 @@
 
 #include "lang/ast_util.h"
 #include "lang/card_reader.h"
+#include "lang/fst/fortran_character_syntax.h"
 #include "lang/fst/fortran_io.h"
 #include "lang/fst/fortran_text.h"
 #include "lang/limits.h"
@@ -94,6 +95,38 @@ std::optional<double> ToNumber(const std::string& s) {
   return v;
 }
 
+bool IsQuotedString(const std::string& s) {
+  if (s.size() < 2 || (s.front() != '\'' && s.front() != '"') || s.back() != s.front()) return false;
+  for (std::size_t i = 1; i + 1 < s.size(); ++i) {
+    if (s[i] != s.front()) continue;
+    if (s[i + 1] != s.front() || i + 2 == s.size()) return false;
+    ++i;
+  }
+  return true;
+}
+
+// The first `c` at or after `from` outside quotes, or npos.
+std::size_t FindOutsideQuotes(const std::string& s, char c, std::size_t from) {
+  char quote = 0;
+  for (std::size_t i = from; i < s.size(); ++i) {
+    if (quote != 0) {
+      if (s[i] == quote) quote = 0;
+    } else if (s[i] == '\'' || s[i] == '"') {
+      quote = s[i];
+    } else if (s[i] == c) {
+      return i;
+    }
+  }
+  return std::string::npos;
+}
+
+// The codes of string `text` cut or padded with blanks to `length`.
+std::vector<double> PaddedCodes(const std::string& quoted, long length) {
+  std::vector<double> codes = StringCodes(quoted);
+  codes.resize(static_cast<std::size_t>(length), 32.0);
+  return codes;
+}
+
 // Top-level comma split of a squeezed text; nothing after a last comma.
 std::vector<LocatedText> SplitCommas(const LocatedText& t) {
   std::vector<LocatedText> out = SplitTopLevel(t, ",");
@@ -159,6 +192,7 @@ class FortranParser {
     if (t.starts_with("IMPLICIT")) return Implicit(text);
     std::size_t type_length = 0;
     if (!HasTopLevelEquals(t) && !t.starts_with("FUNCTION")) {
+      if (t.starts_with("CHARACTER")) return DeclareCharacter(text.substr(9));
       if (std::optional<FortranType> type = TypePrefix(t, type_length)) {
         return Declare(text.substr(type_length), *type, true);
       }
@@ -181,7 +215,13 @@ class FortranParser {
   static std::size_t LogicalIfEnd(const std::string& t) {
     if (!t.starts_with("IF(")) return 0;
     int depth = 0;
+    char quote = 0;
     for (std::size_t i = 2; i < t.size(); ++i) {
+      if (quote != 0) {
+        if (t[i] == quote) quote = 0;
+        continue;
+      }
+      if (t[i] == '\'' || t[i] == '"') quote = t[i];
       if (t[i] == '(') ++depth;
       if (t[i] == ')' && --depth == 0) return i;
     }
@@ -266,6 +306,11 @@ class FortranParser {
       std::size_t type_length = 0;
       type = TypePrefix(t, type_length);
       if (type) at = type_length;
+      if (type == FortranType::Character) {
+        Error(DiagCode::FortranUnsupported, text.span(0, at),
+              "CHARACTER FUNCTIONs are not supported: return the value through a CHARACTER argument of a SUBROUTINE");
+        type = FortranType::Real;
+      }
       if (t.compare(at, 8, "FUNCTION") != 0) {
         Error(DiagCode::FortranSyntax, text.span(0, t.size()),
               "after STOP come FORTRAN subprograms; this line is neither SUBROUTINE nor FUNCTION");
@@ -334,6 +379,11 @@ class FortranParser {
     for (const LocatedText& spec : SplitCommas(rest)) {
       std::size_t length = 0;
       std::optional<FortranType> type = TypePrefix(spec.text, length);
+      if (type == FortranType::Character) {
+        Error(DiagCode::FortranUnsupported, spec.span(0, 9),
+              "IMPLICIT CHARACTER is not supported: declare CHARACTER variables with CHARACTER");
+        continue;
+      }
       if (!type || length >= spec.text.size() || spec.text[length] != '(' || spec.text.back() != ')') {
         Error(DiagCode::FortranSyntax, spec.span(0, spec.text.size()),
               "IMPLICIT is written IMPLICIT NONE or IMPLICIT REAL (A-Z)");
@@ -394,6 +444,104 @@ class FortranParser {
     }
   }
 
+  // CHARACTER*8 A, B*4, C(3)*2; CHARACTER*(*) S; CHARACTER(LEN=8) A;
+  // CHARACTER(8) A; CHARACTER*(N) A (N a PARAMETER). `text` follows CHARACTER.
+  void DeclareCharacter(const LocatedText& text) {
+    LocatedText rest = text;
+    bool ok = true;
+    ExprPtr length = MakeNumber(1.0, text.span(0, 0));
+    length->is_integer = true;
+    if (!rest.text.empty() && rest.text[0] == '*') {
+      std::size_t end = 0;
+      length = LengthSpec(rest, 1, end, ok);
+      rest = rest.substr(end);
+      if (!rest.text.empty() && rest.text[0] == ',') rest = rest.substr(1);
+    } else if (!rest.text.empty() && rest.text[0] == '(') {
+      std::size_t close = rest.text.find(')');
+      LocatedText inside = rest.substr(1, close == std::string::npos ? rest.text.size() : close);
+      if (inside.text.starts_with("LEN=")) inside = inside.substr(4);
+      length = LengthValue(inside, ok);
+      rest = rest.substr(close == std::string::npos ? rest.text.size() : close + 1);
+    }
+    if (rest.text.starts_with("::")) rest = rest.substr(2);
+    if (!ok) return;
+    for (const LocatedText& item : SplitCommas(rest)) {
+      const std::string& t = item.text;
+      std::size_t name_end = 0;
+      while (name_end < t.size() && (std::isalnum(static_cast<unsigned char>(t[name_end])) || t[name_end] == '_')) ++name_end;
+      std::string name = t.substr(0, name_end);
+      if (!IsFortranName(name)) {
+        Error(DiagCode::FortranSyntax, item.span(0, t.size()), "expected a name in the declaration");
+        continue;
+      }
+      ExprPtr item_length = length ? CloneExpr(*length) : nullptr;
+      std::optional<LocatedText> bounds;
+      std::size_t at = name_end;
+      while (ok && at < t.size()) {
+        if (t[at] == '(' && !bounds) {
+          std::size_t close = t.find(')', at);
+          if (close == std::string::npos) break;
+          bounds = item.substr(at, close + 1);
+          at = close + 1;
+        } else if (t[at] == '*') {
+          std::size_t end = 0;
+          item_length = LengthSpec(item, at + 1, end, ok);
+          at = end;
+        } else {
+          break;
+        }
+      }
+      if (!ok) continue;
+      if (at != t.size()) {
+        Error(DiagCode::FortranSyntax, item.span(at, t.size()), "expected NAME, NAME(bounds) or NAME*length");
+        continue;
+      }
+      current_->declared[name] = FortranType::Character;
+      current_->char_lengths[name] = std::move(item_length);
+      if (bounds) {
+        LocatedText array = item.substr(0, name_end);
+        array.text += bounds->text;
+        array.locs.insert(array.locs.end(), bounds->locs.begin(), bounds->locs.end());
+        array.end_loc = bounds->end_loc;
+        Declare(array, FortranType::Character, true);
+      }
+    }
+  }
+
+  // The length after a `*` at `at`: digits, or (*), (digits), (NAME); `end`
+  // is where it ends. Null: assumed, *(*).
+  ExprPtr LengthSpec(const LocatedText& t, std::size_t at, std::size_t& end, bool& ok) {
+    if (at < t.text.size() && t.text[at] == '(') {
+      std::size_t close = t.text.find(')', at);
+      if (close == std::string::npos) {
+        Error(DiagCode::FortranSyntax, t.span(at, t.text.size()), "expected ')' after the length");
+        ok = false;
+        end = t.text.size();
+        return nullptr;
+      }
+      end = close + 1;
+      return LengthValue(t.substr(at + 1, close), ok);
+    }
+    end = at;
+    while (end < t.text.size() && std::isdigit(static_cast<unsigned char>(t.text[end]))) ++end;
+    return LengthValue(t.substr(at, end), ok);
+  }
+
+  ExprPtr LengthValue(const LocatedText& v, bool& ok) {
+    const SourceSpan at = v.span(0, v.text.size());
+    if (v.text == "*") return nullptr;
+    std::optional<double> n = ToNumber(v.text);
+    if (n && *n == std::floor(*n) && *n >= 1 && *n <= static_cast<double>(kMaxArrayElements)) {
+      ExprPtr e = MakeNumber(*n, at);
+      e->is_integer = true;
+      return e;
+    }
+    if (IsFortranName(v.text)) return MakeName(v.text, at);
+    Error(DiagCode::FortranUnsupported, at, "a CHARACTER length is a whole number from 1, a PARAMETER or * here");
+    ok = false;
+    return nullptr;
+  }
+
   // One bound: a number, or a name (a PARAMETER or a dummy argument); `*`
   // for the upper bound of the last dimension (assumed size).
   ExprPtr Bound(const LocatedText& text, bool may_be_assumed) {
@@ -406,10 +554,17 @@ class FortranParser {
     return nullptr;
   }
 
-  // Values of a DATA list: numbers, with n*v repeats.
-  bool DataValues(const LocatedText& list, std::vector<double>& out) {
+  // A value of a DATA list: a number or a quoted string.
+  struct DataValue {
+    double number = 0.0;
+    std::string quoted;  // empty: a number
+    SourceSpan span;
+  };
+
+  // Values of a DATA list: numbers and strings, with n*v repeats.
+  bool DataValues(const LocatedText& list, std::vector<DataValue>& out) {
     for (const LocatedText& v : SplitCommas(list)) {
-      std::size_t star = v.text.find('*');
+      std::size_t star = FindOutsideQuotes(v.text, '*', 0);
       double count = 1;
       std::string number = v.text;
       if (star != std::string::npos) {
@@ -421,12 +576,17 @@ class FortranParser {
         count = *n;
         number = v.text.substr(star + 1);
       }
+      const SourceSpan at = v.span(0, v.text.size());
+      if (IsQuotedString(number)) {
+        for (int k = 0; k < count; ++k) out.push_back(DataValue{0.0, number, at});
+        continue;
+      }
       std::optional<double> x = number == ".TRUE." ? 1.0 : number == ".FALSE." ? 0.0 : ToNumber(number);
       if (!x) {
-        Error(DiagCode::FortranUnsupported, v.span(0, v.text.size()), "a DATA value is a number or .TRUE./.FALSE.");
+        Error(DiagCode::FortranUnsupported, at, "a DATA value is a number, .TRUE./.FALSE. or a quoted string");
         return false;
       }
-      for (int k = 0; k < count; ++k) out.push_back(*x);
+      for (int k = 0; k < count; ++k) out.push_back(DataValue{*x, "", at});
     }
     return true;
   }
@@ -438,12 +598,12 @@ class FortranParser {
     while (i < t.size()) {
       if (t[i] == ',') ++i;
       std::size_t slash = t.find('/', i);
-      std::size_t close = slash == std::string::npos ? std::string::npos : t.find('/', slash + 1);
+      std::size_t close = slash == std::string::npos ? std::string::npos : FindOutsideQuotes(t, '/', slash + 1);
       if (close == std::string::npos) {
         Error(DiagCode::FortranSyntax, text.span(i, t.size()), "DATA is written DATA NAME /values/");
         return;
       }
-      std::vector<double> values;
+      std::vector<DataValue> values;
       if (!DataValues(text.substr(slash + 1, close), values)) return;
       std::size_t used = 0;
       for (const LocatedText& n : SplitCommas(text.substr(i, slash))) {
@@ -461,8 +621,28 @@ class FortranParser {
           Error(DiagCode::FortranSyntax, n.span(0, n.text.size()), "DATA gives too few values for " + n.text);
           return;
         }
-        current_->data.push_back(DataInit{n.text, std::vector<double>(values.begin() + used, values.begin() + used + length),
-                                          n.span(0, n.text.size())});
+        const bool character = current_->TypeOf(n.text) == FortranType::Character;
+        std::optional<long> char_length = current_->CharLength(n.text);
+        if (character && !char_length) {
+          Error(DiagCode::FortranUnsupported, n.span(0, n.text.size()), "DATA for " + n.text + " needs its length to be constant");
+          return;
+        }
+        std::vector<double> codes;
+        for (std::size_t k = used; k < used + length; ++k) {
+          const DataValue& v = values[k];
+          if (character != !v.quoted.empty()) {
+            Error(DiagCode::FortranSyntax, v.span,
+                  character ? "CHARACTER " + n.text + " takes a quoted string in DATA"
+                            : n.text + " is not CHARACTER; its DATA value is a number");
+            return;
+          }
+          if (character) {
+            for (double code : PaddedCodes(v.quoted, *char_length)) codes.push_back(code);
+          } else {
+            codes.push_back(v.number);
+          }
+        }
+        current_->data.push_back(DataInit{n.text, std::move(codes), n.span(0, n.text.size())});
         used += length;
       }
       if (used != values.size()) {
@@ -481,6 +661,11 @@ class FortranParser {
     }
     for (const LocatedText& item : SplitCommas(text.substr(10, t.size() - 1))) {
       std::size_t eq = item.text.find('=');
+      if (eq != std::string::npos && (IsQuotedString(item.text.substr(eq + 1)) ||
+                                      current_->TypeOf(item.text.substr(0, eq)) == FortranType::Character)) {
+        CharacterParameter(item, eq);
+        continue;
+      }
       std::optional<double> v = eq == std::string::npos ? std::nullopt : ToNumber(item.text.substr(eq + 1));
       if (!v || !IsFortranName(item.text.substr(0, eq))) {
         Error(DiagCode::FortranUnsupported, item.span(0, item.text.size()),
@@ -489,6 +674,36 @@ class FortranParser {
       }
       current_->data.push_back(DataInit{item.text.substr(0, eq), {*v}, item.span(0, eq)});
     }
+  }
+
+  // PARAMETER (NAME='text') of a CHARACTER NAME; CHARACTER*(*) takes the string's length.
+  void CharacterParameter(const LocatedText& item, std::size_t eq) {
+    const std::string name = item.text.substr(0, eq);
+    const std::string value = item.text.substr(eq + 1);
+    const SourceSpan at = item.span(0, item.text.size());
+    if (current_->TypeOf(name) != FortranType::Character || !IsQuotedString(value)) {
+      Error(DiagCode::FortranSyntax, at,
+            current_->TypeOf(name) == FortranType::Character
+                ? "CHARACTER " + name + " takes a quoted string as its PARAMETER value"
+                : "a string PARAMETER is declared CHARACTER first: CHARACTER*(*) " + name);
+      return;
+    }
+    auto length = current_->char_lengths.find(name);
+    if (length != current_->char_lengths.end() && !length->second) {
+      const auto n = static_cast<double>(StringCodes(value).size());
+      if (n < 1) {
+        Error(DiagCode::FortranSyntax, at, "CHARACTER*(*) " + name + " is given an empty string");
+        return;
+      }
+      length->second = MakeNumber(n, at);
+      length->second->is_integer = true;
+    }
+    std::optional<long> n = current_->CharLength(name);
+    if (!n) {
+      Error(DiagCode::FortranUnsupported, at, "PARAMETER " + name + " needs its CHARACTER length to be constant");
+      return;
+    }
+    current_->data.push_back(DataInit{name, PaddedCodes(value, *n), item.span(0, eq)});
   }
 
   StmtPtr Goto(int target, SourceSpan span, int label, std::string text) {
@@ -525,9 +740,9 @@ class FortranParser {
     s->text = t;
     if (open != std::string::npos && t.back() == ')') {
       for (const LocatedText& a : SplitCommas(text.substr(open + 1, t.size() - 1))) {
-        if (!IsFortranName(a.text)) {
+        if (!IsFortranName(a.text) && !IsQuotedString(a.text)) {
           Error(DiagCode::FortranUnsupported, a.span(0, a.text.size()),
-                "intgrl passes only variable and array names to subroutines, not " + a.text);
+                "intgrl passes only variable and array names and quoted strings to subroutines, not " + a.text);
           return;
         }
         s->inputs.push_back(Target{a.text, a.span(0, a.text.size())});
@@ -585,8 +800,24 @@ class FortranParser {
     Add(std::move(s));
   }
 
+  // The card with its CHARACTER syntax rewritten (fortran_character_syntax.h).
+  static Card WithCharacterSyntax(const Card& card) {
+    LocatedText s = card.Squeezed();
+    std::size_t body = 0;
+    while (body < s.text.size() && body < 5 && std::isdigit(static_cast<unsigned char>(s.text[body]))) ++body;
+    LocatedText statement = s.substr(body);
+    LocatedText rewritten = RewriteCharacterSyntax(statement);
+    if (rewritten.text == statement.text) return card;
+    LocatedText out = s.substr(0, body);
+    out.text += rewritten.text;
+    out.locs.insert(out.locs.end(), rewritten.locs.begin(), rewritten.locs.end());
+    out.end_loc = s.end_loc;
+    return SqueezedCard(std::move(out));
+  }
+
   void Executable(const Card& card) {
-    ParsedStatement ps = ParseStatementCard(card, diags_);
+    ParsedStatement ps = ParseStatementCard(WithCharacterSyntax(card), diags_);
+    if (ps.stmt) ps.stmt->text = card.Squeezed().text;  // as written, for messages
     switch (ps.kind) {
       case ParsedStatement::Kind::Statement: Add(std::move(ps.stmt)); break;
       case ParsedStatement::Kind::IfThen: {
@@ -655,10 +886,18 @@ FortranType Subprogram::TypeOf(const std::string& name) const {
   return name[0] >= 'I' && name[0] <= 'N' ? FortranType::Integer : FortranType::Real;
 }
 
+std::optional<long> Subprogram::CharLength(const std::string& name) const {
+  auto it = char_lengths.find(name);
+  if (it == char_lengths.end()) return 1;
+  if (!it->second) return std::nullopt;
+  return ConstantBound(*it->second);
+}
+
 std::optional<long> Subprogram::ConstantBound(const Expr& bound) const {
   if (bound.kind == ExprKind::Number) return static_cast<long>(bound.number);
   for (const DataInit& d : data) {
-    if (d.name == bound.name && d.values.size() == 1 && d.values[0] == std::floor(d.values[0]) && !arrays.contains(d.name)) {
+    if (d.name == bound.name && d.values.size() == 1 && d.values[0] == std::floor(d.values[0]) && !arrays.contains(d.name) &&
+        !char_lengths.contains(d.name)) {
       return static_cast<long>(d.values[0]);
     }
   }

@@ -13,26 +13,6 @@
 namespace intgrl::lang::fst {
 namespace {
 
-ExprPtr Whole(double v, SourceSpan at) {
-  ExprPtr n = MakeNumber(v, at);
-  n->is_integer = true;
-  return n;
-}
-
-bool IsWholeNumber(const Expr& e) { return e.kind == ExprKind::Number && e.is_integer; }
-
-// a op b, folded when both are whole numbers.
-ExprPtr Fold(TokenKind op, ExprPtr a, ExprPtr b) {
-  if (IsWholeNumber(*a) && IsWholeNumber(*b)) {
-    double x = a->number, y = b->number;
-    double v = op == TokenKind::Plus ? x + y : op == TokenKind::Minus ? x - y : x * y;
-    return Whole(v, a->span);
-  }
-  if (op == TokenKind::Minus && IsWholeNumber(*b) && b->number == 0) return a;
-  if (op == TokenKind::Star && IsWholeNumber(*a) && a->number == 1) return b;
-  return MakeBinary(op, std::move(a), std::move(b));
-}
-
 // The declaration of a subprogram's array, or null (the model's arrays are
 // one-dimensional STORAGE arrays).
 const FortranArray* DeclaredArray(const Copy& c, const std::string& name) {
@@ -43,6 +23,26 @@ const FortranArray* DeclaredArray(const Copy& c, const std::string& name) {
 
 }  // namespace
 
+bool IsWhole(const Expr& e) { return e.kind == ExprKind::Number && e.is_integer; }
+
+ExprPtr WholeNumber(double v, SourceSpan at) {
+  ExprPtr n = MakeNumber(v, at);
+  n->is_integer = true;
+  return n;
+}
+
+// a op b, folded when both are whole numbers.
+ExprPtr FoldInteger(TokenKind op, ExprPtr a, ExprPtr b) {
+  if (IsWhole(*a) && IsWhole(*b)) {
+    double x = a->number, y = b->number;
+    double v = op == TokenKind::Plus ? x + y : op == TokenKind::Minus ? x - y : x * y;
+    return WholeNumber(v, a->span);
+  }
+  if ((op == TokenKind::Minus || op == TokenKind::Plus) && IsWhole(*b) && b->number == 0) return a;
+  if (op == TokenKind::Star && IsWhole(*a) && a->number == 1) return b;
+  return MakeBinary(op, std::move(a), std::move(b));
+}
+
 ExprPtr Inliner::ElementNumber(const std::string& array, const FortranArray& a,
                                const std::vector<const Expr*>& subscripts, SourceSpan at, Copy& c,
                                FunctionValues& needs, int depth) {
@@ -51,32 +51,32 @@ ExprPtr Inliner::ElementNumber(const std::string& array, const FortranArray& a,
                   array + " has " + std::to_string(a.dims.size()) + " dimension" + (a.dims.size() == 1 ? "" : "s") +
                       "; " + std::to_string(subscripts.size()) + " subscripts are given")
         .notes.push_back(DiagNote{a.span, "its declaration"});
-    return Whole(1, at);
+    return WholeNumber(1, at);
   }
   if (a.is_plain()) return CopyExpr(*subscripts[0], c, needs, depth);
   auto lower = [&](std::size_t k) {
-    return a.dims[k].lower ? CopyExpr(*a.dims[k].lower, c, needs, depth) : Whole(1, at);
+    return a.dims[k].lower ? CopyExpr(*a.dims[k].lower, c, needs, depth) : WholeNumber(1, at);
   };
   ExprPtr offset;  // of subscripts k.. within their dimensions, from the last inwards
   for (std::size_t k = a.dims.size(); k-- > 0;) {
     const Expr& s = *subscripts[k];
     // FORTRAN converts each subscript to INTEGER before it is combined.
-    bool integer = IsWholeNumber(s) || (s.kind == ExprKind::Name && c.sub->TypeOf(s.name) == FortranType::Integer);
+    bool integer = IsWhole(s) || (s.kind == ExprKind::Name && c.sub->TypeOf(s.name) == FortranType::Integer);
     ExprPtr value = CopyExpr(s, c, needs, depth);
     if (!integer) {
       std::vector<ExprPtr> args;
       args.push_back(std::move(value));
       value = MakeCall("INT", std::move(args), s.span);
     }
-    ExprPtr term = Fold(TokenKind::Minus, std::move(value), lower(k));
+    ExprPtr term = FoldInteger(TokenKind::Minus, std::move(value), lower(k));
     if (offset) {
-      ExprPtr extent = Fold(TokenKind::Plus, Fold(TokenKind::Minus, CopyExpr(*a.dims[k].upper, c, needs, depth), lower(k)),
-                            Whole(1, at));
-      term = Fold(TokenKind::Plus, std::move(term), Fold(TokenKind::Star, std::move(extent), std::move(offset)));
+      ExprPtr extent = FoldInteger(TokenKind::Plus, FoldInteger(TokenKind::Minus, CopyExpr(*a.dims[k].upper, c, needs, depth), lower(k)),
+                            WholeNumber(1, at));
+      term = FoldInteger(TokenKind::Plus, std::move(term), FoldInteger(TokenKind::Star, std::move(extent), std::move(offset)));
     }
     offset = std::move(term);
   }
-  return Fold(TokenKind::Plus, std::move(offset), Whole(1, at));
+  return FoldInteger(TokenKind::Plus, std::move(offset), WholeNumber(1, at));
 }
 
 ExprPtr Inliner::CopyElement(const Expr& e, Copy& c, FunctionValues& needs, int depth) {

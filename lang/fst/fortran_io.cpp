@@ -4,15 +4,13 @@
 #include <cctype>
 
 #include "lang/ast_util.h"
+#include "lang/fst/fortran_character_syntax.h"
 #include "lang/fst/fortran_text.h"
 #include "lang/statement_parser.h"
 #include "stdlib/functions.h"
 
 namespace intgrl::lang::fst {
 namespace {
-
-// FSTWRT's arguments beyond the statement's number and the count.
-constexpr std::size_t kMaxValues = 250;
 
 // Where the parenthesis opened at `open` closes (outside strings), or npos.
 std::size_t Closing(const std::string& s, std::size_t open) {
@@ -31,8 +29,15 @@ std::size_t Closing(const std::string& s, std::size_t open) {
   return std::string::npos;
 }
 
+// One quoted string, its inner quotes doubled ('IT''S', not 'A'//'B').
 bool IsQuoted(const std::string& s) {
-  return s.size() >= 2 && (s.front() == '\'' || s.front() == '"') && s.back() == s.front();
+  if (s.size() < 2 || (s.front() != '\'' && s.front() != '"') || s.back() != s.front()) return false;
+  for (std::size_t i = 1; i + 1 < s.size(); ++i) {
+    if (s[i] != s.front()) continue;
+    if (s[i + 1] != s.front() || i + 2 == s.size()) return false;
+    ++i;
+  }
+  return true;
 }
 
 // The characters of a quoted string, its doubled quotes made single.
@@ -65,6 +70,7 @@ ValueType FromFortran(FortranType t) {
   switch (t) {
     case FortranType::Integer: return ValueType::Integer;
     case FortranType::Logical: return ValueType::Logical;
+    case FortranType::Character: return ValueType::Character;
     default: return ValueType::Real;
   }
 }
@@ -72,6 +78,7 @@ ValueType FromFortran(FortranType t) {
 // The FORTRAN type of an expression in `sub` (FORTRAN 77 6.1.4: INTEGER
 // only when every operand is).
 ValueType TypeOf(const Expr& e, const Subprogram& sub) {
+  if (IsCharacterExpr(e, sub)) return ValueType::Character;
   switch (e.kind) {
     case ExprKind::Number: return e.is_integer ? ValueType::Integer : ValueType::Real;
     case ExprKind::Logical: return ValueType::Logical;
@@ -103,7 +110,8 @@ ValueType TypeOf(const Expr& e, const Subprogram& sub) {
 }
 
 // The expression `item` as the parser reads the right side of `ZZWRIT=item`.
-ExprPtr ParseItem(const LocatedText& item, DiagnosticSink& diags) {
+ExprPtr ParseItem(const LocatedText& written, DiagnosticSink& diags) {
+  const LocatedText item = RewriteCharacterSyntax(written);
   Card card;
   card.raw.text = std::string(kWriteFlag) + "=";
   card.raw.locs.assign(card.raw.text.size(), item.loc(0));
@@ -277,11 +285,6 @@ bool OutputStatements::ReadList(const LocatedText& list, const Subprogram& sub, 
                     "implied DO lists are not supported in an output list; write a DO loop around the WRITE");
       return false;
     }
-    if (s.find("//") != std::string::npos || (IsFortranName(s) && sub.TypeOf(s) == FortranType::Character)) {
-      diags_.report(DiagCode::FortranUnsupported, at,
-                    "CHARACTER values are not supported in an output list; only quoted strings are");
-      return false;
-    }
     if (auto a = sub.arrays.find(s); a != sub.arrays.end()) {
       // A whole array: its elements in storage order (the first subscript fastest).
       std::vector<std::pair<long, long>> bounds;
@@ -296,9 +299,9 @@ bool OutputStatements::ReadList(const LocatedText& list, const Subprogram& sub, 
         }
         bounds.emplace_back(*lower, *upper);
         count *= *upper - *lower + 1;
-        if (count > static_cast<long>(kMaxValues)) break;
+        if (count > static_cast<long>(kMaxWriteValues)) break;
       }
-      for (long k = 0; k < count && values.size() <= kMaxValues; ++k) {
+      for (long k = 0; k < count && values.size() <= kMaxWriteValues; ++k) {
         std::vector<ExprPtr> index;
         std::string shown;
         long rest = k;
@@ -318,9 +321,9 @@ bool OutputStatements::ReadList(const LocatedText& list, const Subprogram& sub, 
       items.push_back(OutputItem{false, "", values.size(), TypeOf(*e, sub), s, at});
       values.push_back(std::move(e));
     }
-    if (values.size() > kMaxValues) {
+    if (values.size() > kMaxWriteValues) {
       diags_.report(DiagCode::FortranUnsupported, at,
-                    "an output list of more than " + std::to_string(kMaxValues) + " values is not supported");
+                    "an output list of more than " + std::to_string(kMaxWriteValues) + " values is not supported");
       return false;
     }
   }

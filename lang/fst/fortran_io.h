@@ -10,9 +10,10 @@
 // size. Each statement becomes the statement ZZWRIT = FSTWRT(k, n, values)
 // (output_statement.h) and its OutputStatement k; format reversion and the
 // items' types are resolved here, so a mismatch (an I for a REAL value) is
-// a located error before the run. Other units, implied DO lists, END=,
-// ERR=, IOSTAT=, other edit descriptors and CHARACTER variables are located
-// errors naming them (E1103).
+// a located error before the run. A CHARACTER value (fortran_character_syntax.h)
+// stays one value here; the inliner expands it into its length and codes.
+// Other units, implied DO lists, END=, ERR=, IOSTAT= and other edit
+// descriptors are located errors naming them (E1103).
 #pragma once
 
 #include <map>
@@ -26,6 +27,10 @@
 #include "lang/fst/fst_setup.h"
 
 namespace intgrl::lang::fst {
+
+// FSTWRT's arguments beyond the statement's number and the count
+// (stdlib/blocks.def); a CHARACTER value takes 2 + its length of them.
+inline constexpr std::size_t kMaxWriteValues = 250;
 
 class OutputStatements {
  public:

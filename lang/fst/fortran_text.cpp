@@ -40,7 +40,19 @@ std::vector<LocatedText> SplitTopLevel(const LocatedText& t, std::string_view se
   return out;
 }
 
-bool HasTopLevelEquals(std::string_view s) { return FindTopLevel(s, "=", 0) != std::string_view::npos; }
+bool HasTopLevelEquals(std::string_view s) {
+  // Not the = of FORTRAN 90's ==, /=, <=, >=.
+  for (std::size_t at = 0; (at = FindTopLevel(s, "=", at)) != std::string_view::npos; ++at) {
+    const char before = at > 0 ? s[at - 1] : ' ';
+    const char after = at + 1 < s.size() ? s[at + 1] : ' ';
+    if (after == '=') {
+      ++at;
+      continue;
+    }
+    if (before != '/' && before != '<' && before != '>') return true;
+  }
+  return false;
+}
 
 bool IsFortranName(std::string_view s) {
   if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;

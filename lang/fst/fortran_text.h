@@ -14,7 +14,8 @@ namespace intgrl::lang::fst {
 std::vector<LocatedText> SplitTopLevel(const LocatedText& t, std::string_view seps);
 
 // Whether `s` has an `=` outside parentheses and quotes: an assignment, not
-// a statement that starts with a keyword (WRITEX = 1, DO10I = 1.5).
+// a statement that starts with a keyword (WRITEX = 1, DO10I = 1.5). The =
+// of ==, /=, <=, >= is not one.
 bool HasTopLevelEquals(std::string_view s);
 
 // A FORTRAN name: a letter, then letters, digits and underscores.

@@ -468,6 +468,20 @@ class Rewriter {
     std::vector<LocatedText> outs, ins;
     for (std::size_t i = 0; i < args.size(); ++i) {
       const LocatedText& a = args[i];
+      if (def->kinds[i] == ArgKind::String) {
+        // A quoted string, passed to the subroutine's CHARACTER dummy; not a
+        // variable of the model, so not in the PROCEDURE's header.
+        std::optional<std::string> text = StringValue(a);
+        if (!text) {
+          diags_.report(DiagCode::FstCall, a.span(0, a.text.size()),
+                        "argument " + std::to_string(i + 1) + " of CALL " + name +
+                            " is a STRING (DEFINE_CALL): a quoted string, as in 'NLD'")
+              .notes.push_back(DiagNote{def->span, "the DEFINE_CALL"});
+          return;
+        }
+        site.args.push_back(Target{"'" + *text, a.span(0, a.text.size())});
+        continue;
+      }
       bool is_name = !a.text.empty() && std::isalpha(static_cast<unsigned char>(a.text[0]));
       for (char ch : a.text) is_name = is_name && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_');
       if (!is_name) {

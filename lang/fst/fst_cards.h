@@ -27,7 +27,7 @@ struct CallSite {
   std::string name;
   SourceLoc at;
   SourceSpan span;
-  std::vector<Target> args;  // the actual arguments, all names
+  std::vector<Target> args;  // the actual arguments: names, or ' and a STRING argument's text
 };
 
 struct RewrittenCards {

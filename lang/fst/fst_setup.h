@@ -72,11 +72,17 @@ struct Subprogram {
   std::map<char, FortranType> implicit;            // IMPLICIT letter -> type (empty map, implicit_none false: default)
   bool implicit_none = false;
   std::map<std::string, FortranArray> arrays;      // DIMENSION or a typed declaration with bounds
+  // CHARACTER names: the length of one value, a number or a PARAMETER;
+  // null for CHARACTER*(*), the actual argument's length (a dummy) or the
+  // string's (a PARAMETER).
+  std::map<std::string, ExprPtr> char_lengths;
   std::vector<DataInit> data;                      // DATA and PARAMETER values
   std::vector<StmtPtr> body;                       // executable statements, RETURN as GO TO kReturnLabel
   int return_label = 0;                            // the label of the CONTINUE that ends the body
 
   FortranType TypeOf(const std::string& name) const;
+  // The length of CHARACTER `name` when it is constant (not assumed).
+  std::optional<long> CharLength(const std::string& name) const;
   // A bound's value when it is a number or a PARAMETER of the subprogram.
   std::optional<long> ConstantBound(const Expr& bound) const;
   // The number of elements of a local array whose bounds are all constant.

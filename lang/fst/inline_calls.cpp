@@ -3,6 +3,7 @@
 
 #include "lang/ast_util.h"
 #include "lang/fst/fortran.h"
+#include "lang/fst/fortran_character_syntax.h"
 #include "lang/fst/inliner.h"
 #include "lang/limits.h"
 #include "lang/statement_parser.h"
@@ -45,8 +46,12 @@ void Inliner::VisitModel(std::vector<StmtPtr>& list, bool sorted) {
       continue;
     }
     s->text = "CALL " + site->name;
-    std::vector<std::string> actuals;
-    for (const Target& a : site->args) actuals.push_back(a.name);
+    std::vector<Actual> actuals;
+    for (const Target& a : site->args) {
+      // A STRING argument stands quoted (fst_cards.cpp).
+      bool quoted = !a.name.empty() && a.name[0] == '\'';
+      actuals.push_back(Actual{quoted ? "" : a.name, quoted, quoted ? a.name.substr(1) : "", -1, a.span});
+    }
     s->body = Expand(site->name, actuals, site->span, site->span, 0);
     out.push_back(std::move(s));
   }
@@ -93,7 +98,7 @@ bool Inliner::TooDeep(int depth, SourceSpan at) {
   return true;
 }
 
-std::vector<StmtPtr> Inliner::Expand(const std::string& name, const std::vector<std::string>& actuals, SourceSpan at,
+std::vector<StmtPtr> Inliner::Expand(const std::string& name, const std::vector<Actual>& actuals, SourceSpan at,
                                      SourceSpan call, int depth) {
   std::vector<StmtPtr> out;
   const Subprogram* sub = setup_.find_subprogram(name);
@@ -112,11 +117,29 @@ std::vector<StmtPtr> Inliner::Expand(const std::string& name, const std::vector<
     return out;
   }
   Copy copy = StartCopy(*sub, call);
-  for (std::size_t i = 0; i < actuals.size(); ++i) copy.names[sub->dummies[i].name] = actuals[i];
+  for (std::size_t i = 0; i < actuals.size(); ++i) BindActual(copy, sub->dummies[i], actuals[i], out);
   DeclareLocals(copy);
   AssignData(copy, out);
   for (const StmtPtr& s : sub->body) CopyStmt(*s, copy, out, depth);
   return out;
+}
+
+void Inliner::BindActual(Copy& c, const Target& dummy, const Actual& a, std::vector<StmtPtr>& out) {
+  if (!a.is_string) {
+    c.names[dummy.name] = a.name;
+    BindCharacterDummy(c, dummy.name, a.char_length, a.span);
+    return;
+  }
+  // A quoted string: a local holds it, set at the start of the call.
+  std::vector<ExprPtr> codes;
+  for (unsigned char ch : a.text) codes.push_back(MakeNumber(static_cast<double>(ch), a.span));
+  BindCharacterDummy(c, dummy.name, static_cast<long>(codes.size()), a.span);
+  if (!c.char_lengths.contains(dummy.name)) return;  // refused
+  codes.resize(static_cast<std::size_t>(c.char_lengths[dummy.name]));
+  std::string local = c.prefix + dummy.name;
+  c.names[dummy.name] = local;
+  listing_.storage.push_back(ArrayDecl{local, static_cast<int>(std::max<std::size_t>(codes.size(), 1)), a.span});
+  StoreCodes(local, codes, a.span, c.call, "argument " + dummy.name, out);
 }
 
 bool Inliner::IsDummy(const Copy& c, const std::string& n) const {
@@ -126,13 +149,15 @@ bool Inliner::IsDummy(const Copy& c, const std::string& n) const {
   return false;
 }
 
-// Local arrays become STORAGE arrays; INTEGER locals FIXED variables.
+// Local arrays become STORAGE arrays; INTEGER locals FIXED variables;
+// CHARACTER locals STORAGE arrays of their characters.
 void Inliner::DeclareLocals(Copy& c) {
   for (const auto& [name, array] : c.sub->arrays) {
     if (IsDummy(c, name)) {
       CheckActualArray(c, name, array);
       continue;
     }
+    if (c.sub->TypeOf(name) == FortranType::Character) continue;  // below
     std::optional<long> size = c.sub->ConstantSize(array);
     if (!size) {
       diags_.report(DiagCode::FortranUnsupported, array.span,
@@ -150,10 +175,8 @@ void Inliner::DeclareLocals(Copy& c) {
     c.names[name] = local;
     listing_.storage.push_back(ArrayDecl{local, static_cast<int>(*size), array.span});
   }
-  for (const auto& [name, type] : c.sub->declared) {
-    if (type == FortranType::Character) {
-      diags_.report(DiagCode::FortranUnsupported, c.sub->span, "CHARACTER variables (" + name + ") are not supported");
-    }
+  for (const auto& [name, length] : c.sub->char_lengths) {
+    if (!IsDummy(c, name)) DeclareCharacter(c, name);
   }
 }
 
@@ -198,7 +221,7 @@ bool Inliner::IsArrayName(const Copy& c, const std::string& n) const {
 void Inliner::AssignData(Copy& c, std::vector<StmtPtr>& out) {
   for (const DataInit& d : c.sub->data) {
     std::string target = Rename(c, d.name);
-    if (IsArrayName(c, d.name)) {
+    if (IsArrayName(c, d.name) || c.sub->TypeOf(d.name) == FortranType::Character) {
       for (std::size_t k = 0; k < d.values.size(); ++k) {
         StmtPtr s = MakeAssignment(target, MakeNumber(d.values[k], d.span), d.span, "DATA " + d.name);
         s->index = MakeNumber(static_cast<double>(k + 1), d.span);
@@ -227,6 +250,7 @@ void Inliner::CheckNotData(const Copy& c, const Target& t) {
 
 void Inliner::CopyStmt(const Stmt& s, Copy& c, std::vector<StmtPtr>& out, int depth) {
   if (s.kind == StmtKind::Procedure) return CopyCall(s, c, out, depth);
+  if (CopyCharacterAssignment(s, c, out, depth)) return;
   StmtPtr o = CloneStmt(s);
   o->expanded_at = c.call;
   o->label = MoveLabel(s.label, c);
@@ -258,8 +282,17 @@ void Inliner::CopyCall(const Stmt& s, Copy& c, std::vector<StmtPtr>& out, int de
     l->text = "CONTINUE";
     out.push_back(std::move(l));
   }
-  std::vector<std::string> actuals;
-  for (const Target& a : s.inputs) actuals.push_back(Rename(c, a.name));
+  std::vector<Actual> actuals;
+  for (const Target& a : s.inputs) {
+    if (!a.name.empty() && (a.name[0] == '\'' || a.name[0] == '"')) {  // a quoted string (fortran.cpp)
+      std::string text;
+      for (double code : StringCodes(a.name)) text += static_cast<char>(static_cast<unsigned char>(code));
+      actuals.push_back(Actual{"", true, text, -1, a.span});
+      continue;
+    }
+    const bool character = c.sub != nullptr && c.sub->TypeOf(a.name) == FortranType::Character;
+    actuals.push_back(Actual{Rename(c, a.name), false, "", character ? CharLength(c, a.name) : -1, a.span});
+  }
   for (StmtPtr& b : Expand(s.block_name, actuals, s.span, c.call, depth + 1)) out.push_back(std::move(b));
 }
 

@@ -11,6 +11,8 @@
 // is computed into the dummy's local (F.X) first.
 #include <algorithm>
 
+#include "lang/fst/fortran_character_syntax.h"
+
 #include "lang/ast_util.h"
 #include "lang/fst/inliner.h"
 
@@ -26,6 +28,11 @@ std::string KindName(ArgKind k) {
     case ArgKind::String: return "STRING";
   }
   return "";
+}
+
+bool IsRelation(TokenKind op) {
+  return op == TokenKind::Lt || op == TokenKind::Le || op == TokenKind::Eq || op == TokenKind::Ne ||
+         op == TokenKind::Gt || op == TokenKind::Ge;
 }
 
 // Branches from the last ELSE IF whose condition references a FUNCTION
@@ -80,7 +87,10 @@ void Inliner::CheckAgainstDefinition(const Subprogram& f, const Expr& call) {
     if (kind == ArgKind::InputArray && !array) problem = "is not an ARRAY of the model";
     if ((kind == ArgKind::Input || kind == ArgKind::IntegerInput) && array) problem = "is a whole array";
     if (kind == ArgKind::Output) problem = "is declared OUTPUT; a function's arguments are inputs";
-    if (kind == ArgKind::String) problem = "is a STRING; CHARACTER arguments are not supported yet";
+    if (kind == ArgKind::String) {
+      problem = "is declared STRING; a FUNCTION referenced in the model takes numbers and arrays (STRING arguments "
+                "are supported for DEFINE_CALL)";
+    }
     if (problem.empty()) continue;
     diags_.report(DiagCode::FstCall, a.span,
                   "argument " + std::to_string(i + 1) + " of " + f.name + " " + problem + " (DEFINE_FUNCTION says " +
@@ -105,9 +115,23 @@ ExprPtr Inliner::ExpandFunction(const Subprogram& f, const Expr& call, Copy& c, 
   for (std::size_t i = 0; i < call.args.size(); ++i) {
     const std::string& dummy = f.dummies[i].name;
     const Expr& a = *call.args[i];
+    const bool character = f.TypeOf(dummy) == FortranType::Character;
     if (a.kind == ExprKind::Name) {
       copy.names[dummy] = Rename(c, a.name);
       if (c.sub == nullptr) needs.references.push_back(Target{a.name, a.span});
+      BindCharacterDummy(copy, dummy, IsCharacter(a, c) ? CharLength(c, a.name) : -1, a.span);
+      continue;
+    }
+    if (character || IsCharacter(a, c)) {
+      // A CHARACTER expression: computed into the dummy's local, as a number is.
+      std::vector<ExprPtr> codes = character && IsCharacter(a, c) ? Characters(a, c, needs, depth) : std::vector<ExprPtr>{};
+      BindCharacterDummy(copy, dummy, IsCharacter(a, c) ? static_cast<long>(codes.size()) : -1, a.span);
+      if (!copy.char_lengths.contains(dummy)) continue;  // refused
+      codes.resize(static_cast<std::size_t>(copy.char_lengths[dummy]));
+      std::string local = copy.prefix + dummy;
+      copy.names[dummy] = local;
+      listing_.storage.push_back(ArrayDecl{local, static_cast<int>(std::max<std::size_t>(codes.size(), 1)), a.span});
+      StoreCodes(local, codes, a.span, site, f.name + " argument " + dummy, needs.statements);
       continue;
     }
     if (f.arrays.contains(dummy)) {
@@ -134,6 +158,20 @@ ExprPtr Inliner::ExpandFunction(const Subprogram& f, const Expr& call, Copy& c, 
 
 ExprPtr Inliner::CopyExpr(const Expr& e, Copy& c, FunctionValues& needs, int depth) {
   bool element = e.kind == ExprKind::Call && (IsArrayName(c, e.name) || c.names.contains(e.name));
+  if (c.sub != nullptr) {  // CHARACTER values (fortran_characters.cpp)
+    if (e.kind == ExprKind::Call && e.name == kWriteBlock) return CopyWriteCall(e, c, needs, depth);
+    if (RefusedCharacterFunction(e, c)) return MakeNumber(0.0, e.span);
+    if (e.kind == ExprKind::Binary && IsRelation(e.op) && (IsCharacter(*e.args[0], c) || IsCharacter(*e.args[1], c))) {
+      return CompareCharacters(e, c, needs, depth);
+    }
+    if (e.kind == ExprKind::Call && !element && setup_.find_subprogram(e.name) == nullptr) {
+      if (ExprPtr value = CharacterFunction(e, c, needs, depth)) return value;
+    }
+    if (IsCharacter(e, c)) {
+      diags_.report(DiagCode::FortranSyntax, e.span, "a CHARACTER value stands where a number is expected");
+      return MakeNumber(0.0, e.span);
+    }
+  }
   if (e.kind == ExprKind::Call && !element) {
     // A FUNCTION of the file wins over an intrinsic of the same name.
     if (const Subprogram* f = setup_.find_subprogram(e.name)) {

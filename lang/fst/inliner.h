@@ -7,6 +7,7 @@
 //                         uses its value
 //   fortran_arrays.cpp    elements of multi-dimensional arrays and arrays
 //                         with lower bounds, column-major in one STORAGE array
+//   fortran_characters.cpp  CHARACTER values: one STORAGE slot per character
 #pragma once
 
 #include <map>
@@ -27,6 +28,7 @@ struct Copy {
   const Subprogram* sub = nullptr;
   std::map<std::string, std::string> names;  // dummy -> actual, local -> SUB.LOCAL
   std::string prefix;                        // "SUB." or "SUB#2."
+  std::map<std::string, long> char_lengths;  // CHARACTER name -> the length of one value in this copy
   int label_offset = 0;
   SourceSpan call;                           // the CALL or reference in the model
 };
@@ -39,6 +41,29 @@ struct FunctionValues {
   std::vector<Target> results;
   std::vector<Target> references;
 };
+
+// An actual argument of a CALL: a name (the caller's variable or array,
+// renamed), or a quoted string (FST's STRING arguments).
+struct Actual {
+  std::string name;
+  bool is_string = false;
+  std::string text;       // the string
+  long char_length = -1;  // a CHARACTER name's length (of one element); -1: not CHARACTER
+  SourceSpan span;
+};
+
+// Characters stored in a STORAGE array: `length` slots from element `first`.
+struct CharRun {
+  std::string array;
+  ExprPtr first;
+  long length = 0;
+};
+
+// A whole number (INTEGER) constant, and a op b (+, -, *) folded when both
+// are whole numbers (fortran_arrays.cpp).
+bool IsWhole(const Expr& e);
+ExprPtr WholeNumber(double v, SourceSpan at);
+ExprPtr FoldInteger(TokenKind op, ExprPtr a, ExprPtr b);
 
 // FORTRAN 77 subprograms cannot call themselves; copies nest at most so deep.
 inline constexpr int kMaxCallDepth = 32;
@@ -58,8 +83,10 @@ class Inliner {
   // A fresh copy of `sub`: its prefix (SUB. or SUB#n.) and label offset.
   Copy StartCopy(const Subprogram& sub, SourceSpan call);
   bool TooDeep(int depth, SourceSpan at);
-  std::vector<StmtPtr> Expand(const std::string& name, const std::vector<std::string>& actuals, SourceSpan at,
+  std::vector<StmtPtr> Expand(const std::string& name, const std::vector<Actual>& actuals, SourceSpan at,
                               SourceSpan call, int depth);
+  // A dummy argument's actual: the name, or (a string) a local holding it.
+  void BindActual(Copy& c, const Target& dummy, const Actual& a, std::vector<StmtPtr>& out);
   bool IsDummy(const Copy& c, const std::string& n) const;
   void DeclareLocals(Copy& c);
   void CheckActualArray(const Copy& c, const std::string& dummy, const FortranArray& array);
@@ -80,6 +107,35 @@ class Inliner {
   ExprPtr CopyElementIndex(const std::string& array, const Expr& index, Copy& c, FunctionValues& needs, int depth);
   ExprPtr ElementNumber(const std::string& array, const FortranArray& a, const std::vector<const Expr*>& subscripts,
                         SourceSpan at, Copy& c, FunctionValues& needs, int depth);
+
+  // ---- fortran_characters.cpp ----
+  bool IsCharacter(const Expr& e, const Copy& c) const;
+  // ADJUSTL, LGE, ... : an error naming it, and true.
+  bool RefusedCharacterFunction(const Expr& e, const Copy& c);
+  // The length of one value of CHARACTER name `n` of the copy.
+  long CharLength(const Copy& c, const std::string& n) const;
+  // A local CHARACTER variable or array: its STORAGE array.
+  void DeclareCharacter(Copy& c, const std::string& name);
+  // A dummy CHARACTER argument: its length from the actual's.
+  void BindCharacterDummy(Copy& c, const std::string& dummy, long actual_length, SourceSpan at);
+  // `local` (a STORAGE array of `codes.size()` slots) set to `codes`.
+  void StoreCodes(const std::string& local, const std::vector<ExprPtr>& codes, SourceSpan at, SourceSpan call,
+                  const std::string& text, std::vector<StmtPtr>& out);
+  // The character codes of CHARACTER expression `e`; `trimmed` (if given)
+  // allows TRIM at the top and receives the length written, LEN_TRIM.
+  std::vector<ExprPtr> Characters(const Expr& e, Copy& c, FunctionValues& needs, int depth, ExprPtr* trimmed = nullptr);
+  // A CHARACTER variable, array element or substring of them.
+  std::optional<CharRun> RunOf(const Expr& e, Copy& c, FunctionValues& needs, int depth);
+  std::vector<ExprPtr> RunCharacters(const CharRun& run, SourceSpan at);
+  // A relation between CHARACTER values, blank-padded.
+  ExprPtr CompareCharacters(const Expr& e, Copy& c, FunctionValues& needs, int depth);
+  // LEN, ICHAR, INDEX, LEN_TRIM of CHARACTER arguments; null if `e` is none of them.
+  ExprPtr CharacterFunction(const Expr& e, Copy& c, FunctionValues& needs, int depth);
+  // The arguments of a WRITE's FSTWRT call, its CHARACTER values expanded.
+  ExprPtr CopyWriteCall(const Expr& e, Copy& c, FunctionValues& needs, int depth);
+  // `S = ...` for a CHARACTER target: one assignment per character. False
+  // if `s` is not one.
+  bool CopyCharacterAssignment(const Stmt& s, Copy& c, std::vector<StmtPtr>& out, int depth);
 
   // ---- inline_functions.cpp ----
   // DEFINE_FUNCTION cards against the FUNCTIONs after STOP.
@@ -106,6 +162,7 @@ class Inliner {
   std::set<std::string> integers_;
   std::set<std::string> undeclared_;  // reported once per copy
   int copies_ = 0;
+  int char_temps_ = 0;  // ZZCHn: the right sides of CHARACTER assignments that overlap their target
 };
 
 }  // namespace intgrl::lang::fst

@@ -18,17 +18,19 @@
 namespace intgrl::lang::fst {
 
 // The type a value has in the subprogram, which decides its list-directed
-// layout and the edit descriptors it may meet.
-enum class ValueType { Integer, Real, Logical };
+// layout and the edit descriptors it may meet. A CHARACTER value is several
+// values of the statement: its length L, the length written (L, or its
+// LEN_TRIM for TRIM(S)), then its L character codes.
+enum class ValueType { Integer, Real, Logical, Character };
 
-// How a value is edited: list-directed, or by a FORMAT's I, F, E, D or G.
-enum class Edit { List, I, F, E, D, G };
+// How a value is edited: list-directed, or by a FORMAT's I, F, E, D, G or A.
+enum class Edit { List, I, F, E, D, G, A };
 
 struct OutputOp {
   enum class Kind {
     Text,       // `text` as it stands (strings, Hollerith, blanks between list items)
     Skip,       // nX: `width` blanks, written only if something follows in the record
-    Value,      // value number `value` of the statement
+    Value,      // value number `value` of the statement (a CHARACTER value: its first)
     NewRecord,  // `/`, or format reversion: the next line
   };
   Kind kind = Kind::Text;

@@ -5,10 +5,13 @@
 // tie to even, as gfortran does.
 #include "runtime/run/fortran_write.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+
+#include "lang/fst/format_layout.h"
 
 namespace intgrl::runtime {
 namespace {
@@ -47,6 +50,37 @@ int RoundedExponent(double x, int digits) {
 }
 
 double Single(double x) { return static_cast<double>(static_cast<float>(x)); }
+
+// Where each value of the statement starts in `values`: a CHARACTER value
+// takes its length L, the length written, then L codes
+// (lang/fst/output_statement.h).
+std::vector<std::size_t> ValueStarts(const lang::fst::OutputStatement& statement, const std::vector<double>& values) {
+  std::vector<bool> character;
+  for (const OutputOp& op : statement.ops) {
+    if (op.kind != OutputOp::Kind::Value) continue;
+    if (op.value >= character.size()) character.resize(op.value + 1, false);
+    if (op.type == ValueType::Character) character[op.value] = true;
+  }
+  std::vector<std::size_t> starts;
+  std::size_t at = 0;
+  for (bool c : character) {
+    starts.push_back(at);
+    at += c && at < values.size() ? 2 + static_cast<std::size_t>(std::max(values[at], 0.0)) : 1;
+  }
+  return starts;
+}
+
+// The characters of the CHARACTER value that starts at `start`.
+std::string Characters(const std::vector<double>& values, std::size_t start) {
+  if (start + 1 >= values.size()) return "";
+  const auto length = static_cast<std::size_t>(std::max(values[start], 0.0));
+  const auto written = std::min(length, static_cast<std::size_t>(std::max(values[start + 1], 0.0)));
+  std::string out;
+  for (std::size_t k = 0; k < written && start + 2 + k < values.size(); ++k) {
+    out += static_cast<char>(static_cast<unsigned char>(values[start + 2 + k]));
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -133,6 +167,7 @@ std::string ListInteger(double v) { return EditI(v, 11, -1); }
 
 std::string RenderOutputStatement(const lang::fst::OutputStatement& statement, const std::vector<double>& values) {
   std::string out;
+  const std::vector<std::size_t> starts = ValueStarts(statement, values);
   int skip = 0;  // nX blanks not yet written: only if something follows in the record
   auto put = [&](const std::string& s) {
     out.append(static_cast<std::size_t>(skip), ' ');
@@ -148,7 +183,12 @@ std::string RenderOutputStatement(const lang::fst::OutputStatement& statement, c
         out += '\n';
         break;
       case OutputOp::Kind::Value: {
-        const double v = op.value < values.size() ? values[op.value] : 0.0;
+        const std::size_t start = op.value < starts.size() ? starts[op.value] : values.size();
+        if (op.type == ValueType::Character) {
+          put(lang::fst::EditA(Characters(values, start), op.edit == Edit::A ? op.width : 0));
+          break;
+        }
+        const double v = start < values.size() ? values[start] : 0.0;
         if (op.type == ValueType::Logical) {
           put(op.edit == Edit::List ? (v != 0.0 ? "T" : "F") : RightJustify(v != 0.0 ? "T" : "F", op.width));
           break;
@@ -161,6 +201,7 @@ std::string RenderOutputStatement(const lang::fst::OutputStatement& statement, c
           case Edit::E: put(EditE(x, op.width, op.digits, 'E')); break;
           case Edit::D: put(EditE(x, op.width, op.digits, 'D')); break;
           case Edit::G: put(EditG(x, op.width, op.digits)); break;
+          case Edit::A: break;  // CHARACTER values only (above)
         }
         break;
       }

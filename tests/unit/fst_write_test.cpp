@@ -9,6 +9,7 @@
 #include "intgrl/model.h"
 #include "intgrl/writers.h"
 #include "runtime/run/fortran_write.h"
+#include "tests/support/fst_printing.h"
 #include "tests/support/run_helpers.h"
 
 namespace intgrl::testing {
@@ -156,39 +157,6 @@ constexpr const char* kShowText =
     " p 4 p\n"
     "LAST done\n";
 
-struct Printed {
-  bool loaded = false;
-  RunStatus status = RunStatus::InputError;
-  std::string text;  // the text observer's
-  std::string both;  // RES.DAT and the text on one stream
-  std::string diagnostics;
-};
-
-Printed RunPrinting(const std::string& listing, Tier tier) {
-  Printed out;
-  LoadResult loaded = LoadString("model.fst", listing);
-  out.diagnostics = RenderAll(loaded.diagnostics);
-  if (!loaded) return out;
-  out.loaded = true;
-  std::ostringstream text, both;
-  std::unique_ptr<Observer> alone = MakeTextWriter(text);
-  std::unique_ptr<Observer> res = MakeResDatWriter(*loaded.model, both);
-  std::unique_ptr<Observer> beside = MakeTextWriter(both);
-  ObserverList list;
-  list.Add(alone.get());
-  list.Add(res.get());
-  list.Add(beside.get());
-  RunOptions options;
-  options.tier = tier;
-  options.code_cache = false;
-  RunOutcome outcome = loaded.model->Run(options, list);
-  out.status = outcome.status;
-  out.text = text.str();
-  out.both = both.str();
-  out.diagnostics += RenderAll(outcome.diagnostics);
-  return out;
-}
-
 TEST(FstWrite, ListDirectedAndFormattedAsGfortran) {
   Printed p = RunPrinting(kShow, Tier::Interp);
   ASSERT_TRUE(p.loaded) << p.diagnostics;
@@ -227,13 +195,6 @@ TEST(FstWrite, LinesComeBeforeTheRowOfTheirStep) {
 // Format reversion and records (FORMAT 30, 40, 150 of the gfortran test
 // program; its output is quoted). SUB is called at TIME 0 and 1, so what
 // it writes comes twice.
-std::string OneShot(const std::string& body) {
-  return std::string("DEFINE_CALL SUB(INPUT, OUTPUT)\nTIMER STTIME = 0.; FINTIM = 1.; DELT = 1.; PRDEL = 1.\n"
-                     "TRANSLATION_GENERAL DRIVER='EUDRIV'\nPRINT Y\nPARAM X = 7.\nDYNAMIC\n   CALL SUB(X, Y)\nEND\n"
-                     "STOP\n      SUBROUTINE SUB(X, Y)\n") +
-         body + "      Y = X\n      END\n";
-}
-
 // Each case: the subroutine's statements and gfortran's output for them.
 struct Printout {
   const char* body;
@@ -325,7 +286,6 @@ const Refused kRefused[] = {
     {"      WRITE(*,10) X\n   10 FORMAT(1P,E12.4)\n", "model.fst:12:", kUnsupported, "the P edit descriptor"},
     {"      WRITE(*,10) X\n   10 FORMAT(T5,F8.2)\n", "model.fst:12:14", kUnsupported, "the T edit descriptor"},
     {"      WRITE(*,10) X\n   10 FORMAT(L2)\n", "model.fst:12:", kUnsupported, "the L edit"},
-    {"      CHARACTER*8 NAME\n      WRITE(*,*) NAME\n", "model.fst:12:18", kUnsupported, "CHARACTER values"},
     {"      READ(*,*) X\n", "model.fst:11:7", kUnsupported, "READ statements"},
     // Mistakes: E1104. An I for a REAL value stops gfortran's run ("Expected
     // INTEGER for item 1 in formatted transfer, got REAL"); intgrl says so
