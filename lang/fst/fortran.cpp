@@ -300,17 +300,32 @@ class FortranParser {
     Subprogram sp;
     std::size_t at = 0;
     std::optional<FortranType> type;  // of a FUNCTION's result, when given before FUNCTION
+    ExprPtr char_length;              // of a CHARACTER FUNCTION's result; null: *(*)
     if (t.starts_with("SUBROUTINE")) {
       at = 10;
+    } else if (t.starts_with("CHARACTER")) {
+      // CHARACTER FUNCTION F, CHARACTER*8 FUNCTION F, CHARACTER*(*) FUNCTION F
+      type = FortranType::Character;
+      bool ok = true;
+      at = 9;
+      char_length = MakeNumber(1.0, text.span(0, 9));
+      char_length->is_integer = true;
+      if (at < t.size() && t[at] == '*') {
+        char_length = LengthSpec(text, at + 1, at, ok);
+      } else if (at < t.size() && t[at] == '(') {
+        std::size_t close = t.find(')', at);
+        LocatedText inside = text.substr(at + 1, close == std::string::npos ? t.size() : close);
+        if (inside.text.starts_with("LEN=")) inside = inside.substr(4);
+        char_length = LengthValue(inside, ok);
+        at = close == std::string::npos ? t.size() : close + 1;
+      }
+      if (!ok) return;
     } else {
       std::size_t type_length = 0;
       type = TypePrefix(t, type_length);
       if (type) at = type_length;
-      if (type == FortranType::Character) {
-        Error(DiagCode::FortranUnsupported, text.span(0, at),
-              "CHARACTER FUNCTIONs are not supported: return the value through a CHARACTER argument of a SUBROUTINE");
-        type = FortranType::Real;
-      }
+    }
+    if (!t.starts_with("SUBROUTINE")) {
       if (t.compare(at, 8, "FUNCTION") != 0) {
         Error(DiagCode::FortranSyntax, text.span(0, t.size()),
               "after STOP come FORTRAN subprograms; this line is neither SUBROUTINE nor FUNCTION");
@@ -328,6 +343,7 @@ class FortranParser {
     sp.name = name;
     sp.span = text.span(at, at + name.size());
     if (sp.is_function && type) sp.declared[name] = *type;  // REAL FUNCTION F(X): the result's type
+    if (type == FortranType::Character) sp.char_lengths[name] = std::move(char_length);
     if (open != std::string::npos) {
       if (t.back() != ')') {
         Error(DiagCode::FortranSyntax, text.span(open, t.size()), "expected ')' after the arguments");
@@ -354,6 +370,7 @@ class FortranParser {
 
   void Finish() {
     io_.EndSubprogram();
+    CheckAssumedLengths();
     for (OpenBlock& b : blocks_) {
       Error(DiagCode::UnbalancedIf, b.span, b.is_do ? "DO has no matching ENDDO" : "IF (...) THEN has no matching END IF");
     }
@@ -366,6 +383,23 @@ class FortranParser {
     current_->body.push_back(std::move(end));
     out_.push_back(std::move(*current_));
     current_.reset();
+  }
+
+  // CHARACTER*(*) is for dummy arguments and PARAMETERs (which have a
+  // length by now); a local needs a constant length.
+  void CheckAssumedLengths() {
+    for (const auto& [name, at] : assumed_) {
+      auto length = current_->char_lengths.find(name);
+      bool dummy = false;
+      for (const Target& d : current_->dummies) dummy = dummy || d.name == name;
+      if (dummy || length == current_->char_lengths.end() || length->second) continue;
+      Error(DiagCode::FortranUnsupported, at,
+            "CHARACTER*(*) " + name + " is neither a dummy argument nor a PARAMETER; a local CHARACTER variable "
+            "needs a constant length");
+      length->second = MakeNumber(1.0, at);  // reported here, not again at each copy
+      length->second->is_integer = true;
+    }
+    assumed_.clear();
   }
 
   // IMPLICIT NONE; IMPLICIT REAL (A-H,O-Z), INTEGER (I-N)
@@ -466,6 +500,7 @@ class FortranParser {
     if (rest.text.starts_with("::")) rest = rest.substr(2);
     if (!ok) return;
     for (const LocatedText& item : SplitCommas(rest)) {
+      ok = true;
       const std::string& t = item.text;
       std::size_t name_end = 0;
       while (name_end < t.size() && (std::isalnum(static_cast<unsigned char>(t[name_end])) || t[name_end] == '_')) ++name_end;
@@ -497,6 +532,7 @@ class FortranParser {
         continue;
       }
       current_->declared[name] = FortranType::Character;
+      if (!item_length) assumed_[name] = item.span(0, name_end);
       current_->char_lengths[name] = std::move(item_length);
       if (bounds) {
         LocatedText array = item.substr(0, name_end);
@@ -875,6 +911,7 @@ class FortranParser {
   std::vector<Subprogram> out_;
   std::optional<Subprogram> current_;
   std::vector<OpenBlock> blocks_;
+  std::map<std::string, SourceSpan> assumed_;  // this subprogram's CHARACTER*(*) names, where declared
   int next_label_ = kFirstGeneratedLabel;
 };
 

@@ -230,7 +230,9 @@ bool IsCharacterExpr(const Expr& e, const Subprogram& sub) {
   for (const char* name : {kStringCall, kSubstringCall, kConcatCall, "CHAR", "ACHAR", "TRIM"}) {
     if (e.name == name) return true;
   }
-  return sub.arrays.contains(e.name) && sub.TypeOf(e.name) == FortranType::Character;
+  // An element of a CHARACTER array, or a reference to a FUNCTION the
+  // subprogram declares CHARACTER (substrings are ZZSUB by now).
+  return sub.TypeOf(e.name) == FortranType::Character && sub.declared.contains(e.name);
 }
 
 }  // namespace intgrl::lang::fst

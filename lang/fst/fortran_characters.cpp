@@ -113,7 +113,9 @@ long Inliner::CharLength(const Copy& c, const std::string& n) const {
 void Inliner::DeclareCharacter(Copy& c, const std::string& name) {
   const Subprogram& sub = *c.sub;
   const SourceSpan at = sub.arrays.contains(name) ? sub.arrays.at(name).span : sub.span;
-  std::optional<long> length = sub.CharLength(name);
+  // A CHARACTER*(*) FUNCTION's result has the length the reference gives it.
+  auto preset = c.char_lengths.find(name);
+  std::optional<long> length = preset != c.char_lengths.end() ? std::optional<long>(preset->second) : sub.CharLength(name);
   if (!length || *length < 1) {
     diags_.report(DiagCode::FortranUnsupported, at,
                   length ? name + " has length " + std::to_string(*length) + "; a CHARACTER variable has at least 1"
@@ -171,6 +173,18 @@ void Inliner::BindCharacterDummy(Copy& c, const std::string& dummy, long actual_
     return;
   }
   c.char_lengths[dummy] = declared.value_or(actual_length);
+}
+
+void Inliner::HoldCharacters(Copy& c, const std::string& dummy, std::vector<ExprPtr> codes, SourceSpan at,
+                             std::vector<StmtPtr>& out) {
+  BindCharacterDummy(c, dummy, static_cast<long>(codes.size()), at);
+  auto length = c.char_lengths.find(dummy);
+  if (length == c.char_lengths.end()) return;  // refused
+  codes.resize(static_cast<std::size_t>(length->second));
+  std::string local = c.prefix + dummy;
+  c.names[dummy] = local;
+  listing_.storage.push_back(ArrayDecl{local, static_cast<int>(std::max<std::size_t>(codes.size(), 1)), at});
+  StoreCodes(local, codes, at, c.call, c.sub->name + " argument " + dummy, out);
 }
 
 void Inliner::StoreCodes(const std::string& local, const std::vector<ExprPtr>& codes, SourceSpan at, SourceSpan call,
@@ -301,6 +315,15 @@ std::vector<ExprPtr> Inliner::Characters(const Expr& e, Copy& c, FunctionValues&
     out = Characters(*e.args[0], c, needs, depth);
     *trimmed = LenTrim(out, e.span);
     return out;
+  }
+  if (e.kind == ExprKind::Call && !c.names.contains(e.name) && !c.sub->arrays.contains(e.name)) {
+    const Subprogram* f = setup_.find_subprogram(e.name);
+    if (f != nullptr && f->is_function) {
+      long length = c.sub->TypeOf(e.name) == FortranType::Character ? c.sub->CharLength(e.name).value_or(-1) : -1;
+      ExprPtr result = ExpandFunction(*f, e, c, needs, depth, &length);
+      if (result->kind != ExprKind::Name) return out;  // refused
+      return RunCharacters(CharRun{result->name, WholeNumber(1, e.span), length}, e.span);
+    }
   }
   if (std::optional<CharRun> run = RunOf(e, c, needs, depth)) return RunCharacters(*run, e.span);
   if (!IsCharacter(e, c)) {

@@ -479,7 +479,12 @@ class Rewriter {
               .notes.push_back(DiagNote{def->span, "the DEFINE_CALL"});
           return;
         }
-        site.args.push_back(Target{"'" + *text, a.span(0, a.text.size())});
+        std::string inside;  // 'it''s' is it's
+        for (std::size_t k = 0; k < text->size(); ++k) {
+          inside += (*text)[k];
+          if ((*text)[k] == '\'' && k + 1 < text->size() && (*text)[k + 1] == '\'') ++k;
+        }
+        site.args.push_back(Target{"'" + inside, a.span(0, a.text.size())});
         continue;
       }
       bool is_name = !a.text.empty() && std::isalpha(static_cast<unsigned char>(a.text[0]));

@@ -130,16 +130,9 @@ void Inliner::BindActual(Copy& c, const Target& dummy, const Actual& a, std::vec
     BindCharacterDummy(c, dummy.name, a.char_length, a.span);
     return;
   }
-  // A quoted string: a local holds it, set at the start of the call.
   std::vector<ExprPtr> codes;
   for (unsigned char ch : a.text) codes.push_back(MakeNumber(static_cast<double>(ch), a.span));
-  BindCharacterDummy(c, dummy.name, static_cast<long>(codes.size()), a.span);
-  if (!c.char_lengths.contains(dummy.name)) return;  // refused
-  codes.resize(static_cast<std::size_t>(c.char_lengths[dummy.name]));
-  std::string local = c.prefix + dummy.name;
-  c.names[dummy.name] = local;
-  listing_.storage.push_back(ArrayDecl{local, static_cast<int>(std::max<std::size_t>(codes.size(), 1)), a.span});
-  StoreCodes(local, codes, a.span, c.call, "argument " + dummy.name, out);
+  HoldCharacters(c, dummy.name, std::move(codes), a.span, out);
 }
 
 bool Inliner::IsDummy(const Copy& c, const std::string& n) const {
@@ -176,6 +169,8 @@ void Inliner::DeclareLocals(Copy& c) {
     listing_.storage.push_back(ArrayDecl{local, static_cast<int>(*size), array.span});
   }
   for (const auto& [name, length] : c.sub->char_lengths) {
+    const Subprogram* f = setup_.find_subprogram(name);
+    if (f != nullptr && f->is_function && name != c.sub->name) continue;  // CHARACTER*8 F: a FUNCTION's type
     if (!IsDummy(c, name)) DeclareCharacter(c, name);
   }
 }

@@ -99,7 +99,8 @@ void Inliner::CheckAgainstDefinition(const Subprogram& f, const Expr& call) {
   }
 }
 
-ExprPtr Inliner::ExpandFunction(const Subprogram& f, const Expr& call, Copy& c, FunctionValues& needs, int depth) {
+ExprPtr Inliner::ExpandFunction(const Subprogram& f, const Expr& call, Copy& c, FunctionValues& needs, int depth,
+                                long* char_length) {
   // The model's reference is where every statement of the copy was expanded.
   SourceSpan site = c.sub != nullptr ? c.call : call.span;
   if (TooDeep(depth, call.span)) return MakeNumber(0.0, call.span);
@@ -111,7 +112,28 @@ ExprPtr Inliner::ExpandFunction(const Subprogram& f, const Expr& call, Copy& c, 
     return MakeNumber(0.0, call.span);
   }
   if (c.sub == nullptr) CheckAgainstDefinition(f, call);
+  const bool character = f.TypeOf(f.name) == FortranType::Character;
+  if (character != (char_length != nullptr)) {
+    diags_.report(DiagCode::FstCall, call.span,
+                  character ? f.name + " is a CHARACTER FUNCTION: reference it where a CHARACTER value stands, in a "
+                              "subprogram that declares it CHARACTER"
+                            : f.name + " is not a CHARACTER FUNCTION; its value is a number")
+        .notes.push_back(DiagNote{f.span, "the FUNCTION"});
+    return MakeNumber(0.0, call.span);
+  }
   Copy copy = StartCopy(f, site);
+  if (character) {
+    // CHARACTER*(*) FUNCTION F: the length the caller declares.
+    std::optional<long> own = f.CharLength(f.name);
+    if (!own && *char_length < 1) {
+      diags_.report(DiagCode::FortranUnsupported, call.span,
+                    "CHARACTER*(*) FUNCTION " + f.name + " takes its length from the caller's declaration, which "
+                    "must be a constant length here");
+      return MakeNumber(0.0, call.span);
+    }
+    copy.char_lengths[f.name] = own.value_or(*char_length);
+    *char_length = copy.char_lengths[f.name];
+  }
   for (std::size_t i = 0; i < call.args.size(); ++i) {
     const std::string& dummy = f.dummies[i].name;
     const Expr& a = *call.args[i];
@@ -124,14 +146,11 @@ ExprPtr Inliner::ExpandFunction(const Subprogram& f, const Expr& call, Copy& c, 
     }
     if (character || IsCharacter(a, c)) {
       // A CHARACTER expression: computed into the dummy's local, as a number is.
-      std::vector<ExprPtr> codes = character && IsCharacter(a, c) ? Characters(a, c, needs, depth) : std::vector<ExprPtr>{};
-      BindCharacterDummy(copy, dummy, IsCharacter(a, c) ? static_cast<long>(codes.size()) : -1, a.span);
-      if (!copy.char_lengths.contains(dummy)) continue;  // refused
-      codes.resize(static_cast<std::size_t>(copy.char_lengths[dummy]));
-      std::string local = copy.prefix + dummy;
-      copy.names[dummy] = local;
-      listing_.storage.push_back(ArrayDecl{local, static_cast<int>(std::max<std::size_t>(codes.size(), 1)), a.span});
-      StoreCodes(local, codes, a.span, site, f.name + " argument " + dummy, needs.statements);
+      if (!character || !IsCharacter(a, c)) {
+        BindCharacterDummy(copy, dummy, IsCharacter(a, c) ? 0 : -1, a.span);  // the mismatch, reported
+        continue;
+      }
+      HoldCharacters(copy, dummy, Characters(a, c, needs, depth), a.span, needs.statements);
       continue;
     }
     if (f.arrays.contains(dummy)) {

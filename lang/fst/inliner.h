@@ -118,6 +118,11 @@ class Inliner {
   void DeclareCharacter(Copy& c, const std::string& name);
   // A dummy CHARACTER argument: its length from the actual's.
   void BindCharacterDummy(Copy& c, const std::string& dummy, long actual_length, SourceSpan at);
+  // A CHARACTER dummy given a value, not a variable (a quoted string, or
+  // an expression passed to a FUNCTION): a local holds `codes`, set in `out`
+  // before the copy's statements.
+  void HoldCharacters(Copy& c, const std::string& dummy, std::vector<ExprPtr> codes, SourceSpan at,
+                      std::vector<StmtPtr>& out);
   // `local` (a STORAGE array of `codes.size()` slots) set to `codes`.
   void StoreCodes(const std::string& local, const std::vector<ExprPtr>& codes, SourceSpan at, SourceSpan call,
                   const std::string& text, std::vector<StmtPtr>& out);
@@ -143,7 +148,11 @@ class Inliner {
   // `e` with c's names; a reference to a user FUNCTION becomes the name of
   // its result, its copy appended to `needs`.
   ExprPtr CopyExpr(const Expr& e, Copy& c, FunctionValues& needs, int depth);
-  ExprPtr ExpandFunction(const Subprogram& f, const Expr& call, Copy& c, FunctionValues& needs, int depth);
+  // `char_length` is null where a number is expected; for a reference to a
+  // CHARACTER FUNCTION it holds the length the caller declares for it (-1:
+  // none) and receives the result's.
+  ExprPtr ExpandFunction(const Subprogram& f, const Expr& call, Copy& c, FunctionValues& needs, int depth,
+                         long* char_length = nullptr);
   void CheckAgainstDefinition(const Subprogram& f, const Expr& call);
   // The expressions of `s` (its names still the subprogram's) given c's
   // names, its FUNCTION references taken out: what must run before it is

@@ -217,6 +217,34 @@ const Printout kCases[] = {
          "   10 CONTINUE\n"
          "      END\n",
      "           3           3           1\n"},
+    {"CharacterFunctions",
+     "      CHARACTER*6 S, UPPER*4, TWICE*8, WRAP*10\n"
+         "      S = 'abc'\n"
+         "      WRITE(*,*) UPPER(S), '|', TWICE(S(1:2)), '|', WRAP(UPPER('xy'))\n"
+         "      IF (UPPER(S) .EQ. 'ABC') WRITE(*,*) 'upper', LEN(TWICE('q'))\n"
+         "      S = TWICE(S)\n"
+         "      WRITE(*,*) S, '|'\n",
+     "      CHARACTER*4 FUNCTION UPPER(T)\n"
+         "      CHARACTER*(*) T\n"
+         "      INTEGER I, K\n"
+         "      UPPER = T\n"
+         "      DO 10 I = 1, 4\n"
+         "         K = ICHAR(UPPER(I:I))\n"
+         "         IF (K .GE. 97 .AND. K .LE. 122) UPPER(I:I) = CHAR(K - 32)\n"
+         "   10 CONTINUE\n"
+         "      END\n"
+         "      CHARACTER*(*) FUNCTION TWICE(T)\n"
+         "      CHARACTER*(*) T\n"
+         "      TWICE = T // T\n"
+         "      END\n"
+         "      FUNCTION WRAP(T)\n"
+         "      CHARACTER*10 WRAP\n"
+         "      CHARACTER*(*) T\n"
+         "      WRAP = '<' // T // '>'\n"
+         "      END\n",
+     " ABC |abab    |<XY  >    \n"
+         " upper           8\n"
+         " abc   |\n"},
 
 };
 
@@ -281,6 +309,22 @@ TEST(FstCharacter, StringArgumentsOfDefineCall) {
   }
 }
 
+// A STRING argument keeps its case and blanks, and a doubled quote is
+// one quote (FORTRAN's rule for character constants): LEN('It''s  x') = 7.
+TEST(FstCharacter, AStringArgumentIsTheStringAsWritten) {
+  Printed p = RunPrinting(Edited(kRates, {{"DEFINE_CALL RATE(STRING, INPUT, OUTPUT)",
+                                           "DEFINE_CALL RATE(STRING, INPUT, OUTPUT)\nDEFINE_CALL SHOWS(STRING, OUTPUT)"},
+                                          {"   CALL RATE('half', X, RX)", "   CALL SHOWS('It''s  x', D)\n   CALL RATE('half', X, RX)"},
+                                          {"      SUBROUTINE RATE(NAME, X, RX)",
+                                           "      SUBROUTINE SHOWS(S, D)\n      CHARACTER*(*) S\n"
+                                           "      WRITE(*,'(I2,1X,A,\"|\")') LEN(S), S\n      D = 1.\n      END\n"
+                                           "      SUBROUTINE RATE(NAME, X, RX)"}}),
+                          Tier::Interp);
+  ASSERT_TRUE(p.loaded) << p.diagnostics;
+  ASSERT_EQ(p.status, RunStatus::Ok) << p.diagnostics;
+  EXPECT_EQ(p.text.substr(0, 12), " 7 It's  x|\n");
+}
+
 // ---- Misuse: located errors -------------------------------------------------
 
 struct Refused {
@@ -300,10 +344,11 @@ const Refused kRefused[] = {
     {"      CHARACTER*4 S\n      S = ADJUSTL(S)\n", "", "model.fst:12:11", kUnsupported, "ADJUSTL is not supported"},
     {"      CHARACTER*4 S\n      IF (LGE(S, 'a')) X = 1.\n", "", "model.fst:12:11", kUnsupported, "LGE is not supported"},
     {"      IMPLICIT CHARACTER*4 (C)\n", "", "model.fst:11:16", kUnsupported, "IMPLICIT CHARACTER"},
-    {"      CHARACTER*(*) S\n      S = 'a'\n", "", "model.fst:10:18", kUnsupported, "needs a constant length"},
+    {"      CHARACTER*(*) S\n      S = 'a'\n", "", "model.fst:11:21", kUnsupported, "needs a constant length"},
     {"      CHARACTER*4 A(2)\n      A = 'x'\n", "", "model.fst:12:7", kUnsupported, "whole CHARACTER array"},
-    {"      Z = F(X)\n", "      CHARACTER*4 FUNCTION F(X)\n      F = 'a'\n      END\n", "model.fst:14:7", kUnsupported,
-     "CHARACTER FUNCTIONs are not supported"},
+    {"      CHARACTER*4 F\n      CHARACTER*(*) G\n      WRITE(*,*) F(X), G(X)\n",
+     "      CHARACTER*4 FUNCTION F(X)\n      F = 'a'\n      END\n      CHARACTER*(*) FUNCTION G(X)\n      G = 'b'\n      END\n",
+     "model.fst:12:21", kUnsupported, "needs a constant length"},
     // Mistakes: E1104.
     {"      CHARACTER*4 S\n      X = S\n", "", "model.fst:12:11", kMalformed, "assigned to X, which is not CHARACTER"},
     {"      CHARACTER*4 S\n      S = 1.\n", "", "model.fst:12:11", kMalformed, "assigned a value that is not CHARACTER"},
@@ -321,6 +366,8 @@ const Refused kRefused[] = {
      "argument U is not CHARACTER"},
     {"      CALL T(X)\n", "      SUBROUTINE T(U)\n      CHARACTER*(*) U\n      END\n", "model.fst:11:14", kMismatch,
      "takes a CHARACTER argument U"},
+    {"      Z = F(X)\n", "      CHARACTER*4 FUNCTION F(X)\n      F = 'a'\n      END\n", "model.fst:11:11", kMismatch,
+     "F is a CHARACTER FUNCTION: reference it where a CHARACTER value stands"},
 };
 
 TEST(FstCharacter, MisuseIsALocatedError) {
