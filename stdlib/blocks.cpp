@@ -295,6 +295,16 @@ double Afgen(const double* a, double* s, const BlockContext& c) {
   return t.y[i - 1] + f * (t.y[i] - t.y[i - 1]);
 }
 
+// CSPLIN (FST): the natural cubic spline through the table's points, its
+// second derivatives computed once with the table (stdlib/spline.h). Out of
+// the table's range the end value, with AFGEN's warning.
+double Csplin(const double* a, double* s, const BlockContext& c) {
+  const Table& t = (*c.tables)[static_cast<std::size_t>(s[0])];
+  double end_value = 0.0;
+  if (!InRange("CSPLIN", t, a[1], s, c, end_value)) return end_value;
+  return SplineAt(t.x, t.y, t.curvature, Interval(t, a[1]), a[1]);
+}
+
 // NLFGEN: for x in (x[i-1], x[i]] the points x[i-2], x[i-1], x[i]; in the
 // first interval the first three points (csmp-language.md 7.2, found by
 // experiment against Stenstrom's example 8).

@@ -12,7 +12,10 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
+
+#include "stdlib/spline.h"
 
 namespace intgrl::stdlib {
 
@@ -38,8 +41,13 @@ enum class BlockTimeEvent { NoTimeEvent, Periodic, PulseEnd };
 
 // A FUNCTION table as the run uses it.
 struct Table {
+  Table() = default;
+  Table(std::vector<double> xs, std::vector<double> ys)
+      : x(std::move(xs)), y(std::move(ys)), curvature(NaturalSplineCurvature(x, y)) {}
+
   std::vector<double> x;
   std::vector<double> y;
+  std::vector<double> curvature;  // the natural cubic spline's second derivatives, for CSPLIN
 };
 
 // Something a block reports while a run goes on (AFGEN out of range, ...).
@@ -64,7 +72,7 @@ struct DebugSnapshot {
 struct BlockContext {
   double time = 0.0;
   bool keep = false;                           // an accepted time point: update history
-  const std::vector<Table>* tables = nullptr;  // for AFGEN and NLFGEN
+  const std::vector<Table>* tables = nullptr;  // for the table blocks: AFGEN, NLFGEN, CSPLIN
   std::vector<BlockEvent>* events = nullptr;   // reported by the run loop
   // Every slot, and where to put copies of them: for DEBUG only. Null where
   // no dump is wanted (the fault replay of fault_check.cpp).

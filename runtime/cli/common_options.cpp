@@ -30,12 +30,15 @@ void AddListingOptions(CLI::App& cmd, CommonArgs& args) {
                  "CONTRL or SAVE), csmp3, dslvs or fst (docs/fst.md)")
       ->check(CLI::IsMember({"auto", "csmp3", "dslvs", "fst"}));
   cmd.add_flag("--cols72", args.cols72, "ignore columns 73-80 of every card (sequence numbers)");
-  cmd.add_flag("--ibm-float", args.ibm_float,
-               "compute REALs as IBM System/360 short hexadecimal floats, truncated after every "
-               "operation, to match old printouts digit for digit (docs/ibm-float.md)");
+  CLI::Option* ibm = cmd.add_flag("--ibm-float", args.ibm_float,
+                                  "compute REALs as IBM System/360 short hexadecimal floats, truncated "
+                                  "after every operation, to match old printouts digit for digit "
+                                  "(docs/ibm-float.md)");
+  // One REAL arithmetic at a time: with both, one would be silently ignored.
   cmd.add_flag("--float32", args.float32,
                "compute REALs as IEEE single-precision floats, rounded after every operation and "
-               "store, as FST's FORTRAN does on a PC (docs/fst.md)");
+               "store, as FST's FORTRAN does on a PC (docs/fst.md)")
+      ->excludes(ibm);
   cmd.add_option("--nstar", args.nstar,
                  "n*v in a PARAM list: increment (Stenstrom's CSMP III reading, the default: n more "
                  "values, each v more than the last) or repeat (S/360: v n times)")

@@ -757,6 +757,9 @@ RunStatus RunSteps(ModelState& model, const RunSetup& setup, const RunHeader& he
                    Observer& observer, lang::DiagnosticSink& diags, RunStats& stats) {
   Loop loop(model, setup, header, observer, diags, stats);
   bool ok = loop.Run();
+  // The last point's warnings (an AFGEN input past its table at FINTIM):
+  // each step reports those of the step before it.
+  if (!model.block_events().empty()) ReportBlockEvents(model, diags);
   stats.method += loop.method_stats();
   if (setup.end != nullptr) *setup.end = loop.End();
   if (ok) return RunStatus::Ok;

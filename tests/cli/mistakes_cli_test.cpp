@@ -85,6 +85,15 @@ TEST(CliMistakes, AMisspeltOptionIsNamedWithASuggestion) {
   EXPECT_TRUE(Has(r.err, "did you mean --lanes?")) << r.err;
 }
 
+// Two REAL arithmetics cannot both take: before, --ibm-float won silently.
+TEST(CliMistakes, IbmFloatAndFloat32AreExclusive) {
+  TempDir d;
+  ProcessResult r = RunIntgrl("run " + d.Write("f.csmp", kFamily) + " --ibm-float --float32");
+  EXPECT_EQ(r.exit_status, 64);
+  EXPECT_TRUE(Has(r.err, "--ibm-float excludes --float32")) << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
 TEST(CliMistakes, AMisspeltSubcommandIsNamedWithASuggestion) {
   TempDir d;
   ProcessResult r = RunIntgrl("rnu " + d.Write("f.csmp", kFamily));

@@ -734,6 +734,58 @@ STOP
   EXPECT_EQ(Count(out.diagnostics, "test.csmp:5:1: warning[W0117]"), 1) << out.diagnostics;
 }
 
+// CSPLIN (an FST function, in every dialect): the natural cubic spline
+// through the points, by hand. SQ, the points of x*x at 0..3 (h = 1): the
+// inner curvatures solve 4 m1 + m2 = 12, m1 + 4 m2 = 12, so m1 = m2 = 2.4,
+// and at a midpoint y = (y0 + y1)/2 - (m0 + m1)/16: 0.35, 2.2, 6.35.
+// U, (0,0), (1,1), (3,0): 6 m1 = 6 ((0-1)/2 - 1) gives m1 = -1.5; at 0.5
+// 0.5 + 0.375*1.5/6 = 0.59375, at 2 (h = 2) 0.5 + 0.375*1.5*4/6 = 0.875.
+TEST(BlocksFunctionTables, CsplinIsTheNaturalCubicSpline) {
+  const char* text = R"(TITLE CSPLIN
+FUNCTION SQ = 0.,0., 1.,1., 2.,4., 3.,9.
+FUNCTION U = 0.,0., 1.,1., 3.,0.
+Y = CSPLIN(SQ, TIME)
+YU = CSPLIN(U, TIME)
+METHOD RKSFX
+TIMER FINTIM=3.5, DELT=0.5, PRDEL=0.5
+PRINT Y, YU
+END
+STOP
+)";
+  RunOutput out;
+  runtime::Series s = RunOk(text, &out);
+  const double tol = 1e-14;
+  const double y[] = {0.0, 0.35, 1.0, 2.2, 4.0, 6.35, 9.0, 9.0};  // above the range: y_n
+  for (int k = 0; k < 8; ++k) EXPECT_NEAR(ValueAt(s, "Y", 0.5 * k), y[k], tol) << 0.5 * k;
+  EXPECT_NEAR(ValueAt(s, "YU", 0.5), 0.59375, tol);
+  EXPECT_NEAR(ValueAt(s, "YU", 1.0), 1.0, tol);
+  EXPECT_NEAR(ValueAt(s, "YU", 2.0), 0.875, tol);
+  EXPECT_NEAR(ValueAt(s, "YU", 3.0), 0.0, tol);
+  EXPECT_NEAR(ValueAt(s, "YU", 3.5), 0.0, tol);
+  EXPECT_EQ(Count(out.diagnostics, "test.csmp:4:1: warning[W0117]"), 1) << out.diagnostics;
+  EXPECT_EQ(Count(out.diagnostics, "test.csmp:5:1: warning[W0117]"), 1) << out.diagnostics;
+}
+
+// Two points: the spline is the straight line, as AFGEN's.
+TEST(BlocksFunctionTables, CsplinOfTwoPointsIsLinear) {
+  runtime::Series s = RunOk("TITLE LINE\nFUNCTION L = 0.,1., 2.,5.\nY = CSPLIN(L, TIME)\nMETHOD RKSFX\n"
+                            "TIMER FINTIM=2.0, DELT=0.5, PRDEL=0.5\nPRINT Y\nEND\nSTOP\n");
+  for (int k = 0; k <= 4; ++k) EXPECT_NEAR(ValueAt(s, "Y", 0.5 * k), 1.0 + k, 1e-15);
+}
+
+// The warning of the run's last point is given too: X = 1.5 is past F's
+// range only at FINTIM (it was lost before, the run ending with it pending).
+TEST(BlocksFunctionTables, ARangeWarningAtFintimIsReported) {
+  for (const char* method : {"RKSFX", "RKS"}) {
+    RunOutput out;
+    runtime::Series s = RunOk(std::string("TITLE LAST\nFUNCTION F = 0.,0., 1.,2.\nY = AFGEN(F, TIME)\nMETHOD ") +
+                                  method + "\nTIMER FINTIM=1.5, DELT=0.5, PRDEL=0.5\nPRINT Y\nEND\nSTOP\n",
+                              &out);
+    EXPECT_DOUBLE_EQ(ValueAt(s, "Y", 1.5), 2.0);
+    EXPECT_EQ(Count(out.diagnostics, "test.csmp:3:1: warning[W0117]"), 1) << method << out.diagnostics;
+  }
+}
+
 TEST(BlocksFunctionTables, OddNumberOfEntriesIsE0106) {
   const char* text = R"(TITLE BAD TABLE
 FUNCTION F = 0.,1., 1.,3., 3.
