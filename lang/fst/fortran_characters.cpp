@@ -206,7 +206,8 @@ std::vector<ExprPtr> Inliner::RunCharacters(const CharRun& run, SourceSpan at) {
   return out;
 }
 
-std::optional<CharRun> Inliner::RunOf(const Expr& e, Copy& c, FunctionValues& needs, int depth) {
+std::optional<CharRun> Inliner::RunOf(const Expr& e, Copy& c, FunctionValues& needs, int depth,
+                                      std::optional<DynamicSubstring>* dynamic) {
   const Subprogram& sub = *c.sub;
   if (e.kind == ExprKind::Name && sub.TypeOf(e.name) == FortranType::Character) {
     if (sub.arrays.contains(e.name)) {
@@ -263,9 +264,21 @@ std::optional<CharRun> Inliner::RunOf(const Expr& e, Copy& c, FunctionValues& ne
              IsWhole(*upper.args[1]) && upper.args[1]->number >= 0) {
     length = static_cast<long>(upper.args[1]->number) + 1;
   } else {
-    diags_.report(DiagCode::FortranUnsupported, e.span,
-                  "a substring's length must be known when the subprogram is read: constant bounds, S(I:I) or "
-                  "S(I:I+3); this one's is not");
+    auto integer = [&](const Expr& b) {
+      ExprPtr v = CopyExpr(b, c, needs, depth);
+      const bool whole = IsWhole(b) || (b.kind == ExprKind::Name && sub.TypeOf(b.name) == FortranType::Integer);
+      return whole ? std::move(v) : MakeCall("INT", List(std::move(v)), b.span);
+    };
+    if (dynamic == nullptr) {
+      diags_.report(DiagCode::FortranUnsupported, e.span,
+                    "this substring's length is not known when the subprogram is read, which intgrl supports in an "
+                    "assignment, a comparison and an output list; not here (constant bounds, S(I:I) or S(I:I+3) "
+                    "are supported everywhere)");
+      return std::nullopt;
+    }
+    ExprPtr lo = integer(lower);
+    ExprPtr hi = to_end ? WholeNumber(static_cast<double>(base->length), e.span) : integer(upper);
+    *dynamic = DynamicSubstring{std::move(*base), std::move(lo), std::move(hi), e.span};
     return std::nullopt;
   }
   ExprPtr at = CopyExpr(lower, c, needs, depth);
@@ -274,6 +287,70 @@ std::optional<CharRun> Inliner::RunOf(const Expr& e, Copy& c, FunctionValues& ne
   ExprPtr first = FoldInteger(TokenKind::Plus, std::move(base->first),
                               FoldInteger(TokenKind::Minus, std::move(at), WholeNumber(1, e.span)));
   return CharRun{base->array, std::move(first), length};
+}
+
+// Position k of the base (k an expression), read only where it is in
+// lower..upper; where the substring is empty, position 1, so that only a
+// non-empty substring outside its value faults (E1060).
+ExprPtr DynamicElement(const DynamicSubstring& d, ExprPtr k) {
+  const SourceSpan at = d.span;
+  ExprPtr within = MakeCall("MIN0", List(std::move(k), CloneExpr(*d.upper)), at);
+  ExprPtr empty_test = MakeBinary(TokenKind::Minus, CloneExpr(*d.upper), CloneExpr(*d.lower));
+  ExprPtr position = MakeCall("INSW", List(std::move(empty_test), WholeNumber(1, at), std::move(within)), at);
+  ExprPtr element = FoldInteger(TokenKind::Plus, FoldInteger(TokenKind::Minus, CloneExpr(*d.base.first), WholeNumber(1, at)),
+                                std::move(position));
+  return MakeCall(d.base.array, List(std::move(element)), at);
+}
+
+std::vector<ExprPtr> Inliner::DynamicCharacters(const DynamicSubstring& d) {
+  const SourceSpan at = d.span;
+  std::vector<ExprPtr> out;
+  for (long p = 1; p <= d.base.length; ++p) {
+    // Position k = lower + p - 1 of the base; a blank past upper.
+    ExprPtr k = FoldInteger(TokenKind::Plus, CloneExpr(*d.lower), WholeNumber(static_cast<double>(p - 1), at));
+    ExprPtr past = MakeBinary(TokenKind::Minus, CloneExpr(*d.upper), CloneExpr(*k));
+    out.push_back(MakeCall("INSW", List(std::move(past), WholeNumber(kBlank, at), DynamicElement(d, std::move(k))), at));
+  }
+  return out;
+}
+
+void Inliner::AssignDynamic(const DynamicSubstring& d, std::vector<ExprPtr> value, const Stmt& s, Copy& c,
+                            std::vector<StmtPtr>& statements) {
+  const SourceSpan at = s.span;
+  // The value first (it may read the target), then each position p of the
+  // base with lower <= p <= upper gets character p - lower + 1 of it.
+  const auto n = static_cast<long>(value.size());
+  std::string temp = c.prefix + "ZZCH" + std::to_string(++char_temps_);
+  listing_.storage.push_back(ArrayDecl{temp, static_cast<int>(std::max<long>(n, 1)), at});
+  StoreCodes(temp, value, at, c.call, s.text, statements);
+  // A non-empty substring outside its value faults here, as it reads its ends (E1060).
+  std::string check = c.prefix + "ZZCHK";
+  ExprPtr ends = MakeBinary(TokenKind::Plus, DynamicElement(d, CloneExpr(*d.lower)), DynamicElement(d, CloneExpr(*d.upper)));
+  StmtPtr read = MakeAssignment(check, std::move(ends), at, s.text);
+  read->expanded_at = c.call;
+  statements.push_back(std::move(read));
+  for (long p = 1; p <= d.base.length; ++p) {
+    ExprPtr m = FoldInteger(TokenKind::Minus, WholeNumber(static_cast<double>(p + 1), at), CloneExpr(*d.lower));
+    ExprPtr code = WholeNumber(kBlank, at);
+    if (n > 0) {
+      ExprPtr past = MakeBinary(TokenKind::Minus, WholeNumber(static_cast<double>(n), at), CloneExpr(*m));
+      ExprPtr held = MakeCall(temp, List(MakeCall("MAX0", List(WholeNumber(1, at), MakeCall("MIN0", List(std::move(m), WholeNumber(static_cast<double>(n), at)), at)), at)), at);
+      code = MakeCall("INSW", List(std::move(past), WholeNumber(kBlank, at), std::move(held)), at);
+    }
+    StmtPtr a = MakeAssignment(d.base.array, std::move(code), at, s.text);
+    a->index = FoldInteger(TokenKind::Plus, CloneExpr(*d.base.first), WholeNumber(static_cast<double>(p - 1), at));
+    a->expanded_at = c.call;
+    ExprPtr from = MakeBinary(TokenKind::Le, CloneExpr(*d.lower), WholeNumber(static_cast<double>(p), at));
+    ExprPtr to = MakeBinary(TokenKind::Le, WholeNumber(static_cast<double>(p), at), CloneExpr(*d.upper));
+    auto guard = std::make_unique<Stmt>();
+    guard->kind = StmtKind::BlockIf;
+    guard->span = at;
+    guard->text = s.text;
+    guard->expanded_at = c.call;
+    guard->branches.push_back(IfBranch{MakeBinary(TokenKind::And, std::move(from), std::move(to)), at, {}});
+    guard->branches.back().body.push_back(std::move(a));
+    statements.push_back(std::move(guard));
+  }
 }
 
 std::vector<ExprPtr> Inliner::Characters(const Expr& e, Copy& c, FunctionValues& needs, int depth, ExprPtr* trimmed) {
@@ -325,7 +402,18 @@ std::vector<ExprPtr> Inliner::Characters(const Expr& e, Copy& c, FunctionValues&
       return RunCharacters(CharRun{result->name, WholeNumber(1, e.span), length}, e.span);
     }
   }
-  if (std::optional<CharRun> run = RunOf(e, c, needs, depth)) return RunCharacters(*run, e.span);
+  std::optional<DynamicSubstring> dynamic;
+  if (std::optional<CharRun> run = RunOf(e, c, needs, depth, trimmed ? &dynamic : nullptr)) {
+    return RunCharacters(*run, e.span);
+  }
+  if (dynamic) {
+    // Where trailing blanks do not matter; an output list writes MAX(0, J - I + 1) of them.
+    out = DynamicCharacters(*dynamic);
+    ExprPtr count = MakeBinary(TokenKind::Minus, FoldInteger(TokenKind::Plus, CloneExpr(*dynamic->upper), WholeNumber(1, e.span)),
+                               CloneExpr(*dynamic->lower));
+    *trimmed = MakeCall("MAX0", List(WholeNumber(0, e.span), std::move(count)), e.span);
+    return out;
+  }
   if (!IsCharacter(e, c)) {
     diags_.report(DiagCode::FortranSyntax, e.span, "expected a CHARACTER value here");
   }
@@ -494,8 +582,9 @@ bool Inliner::CopyCharacterAssignment(const Stmt& s, Copy& c, std::vector<StmtPt
   } else {
     CheckNotData(c, target);
   }
-  std::optional<CharRun> run = RunOf(*named, c, needs, depth);
-  if (!run) return true;
+  std::optional<DynamicSubstring> dynamic;
+  std::optional<CharRun> run = RunOf(*named, c, needs, depth, &dynamic);
+  if (!run && !dynamic) return true;
   if (RefusedCharacterFunction(*s.value, c)) return true;
   if (!IsCharacter(*s.value, c)) {
     diags_.report(DiagCode::FortranSyntax, s.value->span, "CHARACTER " + target.name + " is assigned a value that is not CHARACTER");
@@ -505,6 +594,14 @@ bool Inliner::CopyCharacterAssignment(const Stmt& s, Copy& c, std::vector<StmtPt
   std::vector<ExprPtr> value = Characters(*s.value, c, needs, depth, &ignored);
   const SourceSpan at = s.span;
   std::vector<StmtPtr> statements = std::move(needs.statements);
+  if (dynamic) {
+    AssignDynamic(*dynamic, std::move(value), s, c, statements);
+    StmtPtr last = std::move(statements.back());
+    statements.pop_back();
+    last->label = MoveLabel(s.label, c);
+    Place(std::move(statements), std::move(last), out);
+    return true;
+  }
   bool overlaps = false;
   for (const ExprPtr& ch : value) overlaps = overlaps || Reads(*ch, run->array);
   if (overlaps) {

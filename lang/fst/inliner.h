@@ -59,6 +59,14 @@ struct CharRun {
   long length = 0;
 };
 
+// S(I:J) whose length is not known when the copy is made: positions
+// `lower`..`upper` (INTEGER expressions) of the value `base`.
+struct DynamicSubstring {
+  CharRun base;
+  ExprPtr lower, upper;
+  SourceSpan span;
+};
+
 // A whole number (INTEGER) constant, and a op b (+, -, *) folded when both
 // are whole numbers (fortran_arrays.cpp).
 bool IsWhole(const Expr& e);
@@ -129,8 +137,15 @@ class Inliner {
   // The character codes of CHARACTER expression `e`; `trimmed` (if given)
   // allows TRIM at the top and receives the length written, LEN_TRIM.
   std::vector<ExprPtr> Characters(const Expr& e, Copy& c, FunctionValues& needs, int depth, ExprPtr* trimmed = nullptr);
-  // A CHARACTER variable, array element or substring of them.
-  std::optional<CharRun> RunOf(const Expr& e, Copy& c, FunctionValues& needs, int depth);
+  // A CHARACTER variable, array element or substring of them. A substring
+  // whose length is not known is an error, or (given `dynamic`) put there.
+  std::optional<CharRun> RunOf(const Expr& e, Copy& c, FunctionValues& needs, int depth,
+                               std::optional<DynamicSubstring>* dynamic = nullptr);
+  // Its characters in the base's length, blanks past its end.
+  std::vector<ExprPtr> DynamicCharacters(const DynamicSubstring& d);
+  // S(I:J) = value: each position of the base between I and J, a statement.
+  void AssignDynamic(const DynamicSubstring& d, std::vector<ExprPtr> value, const Stmt& s, Copy& c,
+                     std::vector<StmtPtr>& statements);
   std::vector<ExprPtr> RunCharacters(const CharRun& run, SourceSpan at);
   // A relation between CHARACTER values, blank-padded.
   ExprPtr CompareCharacters(const Expr& e, Copy& c, FunctionValues& needs, int depth);

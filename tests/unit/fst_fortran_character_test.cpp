@@ -245,6 +245,37 @@ const Printout kCases[] = {
      " ABC |abab    |<XY  >    \n"
          " upper           8\n"
          " abc   |\n"},
+    {"DynamicSubstrings",
+     "      CHARACTER*8 S, T\n"
+         "      CHARACTER*4 A(2)\n"
+         "      INTEGER I, J, N\n"
+         "      S = 'abcdefgh'\n"
+         "      N = 3\n"
+         "      WRITE(*,*) S(1:N), '|', S(N:), '|', S(N+1:N+N), '|', S(5:N), '|'\n"
+         "      WRITE(*,'(A,\"|\",A)') S(1:LEN_TRIM(S) - 2), S(N:N - 1)\n"
+         "      T = S(2:N)\n"
+         "      WRITE(*,*) T, '|', T(1:N-1) .EQ. 'bc', S(1:N) .EQ. 'abc', S(1:N) .LT. 'abcd'\n"
+         "      I = 2\n"
+         "      J = 6\n"
+         "      S(I:J) = 'XY'\n"
+         "      WRITE(*,*) S\n"
+         "      S(I+1:J) = S(1:J)\n"
+         "      WRITE(*,*) S\n"
+         "      S(J:I) = 'zzz'\n"
+         "      WRITE(*,*) S\n"
+         "      A(1) = 'pqrs'\n"
+         "      A(2) = 'tuvw'\n"
+         "      DO 10 I = 1, 2\n"
+         "   10 A(I)(I:I+I) = '**'\n"
+         "      WRITE(*,*) A(1), A(2), A(2)(2:N)\n",
+     "",
+     " abc|cdefgh|def||\n"
+         "abcdef|\n"
+         " bc      | T T T\n"
+         " aXY   gh\n"
+         " aXaXY gh\n"
+         " aXaXY gh\n"
+         " **rst** **\n"},
 
 };
 
@@ -325,6 +356,18 @@ TEST(FstCharacter, AStringArgumentIsTheStringAsWritten) {
   EXPECT_EQ(p.text.substr(0, 12), " 7 It's  x|\n");
 }
 
+// A substring of unknown length outside its value stops the run where
+// it stands (gfortran, without -fcheck=bounds, would read or write past
+// the variable): S(2:K) with K = 9 of a CHARACTER*4.
+TEST(FstCharacter, ADynamicSubstringOutsideItsValueStopsTheRun) {
+  Printed p = RunPrinting(OneShot("      CHARACTER*4 S\n      INTEGER K\n      K = 9\n      S(2:K) = 'a'\n"), Tier::Interp);
+  ASSERT_TRUE(p.loaded) << p.diagnostics;
+  EXPECT_NE(p.status, RunStatus::Ok);
+  EXPECT_NE(p.diagnostics.find("model.fst:14:8: error[E1060]: subscript 9 is outside its array, in S(2:K)='a'"),
+            std::string::npos)
+      << p.diagnostics;
+}
+
 // ---- Misuse: located errors -------------------------------------------------
 
 struct Refused {
@@ -337,8 +380,8 @@ struct Refused {
 
 const Refused kRefused[] = {
     // What intgrl does not support: E1103 naming it.
-    {"      CHARACTER*4 S\n      INTEGER I, J\n      S(I:J) = 'a'\n", "", "model.fst:13:8", kUnsupported,
-     "a substring's length must be known"},
+    {"      CHARACTER*4 S\n      INTEGER K\n      S = 'ab' // S(1:K)\n", "", "model.fst:13:20", kUnsupported,
+     "this substring's length is not known when the subprogram is read"},
     {"      CHARACTER*4 S\n      S = TRIM(S) // 'a'\n", "", "model.fst:12:11", kUnsupported, "TRIM is supported in"},
     {"      CHARACTER*(N+1) S\n", "", "model.fst:11:18", kUnsupported, "a CHARACTER length is"},
     {"      CHARACTER*4 S\n      S = ADJUSTL(S)\n", "", "model.fst:12:11", kUnsupported, "ADJUSTL is not supported"},
