@@ -18,6 +18,7 @@
 #include "runtime/eval/fault_check.h"
 #include "runtime/common/fp_flags.h"
 #include "runtime/common/number_format.h"
+#include "runtime/solve/next_event.h"
 #include "runtime/solve/rk.h"
 
 namespace intgrl::runtime {
@@ -135,8 +136,11 @@ class Loop {
   }
   bool PrintTick(long long n) const { return n % header_.timer.print_every == 0 || n == last_tick_; }
   bool SaveTick(long long n) const { return n % header_.timer.save_every == 0 || n == last_tick_; }
-  // The first grid point after the last one reached that matters to the method.
-  long long NextTick() const { return std::min((tick_ / stride_ + 1) * stride_, last_tick_); }
+  // The first grid point after the last one reached that matters to the
+  // method: every one but for a variable-step method (no division then).
+  long long NextTick() const {
+    return std::min(stride_ == 1 ? tick_ + 1 : (tick_ / stride_ + 1) * stride_, last_tick_);
+  }
   // An event at t itself (within the merge tolerance), or NaN.
   double EventAt(double t) const;
 
@@ -155,7 +159,8 @@ class Loop {
     bool is_tick = true;        // time is the grid point
     double event_time = kNoEvent;  // the event at time, if any
   };
-  Target NextTarget() const;
+  // Inline: the plain steps ask before every step (RunPlainSteps).
+  [[gnu::always_inline]] Target NextTarget();
   StepRequest RequestFor(const Target& g) const;
   bool Accept(double reached, const Target& g);
   bool FinishInStep();
@@ -208,6 +213,7 @@ class Loop {
   std::vector<char> met_;
   double previous_t_ = 0.0;
   EvalWindow step_window_;
+  NextEventCache next_event_;
 
   double delt_ = 0.0;
   TimeBase time_base_;
@@ -250,7 +256,8 @@ Loop::Loop(ModelState& model, const RunSetup& setup, const RunHeader& header, Ob
       switching_outputs_(SwitchingBlockOutputs(model.program())),
       switching_before_(switching_outputs_.size()),
       breakpoint_phases_{&model.program().step_start, &model.program().derivative},
-      breakpoint_scan_(faults_.SlotsAfter(breakpoint_phases_)) {
+      breakpoint_scan_(faults_.SlotsAfter(breakpoint_phases_)),
+      next_event_(model.program()) {
   const RunTimer& plan = header.timer;
   delt_ = plan.values.delt;
   time_base_ = setup.time_base;
@@ -517,11 +524,11 @@ bool Loop::Fail(const StepResult& r) {
 // The end of the next step: the next grid point that matters, or an event
 // before it (one within the merge tolerance of the grid point is taken to
 // be at it).
-Loop::Target Loop::NextTarget() const {
+inline Loop::Target Loop::NextTarget() {
   Target g;
   g.tick = NextTick();
   g.time = TickTime(g.tick);
-  const double te = NextEventTime(program_, model_.slots(), t_, control_.event_merge_tolerance);
+  const double te = next_event_.Next(model_.slots(), t_, control_.event_merge_tolerance);
   if (te < g.time - Tolerance(g.time)) {
     g.time = te;
     g.is_tick = false;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "runtime/solve/next_event.h"
+
 namespace intgrl::runtime {
 
 namespace {
@@ -30,7 +32,7 @@ double NextTimeOf(const Program::TimeEvent& e, const double* slots, double after
 
 double NextEventTime(const Program& program, const double* slots, double t, double tolerance) {
   double next = std::numeric_limits<double>::infinity();
-  const double beyond = t + tolerance * std::max(1.0, std::fabs(t));
+  const double beyond = EventSearchStart(t, tolerance);
   for (const Program::TimeEvent& e : program.time_events) next = std::min(next, NextTimeOf(e, slots, beyond));
   return next;
 }

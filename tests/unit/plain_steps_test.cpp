@@ -133,6 +133,47 @@ END
   EXPECT_NEAR(ValueAt(o.out.runs.front(), "Y", 0.5), 0.125, 1e-12);
 }
 
+TEST_P(EveryTierAndMethod, APulseEndingInsideABatchIsLandedOn) {
+  // A trigger on from 0.375 to 0.4 starts a PULSE of width 0.25 (on while
+  // TIME - 0.375 < 0.25 or the trigger is on), whose end (0.625, an event
+  // whose time the block sets during the run) falls inside the batch from
+  // the row at 0.5 to the row at 1: Y = 10*0.25 = 2.5 at the end, 10*(0.5 -
+  // 0.375) = 1.25 at 0.5. Three events (0.4 on the grid), two steps more
+  // than the grid's 100.
+  Outcome o = ExpectSameBothWays(R"(DERIVATIVE
+S = STEP(0.375) - STEP(0.4)
+P1 = PULSE(0.25, S)
+Y = INTGRL(0.0, 10.0*P1)
+CONTRL FINTIM=1.0, DELT=0.01
+PRINT 0.5, Y
+END
+)", setting(), 0.01, 0.5);
+  EXPECT_EQ(o.out.status, runtime::RunStatus::Ok) << o.out.diagnostics;
+  EXPECT_EQ(o.stats.events, 3);
+  EXPECT_EQ(o.stats.steps, 102);
+  ASSERT_FALSE(o.out.runs.empty());
+  EXPECT_NEAR(ValueAt(o.out.runs.front(), "Y", 0.5), 1.25, 1e-12);
+  EXPECT_NEAR(Last(o.out.runs.front(), "Y"), 2.5, 1e-12);
+}
+
+TEST_P(EveryTierAndMethod, AnImpulseTrainInsideABatchIsLandedOn) {
+  // Impulses at 0.055 + k*0.3 (a repeating event), each starting a pulse
+  // of 0.1: four pulses of area 0.1 by FINTIM = 1.2, all inside the two
+  // batches between the rows at 0, 0.6 and 1.2.
+  Outcome o = ExpectSameBothWays(R"(DERIVATIVE
+T1 = IMPULS(0.055, 0.3)
+P1 = PULSE(0.1, T1)
+Y = INTGRL(0.0, P1)
+CONTRL FINTIM=1.2, DELT=0.01
+PRINT 0.6, Y
+END
+)", setting(), 0.01, 0.6);
+  EXPECT_EQ(o.out.status, runtime::RunStatus::Ok) << o.out.diagnostics;
+  ASSERT_FALSE(o.out.runs.empty());
+  EXPECT_NEAR(ValueAt(o.out.runs.front(), "Y", 0.6), 0.2, 1e-12);
+  EXPECT_NEAR(Last(o.out.runs.front(), "Y"), 0.4, 1e-12);
+}
+
 TEST_P(EveryTierAndMethod, AFinishCrossingInsideABatchStopsAtTheSameTime) {
   // Y = TIME (exact under every method) reaches 0.445 at TIME = 0.445,
   // inside the step from 0.44 to 0.45, between the rows at 0 and 1: the
