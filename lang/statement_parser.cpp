@@ -1,4 +1,4 @@
-// The statement parser: assignments, IF forms, GO TO and CONTINUE.
+// The statement parser: assignments, IF forms, GO TO (plain and computed), DO and CONTINUE.
 //
 // The card's text is squeezed first (blanks dropped, as FORTRAN does), so
 // `GO TO 10` arrives as the name GOTO10 and `END IF` as ENDIF. A leading
@@ -7,6 +7,8 @@
 
 #include <cctype>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "lang/ast_util.h"
 
@@ -62,14 +64,22 @@ bool LooksLikeAssignment(const TokenCursor& cur) {
 // True for `DO 10 I=1,N`, which squeezes to the name DO10I, '=' and a list
 // with a comma outside parentheses. Without that comma, `DO10I=1.5` is an
 // assignment, as in FORTRAN.
+// FORTRAN 77 also allows a comma after the label, `DO 10, I=1,N`: the name
+// DO10, ',', the variable, '='.
 bool LooksLikeDo(const TokenCursor& cur) {
   std::string_view name = cur.peek().text;
   if (cur.peek().kind != TokenKind::Name || !name.starts_with("DO")) return false;
   std::size_t i = 2;
   while (i < name.size() && std::isdigit(static_cast<unsigned char>(name[i]))) ++i;
-  if (i == 2 || i == name.size() || cur.peek(1).kind != TokenKind::Equals) return false;
+  if (i == 2) return false;
+  std::size_t equals = 1;
+  if (i == name.size()) {
+    if (cur.peek(1).kind != TokenKind::Comma || cur.peek(2).kind != TokenKind::Name) return false;
+    equals = 3;
+  }
+  if (cur.peek(equals).kind != TokenKind::Equals) return false;
   int depth = 0;
-  for (std::size_t k = 2; cur.peek(k).kind != TokenKind::End; ++k) {
+  for (std::size_t k = equals + 1; cur.peek(k).kind != TokenKind::End; ++k) {
     TokenKind kind = cur.peek(k).kind;
     if (kind == TokenKind::LParen) ++depth;
     if (kind == TokenKind::RParen) --depth;
@@ -132,7 +142,13 @@ StmtPtr ParseDo(TokenCursor& cur, SourceSpan span, const std::string& text) {
   StmtPtr s = NewStmt(StmtKind::Do, span, text);
   s->goto_target = std::stoi(std::string(name.substr(2, std::min<std::size_t>(i - 2, 9))));
   s->target_span = cur.span(head);
-  s->targets.push_back(Target{std::string(name.substr(i)), cur.span(head)});
+  if (i < name.size()) {
+    s->targets.push_back(Target{std::string(name.substr(i)), cur.span(head)});
+  } else {  // DO 10, I = ...
+    cur.next();
+    const Token& variable = cur.next();
+    s->targets.push_back(Target{std::string(variable.text), cur.span(variable)});
+  }
   cur.expect(TokenKind::Equals, "'=' in the DO statement");
   s->args.push_back(ParseExpression(cur));
   cur.expect(TokenKind::Comma, "',' between the DO limits");
@@ -251,10 +267,53 @@ StmtPtr ParseCall(TokenCursor& cur, SourceSpan span, const std::string& text) {
   return ParseUserCall(cur, span, text);
 }
 
-// simple-statement -> assignment | 'GOTO' label | 'CONTINUE'
+// computed-goto -> 'GOTO' '(' label { ',' label } ')' [ ',' ] expr: to the
+// k-th label when the expression is k, else on to the next statement. It
+// becomes a block IF of GO TOs: IF (e .EQ. 1) GO TO l1, ELSE IF (e .EQ. 2) ...
+StmtPtr ParseComputedGoto(TokenCursor& cur, SourceSpan span, const std::string& text) {
+  cur.next();  // GOTO
+  cur.next();  // (
+  std::vector<std::pair<int, SourceSpan>> labels;
+  do {
+    const Token& t = cur.peek();
+    if (t.kind != TokenKind::Integer) {
+      cur.error(DiagCode::Syntax, "expected a statement number in the computed GO TO");
+      return nullptr;
+    }
+    labels.emplace_back(std::stoi(std::string(t.text.substr(0, 9))), cur.span(t));
+    cur.next();
+  } while (cur.accept(TokenKind::Comma));
+  if (!cur.expect(TokenKind::RParen, "')' after the statement numbers")) return nullptr;
+  cur.accept(TokenKind::Comma);
+  ExprPtr index = ParseExpression(cur);
+  if (!cur.at_end()) {
+    cur.error(DiagCode::Syntax, "unexpected text after the computed GO TO");
+    return nullptr;
+  }
+  StmtPtr s = NewStmt(StmtKind::BlockIf, span, text);
+  for (std::size_t k = 0; k < labels.size(); ++k) {
+    const auto& [label, label_span] = labels[k];
+    IfBranch branch;
+    branch.condition =
+        MakeBinary(TokenKind::Eq, CloneExpr(*index), MakeNumber(static_cast<double>(k + 1), label_span));
+    branch.span = label_span;
+    StmtPtr jump = NewStmt(StmtKind::Goto, span, text);
+    jump->goto_target = label;
+    jump->target_span = label_span;
+    branch.body.push_back(std::move(jump));
+    s->branches.push_back(std::move(branch));
+  }
+  return s;
+}
+
+// simple-statement -> assignment | 'GOTO' label | computed-goto | 'CONTINUE'
 StmtPtr ParseSimpleStatement(TokenCursor& cur, SourceSpan span, const std::string& text,
                              bool has_label) {
   const Token& t = cur.peek();
+  if (t.kind == TokenKind::Name && t.text == "GOTO" && cur.peek(1).kind == TokenKind::LParen &&
+      !LooksLikeAssignment(cur)) {
+    return ParseComputedGoto(cur, span, text);
+  }
   if (t.kind == TokenKind::Name && IsGotoName(t.text)) {
     StmtPtr s = NewStmt(StmtKind::Goto, span, text);
     s->goto_target = std::stoi(std::string(t.text.substr(4, 9)));

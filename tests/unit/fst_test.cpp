@@ -221,6 +221,23 @@ TEST(FstFortran, ArithmeticIfAndGoTo) {
                                "      GO TO 40\n   30 Y = 3.\n   40 CONTINUE\n")), 3.0);
 }
 
+TEST(FstFortran, ComputedGoTo) {
+  const std::string targets = "   10 Y = 1.\n      RETURN\n   20 Y = 2.\n      RETURN\n   30 Y = 3.\n";
+  // K = 2: the second label, Y = 2; with the optional comma before K too.
+  EXPECT_DOUBLE_EQ(YOf(OneCall("      K = 2\n      GO TO (10, 20, 30) K\n" + targets)), 2.0);
+  EXPECT_DOUBLE_EQ(YOf(OneCall("      K = 3\n      GO TO (10, 20, 30), K\n" + targets)), 3.0);
+  // K = 4 is past the list (and 0 before it): on to the next statement, Y = 1.
+  EXPECT_DOUBLE_EQ(YOf(OneCall("      K = 4\n      GOTO (10, 20, 30) K\n" + targets)), 1.0);
+  EXPECT_DOUBLE_EQ(YOf(OneCall("      K = 0\n      GOTO (10, 20, 30) K\n" + targets)), 1.0);
+  // The index is an expression: INT(X) - 5 = 2.
+  EXPECT_DOUBLE_EQ(YOf(OneCall("      GO TO (10, 20, 30) INT(X) - 5\n" + targets)), 2.0);
+}
+
+TEST(FstFortran, DoWithACommaAfterTheLabel) {
+  // DO 10, I = 1, 3 (FORTRAN 77's optional comma): Y = 1 + 2 + 3 = 6.
+  EXPECT_DOUBLE_EQ(YOf(OneCall("      Y = 0.\n      DO 10, I = 1, 3\n      Y = Y + I\n   10 CONTINUE\n")), 6.0);
+}
+
 TEST(FstFortran, NestedCallsAndTheirLabels) {
   // SUB calls TWICE twice; both copies have a statement 10.
   std::string text = OneCall("      CALL TWICE(X, A)\n      CALL TWICE(A, Y)\n");
