@@ -409,6 +409,11 @@ std::vector<ExprPtr> Inliner::Characters(const Expr& e, Copy& c, FunctionValues&
   if (dynamic) {
     // Where trailing blanks do not matter; an output list writes MAX(0, J - I + 1) of them.
     out = DynamicCharacters(*dynamic);
+    if (!out.empty()) {
+      // A non-empty substring past its value's end faults (E1060) as it reads its last position.
+      ExprPtr end = DynamicElement(*dynamic, CloneExpr(*dynamic->upper));
+      out[0] = MakeBinary(TokenKind::Plus, std::move(out[0]), MakeBinary(TokenKind::Star, WholeNumber(0, e.span), std::move(end)));
+    }
     ExprPtr count = MakeBinary(TokenKind::Minus, FoldInteger(TokenKind::Plus, CloneExpr(*dynamic->upper), WholeNumber(1, e.span)),
                                CloneExpr(*dynamic->lower));
     *trimmed = MakeCall("MAX0", List(WholeNumber(0, e.span), std::move(count)), e.span);

@@ -51,6 +51,21 @@ int RoundedExponent(double x, int digits) {
 
 double Single(double x) { return static_cast<double>(static_cast<float>(x)); }
 
+// A CHARACTER value's length is at most a WRITE's values.
+constexpr std::size_t kMaxCharacters = 250;
+
+// `v` as a count in 0..limit (NaN: 0).
+std::size_t Count(double v, std::size_t limit) {
+  return v > 0.0 ? static_cast<std::size_t>(std::min(v, static_cast<double>(limit))) : 0;
+}
+
+// The byte of character code `v`: FORTRAN's CHAR(I) of I outside 0-255 is
+// undefined; here it is taken modulo 256 (a NaN is '?').
+char CodeChar(double v) {
+  if (!(std::fabs(v) < 2147483648.0)) return '?';
+  return static_cast<char>(static_cast<unsigned char>(static_cast<long>(v) & 0xFF));
+}
+
 // Where each value of the statement starts in `values`: a CHARACTER value
 // takes its length L, the length written, then L codes
 // (lang/fst/output_statement.h).
@@ -65,7 +80,7 @@ std::vector<std::size_t> ValueStarts(const lang::fst::OutputStatement& statement
   std::size_t at = 0;
   for (bool c : character) {
     starts.push_back(at);
-    at += c && at < values.size() ? 2 + static_cast<std::size_t>(std::max(values[at], 0.0)) : 1;
+    at += c && at < values.size() ? 2 + Count(values[at], kMaxCharacters) : 1;
   }
   return starts;
 }
@@ -73,12 +88,10 @@ std::vector<std::size_t> ValueStarts(const lang::fst::OutputStatement& statement
 // The characters of the CHARACTER value that starts at `start`.
 std::string Characters(const std::vector<double>& values, std::size_t start) {
   if (start + 1 >= values.size()) return "";
-  const auto length = static_cast<std::size_t>(std::max(values[start], 0.0));
-  const auto written = std::min(length, static_cast<std::size_t>(std::max(values[start + 1], 0.0)));
+  const std::size_t length = Count(values[start], kMaxCharacters);
+  const std::size_t written = Count(values[start + 1], length);
   std::string out;
-  for (std::size_t k = 0; k < written && start + 2 + k < values.size(); ++k) {
-    out += static_cast<char>(static_cast<unsigned char>(values[start + 2 + k]));
-  }
+  for (std::size_t k = 0; k < written && start + 2 + k < values.size(); ++k) out += CodeChar(values[start + 2 + k]);
   return out;
 }
 

@@ -366,6 +366,15 @@ TEST(FstCharacter, ADynamicSubstringOutsideItsValueStopsTheRun) {
   EXPECT_NE(p.diagnostics.find("model.fst:14:8: error[E1060]: subscript 9 is outside its array, in S(2:K)='a'"),
             std::string::npos)
       << p.diagnostics;
+  // Read past the end: in an output list and in a comparison.
+  for (const char* use : {"      WRITE(*,*) S(1:K)\n", "      IF (S(2:K) .EQ. 'b') X = 1.\n"}) {
+    Printed q = RunPrinting(OneShot(std::string("      CHARACTER*4 S\n      INTEGER K\n      K = 9\n      S = 'ab'\n") + use),
+                            Tier::Interp);
+    ASSERT_TRUE(q.loaded) << q.diagnostics;
+    EXPECT_NE(q.status, RunStatus::Ok) << use;
+    EXPECT_NE(q.diagnostics.find("model.fst:15:7: error[E1060]: subscript 9 is outside its array"), std::string::npos)
+        << q.diagnostics;
+  }
 }
 
 // ---- Misuse: located errors -------------------------------------------------
