@@ -567,13 +567,15 @@ class FortranParser {
     const SourceSpan at = v.span(0, v.text.size());
     if (v.text == "*") return nullptr;
     std::optional<double> n = ToNumber(v.text);
-    if (n && *n == std::floor(*n) && *n >= 1 && *n <= static_cast<double>(kMaxArrayElements)) {
+    if (n && *n == std::floor(*n) && *n >= 1 && *n <= static_cast<double>(kMaxCharacterLength)) {
       ExprPtr e = MakeNumber(*n, at);
       e->is_integer = true;
       return e;
     }
     if (IsFortranName(v.text)) return MakeName(v.text, at);
-    Error(DiagCode::FortranUnsupported, at, "a CHARACTER length is a whole number from 1, a PARAMETER or * here");
+    Error(DiagCode::FortranUnsupported, at,
+          "a CHARACTER length is a whole number from 1 to " + std::to_string(kMaxCharacterLength) +
+              ", a PARAMETER or * here");
     ok = false;
     return nullptr;
   }

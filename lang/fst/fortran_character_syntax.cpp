@@ -2,7 +2,10 @@
 // (fortran_character_syntax.h).
 #include "lang/fst/fortran_character_syntax.h"
 
+#include <algorithm>
 #include <cctype>
+
+#include "lang/limits.h"
 
 namespace intgrl::lang::fst {
 namespace {
@@ -221,6 +224,14 @@ LocatedText RewriteCharacterSyntax(const LocatedText& t) {
       t.text.find("==") == std::string::npos && t.text.find("/=") == std::string::npos) {
     return t;
   }
+  // Parentheses nested deeper than an expression may be are left to the
+  // parser to report (the rewrite recurses once per level).
+  int depth = 0, deepest = 0;
+  for (char c : t.text) {
+    if (c == '(') deepest = std::max(deepest, ++depth);
+    if (c == ')') --depth;
+  }
+  if (deepest > kMaxExpressionDepth) return t;
   return RewriteLevel(RewriteRelations(RewriteStrings(t)));
 }
 

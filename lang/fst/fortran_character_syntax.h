@@ -29,6 +29,13 @@ inline constexpr const char* kSubstringCall = "ZZSUB";
 inline constexpr const char* kConcatCall = "ZZCAT";
 inline constexpr const char* kSubstringEnd = "ZZEND";
 
+// The longest CHARACTER value: every operation on a value is an operation
+// per character, so a bound keeps a statement's code finite (FORTRAN 77
+// compilers had 32767; FST's models use tens).
+inline constexpr long kMaxCharacterLength = 4096;
+// INDEX(S, T) compares every position of S with T: at most this many pairs.
+inline constexpr std::size_t kMaxIndexWork = 65536;
+
 // The character codes of a quoted string's inside, its doubled quotes made single.
 std::vector<double> StringCodes(std::string_view quoted);
 

@@ -116,9 +116,10 @@ void Inliner::DeclareCharacter(Copy& c, const std::string& name) {
   // A CHARACTER*(*) FUNCTION's result has the length the reference gives it.
   auto preset = c.char_lengths.find(name);
   std::optional<long> length = preset != c.char_lengths.end() ? std::optional<long>(preset->second) : sub.CharLength(name);
-  if (!length || *length < 1) {
+  if (!length || *length < 1 || *length > kMaxCharacterLength) {
     diags_.report(DiagCode::FortranUnsupported, at,
-                  length ? name + " has length " + std::to_string(*length) + "; a CHARACTER variable has at least 1"
+                  length ? name + " has length " + std::to_string(*length) + "; a CHARACTER variable has 1 to " +
+                               std::to_string(kMaxCharacterLength)
                          : "CHARACTER*(*) " + name + " is neither a dummy argument nor a PARAMETER; a local "
                            "CHARACTER variable needs a constant length");
     return;
@@ -362,6 +363,13 @@ std::vector<ExprPtr> Inliner::Characters(const Expr& e, Copy& c, FunctionValues&
   if (e.kind == ExprKind::Call && e.name == kConcatCall) {
     for (const ExprPtr& a : e.args) {
       for (ExprPtr& ch : Characters(*a, c, needs, depth)) out.push_back(std::move(ch));
+      if (out.size() > static_cast<std::size_t>(kMaxCharacterLength)) {
+        diags_.report(DiagCode::FortranUnsupported, e.span,
+                      "this concatenation is longer than " + std::to_string(kMaxCharacterLength) +
+                          " characters, the longest CHARACTER value intgrl holds");
+        out.clear();
+        return out;
+      }
     }
     return out;
   }
@@ -508,6 +516,13 @@ ExprPtr Inliner::CharacterFunction(const Expr& e, Copy& c, FunctionValues& needs
   std::vector<ExprPtr> t = Characters(*e.args[1], c, needs, depth);
   if (t.empty()) return WholeNumber(1, at);
   if (t.size() > s.size()) return WholeNumber(0, at);
+  if ((s.size() - t.size() + 1) * t.size() > kMaxIndexWork) {
+    diags_.report(DiagCode::FortranUnsupported, at,
+                  "INDEX of values this long (" + std::to_string(s.size()) + " and " + std::to_string(t.size()) +
+                      " characters) is not supported: it compares more than " + std::to_string(kMaxIndexWork) +
+                      " pairs of characters");
+    return WholeNumber(0, at);
+  }
   const auto big = static_cast<double>(s.size() + 1);
   std::vector<ExprPtr> terms;
   for (std::size_t p = 0; p + t.size() <= s.size(); ++p) {

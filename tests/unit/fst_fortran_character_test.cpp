@@ -396,6 +396,11 @@ const Refused kRefused[] = {
     {"      CHARACTER*4 S\n      S = ADJUSTL(S)\n", "", "model.fst:12:11", kUnsupported, "ADJUSTL is not supported"},
     {"      CHARACTER*4 S\n      IF (LGE(S, 'a')) X = 1.\n", "", "model.fst:12:11", kUnsupported, "LGE is not supported"},
     {"      IMPLICIT CHARACTER*4 (C)\n", "", "model.fst:11:16", kUnsupported, "IMPLICIT CHARACTER"},
+    // Sizes that would make a statement's code unbounded.
+    {"      CHARACTER*5000 S\n", "", "model.fst:11:17", kUnsupported, "from 1 to 4096"},
+    {"      CHARACTER*3000 S, T\n      S = S // T\n", "", "model.fst:12:13", kUnsupported, "longer than 4096 characters"},
+    {"      CHARACTER*1000 S, T\n      I = INDEX(S, T(1:500))\n", "", "model.fst:12:11", kUnsupported,
+     "compares more than 65536 pairs"},
     {"      CHARACTER*(*) S\n      S = 'a'\n", "", "model.fst:11:21", kUnsupported, "needs a constant length"},
     {"      CHARACTER*4 A(2)\n      A = 'x'\n", "", "model.fst:12:7", kUnsupported, "whole CHARACTER array"},
     {"      CHARACTER*4 F\n      CHARACTER*(*) G\n      WRITE(*,*) F(X), G(X)\n",
