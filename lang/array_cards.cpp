@@ -87,7 +87,11 @@ bool ParseTableValues(TokenCursor& cur, std::vector<double>& values) {
 }  // namespace
 
 std::string ElementName(const std::string& array, long index) {
-  return array + "(" + std::to_string(index) + ")";
+  const std::string k = std::to_string(index);
+  std::string name;
+  name.reserve(array.size() + k.size() + 2);
+  name.append(array).append(1, '(').append(k).append(1, ')');
+  return name;
 }
 
 // element-suffix -> '(' k ')' | '(' k1 '-' k2 ')'

@@ -57,12 +57,9 @@ class Checker {
 
  private:
   int Intern(const std::string& name, SymbolKind kind) {
-    auto it = model_.symbol_index.find(name);
-    if (it != model_.symbol_index.end()) return it->second;
-    int id = static_cast<int>(model_.symbols.size());
-    model_.symbols.push_back(Symbol{name, kind, false, false, {}, {}});
-    model_.symbol_index.emplace(name, id);
-    return id;
+    auto [it, added] = model_.symbol_index.try_emplace(name, static_cast<int>(model_.symbols.size()));
+    if (added) model_.symbols.push_back(Symbol{name, kind, false, false, {}, {}});
+    return it->second;
   }
 
   void DeclareFixedSymbols() {
@@ -166,6 +163,12 @@ class Checker {
     }
     array_elements_ += static_cast<std::size_t>(length);
     ArrayInfo a{name, length, static_cast<int>(model_.symbols.size()), span};
+    // A large array at once: one rehash of the names rather than several
+    // (only when it at least doubles them, so that many small arrays still
+    // grow the table geometrically).
+    if (static_cast<std::size_t>(length) > model_.symbol_index.size()) {
+      model_.symbol_index.reserve(model_.symbol_index.size() + static_cast<std::size_t>(length));
+    }
     for (int k = 1; k <= length; ++k) Intern(ElementName(name, k), SymbolKind::Variable);
     model_.arrays.push_back(a);
     return true;

@@ -138,10 +138,15 @@ class Compiler {
     }
     // By the names the listing uses (RENAME), in SystemSlot order.
     for (const std::string& name : model_.system_names) AddSlot(name, lang::SymbolKind::System);
+    // Every symbol a slot (a large model's arrays: hundreds of thousands),
+    // its name hashed once: a state's name has its slot already.
+    p_.slot_of.reserve(p_.slot_of.size() + model_.symbols.size());
     for (const lang::Symbol& s : model_.symbols) {
-      if (p_.slot_of.contains(s.name)) continue;
-      std::uint32_t slot = AddSlot(s.name, s.kind, s.kind == lang::SymbolKind::Predefined ? RealValue(kPi) : 0.0);
-      p_.slots[slot].integer = s.is_integer;
+      const auto slot = static_cast<std::uint32_t>(p_.slots.size());
+      if (!p_.slot_of.try_emplace(s.name, slot).second) continue;
+      p_.slots.push_back(SlotInfo{s.name, s.kind});
+      p_.slots.back().integer = s.is_integer;
+      p_.initial_values.push_back(s.kind == lang::SymbolKind::Predefined ? RealValue(kPi) : 0.0);
     }
     for (std::size_t i = 0; i < model_.integrators.size(); ++i) {
       p_.ic_slots.push_back(AddSlot("", lang::SymbolKind::Variable));

@@ -9,6 +9,7 @@
 #include "runtime/compile/optimize.h"
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -40,6 +41,15 @@ class SlotSet {
   }
   void add(std::uint32_t s) { words_[s / 64] |= std::uint64_t{1} << (s % 64); }
   void remove(std::uint32_t s) { words_[s / 64] &= ~(std::uint64_t{1} << (s % 64)); }
+  // Calls f(slot) for every slot in the set, ascending.
+  template <typename F>
+  void for_each(F f) const {
+    for (std::size_t w = 0; w < words_.size(); ++w) {
+      for (std::uint64_t bits = words_[w]; bits != 0; bits &= bits - 1) {
+        f(static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(std::countr_zero(bits))));
+      }
+    }
+  }
 
  private:
   std::vector<std::uint64_t> words_;
@@ -167,8 +177,8 @@ class Liveness {
   Liveness(const Nodes& nodes, const SlotSet& temps, std::uint32_t slot_count);
   // Whether temporary `slot` is live after node i (false for any other slot).
   bool after(std::size_t i, std::uint32_t slot) const {
-    if (slot >= dense_.size() || dense_[slot] == kNoTarget) return false;
-    const std::uint32_t t = dense_[slot];
+    const std::uint32_t t = Number(slot);
+    if (t == kNoTarget) return false;
     return ((out_[i * words_ + t / 64] >> (t % 64)) & 1u) != 0;
   }
   const std::vector<std::uint32_t>& temporaries() const { return slots_; }
@@ -184,7 +194,14 @@ class Liveness {
   // the end) into `live`, its live_out into out_.
   void Transfer(const Node& node, std::size_t i, const std::vector<Word>& in, std::uint32_t slot_count,
                 Word* live);
-  std::vector<std::uint32_t> dense_;  // by slot: its number among the temporaries, or kNoTarget
+  // The number of temporary `s` among the temporaries, or kNoTarget. Most
+  // slots a stream names are below the first temporary (the compiler makes
+  // them last), which one comparison settles.
+  std::uint32_t Number(std::uint32_t s) const {
+    if (slots_.empty() || s < slots_.front() || s > slots_.back()) return kNoTarget;
+    auto it = std::lower_bound(slots_.begin(), slots_.end(), s);
+    return *it == s ? static_cast<std::uint32_t>(it - slots_.begin()) : kNoTarget;
+  }
   std::vector<std::uint32_t> slots_;  // by number: the temporary's slot, ascending
   std::size_t words_ = 0;             // per set
   std::vector<Word> out_;             // node i's set: words [i * words_, (i + 1) * words_)
@@ -192,7 +209,6 @@ class Liveness {
 
 void Liveness::Transfer(const Node& node, std::size_t i, const std::vector<Word>& in,
                         std::uint32_t slot_count, Word* live) {
-  auto number = [&](std::uint32_t s) { return s < dense_.size() ? dense_[s] : kNoTarget; };
   auto add = [&](std::uint32_t t) { live[t / 64] |= Word{1} << (t % 64); };
   std::fill(live, live + words_, Word{0});
   if (node.in.op != Op::Jump) {
@@ -202,13 +218,13 @@ void Liveness::Transfer(const Node& node, std::size_t i, const std::vector<Word>
     for (std::size_t w = 0; w < words_; ++w) live[w] |= in[node.target * words_ + w];
   }
   std::copy(live, live + words_, out_.begin() + static_cast<std::ptrdiff_t>(i * words_));
-  if (WritesDestination(node.in.op) && number(node.in.d) != kNoTarget) {
-    const std::uint32_t t = number(node.in.d);
+  if (WritesDestination(node.in.op) && Number(node.in.d) != kNoTarget) {
+    const std::uint32_t t = Number(node.in.d);
     live[t / 64] &= ~(Word{1} << (t % 64));
   }
   Instr copy = node.in;
   ForEachScalarRead(copy, [&](std::uint32_t& s) {
-    if (number(s) != kNoTarget) add(number(s));
+    if (Number(s) != kNoTarget) add(Number(s));
   });
   std::uint32_t first = 0, end = 0;
   if (ArrayRead(node.in, slot_count, first, end)) {
@@ -218,13 +234,10 @@ void Liveness::Transfer(const Node& node, std::size_t i, const std::vector<Word>
   }
 }
 
-Liveness::Liveness(const Nodes& nodes, const SlotSet& temps, std::uint32_t slot_count)
-    : dense_(slot_count, kNoTarget) {
-  for (std::uint32_t s = 0; s < slot_count; ++s) {
-    if (!temps.has(s)) continue;
-    dense_[s] = static_cast<std::uint32_t>(slots_.size());
-    slots_.push_back(s);
-  }
+Liveness::Liveness(const Nodes& nodes, const SlotSet& temps, std::uint32_t slot_count) {
+  temps.for_each([&](std::uint32_t s) {
+    if (s < slot_count) slots_.push_back(s);
+  });
   const std::size_t n = nodes.size();
   words_ = (slots_.size() + 63) / 64;
   out_.assign(n * words_, Word{0});

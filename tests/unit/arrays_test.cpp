@@ -410,5 +410,52 @@ TEST(Output, ElementOutsideTheArrayOnAPrintCard) {
       << in.RenderDiagnostics();
 }
 
+// ---- large arrays: the sort and the diagnostics over 100,000 elements ----
+
+// A PROCEDURE sets every element of a 100,000-element array; a statement
+// written before it reads the last and the first: the sort puts it after
+// the PROCEDURE. By hand: A(I) = 0.5*I, so Y = 50000 + 0.5.
+TEST(LargeArrays, AReadOfOneElementIsSortedAfterTheProcedureThatSetsThemAll) {
+  RunOutput out = RunText(R"(STORAGE A(100000)
+FIXED I
+Y = A(100000) + A(1)
+PROCEDURE A=FILL(X)
+      DO 10 I=1,100000
+      A(I) = X*I
+   10 CONTINUE
+ENDPRO
+X = 0.5
+TIMER FINTIM=1., DELT=1., PRDEL=1.
+PRINT Y, A(77777)
+END
+)");
+  ASSERT_TRUE(out.loaded) << out.diagnostics;
+  ASSERT_EQ(out.status, runtime::RunStatus::Ok) << out.diagnostics;
+  EXPECT_EQ(Last(out.runs.front(), "Y"), 50000.5);
+  EXPECT_EQ(Last(out.runs.front(), "A(77777)"), 38888.5);
+}
+
+// The algebraic loop through one element of 100,000 names that element,
+// and a constant subscript past the end is located at the subscript.
+TEST(LargeArrays, DiagnosticsNameTheElementAmongAHundredThousand) {
+  const std::string procedure = R"(STORAGE A(100000)
+FIXED I
+PROCEDURE A=FILL(Y)
+      DO 10 I=1,100000
+      A(I) = Y*I
+   10 CONTINUE
+ENDPRO
+)";
+  Interpreter loop;
+  EXPECT_FALSE(loop.LoadString("m.csmp", procedure + "Y = A(77777) + 1.\nTIMER FINTIM=1.\nEND\n"));
+  std::string d = loop.RenderDiagnostics();
+  EXPECT_TRUE(Has(d, "m.csmp:3:1: error[E0136]: algebraic loop: A(77777) -> Y -> A(77777)")) << d;
+  EXPECT_TRUE(Has(d, "m.csmp:8:1: note: in the loop: Y=A(77777)+1.")) << d;
+  Interpreter past;
+  EXPECT_FALSE(past.LoadString("m.csmp", procedure + "Y = 1.\nZ = A(100001)\nTIMER FINTIM=1.\nEND\n"));
+  d = past.RenderDiagnostics();
+  EXPECT_TRUE(Has(d, "m.csmp:9:7: error[E1060]: subscript 100001 is outside A(1-100000)")) << d;
+}
+
 }  // namespace
 }  // namespace intgrl::testing
