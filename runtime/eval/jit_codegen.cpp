@@ -8,7 +8,15 @@
 // with FP contraction off (jit.cpp): no multiply-add is fused.
 //
 // The slot array is `noalias`: only the code and the blocks it calls (which
-// get pointers into it) touch it while a phase runs. An intrinsic gets a
+// get pointers into it) touch it while a phase runs. In a stream that calls
+// no block, every slot the code names one at a time, outside the arrays its
+// subscripts and copy loops reach, is a local of the function: read from the
+// slot array where the function starts, written back wherever it returns
+// (one exit block), so that the slot array holds what the interpreter's
+// would between phases and after a fault. LLVM keeps such locals in
+// registers, also across the stores of a DO loop into an array element,
+// which it could not do for the slots themselves (it may not move a store
+// to memory another thread could see out of a loop that may exit early). An intrinsic gets a
 // copy of its arguments on the stack, as a pointer that is not into the
 // slot array, so LLVM may keep slot values in registers across the call.
 // The C++ functions the interpreter calls (the intrinsics and blocks of
@@ -22,6 +30,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <unordered_map>
+#include <utility>
 
 #include <llvm/IR/IRBuilder.h>
 #include <llvm/IR/Intrinsics.h>
@@ -105,8 +115,12 @@ class PhaseEmitter {
   llvm::Type* Double() { return b_.getDoubleTy(); }
   llvm::Type* DoublePtr() { return llvm::Type::getDoublePtrTy(module_.getContext()); }
   llvm::Value* SlotPtr(std::uint32_t s) { return b_.CreateConstInBoundsGEP1_64(Double(), v_, s); }
-  llvm::Value* Load(std::uint32_t s) { return b_.CreateLoad(Double(), SlotPtr(s)); }
-  void Store(std::uint32_t s, llvm::Value* x) { b_.CreateStore(x, SlotPtr(s)); }
+  llvm::Value* Load(std::uint32_t s) { return b_.CreateLoad(Double(), Place(s)); }
+  void Store(std::uint32_t s, llvm::Value* x) { b_.CreateStore(x, Place(s)); }
+  // Where slot s lives while the function runs: its local, or the slot array.
+  llvm::Value* Place(std::uint32_t s);
+  void FindSlotsInMemory();
+  void EmitExit();
   llvm::Value* Bool(llvm::Value* c) {
     return b_.CreateSelect(c, llvm::ConstantFP::get(Double(), 1.0), llvm::ConstantFP::get(Double(), 0.0));
   }
@@ -126,7 +140,12 @@ class PhaseEmitter {
   llvm::BasicBlock* StopBlock(std::uint32_t origin);
   void EmitStop(ExecFault::Kind kind, llvm::Value* value, std::uint32_t origin);
   llvm::Value* ElementPtr(std::size_t i, std::uint32_t first);
-  void Return(std::int64_t value) { b_.CreateRet(b_.getInt64(static_cast<std::uint64_t>(value))); }
+  void Return(std::int64_t value) { Return(b_.getInt64(static_cast<std::uint64_t>(value))); }
+  // Returns `value` through the exit block, which writes the locals back.
+  void Return(llvm::Value* value) {
+    result_->addIncoming(value, b_.GetInsertBlock());
+    b_.CreateBr(exit_);
+  }
 
   llvm::Module& module_;
   llvm::IRBuilder<> b_;
@@ -139,7 +158,68 @@ class PhaseEmitter {
   llvm::Value* args_ = nullptr;   // the stack copy of an intrinsic's arguments
   llvm::Value* jumps_ = nullptr;  // backward jumps taken (GO TO loops)
   std::vector<llvm::BasicBlock*> blocks_;  // blocks_[i]: the block instruction i starts, or null
+  llvm::BasicBlock* entry_ = nullptr;
+  llvm::BasicBlock* exit_ = nullptr;
+  llvm::PHINode* result_ = nullptr;  // the value the function returns, in exit_
+  // Whether the stream may keep slots in locals: it calls no block (which
+  // reads and writes the slot array by pointer).
+  bool locals_allowed_ = false;
+  // The slot ranges [first, end) the code reaches through the slot array (an
+  // array's elements by subscript, copy loops), sorted and merged.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> in_memory_;
+  std::unordered_map<std::uint32_t, llvm::AllocaInst*> locals_;
+  std::vector<std::uint32_t> local_order_;  // the locals' slots, in the order they were made
 };
+
+// The slot ranges the stream reaches through the slot array, and whether it
+// calls a block.
+void PhaseEmitter::FindSlotsInMemory() {
+  locals_allowed_ = true;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> ranges;
+  std::vector<bool> starts_block(stream_.size() + 1);
+  for (std::size_t i = 0; i < starts_block.size(); ++i) starts_block[i] = blocks_[i] != nullptr;
+  for (std::size_t i = 0; i < stream_.size(); ++i) {
+    const Instr& in = stream_[i];
+    if (in.op == Op::Block) locals_allowed_ = false;
+    if (in.op == Op::Load) ranges.emplace_back(in.a, in.a + in.aux);
+    if (in.op == Op::Store) ranges.emplace_back(in.d, in.d + in.aux);
+    if (CopyRun run = FindCopyRun(stream_, i, starts_block); run.count > 0) {
+      ranges.emplace_back(run.dest, run.dest + run.count);
+      ranges.emplace_back(run.source, run.source + run.count);
+      i += run.instructions - 1;
+    }
+  }
+  std::sort(ranges.begin(), ranges.end());
+  for (const auto& r : ranges) {
+    if (!in_memory_.empty() && r.first <= in_memory_.back().second) {
+      in_memory_.back().second = std::max(in_memory_.back().second, r.second);
+    } else {
+      in_memory_.push_back(r);
+    }
+  }
+}
+
+llvm::Value* PhaseEmitter::Place(std::uint32_t s) {
+  if (!locals_allowed_) return SlotPtr(s);
+  if (auto it = locals_.find(s); it != locals_.end()) return it->second;
+  auto range = std::upper_bound(in_memory_.begin(), in_memory_.end(), std::make_pair(s, 0xffffffffu));
+  if (range != in_memory_.begin() && s < std::prev(range)->second) return SlotPtr(s);
+  // The local starts as the slot's value, in the entry block.
+  llvm::IRBuilder<> entry(entry_);
+  if (llvm::Instruction* branch = entry_->getTerminator()) entry.SetInsertPoint(branch);
+  llvm::AllocaInst* local = entry.CreateAlloca(Double());
+  entry.CreateStore(entry.CreateLoad(Double(), entry.CreateConstInBoundsGEP1_64(Double(), v_, s)), local);
+  locals_.emplace(s, local);
+  local_order_.push_back(s);
+  return local;
+}
+
+// The exit block: the locals back into their slots, then the result.
+void PhaseEmitter::EmitExit() {
+  b_.SetInsertPoint(exit_);
+  for (std::uint32_t s : local_order_) b_.CreateStore(b_.CreateLoad(Double(), locals_.at(s)), SlotPtr(s));
+  b_.CreateRet(result_);
+}
 
 // Refuses a stream with an opcode to be treated as unknown, a jump out of
 // the stream, or a function index the program does not have; the
@@ -175,7 +255,10 @@ bool PhaseEmitter::Emit(const std::string& name, const JitOptions& options, std:
   fn_->addParamAttr(0, llvm::Attribute::NoAlias);
   v_ = fn_->getArg(0);
   env_ = fn_->getArg(1);
-  b_.SetInsertPoint(llvm::BasicBlock::Create(ctx, "entry", fn_));
+  entry_ = llvm::BasicBlock::Create(ctx, "entry", fn_);
+  exit_ = llvm::BasicBlock::Create(ctx, "exit", fn_);
+  result_ = llvm::PHINode::Create(b_.getInt64Ty(), 2, "result", exit_);
+  b_.SetInsertPoint(entry_);
   std::uint32_t max_args = 1;
   for (const Instr& in : stream_) {
     if (in.op == Op::Call) max_args = std::max(max_args, in.b);
@@ -184,6 +267,7 @@ bool PhaseEmitter::Emit(const std::string& name, const JitOptions& options, std:
   jumps_ = b_.CreateAlloca(b_.getInt64Ty());
   b_.CreateStore(b_.getInt64(0), jumps_);
   MakeBlocks();
+  FindSlotsInMemory();
   std::vector<bool> starts_block(stream_.size() + 1);
   for (std::size_t i = 0; i < starts_block.size(); ++i) starts_block[i] = blocks_[i] != nullptr;
   for (std::size_t i = 0; i <= stream_.size(); ++i) {
@@ -204,6 +288,7 @@ bool PhaseEmitter::Emit(const std::string& name, const JitOptions& options, std:
     }
   }
   if (b_.GetInsertBlock()->getTerminator() == nullptr) Return(-1);
+  EmitExit();
   std::string errors;
   llvm::raw_string_ostream out(errors);
   if (llvm::verifyFunction(*fn_, &out)) {
@@ -408,9 +493,8 @@ void PhaseEmitter::EmitJump(std::size_t i) {
 void PhaseEmitter::EmitStop(ExecFault::Kind kind, llvm::Value* value, std::uint32_t origin) {
   auto* type = llvm::FunctionType::get(
       b_.getInt64Ty(), {b_.getInt8PtrTy(), b_.getInt64Ty(), Double(), b_.getInt64Ty()}, false);
-  b_.CreateRet(b_.CreateCall(type, Callee(kStopRunSymbol, type),
-                             {env_, b_.getInt64(static_cast<std::uint64_t>(kind)), value,
-                              b_.getInt64(origin)}));
+  Return(b_.CreateCall(type, Callee(kStopRunSymbol, type),
+                       {env_, b_.getInt64(static_cast<std::uint64_t>(kind)), value, b_.getInt64(origin)}));
 }
 
 // A block that stops the code for a GO TO loop.

@@ -11,7 +11,9 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "runtime/compile/compile.h"
@@ -339,6 +341,48 @@ TEST(JitTier, ASubscriptPastTheEndOfALargeArrayStopsAsInterpreted) {
   const Output jit = RunProgram(in, in.program(), "RK5", runtime::Tier::Jit);
   ExpectSame(ref, jit);
   EXPECT_EQ(jit.stats.native_phases, 6);
+}
+
+// The native phases keep the slots a stream names one at a time in locals
+// and write them back wherever the function returns: after a DERIVATIVE
+// that stops at a subscript past the end (the DO variable I, the stencil's
+// temporaries and the elements set before the fault) and after one that
+// runs to its end, every slot holds the interpreter's bits.
+TEST(JitTier, ThePhasesLeaveTheInterpretersSlotsAlsoAfterAFault) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  for (const bool past_the_end : {false, true}) {
+    SCOPED_TRACE(past_the_end ? "DO 20 I=2,NC" : "DO 20 I=2,NM1");
+    std::string text = HeatListing(200);
+    if (past_the_end) text.replace(text.find("DO 20 I=2,NM1"), 13, "DO 20 I=2,NC");
+    Interpreter in;
+    ASSERT_TRUE(in.LoadString("heat.csmp", text)) << in.RenderDiagnostics();
+    const runtime::Program& p = in.program();
+    std::unique_ptr<runtime::NativeCode> native = runtime::NativeCode::Compile(p);
+    runtime::NativeFn derivative = native->For(p.derivative);
+    ASSERT_NE(derivative, nullptr);
+    const std::vector<stdlib::Table> tables;  // the listing has none
+    std::vector<stdlib::BlockEvent> events;
+    runtime::ExecFault interpreted_fault, native_fault;
+    runtime::ExecEnv env{&tables, &events, &interpreted_fault, nullptr, p.slot_count};
+    std::vector<double> interpreted = p.initial_values;
+    // The PARAM card's values, which a run's spec would set.
+    for (const auto& [name, value] : {std::pair<const char*, double>{"NC", 200.0}, {"K", 1.0}, {"XL", 1.0}}) {
+      interpreted[p.slot_of.at(name)] = value;
+    }
+    runtime::Execute(p.initial, p, interpreted.data(), env);
+    runtime::Execute(p.ic, p, interpreted.data(), env);
+    std::vector<double> slots = interpreted;
+    const long long stopped_at = runtime::Execute(p.derivative, p, interpreted.data(), env);
+    env.fault = &native_fault;
+    EXPECT_EQ(derivative(slots.data(), &env), stopped_at);
+    EXPECT_EQ(native_fault.kind, interpreted_fault.kind);
+    EXPECT_TRUE(SameBits(native_fault.value, interpreted_fault.value));
+    EXPECT_EQ(interpreted_fault.kind == runtime::FaultKind::None, !past_the_end);
+    for (std::size_t s = 0; s < slots.size(); ++s) {
+      ASSERT_TRUE(SameBits(slots[s], interpreted[s]))
+          << "slot " << s << " '" << p.slots[s].name << "': " << slots[s] << " vs " << interpreted[s];
+    }
+  }
 }
 
 // --ibm-float programs (HexRound after every REAL operation, states
