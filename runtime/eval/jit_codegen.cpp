@@ -11,14 +11,15 @@
 // get pointers into it) touch it while a phase runs. In a stream that calls
 // no block, every slot the code names one at a time, outside the arrays its
 // subscripts and copy loops reach, is a local of the function: read from the
-// slot array where the function starts, written back wherever it returns
-// (one exit block), so that the slot array holds what the interpreter's
-// would between phases and after a fault. LLVM keeps such locals in
-// registers, also across the stores of a DO loop into an array element,
-// which it could not do for the slots themselves (it may not move a store
-// to memory another thread could see out of a loop that may exit early). An intrinsic gets a
-// copy of its arguments on the stack, as a pointer that is not into the
-// slot array, so LLVM may keep slot values in registers across the call.
+// slot array where the function starts and, if the code stores to it,
+// written back wherever it returns (one exit block), so that the slot array
+// holds what the interpreter's would between phases and after a fault. LLVM
+// keeps such locals in registers, also across the stores of a DO loop into
+// an array element, which it could not do for the slots themselves (it may
+// not move a store to memory another thread could see out of a loop that
+// may exit early). An intrinsic gets a copy of its arguments on the stack,
+// as a pointer that is not into the slot array, so LLVM may keep slot
+// values in registers across the call.
 // The C++ functions the interpreter calls (the intrinsics and blocks of
 // Program::functions and Program::blocks, std::pow, stdlib::PowInteger,
 // HexFloatTruncate) are called by name, "intgrl_function_3" and the like:
@@ -31,6 +32,7 @@
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 
 #include <llvm/IR/IRBuilder.h>
@@ -116,7 +118,11 @@ class PhaseEmitter {
   llvm::Type* DoublePtr() { return llvm::Type::getDoublePtrTy(module_.getContext()); }
   llvm::Value* SlotPtr(std::uint32_t s) { return b_.CreateConstInBoundsGEP1_64(Double(), v_, s); }
   llvm::Value* Load(std::uint32_t s) { return b_.CreateLoad(Double(), Place(s)); }
-  void Store(std::uint32_t s, llvm::Value* x) { b_.CreateStore(x, Place(s)); }
+  void Store(std::uint32_t s, llvm::Value* x) {
+    llvm::Value* place = Place(s);
+    if (locals_.contains(s)) written_.insert(s);
+    b_.CreateStore(x, place);
+  }
   // Where slot s lives while the function runs: its local, or the slot array.
   llvm::Value* Place(std::uint32_t s);
   void FindSlotsInMemory();
@@ -169,6 +175,7 @@ class PhaseEmitter {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> in_memory_;
   std::unordered_map<std::uint32_t, llvm::AllocaInst*> locals_;
   std::vector<std::uint32_t> local_order_;  // the locals' slots, in the order they were made
+  std::unordered_set<std::uint32_t> written_;  // the locals the code stores to
 };
 
 // The slot ranges the stream reaches through the slot array, and whether it
@@ -214,10 +221,13 @@ llvm::Value* PhaseEmitter::Place(std::uint32_t s) {
   return local;
 }
 
-// The exit block: the locals back into their slots, then the result.
+// The exit block: the locals the code stores to back into their slots (the
+// others still hold their slot's value), then the result.
 void PhaseEmitter::EmitExit() {
   b_.SetInsertPoint(exit_);
-  for (std::uint32_t s : local_order_) b_.CreateStore(b_.CreateLoad(Double(), locals_.at(s)), SlotPtr(s));
+  for (std::uint32_t s : local_order_) {
+    if (written_.contains(s)) b_.CreateStore(b_.CreateLoad(Double(), locals_.at(s)), SlotPtr(s));
+  }
   b_.CreateRet(result_);
 }
 
