@@ -418,7 +418,7 @@ class SweepCommand : public Command {
         ->check(CLI::IsMember({"png", "svg", "pdf"}));
     cmd_->add_flag("--quiet", a.quiet, "no progress on stderr");
     cmd_->add_option("--lanes", a.lanes,
-                     "auto (default: 4 with AVX2, 8 with AVX-512) or N: runs made at once per thread, one per SIMD "
+                     "auto (default: 4 with AVX2 or AVX-512, 2 without) or N: runs made at once per thread, one per SIMD "
                      "lane, for fixed-step methods; 1: none");
     cmd_->add_flag("--stats", a.stats, "say on stderr whether the runs are made in lanes, and if not why");
     return cmd_;
