@@ -291,7 +291,36 @@ class FortranParser {
     if (t.starts_with("DO") && !HasTopLevelEquals(t.substr(0, 2)) && IsUnlabelledDo(t)) {
       return StartDo(card, text, label);
     }
+    if (IsStatementFunction(t)) {
+      const std::string name = t.substr(0, t.find('('));
+      Error(DiagCode::FortranUnsupported, text.span(0, name.size()),
+            name + "(...) = ... before the first executable statement is a statement function, which "
+                   "intgrl does not support yet; write " + name + " as a FUNCTION subprogram");
+      return;
+    }
     Executable(card);
+  }
+
+  // NAME(A, B) = expression before any executable statement, NAME not an
+  // array or a CHARACTER variable: FORTRAN 77's statement function.
+  bool IsStatementFunction(const std::string& t) const {
+    if (!current_->body.empty() || !blocks_.empty()) return false;
+    const std::size_t open = t.find('(');
+    const std::size_t close = t.find(')');
+    if (open == 0 || open == std::string::npos || close == std::string::npos || close + 1 >= t.size() ||
+        t[close + 1] != '=') {
+      return false;
+    }
+    const std::string name = t.substr(0, open);
+    if (!std::isalpha(static_cast<unsigned char>(name[0])) || current_->arrays.contains(name) ||
+        current_->char_lengths.contains(name)) {
+      return false;
+    }
+    for (std::size_t i = open + 1; i < close; ++i) {
+      const char c = t[i];
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != ',') return false;
+    }
+    return close > open + 1;
   }
 
   // SUBROUTINE NAME(args) / [type] FUNCTION NAME(args)

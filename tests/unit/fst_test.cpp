@@ -271,6 +271,21 @@ TEST(FstFortran, ASubroutineUpdatingAParamIsNotWarned) {
   EXPECT_DOUBLE_EQ(At(r.runs[0], "Y", 0), 8.0);
 }
 
+// A statement function is named as such (it read as an assignment to an
+// undeclared array before: "SUB.F is not an array"); after an executable
+// statement the same text stays an array assignment, as in FORTRAN.
+TEST(FstFortran, AStatementFunctionIsNamed) {
+  FstRun r = RunFst(OneCall("      F(U) = 2.*U\n      Y = F(X)\n"));
+  EXPECT_FALSE(r.loaded);
+  EXPECT_TRUE(r.has(DiagCode::FortranUnsupported)) << r.diagnostics;
+  EXPECT_NE(r.diagnostics.find("model.fst:11:7: error[E1103]: F(...) = ... before the first executable "
+                               "statement is a statement function"),
+            std::string::npos)
+      << r.diagnostics;
+  // Declared as an array, the same line is an element's assignment: Y = 7.
+  EXPECT_DOUBLE_EQ(YOf(OneCall("      REAL F(3)\n      F(1) = X\n      Y = F(1)\n")), 7.0);
+}
+
 TEST(FstFortran, DataVariablesMayNotBeAssigned) {
   FstRun r = RunFst(OneCall("      DATA C /1./\n      C = C + 1.\n      Y = C\n"));
   EXPECT_FALSE(r.loaded);
