@@ -95,16 +95,6 @@ std::optional<double> ToNumber(const std::string& s) {
   return v;
 }
 
-bool IsQuotedString(const std::string& s) {
-  if (s.size() < 2 || (s.front() != '\'' && s.front() != '"') || s.back() != s.front()) return false;
-  for (std::size_t i = 1; i + 1 < s.size(); ++i) {
-    if (s[i] != s.front()) continue;
-    if (s[i + 1] != s.front() || i + 2 == s.size()) return false;
-    ++i;
-  }
-  return true;
-}
-
 // The first `c` at or after `from` outside quotes, or npos.
 std::size_t FindOutsideQuotes(const std::string& s, char c, std::size_t from) {
   char quote = 0;
@@ -312,15 +302,16 @@ class FortranParser {
       return false;
     }
     const std::string name = t.substr(0, open);
-    if (!std::isalpha(static_cast<unsigned char>(name[0])) || current_->arrays.contains(name) ||
-        current_->char_lengths.contains(name)) {
+    if (!IsFortranName(name) || current_->arrays.contains(name) || current_->char_lengths.contains(name)) {
       return false;
     }
-    for (std::size_t i = open + 1; i < close; ++i) {
-      const char c = t[i];
-      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != ',') return false;
+    std::string_view dummies(t.data() + open + 1, close - open - 1);
+    for (std::size_t from = 0;;) {
+      const std::size_t comma = dummies.find(',', from);
+      if (!IsFortranName(dummies.substr(from, comma - from))) return false;
+      if (comma == std::string_view::npos) return true;
+      from = comma + 1;
     }
-    return close > open + 1;
   }
 
   // SUBROUTINE NAME(args) / [type] FUNCTION NAME(args)

@@ -29,17 +29,6 @@ std::size_t Closing(const std::string& s, std::size_t open) {
   return std::string::npos;
 }
 
-// One quoted string, its inner quotes doubled ('IT''S', not 'A'//'B').
-bool IsQuoted(const std::string& s) {
-  if (s.size() < 2 || (s.front() != '\'' && s.front() != '"') || s.back() != s.front()) return false;
-  for (std::size_t i = 1; i + 1 < s.size(); ++i) {
-    if (s[i] != s.front()) continue;
-    if (s[i + 1] != s.front() || i + 2 == s.size()) return false;
-    ++i;
-  }
-  return true;
-}
-
 // The characters of a quoted string, its doubled quotes made single.
 std::string Unquote(const std::string& s) {
   std::string out;
@@ -248,7 +237,7 @@ StmtPtr OutputStatements::Finish(const LocatedText& text, const LocatedText& for
   const SourceSpan at = format.span(0, f.size());
   if (f == "*") {
     LayOutList(items, statement.ops);
-  } else if (IsQuoted(f)) {
+  } else if (IsQuotedString(f)) {
     if (!LayOutFormat(Inside(format), items, statement.ops, diags_)) return nullptr;
   } else if (IsDigits(f) && f.size() <= 5) {
     pending_.push_back(Pending{k, std::stoi(f), at, items});
@@ -276,7 +265,7 @@ bool OutputStatements::ReadList(const LocatedText& list, const Subprogram& sub, 
       diags_.report(DiagCode::FortranSyntax, at, "an empty item in the output list");
       return false;
     }
-    if (IsQuoted(s)) {
+    if (IsQuotedString(s)) {
       items.push_back(OutputItem{true, Unquote(s), 0, ValueType::Real, s, at});
       continue;
     }

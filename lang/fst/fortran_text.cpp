@@ -62,4 +62,14 @@ bool IsFortranName(std::string_view s) {
   return true;
 }
 
+bool IsQuotedString(std::string_view s) {
+  if (s.size() < 2 || (s.front() != '\'' && s.front() != '"') || s.back() != s.front()) return false;
+  for (std::size_t i = 1; i + 1 < s.size(); ++i) {
+    if (s[i] != s.front()) continue;
+    if (s[i + 1] != s.front() || i + 2 == s.size()) return false;
+    ++i;
+  }
+  return true;
+}
+
 }  // namespace intgrl::lang::fst

@@ -21,4 +21,7 @@ bool HasTopLevelEquals(std::string_view s);
 // A FORTRAN name: a letter, then letters, digits and underscores.
 bool IsFortranName(std::string_view s);
 
+// One quoted string ('...' or "..."), its inner quotes doubled: 'IT''S', not 'A'//'B'.
+bool IsQuotedString(std::string_view s);
+
 }  // namespace intgrl::lang::fst

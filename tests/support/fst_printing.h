@@ -56,4 +56,18 @@ inline std::string OneShot(const std::string& body, const std::string& after = "
          body + "      Y = X\n      END\n" + after;
 }
 
+// `listing` is refused with `code`, at `where` (file:line:column), the
+// message holding `message`.
+inline void ExpectRefused(const std::string& listing, const std::string& code, const std::string& where,
+                          const std::string& message, const std::string& context) {
+  LoadResult loaded = LoadString("model.fst", listing);
+  std::string all = RenderAll(loaded.diagnostics);
+  EXPECT_FALSE(loaded) << context;
+  bool found = false;
+  for (const Diagnostic& d : loaded.diagnostics) found = found || d.code == code;
+  EXPECT_TRUE(found) << context << all;
+  EXPECT_NE(all.find(where), std::string::npos) << context << all;
+  EXPECT_NE(all.find(message), std::string::npos) << context << all;
+}
+
 }  // namespace intgrl::testing

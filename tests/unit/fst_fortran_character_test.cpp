@@ -428,16 +428,7 @@ const Refused kRefused[] = {
 };
 
 TEST(FstCharacter, MisuseIsALocatedError) {
-  for (const Refused& r : kRefused) {
-    LoadResult loaded = LoadString("model.fst", OneShot(r.body, r.after));
-    std::string all = RenderAll(loaded.diagnostics);
-    EXPECT_FALSE(loaded) << r.body;
-    bool found = false;
-    for (const Diagnostic& d : loaded.diagnostics) found = found || d.code == r.code;
-    EXPECT_TRUE(found) << r.body << all;
-    EXPECT_NE(all.find(r.where), std::string::npos) << r.body << all;
-    EXPECT_NE(all.find(r.message), std::string::npos) << r.body << all;
-  }
+  for (const Refused& r : kRefused) ExpectRefused(OneShot(r.body, r.after), r.code, r.where, r.message, r.body);
 }
 
 // A STRING argument of DEFINE_CALL is a quoted string in the CALL.
