@@ -40,6 +40,7 @@
 #include <llvm/IR/Verifier.h>
 
 #include "runtime/common/ibm_float.h"
+#include "runtime/eval/jit_do_loops.h"
 #include "runtime/eval/jit_loops.h"
 #include "runtime/eval/vector_math.h"
 
@@ -47,6 +48,9 @@ namespace intgrl::runtime {
 namespace {
 
 constexpr std::uint32_t kNoTarget = 0xffffffffu;
+// The DO loops run unchecked take whole numbers below this in magnitude
+// (start, step, limits, offsets), so that no sum of them overflows.
+constexpr double kWholeLimit = 2147483648.0;
 
 constexpr const char* kCallBlockSymbol = "intgrl_call_block";
 constexpr const char* kStopRunSymbol = "intgrl_stop_run";
@@ -126,6 +130,11 @@ class PhaseEmitter {
   // Where slot s lives while the function runs: its local, or the slot array.
   llvm::Value* Place(std::uint32_t s);
   void FindSlotsInMemory();
+  void FindDoLoops();
+  llvm::Value* WholeNumber(llvm::Value* x, llvm::Value*& ok);
+  llvm::Value* AssumedWholeNumber(std::uint32_t slot, std::uint32_t from, llvm::Value*& ok);
+  std::uint32_t StepSource(const DoLoop& loop) const;
+  void EmitUncheckedIterations(const DoLoop& loop);
   void EmitExit();
   llvm::Value* Bool(llvm::Value* c) {
     return b_.CreateSelect(c, llvm::ConstantFP::get(Double(), 1.0), llvm::ConstantFP::get(Double(), 0.0));
@@ -164,6 +173,13 @@ class PhaseEmitter {
   llvm::Value* args_ = nullptr;   // the stack copy of an intrinsic's arguments
   llvm::Value* jumps_ = nullptr;  // backward jumps taken (GO TO loops)
   std::vector<llvm::BasicBlock*> blocks_;  // blocks_[i]: the block instruction i starts, or null
+  std::vector<bool> starts_block_;         // blocks_[i] != null
+  std::unordered_map<std::size_t, DoLoop> do_loops_;  // by the body's first instruction
+  // While a DO loop's iterations are emitted unchecked: I as an integer,
+  // and where each Load's or Store's element k = I + offset is, k - 1 +
+  // the array's first slot - I.
+  llvm::Value* unchecked_index_ = nullptr;
+  std::unordered_map<std::size_t, llvm::Value*> element_base_;
   llvm::BasicBlock* entry_ = nullptr;
   llvm::BasicBlock* exit_ = nullptr;
   llvm::PHINode* result_ = nullptr;  // the value the function returns, in exit_
@@ -183,8 +199,7 @@ class PhaseEmitter {
 void PhaseEmitter::FindSlotsInMemory() {
   locals_allowed_ = true;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> ranges;
-  std::vector<bool> starts_block(stream_.size() + 1);
-  for (std::size_t i = 0; i < starts_block.size(); ++i) starts_block[i] = blocks_[i] != nullptr;
+  const std::vector<bool>& starts_block = starts_block_;
   for (std::size_t i = 0; i < stream_.size(); ++i) {
     const Instr& in = stream_[i];
     if (in.op == Op::Block) locals_allowed_ = false;
@@ -278,15 +293,22 @@ bool PhaseEmitter::Emit(const std::string& name, const JitOptions& options, std:
   b_.CreateStore(b_.getInt64(0), jumps_);
   MakeBlocks();
   FindSlotsInMemory();
-  std::vector<bool> starts_block(stream_.size() + 1);
-  for (std::size_t i = 0; i < starts_block.size(); ++i) starts_block[i] = blocks_[i] != nullptr;
+  FindDoLoops();
   for (std::size_t i = 0; i <= stream_.size(); ++i) {
     if (blocks_[i] != nullptr) {
-      if (b_.GetInsertBlock()->getTerminator() == nullptr) b_.CreateBr(blocks_[i]);
+      if (b_.GetInsertBlock()->getTerminator() == nullptr) {
+        // The way into a DO loop's body from the statements before it.
+        auto loop = do_loops_.find(i);
+        if (loop != do_loops_.end()) {
+          EmitUncheckedIterations(loop->second);
+        } else {
+          b_.CreateBr(blocks_[i]);
+        }
+      }
       b_.SetInsertPoint(blocks_[i]);
     }
     if (i == stream_.size()) break;
-    if (CopyRun run = FindCopyRun(stream_, i, starts_block); run.count > 0) {
+    if (CopyRun run = FindCopyRun(stream_, i, starts_block_); run.count > 0) {
       EmitCopyLoop(b_, fn_, v_, run);
       i += run.instructions - 1;
       continue;
@@ -323,6 +345,134 @@ void PhaseEmitter::MakeBlocks() {
     if (t != kNoTarget) make(t);
     if (EndsBlock(stream_[i])) make(i + 1);
   }
+  starts_block_.resize(blocks_.size());
+  for (std::size_t i = 0; i < blocks_.size(); ++i) starts_block_[i] = blocks_[i] != nullptr;
+}
+
+// The DO loops whose iterations may run unchecked, by their body's start.
+void PhaseEmitter::FindDoLoops() {
+  for (std::size_t i = 0; i < stream_.size(); ++i) {
+    if (stream_[i].op != Op::Jump || stream_[i].a >= i) continue;
+    DoLoop loop = FindDoLoop(stream_, i, starts_block_);
+    if (loop.found()) do_loops_.emplace(loop.body, std::move(loop));
+  }
+}
+
+// x as an integer, and ok' = ok and x is a whole number below 2^31 in
+// magnitude (not NaN, not infinite). The conversion reads 0 otherwise, so
+// that it is never out of range.
+llvm::Value* PhaseEmitter::WholeNumber(llvm::Value* x, llvm::Value*& ok) {
+  llvm::Value* small =
+      b_.CreateFCmpOLT(Unary(llvm::Intrinsic::fabs, x), llvm::ConstantFP::get(Double(), kWholeLimit));
+  llvm::Value* n = b_.CreateFPToSI(b_.CreateSelect(small, x, Zero()), b_.getInt64Ty());
+  ok = b_.CreateAnd(ok, b_.CreateAnd(small, b_.CreateFCmpOEQ(b_.CreateSIToFP(n, Double()), x)));
+  return n;
+}
+
+// v[slot] as an integer, and ok' = ok and it is a whole number. When
+// v[from] starts as a nonzero whole number (a constant's slot), the code
+// checks that v[slot] is that number and uses it as a constant: LLVM then
+// sees how far apart a loop's elements are, and may vectorize it.
+llvm::Value* PhaseEmitter::AssumedWholeNumber(std::uint32_t slot, std::uint32_t from, llvm::Value*& ok) {
+  const double assumed = program_.initial_values[from];
+  llvm::Value* value = Load(slot);
+  if (assumed == 0.0 || std::trunc(assumed) != assumed || std::fabs(assumed) >= kWholeLimit) {
+    return WholeNumber(value, ok);
+  }
+  ok = b_.CreateAnd(ok, b_.CreateFCmpOEQ(value, llvm::ConstantFP::get(Double(), assumed)));
+  return b_.getInt64(static_cast<std::uint64_t>(static_cast<std::int64_t>(assumed)));
+}
+
+// The slot a DO loop's step is copied from before its body (DO I=1,N,2
+// copies a constant's slot), or the step's own slot (1 unless the DO
+// gives a step).
+std::uint32_t PhaseEmitter::StepSource(const DoLoop& loop) const {
+  for (std::size_t j = loop.body; j-- > 0;) {
+    const Instr& in = stream_[j];
+    if (in.op == Op::Store || (in.d != loop.step && !(in.op == Op::Mov2 && in.b == loop.step))) continue;
+    if (in.op == Op::Mov) return in.a;
+    if (in.op == Op::Mov2) return in.d == loop.step ? in.a : in.aux;
+    return loop.step;
+  }
+  return loop.step;
+}
+
+// The way into `loop`'s body: if every iteration's subscripts are inside
+// their arrays (jit_do_loops.h), all but the last iteration as a counted
+// loop over I in integers with unchecked elements; then, or else, the
+// checked body. The iterations, their values and the backward jumps
+// counted are the checked loop's: I starts at `start` and goes by `step`
+// while (end - I) * step >= 0, that is, while I <= floor(end) (step > 0)
+// or I >= ceil(end) (step < 0), I and the limits being whole numbers.
+void PhaseEmitter::EmitUncheckedIterations(const DoLoop& loop) {
+  llvm::Type* i64 = b_.getInt64Ty();
+  llvm::Value* ok = b_.getTrue();
+  llvm::Value* start_value = Load(loop.var);
+  llvm::Value* start = WholeNumber(start_value, ok);
+  // I's first value is `start` bit for bit (not -0).
+  ok = b_.CreateAnd(ok, b_.CreateICmpEQ(b_.CreateBitCast(start_value, i64),
+                                         b_.CreateBitCast(b_.CreateSIToFP(start, Double()), i64)));
+  llvm::Value* step = AssumedWholeNumber(loop.step, StepSource(loop), ok);
+  ok = b_.CreateAnd(ok, b_.CreateICmpNE(step, b_.getInt64(0)));
+  ok = b_.CreateAnd(ok, b_.CreateFCmpOEQ(Load(loop.zero), Zero()));
+  llvm::Value* up = b_.CreateICmpSGT(step, b_.getInt64(0));
+  llvm::Value* end_value = Load(loop.end);
+  llvm::Value* end = WholeNumber(b_.CreateSelect(up, Unary(llvm::Intrinsic::floor, end_value),
+                                                 Unary(llvm::Intrinsic::ceil, end_value)),
+                                 ok);
+  llvm::Value* span = b_.CreateSelect(up, b_.CreateSub(end, start), b_.CreateSub(start, end));
+  llvm::Value* stride = b_.CreateSelect(up, step, b_.CreateNeg(step));
+  // At least two iterations; the divisor is 1 where the test fails already.
+  ok = b_.CreateAnd(ok, b_.CreateICmpSGE(span, stride));
+  llvm::Value* unchecked = b_.CreateUDiv(span, b_.CreateSelect(ok, stride, b_.getInt64(1)));  // trips - 1
+  llvm::Value* last = b_.CreateAdd(start, b_.CreateMul(unchecked, step));
+  llvm::Value* low = b_.CreateSelect(up, start, last);
+  llvm::Value* high = b_.CreateSelect(up, last, start);
+  llvm::Value* jumps = b_.CreateAdd(b_.CreateLoad(i64, jumps_), unchecked);
+  ok = b_.CreateAnd(ok, b_.CreateICmpSLE(jumps, b_.getInt64(static_cast<std::uint64_t>(kMaxBackwardJumps))));
+  element_base_.clear();
+  for (const DoLoopAccess& access : loop.accesses) {
+    const Instr& in = stream_[access.instr];
+    llvm::Value* offset = b_.getInt64(0);
+    if (access.offset != DoLoopAccess::kNoOffset) {
+      offset = AssumedWholeNumber(access.offset, access.offset, ok);
+      if (access.sign < 0) offset = b_.CreateNeg(offset);
+    }
+    ok = b_.CreateAnd(ok, b_.CreateICmpSGE(b_.CreateAdd(low, offset), b_.getInt64(1)));
+    ok = b_.CreateAnd(ok, b_.CreateICmpSLE(b_.CreateAdd(high, offset), b_.getInt64(in.aux)));
+    const std::uint32_t first = in.op == Op::Load ? in.a : in.d;
+    element_base_[access.instr] = b_.CreateAdd(offset, b_.getInt64(static_cast<std::uint64_t>(first) - 1));
+  }
+  llvm::LLVMContext& ctx = module_.getContext();
+  llvm::BasicBlock* before = b_.GetInsertBlock();
+  llvm::BasicBlock* body = llvm::BasicBlock::Create(ctx, "do_unchecked", fn_);
+  llvm::BasicBlock* last_iteration = llvm::BasicBlock::Create(ctx, "do_last", fn_);
+  b_.CreateCondBr(ok, body, blocks_[loop.body]);
+  b_.SetInsertPoint(body);
+  llvm::PHINode* k = b_.CreatePHI(i64, 2);
+  llvm::PHINode* i = b_.CreatePHI(i64, 2);
+  k->addIncoming(b_.getInt64(0), before);
+  i->addIncoming(start, before);
+  Store(loop.var, b_.CreateSIToFP(i, Double()));
+  unchecked_index_ = i;
+  for (std::size_t j = loop.body; j < loop.close; ++j) {
+    CopyRun run = FindCopyRun(stream_, j, starts_block_);
+    if (run.count > 0 && j + run.instructions <= loop.close) {
+      EmitCopyLoop(b_, fn_, v_, run);
+      j += run.instructions - 1;
+      continue;
+    }
+    EmitInstr(j);
+  }
+  unchecked_index_ = nullptr;
+  llvm::Value* next_k = b_.CreateAdd(k, b_.getInt64(1), "", true, true);
+  k->addIncoming(next_k, b_.GetInsertBlock());
+  i->addIncoming(b_.CreateNSWAdd(i, step), b_.GetInsertBlock());
+  b_.CreateCondBr(b_.CreateICmpULT(next_k, unchecked), body, last_iteration);
+  b_.SetInsertPoint(last_iteration);
+  Store(loop.var, b_.CreateSIToFP(last, Double()));
+  b_.CreateStore(jumps, jumps_);
+  b_.CreateBr(blocks_[loop.body]);
 }
 
 llvm::Value* PhaseEmitter::Arith(char op, llvm::Value* x, llvm::Value* y) {
@@ -523,6 +673,9 @@ llvm::BasicBlock* PhaseEmitter::StopBlock(std::uint32_t origin) {
 // eval.cpp's Element does; the code goes on in a new block after the check.
 llvm::Value* PhaseEmitter::ElementPtr(std::size_t i, std::uint32_t first) {
   const Instr& in = stream_[i];
+  if (unchecked_index_ != nullptr) {
+    return b_.CreateInBoundsGEP(Double(), v_, b_.CreateNSWAdd(unchecked_index_, element_base_.at(i)));
+  }
   llvm::Value* subscript = Load(in.b);
   llvm::Value* k = Unary(llvm::Intrinsic::trunc, subscript);
   llvm::Value* inside =

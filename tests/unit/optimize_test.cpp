@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -19,6 +20,7 @@
 #include "runtime/compile/compile.h"
 #include "runtime/solve/integrator.h"
 #include "runtime/eval/jit.h"
+#include "runtime/eval/jit_do_loops.h"
 #include "runtime/compile/optimize.h"
 #include "tests/support/heat_listing.h"
 #include "tests/support/process.h"
@@ -382,6 +384,180 @@ TEST(JitTier, ThePhasesLeaveTheInterpretersSlotsAlsoAfterAFault) {
       ASSERT_TRUE(SameBits(slots[s], interpreted[s]))
           << "slot " << s << " '" << p.slots[s].name << "': " << slots[s] << " vs " << interpreted[s];
     }
+  }
+}
+
+// DO loops of every kind the JIT treats apart (jit_do_loops.h): those whose
+// iterations it may run unchecked (a unit step with subscripts I-1, I,
+// I+1; a step of 2 with a sum carried over the iterations; a one-trip
+// DO I=5,1; a step of -3; a REAL limit X = 4.7; a subscript I+M with M a
+// PARAM) and those it leaves checked (the body sets I; an IF in the body).
+// The trip counts and the variables after the loops are FORTRAN IV's,
+// counted by hand: DO 30 I=1,12,2 runs 6 times, DO 40 I=5,1 once (I = 6
+// after it), DO 50 I=12,1,-3 at 12, 9, 6, 3 (I = 0 after it), DO 60 I=1,X
+// 4 times, DO 70 with I = I + 1 in its body at 1, 3, ..., 11 (I = 13
+// after it); S2 = TIME * (0.5 + 1.5 + ... + 5.5) = 18 TIME, so Y = 9
+// TIME^2. Both tiers give the same bits.
+const char* const kDoLoops = R"(TITLE DO LOOPS: STEPS, TRIPS, OFFSETS, A MODIFIED VARIABLE
+STORAGE A(12), B(12)
+FIXED I, N, M, NT2, NT4, NT5, NT6, NT7, I4, I5, I7
+PARAM M=2, X=4.7
+INITIAL
+NOSORT
+      N = 12
+      DO 10 I=1,N
+      A(I) = 0.5*I
+   10 CONTINUE
+DYNAMIC
+NOSORT
+      DO 20 I=2,11
+      B(I) = (A(I-1) - 2.0*A(I)) + A(I+1) + TIME
+   20 CONTINUE
+      S2 = 0.0
+      NT2 = 0
+      DO 30 I=1,N,2
+      S2 = S2 + A(I)*TIME
+      NT2 = NT2 + 1
+   30 CONTINUE
+      NT4 = 0
+      DO 40 I=5,1
+      NT4 = NT4 + 1
+   40 CONTINUE
+      I4 = I
+      NT5 = 0
+      DO 50 I=N,1,-3
+      B(I) = B(I) + A(I)*TIME
+      NT5 = NT5 + 1
+   50 CONTINUE
+      I5 = I
+      NT6 = 0
+      DO 60 I=1,X
+      B(I) = B(I) - TIME
+      NT6 = NT6 + 1
+   60 CONTINUE
+      NT7 = 0
+      DO 70 I=1,N
+      B(I) = B(I) + 1.0
+      I = I + 1
+      NT7 = NT7 + 1
+   70 CONTINUE
+      I7 = I
+      DO 80 I=1,10
+      B(I) = B(I) + A(I+M)
+   80 CONTINUE
+      DO 90 I=1,N
+      IF (A(I) .GT. 2.0) B(I) = B(I) + 2.0
+   90 CONTINUE
+      Y = INTGRL(0.0, S2)
+TIMER FINTIM=1.0, DELT=0.25, PRDEL=0.5
+METHOD RK5
+PRINT Y, S2, NT2, NT4, I4, NT5, I5, NT6, NT7, I7, B(1-12)
+END
+STOP
+)";
+
+double LastValue(const Output& out, const std::string& name) {
+  const runtime::Series& s = out.runs.back();
+  const auto at = std::find(s.names.begin(), s.names.end(), name);
+  EXPECT_NE(at, s.names.end()) << name;
+  return at == s.names.end() ? 0.0 : s.rows.back()[static_cast<std::size_t>(at - s.names.begin())];
+}
+
+TEST(JitTier, DoLoopsAgreeBitForBitWhetherTheirIterationsRunCheckedOrNot) {
+  Interpreter in;
+  ASSERT_TRUE(in.LoadString("loops.csmp", kDoLoops)) << in.RenderDiagnostics();
+  const Output ref = RunProgram(in, in.program(), "");
+  ASSERT_EQ(ref.status, runtime::RunStatus::Ok);
+  const std::pair<const char*, double> counted[] = {{"NT2", 6}, {"NT4", 1}, {"I4", 6}, {"NT5", 4}, {"I5", 0},
+                                                    {"NT6", 4}, {"NT7", 6}, {"I7", 13}, {"S2", 18}, {"Y", 9}};
+  for (const auto& [name, value] : counted) EXPECT_EQ(LastValue(ref, name), value) << name;
+  if (!runtime::JitAvailable()) return;
+  const Output jit = RunProgram(in, in.program(), "", runtime::Tier::Jit);
+  ExpectSame(ref, jit);
+  EXPECT_EQ(jit.stats.native_phases, 6);
+  // After one DERIVATIVE every slot holds the interpreter's bits: the
+  // variables and temporaries the checked last iterations leave.
+  const runtime::Program& p = in.program();
+  std::unique_ptr<runtime::NativeCode> native = runtime::NativeCode::Compile(p);
+  ASSERT_NE(native->For(p.derivative), nullptr);
+  const std::vector<stdlib::Table> tables;
+  std::vector<stdlib::BlockEvent> events;
+  runtime::ExecFault fault;
+  runtime::ExecEnv env{&tables, &events, &fault, nullptr, p.slot_count};
+  std::vector<double> interpreted = p.initial_values;
+  interpreted[p.slot_of.at("M")] = 2.0;
+  interpreted[p.slot_of.at("X")] = 4.7;
+  interpreted[p.system_slot(runtime::SystemSlot::Time)] = 0.75;
+  runtime::Execute(p.initial, p, interpreted.data(), env);
+  std::vector<double> slots = interpreted;
+  EXPECT_EQ(runtime::Execute(p.derivative, p, interpreted.data(), env), -1);
+  EXPECT_EQ(native->For(p.derivative)(slots.data(), &env), -1);
+  for (std::size_t s = 0; s < slots.size(); ++s) {
+    ASSERT_TRUE(SameBits(slots[s], interpreted[s]))
+        << "slot " << s << " '" << p.slots[s].name << "': " << slots[s] << " vs " << interpreted[s];
+  }
+}
+
+// Which of those loops the JIT may run unchecked: all but DO 70 (its body
+// sets I) and DO 90 (its IF jumps); DO 20's body has four elements, each
+// I plus a constant's slot or I itself.
+TEST(JitTier, FindsTheDoLoopsWhoseSubscriptsFollowTheirVariable) {
+  Interpreter in;
+  ASSERT_TRUE(in.LoadString("loops.csmp", kDoLoops)) << in.RenderDiagnostics();
+  const runtime::Program& p = in.program();
+  const std::vector<runtime::Instr>& stream = p.derivative.run;
+  std::vector<bool> starts_block(stream.size() + 1, false);
+  std::vector<std::size_t> jumps_back;
+  for (std::size_t i = 0; i < stream.size(); ++i) {
+    const runtime::Instr& in = stream[i];
+    if (in.op == runtime::Op::Jump) {
+      starts_block[in.a] = true;
+      if (in.a < i) jumps_back.push_back(i);
+    }
+    if (in.op == runtime::Op::JumpIfNotGe || in.op == runtime::Op::JumpIfNotGt) starts_block[in.aux] = true;
+    if (in.op == runtime::Op::JumpIfZero) starts_block[in.b] = true;
+    if (in.op == runtime::Op::Jump || in.op == runtime::Op::JumpIfZero || in.op == runtime::Op::JumpIfNotGe ||
+        in.op == runtime::Op::JumpIfNotGt) {
+      starts_block[i + 1] = true;
+    }
+  }
+  ASSERT_EQ(jumps_back.size(), 8u);  // DO 20 to DO 90
+  std::vector<bool> found;
+  for (std::size_t j : jumps_back) found.push_back(runtime::FindDoLoop(stream, j, starts_block).found());
+  EXPECT_EQ(found, (std::vector<bool>{true, true, true, true, true, false, true, false}));
+  const runtime::DoLoop first = runtime::FindDoLoop(stream, jumps_back.front(), starts_block);
+  ASSERT_EQ(first.accesses.size(), 4u);
+  EXPECT_EQ(first.var, p.slot_of.at("I"));
+  for (const runtime::DoLoopAccess& a : first.accesses) {
+    if (a.offset != runtime::DoLoopAccess::kNoOffset) EXPECT_EQ(std::abs(p.initial_values[a.offset]), 1.0);
+  }
+}
+
+// A subscript that leaves its array at a DO loop's last pass, below its
+// first element (DO I=12,1,-3 reading A(I-3): A(0) at I = 3) or past its
+// end through a PARAM offset (A(I+M), M = 3: A(13) at I = 10): the JIT's
+// check before the loop fails, the checked iterations run, and both tiers
+// stop at the same statement with the same message after the same
+// evaluations.
+TEST(JitTier, ADoLoopWhoseSubscriptWouldLeaveItsArrayStopsAsInterpreted) {
+  const std::pair<const char*, const char*> loops[] = {
+      {"      DO 20 I=12,1,-3\n      B(I) = A(I-3) + TIME\n", "0"},
+      {"      DO 20 I=1,10\n      B(I) = A(I+M) + TIME\n", "13"}};
+  for (const auto& [loop, subscript] : loops) {
+    SCOPED_TRACE(loop);
+    const std::string text = std::string("STORAGE A(12), B(12)\nFIXED I, M\nPARAM M=3\nNOSORT\n") + loop +
+                             "   20 CONTINUE\nY = INTGRL(0.0, B(1))\nTIMER FINTIM=1.0, DELT=0.5, PRDEL=0.5\n"
+                             "PRINT Y\nEND\nSTOP\n";
+    Interpreter in;
+    ASSERT_TRUE(in.LoadString("fault.csmp", text)) << in.RenderDiagnostics();
+    const Output ref = RunProgram(in, in.program(), "RK5");
+    ASSERT_EQ(ref.status, runtime::RunStatus::RuntimeError);
+    ASSERT_FALSE(ref.messages.empty());
+    EXPECT_TRUE(Has(ref.messages.front(), subscript)) << ref.messages.front();
+    if (!runtime::JitAvailable()) continue;
+    const Output jit = RunProgram(in, in.program(), "RK5", runtime::Tier::Jit);
+    ExpectSame(ref, jit);
+    EXPECT_EQ(jit.stats.native_phases, 6);
   }
 }
 
