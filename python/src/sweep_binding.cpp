@@ -170,6 +170,9 @@ void BindSweep(py::module_& m) {
       .def_property_readonly("metrics", [](const SweepHandle& h) { return h.sweep->metrics(); })
       .def("point", [](const SweepHandle& h, long long i) { return h.sweep->Point(i); }, py::arg("index"),
            "The swept values of point `index` (0-based).")
+      .def("lanes", [](const SweepHandle& h, int jobs) { return h.sweep->lanes(jobs); }, py::arg("jobs"),
+           "Whether run(points, jobs) makes the runs in lanes, how many per thread, or why not (the width "
+           "follows the threads, as the command line's).")
       .def("run", &RunSweepBinding, py::arg("points"), py::arg("jobs"),
            "Runs every point (points=None) or those given, on `jobs` threads without the GIL; a dict: "
            "order (column names), columns ({name: array}), status, failure, diagnostics, failed_points.");

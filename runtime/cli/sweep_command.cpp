@@ -328,8 +328,11 @@ int RunSweepCommand(const CLI::App& cmd, SweepArgs& a) {
   int lanes = 0;
   if (!ParseLanes(a.lanes, lanes)) return Usage("--lanes " + a.lanes + ": give auto or a number of lanes from 1 to 16");
   sweep::RunPoint engine(model, base, lanes);
-  if (a.stats) std::cerr << "intgrl sweep: " << engine.lanes().description << ", on " << settings.jobs << " thread"
-                         << (settings.jobs == 1 ? "" : "s") << "\n";
+  if (a.stats) {
+    const int threads = sweep::SweepThreads(settings.jobs, points.size());
+    std::cerr << "intgrl sweep: " << engine.lanes(threads).description << ", on " << threads << " thread"
+              << (threads == 1 ? "" : "s") << "\n";
+  }
   sweep::Progress progress(std::cerr, sweep::Progress::StyleFor(2, a.quiet),
                            static_cast<long long>(points.size()) * runs_per_point);
   sweep::SweepSummary summary = sweep::RunSweep(list, points, engine, *metrics, settings, results, progress);
@@ -418,8 +421,8 @@ class SweepCommand : public Command {
         ->check(CLI::IsMember({"png", "svg", "pdf"}));
     cmd_->add_flag("--quiet", a.quiet, "no progress on stderr");
     cmd_->add_option("--lanes", a.lanes,
-                     "auto (default: 4 with AVX2 or AVX-512, 2 without) or N: runs made at once per thread, one per SIMD "
-                     "lane, for fixed-step methods; 1: none");
+                     "auto (default: 4 with AVX2; with AVX-512 8 on one thread, 4 on more; 2 without) or N: runs made at "
+                     "once per thread, one per SIMD lane, for fixed-step methods; 1: none");
     cmd_->add_flag("--stats", a.stats, "say on stderr whether the runs are made in lanes, and if not why");
     return cmd_;
   }

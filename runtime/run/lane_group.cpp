@@ -31,13 +31,10 @@ struct LaneGroup::Lane {
   bool stepped = false;
 };
 
-// Four lanes also where AVX-512 is there: measured (docs/performance.md,
-// "Lanes: the sweep targets"), 8-wide groups were no faster than 4-wide on one
-// thread and took 1.5x the CPU when both cores ran them, while 4-wide groups
-// split over two threads with no loss. --lanes 8 still asks for eight.
 int HostLaneWidth() {
 #if defined(__x86_64__) || defined(__i386__)
   __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f")) return 8;
   if (__builtin_cpu_supports("avx2") || __builtin_cpu_supports("avx")) return 4;
   return 2;
 #else

@@ -31,7 +31,8 @@
 namespace intgrl::runtime {
 
 // The lane width for doubles this CPU has: 8 with AVX-512F, 4 with AVX2
-// (or AVX), 2 with SSE2 only.
+// (or AVX), 2 with SSE2 only. A sweep's default width is chosen from it and
+// the thread count (runtime/sweep/lane_plan.h, LaneWidthFor).
 int HostLaneWidth();
 
 class LaneGroup final : public LaneHook {

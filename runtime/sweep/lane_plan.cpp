@@ -1,5 +1,7 @@
 #include "runtime/sweep/lane_plan.h"
 
+#include <algorithm>
+
 #include "runtime/api/model_impl.h"
 #include "runtime/methods/tableau.h"
 #include "runtime/run/lane_group.h"
@@ -33,31 +35,60 @@ const runtime::MethodInfo* LaneMethod(const std::vector<runtime::RunSpec>& specs
 
 }  // namespace
 
-LanePlan PlanLanes(const Model& model, const RunOptions& base, int requested) {
-  if (requested == 1) return Scalar("one lane asked for");
-  if (base.tier == Tier::Interp) return Scalar("--tier interp");
-  if (!runtime::JitAvailable()) return Scalar("this build has no JIT (INTGRL_JIT=OFF)");
+int LaneWidthFor(int requested, int threads) {
+  if (requested > 0) return requested;
+  const int host = runtime::HostLaneWidth();
+  return threads > 1 ? std::min(host, 4) : host;
+}
+
+LanePlanner::LanePlanner(const Model& model, const RunOptions& base, int requested) : requested_(requested) {
+  if (requested == 1) {
+    why_not_ = "one lane asked for";
+    return;
+  }
+  if (base.tier == Tier::Interp) {
+    why_not_ = "--tier interp";
+    return;
+  }
+  if (!runtime::JitAvailable()) {
+    why_not_ = "this build has no JIT (INTGRL_JIT=OFF)";
+    return;
+  }
   lang::DiagnosticSink sink;
   std::vector<runtime::RunSpec> own;
   const std::vector<runtime::RunSpec>* specs = model.impl().SpecsFor(base, sink, own);
-  if (specs == nullptr) return Scalar("the run options have errors");
-  std::string why;
-  const runtime::MethodInfo* method = LaneMethod(*specs, why);
-  if (method == nullptr) return Scalar(why);
+  if (specs == nullptr) {
+    why_not_ = "the run options have errors";
+    return;
+  }
+  const runtime::MethodInfo* method = LaneMethod(*specs, why_not_);
+  if (method == nullptr) return;
   const runtime::Program& program = model.impl().in.program();
-  if (program.state_count == 0) return Scalar("the model has no states");
-  const int width = requested > 0 ? requested : runtime::HostLaneWidth();
+  if (program.state_count == 0) {
+    why_not_ = "the model has no states";
+    return;
+  }
   runtime::JitOptions jit;
   jit.code_cache = base.code_cache;
   std::shared_ptr<runtime::NativeCode> native = runtime::NativeCode::Compile(program, jit);
-  if (native->For(program.derivative) == nullptr) return Scalar("DERIVATIVE is not compiled natively");
-  const runtime::LaneStep& step = native->LaneStepFor(*method->tableau, width);
+  if (native->For(program.derivative) == nullptr) {
+    why_not_ = "DERIVATIVE is not compiled natively";
+    return;
+  }
+  method_ = method;
+  native_ = std::move(native);
+}
+
+LanePlan LanePlanner::For(int threads) const {
+  if (method_ == nullptr) return Scalar(why_not_);
+  const int width = LaneWidthFor(requested_, threads);
+  const runtime::LaneStep& step = native_->LaneStepFor(*method_->tableau, width);
   if (step.fn == nullptr) return Scalar(step.why_not);
   LanePlan plan;
   plan.width = width;
-  plan.native = std::move(native);
+  plan.native = native_;
   plan.description =
-      "lanes: " + std::to_string(width) + " runs per lane group (METHOD " + std::string(method->name) + ")";
+      "lanes: " + std::to_string(width) + " runs per lane group (METHOD " + std::string(method_->name) + ")";
   return plan;
 }
 

@@ -153,7 +153,9 @@ int Sweep::runs_per_point() const { return impl_->runs_per_point; }
 const std::vector<std::string>& Sweep::swept() const { return impl_->swept; }
 const std::vector<std::string>& Sweep::metrics() const { return impl_->metric_names; }
 std::vector<double> Sweep::Point(long long index) const { return impl_->list.Point(index); }
-std::string Sweep::lanes() const { return impl_->engine.lanes().description; }
+std::string Sweep::lanes(int jobs) const {
+  return impl_->engine.lanes(sweep::SweepThreads(jobs, static_cast<std::size_t>(size()))).description;
+}
 
 SweepResults Sweep::Run(int jobs, const volatile std::sig_atomic_t* interrupted) const {
   std::vector<long long> points(static_cast<std::size_t>(size()));

@@ -5,14 +5,14 @@
 namespace intgrl::sweep {
 
 RunPoint::RunPoint(std::shared_ptr<const Model> model, RunOptions base, int lanes)
-    : model_(std::move(model)), base_(std::move(base)), lanes_(PlanLanes(*model_, base_, lanes)) {}
+    : model_(std::move(model)), base_(std::move(base)), lanes_(*model_, base_, lanes) {}
 
 PointOutcome RunPoint::Run(const std::map<std::string, double>& values, const RunLimits& limits,
                            Observer& observer, runtime::LaneHook* lane) const {
   RunOptions options = base_;
   for (const auto& [name, value] : values) options.set[name] = value;
   options.limits = limits;
-  RunOutcome ran = model_->impl().Run(options, observer, lanes_.native, lanes_.width > 0 ? lane : nullptr);
+  RunOutcome ran = model_->impl().Run(options, observer, lane != nullptr ? lanes_.native() : nullptr, lane);
   PointOutcome outcome;
   outcome.status = ran.status;
   for (const Diagnostic& d : ran.diagnostics) {

@@ -10,7 +10,8 @@
 //
 // For a fixed-step method the runs are made in lanes (lane_plan.h): the
 // model is compiled natively once here, and each run is a lane of a lane
-// group (runtime/run/lane_group.h) that makes W runs' steps at once.
+// group (runtime/run/lane_group.h) that makes W runs' steps at once; W is
+// chosen for the threads a sweep runs on (lanes(threads)).
 #pragma once
 
 #include <map>
@@ -38,19 +39,22 @@ struct PointOutcome {
 class RunPoint {
  public:
   // `base`: --method, the tier (the --set values are the model's load
-  // options). `lanes`: the lane width asked for (0: the CPU's, 1: none).
+  // options). `lanes`: the lane width asked for (0: LaneWidthFor's
+  // choice for the sweep's threads, 1: none).
   RunPoint(std::shared_ptr<const Model> model, RunOptions base, int lanes = 0);
 
-  // `lane`: the lane group this run is a lane of (a sweep worker's), or null.
+  // `lane`: the lane group this run is a lane of (a sweep worker's, made
+  // from lanes(threads)), or null.
   PointOutcome Run(const std::map<std::string, double>& values, const RunLimits& limits, Observer& observer,
                    runtime::LaneHook* lane = nullptr) const;
 
-  const LanePlan& lanes() const { return lanes_; }
+  // The lanes of a sweep on `threads` threads (LanePlanner::For).
+  LanePlan lanes(int threads) const { return lanes_.For(threads); }
 
  private:
   std::shared_ptr<const Model> model_;
   RunOptions base_;
-  LanePlan lanes_;
+  LanePlanner lanes_;
 };
 
 }  // namespace intgrl::sweep

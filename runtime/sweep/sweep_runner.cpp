@@ -1,5 +1,6 @@
 #include "runtime/sweep/sweep_runner.h"
 
+#include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <mutex>
@@ -107,6 +108,11 @@ class Board {
 
 }  // namespace
 
+int SweepThreads(int jobs, std::size_t points) {
+  if (jobs < 1) return 1;
+  return static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<std::size_t>(points, 1)));
+}
+
 SweepSummary RunSweep(const RunList& list, const std::vector<long long>& points, const RunPoint& engine,
                       const std::vector<Metric>& metrics, const SweepSettings& settings, RowSink& sink,
                       Progress& progress) {
@@ -139,7 +145,8 @@ SweepSummary RunSweep(const RunList& list, const std::vector<long long>& points,
   };
   // Each thread runs a lane group when the plan has lanes: every lane takes
   // points as a thread would, and a lane whose points are done is masked out.
-  const LanePlan& plan = engine.lanes();
+  const int jobs = SweepThreads(settings.jobs, points.size());
+  const LanePlan plan = engine.lanes(jobs);
   auto work = [&] {
     if (plan.width > 0) {
       runtime::LaneGroup group(*plan.native, plan.width);
@@ -150,7 +157,6 @@ SweepSummary RunSweep(const RunList& list, const std::vector<long long>& points,
     board.WorkerDone();
   };
 
-  int jobs = std::max(1, std::min<int>(settings.jobs, static_cast<int>(std::max<std::size_t>(points.size(), 1))));
   std::vector<std::thread> workers;
   for (int j = 0; j < jobs; ++j) workers.emplace_back(work);
 

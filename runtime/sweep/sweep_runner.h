@@ -14,6 +14,7 @@
 #pragma once
 
 #include <csignal>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,11 @@ struct SweepSummary {
   std::string first_failure;
   std::vector<Diagnostic> first_failure_diagnostics;  // its run's diagnostics
 };
+
+// The threads a sweep of `points` points on `jobs` jobs runs on: no more
+// than there are points, at least one. Its lanes are chosen for these
+// (RunPoint::lanes).
+int SweepThreads(int jobs, std::size_t points);
 
 SweepSummary RunSweep(const RunList& list, const std::vector<long long>& points, const RunPoint& engine,
                       const std::vector<Metric>& metrics, const SweepSettings& settings, RowSink& sink,

@@ -11,13 +11,13 @@
 // (intgrl_reference_native, tests/bench/CMakeLists.txt), the runs one
 // after another on one thread, computing the same metric at the same output
 // points. "Lanes -j N" is the public sweep (intgrl/sweep.h: the listing
-// loaded and compiled, SweepOptions::lanes = the CPU's width) on N threads,
-// load and compile included. The measurements are interleaved (hand, -j 1,
-// -j 2, hand, ...) so that a change in the machine's load falls on all of
-// them; each is the median of `reps`, wall clock, with the process's CPU
-// time beside it, and the load and compile of the listing (in the sweep's
-// times; the JIT's code cache, $XDG_CACHE_HOME/intgrl, is warm after the
-// first repetition) apart.
+// loaded and compiled, SweepOptions::lanes = 0: the width chosen for N
+// threads) on N threads, load and compile included. The measurements are
+// interleaved (hand, -j 1, -j 2, hand, ...) so that a change in the
+// machine's load falls on all of them; each is the median of `reps`, wall
+// clock, with the process's CPU time beside it, and the load and compile of
+// the listing (in the sweep's times; the JIT's code cache,
+// $XDG_CACHE_HOME/intgrl, is warm after the first repetition) apart.
 //
 // Usage: lanes_bench SOURCE_DIR [REPS]
 #include <algorithm>
@@ -79,7 +79,7 @@ struct Study {
   long long runs;
 };
 
-// The whole sweep on `jobs` threads with the CPU's lanes; its lane text,
+// The whole sweep on `jobs` threads with the lanes chosen for them; its lane text,
 // and in `prepare` the seconds (wall) of loading and compiling.
 std::string Sweep(const Study& s, int jobs, double& prepare) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -101,7 +101,7 @@ std::string Sweep(const Study& s, int jobs, double& prepare) {
   prepare = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   intgrl::SweepResults r = sweep->Run(jobs);
   if (r.status != intgrl::RunStatus::Ok || static_cast<long long>(r.rows.size()) != s.runs) std::abort();
-  return sweep->lanes();
+  return sweep->lanes(jobs);
 }
 
 volatile double g_sink = 0;
@@ -158,15 +158,15 @@ int main(int argc, char** argv) {
                   {{Kind::Grid, "MU=0.05:0.4:8", false, ""}, {Kind::Grid, "K1=5:40:8", false, ""}},
                   64};
   const Study a1000{src + "/examples/thesis/appendix_a_pd_step.csmp", {{Kind::Grid, "K1=5:30:1000", false, ""}}, 1000};
-  std::string lanes;
+  std::string lanes_one, lanes_two;
   Row rb("B64: 64 Appendix B runs (MU x K1, 10,000 RK5 steps each)");
   Row ra("A1000: 1,000 Appendix A PD runs (1,000 RK5 steps each)");
   for (int i = 0; i < reps; ++i) {
     for (auto [row, study, hand] : {std::tuple{&rb, &b64, &HandB64}, std::tuple{&ra, &a1000, &HandA1000}}) {
       Cost h = Measure(hand);
       double prepare = 0;
-      Cost one = Measure([&] { lanes = Sweep(*study, 1, prepare); });
-      Cost two = Measure([&] { Sweep(*study, 2, prepare); });
+      Cost one = Measure([&] { lanes_one = Sweep(*study, 1, prepare); });
+      Cost two = Measure([&] { lanes_two = Sweep(*study, 2, prepare); });
       row->prepare.push_back(prepare);
       row->hand_wall.push_back(h.wall);
       row->hand_cpu.push_back(h.cpu);
@@ -176,7 +176,8 @@ int main(int argc, char** argv) {
       row->j2_cpu.push_back(two.cpu);
     }
   }
-  std::printf("%s; medians of %d, interleaved, wall clock (the process's CPU time beside it)\n\n", lanes.c_str(), reps);
+  std::printf("-j 1: %s; -j 2: %s; medians of %d, interleaved, wall clock (the process's CPU time beside it)\n\n",
+              lanes_one.c_str(), lanes_two.c_str(), reps);
   std::printf("| study | hand-written, one after another | lanes -j 1 | lanes -j 2 | of which load + compile | -j 1 / hand | -j 2 / hand |\n");
   std::printf("| --- | --- | --- | --- | --- | --- | --- |\n");
   Print(rb);

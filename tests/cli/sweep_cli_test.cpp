@@ -10,6 +10,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -18,6 +19,7 @@
 
 #include <gtest/gtest.h>
 
+#include "runtime/eval/jit.h"
 #include "tests/support/process.h"
 
 extern char** environ;
@@ -104,6 +106,41 @@ TEST(SweepCli, WithoutOutTheTableGoesToStdoutWithItsHeader) {
   EXPECT_EQ(lines[0], "RUN,K,YF");
   EXPECT_EQ(Fields(lines[2])[1], "2");
   EXPECT_NEAR(std::stod(Fields(lines[2])[2]), std::exp(-2.0), 1e-10);  // Y(1) = EXP(-K)
+}
+
+// --stats names the lane width the sweep runs with: without --lanes it
+// follows the threads (the CPU's widest on one, at most 4 on two: AVX-512
+// code on both cores at once is slower, docs/performance.md), --lanes N is
+// N whatever -j is, and the threads are no more than the points. The CPU's
+// widest lanes are read from its own feature flags here.
+TEST(SweepCli, StatsNameTheLaneWidthChosenForTheThreads) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT: no lanes";
+  int widest = 2;
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f")) {
+    widest = 8;
+  } else if (__builtin_cpu_supports("avx2") || __builtin_cpu_supports("avx")) {
+    widest = 4;
+  }
+#endif
+  TempDir dir;
+  std::string f = Write(dir, "decay.csmp", kDecay);
+  auto stats = [&](const std::string& options) {
+    ProcessResult r = RunIntgrl("sweep " + f + " --grid K=1:3:6 --metric 'YF=final(Y)' --quiet --stats " + options);
+    EXPECT_EQ(r.exit_status, 0) << r.err;
+    return r.err;
+  };
+  auto line = [](int width, int threads) {
+    return "intgrl sweep: lanes: " + std::to_string(width) + " runs per lane group (METHOD RK5), on " +
+           std::to_string(threads) + (threads == 1 ? " thread\n" : " threads\n");
+  };
+  EXPECT_EQ(stats("-j 1"), line(widest, 1));
+  EXPECT_EQ(stats("-j 2"), line(std::min(widest, 4), 2));
+  EXPECT_EQ(stats("-j 2 --lanes 8"), line(8, 2));
+  EXPECT_EQ(stats("-j 1 --lanes 2"), line(2, 1));
+  EXPECT_EQ(stats("-j 8 --lanes auto"), line(std::min(widest, 4), 6));  // six points: six threads
+  EXPECT_EQ(stats("-j 2 --lanes 1"), "intgrl sweep: lanes: not used: one lane asked for; runs are scalar, on 2 threads\n");
 }
 
 TEST(SweepCli, ThreadsShardsAndResumeGiveTheSameBytes) {

@@ -199,3 +199,25 @@ def test_grid_text_may_have_blanks(sine_model):
     # "FROM:TO:COUNT" with blanks is the same grid: 10, 25, 40.
     s = sine_model.sweep(grid={"K1": " 10 : 40 : 3 "}, metrics={"E": "final(TH)"})
     assert list(s["K1"]) == [10.0, 25.0, 40.0]
+
+
+def test_lane_width_follows_jobs_as_on_the_command_line(sine_model, intgrl_binary):
+    """Model.sweep runs the engine's Sweep.run(points, jobs): its lanes are
+    chosen for the threads it runs on as `intgrl sweep -j N` chooses them
+    (with AVX-512, 8 lanes on one thread and 4 on two), which the engine's
+    own account (Sweep.lanes) and the command line's --stats line say alike;
+    and the rows are the same bits whichever width ran them."""
+    from intgrl import _sweep
+
+    spec = dict(axes=[("grid", "K1=10:40:6", False, "grid")], samples=0, seed=1, lhs=False,
+                metrics=["EMAX=" + EMAX], metric_source="metrics", set={}, method="", tier="auto",
+                max_steps=0, timeout=0.0, keep_going=False)
+    handle = _sweep._prepare(sine_model._handle, spec)
+    for jobs in (1, 2):
+        done = subprocess.run([intgrl_binary, "sweep", str(SINE), "--grid", "K1=10:40:6", "--metric", "EMAX=" + EMAX,
+                               "--quiet", "--stats", "-j", str(jobs)], check=True, capture_output=True, text=True)
+        threads = "1 thread" if jobs == 1 else f"{jobs} threads"
+        assert done.stderr == f"intgrl sweep: {handle.lanes(jobs)}, on {threads}\n"
+    one = sine_model.sweep(grid={"K1": "10:40:6"}, metrics={"EMAX": EMAX}, jobs=1)
+    two = sine_model.sweep(grid={"K1": "10:40:6"}, metrics={"EMAX": EMAX}, jobs=2)
+    assert np.array_equal(one["EMAX"].to_numpy(), two["EMAX"].to_numpy())

@@ -27,6 +27,7 @@
 #include "runtime/run/lane_group.h"
 #include "runtime/run/run.h"
 #include "runtime/run/run_specs.h"
+#include "runtime/sweep/lane_plan.h"
 #include "tests/support/process.h"
 #include "tests/support/run_helpers.h"
 
@@ -442,9 +443,9 @@ TEST(Lanes, SweepRowsAreTheSameForAnyLaneWidth) {
     std::unique_ptr<Sweep> s = Sweep::Prepare(loaded.model, o, problem);
     ASSERT_TRUE(s != nullptr) << problem.message;
     if (lanes == 1) {
-      EXPECT_NE(s->lanes().find("not used"), std::string::npos) << s->lanes();
+      EXPECT_NE(s->lanes(2).find("not used"), std::string::npos) << s->lanes(2);
     } else {
-      EXPECT_EQ(s->lanes(), "lanes: " + std::to_string(lanes) + " runs per lane group (METHOD RK5)");
+      EXPECT_EQ(s->lanes(2), "lanes: " + std::to_string(lanes) + " runs per lane group (METHOD RK5)");
     }
     SweepResults r = s->Run(2);
     ASSERT_EQ(r.status, RunStatus::Ok) << r.failure;
@@ -458,6 +459,76 @@ TEST(Lanes, SweepRowsAreTheSameForAnyLaneWidth) {
         EXPECT_TRUE(SameBits(*results[0][i].metrics[m], *results[k][i].metrics[m])) << "row " << i;
       }
     }
+  }
+}
+
+// The CPU's widest lanes, from the CPU's own feature flags (not from
+// HostLaneWidth): 8 doubles with AVX-512F, 4 with AVX2 or AVX, else 2.
+int WidestLanes() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f")) return 8;
+  if (__builtin_cpu_supports("avx2") || __builtin_cpu_supports("avx")) return 4;
+#endif
+  return 2;
+}
+
+std::string LaneText(int width) { return "lanes: " + std::to_string(width) + " runs per lane group (METHOD RK5)"; }
+
+// The default width follows the threads the sweep runs on: the widest on
+// one thread, at most 4 on two or more (docs/performance.md: AVX-512 code on
+// both cores at once is slower); a width asked for is used whatever the
+// threads. The threads are those the sweep runs on: no more than its points.
+TEST(Lanes, TheDefaultWidthFollowsTheThreadsAndAWidthAskedForWins) {
+  const int one = WidestLanes();
+  const int many = std::min(one, 4);
+  EXPECT_EQ(runtime::HostLaneWidth(), one);
+  EXPECT_EQ(sweep::LaneWidthFor(0, 1), one);
+  EXPECT_EQ(sweep::LaneWidthFor(0, 2), many);
+  EXPECT_EQ(sweep::LaneWidthFor(0, 16), many);
+  for (int asked : {2, 3, 8}) {
+    EXPECT_EQ(sweep::LaneWidthFor(asked, 1), asked);
+    EXPECT_EQ(sweep::LaneWidthFor(asked, 2), asked);
+  }
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  LoadOptions load;
+  LoadResult loaded = LoadFile(SourcePath("examples/thesis/appendix_b_sine.csmp"), load);
+  ASSERT_TRUE(loaded.model != nullptr);
+  auto prepare = [&](int lanes, const char* k1) {
+    SweepOptions o;
+    o.axes = {{SweepAxisOption::Kind::Grid, k1, false, ""}};
+    o.metrics = {"EMAX=max(abs(THE))"};
+    o.run.set["FINTIM"] = 0.05;
+    o.lanes = lanes;
+    SweepProblem problem;
+    std::unique_ptr<Sweep> s = Sweep::Prepare(loaded.model, o, problem);
+    EXPECT_TRUE(s != nullptr) << problem.message;
+    return s;
+  };
+  std::unique_ptr<Sweep> chosen = prepare(0, "K1=10:40:12");
+  ASSERT_TRUE(chosen != nullptr);
+  EXPECT_EQ(chosen->lanes(1), LaneText(one));
+  EXPECT_EQ(chosen->lanes(2), LaneText(many));
+  EXPECT_EQ(chosen->lanes(8), LaneText(many));
+  std::unique_ptr<Sweep> single = prepare(0, "K1=10:10:1");  // one point: one thread whatever jobs is
+  ASSERT_TRUE(single != nullptr);
+  EXPECT_EQ(single->lanes(2), LaneText(one));
+  for (int asked : {2, 8}) {
+    std::unique_ptr<Sweep> s = prepare(asked, "K1=10:40:12");
+    ASSERT_TRUE(s != nullptr);
+    EXPECT_EQ(s->lanes(1), LaneText(asked));
+    EXPECT_EQ(s->lanes(2), LaneText(asked));
+  }
+  // The rows do not depend on the width chosen: one thread and two give the
+  // same bits.
+  SweepResults a = chosen->Run(1), b = chosen->Run(2);
+  ASSERT_EQ(a.status, RunStatus::Ok) << a.failure;
+  ASSERT_EQ(b.status, RunStatus::Ok) << b.failure;
+  ASSERT_EQ(a.rows.size(), 12u);
+  ASSERT_EQ(b.rows.size(), 12u);
+  for (std::size_t i = 0; i < a.rows.size(); ++i) {
+    ASSERT_TRUE(a.rows[i].metrics[0].has_value() && b.rows[i].metrics[0].has_value());
+    EXPECT_TRUE(SameBits(*a.rows[i].metrics[0], *b.rows[i].metrics[0])) << "row " << i;
   }
 }
 

@@ -67,8 +67,10 @@ struct SweepOptions {
   RunOptions run;
   bool keep_going = false;  // a failed run is a row with its error, not the end of the sweep
   // Runs made at once by each thread, one per SIMD lane, for a fixed-step
-  // method (docs/sweeps.md, "Lanes"): 0 for the CPU's width (4 with AVX2,
-  // 8 with AVX-512), 1 for none. The rows are the same whatever it is.
+  // method (docs/sweeps.md, "Lanes"): 0 to choose from the CPU and the
+  // threads the sweep runs on (4 with AVX2; with AVX-512, 8 on one thread
+  // and 4 on two or more), 1 for none, or a width, whatever the threads.
+  // The rows are the same whatever it is.
   int lanes = 0;
 };
 
@@ -127,9 +129,10 @@ class Sweep {
   const std::vector<std::string>& swept() const;   // the swept names, in axis order
   const std::vector<std::string>& metrics() const; // the metric names, in order
   std::vector<double> Point(long long index) const;  // point `index` (0-based): a value per axis
-  // Whether the runs are made in lanes, and how many per thread, or why
-  // not: "lanes: 4 runs per lane group (METHOD RK5)".
-  std::string lanes() const;
+  // Whether Run(jobs) makes the runs in lanes, and how many per thread, or
+  // why not: "lanes: 4 runs per lane group (METHOD RK5)". The width
+  // follows the threads (SweepOptions::lanes).
+  std::string lanes(int jobs) const;
 
   // Runs every point on `jobs` threads (sharing the compiled model, each
   // taking the next point), or only `points` (0-based indices, run and
