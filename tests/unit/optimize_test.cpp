@@ -308,14 +308,16 @@ TEST(JitTier, ArraysAndDoLoopsOfALargeModelAgreeBitForBit) {
 }
 
 // 65 states, one past the straight-line native step: the loop form from
-// its first size on, against the C++ step.
+// its first size on, against the C++ step. LLVM vectorizes its loops over
+// the states (jit.cpp): 65 is 16 passes of 4 states (or 8 of 8) and one
+// state after them, both parts giving the C++ step's bits.
 TEST(JitTier, NativeStepOfOneStatePastTheStraightLineFormAgrees) {
   if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
   const int n = static_cast<int>(runtime::kStraightLineStepStates) + 1;
   Interpreter in;
   ASSERT_TRUE(in.LoadString("heat.csmp", HeatListing(n, "U1,U(" + std::to_string(n) + ")")))
       << in.RenderDiagnostics();
-  for (const std::string method : {"RK5", "RECT", "SIMP"}) {
+  for (const std::string method : {"RK5", "RECT", "SIMP", "TRAPZ", "RKSFX"}) {
     SCOPED_TRACE(method);
     const Output ref = RunProgram(in, in.program(), method);
     const Output jit = RunProgram(in, in.program(), method, runtime::Tier::Jit);
