@@ -1,6 +1,7 @@
 // STORAGE, TABLE, MEMORY/HISTORY and element references (array_cards.h).
 #include "lang/array_cards.h"
 
+#include <charconv>
 #include <string>
 
 #include "lang/limits.h"
@@ -87,10 +88,13 @@ bool ParseTableValues(TokenCursor& cur, std::vector<double>& values) {
 }  // namespace
 
 std::string ElementName(const std::string& array, long index) {
-  const std::string k = std::to_string(index);
+  // Written into a buffer and made a string once: a large model names
+  // hundreds of thousands of elements.
+  char digits[24];
+  const auto count = static_cast<std::size_t>(std::to_chars(digits, digits + sizeof digits, index).ptr - digits);
   std::string name;
-  name.reserve(array.size() + k.size() + 2);
-  name.append(array).append(1, '(').append(k).append(1, ')');
+  name.reserve(array.size() + count + 2);
+  name.append(array).append(1, '(').append(digits, count).append(1, ')');
   return name;
 }
 

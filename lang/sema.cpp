@@ -9,6 +9,7 @@
 
 #include "lang/array_cards.h"
 #include "lang/csmp_rules.h"
+#include "lang/element_name.h"
 #include "lang/fst/output_statement.h"
 #include "lang/limits.h"
 #include "lang/statement_parser.h"
@@ -23,6 +24,20 @@ namespace {
 bool IsImplStatement(const Stmt& s) {
   return s.kind == StmtKind::Assign && s.value && s.value->kind == ExprKind::Call &&
          s.value->name == "IMPL" && s.targets.size() == 1;
+}
+
+// The symbol of the element A(k) of a declared array, or -1. An array's
+// elements are the consecutive symbols first .. first + length - 1 and have
+// no entry in symbol_index (a large model's arrays have hundreds of
+// thousands; the entries took more time and memory than the rest of the
+// checker): their names are resolved here.
+int FindElement(const CheckedModel& model, const std::string& name) {
+  ElementRef e;
+  if (!SplitElementName(name, e)) return -1;
+  for (const ArrayInfo& a : model.arrays) {
+    if (a.name == e.array) return e.index <= a.length ? a.first + static_cast<int>(e.index) - 1 : -1;
+  }
+  return -1;
 }
 
 class Checker {
@@ -57,6 +72,7 @@ class Checker {
 
  private:
   int Intern(const std::string& name, SymbolKind kind) {
+    if (int element = FindElement(model_, name); element >= 0) return element;
     auto [it, added] = model_.symbol_index.try_emplace(name, static_cast<int>(model_.symbols.size()));
     if (added) model_.symbols.push_back(Symbol{name, kind, false, false, {}, {}});
     return it->second;
@@ -163,13 +179,16 @@ class Checker {
     }
     array_elements_ += static_cast<std::size_t>(length);
     ArrayInfo a{name, length, static_cast<int>(model_.symbols.size()), span};
-    // A large array at once: one rehash of the names rather than several
-    // (only when it at least doubles them, so that many small arrays still
-    // grow the table geometrically).
-    if (static_cast<std::size_t>(length) > model_.symbol_index.size()) {
-      model_.symbol_index.reserve(model_.symbol_index.size() + static_cast<std::size_t>(length));
+    // A large array at once: one allocation of the symbols rather than
+    // several (only when it at least doubles them, so that many small arrays
+    // still grow the vector geometrically). The elements are not interned:
+    // FindElement resolves their names.
+    if (static_cast<std::size_t>(length) > model_.symbols.size()) {
+      model_.symbols.reserve(model_.symbols.size() + static_cast<std::size_t>(length));
     }
-    for (int k = 1; k <= length; ++k) Intern(ElementName(name, k), SymbolKind::Variable);
+    for (int k = 1; k <= length; ++k) {
+      model_.symbols.push_back(Symbol{ElementName(name, k), SymbolKind::Variable, false, false, {}, {}});
+    }
     model_.arrays.push_back(a);
     return true;
   }
@@ -1350,7 +1369,7 @@ std::optional<long> ConstantSubscript(const Expr& e) {
 
 int CheckedModel::find(const std::string& name) const {
   auto it = symbol_index.find(name);
-  return it == symbol_index.end() ? -1 : it->second;
+  return it != symbol_index.end() ? it->second : FindElement(*this, name);
 }
 
 bool CheckedModel::is_system_name(const std::string& name) const {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <unordered_map>
 
+#include "lang/element_name.h"
 #include "runtime/common/ibm_float.h"
 #include "runtime/compile/time_events.h"
 
@@ -119,18 +120,24 @@ class Compiler {
  private:
   // ---- slots ----
 
-  std::uint32_t AddSlot(const std::string& name, lang::SymbolKind kind, double value = 0.0) {
+  // A new slot; its name (if any) goes into the slot table unless `indexed`
+  // is false (an array element, named there by NameElementSlots).
+  std::uint32_t AddSlot(const std::string& name, lang::SymbolKind kind, double value = 0.0,
+                        bool indexed = true) {
     auto slot = static_cast<std::uint32_t>(p_.slots.size());
     p_.slots.push_back(SlotInfo{name, kind});
     p_.initial_values.push_back(value);
-    if (!name.empty()) p_.slot_of.emplace(name, slot);
+    if (indexed && !name.empty()) p_.slot_of.emplace(name, slot);
     return slot;
   }
 
   void LayOutSlots() {
+    const std::vector<char> element = ElementSymbols();
+    symbol_slot_.assign(model_.symbols.size(), kNoSlot);
     p_.state_count = static_cast<std::uint32_t>(model_.integrators.size());
     for (const lang::Integrator& in : model_.integrators) {
-      AddSlot(model_.symbols[in.state].name, lang::SymbolKind::State);
+      symbol_slot_[in.state] =
+          AddSlot(model_.symbols[in.state].name, lang::SymbolKind::State, 0.0, !element[in.state]);
     }
     for (const lang::Integrator& in : model_.integrators) {
       AddSlot("", lang::SymbolKind::Variable);  // d(state)/dt
@@ -138,22 +145,63 @@ class Compiler {
     }
     // By the names the listing uses (RENAME), in SystemSlot order.
     for (const std::string& name : model_.system_names) AddSlot(name, lang::SymbolKind::System);
-    // Every symbol a slot (a large model's arrays: hundreds of thousands),
-    // its name hashed once: a state's name has its slot already.
-    p_.slot_of.reserve(p_.slot_of.size() + model_.symbols.size());
-    for (const lang::Symbol& s : model_.symbols) {
+    // Every symbol a slot (a large model's arrays: hundreds of thousands);
+    // a state has its slot already, and a system variable's symbol is its
+    // slot (the names that are not elements are hashed once).
+    p_.slot_of.reserve(p_.slot_of.size() + model_.symbols.size() -
+                       static_cast<std::size_t>(std::count(element.begin(), element.end(), 1)));
+    for (std::size_t id = 0; id < model_.symbols.size(); ++id) {
+      if (symbol_slot_[id] != kNoSlot) continue;
+      const lang::Symbol& s = model_.symbols[id];
       const auto slot = static_cast<std::uint32_t>(p_.slots.size());
-      if (!p_.slot_of.try_emplace(s.name, slot).second) continue;
+      if (!element[id]) {
+        auto [it, added] = p_.slot_of.try_emplace(s.name, slot);
+        if (!added) {
+          symbol_slot_[id] = it->second;
+          continue;
+        }
+      }
+      symbol_slot_[id] = slot;
       p_.slots.push_back(SlotInfo{s.name, s.kind});
       p_.slots.back().integer = s.is_integer;
       p_.initial_values.push_back(s.kind == lang::SymbolKind::Predefined ? RealValue(kPi) : 0.0);
     }
+    NameElementSlots();
     for (std::size_t i = 0; i < model_.integrators.size(); ++i) {
       p_.ic_slots.push_back(AddSlot("", lang::SymbolKind::Variable));
     }
   }
 
-  std::uint32_t SlotOf(const std::string& name) const { return p_.slot_of.at(name); }
+  // Which symbols are array elements.
+  std::vector<char> ElementSymbols() const {
+    std::vector<char> element(model_.symbols.size(), 0);
+    for (const lang::ArrayInfo& a : model_.arrays) {
+      std::fill_n(element.begin() + a.first, a.length, 1);
+    }
+    return element;
+  }
+
+  // The slot table names an array's first element, and the others only
+  // where their slot is not the first's plus k - 1: Program::find computes
+  // those, which leaves nearly all of a large model's element names out of
+  // the table (they took more time and memory than the rest of the layout).
+  void NameElementSlots() {
+    for (const lang::ArrayInfo& a : model_.arrays) {
+      const std::uint32_t first = symbol_slot_[a.first];
+      p_.slot_of.try_emplace(model_.symbols[a.first].name, first);
+      for (int k = 1; k < a.length; ++k) {
+        const std::uint32_t slot = symbol_slot_[a.first + k];
+        if (slot != first + static_cast<std::uint32_t>(k)) p_.slot_of.try_emplace(model_.symbols[a.first + k].name, slot);
+      }
+    }
+  }
+
+  // The slot of a symbol, by its name (one an array element's, "A(3)").
+  std::uint32_t SlotOf(const std::string& name) const {
+    const int id = model_.find(name);
+    return id >= 0 ? symbol_slot_[id] : p_.slot_of.at(name);
+  }
+  std::uint32_t SlotOfSymbol(int id) const { return symbol_slot_[id]; }
 
   std::uint32_t ConstantSlot(double value) {
     std::uint64_t bits = std::bit_cast<std::uint64_t>(value);
@@ -347,7 +395,7 @@ class Compiler {
   // ---- arrays ----
 
   std::uint32_t ElementSlot(const lang::ArrayInfo& a, long k) const {
-    return SlotOf(model_.symbols[a.first + static_cast<int>(k) - 1].name);
+    return SlotOfSymbol(a.first + static_cast<int>(k) - 1);
   }
 
   Type ElementType(const lang::ArrayInfo& a) const {
@@ -585,8 +633,7 @@ class Compiler {
   void CompileArrayIntegrator(const Stmt& s) {
     for (const lang::Integrator& in : model_.integrators) {
       if (in.stmt != &s) continue;
-      Emit(Instr{Op::Mov, 0, p_.derivative_slot(SlotOf(model_.symbols[in.state].name)),
-                 SlotOf(model_.symbols[in.rate_symbol].name), 0});
+      Emit(Instr{Op::Mov, 0, p_.derivative_slot(SlotOfSymbol(in.state)), SlotOfSymbol(in.rate_symbol), 0});
     }
   }
 
@@ -783,7 +830,7 @@ class Compiler {
       p_.state_statements.push_back(statement_);
       temp_top_ = 0;
       if (in.ic_symbol >= 0) {
-        Emit(Instr{Op::Mov, 0, p_.ic_slots[i], SlotOf(model_.symbols[in.ic_symbol].name), 0});
+        Emit(Instr{Op::Mov, 0, p_.ic_slots[i], SlotOfSymbol(in.ic_symbol), 0});
       } else {
         CompileExpr(*in.ic, p_.ic_slots[i]);
       }
@@ -807,6 +854,8 @@ class Compiler {
   Program p_;
   Code* code_ = nullptr;
   std::uint32_t statement_ = 0;
+  static constexpr std::uint32_t kNoSlot = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> symbol_slot_;  // by symbol id
   std::uint32_t temp_top_ = 0;
   std::uint32_t temp_max_ = 0;
   std::unordered_map<std::uint64_t, std::uint32_t> constants_;
@@ -820,8 +869,19 @@ class Compiler {
 }  // namespace
 
 std::uint32_t Program::find(const std::string& name) const {
+  constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
   auto it = slot_of.find(name);
-  return it == slot_of.end() ? std::numeric_limits<std::uint32_t>::max() : it->second;
+  if (it != slot_of.end()) return it->second;
+  // An array element the table leaves out (NameElementSlots): k - 1 slots
+  // after the first element, whose slot has the name.
+  lang::ElementRef e;
+  if (!lang::SplitElementName(name, e) || e.index < 2) return kNone;
+  std::string first_name(e.array);
+  first_name += "(1)";
+  auto first = slot_of.find(first_name);
+  if (first == slot_of.end()) return kNone;
+  const std::uint64_t slot = std::uint64_t{first->second} + static_cast<std::uint64_t>(e.index - 1);
+  return slot < slots.size() && slots[slot].name == name ? static_cast<std::uint32_t>(slot) : kNone;
 }
 
 const char* OpName(Op op) {

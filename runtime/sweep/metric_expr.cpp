@@ -16,8 +16,10 @@ constexpr std::size_t kMaxCallArguments = 64;
 // generated ZZnnnn ones.
 std::vector<std::string> VariableNames(const runtime::Program& program) {
   std::vector<std::string> names;
-  for (const auto& [name, slot] : program.slot_of) {
-    if (name.rfind("ZZ", 0) != 0) names.push_back(name);
+  // The slots' names, not the slot table's, which leaves most array
+  // elements out (Program::find).
+  for (const runtime::SlotInfo& slot : program.slots) {
+    if (!slot.name.empty() && slot.name.rfind("ZZ", 0) != 0) names.push_back(slot.name);
   }
   std::sort(names.begin(), names.end());
   return names;

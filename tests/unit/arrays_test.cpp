@@ -5,8 +5,11 @@
 // output cards, and the bounds checks at check time and at run time.
 // Expected numbers are analytic (exp(-k t)) or worked by hand.
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <string>
 
+#include "tests/support/heat_listing.h"
 #include "tests/support/run_helpers.h"
 
 namespace intgrl::testing {
@@ -455,6 +458,69 @@ ENDPRO
   EXPECT_FALSE(past.LoadString("m.csmp", procedure + "Y = 1.\nZ = A(100001)\nTIMER FINTIM=1.\nEND\n"));
   d = past.RenderDiagnostics();
   EXPECT_TRUE(Has(d, "m.csmp:9:7: error[E1060]: subscript 100001 is outside A(1-100000)")) << d;
+}
+
+// The checker's symbol index and the program's slot table keep no entry for
+// most elements (lang/element_name.h): the name of each element still finds
+// its own symbol and its own slot, which carries the name, and a name that
+// is no element finds nothing. The heat listing's three arrays of 100,000
+// are consecutive slots. In the small listing Y(1-3) are the states (the
+// first slots) and Y(4), Y(5) come after the other variables, so they are
+// not k - 1 slots after Y(1) and are found by entries of their own.
+TEST(LargeArrays, EveryElementIsFoundByItsNameWithoutAnEntryPerElement) {
+  Interpreter heat;
+  ASSERT_TRUE(heat.LoadString("heat.csmp", HeatListing(100000))) << heat.RenderDiagnostics();
+  const runtime::Program& p = heat.program();
+  const lang::CheckedModel& m = heat.model();
+  for (const char* array : {"U", "UDOT", "UIC"}) {
+    for (long k : {1L, 2L, 77777L, 99999L, 100000L}) {
+      const std::string name = std::string(array) + "(" + std::to_string(k) + ")";
+      const std::uint32_t slot = p.find(name);
+      ASSERT_LT(slot, p.slots.size()) << name;
+      EXPECT_EQ(p.slots[slot].name, name);
+      const int id = m.find(name);
+      ASSERT_GE(id, 0) << name;
+      EXPECT_EQ(m.symbols[static_cast<std::size_t>(id)].name, name);
+    }
+  }
+  // U(k) is state k - 1 (the array INTGRL's integrators in order).
+  EXPECT_EQ(p.find("U(77777)"), 77776u);
+  for (const char* none : {"U(0)", "U(100001)", "U(01)", "U(1", "U()", "(1)", "V(1)", "U(-1)"}) {
+    EXPECT_EQ(p.find(none), std::numeric_limits<std::uint32_t>::max()) << none;
+    EXPECT_EQ(m.find(none), -1) << none;
+  }
+  EXPECT_LT(p.slot_of.size(), 100u);  // not 300,000 names
+  EXPECT_LT(m.symbol_index.size(), 100u);
+
+  const std::string listing = R"(STORAGE Y(5)
+TABLE IC(1-3)=3*1.0
+Y(4) = 2.0
+Y(5) = Y(1) + Y(4)
+X(1) = 1.0
+X(2) = 2.0
+X(3) = 3.0
+Y=INTGRL(IC,X,3)
+TIMER FINTIM=1.0, DELT=0.5, PRDEL=0.5
+PRINT Y(1-5)
+END
+)";
+  Interpreter small;
+  ASSERT_TRUE(small.LoadString("m.csmp", listing)) << small.RenderDiagnostics();
+  const runtime::Program& q = small.program();
+  for (std::uint32_t k = 1; k <= 5; ++k) {
+    const std::string name = "Y(" + std::to_string(k) + ")";
+    const std::uint32_t slot = q.find(name);
+    ASSERT_LT(slot, q.slots.size()) << name;
+    EXPECT_EQ(q.slots[slot].name, name);
+    if (k <= 3) EXPECT_EQ(slot, k - 1);
+  }
+  EXPECT_NE(q.find("Y(4)"), q.find("Y(1)") + 3);
+  // The run prints them by those names: Y(k) = 1 + k t, Y(5) = Y(1) + 2.
+  RunOutput out = RunText(listing);
+  ASSERT_EQ(out.status, runtime::RunStatus::Ok) << out.diagnostics;
+  for (int k = 1; k <= 3; ++k) EXPECT_EQ(Last(out.runs.front(), "Y(" + std::to_string(k) + ")"), 1.0 + k);
+  EXPECT_EQ(Last(out.runs.front(), "Y(4)"), 2.0);
+  EXPECT_EQ(Last(out.runs.front(), "Y(5)"), 4.0);
 }
 
 }  // namespace
