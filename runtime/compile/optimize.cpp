@@ -194,6 +194,7 @@ class Liveness {
   // the end) into `live`, its live_out into out_.
   void Transfer(const Node& node, std::size_t i, const std::vector<Word>& in, std::uint32_t slot_count,
                 Word* live);
+  void KeepReadTemporaries(const Nodes& nodes, std::uint32_t slot_count);
   // The number of temporary `s` among the temporaries, or kNoTarget. Most
   // slots a stream names are below the first temporary (the compiler makes
   // them last), which one comparison settles.
@@ -238,15 +239,17 @@ Liveness::Liveness(const Nodes& nodes, const SlotSet& temps, std::uint32_t slot_
   temps.for_each([&](std::uint32_t s) {
     if (s < slot_count) slots_.push_back(s);
   });
+  KeepReadTemporaries(nodes, slot_count);
   const std::size_t n = nodes.size();
   words_ = (slots_.size() + 63) / 64;
   out_.assign(n * words_, Word{0});
   if (words_ == 0) return;  // no temporaries: nothing is ever live
   std::vector<Word> in((n + 1) * words_, Word{0});
   std::vector<Word> live(words_);
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (std::size_t i = n; i-- > 0;) {
+  // One backward pass over nodes [begin, end); true if a set changed.
+  auto pass = [&](std::size_t begin, std::size_t end) {
+    bool changed = false;
+    for (std::size_t i = end; i-- > begin;) {
       Transfer(nodes[i], i, in, slot_count, live.data());
       auto row = in.begin() + static_cast<std::ptrdiff_t>(i * words_);
       if (!std::equal(live.begin(), live.end(), row)) {
@@ -254,7 +257,50 @@ Liveness::Liveness(const Nodes& nodes, const SlotSet& temps, std::uint32_t slot_
         changed = true;
       }
     }
+    return changed;
+  };
+  // A node's successors are after it except a backward jump's target, so
+  // after the first pass only the nodes [lo, hi] that the backward jumps
+  // span can change: they are passed over until they settle, then the
+  // nodes before them once more. The same fixed point as passes over every
+  // node until none changes, which a large model's straight-line copies
+  // (100,000 of them around a DO loop of ten) made three times the work.
+  std::size_t lo = n, hi = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (nodes[i].target != kNoTarget && nodes[i].target <= i) {
+      lo = std::min<std::size_t>(lo, nodes[i].target);
+      hi = std::max(hi, i);
+    }
   }
+  pass(0, n);
+  if (lo > hi) return;
+  while (pass(lo, hi + 1)) {
+  }
+  pass(0, lo);
+}
+
+// Drops from slots_ the temporaries no node reads: only a read makes one
+// live, so they never are, and a stream that reads none (the ICs' copies)
+// needs no sets at all.
+void Liveness::KeepReadTemporaries(const Nodes& nodes, std::uint32_t slot_count) {
+  std::vector<char> read(slots_.size(), 0);
+  for (const Node& node : nodes) {
+    Instr copy = node.in;
+    ForEachScalarRead(copy, [&](std::uint32_t& s) {
+      if (Number(s) != kNoTarget) read[Number(s)] = 1;
+    });
+    std::uint32_t first = 0, end = 0;
+    if (ArrayRead(node.in, slot_count, first, end)) {
+      std::uint32_t lo = 0, hi = 0;
+      DenseRange(first, end, lo, hi);
+      std::fill(read.begin() + lo, read.begin() + hi, 1);
+    }
+  }
+  std::size_t kept = 0;
+  for (std::size_t t = 0; t < slots_.size(); ++t) {
+    if (read[t]) slots_[kept++] = slots_[t];
+  }
+  slots_.resize(kept);
 }
 
 // ---- which slots are temporaries ----
