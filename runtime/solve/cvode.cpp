@@ -10,7 +10,10 @@
 // (docs/methods.md, "Memory variables under implicit methods").
 #include "runtime/solve/cvode.h"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 #include <cvode/cvode.h>
@@ -150,16 +153,17 @@ struct Cvode::Impl {
   // and that evaluation writes the copy into the state slots, which must
   // not change CVODE's y. The states are copied in before CVODE starts and
   // out after every step.
+  // The copies are std::copy (memmove), not loops over m.n() and m.y():
+  // the stores might alias the model, so such a loop reloaded both at every
+  // element (about 14 instructions per state per step at 10,000 states).
   bool own_states = false;
   void LoadStates(StepModel& m) {
     if (!own_states) return;
-    double* to = N_VGetArrayPointer(y.get());
-    for (std::uint32_t i = 0; i < m.n(); ++i) to[i] = m.y()[i];
+    std::copy_n(m.y(), m.n(), N_VGetArrayPointer(y.get()));
   }
   void StoreStates(StepModel& m) {
     if (!own_states) return;
-    const double* from = N_VGetArrayPointer(y.get());
-    for (std::uint32_t i = 0; i < m.n(); ++i) m.y()[i] = from[i];
+    std::copy_n(N_VGetArrayPointer(y.get()), m.n(), m.y());
   }
 
   // Evaluates the model at (t, y) from the committed memory; false on a fault.
@@ -167,23 +171,26 @@ struct Cvode::Impl {
     model->RestoreMemory(committed);
     const double* data = N_VGetArrayPointer(yv);
     double* states = model->y();
-    if (data != states) {
-      for (std::uint32_t i = 0; i < model->n(); ++i) states[i] = data[i];
-    }
+    if (data != states) std::copy_n(data, model->n(), states);
     return model->Eval(window.At(t));
   }
 
   static int Rhs(sunrealtype t, N_Vector yv, N_Vector ydot, void* user_data) {
     auto* self = static_cast<Impl*>(user_data);
     if (!self->Evaluate(t, yv)) return -1;
-    double* out = N_VGetArrayPointer(ydot);
+    const std::uint32_t n = self->model->n();
     const double* f = self->model->f();
-    bool finite = true;
-    for (std::uint32_t i = 0; i < self->model->n(); ++i) {
-      out[i] = f[i];
-      finite = finite && std::isfinite(f[i]);
-    }
-    return finite ? 0 : 1;
+    std::copy_n(f, n, N_VGetArrayPointer(ydot));
+    return AllFinite(f, n) ? 0 : 1;
+  }
+
+  // Whether no derivative is a NaN or an infinity (whose exponent bits are
+  // all ones), tested on the bits without a branch per element.
+  static bool AllFinite(const double* f, std::uint32_t n) {
+    constexpr std::uint64_t kExponent = 0x7ff0000000000000ull;
+    std::uint64_t bad = 0;
+    for (std::uint32_t i = 0; i < n; ++i) bad |= (std::bit_cast<std::uint64_t>(f[i]) & kExponent) == kExponent;
+    return bad == 0;
   }
 
   static int Roots(sunrealtype t, N_Vector yv, sunrealtype* gout, void* user_data) {
