@@ -216,13 +216,12 @@ lang::Diagnostic& ReportAtStatement(lang::DiagnosticSink& diags, lang::DiagCode 
 FaultCheck::FaultCheck(const Program& program)
     : program_(program),
       phases_{&program.initial, &program.ic, &program.step_start, &program.derivative, &program.terminal} {
-  std::vector<char> named(program.slot_count, 0);
+  named_.assign(program.slot_count, 0);
   for (std::uint32_t i = 0; i < program.slot_count; ++i) {
-    named[i] = !program.slots[i].name.empty();
-    if (named[i] && program.slots[i].integer) fixed_.push_back(i);
+    named_[i] = !program.slots[i].name.empty();
+    if (named_[i] && program.slots[i].integer) fixed_.push_back(i);
   }
   warned_.assign(fixed_.size(), 0);
-  for (unsigned mask = 0; mask < scan_.size(); ++mask) scan_[mask] = MarkedSlots(ScanMarks(mask, named));
 }
 
 // A phase can make only the slots it assigns non-finite, so after DYNAMIC
@@ -240,12 +239,16 @@ std::vector<char> FaultCheck::ScanMarks(unsigned mask, const std::vector<char>& 
   return marked;
 }
 
-const std::vector<std::uint32_t>& FaultCheck::SlotsAfter(std::span<const Code* const> phases) const {
+const std::vector<std::uint32_t>& FaultCheck::SlotsAfter(std::span<const Code* const> phases) {
   unsigned mask = 0;
   for (const Code* code : phases) {
     for (std::size_t k = 0; k < phases_.size(); ++k) {
       if (phases_[k] == code) mask |= 1u << k;
     }
+  }
+  if (!scan_made_[mask]) {
+    scan_[mask] = MarkedSlots(ScanMarks(mask, named_));
+    scan_made_[mask] = true;
   }
   return scan_[mask];
 }

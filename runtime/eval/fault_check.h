@@ -49,8 +49,11 @@ class FaultCheck {
   bool Check(const ModelState& model, std::span<const Code* const> phases, const std::vector<std::uint32_t>& scan,
              double time, int run, lang::DiagnosticSink& diags);
   // The slots Check scans after `phases` ran: the states and the named
-  // slots they assign (every named slot after INITIAL).
-  const std::vector<std::uint32_t>& SlotsAfter(std::span<const Code* const> phases) const;
+  // slots they assign (every named slot after INITIAL). Made at the first
+  // request for these phases, not for every combination up front (at
+  // 100,000 cells the 32 lists took 265 M instructions, 5 % of a CVODE run
+  // of 51 steps, and the 16 with INITIAL each held every named slot).
+  const std::vector<std::uint32_t>& SlotsAfter(std::span<const Code* const> phases);
   // After TERMINAL, which started from the slots `before`: the same check,
   // the fault located by replaying TERMINAL from `before` (its statements
   // may read what they write, so the slots it left would replay wrongly).
@@ -71,8 +74,10 @@ class FaultCheck {
   const Program& program_;
   // INITIAL, the ICs, DYNAMIC, DERIVATIVE, TERMINAL: bit k of a mask is phases_[k].
   std::array<const Code*, 5> phases_;
-  // The slots to scan after the phases of each mask ran.
+  // The slots to scan after the phases of each mask ran, once made.
   std::array<std::vector<std::uint32_t>, 32> scan_;
+  std::array<bool, 32> scan_made_{};
+  std::vector<char> named_;             // by slot: it has a name
   std::vector<std::uint32_t> fixed_;    // the FIXED variables
   std::vector<char> warned_;            // parallel to fixed_
 };
