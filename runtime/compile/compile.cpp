@@ -826,7 +826,10 @@ class Compiler {
     code_ = &p_.ic;
     for (std::size_t i = 0; i < model_.integrators.size(); ++i) {
       const lang::Integrator& in = model_.integrators[i];
-      BeginStatement(*in.stmt);
+      // The elements of an array INTGRL share its statement's line, as
+      // their derivatives' copies do (one per element was 100,000 copies
+      // of its text in a large model).
+      if (i == 0 || in.stmt != model_.integrators[i - 1].stmt) BeginStatement(*in.stmt);
       p_.state_statements.push_back(statement_);
       temp_top_ = 0;
       if (in.ic_symbol >= 0) {
