@@ -36,13 +36,30 @@ Graph BuildGraph(const std::vector<SortUnit>& units, const CheckedModel& model,
                  DiagnosticSink& diags, bool cut_memory) {
   int n = static_cast<int>(units.size());
   Graph g{std::vector<std::vector<int>>(n), std::vector<int>(n, 0)};
-  std::unordered_map<int, std::vector<int>> definers;
+  // The unit that sets each symbol first, by symbol id; the symbols more
+  // than one unit sets, with all of them in order, apart (they are rare,
+  // and a map of every definer took a node and a vector for each of a large
+  // model's 100,000 elements).
+  std::vector<int> first(model.symbols.size(), -1);
+  std::unordered_map<int, std::vector<int>> shared;
   for (int i = 0; i < n; ++i) {
-    for (int d : units[i].defs) definers[d].push_back(i);
+    for (int d : units[i].defs) {
+      if (first[d] < 0) {
+        first[d] = i;
+        continue;
+      }
+      std::vector<int>& who = shared[d];
+      if (who.empty()) who.push_back(first[d]);
+      who.push_back(i);
+    }
   }
-  for (auto& [symbol, who] : definers) {
+  std::vector<int> twice;
+  for (const auto& entry : shared) twice.push_back(entry.first);
+  std::sort(twice.begin(), twice.end());
+  for (int symbol : twice) {
     // Message 129: a second definition is a warning; the definitions keep
     // their written order and readers wait for all of them.
+    const std::vector<int>& who = shared[symbol];
     for (std::size_t k = 1; k < who.size(); ++k) {
       diags.report(DiagCode::DuplicateOutput, units[who[k]].span,
                    model.symbols[symbol].name + " is set by more than one statement of a sorted section")
@@ -53,8 +70,12 @@ Graph BuildGraph(const std::vector<SortUnit>& units, const CheckedModel& model,
   for (int j = 0; j < n; ++j) {
     if (cut_memory && units[j].breaks_cycles) continue;
     for (int u : units[j].uses) {
-      auto it = definers.find(u);
-      if (it == definers.end()) continue;
+      if (first[u] < 0) continue;
+      auto it = shared.empty() ? shared.end() : shared.find(u);
+      if (it == shared.end()) {
+        if (first[u] != j) AddEdge(g, first[u], j);
+        continue;
+      }
       for (int i : it->second) {
         if (i != j) AddEdge(g, i, j);
       }

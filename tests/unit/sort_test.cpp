@@ -291,5 +291,20 @@ TEST(Sort, NameSetTwiceIsAWarningAndKeepsWrittenOrder) {
             (std::vector<std::vector<std::string>>{{"X=1.", "X=2.", "Y=X"}}));
 }
 
+// Two names each set twice: a warning for each second definition, in the
+// order of the names' first appearance (X before Z), and every pair of
+// definitions in written order before their reader. Kahn's algorithm by
+// hand: X=1. and Z=1. are ready; X=1. first frees X=2.; then Z=1. frees
+// Z=2., which comes before X=2. (written earlier); Y last.
+TEST(Sort, TwoNamesSetTwiceWarnInTheOrderOfTheNames) {
+  auto in = Load("X=1.\nZ=1.\nY=X+Z\nZ=2.\nX=2.\n");
+  std::vector<const lang::Diagnostic*> dups = AllOf(*in, DiagCode::DuplicateOutput);
+  ASSERT_EQ(dups.size(), 2u) << in->RenderDiagnostics();
+  EXPECT_EQ(dups[0]->span.loc.line, 5u);
+  EXPECT_EQ(dups[1]->span.loc.line, 4u);
+  EXPECT_EQ(Sections(*in, Phase::Derivative),
+            (std::vector<std::vector<std::string>>{{"X=1.", "Z=1.", "Z=2.", "X=2.", "Y=X+Z"}}));
+}
+
 }  // namespace
 }  // namespace intgrl
