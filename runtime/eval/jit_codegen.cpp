@@ -9,17 +9,21 @@
 //
 // The slot array is `noalias`: only the code and the blocks it calls (which
 // get pointers into it) touch it while a phase runs. In a stream that calls
-// no block, every slot the code names one at a time, outside the arrays its
-// subscripts and copy loops reach, is a local of the function: read from the
-// slot array where the function starts and, if the code stores to it,
-// written back wherever it returns (one exit block), so that the slot array
-// holds what the interpreter's would between phases and after a fault. LLVM
-// keeps such locals in registers, also across the stores of a DO loop into
-// an array element, which it could not do for the slots themselves (it may
-// not move a store to memory another thread could see out of a loop that
-// may exit early). An intrinsic gets a copy of its arguments on the stack,
-// as a pointer that is not into the slot array, so LLVM may keep slot
-// values in registers across the call.
+// no block, every slot the code names one at a time inside a loop (between
+// a backward jump and its target), outside the arrays its subscripts and
+// copy loops reach, is a local of the function: read from the slot array
+// where the function starts and, if the code stores to it, written back
+// wherever it returns (one exit block), so that the slot array holds what
+// the interpreter's would between phases and after a fault. LLVM keeps such
+// locals in registers, also across the stores of a DO loop into an array
+// element, which it could not do for the slots themselves (it may not move
+// a store to memory another thread could see out of a loop that may exit
+// early). The other slots stay in the slot array, where LLVM forwards
+// stores to loads in straight-line code as well: as locals they would cost
+// a load and a store at each call (a fifth of the heat equation's run at 10
+// cells, whose DERIVATIVE is called 6,000,000 times). An intrinsic gets a
+// copy of its arguments on the stack, as a pointer that is not into the
+// slot array, so LLVM may keep slot values in registers across the call.
 // The C++ functions the interpreter calls (the intrinsics and blocks of
 // Program::functions and Program::blocks, std::pow, stdlib::PowInteger,
 // HexFloatTruncate) are called by name, "intgrl_function_3" and the like:
@@ -189,6 +193,11 @@ class PhaseEmitter {
   // The slot ranges [first, end) the code reaches through the slot array (an
   // array's elements by subscript, copy loops), sorted and merged.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> in_memory_;
+  // The slots the code names inside a loop (between a backward jump and its
+  // target), the only ones kept in locals: elsewhere LLVM forwards a slot's
+  // stores to its loads in memory as well, and a local would cost a load
+  // where the function starts and a store where it returns at every call.
+  std::unordered_set<std::uint32_t> in_loops_;
   std::unordered_map<std::uint32_t, llvm::AllocaInst*> locals_;
   std::vector<std::uint32_t> local_order_;  // the locals' slots, in the order they were made
   std::unordered_set<std::uint32_t> written_;  // the locals the code stores to
@@ -211,6 +220,18 @@ void PhaseEmitter::FindSlotsInMemory() {
       i += run.instructions - 1;
     }
   }
+  for (std::size_t j = 0; j < stream_.size(); ++j) {
+    const Instr& jump = stream_[j];
+    if (jump.op != Op::Jump || jump.a > j) continue;
+    for (std::size_t i = jump.a; i < j; ++i) {
+      // Every field that may name a slot, and an intrinsic's arguments.
+      const Instr& in = stream_[i];
+      in_loops_.insert({in.d, in.a, in.b, in.aux});
+      if (in.op == Op::Call) {
+        for (std::uint32_t k = 0; k < in.b; ++k) in_loops_.insert(in.a + k);
+      }
+    }
+  }
   std::sort(ranges.begin(), ranges.end());
   for (const auto& r : ranges) {
     if (!in_memory_.empty() && r.first <= in_memory_.back().second) {
@@ -222,7 +243,7 @@ void PhaseEmitter::FindSlotsInMemory() {
 }
 
 llvm::Value* PhaseEmitter::Place(std::uint32_t s) {
-  if (!locals_allowed_) return SlotPtr(s);
+  if (!locals_allowed_ || !in_loops_.contains(s)) return SlotPtr(s);
   if (auto it = locals_.find(s); it != locals_.end()) return it->second;
   auto range = std::upper_bound(in_memory_.begin(), in_memory_.end(), std::make_pair(s, 0xffffffffu));
   if (range != in_memory_.begin() && s < std::prev(range)->second) return SlotPtr(s);
