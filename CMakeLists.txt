@@ -133,8 +133,8 @@ if(INTGRL_JIT)
   llvm_map_components_to_libnames(INTGRL_LLVM_LIBS orcjit native passes)
   target_include_directories(intgrl_eval SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
 else()
-  foreach(f jit.cpp jit_codegen.cpp jit_do_loops.cpp jit_loops.cpp jit_step.cpp jit_object_cache.cpp
-            lane_codegen.cpp lane_step.cpp)
+  foreach(f jit.cpp jit_codegen.cpp jit_do_loops.cpp jit_instr.cpp jit_loops.cpp jit_step.cpp
+            jit_object_cache.cpp lane_codegen.cpp lane_step.cpp)
     set_source_files_properties(${PROJECT_SOURCE_DIR}/runtime/eval/${f} PROPERTIES HEADER_FILE_ONLY ON)
   endforeach()
 endif()

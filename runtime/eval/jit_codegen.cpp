@@ -2,7 +2,8 @@
 //
 // Every instruction becomes the IR of its handler in eval.cpp: the same
 // loads from and stores to the slot array, the same IEEE operations on the
-// same operands in the same order. No instruction carries fast-math flags,
+// same operands in the same order (those that compute a value from slots
+// emitted by InstrEmitter, jit_instr.h, which the lanes share). No instruction carries fast-math flags,
 // so LLVM's optimizer may only make changes that keep every value (store
 // to load forwarding, dead code, branch folding), and the target is set up
 // with FP contraction off (jit.cpp): no multiply-add is fused.
@@ -41,27 +42,23 @@
 
 #include <llvm/IR/IRBuilder.h>
 #include <llvm/IR/Intrinsics.h>
-#include <llvm/IR/Verifier.h>
 
 #include "runtime/common/ibm_float.h"
 #include "runtime/eval/jit_do_loops.h"
+#include "runtime/eval/jit_instr.h"
 #include "runtime/eval/jit_loops.h"
 #include "runtime/eval/vector_math.h"
 
 namespace intgrl::runtime {
 namespace {
 
-constexpr std::uint32_t kNoTarget = 0xffffffffu;
 // The DO loops run unchecked take whole numbers below this in magnitude
 // (start, step, limits, offsets), so that no sum of them overflows.
 constexpr double kWholeLimit = 2147483648.0;
 
 constexpr const char* kCallBlockSymbol = "intgrl_call_block";
 constexpr const char* kStopRunSymbol = "intgrl_stop_run";
-constexpr const char* kPowSymbol = "intgrl_pow";
-constexpr const char* kPowIntegerSymbol = "intgrl_pow_integer";
 constexpr const char* kHexFloatTruncateSymbol = "intgrl_hex_float_truncate";
-std::string FunctionSymbol(std::size_t i) { return "intgrl_function_" + std::to_string(i); }
 std::string BlockSymbol(std::size_t i) { return "intgrl_block_" + std::to_string(i); }
 
 // A block's call as eval.cpp makes it: the context from TIME and KEEP, and
@@ -84,28 +81,14 @@ long long StopRun(const ExecEnv* env, std::uint64_t kind, double value, long lon
   return at;
 }
 
-// The instruction a jump may go to, or kNoTarget.
-std::uint32_t JumpTarget(const Instr& in) {
-  switch (in.op) {
-    case Op::Jump: return in.a;
-    case Op::JumpIfZero: return in.b;
-    case Op::JumpIfNotLt: case Op::JumpIfNotLe: case Op::JumpIfNotEq:
-    case Op::JumpIfNotNe: case Op::JumpIfNotGt: case Op::JumpIfNotGe:
-    case Op::JumpIfNotAbsLt: case Op::JumpIfNotAbsGt:
-      return in.aux;
-    default: return kNoTarget;
-  }
-}
-
 bool EndsBlock(const Instr& in) {
   return JumpTarget(in) != kNoTarget || in.op == Op::Halt || in.op == Op::Fail;
 }
 
-class PhaseEmitter {
+class PhaseEmitter final : public InstrEmitter {
  public:
   PhaseEmitter(llvm::Module& module, const Code& code, const Program& program)
-      : module_(module),
-        b_(module.getContext()),
+      : InstrEmitter(module, llvm::Type::getDoubleTy(module.getContext())),
         code_(code),
         program_(program),
         stream_(code.run.empty() ? code.instrs : code.run) {}
@@ -117,16 +100,14 @@ class PhaseEmitter {
   void MakeBlocks();
   bool EmitInstr(std::size_t i);
   bool EmitControl(std::size_t i);
-  bool EmitFused(const Instr& in);
 
   std::uint32_t Origin(std::size_t i) const {
     return code_.run.empty() ? static_cast<std::uint32_t>(i) : code_.run_origin[i];
   }
-  llvm::Type* Double() { return b_.getDoubleTy(); }
   llvm::Type* DoublePtr() { return llvm::Type::getDoublePtrTy(module_.getContext()); }
   llvm::Value* SlotPtr(std::uint32_t s) { return b_.CreateConstInBoundsGEP1_64(Double(), v_, s); }
-  llvm::Value* Load(std::uint32_t s) { return b_.CreateLoad(Double(), Place(s)); }
-  void Store(std::uint32_t s, llvm::Value* x) {
+  llvm::Value* Load(std::uint32_t s) override { return b_.CreateLoad(Double(), Place(s)); }
+  void Store(std::uint32_t s, llvm::Value* x) override {
     llvm::Value* place = Place(s);
     if (locals_.contains(s)) written_.insert(s);
     b_.CreateStore(x, place);
@@ -140,19 +121,13 @@ class PhaseEmitter {
   std::uint32_t StepSource(const DoLoop& loop) const;
   void EmitUncheckedIterations(const DoLoop& loop);
   void EmitExit();
-  llvm::Value* Bool(llvm::Value* c) {
-    return b_.CreateSelect(c, llvm::ConstantFP::get(Double(), 1.0), llvm::ConstantFP::get(Double(), 0.0));
-  }
-  llvm::Value* Zero() { return llvm::ConstantFP::get(Double(), 0.0); }
-  llvm::Value* Unary(llvm::Intrinsic::ID id, llvm::Value* x) { return b_.CreateUnaryIntrinsic(id, x); }
-  llvm::Value* Arith(char op, llvm::Value* x, llvm::Value* y);
   llvm::Value* Callee(const std::string& name, llvm::FunctionType* type) {
     return module_.getOrInsertFunction(name, type).getCallee();
   }
-  llvm::Value* CallIntrinsic(std::uint32_t fn, std::uint32_t first, std::uint32_t count);
+  llvm::Value* CallIntrinsic(std::uint32_t fn, std::uint32_t first, std::uint32_t count) override;
   llvm::Value* CallBlockAt(std::size_t i);
-  llvm::Value* CallPowInteger(llvm::Value* base, llvm::Value* exponent);
-  llvm::Value* CallPow(llvm::Value* x, llvm::Value* y);
+  llvm::Value* CallPowInteger(llvm::Value* base, llvm::Value* exponent) override;
+  llvm::Value* CallPow(llvm::Value* x, llvm::Value* y) override;
   llvm::Value* CallHexFloatTruncate(llvm::Value* x);
   void CompareAndJump(std::size_t i, llvm::Value* condition);
   void EmitJump(std::size_t i);
@@ -166,8 +141,6 @@ class PhaseEmitter {
     b_.CreateBr(exit_);
   }
 
-  llvm::Module& module_;
-  llvm::IRBuilder<> b_;
   const Code& code_;
   const Program& program_;
   const std::vector<Instr>& stream_;
@@ -281,9 +254,7 @@ bool PhaseEmitter::Check(const JitOptions& options, std::string& why) const {
       why = "a jump out of the stream";
       return false;
     }
-    bool calls = in.op == Op::Call || in.op == Op::Call1 ||
-                 (in.op >= Op::Call1AddL && in.op <= Op::Call1DivR);
-    if ((calls && in.aux >= program_.functions.size()) ||
+    if ((CallsFunction(in) && in.aux >= program_.functions.size()) ||
         (in.op == Op::Block && in.aux >= program_.blocks.size())) {
       why = "a function the program does not have";
       return false;
@@ -305,11 +276,7 @@ bool PhaseEmitter::Emit(const std::string& name, const JitOptions& options, std:
   exit_ = llvm::BasicBlock::Create(ctx, "exit", fn_);
   result_ = llvm::PHINode::Create(b_.getInt64Ty(), 2, "result", exit_);
   b_.SetInsertPoint(entry_);
-  std::uint32_t max_args = 1;
-  for (const Instr& in : stream_) {
-    if (in.op == Op::Call) max_args = std::max(max_args, in.b);
-  }
-  args_ = b_.CreateAlloca(Double(), b_.getInt32(max_args));
+  args_ = b_.CreateAlloca(Double(), b_.getInt32(MaxCallArguments(stream_)));
   jumps_ = b_.CreateAlloca(b_.getInt64Ty());
   b_.CreateStore(b_.getInt64(0), jumps_);
   MakeBlocks();
@@ -342,14 +309,7 @@ bool PhaseEmitter::Emit(const std::string& name, const JitOptions& options, std:
   }
   if (b_.GetInsertBlock()->getTerminator() == nullptr) Return(-1);
   EmitExit();
-  std::string errors;
-  llvm::raw_string_ostream out(errors);
-  if (llvm::verifyFunction(*fn_, &out)) {
-    why = "invalid IR: " + out.str();
-    fn_->eraseFromParent();
-    return false;
-  }
-  return true;
+  return VerifyOrErase(*fn_, why);
 }
 
 // A basic block starts at 0, at every jump target and after every jump or
@@ -496,15 +456,6 @@ void PhaseEmitter::EmitUncheckedIterations(const DoLoop& loop) {
   b_.CreateBr(blocks_[loop.body]);
 }
 
-llvm::Value* PhaseEmitter::Arith(char op, llvm::Value* x, llvm::Value* y) {
-  switch (op) {
-    case '+': return b_.CreateFAdd(x, y);
-    case '-': return b_.CreateFSub(x, y);
-    case '*': return b_.CreateFMul(x, y);
-    default: return b_.CreateFDiv(x, y);
-  }
-}
-
 llvm::Value* PhaseEmitter::CallIntrinsic(std::uint32_t fn, std::uint32_t first, std::uint32_t count) {
   for (std::uint32_t k = 0; k < count; ++k) {
     b_.CreateStore(Load(first + k), b_.CreateConstInBoundsGEP1_64(Double(), args_, k));
@@ -543,58 +494,24 @@ llvm::Value* PhaseEmitter::CallPow(llvm::Value* x, llvm::Value* y) {
   return b_.CreateCall(type, Callee(kPowSymbol, type), {x, y});
 }
 
+// The value opcodes as InstrEmitter emits them, but for the two only the
+// phases have: a block's call and --ibm-float's rounding.
 bool PhaseEmitter::EmitInstr(std::size_t i) {
   const Instr& in = stream_[i];
-  auto load = [&](std::uint32_t s) { return Load(s); };
   switch (in.op) {
-    case Op::Mov: Store(in.d, load(in.a)); return true;
-    case Op::Add: Store(in.d, Arith('+', load(in.a), load(in.b))); return true;
-    case Op::Sub: Store(in.d, Arith('-', load(in.a), load(in.b))); return true;
-    case Op::Mul: Store(in.d, Arith('*', load(in.a), load(in.b))); return true;
-    case Op::Div: Store(in.d, Arith('/', load(in.a), load(in.b))); return true;
-    case Op::IDiv: Store(in.d, Unary(llvm::Intrinsic::trunc, Arith('/', load(in.a), load(in.b)))); return true;
-    case Op::Neg: Store(in.d, b_.CreateFNeg(load(in.a))); return true;
-    case Op::Pow: Store(in.d, CallPow(load(in.a), load(in.b))); return true;
-    case Op::PowK:
-      Store(in.d, CallPowInteger(load(in.a), b_.getInt64(static_cast<std::uint64_t>(
-                                                 static_cast<std::int64_t>(static_cast<std::int32_t>(in.b))))));
-      return true;
-    case Op::PowI: Store(in.d, CallPowInteger(load(in.a), b_.CreateFPToSI(load(in.b), b_.getInt64Ty()))); return true;
-    case Op::Lt: Store(in.d, Bool(b_.CreateFCmpOLT(load(in.a), load(in.b)))); return true;
-    case Op::Le: Store(in.d, Bool(b_.CreateFCmpOLE(load(in.a), load(in.b)))); return true;
-    case Op::Eq: Store(in.d, Bool(b_.CreateFCmpOEQ(load(in.a), load(in.b)))); return true;
-    case Op::Ne: Store(in.d, Bool(b_.CreateFCmpUNE(load(in.a), load(in.b)))); return true;
-    case Op::Gt: Store(in.d, Bool(b_.CreateFCmpOGT(load(in.a), load(in.b)))); return true;
-    case Op::Ge: Store(in.d, Bool(b_.CreateFCmpOGE(load(in.a), load(in.b)))); return true;
-    case Op::And:
-      Store(in.d, Bool(b_.CreateAnd(b_.CreateFCmpUNE(load(in.a), Zero()), b_.CreateFCmpUNE(load(in.b), Zero()))));
-      return true;
-    case Op::Or:
-      Store(in.d, Bool(b_.CreateOr(b_.CreateFCmpUNE(load(in.a), Zero()), b_.CreateFCmpUNE(load(in.b), Zero()))));
-      return true;
-    case Op::Not: Store(in.d, Bool(b_.CreateFCmpOEQ(load(in.a), Zero()))); return true;
-    case Op::Trunc: Store(in.d, Unary(llvm::Intrinsic::trunc, load(in.a))); return true;
-    case Op::HexRound: Store(in.d, CallHexFloatTruncate(load(in.a))); return true;
-    case Op::F32Round: Store(in.d, b_.CreateFPExt(b_.CreateFPTrunc(load(in.a), b_.getFloatTy()), Double())); return true;
-    case Op::Call: Store(in.d, CallIntrinsic(in.aux, in.a, in.b)); return true;
-    case Op::Call1: Store(in.d, CallIntrinsic(in.aux, in.a, 1)); return true;
+    case Op::HexRound: Store(in.d, CallHexFloatTruncate(Load(in.a))); return true;
     case Op::Block: Store(in.d, CallBlockAt(i)); return true;
-    case Op::Abs: Store(in.d, Unary(llvm::Intrinsic::fabs, load(in.a))); return true;
-    case Op::Sqrt: Store(in.d, Unary(llvm::Intrinsic::sqrt, load(in.a))); return true;
-    case Op::Mov2:
-      Store(in.d, load(in.a));
-      Store(in.b, load(in.aux));
-      return true;
-    case Op::AbsLt: Store(in.d, Bool(b_.CreateFCmpOLT(Unary(llvm::Intrinsic::fabs, load(in.a)), load(in.b)))); return true;
-    case Op::AbsGt: Store(in.d, Bool(b_.CreateFCmpOGT(Unary(llvm::Intrinsic::fabs, load(in.a)), load(in.b)))); return true;
-    case Op::DivAbs: Store(in.d, Arith('/', load(in.b), Unary(llvm::Intrinsic::fabs, load(in.a)))); return true;
-    default: return EmitControl(i) || EmitFused(in);
+    default: return EmitValue(in) || EmitControl(i);
   }
 }
 
-// Jumps, Halt and the comparisons with their IF jump.
+// Jumps, Halt, array elements, Fail and the comparisons with their IF jump.
 bool PhaseEmitter::EmitControl(std::size_t i) {
   const Instr& in = stream_[i];
+  if (llvm::Value* go_on = GoOnCondition(in)) {
+    CompareAndJump(i, go_on);
+    return true;
+  }
   switch (in.op) {
     case Op::Jump: EmitJump(i); return true;
     case Op::JumpIfZero:
@@ -604,47 +521,6 @@ bool PhaseEmitter::EmitControl(std::size_t i) {
     case Op::Load: Store(in.d, b_.CreateLoad(Double(), ElementPtr(i, in.a))); return true;
     case Op::Store: b_.CreateStore(Load(in.a), ElementPtr(i, in.d)); return true;
     case Op::Fail: EmitStop(static_cast<ExecFault::Kind>(in.aux), Load(in.a), Origin(i)); return true;
-    case Op::JumpIfNotLt: CompareAndJump(i, b_.CreateFCmpOLT(Load(in.a), Load(in.b))); return true;
-    case Op::JumpIfNotLe: CompareAndJump(i, b_.CreateFCmpOLE(Load(in.a), Load(in.b))); return true;
-    case Op::JumpIfNotEq: CompareAndJump(i, b_.CreateFCmpOEQ(Load(in.a), Load(in.b))); return true;
-    case Op::JumpIfNotNe: CompareAndJump(i, b_.CreateFCmpUNE(Load(in.a), Load(in.b))); return true;
-    case Op::JumpIfNotGt: CompareAndJump(i, b_.CreateFCmpOGT(Load(in.a), Load(in.b))); return true;
-    case Op::JumpIfNotGe: CompareAndJump(i, b_.CreateFCmpOGE(Load(in.a), Load(in.b))); return true;
-    case Op::JumpIfNotAbsLt:
-      CompareAndJump(i, b_.CreateFCmpOLT(Unary(llvm::Intrinsic::fabs, Load(in.a)), Load(in.b)));
-      return true;
-    case Op::JumpIfNotAbsGt:
-      CompareAndJump(i, b_.CreateFCmpOGT(Unary(llvm::Intrinsic::fabs, Load(in.a)), Load(in.b)));
-      return true;
-    default: return false;
-  }
-}
-
-// The superinstructions of opcodes.def: an intrinsic then an operation on
-// its value, and two arithmetic operations (fused_ops.def).
-bool PhaseEmitter::EmitFused(const Instr& in) {
-  switch (in.op) {
-#define CALL1_THEN(second, op)                                       \
-  case Op::Call1##second##L:                                         \
-    Store(in.d, Arith(#op[0], CallIntrinsic(in.aux, in.a, 1), Load(in.b))); \
-    return true;                                                     \
-  case Op::Call1##second##R:                                         \
-    Store(in.d, Arith(#op[0], Load(in.b), CallIntrinsic(in.aux, in.a, 1))); \
-    return true;
-    CALL1_THEN(Add, +)
-    CALL1_THEN(Sub, -)
-    CALL1_THEN(Mul, *)
-    CALL1_THEN(Div, /)
-#undef CALL1_THEN
-#define FUSE(name, first, second, op1, op2)                                                 \
-  case Op::name##L:                                                                         \
-    Store(in.d, Arith(#op2[0], Arith(#op1[0], Load(in.a), Load(in.b)), Load(in.aux)));     \
-    return true;                                                                            \
-  case Op::name##R:                                                                         \
-    Store(in.d, Arith(#op2[0], Load(in.aux), Arith(#op1[0], Load(in.a), Load(in.b))));     \
-    return true;
-#include "runtime/compile/fused_ops.def"
-#undef FUSE
     default: return false;
   }
 }

@@ -14,9 +14,9 @@
 // doing the same operations per state, so the code's size and its compile
 // time do not grow with the model.
 #include <llvm/IR/IRBuilder.h>
-#include <llvm/IR/Verifier.h>
 
 #include "runtime/eval/jit_codegen.h"
+#include "runtime/eval/jit_instr.h"
 #include "runtime/eval/jit_loops.h"
 
 namespace intgrl::runtime {
@@ -95,13 +95,8 @@ bool StepEmitter::Emit(const std::string& name) {
   }
   SetStates(tableau_.b);
   b_.CreateRet(b_.getInt64(static_cast<std::uint64_t>(-1)));
-  std::string errors;
-  llvm::raw_string_ostream out(errors);
-  if (llvm::verifyFunction(*fn_, &out)) {
-    fn_->eraseFromParent();
-    return false;
-  }
-  return true;
+  std::string why;  // the callers say only that the step could not be made
+  return VerifyOrErase(*fn_, why);
 }
 
 template <typename Body>

@@ -1,10 +1,10 @@
 // DERIVATIVE over vectors (lane_codegen.h): W runs of one model at once,
 // one per SIMD lane.
 //
-// Each instruction becomes its scalar IR (jit_codegen.cpp) on <W x double>
-// values: the same IEEE operation on the same operands in the same order in
-// every lane, with no fast-math flag, so each lane gets its scalar run's
-// bits. Control flow becomes data flow: the stream is emitted as one
+// Each instruction that computes a value becomes its scalar IR on <W x
+// double> values, from the same code (InstrEmitter, jit_instr.h): the same
+// IEEE operation on the same operands in the same order in every lane, with
+// no fast-math flag, so each lane gets its scalar run's bits. Control flow becomes data flow: the stream is emitted as one
 // straight-line block in which every instruction runs for all lanes (the
 // only branches are around SIN's and COS's calls for large arguments,
 // CallVector), and a lane mask says which lanes are at it. A jump adds the lanes that take it
@@ -31,29 +31,13 @@
 
 #include <llvm/IR/IRBuilder.h>
 #include <llvm/IR/Intrinsics.h>
-#include <llvm/IR/Verifier.h>
 
+#include "runtime/eval/jit_instr.h"
 #include "runtime/eval/vector_math.h"
 #include "stdlib/functions.h"
 
 namespace intgrl::runtime {
 namespace {
-
-std::string FunctionSymbol(std::size_t i) { return "intgrl_function_" + std::to_string(i); }
-constexpr const char* kPowSymbol = "intgrl_pow";
-constexpr const char* kPowIntegerSymbol = "intgrl_pow_integer";
-
-std::uint32_t ForwardTarget(const Instr& in) {
-  switch (in.op) {
-    case Op::Jump: return in.a;
-    case Op::JumpIfZero: return in.b;
-    case Op::JumpIfNotLt: case Op::JumpIfNotLe: case Op::JumpIfNotEq:
-    case Op::JumpIfNotNe: case Op::JumpIfNotGt: case Op::JumpIfNotGe:
-    case Op::JumpIfNotAbsLt: case Op::JumpIfNotAbsGt:
-      return in.aux;
-    default: return UINT32_MAX;
-  }
-}
 
 // The name of a block function, for the reason a model has no lane step.
 std::string BlockName(stdlib::BlockFn fn) {
@@ -63,11 +47,11 @@ std::string BlockName(stdlib::BlockFn fn) {
   return "a block";
 }
 
-class LaneEmitter {
+class LaneEmitter final : public InstrEmitter {
  public:
   LaneEmitter(llvm::Module& module, const Program& program, int width)
-      : module_(module),
-        b_(module.getContext()),
+      : InstrEmitter(module, llvm::FixedVectorType::get(llvm::Type::getDoubleTy(module.getContext()),
+                                                        static_cast<unsigned>(width))),
         program_(program),
         code_(program.derivative),
         stream_(code_.run.empty() ? code_.instrs : code_.run),
@@ -78,11 +62,8 @@ class LaneEmitter {
 
  private:
   bool Check(std::string& why) const;
-  bool EmitInstr(std::size_t i);
   bool EmitControl(std::size_t i);
-  bool EmitFused(const Instr& in);
 
-  llvm::Type* Double() { return b_.getDoubleTy(); }
   llvm::Type* Vector() { return llvm::FixedVectorType::get(Double(), width_); }
   llvm::Value* Splat(double x) { return llvm::ConstantFP::get(Vector(), x); }
   // Slot s of every lane, as a pointer to W doubles.
@@ -90,17 +71,14 @@ class LaneEmitter {
     return b_.CreateBitCast(b_.CreateConstInBoundsGEP1_64(Double(), vs_, std::uint64_t{s} * width_),
                             Vector()->getPointerTo());
   }
-  llvm::Value* Read(std::uint32_t s);
-  void Write(std::uint32_t s, llvm::Value* x);
-  llvm::Value* Bool(llvm::Value* c) { return b_.CreateSelect(c, Splat(1.0), Splat(0.0)); }
-  llvm::Value* Unary(llvm::Intrinsic::ID id, llvm::Value* x) { return b_.CreateUnaryIntrinsic(id, x); }
-  llvm::Value* Arith(char op, llvm::Value* x, llvm::Value* y);
-  llvm::Value* CallIntrinsic(std::uint32_t fn, std::uint32_t first, std::uint32_t count);
-  llvm::Value* CallPow(llvm::Value* x, llvm::Value* y);
+  llvm::Value* Load(std::uint32_t s) override;
+  void Store(std::uint32_t s, llvm::Value* x) override;
+  llvm::Value* CallIntrinsic(std::uint32_t fn, std::uint32_t first, std::uint32_t count) override;
+  llvm::Value* CallPow(llvm::Value* x, llvm::Value* y) override;
   llvm::Value* CallVector(const VectorFunction& f, const std::vector<llvm::Value*>& operands);
   llvm::Value* CallChunks(llvm::FunctionCallee callee, const std::vector<llvm::Value*>& operands);
   llvm::Value* Lanes(llvm::Value* x, unsigned first, unsigned count);
-  llvm::Value* CallPowInteger(llvm::Value* base, llvm::Value* exponent);
+  llvm::Value* CallPowInteger(llvm::Value* base, llvm::Value* exponent) override;
   void CompareAndJump(std::size_t i, llvm::Value* condition);
   void JumpIf(std::uint32_t target, llvm::Value* condition);
 
@@ -111,8 +89,6 @@ class LaneEmitter {
   llvm::Value* And(llvm::Value* m, llvm::Value* c) { return AllTrue(m) ? c : b_.CreateAnd(m, c); }
   llvm::Value* Or(llvm::Value* a, llvm::Value* b);
 
-  llvm::Module& module_;
-  llvm::IRBuilder<> b_;
   const Program& program_;
   const Code& code_;
   const std::vector<Instr>& stream_;
@@ -132,8 +108,8 @@ class LaneEmitter {
 bool LaneEmitter::Check(std::string& why) const {
   for (std::size_t i = 0; i < stream_.size(); ++i) {
     const Instr& in = stream_[i];
-    const std::uint32_t t = ForwardTarget(in);
-    if (t != UINT32_MAX && (t <= i || t > stream_.size())) {
+    const std::uint32_t t = JumpTarget(in);
+    if (t != kNoTarget && (t <= i || t > stream_.size())) {
       why = "DERIVATIVE has a GO TO loop (a jump back)";
       return false;
     }
@@ -151,9 +127,7 @@ bool LaneEmitter::Check(std::string& why) const {
         return false;
       default: break;
     }
-    const bool calls = in.op == Op::Call || in.op == Op::Call1 ||
-                       (in.op >= Op::Call1AddL && in.op <= Op::Call1DivR);
-    if (calls && in.aux >= program_.functions.size()) {
+    if (CallsFunction(in) && in.aux >= program_.functions.size()) {
       why = "a function the program does not have";
       return false;
     }
@@ -172,11 +146,7 @@ llvm::Function* LaneEmitter::Emit(LaneLayout& layout, std::string& why) {
   fn_->addParamAttr(0, llvm::Attribute::NoAlias);
   vs_ = fn_->getArg(0);
   b_.SetInsertPoint(llvm::BasicBlock::Create(ctx, "entry", fn_));
-  std::uint32_t max_args = 1;
-  for (const Instr& in : stream_) {
-    if (in.op == Op::Call) max_args = std::max(max_args, in.b);
-  }
-  args_ = b_.CreateAlloca(Double(), b_.getInt32(max_args));
+  args_ = b_.CreateAlloca(Double(), b_.getInt32(MaxCallArguments(stream_)));
   current_.assign(program_.slot_count, nullptr);
   written_.assign(program_.slot_count, 0);
   loaded_.assign(program_.slot_count, 0);
@@ -185,7 +155,7 @@ llvm::Function* LaneEmitter::Emit(LaneLayout& layout, std::string& why) {
   for (std::size_t i = 0; i < stream_.size(); ++i) {
     live_ = Or(live_, incoming_[i]);
     if (live_ == nullptr) continue;  // no lane reaches it
-    if (!EmitInstr(i)) {
+    if (!EmitValue(stream_[i]) && !EmitControl(i)) {
       why = std::string("DERIVATIVE has opcode ") + OpName(stream_[i].op) + ", which lanes do not know";
       fn_->eraseFromParent();
       return nullptr;
@@ -196,13 +166,7 @@ llvm::Function* LaneEmitter::Emit(LaneLayout& layout, std::string& why) {
     b_.CreateAlignedStore(current_[s], SlotPtr(s), llvm::Align(8));
   }
   b_.CreateRetVoid();
-  std::string errors;
-  llvm::raw_string_ostream out(errors);
-  if (llvm::verifyFunction(*fn_, &out)) {
-    why = "invalid IR: " + out.str();
-    fn_->eraseFromParent();
-    return nullptr;
-  }
+  if (!VerifyOrErase(*fn_, why)) return nullptr;
   for (std::uint32_t s = 0; s < program_.slot_count; ++s) {
     if (loaded_[s]) layout.slots.push_back(s);
     if (written_[s]) layout.written.push_back(s);
@@ -218,7 +182,7 @@ llvm::Value* LaneEmitter::Or(llvm::Value* a, llvm::Value* b) {
   return b_.CreateOr(a, b);
 }
 
-llvm::Value* LaneEmitter::Read(std::uint32_t s) {
+llvm::Value* LaneEmitter::Load(std::uint32_t s) {
   if (current_[s] == nullptr) {
     loaded_[s] = 1;
     current_[s] = b_.CreateAlignedLoad(Vector(), SlotPtr(s), llvm::Align(8));
@@ -227,18 +191,9 @@ llvm::Value* LaneEmitter::Read(std::uint32_t s) {
 }
 
 // The store of a lane at this instruction; the other lanes keep the value.
-void LaneEmitter::Write(std::uint32_t s, llvm::Value* x) {
-  current_[s] = AllTrue(live_) ? x : b_.CreateSelect(live_, x, Read(s));
+void LaneEmitter::Store(std::uint32_t s, llvm::Value* x) {
+  current_[s] = AllTrue(live_) ? x : b_.CreateSelect(live_, x, Load(s));
   written_[s] = 1;
-}
-
-llvm::Value* LaneEmitter::Arith(char op, llvm::Value* x, llvm::Value* y) {
-  switch (op) {
-    case '+': return b_.CreateFAdd(x, y);
-    case '-': return b_.CreateFSub(x, y);
-    case '*': return b_.CreateFMul(x, y);
-    default: return b_.CreateFDiv(x, y);
-  }
 }
 
 // `count` lanes of `x` from lane `first` on, as a vector (a double when
@@ -324,7 +279,7 @@ llvm::Value* LaneEmitter::CallChunks(llvm::FunctionCallee callee, const std::vec
 // function where there is one, else the scalar function once per lane.
 llvm::Value* LaneEmitter::CallIntrinsic(std::uint32_t fn, std::uint32_t first, std::uint32_t count) {
   std::vector<llvm::Value*> operands;
-  for (std::uint32_t k = 0; k < count; ++k) operands.push_back(Read(first + k));
+  for (std::uint32_t k = 0; k < count; ++k) operands.push_back(Load(first + k));
   const stdlib::IntrinsicFn f = program_.functions[fn];
   if (f == stdlib::FindIntrinsic("SQRT")->fn) return Unary(llvm::Intrinsic::sqrt, operands[0]);
   if (llvm::Value* v = CallVector(VectorMathFunction(f, vector_calls_.width), operands)) return v;
@@ -367,57 +322,6 @@ llvm::Value* LaneEmitter::CallPowInteger(llvm::Value* base, llvm::Value* exponen
   return result;
 }
 
-bool LaneEmitter::EmitInstr(std::size_t i) {
-  const Instr& in = stream_[i];
-  auto load = [&](std::uint32_t s) { return Read(s); };
-  auto* i64s = llvm::FixedVectorType::get(b_.getInt64Ty(), width_);
-  switch (in.op) {
-    case Op::Mov: Write(in.d, load(in.a)); return true;
-    case Op::Add: Write(in.d, Arith('+', load(in.a), load(in.b))); return true;
-    case Op::Sub: Write(in.d, Arith('-', load(in.a), load(in.b))); return true;
-    case Op::Mul: Write(in.d, Arith('*', load(in.a), load(in.b))); return true;
-    case Op::Div: Write(in.d, Arith('/', load(in.a), load(in.b))); return true;
-    case Op::IDiv: Write(in.d, Unary(llvm::Intrinsic::trunc, Arith('/', load(in.a), load(in.b)))); return true;
-    case Op::Neg: Write(in.d, b_.CreateFNeg(load(in.a))); return true;
-    case Op::Pow: Write(in.d, CallPow(load(in.a), load(in.b))); return true;
-    case Op::PowK:
-      Write(in.d, CallPowInteger(load(in.a), llvm::ConstantInt::get(i64s, static_cast<std::uint64_t>(static_cast<std::int64_t>(
-                                                                              static_cast<std::int32_t>(in.b))))));
-      return true;
-    case Op::PowI: Write(in.d, CallPowInteger(load(in.a), b_.CreateFPToSI(load(in.b), i64s))); return true;
-    case Op::Lt: Write(in.d, Bool(b_.CreateFCmpOLT(load(in.a), load(in.b)))); return true;
-    case Op::Le: Write(in.d, Bool(b_.CreateFCmpOLE(load(in.a), load(in.b)))); return true;
-    case Op::Eq: Write(in.d, Bool(b_.CreateFCmpOEQ(load(in.a), load(in.b)))); return true;
-    case Op::Ne: Write(in.d, Bool(b_.CreateFCmpUNE(load(in.a), load(in.b)))); return true;
-    case Op::Gt: Write(in.d, Bool(b_.CreateFCmpOGT(load(in.a), load(in.b)))); return true;
-    case Op::Ge: Write(in.d, Bool(b_.CreateFCmpOGE(load(in.a), load(in.b)))); return true;
-    case Op::And:
-      Write(in.d, Bool(b_.CreateAnd(b_.CreateFCmpUNE(load(in.a), Splat(0.0)), b_.CreateFCmpUNE(load(in.b), Splat(0.0)))));
-      return true;
-    case Op::Or:
-      Write(in.d, Bool(b_.CreateOr(b_.CreateFCmpUNE(load(in.a), Splat(0.0)), b_.CreateFCmpUNE(load(in.b), Splat(0.0)))));
-      return true;
-    case Op::Not: Write(in.d, Bool(b_.CreateFCmpOEQ(load(in.a), Splat(0.0)))); return true;
-    case Op::Trunc: Write(in.d, Unary(llvm::Intrinsic::trunc, load(in.a))); return true;
-    case Op::F32Round:
-      Write(in.d, b_.CreateFPExt(b_.CreateFPTrunc(load(in.a), llvm::FixedVectorType::get(b_.getFloatTy(), width_)),
-                                 Vector()));
-      return true;
-    case Op::Call: Write(in.d, CallIntrinsic(in.aux, in.a, in.b)); return true;
-    case Op::Call1: Write(in.d, CallIntrinsic(in.aux, in.a, 1)); return true;
-    case Op::Abs: Write(in.d, Unary(llvm::Intrinsic::fabs, load(in.a))); return true;
-    case Op::Sqrt: Write(in.d, Unary(llvm::Intrinsic::sqrt, load(in.a))); return true;
-    case Op::Mov2:
-      Write(in.d, load(in.a));
-      Write(in.b, load(in.aux));
-      return true;
-    case Op::AbsLt: Write(in.d, Bool(b_.CreateFCmpOLT(Unary(llvm::Intrinsic::fabs, load(in.a)), load(in.b)))); return true;
-    case Op::AbsGt: Write(in.d, Bool(b_.CreateFCmpOGT(Unary(llvm::Intrinsic::fabs, load(in.a)), load(in.b)))); return true;
-    case Op::DivAbs: Write(in.d, Arith('/', load(in.b), Unary(llvm::Intrinsic::fabs, load(in.a)))); return true;
-    default: return EmitControl(i) || EmitFused(in);
-  }
-}
-
 // The lanes at this instruction for which `condition` holds go to `target`;
 // the others go on.
 void LaneEmitter::JumpIf(std::uint32_t target, llvm::Value* condition) {
@@ -425,27 +329,20 @@ void LaneEmitter::JumpIf(std::uint32_t target, llvm::Value* condition) {
   live_ = And(live_, b_.CreateNot(condition));
 }
 
+// Jumps, Halt and the comparisons with their IF jump, as lane masks.
 bool LaneEmitter::EmitControl(std::size_t i) {
   const Instr& in = stream_[i];
+  if (llvm::Value* go_on = GoOnCondition(in)) {
+    CompareAndJump(i, go_on);
+    return true;
+  }
   switch (in.op) {
     case Op::Jump:
       incoming_[in.a] = Or(incoming_[in.a], live_);
       live_ = nullptr;
       return true;
-    case Op::JumpIfZero: JumpIf(in.b, b_.CreateFCmpOEQ(Read(in.a), Splat(0.0))); return true;
+    case Op::JumpIfZero: JumpIf(in.b, b_.CreateFCmpOEQ(Load(in.a), Zero())); return true;
     case Op::Halt: live_ = nullptr; return true;
-    case Op::JumpIfNotLt: CompareAndJump(i, b_.CreateFCmpOLT(Read(in.a), Read(in.b))); return true;
-    case Op::JumpIfNotLe: CompareAndJump(i, b_.CreateFCmpOLE(Read(in.a), Read(in.b))); return true;
-    case Op::JumpIfNotEq: CompareAndJump(i, b_.CreateFCmpOEQ(Read(in.a), Read(in.b))); return true;
-    case Op::JumpIfNotNe: CompareAndJump(i, b_.CreateFCmpUNE(Read(in.a), Read(in.b))); return true;
-    case Op::JumpIfNotGt: CompareAndJump(i, b_.CreateFCmpOGT(Read(in.a), Read(in.b))); return true;
-    case Op::JumpIfNotGe: CompareAndJump(i, b_.CreateFCmpOGE(Read(in.a), Read(in.b))); return true;
-    case Op::JumpIfNotAbsLt:
-      CompareAndJump(i, b_.CreateFCmpOLT(Unary(llvm::Intrinsic::fabs, Read(in.a)), Read(in.b)));
-      return true;
-    case Op::JumpIfNotAbsGt:
-      CompareAndJump(i, b_.CreateFCmpOGT(Unary(llvm::Intrinsic::fabs, Read(in.a)), Read(in.b)));
-      return true;
     default: return false;
   }
 }
@@ -453,35 +350,8 @@ bool LaneEmitter::EmitControl(std::size_t i) {
 // v[d] = the condition; on to the next instruction where it holds, else to aux.
 void LaneEmitter::CompareAndJump(std::size_t i, llvm::Value* condition) {
   const Instr& in = stream_[i];
-  Write(in.d, Bool(condition));
+  Store(in.d, Bool(condition));
   JumpIf(in.aux, b_.CreateNot(condition));
-}
-
-bool LaneEmitter::EmitFused(const Instr& in) {
-  switch (in.op) {
-#define CALL1_THEN(second, op)                                                \
-  case Op::Call1##second##L:                                                  \
-    Write(in.d, Arith(#op[0], CallIntrinsic(in.aux, in.a, 1), Read(in.b)));   \
-    return true;                                                              \
-  case Op::Call1##second##R:                                                  \
-    Write(in.d, Arith(#op[0], Read(in.b), CallIntrinsic(in.aux, in.a, 1)));   \
-    return true;
-    CALL1_THEN(Add, +)
-    CALL1_THEN(Sub, -)
-    CALL1_THEN(Mul, *)
-    CALL1_THEN(Div, /)
-#undef CALL1_THEN
-#define FUSE(name, first, second, op1, op2)                                              \
-  case Op::name##L:                                                                      \
-    Write(in.d, Arith(#op2[0], Arith(#op1[0], Read(in.a), Read(in.b)), Read(in.aux)));   \
-    return true;                                                                         \
-  case Op::name##R:                                                                      \
-    Write(in.d, Arith(#op2[0], Read(in.aux), Arith(#op1[0], Read(in.a), Read(in.b))));   \
-    return true;
-#include "runtime/compile/fused_ops.def"
-#undef FUSE
-    default: return false;
-  }
 }
 
 }  // namespace

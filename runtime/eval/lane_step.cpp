@@ -8,8 +8,8 @@
 // whose steps were shortened to land on their own events still step
 // together. No fast-math flag: every lane's value is its scalar step's.
 #include <llvm/IR/IRBuilder.h>
-#include <llvm/IR/Verifier.h>
 
+#include "runtime/eval/jit_instr.h"
 #include "runtime/eval/lane_codegen.h"
 
 namespace intgrl::runtime {
@@ -79,13 +79,8 @@ bool LaneStepEmitter::Emit(const std::string& name) {
   }
   SetStates(tableau_.b);
   b_.CreateRetVoid();
-  std::string errors;
-  llvm::raw_string_ostream out(errors);
-  if (llvm::verifyFunction(*fn, &out)) {
-    fn->eraseFromParent();
-    return false;
-  }
-  return true;
+  std::string why;  // the callers say only that the step could not be made
+  return VerifyOrErase(*fn, why);
 }
 
 // The states y0 + h * sum_j w[j] k_j, each sum from zero in j order.
