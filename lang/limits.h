@@ -56,11 +56,12 @@ constexpr std::size_t kMaxDataValues = 65535;
 
 // Elements of all arrays of a listing together, and the names and values of
 // all its data, TABLE and output cards together (E1026). Each element costs
-// the front end, the compiled program and the slot array about 600 bytes
+// the front end, the compiled program and the slot array about 260 bytes
 // (measured: `intgrl check` of the heat equation of examples/heat with
-// 100,000 cells, three arrays, peaks at 186 MB), so this bounds what a
-// listing can ask for to about 600 MB: one array of the largest size, or
-// the heat equation's three arrays at 333,333 cells.
+// 100,000 cells, three arrays, peaks at 101 MB, against 22 MB for its 100
+// cells), so this bounds what a listing can ask for to about 260 MB: one
+// array of the largest size, or the heat equation's three arrays at 333,333
+// cells.
 constexpr std::size_t kMaxTotalArrayElements = 1000000;
 
 }  // namespace intgrl::lang
