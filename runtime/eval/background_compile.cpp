@@ -15,12 +15,31 @@ BackgroundCompile::BackgroundCompile(const Program& program, JitOptions options,
 
 BackgroundCompile::~BackgroundCompile() { Wait(); }
 
-void BackgroundCompile::Compile(const Program& program, const JitOptions& options, const Tableau* step) {
+void BackgroundCompile::Compile(const Program& program, JitOptions options, const Tableau* step) {
+  options.on_cache_lookup = [this](bool found) { TellLookup(found); };
   std::unique_ptr<NativeCode> native = NativeCode::Compile(program, options);
   // The step is compiled at its first use otherwise, on the run's thread.
   if (step != nullptr) native->StepFor(*step);
+  // A compile that failed before its lookup has found nothing.
+  TellLookup(false);
   result_ = std::move(native);
   ready_.store(true, std::memory_order_release);
+}
+
+void BackgroundCompile::TellLookup(bool found) {
+  {
+    std::lock_guard lock(lookup_mutex_);
+    if (looked_up_) return;
+    looked_up_ = true;
+    found_ = found;
+  }
+  lookup_done_.notify_all();
+}
+
+bool BackgroundCompile::FoundInCache() {
+  std::unique_lock lock(lookup_mutex_);
+  lookup_done_.wait(lock, [this] { return looked_up_; });
+  return found_;
 }
 
 void BackgroundCompile::Wait() {

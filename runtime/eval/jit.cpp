@@ -43,16 +43,18 @@ struct Phase {
   const char* symbol;
   const char* name;  // for messages
   const Code Program::*code;
+  // Run once a run: interpreted unless JitOptions::once_a_run_phases.
+  bool once_a_run;
 };
 
 // In the order of NativeCode::fns_.
 constexpr Phase kPhaseTable[] = {
-    {"intgrl_initial", "INITIAL", &Program::initial},
-    {"intgrl_ic", "initial conditions", &Program::ic},
-    {"intgrl_step_start", "DYNAMIC", &Program::step_start},
-    {"intgrl_derivative", "DERIVATIVE", &Program::derivative},
-    {"intgrl_terminal", "TERMINAL", &Program::terminal},
-    {"intgrl_event_times", "event times", &Program::event_times},
+    {"intgrl_initial", "INITIAL", &Program::initial, true},
+    {"intgrl_ic", "initial conditions", &Program::ic, true},
+    {"intgrl_step_start", "DYNAMIC", &Program::step_start, false},
+    {"intgrl_derivative", "DERIVATIVE", &Program::derivative, false},
+    {"intgrl_terminal", "TERMINAL", &Program::terminal, true},
+    {"intgrl_event_times", "event times", &Program::event_times, false},
 };
 constexpr int kDerivativePhase = 3;
 
@@ -334,6 +336,7 @@ std::unique_ptr<NativeCode> NativeCode::CompileWith(const Program& program, cons
   module->setTargetTriple((*jit)->getTargetTriple().str());
   bool emitted[kPhases] = {};
   for (int p = 0; p < kPhases; ++p) {
+    if (kPhaseTable[p].once_a_run && !options.once_a_run_phases) continue;
     std::string why;
     emitted[p] = EmitPhase(*module, kPhaseTable[p].symbol, program.*kPhaseTable[p].code, program, options, why);
     if (!emitted[p]) native->fallbacks_.push_back(std::string(kPhaseTable[p].name) + ": " + why);
@@ -341,6 +344,7 @@ std::unique_ptr<NativeCode> NativeCode::CompileWith(const Program& program, cons
   const std::string key = CacheKey(*module, *machine, "phases", "O1");
   module->setModuleIdentifier(key);
   const bool cached = read_cache && cache->Find(key);
+  if (options.on_cache_lookup) options.on_cache_lookup(cached);
   if (!cached) {
     auto target = machine->createTargetMachine();
     if (!target) return fail(Message(target.takeError()));

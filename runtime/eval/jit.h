@@ -15,6 +15,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -100,6 +101,16 @@ struct JitOptions {
   // evaluations, wait for the background compile instead of going on
   // interpreting, so that the switch falls where the test wants it.
   long long wait_for_background_at = -1;
+  // Compile INITIAL, the initial conditions and TERMINAL too. They run once
+  // a run, so interpreting them costs microseconds where compiling them cost
+  // a sixth of a compiling run of Appendix B (22 M of 137 M instructions);
+  // tests turn it on to prove their native code against the interpreter.
+  bool once_a_run_phases = false;
+  // Called once the phases' object has been looked up in the code cache
+  // (true: found, so no LLVM compile follows), before anything is compiled.
+  // Tier::Auto's background compile waits for it: a hit is loaded at once
+  // instead of being interpreted meanwhile.
+  std::function<void(bool found)> on_cache_lookup;
 };
 
 // The native functions of one program's phases and the JIT that owns them.

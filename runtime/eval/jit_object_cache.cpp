@@ -1,6 +1,7 @@
 // The code cache as LLVM's ObjectCache (jit_object_cache.h).
 #include "runtime/eval/jit_object_cache.h"
 
+#include <llvm/Bitcode/BitcodeWriter.h>
 #include <llvm/Config/llvm-config.h>
 #include <llvm/Support/SHA1.h>
 #include <llvm/Support/raw_ostream.h>
@@ -36,7 +37,10 @@ std::string CacheKey(const llvm::Module& module, const llvm::orc::JITTargetMachi
      << machine.getFeatures().getString() << '\n'
      << kind << '\n'
      << pipeline << '\n';
-  module.print(ir, nullptr);
+  // The module as bitcode, which holds all of it as the text form does but
+  // is written in about a tenth of the time (the text printer was a tenth
+  // of a compiling run's instructions for Appendix B).
+  llvm::WriteBitcodeToFile(module, ir);
   ir.flush();
   llvm::SHA1 hash;
   hash.update(text);

@@ -67,6 +67,10 @@ void ModelState::StartBackgroundCompile() {
     return;
   }
   background_ = std::make_unique<BackgroundCompile>(program_, jit_options_, expected_step_);
+  // A listing run before loads from the code cache in a few milliseconds:
+  // waiting for that costs less than interpreting meanwhile. The switch is
+  // still made at the next accepted point (Evaluate), between steps.
+  if (background_->FoundInCache()) background_->Wait();
 }
 
 void ModelState::AdoptIfReady() {

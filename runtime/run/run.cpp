@@ -84,6 +84,11 @@ std::string FormatStats(const RunStats& s) {
     const bool hit = s.jit_objects_loaded > 0 && s.jit_objects_compiled == 0;
     out += fmt::format("JIT: {} of 6 phases native, {} in {:.1f} ms\n", s.native_phases,
                        hit ? "cache hit, loaded" : "compiled", s.jit_seconds * 1e3);
+    // A phase neither native nor a fallback is one of those the JIT leaves
+    // to the interpreter because they run once a run (JitOptions).
+    if (s.native_phases + static_cast<int>(s.jit_fallbacks.size()) < 6) {
+      out += "JIT: interpreted: INITIAL, initial conditions and TERMINAL (they run once a run)\n";
+    }
     if (s.jit_cache_directory.empty()) {
       out += "JIT: code cache off\n";
     } else {
@@ -91,8 +96,9 @@ std::string FormatStats(const RunStats& s) {
                          s.jit_objects_loaded, s.jit_objects_loaded == 1 ? "" : "s", s.jit_objects_compiled);
     }
     if (s.jit_native_from > 0) {
-      out += fmt::format("JIT: compiled in the background; native from evaluation {} of {}\n", s.jit_native_from,
-                         s.evaluations);
+      out += fmt::format("JIT: {}; native from evaluation {} of {}\n",
+                         hit ? "loaded from the code cache" : "compiled in the background",
+                         s.jit_native_from, s.evaluations);
     }
     for (const std::string& m : s.native_steps) out += "JIT: native step of METHOD " + m + "\n";
     for (const std::string& f : s.jit_fallbacks) out += "JIT: interpreted: " + f + "\n";

@@ -29,7 +29,10 @@ TEST(TierCli, StatsSayWhatTheJitCompiled) {
   ProcessResult jit = RunIntgrl("run " + kListing + " --tier jit --stats --quiet --no-cache");
   ASSERT_EQ(jit.exit_status, 0) << jit.err;
   if (runtime::JitAvailable()) {
-    EXPECT_NE(jit.err.find("JIT: 6 of 6 phases native, compiled in "), std::string::npos) << jit.err;
+    EXPECT_NE(jit.err.find("JIT: 3 of 6 phases native, compiled in "), std::string::npos) << jit.err;
+    EXPECT_NE(jit.err.find("JIT: interpreted: INITIAL, initial conditions and TERMINAL (they run once a run)\n"),
+              std::string::npos)
+        << jit.err;
     EXPECT_NE(jit.err.find("JIT: code cache off\n"), std::string::npos) << jit.err;
   } else {
     EXPECT_NE(jit.err.find("this build has no JIT"), std::string::npos) << jit.err;
@@ -67,7 +70,7 @@ TEST(TierCli, TheSecondRunLoadsFromTheCodeCache) {
   EXPECT_NE(first.err.find("compiled in "), std::string::npos) << first.err;
   EXPECT_NE(first.err.find("JIT: code cache " + directory + ": 0 objects loaded, 2 compiled"), std::string::npos)
       << first.err;
-  EXPECT_NE(second.err.find("JIT: 6 of 6 phases native, cache hit, loaded in "), std::string::npos) << second.err;
+  EXPECT_NE(second.err.find("JIT: 3 of 6 phases native, cache hit, loaded in "), std::string::npos) << second.err;
   EXPECT_NE(second.err.find("JIT: code cache " + directory + ": 2 objects loaded, 0 compiled"), std::string::npos)
       << second.err;
   EXPECT_NE(off.err.find("JIT: code cache off"), std::string::npos) << off.err;

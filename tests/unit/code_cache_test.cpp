@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -73,11 +74,12 @@ struct JitRun {
 };
 
 JitRun RunListing(const std::string& listing, runtime::Tier tier, const std::string& method = "",
-               bool code_cache = true) {
+               bool code_cache = true, std::map<std::string, double> overrides = {}) {
   Options options;
   options.tier = tier;
   options.code_cache = code_cache;
   options.method = method;
+  options.overrides = std::move(overrides);
   Interpreter in(options);
   JitRun out;
   if (!in.LoadFile(SourcePath(listing))) {
@@ -201,7 +203,7 @@ TEST(JitCodeCache, TheSecondRunLoadsWhatTheFirstCompiledWithTheSameBits) {
   const JitRun second = RunListing(kSine, runtime::Tier::Jit);
   EXPECT_EQ(second.stats.jit_objects_loaded, 2);
   EXPECT_EQ(second.stats.jit_objects_compiled, 0);
-  EXPECT_EQ(second.stats.native_phases, 6);
+  EXPECT_EQ(second.stats.native_phases, 3);  // INITIAL, the ICs and TERMINAL are interpreted
   EXPECT_EQ(second.stats.native_steps, std::vector<std::string>{"RK5"});
   EXPECT_EQ(second.stats.jit_fallbacks, std::vector<std::string>{});
   ExpectSameBits(interp, first);
@@ -239,7 +241,7 @@ TEST(JitCodeCache, AWholeEntryLlvmCannotLinkIsReplaced) {
   }
   const JitRun broken = RunListing(kSine, runtime::Tier::Jit);
   EXPECT_EQ(broken.stats.jit_objects_loaded, 0);
-  EXPECT_EQ(broken.stats.native_phases, 6);
+  EXPECT_EQ(broken.stats.native_phases, 3);
   EXPECT_EQ(broken.stats.native_steps, std::vector<std::string>{"RK5"});
   ExpectSameBits(interp, broken);
   const JitRun after = RunListing(kSine, runtime::Tier::Jit);
@@ -265,6 +267,29 @@ TEST(JitCodeCache, AnotherMethodOrAnotherListingDoesNotHit) {
   EXPECT_GE(other.stats.jit_objects_compiled, 1);
   EXPECT_EQ(other.stats.jit_objects_loaded + other.stats.jit_objects_compiled, 2);
   ExpectSameBits(RunListing(step, runtime::Tier::Interp), other);
+}
+
+// Tier::Auto asks the cache before it interprets: Appendix B to FINTIM = 10
+// (600,000 evaluations, past kJitAfterEvaluations, so auto compiles from
+// the start) first compiles in the background; the second run loads both
+// objects and is native from its first accepted point, the evaluation at
+// TIME 0, with the interpreter's bits.
+TEST(JitCodeCache, AutoLoadsAHitBeforeItInterprets) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "no JIT in this build";
+  CacheHome home;
+  const std::map<std::string, double> long_run{{"FINTIM", 10.0}};
+  const JitRun interp = RunListing(kSine, runtime::Tier::Interp, "", true, long_run);
+  ASSERT_GT(interp.stats.evaluations, runtime::kJitAfterEvaluations);
+  const JitRun first = RunListing(kSine, runtime::Tier::Auto, "", true, long_run);
+  EXPECT_EQ(first.stats.jit_objects_compiled, 2);
+  EXPECT_GE(first.stats.jit_native_from, 1);
+  const JitRun second = RunListing(kSine, runtime::Tier::Auto, "", true, long_run);
+  EXPECT_EQ(second.stats.jit_objects_loaded, 2);
+  EXPECT_EQ(second.stats.jit_objects_compiled, 0);
+  EXPECT_EQ(second.stats.jit_native_from, 1);
+  EXPECT_EQ(second.stats.native_steps, std::vector<std::string>{"RK5"});
+  ExpectSameBits(interp, first);
+  ExpectSameBits(interp, second);
 }
 
 TEST(JitCodeCache, OffNeitherReadsNorWrites) {

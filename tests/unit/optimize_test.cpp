@@ -144,6 +144,9 @@ Output RunProgram(const Interpreter& in, const runtime::Program& program, const 
   runtime::RunRequest request;
   request.tier = tier;
   request.jit = std::move(jit);
+  // These tests prove every phase's native code against the interpreter,
+  // the ones that run once a run too.
+  request.jit.once_a_run_phases = true;
   const std::vector<runtime::RunSpec> specs =
       runtime::FinishRunSpecs(in.card_specs(), runtime::RunOverrides{{}, method}, program, diags);
   out.status = runtime::RunSpecs(program, specs, request, recorder, diags, &out.stats);
@@ -649,13 +652,35 @@ TEST(JitTier, AnOpcodeItDoesNotKnowIsInterpreted) {
   runtime::Program p = in.program();
   p.derivative.run.insert(p.derivative.run.begin(), runtime::Instr{static_cast<runtime::Op>(0xFFFF)});
   p.derivative.run_origin.insert(p.derivative.run_origin.begin(), 0);
-  auto native = runtime::NativeCode::Compile(p);
+  runtime::JitOptions all_phases;
+  all_phases.once_a_run_phases = true;
+  auto native = runtime::NativeCode::Compile(p, all_phases);
   EXPECT_EQ(native->For(p.derivative), nullptr);
   EXPECT_NE(native->For(p.initial), nullptr);
   EXPECT_NE(native->For(p.step_start), nullptr);
   EXPECT_EQ(native->native_phases(), 5);
   ASSERT_EQ(native->fallbacks().size(), 1u);
   EXPECT_EQ(native->fallbacks()[0], "DERIVATIVE: opcode ?");
+}
+
+// By default the JIT compiles only the phases that run at every step or
+// evaluation; INITIAL, the initial conditions and TERMINAL, which run once
+// a run, are left to the interpreter (their results are the same either
+// way: the tests above compile them too and compare).
+TEST(JitTier, ThePhasesThatRunOnceARunAreInterpretedByDefault) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  Interpreter in;
+  ASSERT_TRUE(in.LoadFile(SourcePath("examples/thesis/appendix_b_sine.csmp")));
+  const runtime::Program& p = in.program();
+  auto native = runtime::NativeCode::Compile(p);
+  EXPECT_EQ(native->For(p.initial), nullptr);
+  EXPECT_EQ(native->For(p.ic), nullptr);
+  EXPECT_EQ(native->For(p.terminal), nullptr);
+  EXPECT_NE(native->For(p.step_start), nullptr);
+  EXPECT_NE(native->For(p.derivative), nullptr);
+  EXPECT_NE(native->For(p.event_times), nullptr);
+  EXPECT_EQ(native->native_phases(), 3);
+  EXPECT_EQ(native->fallbacks(), std::vector<std::string>{});
 }
 
 const char* const kLongRun = R"(TITLE A LONG RUN
