@@ -191,9 +191,22 @@ class Liveness {
     hi = static_cast<std::uint32_t>(std::lower_bound(slots_.begin(), slots_.end(), end) - slots_.begin());
   }
   // Node i's live_in from its successors' (`in`, a row per node and one for
-  // the end) into `live`, its live_out into out_.
+  // the end) into `live`, its live_out into out_. W is the number of words
+  // per set when it is known to be 1 (64 temporaries or fewer: the sets are
+  // then single words, copied and compared without a library call), else
+  // 0 for words_.
+  template <std::size_t W>
   void Transfer(const Node& node, std::size_t i, const std::vector<Word>& in, std::uint32_t slot_count,
                 Word* live);
+  // One backward pass over nodes [begin, end); true if a set changed.
+  template <std::size_t W>
+  bool Pass(const Nodes& nodes, std::vector<Word>& in, std::uint32_t slot_count, std::size_t begin,
+            std::size_t end, Word* live);
+  bool Pass(const Nodes& nodes, std::vector<Word>& in, std::uint32_t slot_count, std::size_t begin,
+            std::size_t end, Word* live) {
+    return words_ == 1 ? Pass<1>(nodes, in, slot_count, begin, end, live)
+                       : Pass<0>(nodes, in, slot_count, begin, end, live);
+  }
   void KeepReadTemporaries(const Nodes& nodes, std::uint32_t slot_count);
   // The number of temporary `s` among the temporaries, or kNoTarget. Most
   // slots a stream names are below the first temporary (the compiler makes
@@ -208,17 +221,19 @@ class Liveness {
   std::vector<Word> out_;             // node i's set: words [i * words_, (i + 1) * words_)
 };
 
+template <std::size_t W>
 void Liveness::Transfer(const Node& node, std::size_t i, const std::vector<Word>& in,
                         std::uint32_t slot_count, Word* live) {
+  const std::size_t words = W != 0 ? W : words_;
   auto add = [&](std::uint32_t t) { live[t / 64] |= Word{1} << (t % 64); };
-  std::fill(live, live + words_, Word{0});
+  std::fill(live, live + words, Word{0});
   if (node.in.op != Op::Jump) {
-    for (std::size_t w = 0; w < words_; ++w) live[w] |= in[(i + 1) * words_ + w];
+    for (std::size_t w = 0; w < words; ++w) live[w] |= in[(i + 1) * words + w];
   }
   if (node.target != kNoTarget) {
-    for (std::size_t w = 0; w < words_; ++w) live[w] |= in[node.target * words_ + w];
+    for (std::size_t w = 0; w < words; ++w) live[w] |= in[node.target * words + w];
   }
-  std::copy(live, live + words_, out_.begin() + static_cast<std::ptrdiff_t>(i * words_));
+  std::copy(live, live + words, out_.begin() + static_cast<std::ptrdiff_t>(i * words));
   if (WritesDestination(node.in.op) && Number(node.in.d) != kNoTarget) {
     const std::uint32_t t = Number(node.in.d);
     live[t / 64] &= ~(Word{1} << (t % 64));
@@ -246,18 +261,8 @@ Liveness::Liveness(const Nodes& nodes, const SlotSet& temps, std::uint32_t slot_
   if (words_ == 0) return;  // no temporaries: nothing is ever live
   std::vector<Word> in((n + 1) * words_, Word{0});
   std::vector<Word> live(words_);
-  // One backward pass over nodes [begin, end); true if a set changed.
   auto pass = [&](std::size_t begin, std::size_t end) {
-    bool changed = false;
-    for (std::size_t i = end; i-- > begin;) {
-      Transfer(nodes[i], i, in, slot_count, live.data());
-      auto row = in.begin() + static_cast<std::ptrdiff_t>(i * words_);
-      if (!std::equal(live.begin(), live.end(), row)) {
-        std::copy(live.begin(), live.end(), row);
-        changed = true;
-      }
-    }
-    return changed;
+    return Pass(nodes, in, slot_count, begin, end, live.data());
   };
   // A node's successors are after it except a backward jump's target, so
   // after the first pass only the nodes [lo, hi] that the backward jumps
@@ -277,6 +282,22 @@ Liveness::Liveness(const Nodes& nodes, const SlotSet& temps, std::uint32_t slot_
   while (pass(lo, hi + 1)) {
   }
   pass(0, lo);
+}
+
+template <std::size_t W>
+bool Liveness::Pass(const Nodes& nodes, std::vector<Word>& in, std::uint32_t slot_count, std::size_t begin,
+                    std::size_t end, Word* live) {
+  const std::size_t words = W != 0 ? W : words_;
+  bool changed = false;
+  for (std::size_t i = end; i-- > begin;) {
+    Transfer<W>(nodes[i], i, in, slot_count, live);
+    Word* row = in.data() + i * words;
+    if (!std::equal(live, live + words, row)) {
+      std::copy(live, live + words, row);
+      changed = true;
+    }
+  }
+  return changed;
 }
 
 // Drops from slots_ the temporaries no node reads: only a read makes one
