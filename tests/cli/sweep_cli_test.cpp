@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include "runtime/eval/jit.h"
+#include "tests/support/cpu_lanes.h"
 #include "tests/support/process.h"
 
 extern char** environ;
@@ -112,18 +113,10 @@ TEST(SweepCli, WithoutOutTheTableGoesToStdoutWithItsHeader) {
 // follows the threads (the CPU's widest on one, at most 4 on two: AVX-512
 // code on both cores at once is slower, docs/performance.md), --lanes N is
 // N whatever -j is, and the threads are no more than the points. The CPU's
-// widest lanes are read from its own feature flags here.
+// widest lanes are read from its own feature flags (tests/support/cpu_lanes.h).
 TEST(SweepCli, StatsNameTheLaneWidthChosenForTheThreads) {
   if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT: no lanes";
-  int widest = 2;
-#if defined(__x86_64__) || defined(__i386__)
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f")) {
-    widest = 8;
-  } else if (__builtin_cpu_supports("avx2") || __builtin_cpu_supports("avx")) {
-    widest = 4;
-  }
-#endif
+  const int widest = WidestLanes();
   TempDir dir;
   std::string f = Write(dir, "decay.csmp", kDecay);
   auto stats = [&](const std::string& options) {

@@ -28,6 +28,7 @@
 #include "runtime/run/run.h"
 #include "runtime/run/run_specs.h"
 #include "runtime/sweep/lane_plan.h"
+#include "tests/support/cpu_lanes.h"
 #include "tests/support/process.h"
 #include "tests/support/run_helpers.h"
 
@@ -460,17 +461,6 @@ TEST(Lanes, SweepRowsAreTheSameForAnyLaneWidth) {
       }
     }
   }
-}
-
-// The CPU's widest lanes, from the CPU's own feature flags (not from
-// HostLaneWidth): 8 doubles with AVX-512F, 4 with AVX2 or AVX, else 2.
-int WidestLanes() {
-#if defined(__x86_64__) || defined(__i386__)
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f")) return 8;
-  if (__builtin_cpu_supports("avx2") || __builtin_cpu_supports("avx")) return 4;
-#endif
-  return 2;
 }
 
 std::string LaneText(int width) { return "lanes: " + std::to_string(width) + " runs per lane group (METHOD RK5)"; }
