@@ -187,25 +187,13 @@ NativeStepFn NativeCode::CompileStep(const Tableau& tableau) {
     auto* derivative = llvm::Function::Create(derivative_type, llvm::Function::ExternalLinkage,
                                               kPhaseTable[kDerivativePhase].symbol, *module);
     if (!EmitRungeKuttaStep(*module, symbol, tableau, *program_, derivative)) return nullptr;
-    // The straight-line step gets no IR pipeline: the emitter writes SSA
-    // values with no memory traffic but the slots', which is what the
-    // pipeline would make of it, and it costs more than a quarter of the
-    // step's compile time. The loops over the states of a larger model go
-    // through O1, whose loop vectorizer makes them several states a pass
-    // (the same operations per state: no fast-math flags, so no value
-    // changes).
-    const bool loops = program_->state_count > kStraightLineStepStates;
-    const std::string key = CacheKey(*module, engine_->machine, "step-" + method, loops ? "O1" : "none");
+    // No IR pipeline: the emitter writes SSA values with no memory traffic
+    // but the slots', which is what the pipeline would make of it, and it
+    // costs more than a quarter of the step's compile time. A large
+    // model's loops over the states are vectors already (jit_step.cpp).
+    const std::string key = CacheKey(*module, engine_->machine, "step-" + method, "none");
     module->setModuleIdentifier(key);
     const bool cached = read_cache && engine_->cache->Find(key);
-    if (!cached && loops) {
-      auto target = engine_->machine.createTargetMachine();
-      if (!target) {
-        fallbacks_.push_back("step of METHOD " + method + ": " + Message(target.takeError()));
-        return nullptr;
-      }
-      OptimizeModule(*module, **target);
-    }
     llvm::orc::ResourceTrackerSP tracker = engine_->jit->getMainJITDylib().createResourceTracker();
     llvm::Error error =
         engine_->jit->addIRModule(tracker, llvm::orc::ThreadSafeModule(std::move(module), std::move(context)));

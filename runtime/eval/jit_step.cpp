@@ -22,6 +22,13 @@
 namespace intgrl::runtime {
 namespace {
 
+// The states one pass of a state loop does, as one vector: an AVX-512
+// register, two AVX2 ones. The loops are written over vectors here rather
+// than vectorized by LLVM, whose loop vectorizer and the O1 pipeline it
+// needs made the step's compile 151 M instructions at 1,000 cells against
+// 65 M (callgrind).
+constexpr unsigned kStateVector = 8;
+
 class StepEmitter {
  public:
   StepEmitter(llvm::Module& module, const Tableau& tableau, const Program& program, llvm::Function* derivative)
@@ -32,7 +39,14 @@ class StepEmitter {
 
  private:
   llvm::Type* Double() { return b_.getDoubleTy(); }
-  llvm::Value* Constant(double x) { return llvm::ConstantFP::get(Double(), x); }
+  // What the state loops' bodies compute with: a double, or kStateVector
+  // of them while a loop does that many states a pass.
+  llvm::Type* Value() { return width_ == 1 ? Double() : llvm::FixedVectorType::get(Double(), width_); }
+  llvm::Value* Constant(double x) {
+    llvm::Constant* c = llvm::ConstantFP::get(Double(), x);
+    return width_ == 1 ? c : llvm::ConstantVector::getSplat(llvm::ElementCount::getFixed(width_), c);
+  }
+  llvm::Value* Step() { return width_ == 1 ? h_ : b_.CreateVectorSplat(width_, h_); }
   llvm::Value* At(llvm::Value* base, std::uint64_t i) { return b_.CreateConstInBoundsGEP1_64(Double(), base, i); }
   llvm::Value* LoadAt(llvm::Value* base, std::uint64_t i) { return b_.CreateLoad(Double(), At(base, i)); }
   void StoreAt(llvm::Value* base, std::uint64_t i, llvm::Value* x) { b_.CreateStore(x, At(base, i)); }
@@ -41,11 +55,12 @@ class StepEmitter {
     return b_.CreateInBoundsGEP(Double(), base, b_.CreateAdd(q, b_.getInt64(offset)));
   }
   llvm::Value* LoadAt(llvm::Value* base, llvm::Value* q, std::uint64_t offset) {
-    return b_.CreateLoad(Double(), At(base, q, offset));
+    return b_.CreateAlignedLoad(Value(), Cast(At(base, q, offset)), llvm::Align(8));
   }
   void StoreAt(llvm::Value* base, llvm::Value* q, std::uint64_t offset, llvm::Value* x) {
-    b_.CreateStore(x, At(base, q, offset));
+    b_.CreateAlignedStore(x, Cast(At(base, q, offset)), llvm::Align(8));
   }
+  llvm::Value* Cast(llvm::Value* p) { return width_ == 1 ? p : b_.CreateBitCast(p, Value()->getPointerTo()); }
   // Calls body(q) for q = 0 .. n-1: written out per state for a small
   // model, a loop over q for a large one.
   template <typename Body>
@@ -62,6 +77,7 @@ class StepEmitter {
   const Program& program_;
   llvm::Function* derivative_;
   const std::uint32_t n_;
+  unsigned width_ = 1;
   llvm::Function* fn_ = nullptr;
   llvm::Value *v_ = nullptr, *env_ = nullptr, *t_ = nullptr, *h_ = nullptr, *lo_ = nullptr, *hi_ = nullptr;
   llvm::Value *y0_ = nullptr, *k_ = nullptr, *evaluations_ = nullptr;
@@ -99,13 +115,20 @@ bool StepEmitter::Emit(const std::string& name) {
   return VerifyOrErase(*fn_, why);
 }
 
+// Beyond kStraightLineStepStates the loop does kStateVector states a pass
+// as one vector (the same operation on each state, so the same values),
+// and the states left over one by one after it.
 template <typename Body>
 void StepEmitter::ForEachState(Body body) {
-  if (n_ <= kStraightLineStepStates) {
-    for (std::uint32_t q = 0; q < n_; ++q) body(b_.getInt64(q));
-    return;
+  std::uint32_t q = 0;
+  if (n_ > kStraightLineStepStates) {
+    width_ = kStateVector;
+    EmitCountedLoop(b_, fn_, n_ / kStateVector, "states", "states_done",
+                    [&](llvm::Value* k) { body(b_.CreateMul(k, b_.getInt64(kStateVector), "", true, true)); });
+    width_ = 1;
+    q = n_ / kStateVector * kStateVector;
   }
-  EmitCountedLoop(b_, fn_, n_, "states", "states_done", body);
+  for (; q < n_; ++q) body(b_.getInt64(q));
 }
 
 // y0 = y and k_0 = the derivatives of the evaluation before the step.
@@ -128,7 +151,7 @@ void StepEmitter::SetStates(const std::vector<double>& w) {
       llvm::Value* rate = LoadAt(k_, q, static_cast<std::uint64_t>(j) * n_);
       acc = b_.CreateFAdd(acc, b_.CreateFMul(Constant(w[j]), rate));
     }
-    StoreAt(v_, q, 0, b_.CreateFAdd(LoadAt(y0_, q, 0), b_.CreateFMul(h_, acc)));
+    StoreAt(v_, q, 0, b_.CreateFAdd(LoadAt(y0_, q, 0), b_.CreateFMul(Step(), acc)));
   });
 }
 

@@ -311,9 +311,9 @@ TEST(JitTier, ArraysAndDoLoopsOfALargeModelAgreeBitForBit) {
 }
 
 // 65 states, one past the straight-line native step: the loop form from
-// its first size on, against the C++ step. LLVM vectorizes its loops over
-// the states (jit.cpp): 65 is 16 passes of 4 states (or 8 of 8) and one
-// state after them, both parts giving the C++ step's bits.
+// its first size on, against the C++ step. Its loops do 8 states a pass as
+// one vector (jit_step.cpp): 65 is 8 passes and one state after them, both
+// parts giving the C++ step's bits (150 in the test above: 18 and 6).
 TEST(JitTier, NativeStepOfOneStatePastTheStraightLineFormAgrees) {
   if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
   const int n = static_cast<int>(runtime::kStraightLineStepStates) + 1;
