@@ -14,6 +14,7 @@
 #include "runtime/eval/jit.h"
 
 #include <chrono>
+#include <functional>
 #include <mutex>
 
 #include <llvm/ExecutionEngine/Orc/CompileUtils.h>
@@ -142,6 +143,61 @@ llvm::Expected<std::uintptr_t> Address(llvm::orc::LLJIT& jit, const std::string&
   return static_cast<std::uintptr_t>(found->getAddress());
 }
 
+// What EmitAndLink did: the symbol's address (0 if there is none, `why`
+// says why), whether the object came from the code cache, and whether the
+// emitter made a module at all (when it refuses, the reason is its own).
+struct LinkedModule {
+  std::uintptr_t address = 0;
+  bool cached = false;
+  bool emitted = false;
+  std::string why;
+};
+
+// A module of its own (a native step, a lane step): made by `emit`, which
+// may refuse it; looked up in the code cache by its key; if not found, run
+// through `pipeline` ("O1" or "none") and compiled; added to `jit`, and
+// `symbol` looked up. A cached object LLVM cannot link is removed, from
+// the JIT and from the cache, and the module made and compiled again.
+LinkedModule EmitAndLink(llvm::orc::LLJIT& jit, JitObjectCache& cache, llvm::orc::JITTargetMachineBuilder& machine,
+                         const char* module_name, const std::string& symbol, const std::string& kind,
+                         const std::string& pipeline, const std::function<bool(llvm::Module&)>& emit) {
+  LinkedModule out;
+  for (bool read_cache : {true, false}) {
+    auto context = std::make_unique<llvm::LLVMContext>();
+    auto module = std::make_unique<llvm::Module>(module_name, *context);
+    module->setDataLayout(jit.getDataLayout());
+    module->setTargetTriple(jit.getTargetTriple().str());
+    if (!emit(*module)) return out;
+    out.emitted = true;
+    const std::string key = CacheKey(*module, machine, kind, pipeline);
+    module->setModuleIdentifier(key);
+    out.cached = read_cache && cache.Find(key);
+    if (!out.cached && pipeline == "O1") {
+      auto target = machine.createTargetMachine();
+      if (!target) {
+        out.why = Message(target.takeError());
+        return out;
+      }
+      OptimizeModule(*module, **target);
+    }
+    llvm::orc::ResourceTrackerSP tracker = jit.getMainJITDylib().createResourceTracker();
+    llvm::Error error = jit.addIRModule(tracker, llvm::orc::ThreadSafeModule(std::move(module), std::move(context)));
+    if (!error) {
+      auto address = Address(jit, symbol);
+      if (address) {
+        out.address = *address;
+        return out;
+      }
+      error = address.takeError();
+    }
+    out.why = Message(std::move(error));
+    llvm::consumeError(tracker->remove());
+    if (!out.cached) break;
+    cache.Remove(key);
+  }
+  return out;
+}
+
 }  // namespace
 
 NativeCode::~NativeCode() = default;
@@ -173,45 +229,28 @@ NativeStepFn NativeCode::CompileStep(const Tableau& tableau) {
   if (engine_ == nullptr || fns_[kDerivativePhase] == nullptr) return nullptr;
   const std::string method(tableau.name);
   const std::string symbol = "intgrl_step_" + method;
-  std::string why;
-  // A cached object LLVM cannot link is removed, from the JIT and from the
-  // cache, and the step compiled.
-  for (bool read_cache : {true, false}) {
-    auto context = std::make_unique<llvm::LLVMContext>();
-    auto module = std::make_unique<llvm::Module>("intgrl_step", *context);
-    module->setDataLayout(engine_->jit->getDataLayout());
-    module->setTargetTriple(engine_->jit->getTargetTriple().str());
+  // No IR pipeline: the emitter writes SSA values with no memory traffic
+  // but the slots', which is what the pipeline would make of it, and it
+  // costs more than a quarter of the step's compile time. A large
+  // model's loops over the states are vectors already (jit_step.cpp).
+  auto emit = [&](llvm::Module& module) {
+    llvm::LLVMContext& context = module.getContext();
     auto* derivative_type = llvm::FunctionType::get(
-        llvm::Type::getInt64Ty(*context),
-        {llvm::Type::getDoublePtrTy(*context), llvm::Type::getInt8PtrTy(*context)}, false);
+        llvm::Type::getInt64Ty(context), {llvm::Type::getDoublePtrTy(context), llvm::Type::getInt8PtrTy(context)},
+        false);
     auto* derivative = llvm::Function::Create(derivative_type, llvm::Function::ExternalLinkage,
-                                              kPhaseTable[kDerivativePhase].symbol, *module);
-    if (!EmitRungeKuttaStep(*module, symbol, tableau, *program_, derivative)) return nullptr;
-    // No IR pipeline: the emitter writes SSA values with no memory traffic
-    // but the slots', which is what the pipeline would make of it, and it
-    // costs more than a quarter of the step's compile time. A large
-    // model's loops over the states are vectors already (jit_step.cpp).
-    const std::string key = CacheKey(*module, engine_->machine, "step-" + method, "none");
-    module->setModuleIdentifier(key);
-    const bool cached = read_cache && engine_->cache->Find(key);
-    llvm::orc::ResourceTrackerSP tracker = engine_->jit->getMainJITDylib().createResourceTracker();
-    llvm::Error error =
-        engine_->jit->addIRModule(tracker, llvm::orc::ThreadSafeModule(std::move(module), std::move(context)));
-    if (!error) {
-      auto address = Address(*engine_->jit, symbol);
-      if (address) {
-        (cached ? objects_loaded_ : objects_compiled_) += 1;
-        return reinterpret_cast<NativeStepFn>(*address);
-      }
-      error = address.takeError();
-    }
-    why = Message(std::move(error));
-    llvm::consumeError(tracker->remove());
-    if (!cached) break;
-    engine_->cache->Remove(key);
+                                              kPhaseTable[kDerivativePhase].symbol, module);
+    return EmitRungeKuttaStep(module, symbol, tableau, *program_, derivative);
+  };
+  const LinkedModule linked = EmitAndLink(*engine_->jit, *engine_->cache, engine_->machine, "intgrl_step", symbol,
+                                          "step-" + method, "none", emit);
+  if (!linked.emitted) return nullptr;
+  if (linked.address == 0) {
+    fallbacks_.push_back("step of METHOD " + method + ": " + linked.why);
+    return nullptr;
   }
-  fallbacks_.push_back("step of METHOD " + method + ": " + why);
-  return nullptr;
+  (linked.cached ? objects_loaded_ : objects_compiled_) += 1;
+  return reinterpret_cast<NativeStepFn>(linked.address);
 }
 
 const LaneStep& NativeCode::LaneStepFor(const Tableau& tableau, int width) {
@@ -238,43 +277,22 @@ LaneStep NativeCode::CompileLaneStep(const Tableau& tableau, int width) {
   }
   const std::string method(tableau.name);
   const std::string symbol = "intgrl_lanes_" + method + "_" + std::to_string(width);
-  for (bool read_cache : {true, false}) {
-    auto context = std::make_unique<llvm::LLVMContext>();
-    auto module = std::make_unique<llvm::Module>("intgrl_lanes", *context);
-    module->setDataLayout(engine_->jit->getDataLayout());
-    module->setTargetTriple(engine_->jit->getTargetTriple().str());
-    LaneLayout layout;
-    if (!EmitLaneStep(*module, symbol, tableau, *program_, width, layout, step.why_not)) return step;
-    const std::string key = CacheKey(*module, engine_->machine, "lanes-" + method, "O1");
-    module->setModuleIdentifier(key);
-    const bool cached = read_cache && engine_->cache->Find(key);
-    if (!cached) {
-      auto target = engine_->machine.createTargetMachine();
-      if (!target) {
-        step.why_not = Message(target.takeError());
-        return step;
-      }
-      OptimizeModule(*module, **target);
-    }
-    llvm::orc::ResourceTrackerSP tracker = engine_->jit->getMainJITDylib().createResourceTracker();
-    llvm::Error error =
-        engine_->jit->addIRModule(tracker, llvm::orc::ThreadSafeModule(std::move(module), std::move(context)));
-    if (!error) {
-      auto address = Address(*engine_->jit, symbol);
-      if (address) {
-        (cached ? objects_loaded_ : objects_compiled_) += 1;
-        step.fn = reinterpret_cast<LaneStepFn>(*address);
-        step.slots = std::move(layout.slots);
-        step.written = std::move(layout.written);
-        return step;
-      }
-      error = address.takeError();
-    }
-    step.why_not = Message(std::move(error));
-    llvm::consumeError(tracker->remove());
-    if (!cached) break;
-    engine_->cache->Remove(key);
+  LaneLayout layout;
+  auto emit = [&](llvm::Module& module) {
+    layout = LaneLayout{};
+    return EmitLaneStep(module, symbol, tableau, *program_, width, layout, step.why_not);
+  };
+  const LinkedModule linked = EmitAndLink(*engine_->jit, *engine_->cache, engine_->machine, "intgrl_lanes", symbol,
+                                          "lanes-" + method, "O1", emit);
+  if (!linked.emitted) return step;
+  if (linked.address == 0) {
+    step.why_not = linked.why;
+    return step;
   }
+  (linked.cached ? objects_loaded_ : objects_compiled_) += 1;
+  step.fn = reinterpret_cast<LaneStepFn>(linked.address);
+  step.slots = std::move(layout.slots);
+  step.written = std::move(layout.written);
   return step;
 }
 
