@@ -132,7 +132,7 @@ class Supplier {
     }
     std::optional<fs::path> beside = FindIgnoringCase(listing_dir, name);
     if (beside && !w_.wtrdir.empty()) {
-      diags_.report(Severity::Warning, DiagCode::WeatherFile, w_.wtrdir_at,
+      diags_.report(DiagCode::WeatherFileBeside, w_.wtrdir_at,
                     "WTRDIR '" + w_.wtrdir + "' does not hold " + name + " on this machine; the " +
                         beside->filename().string() + " beside the listing is read");
     }

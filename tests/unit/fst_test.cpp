@@ -346,6 +346,8 @@ TEST_F(FstWeatherRun, SuppliesTheDayOfTime) {
   ASSERT_TRUE(r.loaded) << r.diagnostics;
   ASSERT_EQ(r.status, runtime::RunStatus::Ok) << r.diagnostics;
   EXPECT_NE(r.diagnostics.find("does not hold TST1.990 on this machine"), std::string::npos) << r.diagnostics;
+  // A warning with a warning's code (it was E1100, the unreadable file's error).
+  EXPECT_NE(r.diagnostics.find("warning[W1107]"), std::string::npos) << r.diagnostics;
   const runtime::Series& s = r.runs[0];
   EXPECT_DOUBLE_EQ(At(s, "DTR", 2), 2.0);  // 2000 kJ = 2e6 J
   EXPECT_DOUBLE_EQ(At(s, "DTR", 3), 3.5);
