@@ -17,6 +17,7 @@
 #include "runtime/analysis/linear_model.h"
 #include "runtime/analysis/loop_margins.h"
 #include "runtime/cli/analysis_args.h"
+#include "runtime/cli/common_options.h"
 #include "runtime/cli/exit_codes.h"
 
 namespace intgrl::cli {
@@ -69,12 +70,12 @@ class BodeCommand : public Command {
     cmd->add_option("--input", input_, "U: the input, a data name (PARAM, CONST, INCON)")->required();
     cmd->add_option("--output", output_, "Y: the output, any variable")->required();
     cmd->add_option("--from", f0_, "F0: the lowest frequency, Hz (cycles per unit of TIME)")
-        ->required()->check(CLI::PositiveNumber);
-    cmd->add_option("--to", f1_, "F1: the highest frequency, Hz")->required()->check(CLI::PositiveNumber);
+        ->required()->check(AboveZero());
+    cmd->add_option("--to", f1_, "F1: the highest frequency, Hz")->required()->check(AboveZero());
     cmd->add_option("--points", points_, "N: log-spaced frequencies from F0 to F1 (default 200)")
         ->check(CLI::Range(2, 1000000));
     cmd->add_option("--at", at_, "linearize at this TIME of the first run (default 0: after INITIAL)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(ZeroOrAbove());
     cmd->add_option("--set", settings_, "NAME=VALUE: as for run; repeatable");
     cmd->add_option("--csv", csv_, "write FREQ_HZ,MAG_DB,PHASE_DEG to this CSV file");
     cmd->add_option("--outdir", outdir_, "draw the Bode plot into DIR/<listing>_bode.png");

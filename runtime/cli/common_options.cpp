@@ -55,12 +55,12 @@ void AddComputeOptions(CLI::App& cmd, ComputeArgs& args) {
                  "integration method, replacing the METHOD card: " + MethodNames() +
                      " (the first is the default; docs/methods.md)");
   cmd.add_option("--max-steps", args.limits.max_steps, "stop after this many steps, over all runs (exit 75)")
-      ->check(CLI::PositiveNumber);
+      ->check(AboveZero());
   cmd.add_option("--max-evaluations", args.limits.max_evaluations,
                  "stop after this many DERIVATIVE evaluations, over all runs (exit 75)")
-      ->check(CLI::PositiveNumber);
+      ->check(AboveZero());
   cmd.add_option("--timeout", args.limits.timeout_seconds, "stop after this many seconds of wall clock (exit 124)")
-      ->check(CLI::PositiveNumber);
+      ->check(AboveZero());
 }
 
 void AddTier(CLI::App& cmd, CommonArgs& args) {
@@ -86,6 +86,24 @@ bool CheckMethodOption(const std::string& method) {
   std::cerr << "intgrl: --method " << problem << "\n";
   return false;
 }
+
+namespace {
+
+CLI::Validator AtLeast(double low, bool low_allowed, const char* what) {
+  return CLI::Validator(
+      [low, low_allowed, what](std::string& text) -> std::string {
+        double value = 0.0;
+        const bool number = CLI::detail::lexical_cast(text, value);
+        if (number && (value > low || (low_allowed && value == low))) return "";
+        return text + " is not " + what;
+      },
+      what);
+}
+
+}  // namespace
+
+CLI::Validator AboveZero() { return AtLeast(0.0, false, "a number above 0"); }
+CLI::Validator ZeroOrAbove() { return AtLeast(0.0, true, "a number of 0 or more"); }
 
 Tier ParseTier(const std::string& text) {
   if (text == "jit") return Tier::Jit;

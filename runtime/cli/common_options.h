@@ -32,6 +32,12 @@ void AddListingOptions(CLI::App& cmd, CommonArgs& args);
 // --tier and --no-cache, for the subcommands that run a listing.
 void AddTier(CLI::App& cmd, CommonArgs& args);
 
+// Checks for a count or a limit: a number above zero, or zero or above.
+// CLI11's PositiveNumber and NonNegativeNumber say "Value 0 not in range
+// 0.000000 to 179769313486231570814527...", the largest double in full.
+CLI::Validator AboveZero();
+CLI::Validator ZeroOrAbove();
+
 LoadOptions MakeLoadOptions(const CommonArgs& args);
 Tier ParseTier(const std::string& text);
 

@@ -11,6 +11,7 @@
 #include "runtime/analysis/linear_model.h"
 #include "runtime/analysis/modes.h"
 #include "runtime/cli/analysis_args.h"
+#include "runtime/cli/common_options.h"
 #include "runtime/cli/exit_codes.h"
 #include "runtime/cli/linear_model_output.h"
 
@@ -27,7 +28,7 @@ class LinearizeCommand : public Command {
         ->allow_extra_args(false);
     cmd->add_option("--outputs", outputs_, "Y1,Y2,...: the outputs y, any variables")->allow_extra_args(false);
     cmd->add_option("--at", at_, "linearize at this TIME of the first run (default 0: after INITIAL)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(ZeroOrAbove());
     cmd->add_option("--set", settings_, "NAME=VALUE: as for run; repeatable");
     cmd->add_option("--json", json_, "also write the model to this JSON file");
     return cmd;

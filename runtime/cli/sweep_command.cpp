@@ -396,7 +396,7 @@ class SweepCommand : public Command {
     cmd_->add_option("--random", a.randoms, "NAME=DIST: uniform(a,b), normal(m,s), lognormal(m,s) or "
                                             "triangular(a,c,b), --samples draws; repeatable")
         ->allow_extra_args(false);
-    cmd_->add_option("--samples", a.samples, "how many points --random draws")->check(CLI::PositiveNumber);
+    cmd_->add_option("--samples", a.samples, "how many points --random draws")->check(AboveZero());
     cmd_->add_option("--seed", a.seed, "the seed of --random (default 1): the same seed, the same values");
     cmd_->add_flag("--lhs", a.lhs, "Latin hypercube sampling: each --random name takes one value in each of "
                                    "--samples equal-probability strata");
@@ -405,15 +405,15 @@ class SweepCommand : public Command {
         ->allow_extra_args(false);
     cmd_->add_option("--out", a.out, "the results table (CSV); without --out or --json it goes to stdout");
     cmd_->add_option("--json", a.json, "the results as JSON");
-    cmd_->add_option("-j,--jobs", a.jobs, "threads (default: all cores)")->check(CLI::PositiveNumber);
+    cmd_->add_option("-j,--jobs", a.jobs, "threads (default: all cores)")->check(AboveZero());
     cmd_->add_option("--shard", a.shard, "K/N: run only the K-th of N interleaved slices (job arrays); "
                                          "`intgrl merge` joins the shards' files");
     cmd_->add_flag("--resume", a.resume, "keep the rows already in --out and run only the missing ones");
     cmd_->add_flag("--keep-going", a.keep_going, "record a failed run (an ERROR column) and go on");
     cmd_->add_option("--timeout", a.timeout, "stop any one run after this many seconds (a failure)")
-        ->check(CLI::PositiveNumber);
+        ->check(AboveZero());
     cmd_->add_option("--max-steps", a.max_steps, "stop any one run after this many steps (a failure)")
-        ->check(CLI::PositiveNumber);
+        ->check(AboveZero());
     cmd_->add_option("--plot", a.plot, "METRIC[,METRIC]: draw these metrics against the swept names")
         ->allow_extra_args(false);
     cmd_->add_option("--outdir", a.outdir, "where --plot draws (default: .)");

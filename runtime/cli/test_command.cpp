@@ -160,14 +160,14 @@ std::vector<golden::CaseResult> RunAll(const std::vector<golden::CaseInput>& inp
 void AddTestOptions(CLI::App* test, TestArgs& args) {
   test->add_option("paths", args.paths, "listings, or folders searched for .csmp, .dsl and .fst listings")
       ->required();
-  test->add_option("-j,--jobs", args.jobs, "run this many cases at once")->check(CLI::PositiveNumber);
+  test->add_option("-j,--jobs", args.jobs, "run this many cases at once")->check(AboveZero());
   test->add_option("--rtol", args.rtol,
                    "also accept a relative difference of R (default 0 for printouts, 1e-12 for CSV)")
       ->check(CLI::Number)
-      ->check(CLI::NonNegativeNumber);
+      ->check(ZeroOrAbove());
   test->add_option("--atol", args.atol, "also accept an absolute difference of A (default 0)")
       ->check(CLI::Number)
-      ->check(CLI::NonNegativeNumber);
+      ->check(ZeroOrAbove());
   test->add_option("--junit", args.junit, "write a JUnit XML report to this file");
   test->add_flag("--update", args.update,
                  "write or rewrite each expected file from the run (NAME.csv when there is none)");

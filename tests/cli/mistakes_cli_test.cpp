@@ -85,6 +85,21 @@ TEST(CliMistakes, AMisspeltOptionIsNamedWithASuggestion) {
   EXPECT_TRUE(Has(r.err, "did you mean --lanes?")) << r.err;
 }
 
+// A count or limit out of range is named with what it must be, not with
+// CLI11's range up to the largest double written out in 309 digits.
+TEST(CliMistakes, ACountOutOfRangeSaysWhatItMustBe) {
+  TempDir d;
+  const std::string listing = d.Write("f.csmp", kFamily);
+  ProcessResult steps = RunIntgrl("run " + listing + " --max-steps 0");
+  EXPECT_EQ(steps.exit_status, 64);
+  EXPECT_TRUE(Has(steps.err, "--max-steps: 0 is not a number above 0")) << steps.err;
+  EXPECT_FALSE(Has(steps.err, "179769")) << steps.err;
+  ProcessResult jobs = RunIntgrl("sweep " + listing + " --list MU=0.1,0.2 --metric 'M=max(Y)' -j 0");
+  EXPECT_EQ(jobs.exit_status, 64);
+  EXPECT_TRUE(Has(jobs.err, "is not a number above 0")) << jobs.err;
+  EXPECT_EQ(steps.out, "");
+}
+
 // Two REAL arithmetics cannot both take: before, --ibm-float won silently.
 TEST(CliMistakes, IbmFloatAndFloat32AreExclusive) {
   TempDir d;
