@@ -88,12 +88,15 @@ endif()
 set(INTGRL_INCLUDE_DIRS
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime/include>)
 set(INTGRL_FOLDERS)
+# The sources of the optional modules (below): not in their folder's library.
+set(INTGRL_MODULE_SOURCES ${PROJECT_SOURCE_DIR}/runtime/plot/plplot_render.cpp)
 function(intgrl_folder name)
   set(sources)
   foreach(dir IN LISTS ARGN)
     file(GLOB found CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${dir}/*.cpp)
     list(APPEND sources ${found})
   endforeach()
+  list(REMOVE_ITEM sources ${INTGRL_MODULE_SOURCES})
   add_library(intgrl_${name} OBJECT ${sources})
   # The Python module is a shared object, so the engine's objects are
   # compiled position-independent for it; the executables still link
@@ -144,9 +147,11 @@ endif()
 target_link_libraries(intgrl_solve PRIVATE Eigen3::Eigen SUNDIALS::cvode)
 # The analysis library does its linear algebra with Eigen, as its headers show.
 target_link_libraries(intgrl_analysis PUBLIC Eigen3::Eigen)
-# Plots (docs/plotting.md): PLplot draws through its cairo drivers (Debian
-# libplplot-dev, plplot-driver-cairo).
-target_link_libraries(intgrl_plot PRIVATE PkgConfig::PLPLOT)
+# Where the optional modules are looked for (runtime/common/module_loader.h).
+include(GNUInstallDirs)
+set(INTGRL_MODULE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/intgrl)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/runtime/common/module_loader.cpp PROPERTIES COMPILE_DEFINITIONS
+  "INTGRL_MODULE_INSTALL_DIR=\"${CMAKE_INSTALL_PREFIX}/${INTGRL_MODULE_INSTALL_DIR}\";INTGRL_MODULE_RELATIVE_DIR=\"../${INTGRL_MODULE_INSTALL_DIR}\"")
 target_link_libraries(intgrl_run PRIVATE Boost::context)
 
 add_library(intgrl_core STATIC)
@@ -156,7 +161,7 @@ endforeach()
 target_include_directories(intgrl_core PUBLIC ${INTGRL_INCLUDE_DIRS} $<INSTALL_INTERFACE:include>)
 target_link_libraries(intgrl_core
   PUBLIC fmt::fmt nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::PLPLOT SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband
           SUNDIALS::sunnonlinsolfixedpoint Boost::context ${INTGRL_LLVM_LIBS})
 # The lanes' vector math (runtime/eval/vector_math.h): SLEEF (Debian
@@ -166,13 +171,49 @@ target_link_libraries(intgrl_core PRIVATE PkgConfig::SLEEF)
 # intgrl sweep's worker threads (runtime/sweep/sweep_runner.cpp).
 find_package(Threads REQUIRED)
 target_link_libraries(intgrl_core PUBLIC Threads::Threads)
+# dlopen of the optional modules (runtime/common/module_loader.cpp).
+target_link_libraries(intgrl_core PUBLIC ${CMAKE_DL_LIBS})
 set_target_properties(intgrl_core PROPERTIES EXPORT_NAME intgrl OUTPUT_NAME intgrl)
 add_library(intgrl::intgrl ALIAS intgrl_core)
+
+# The optional modules (runtime/common/module_loader.h), each an OBJECT
+# library of its sources and a MODULE (a shared object for dlopen) built
+# from them, next to the intgrl executable in the build directory: the
+# executable links neither and loads each when it is first needed, so that
+# a process that needs neither maps neither's libraries (docs/performance.md,
+# "Start-up"). A program that links the OBJECT library itself (the tests,
+# the Python module) calls it directly and loads nothing.
+#
+# Each module exports its entry point alone (a version script), and resolves
+# everything else in the libraries it links (-z defs checks that it does;
+# not under the sanitizers, whose runtime the executable provides).
+function(intgrl_module target file entry)
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(${target} PUBLIC ${INTGRL_INCLUDE_DIRS})
+  add_library(${target}_module MODULE $<TARGET_OBJECTS:${target}>)
+  set(script ${PROJECT_BINARY_DIR}/${target}.map)
+  file(WRITE ${script} "{ global: ${entry}; local: *; };\n")
+  target_link_options(${target}_module PRIVATE -Wl,--version-script=${script})
+  if(NOT (INTGRL_SANITIZE OR INTGRL_FUZZ))
+    target_link_options(${target}_module PRIVATE -Wl,-z,defs)
+  endif()
+  set_target_properties(${target}_module PROPERTIES PREFIX "" OUTPUT_NAME ${file}
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} LINK_DEPENDS ${script})
+  install(TARGETS ${target}_module LIBRARY DESTINATION ${INTGRL_MODULE_INSTALL_DIR})
+endfunction()
+
+# Plots (docs/plotting.md): PLplot draws through its cairo drivers (Debian
+# libplplot-dev, plplot-driver-cairo); intgrl_plot.so, loaded at the first plot.
+add_library(intgrl_plplot OBJECT ${PROJECT_SOURCE_DIR}/runtime/plot/plplot_render.cpp)
+target_link_libraries(intgrl_plplot PUBLIC PkgConfig::PLPLOT fmt::fmt)
+intgrl_module(intgrl_plplot intgrl_plot intgrl_plot_render_v1)
+target_link_libraries(intgrl_plplot_module PRIVATE PkgConfig::PLPLOT)
 
 # The command line: every .cpp of runtime/cli, on the public interface alone.
 file(GLOB INTGRL_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/cli/*.cpp)
 add_executable(intgrl ${INTGRL_CLI_SOURCES})
 target_link_libraries(intgrl PRIVATE intgrl_core CLI11::CLI11 Eigen3::Eigen)
+add_dependencies(intgrl intgrl_plplot_module)
 
 if(INTGRL_FUZZ)
   add_subdirectory(tests/fuzz)
@@ -192,7 +233,6 @@ endif()
 # so that another project does find_package(intgrl) and links intgrl::intgrl
 # (examples/embed/). The library's own dependencies come from Debian's
 # packages there too; the package configuration finds them.
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS intgrl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS intgrl_core EXPORT intgrlTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -210,7 +250,6 @@ find_dependency(SUNDIALS COMPONENTS cvode nvecserial sunmatrixdense sunlinsolden
                 sunnonlinsolfixedpoint)
 find_dependency(Boost 1.74 COMPONENTS context)
 find_dependency(PkgConfig)
-pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
 if(@INTGRL_JIT@)
   enable_language(C)
   find_dependency(LLVM 14 CONFIG HINTS /usr/lib/llvm-14/lib/cmake/llvm)

@@ -21,7 +21,8 @@ target_compile_definitions(intgrl_test_paths PRIVATE
   INTGRL_BINARY="$<TARGET_FILE:intgrl>")
 
 add_executable(intgrl_tests ${INTGRL_TEST_SOURCES})
-target_link_libraries(intgrl_tests PRIVATE intgrl_core intgrl_reference intgrl_test_paths EXPAT::EXPAT GTest::gtest_main Eigen3::Eigen)
+# The PLplot renderer linked in (the intgrl executable loads it as a module).
+target_link_libraries(intgrl_tests PRIVATE intgrl_core intgrl_plplot intgrl_reference intgrl_test_paths EXPAT::EXPAT GTest::gtest_main Eigen3::Eigen)
 add_dependencies(intgrl_tests intgrl)
 # Under the sanitizers, the leaks of the font and driver caches of the
 # libraries PLplot draws with are not intgrl's (sanitizer/lsan.supp says

@@ -26,13 +26,14 @@ inline std::string ReadFile(const std::string& path) {
 }
 
 // `args` is appended to the binary's path as shell words; stderr is captured
-// through a temporary file.
-inline ProcessResult RunIntgrl(const std::string& args) {
+// through a temporary file. `env`, shell assignments (`A=1 B=2`), is put
+// before the binary.
+inline ProcessResult RunIntgrl(const std::string& args, const std::string& env = "") {
   char err_template[] = "/tmp/intgrl-test-stderr-XXXXXX";
   int fd = mkstemp(err_template);
   if (fd >= 0) close(fd);
   std::string err_path = err_template;
-  std::string command = std::string(intgrl::test::IntgrlBinary()) + " " + args + " 2>" + err_path;
+  std::string command = env + " " + std::string(intgrl::test::IntgrlBinary()) + " " + args + " 2>" + err_path;
   ProcessResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return r;
