@@ -35,6 +35,15 @@ std::vector<std::pair<std::string, const void*>> ExternalSymbols(const Program& 
 bool EmitRungeKuttaStep(llvm::Module& module, const std::string& name, const Tableau& tableau,
                         const Program& program, llvm::Function* derivative);
 
+// For each state q, the slot the native step reads q's derivative from
+// after a native DERIVATIVE returned without a fault: the derivative slot,
+// or the slot DERIVATIVE last copies into it (UDOT(q) of an array INTGRL)
+// where that copy runs at every call and nothing writes either slot after
+// it, so both hold the same bits when DERIVATIVE returns. Reading the
+// source saves the step a store-to-load round trip through the derivative
+// slot on the path from one stage's derivatives to the next stage's states.
+std::vector<std::uint32_t> StageDerivativeSlots(const Program& program);
+
 // What a lane step touches (lane_codegen.cpp), ascending: the slots whose
 // values it needs (what its DERIVATIVE reads before writing it, the states,
 // the derivatives, TIME and KEEP), and those it writes.

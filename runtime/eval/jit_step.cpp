@@ -12,7 +12,11 @@
 // the derivative's. Up to kStraightLineStepStates states each state's
 // operations are written out; beyond, each pass over the states is a loop
 // doing the same operations per state, so the code's size and its compile
-// time do not grow with the model.
+// time do not grow with the model. In the straight-line form a stage's
+// derivatives are read from the slots DERIVATIVE computed them in
+// (StageDerivativeSlots) and kept in registers for the next stage's sums,
+// besides being stored in k: the same values, with two store-to-load round
+// trips fewer between one stage's derivatives and the next stage's states.
 #include <llvm/IR/IRBuilder.h>
 
 #include "runtime/eval/jit_codegen.h"
@@ -21,6 +25,41 @@
 
 namespace intgrl::runtime {
 namespace {
+
+// Whether `in` writes slot s (Mov2 two slots, Store its array).
+bool Writes(const Instr& in, std::uint32_t s) {
+  std::uint32_t first = 0, end = 0;
+  WrittenSlots(in, first, end);
+  return (s >= first && s < end) || (in.op == Op::Mov2 && in.b == s);
+}
+
+// The slot `in`, a copy into `slot`, copies from, or UINT32_MAX: Mov, or
+// either copy of Mov2 (its first only if its second leaves the source).
+std::uint32_t CopySource(const Instr& in, std::uint32_t slot) {
+  if (in.op == Op::Mov && in.d == slot) return in.a;
+  if (in.op != Op::Mov2) return UINT32_MAX;
+  if (in.b == slot) return in.aux;
+  return in.d == slot && in.b != in.a ? in.a : UINT32_MAX;
+}
+
+// Whether instruction p of `stream` runs at every call that returns
+// without a fault: no Halt before it, no jump over it, no loop around it.
+bool RunsEveryCall(const std::vector<Instr>& stream, std::size_t p) {
+  for (std::size_t i = 0; i < stream.size(); ++i) {
+    if (i < p && stream[i].op == Op::Halt) return false;
+    const std::uint32_t t = JumpTarget(stream[i]);
+    if (t == kNoTarget) continue;
+    if ((i < p && t > p) || (i > p && t <= p)) return false;
+  }
+  return true;
+}
+
+bool WrittenAfter(const std::vector<Instr>& stream, std::size_t p, std::uint32_t s) {
+  for (std::size_t i = p + 1; i < stream.size(); ++i) {
+    if (Writes(stream[i], s)) return true;
+  }
+  return false;
+}
 
 // The states one pass of a state loop does, as one vector: an AVX-512
 // register, two AVX2 ones. The loops are written over vectors here rather
@@ -61,10 +100,17 @@ class StepEmitter {
     b_.CreateAlignedStore(x, Cast(At(base, q, offset)), llvm::Align(8));
   }
   llvm::Value* Cast(llvm::Value* p) { return width_ == 1 ? p : b_.CreateBitCast(p, Value()->getPointerTo()); }
-  // Calls body(q) for q = 0 .. n-1: written out per state for a small
-  // model, a loop over q for a large one.
+  // Calls body(q, index) for q = 0 .. n-1: written out per state for a
+  // small model (index is q), a loop over q for a large one (index is
+  // kInLoop, q a value of the loop, or a state after the loop's vectors).
   template <typename Body>
   void ForEachState(Body body);
+  static constexpr std::uint32_t kInLoop = UINT32_MAX;
+  // The derivative of state q at the stage just evaluated: the value read
+  // in the straight-line form (`index`), else read back from k.
+  llvm::Value* Rate(llvm::Value* q, std::uint32_t index, std::size_t stage);
+  // Reads the stage's derivatives from `slots` (by state) into k and rates_.
+  void KeepRates(int stage, const std::vector<std::uint32_t>& slots);
 
   void SaveStart();
   void SetStates(const std::vector<double>& w);
@@ -81,6 +127,11 @@ class StepEmitter {
   llvm::Function* fn_ = nullptr;
   llvm::Value *v_ = nullptr, *env_ = nullptr, *t_ = nullptr, *h_ = nullptr, *lo_ = nullptr, *hi_ = nullptr;
   llvm::Value *y0_ = nullptr, *k_ = nullptr, *evaluations_ = nullptr;
+  // The straight-line form: where each state's derivative is read after a
+  // stage's DERIVATIVE, and the values read at the stage rates_stage_.
+  std::vector<std::uint32_t> stage_slots_;
+  std::vector<llvm::Value*> rates_;
+  int rates_stage_ = -1;
 };
 
 bool StepEmitter::Emit(const std::string& name) {
@@ -103,6 +154,10 @@ bool StepEmitter::Emit(const std::string& name) {
   k_ = fn_->getArg(7);
   evaluations_ = fn_->getArg(8);
   b_.SetInsertPoint(llvm::BasicBlock::Create(ctx, "entry", fn_));
+  if (n_ <= kStraightLineStepStates) {
+    stage_slots_ = StageDerivativeSlots(program_);
+    rates_.assign(n_, nullptr);
+  }
   SaveStart();
   for (int i = 1; i < tableau_.stages(); ++i) {
     SetStates(tableau_.a[i]);
@@ -120,23 +175,42 @@ bool StepEmitter::Emit(const std::string& name) {
 // and the states left over one by one after it.
 template <typename Body>
 void StepEmitter::ForEachState(Body body) {
-  std::uint32_t q = 0;
-  if (n_ > kStraightLineStepStates) {
-    width_ = kStateVector;
-    EmitCountedLoop(b_, fn_, n_ / kStateVector, "states", "states_done",
-                    [&](llvm::Value* k) { body(b_.CreateMul(k, b_.getInt64(kStateVector), "", true, true)); });
-    width_ = 1;
-    q = n_ / kStateVector * kStateVector;
+  if (n_ <= kStraightLineStepStates) {
+    for (std::uint32_t q = 0; q < n_; ++q) body(b_.getInt64(q), q);
+    return;
   }
-  for (; q < n_; ++q) body(b_.getInt64(q));
+  width_ = kStateVector;
+  EmitCountedLoop(b_, fn_, n_ / kStateVector, "states", "states_done", [&](llvm::Value* k) {
+    body(b_.CreateMul(k, b_.getInt64(kStateVector), "", true, true), kInLoop);
+  });
+  width_ = 1;
+  for (std::uint32_t q = n_ / kStateVector * kStateVector; q < n_; ++q) body(b_.getInt64(q), kInLoop);
 }
 
-// y0 = y and k_0 = the derivatives of the evaluation before the step.
-void StepEmitter::SaveStart() {
-  ForEachState([&](llvm::Value* q) {
-    StoreAt(y0_, q, 0, LoadAt(v_, q, 0));
-    StoreAt(k_, q, 0, LoadAt(v_, q, n_));
+llvm::Value* StepEmitter::Rate(llvm::Value* q, std::uint32_t index, std::size_t stage) {
+  if (index != kInLoop && static_cast<int>(stage) == rates_stage_) return rates_[index];
+  return LoadAt(k_, q, static_cast<std::uint64_t>(stage) * n_);
+}
+
+void StepEmitter::KeepRates(int stage, const std::vector<std::uint32_t>& slots) {
+  ForEachState([&](llvm::Value* q, std::uint32_t index) {
+    llvm::Value* rate = index != kInLoop ? LoadAt(v_, slots[index]) : LoadAt(v_, q, n_);
+    StoreAt(k_, q, static_cast<std::uint64_t>(stage) * n_, rate);
+    if (index != kInLoop) rates_[index] = rate;
   });
+  rates_stage_ = stage;
+}
+
+// y0 = y and k_0 = the derivatives of the evaluation before the step (made
+// before this call, so read from the derivative slots themselves).
+void StepEmitter::SaveStart() {
+  ForEachState([&](llvm::Value* q, std::uint32_t index) {
+    StoreAt(y0_, q, 0, LoadAt(v_, q, 0));
+    llvm::Value* rate = LoadAt(v_, q, n_);
+    StoreAt(k_, q, 0, rate);
+    if (index != kInLoop) rates_[index] = rate;
+  });
+  rates_stage_ = 0;
 }
 
 // The states y0 + h * sum_j w[j] k_j, each sum from zero in j order. y0
@@ -145,11 +219,10 @@ void StepEmitter::SaveStart() {
 // DERIVATIVE calls would each be spilled and reloaded anyway, and the
 // register allocator's work on them doubled the step's compile time.
 void StepEmitter::SetStates(const std::vector<double>& w) {
-  ForEachState([&](llvm::Value* q) {
+  ForEachState([&](llvm::Value* q, std::uint32_t index) {
     llvm::Value* acc = Constant(0.0);
     for (std::size_t j = 0; j < w.size(); ++j) {
-      llvm::Value* rate = LoadAt(k_, q, static_cast<std::uint64_t>(j) * n_);
-      acc = b_.CreateFAdd(acc, b_.CreateFMul(Constant(w[j]), rate));
+      acc = b_.CreateFAdd(acc, b_.CreateFMul(Constant(w[j]), Rate(q, index, j)));
     }
     StoreAt(v_, q, 0, b_.CreateFAdd(LoadAt(y0_, q, 0), b_.CreateFMul(Step(), acc)));
   });
@@ -180,12 +253,33 @@ void StepEmitter::EvaluateStage(int stage) {
   b_.SetInsertPoint(fault);
   b_.CreateRet(at);
   b_.SetInsertPoint(next);
-  ForEachState([&](llvm::Value* q) {
-    StoreAt(k_, q, static_cast<std::uint64_t>(stage) * n_, LoadAt(v_, q, n_));
-  });
+  KeepRates(stage, stage_slots_);
 }
 
 }  // namespace
+
+std::vector<std::uint32_t> StageDerivativeSlots(const Program& program) {
+  const std::uint32_t n = program.state_count;
+  std::vector<std::uint32_t> from(n);
+  for (std::uint32_t q = 0; q < n; ++q) from[q] = program.derivative_slot(q);
+  const Code& code = program.derivative;
+  const std::vector<Instr>& stream = code.run.empty() ? code.instrs : code.run;
+  // A block gets the slot array and may write any slot.
+  for (const Instr& in : stream) {
+    if (in.op == Op::Block) return from;
+  }
+  for (std::uint32_t q = 0; q < n; ++q) {
+    // p: just after the last instruction that writes the derivative slot.
+    std::size_t p = stream.size();
+    while (p > 0 && !Writes(stream[p - 1], from[q])) --p;
+    if (p-- == 0) continue;  // nothing writes it
+    const std::uint32_t source = CopySource(stream[p], from[q]);
+    if (source < program.slot_count && RunsEveryCall(stream, p) && !WrittenAfter(stream, p, source)) {
+      from[q] = source;
+    }
+  }
+  return from;
+}
 
 bool EmitRungeKuttaStep(llvm::Module& module, const std::string& name, const Tableau& tableau,
                         const Program& program, llvm::Function* derivative) {

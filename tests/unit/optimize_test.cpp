@@ -329,6 +329,73 @@ TEST(JitTier, NativeStepOfOneStatePastTheStraightLineFormAgrees) {
   }
 }
 
+// The straight-line native step reads a stage's derivatives from the slots
+// DERIVATIVE copies them from (UDOT(k) of the heat equation's array INTGRL)
+// only where that copy runs at every evaluation and nothing writes either
+// slot after it (jit_step.cpp, StageDerivativeSlots). Here X is set again
+// after the INTGRL copied it, and a GO TO skips the copy after TIME 0.5:
+// the derivative slot then holds what the copy left, not X. Every
+// fixed-step method gives the interpreter's bits, and the values are the
+// closed forms: Y' = -Y, so Y(1) = exp(-1); in the second Y' = -Y until
+// TIME 0.5 and -Y(0.5) after it (the KEEP = 1 evaluation at 0.5 still
+// copies), so Y(1) = exp(-0.5)/2. RK5 at DELT 0.01 is within 1E-10 of both.
+constexpr const char* kSetAgainAfterTheCopy = R"(TITLE THE INPUT OF AN INTGRL SET AGAIN AFTER IT
+DERIVATIVE
+NOSORT
+      X = -Y
+      Y = INTGRL(1.0, X)
+      X = 2.0*X
+METHOD RK5
+TIMER FINTIM=1.0, DELT=0.01, PRDEL=0.5
+PRINT Y, X
+END
+STOP
+)";
+constexpr const char* kCopySkipped = R"(TITLE AN INTGRL WHOSE INPUT COPY A GO TO SKIPS
+DERIVATIVE
+NOSORT
+      X = -Y
+      IF (TIME .GT. 0.5) GO TO 10
+      Y = INTGRL(1.0, X)
+   10 CONTINUE
+      Z = 3.0*X
+METHOD RK5
+TIMER FINTIM=1.0, DELT=0.01, PRDEL=0.5
+PRINT Y, X
+END
+STOP
+)";
+
+TEST(JitTier, TheStraightLineStepReadsTheStagesDerivativesWhereTheyStayTheDerivativesBits) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  const struct {
+    const char* name;
+    std::string text;
+    double y_at_1;  // the closed form, NaN: none
+  } cases[] = {
+      {"set_again", kSetAgainAfterTheCopy, std::exp(-1.0)},
+      {"skipped", kCopySkipped, 0.5 * std::exp(-0.5)},
+      {"heat10", HeatListing(10, "U1,U(1-10)"), std::nan("")},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    Interpreter in;
+    ASSERT_TRUE(in.LoadString(std::string(c.name) + ".csmp", c.text)) << in.RenderDiagnostics();
+    ASSERT_LE(in.program().state_count, runtime::kStraightLineStepStates);
+    for (const std::string method : {"RK5", "RKSFX", "RKSDP", "RECT", "TRAPZ", "SIMP"}) {
+      SCOPED_TRACE(method);
+      const Output ref = RunProgram(in, in.program(), method);
+      ASSERT_EQ(ref.status, runtime::RunStatus::Ok);
+      const Output jit = RunProgram(in, in.program(), method, runtime::Tier::Jit);
+      ExpectSame(ref, jit);
+      EXPECT_EQ(jit.stats.native_steps, std::vector<std::string>{method});
+      if (method == "RK5" && !std::isnan(c.y_at_1)) {
+        EXPECT_NEAR(jit.runs.front().rows.back().front(), c.y_at_1, 1e-10);
+      }
+    }
+  }
+}
+
 // A stencil that reads one cell past the end (DO 20 I=2,NC reads U(NC+1)
 // at its last pass): both tiers stop at the same statement, with the same
 // message (the subscript, the array, the statement) and status, after the
