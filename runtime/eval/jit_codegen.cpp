@@ -379,12 +379,13 @@ std::uint32_t PhaseEmitter::StepSource(const DoLoop& loop) const {
 }
 
 // The way into `loop`'s body: if every iteration's subscripts are inside
-// their arrays (jit_do_loops.h), all but the last iteration as a counted
-// loop over I in integers with unchecked elements; then, or else, the
-// checked body. The iterations, their values and the backward jumps
-// counted are the checked loop's: I starts at `start` and goes by `step`
-// while (end - I) * step >= 0, that is, while I <= floor(end) (step > 0)
-// or I >= ceil(end) (step < 0), I and the limits being whole numbers.
+// their arrays (jit_do_loops.h), every iteration as a counted loop over I
+// in integers with unchecked elements, then the DO's own increment and
+// test, which leave the loop; else the checked body. The iterations, their
+// values and the backward jumps counted are the checked loop's: I starts
+// at `start` and goes by `step` while (end - I) * step >= 0, that is,
+// while I <= floor(end) (step > 0) or I >= ceil(end) (step < 0), I and the
+// limits being whole numbers.
 void PhaseEmitter::EmitUncheckedIterations(const DoLoop& loop) {
   llvm::Type* i64 = b_.getInt64Ty();
   llvm::Value* ok = b_.getTrue();
@@ -427,7 +428,7 @@ void PhaseEmitter::EmitUncheckedIterations(const DoLoop& loop) {
   llvm::LLVMContext& ctx = module_.getContext();
   llvm::BasicBlock* before = b_.GetInsertBlock();
   llvm::BasicBlock* body = llvm::BasicBlock::Create(ctx, "do_unchecked", fn_);
-  llvm::BasicBlock* last_iteration = llvm::BasicBlock::Create(ctx, "do_last", fn_);
+  llvm::BasicBlock* after_loop = llvm::BasicBlock::Create(ctx, "do_done", fn_);
   b_.CreateCondBr(ok, body, blocks_[loop.body]);
   b_.SetInsertPoint(body);
   llvm::PHINode* k = b_.CreatePHI(i64, 2);
@@ -449,11 +450,12 @@ void PhaseEmitter::EmitUncheckedIterations(const DoLoop& loop) {
   llvm::Value* next_k = b_.CreateAdd(k, b_.getInt64(1), "", true, true);
   k->addIncoming(next_k, b_.GetInsertBlock());
   i->addIncoming(b_.CreateNSWAdd(i, step), b_.GetInsertBlock());
-  b_.CreateCondBr(b_.CreateICmpULT(next_k, unchecked), body, last_iteration);
-  b_.SetInsertPoint(last_iteration);
-  Store(loop.var, b_.CreateSIToFP(last, Double()));
+  b_.CreateCondBr(b_.CreateICmpULE(next_k, unchecked), body, after_loop);
+  // After the last iteration (I is `last`, the body's temporaries hold what
+  // it left): the DO's increment and test, which leave the loop.
+  b_.SetInsertPoint(after_loop);
   b_.CreateStore(jumps, jumps_);
-  b_.CreateBr(blocks_[loop.body]);
+  for (std::size_t j = loop.close; j < loop.close + 3; ++j) EmitInstr(j);
 }
 
 llvm::Value* PhaseEmitter::CallIntrinsic(std::uint32_t fn, std::uint32_t first, std::uint32_t count) {

@@ -10,10 +10,10 @@
 // and each subscript is I, I + M or I - M with M a slot the body does not
 // write, the generator (jit_codegen.cpp) checks once before the loop that
 // start, step and M are whole numbers (below 2^31) and that every subscript
-// stays inside its array for every value I takes; then it runs all but the
-// last iteration as a counted loop over an integer I with unchecked
-// elements, which LLVM may vectorize, and the last through the checked code,
-// which leaves every slot as the interpreter does. Otherwise the checked
+// stays inside its array for every value I takes; then it runs every
+// iteration as a counted loop over an integer I with unchecked elements,
+// which LLVM may vectorize, and the DO's own increment and test after it,
+// which leave every slot as the interpreter does. Otherwise the checked
 // loop runs, and stops where the interpreter stops.
 #pragma once
 
