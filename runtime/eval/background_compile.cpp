@@ -17,9 +17,10 @@ BackgroundCompile::~BackgroundCompile() { Wait(); }
 
 void BackgroundCompile::Compile(const Program& program, JitOptions options, const Tableau* step) {
   options.on_cache_lookup = [this](bool found) { TellLookup(found); };
+  // The step is compiled at its first use otherwise, on the run's thread;
+  // given here, it compiles beside the phases on a thread of its own.
+  options.step = step;
   std::unique_ptr<NativeCode> native = NativeCode::Compile(program, options);
-  // The step is compiled at its first use otherwise, on the run's thread.
-  if (step != nullptr) native->StepFor(*step);
   // A compile that failed before its lookup has found nothing.
   TellLookup(false);
   result_ = std::move(native);

@@ -16,6 +16,8 @@
 #include <chrono>
 #include <functional>
 #include <mutex>
+#include <system_error>
+#include <thread>
 
 #include <llvm/ExecutionEngine/Orc/CompileUtils.h>
 #include <llvm/ExecutionEngine/Orc/ExecutionUtils.h>
@@ -36,6 +38,9 @@ struct NativeCode::Engine {
   std::unique_ptr<JitObjectCache> cache;  // before jit: the JIT's compiler holds it
   std::unique_ptr<llvm::orc::LLJIT> jit;
   llvm::orc::JITTargetMachineBuilder machine;
+  // The phases' module defines DERIVATIVE, which a native step calls. Set
+  // before the module is compiled, so that a step can be compiled meanwhile.
+  bool has_derivative = false;
 };
 
 namespace {
@@ -101,7 +106,18 @@ void OptimizeModule(llvm::Module& module, llvm::TargetMachine& machine) {
 
 std::string Message(llvm::Error error) { return llvm::toString(std::move(error)); }
 
+// The module flag that asks for LLVM's O1 pipeline (OptimizeModule) when the
+// module is compiled: set after its cache key is taken, and only when the
+// code cache does not hold its object.
+constexpr const char* kOptimizeFlag = "intgrl.optimize";
+
+void AskToOptimize(llvm::Module& module) { module.addModuleFlag(llvm::Module::Warning, kOptimizeFlag, 1); }
+
 // An LLJIT whose compiler asks `cache` first and tells it what it compiled.
+// Modules are optimized and compiled by the thread that looks their symbols
+// up, so that the phases' module and a native step compile on two threads
+// at once: the compiler makes a target machine per module
+// (ConcurrentIRCompiler) and the optimizing transform one per call.
 llvm::Expected<std::unique_ptr<llvm::orc::LLJIT>> MakeJit(const llvm::orc::JITTargetMachineBuilder& machine,
                                                          JitObjectCache* cache) {
   using Compiler = llvm::orc::IRCompileLayer::IRCompiler;
@@ -109,14 +125,27 @@ llvm::Expected<std::unique_ptr<llvm::orc::LLJIT>> MakeJit(const llvm::orc::JITTa
       .setJITTargetMachineBuilder(machine)
       .setCompileFunctionCreator(
           [cache](llvm::orc::JITTargetMachineBuilder builder) -> llvm::Expected<std::unique_ptr<Compiler>> {
-            auto target = builder.createTargetMachine();
-            if (!target) return target.takeError();
-            return std::make_unique<llvm::orc::TMOwningSimpleCompiler>(std::move(*target), cache);
+            return std::make_unique<llvm::orc::ConcurrentIRCompiler>(std::move(builder), cache);
           })
       .create();
+  if (!jit) return jit;
   // A module that fails to link (a cached object LLVM refuses) fails its
   // lookup, which says why; the session need not print it as well.
-  if (jit) (*jit)->getExecutionSession().setErrorReporter([](llvm::Error error) { llvm::consumeError(std::move(error)); });
+  (*jit)->getExecutionSession().setErrorReporter([](llvm::Error error) { llvm::consumeError(std::move(error)); });
+  (*jit)->getIRTransformLayer().setTransform(
+      [machine](llvm::orc::ThreadSafeModule module,
+                llvm::orc::MaterializationResponsibility&) -> llvm::Expected<llvm::orc::ThreadSafeModule> {
+        llvm::Error error = module.withModuleDo([&machine](llvm::Module& m) -> llvm::Error {
+          if (m.getModuleFlag(kOptimizeFlag) == nullptr) return llvm::Error::success();
+          llvm::orc::JITTargetMachineBuilder builder = machine;  // a copy per call: two threads may be here
+          auto target = builder.createTargetMachine();
+          if (!target) return target.takeError();
+          OptimizeModule(m, **target);
+          return llvm::Error::success();
+        });
+        if (error) return error;
+        return module;
+      });
   return jit;
 }
 
@@ -156,8 +185,9 @@ struct LinkedModule {
 // A module of its own (a native step, a lane step): made by `emit`, which
 // may refuse it; looked up in the code cache by its key; if not found, run
 // through `pipeline` ("O1" or "none") and compiled; added to `jit`, and
-// `symbol` looked up. A cached object LLVM cannot link is removed, from
-// the JIT and from the cache, and the module made and compiled again.
+// `symbol` looked up, which compiles it on this thread. A cached object
+// LLVM cannot link is removed, from the JIT and from the cache, and the
+// module made and compiled again.
 LinkedModule EmitAndLink(llvm::orc::LLJIT& jit, JitObjectCache& cache, llvm::orc::JITTargetMachineBuilder& machine,
                          const char* module_name, const std::string& symbol, const std::string& kind,
                          const std::string& pipeline, const std::function<bool(llvm::Module&)>& emit) {
@@ -172,14 +202,7 @@ LinkedModule EmitAndLink(llvm::orc::LLJIT& jit, JitObjectCache& cache, llvm::orc
     const std::string key = CacheKey(*module, machine, kind, pipeline);
     module->setModuleIdentifier(key);
     out.cached = read_cache && cache.Find(key);
-    if (!out.cached && pipeline == "O1") {
-      auto target = machine.createTargetMachine();
-      if (!target) {
-        out.why = Message(target.takeError());
-        return out;
-      }
-      OptimizeModule(*module, **target);
-    }
+    if (!out.cached && pipeline == "O1") AskToOptimize(*module);
     llvm::orc::ResourceTrackerSP tracker = jit.getMainJITDylib().createResourceTracker();
     llvm::Error error = jit.addIRModule(tracker, llvm::orc::ThreadSafeModule(std::move(module), std::move(context)));
     if (!error) {
@@ -196,6 +219,18 @@ LinkedModule EmitAndLink(llvm::orc::LLJIT& jit, JitObjectCache& cache, llvm::orc
     cache.Remove(key);
   }
   return out;
+}
+
+// Compiles `native`'s step of `step` (if any) on a thread of its own; an
+// empty thread if there is none, or if no thread could be started (the
+// step is then compiled at its first use, as without JitOptions::step).
+std::thread StartStepCompile(NativeCode& native, const Tableau* step) {
+  if (step == nullptr) return {};
+  try {
+    return std::thread([&native, step] { native.StepFor(*step); });
+  } catch (const std::system_error&) {
+    return {};
+  }
 }
 
 }  // namespace
@@ -226,7 +261,7 @@ NativeStepFn NativeCode::StepFor(const Tableau& tableau) {
 // with one method, and the straight-line step code of all six would cost
 // several times the phases' compile time.
 NativeStepFn NativeCode::CompileStep(const Tableau& tableau) {
-  if (engine_ == nullptr || fns_[kDerivativePhase] == nullptr) return nullptr;
+  if (engine_ == nullptr || !engine_->has_derivative) return nullptr;
   const std::string method(tableau.name);
   const std::string symbol = "intgrl_step_" + method;
   // No IR pipeline: the emitter writes SSA values with no memory traffic
@@ -316,6 +351,13 @@ std::unique_ptr<NativeCode> NativeCode::Compile(const Program& program, const Ji
 
 // `read_cache` false: a cached object of these phases failed to link, so
 // they are compiled (and the entry stored again).
+//
+// With JitOptions::step the method's native step is compiled on a second
+// thread while this one compiles the phases: the two modules take about as
+// long each (Appendix B: 48 M instructions each under callgrind), and the
+// step's module only needs DERIVATIVE's symbol, which the phases' module
+// defines as soon as it is added; ORC links the step once DERIVATIVE is
+// compiled.
 std::unique_ptr<NativeCode> NativeCode::CompileWith(const Program& program, const JitOptions& options,
                                                     bool read_cache) {
   auto start = std::chrono::steady_clock::now();
@@ -351,28 +393,34 @@ std::unique_ptr<NativeCode> NativeCode::CompileWith(const Program& program, cons
   module->setModuleIdentifier(key);
   const bool cached = read_cache && cache->Find(key);
   if (options.on_cache_lookup) options.on_cache_lookup(cached);
-  if (!cached) {
-    auto target = machine->createTargetMachine();
-    if (!target) return fail(Message(target.takeError()));
-    OptimizeModule(*module, **target);
-  }
-  auto retry = [&](llvm::Error error) {
+  if (!cached) AskToOptimize(*module);
+  if (auto error = (*jit)->addIRModule(llvm::orc::ThreadSafeModule(std::move(module), std::move(context)))) {
     if (!cached) return fail(Message(std::move(error)));
     llvm::consumeError(std::move(error));
     cache->Remove(key);
     return CompileWith(program, options, false);
-  };
-  if (auto error = (*jit)->addIRModule(llvm::orc::ThreadSafeModule(std::move(module), std::move(context)))) {
-    return retry(std::move(error));
   }
-  for (int p = 0; p < kPhases; ++p) {
+  llvm::orc::LLJIT& engine_jit = **jit;
+  native->engine_ = std::make_unique<Engine>(Engine{std::move(cache), std::move(*jit), std::move(*machine),
+                                                    emitted[kDerivativePhase]});
+  std::thread step_compile = StartStepCompile(*native, options.step);
+  llvm::Error error = llvm::Error::success();
+  for (int p = 0; p < kPhases && !error; ++p) {
     if (!emitted[p]) continue;
-    auto address = Address(**jit, kPhaseTable[p].symbol);
-    if (!address) return retry(address.takeError());
-    native->fns_[p] = reinterpret_cast<NativeFn>(*address);
+    auto address = Address(engine_jit, kPhaseTable[p].symbol);
+    if (address) native->fns_[p] = reinterpret_cast<NativeFn>(*address);
+    else error = address.takeError();
+  }
+  if (step_compile.joinable()) step_compile.join();
+  if (error) {
+    if (!cached) return fail(Message(std::move(error)));
+    // The cached object did not link: compile the phases (and the step,
+    // which waited for them) again, in a JIT of their own.
+    llvm::consumeError(std::move(error));
+    native->engine_->cache->Remove(key);
+    return CompileWith(program, options, false);
   }
   (cached ? native->objects_loaded_ : native->objects_compiled_) += 1;
-  native->engine_ = std::make_unique<Engine>(Engine{std::move(cache), std::move(*jit), std::move(*machine)});
   native->compile_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return native;
 }

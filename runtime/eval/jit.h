@@ -111,6 +111,9 @@ struct JitOptions {
   // Tier::Auto's background compile waits for it: a hit is loaded at once
   // instead of being interpreted meanwhile.
   std::function<void(bool found)> on_cache_lookup;
+  // The fixed-step method whose native step the run will want: compiled on
+  // a second thread while the phases compile (StepFor then finds it).
+  const Tableau* step = nullptr;
 };
 
 // The native functions of one program's phases and the JIT that owns them.

@@ -48,25 +48,34 @@ std::string CacheKey(const llvm::Module& module, const llvm::orc::JITTargetMachi
 }
 
 bool JitObjectCache::Find(const std::string& key) {
-  found_key_.clear();
-  found_.clear();
   if (!disk_) return false;
   std::optional<std::string> bytes = disk_->Load(key);
   if (!bytes) return false;
-  found_key_ = key;
-  found_ = std::move(*bytes);
+  std::lock_guard lock(mutex_);
+  found_[key] = std::move(*bytes);
   return true;
 }
 
+bool JitObjectCache::Holds(const std::string& key) {
+  std::lock_guard lock(mutex_);
+  return found_.count(key) != 0;
+}
+
 void JitObjectCache::Remove(const std::string& key) {
-  if (found_key_ == key) found_key_.clear();
+  {
+    std::lock_guard lock(mutex_);
+    found_.erase(key);
+  }
   if (disk_) disk_->Remove(key);
 }
 
 std::unique_ptr<llvm::MemoryBuffer> JitObjectCache::getObject(const llvm::Module* module) {
-  if (found_key_.empty() || module->getModuleIdentifier() != found_key_) return nullptr;
-  found_key_.clear();
-  return llvm::MemoryBuffer::getMemBufferCopy(found_, module->getModuleIdentifier());
+  std::lock_guard lock(mutex_);
+  auto entry = found_.find(module->getModuleIdentifier());
+  if (entry == found_.end()) return nullptr;
+  auto object = llvm::MemoryBuffer::getMemBufferCopy(entry->second, module->getModuleIdentifier());
+  found_.erase(entry);
+  return object;
 }
 
 void JitObjectCache::notifyObjectCompiled(const llvm::Module* module, llvm::MemoryBufferRef object) {

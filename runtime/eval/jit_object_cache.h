@@ -8,8 +8,13 @@
 // CPU and its features, the pipeline the JIT runs, kCacheFormat). The JIT
 // looks the key up (Find) before it optimizes, so a hit costs neither the
 // IR pipeline nor code generation: the compiler is then handed the object.
+//
+// Safe to use from several threads: the phases' module and a native step
+// are compiled on two at once (jit.cpp), each asking for its own object.
 #pragma once
 
+#include <map>
+#include <mutex>
 #include <optional>
 #include <string>
 
@@ -35,8 +40,11 @@ class JitObjectCache final : public llvm::ObjectCache {
   std::string directory() const { return disk_ ? disk_->directory().string() : std::string(); }
 
   // Reads the entry of `key`: true if there is a whole one, which getObject
-  // then gives for the module with that identifier.
+  // then gives (once) for the module with that identifier.
   bool Find(const std::string& key);
+  // Whether Find found `key` and getObject has not given it yet: the module
+  // need not be optimized, its object is here.
+  bool Holds(const std::string& key);
   // Forgets `key`'s entry: LLVM could not link it.
   void Remove(const std::string& key);
 
@@ -45,8 +53,8 @@ class JitObjectCache final : public llvm::ObjectCache {
 
  private:
   std::optional<CodeCache> disk_;
-  std::string found_key_;
-  std::string found_;
+  std::mutex mutex_;                         // found_
+  std::map<std::string, std::string> found_;  // key -> object, until getObject takes it
 };
 
 }  // namespace intgrl::runtime

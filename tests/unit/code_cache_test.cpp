@@ -18,6 +18,8 @@
 
 #include "runtime/eval/code_cache.h"
 #include "runtime/eval/jit.h"
+#include "runtime/methods/method_table.h"
+#include "runtime/methods/tableau.h"
 #include "tests/support/run_helpers.h"
 
 namespace intgrl::testing {
@@ -290,6 +292,53 @@ TEST(JitCodeCache, AutoLoadsAHitBeforeItInterprets) {
   EXPECT_EQ(second.stats.native_steps, std::vector<std::string>{"RK5"});
   ExpectSameBits(interp, first);
   ExpectSameBits(interp, second);
+}
+
+// JitOptions::step: the method's step compiles on a second thread beside
+// the phases, so Compile returns with both objects made and StepFor finds
+// the step without compiling it; from the cache both objects load at once
+// (two found entries held together); garbage under both keys is refused,
+// removed and compiled again, the step waiting for the recompiled phases.
+TEST(JitCodeCache, TheStepCompilesBesideThePhases) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "no JIT in this build";
+  CacheHome home;
+  Interpreter in;
+  ASSERT_TRUE(in.LoadFile(SourcePath(kSine))) << in.RenderDiagnostics();
+  const runtime::MethodInfo* rk5 = runtime::FindMethod("RK5");
+  ASSERT_NE(rk5, nullptr);
+  ASSERT_NE(rk5->tableau, nullptr);
+  runtime::JitOptions options;
+  options.code_cache = true;
+  options.step = rk5->tableau;
+  auto expect_whole = [&](const runtime::NativeCode& native) {
+    EXPECT_EQ(native.native_phases(), 3);
+    EXPECT_EQ(native.native_steps(), std::vector<std::string>{"RK5"});
+    EXPECT_EQ(native.fallbacks(), std::vector<std::string>{});
+  };
+  auto first = runtime::NativeCode::Compile(in.program(), options);
+  expect_whole(*first);
+  EXPECT_EQ(first->objects_compiled(), 2);
+  EXPECT_EQ(first->objects_loaded(), 0);
+  EXPECT_NE(first->StepFor(*rk5->tableau), nullptr);
+  EXPECT_EQ(first->objects_compiled(), 2);  // found, not compiled again
+  ASSERT_EQ(home.Entries().size(), 2u);
+
+  auto second = runtime::NativeCode::Compile(in.program(), options);
+  expect_whole(*second);
+  EXPECT_EQ(second->objects_loaded(), 2);
+  EXPECT_EQ(second->objects_compiled(), 0);
+
+  std::optional<runtime::CodeCache> cache = runtime::CodeCache::FromEnvironment();
+  ASSERT_TRUE(cache.has_value());
+  for (const fs::path& entry : home.Entries()) ASSERT_TRUE(cache->Store(entry.stem().string(), "not an ELF object"));
+  auto broken = runtime::NativeCode::Compile(in.program(), options);
+  expect_whole(*broken);
+  // The phases are compiled again; the step too, or loaded if its own
+  // thread stored it again before the phases failed to link.
+  EXPECT_GE(broken->objects_compiled(), 1);
+  EXPECT_EQ(broken->objects_loaded() + broken->objects_compiled(), 2);
+  auto after = runtime::NativeCode::Compile(in.program(), options);
+  EXPECT_EQ(after->objects_loaded(), 2);
 }
 
 TEST(JitCodeCache, OffNeitherReadsNorWrites) {
