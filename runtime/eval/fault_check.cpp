@@ -172,15 +172,20 @@ inline std::uint64_t NonFiniteCarry(double x) {
   return (bits & kExponent) + kExponentLowBit;
 }
 
-// The first of `slots` whose value is not finite, or UINT32_MAX. The scan
-// runs after every accepted point, so it ORs the carries of all the slots
-// with no branch per value and looks for which one only when one is set.
-std::uint32_t FirstNonFinite(const double* v, const std::vector<std::uint32_t>& slots) {
+// The first slot of `runs` whose value is not finite, or UINT32_MAX. The
+// scan runs after every accepted point, so it ORs the carries of all the
+// slots with no branch per value (a loop over consecutive slots, which the
+// compiler vectorizes) and looks for which one only when one is set.
+std::uint32_t FirstNonFinite(const double* v, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& runs) {
   std::uint64_t carries = 0;
-  for (std::uint32_t s : slots) carries |= NonFiniteCarry(v[s]);
+  for (const auto& [first, end] : runs) {
+    for (std::uint32_t s = first; s < end; ++s) carries |= NonFiniteCarry(v[s]);
+  }
   if ((carries >> 63) == 0) return UINT32_MAX;
-  for (std::uint32_t s : slots) {
-    if (!std::isfinite(v[s])) return s;
+  for (const auto& [first, end] : runs) {
+    for (std::uint32_t s = first; s < end; ++s) {
+      if (!std::isfinite(v[s])) return s;
+    }
   }
   return UINT32_MAX;
 }
@@ -196,10 +201,16 @@ void MarkWrittenNamed(const Program& p, const Code& code, std::vector<char>& mar
   }
 }
 
-std::vector<std::uint32_t> MarkedSlots(const std::vector<char>& marked) {
-  std::vector<std::uint32_t> out;
+// The marked slots as ascending runs [first, end) of consecutive slots.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> MarkedRuns(const std::vector<char>& marked) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
   for (std::uint32_t i = 0; i < marked.size(); ++i) {
-    if (marked[i]) out.push_back(i);
+    if (!marked[i]) continue;
+    if (!out.empty() && out.back().second == i) {
+      out.back().second = i + 1;
+    } else {
+      out.emplace_back(i, i + 1);
+    }
   }
   return out;
 }
@@ -239,7 +250,7 @@ std::vector<char> FaultCheck::ScanMarks(unsigned mask, const std::vector<char>& 
   return marked;
 }
 
-const std::vector<std::uint32_t>& FaultCheck::SlotsAfter(std::span<const Code* const> phases) {
+const FaultCheck::Scan& FaultCheck::SlotsAfter(std::span<const Code* const> phases) {
   unsigned mask = 0;
   for (const Code* code : phases) {
     for (std::size_t k = 0; k < phases_.size(); ++k) {
@@ -247,17 +258,21 @@ const std::vector<std::uint32_t>& FaultCheck::SlotsAfter(std::span<const Code* c
     }
   }
   if (!scan_made_[mask]) {
-    scan_[mask] = MarkedSlots(ScanMarks(mask, named_));
+    const std::vector<char> marked = ScanMarks(mask, named_);
+    scan_[mask].runs = MarkedRuns(marked);
+    for (std::uint32_t k = 0; k < fixed_.size(); ++k) {
+      if (marked[fixed_[k]]) scan_[mask].fixed.push_back(k);
+    }
     scan_made_[mask] = true;
   }
   return scan_[mask];
 }
 
-bool FaultCheck::Check(const ModelState& model, std::span<const Code* const> phases,
-                       const std::vector<std::uint32_t>& scan, double time, int run, lang::DiagnosticSink& diags) {
+bool FaultCheck::Check(const ModelState& model, std::span<const Code* const> phases, const Scan& scan,
+                       double time, int run, lang::DiagnosticSink& diags) {
   const double* v = model.slots();
-  if (!fixed_.empty()) CheckIntegers(model, time, run, diags);
-  const std::uint32_t bad = FirstNonFinite(v, scan);
+  if (!scan.fixed.empty()) CheckIntegers(model, scan.fixed, time, run, diags);
+  const std::uint32_t bad = FirstNonFinite(v, scan.runs);
   if (bad == UINT32_MAX && !fp_flags::Raised()) return true;
   // Replay on a copy: the run's own slots and block messages stay as they are.
   return !Locate(model, std::vector<double>(v, v + program_.slot_count), phases, bad, time, run, diags);
@@ -266,8 +281,9 @@ bool FaultCheck::Check(const ModelState& model, std::span<const Code* const> pha
 bool FaultCheck::CheckTerminal(const ModelState& model, std::span<const double> before, double time,
                                int run, lang::DiagnosticSink& diags) {
   const Code* terminal[] = {&program_.terminal};
-  if (!fixed_.empty()) CheckIntegers(model, time, run, diags);
-  const std::uint32_t bad = FirstNonFinite(model.slots(), SlotsAfter(terminal));
+  const Scan& scan = SlotsAfter(terminal);
+  if (!scan.fixed.empty()) CheckIntegers(model, scan.fixed, time, run, diags);
+  const std::uint32_t bad = FirstNonFinite(model.slots(), scan.runs);
   if (bad == UINT32_MAX && !fp_flags::Raised()) return true;
   return !Locate(model, std::vector<double>(before.begin(), before.end()), terminal, bad, time, run, diags);
 }
@@ -303,8 +319,9 @@ void FaultCheck::ReportUnlocated(const ModelState& model, std::uint32_t slot, do
                            FormatRoundTrip(time), run));
 }
 
-void FaultCheck::CheckIntegers(const ModelState& model, double time, int run, lang::DiagnosticSink& diags) {
-  for (std::size_t k = 0; k < fixed_.size(); ++k) {
+void FaultCheck::CheckIntegers(const ModelState& model, const std::vector<std::uint32_t>& fixed, double time,
+                               int run, lang::DiagnosticSink& diags) {
+  for (std::uint32_t k : fixed) {
     const double x = model.slots()[fixed_[k]];
     if (warned_[k] || !std::isfinite(x) || (x >= kIntegerMin && x <= kIntegerMax)) continue;
     warned_[k] = 1;

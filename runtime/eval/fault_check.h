@@ -21,6 +21,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "lang/diagnostic.h"
@@ -35,6 +36,14 @@ lang::Diagnostic& ReportAtStatement(lang::DiagnosticSink& diags, lang::DiagCode 
 
 class FaultCheck {
  public:
+  // What Check scans after a set of phases: the slots, as ascending runs
+  // [first, end) of consecutive slots (a loop over each, with no index per
+  // slot), and the FIXED variables among them, as indices into fixed_.
+  struct Scan {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> runs;
+    std::vector<std::uint32_t> fixed;
+  };
+
   explicit FaultCheck(const Program& program);
 
   // After a KEEP = 1 evaluation that ran `phases` in order: false, with the
@@ -44,16 +53,19 @@ class FaultCheck {
              lang::DiagnosticSink& diags) {
     return Check(model, phases, SlotsAfter(phases), time, run, diags);
   }
-  // The same with `scan`, the slots to scan after `phases`, looked up once
+  // The same with `scan`, what to scan after `phases`, looked up once
   // (SlotsAfter) by a caller that checks after the same phases at every step.
-  bool Check(const ModelState& model, std::span<const Code* const> phases, const std::vector<std::uint32_t>& scan,
-             double time, int run, lang::DiagnosticSink& diags);
+  bool Check(const ModelState& model, std::span<const Code* const> phases, const Scan& scan, double time,
+             int run, lang::DiagnosticSink& diags);
   // The slots Check scans after `phases` ran: the states and the named
   // slots they assign (every named slot after INITIAL). Made at the first
   // request for these phases, not for every combination up front (at
   // 100,000 cells the 32 lists took 265 M instructions, 5 % of a CVODE run
-  // of 51 steps, and the 16 with INITIAL each held every named slot).
-  const std::vector<std::uint32_t>& SlotsAfter(std::span<const Code* const> phases);
+  // of 51 steps, and the 16 with INITIAL each held every named slot). Only
+  // the FIXED variables among them are checked against INTEGER*4: the
+  // others keep the value the check before saw (the first point's scans
+  // every named slot).
+  const Scan& SlotsAfter(std::span<const Code* const> phases);
   // After TERMINAL, which started from the slots `before`: the same check,
   // the fault located by replaying TERMINAL from `before` (its statements
   // may read what they write, so the slots it left would replay wrongly).
@@ -67,15 +79,16 @@ class FaultCheck {
   bool Locate(const ModelState& model, std::vector<double> start, std::span<const Code* const> phases,
               std::uint32_t bad, double time, int run, lang::DiagnosticSink& diags) const;
   std::vector<char> ScanMarks(unsigned mask, const std::vector<char>& named) const;
-  void CheckIntegers(const ModelState& model, double time, int run, lang::DiagnosticSink& diags);
+  void CheckIntegers(const ModelState& model, const std::vector<std::uint32_t>& fixed, double time, int run,
+                     lang::DiagnosticSink& diags);
   void ReportUnlocated(const ModelState& model, std::uint32_t slot, double time, int run,
                        lang::DiagnosticSink& diags) const;
 
   const Program& program_;
   // INITIAL, the ICs, DYNAMIC, DERIVATIVE, TERMINAL: bit k of a mask is phases_[k].
   std::array<const Code*, 5> phases_;
-  // The slots to scan after the phases of each mask ran, once made.
-  std::array<std::vector<std::uint32_t>, 32> scan_;
+  // What to scan after the phases of each mask ran, once made.
+  std::array<Scan, 32> scan_;
   std::array<bool, 32> scan_made_{};
   std::vector<char> named_;             // by slot: it has a name
   std::vector<std::uint32_t> fixed_;    // the FIXED variables

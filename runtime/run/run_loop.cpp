@@ -205,7 +205,7 @@ class Loop {
   // The phases run at a breakpoint after the first, and the slots the fault
   // scan looks at after them.
   std::array<const Code*, 2> breakpoint_phases_;
-  const std::vector<std::uint32_t>& breakpoint_scan_;
+  const FaultCheck::Scan& breakpoint_scan_;
   // FINISH: all slots at the last accepted point, and the states and
   // derivatives at the current one while a crossing is located.
   std::vector<double> previous_;

@@ -190,6 +190,25 @@ TEST(Faults, IntegerOverflowWarnsOnceAndTheRunGoesOn) {
   EXPECT_EQ(o.rows, 9u);  // every row to FINTIM
 }
 
+// The scan after each step checks only the FIXED variables the phases set
+// (fault_check.h): one that only INITIAL sets is checked at the run's first
+// point, and warned about once, at TIME 0; one that DYNAMIC sets at TIME 3
+// (K = 3E9) is warned about at TIME 3, as the scan of every FIXED variable
+// at every point did.
+TEST(Faults, IntegerOverflowOfAVariableSetOnlyInInitialWarnsAtTheFirstPoint) {
+  Outcome o = RunListing("FIXED M, K\nINITIAL\nM = 3000000000.\nDYNAMIC\n"
+                         "K = 0\nIF (TIME .GE. 3.0) K = 3000000000.\n" +
+                         Ramp("PRINT M, K\n"));
+  EXPECT_EQ(o.status, runtime::RunStatus::Ok) << o.rendered;
+  std::vector<std::string> found;
+  for (const lang::Diagnostic& d : o.diags) {
+    if (d.code == DiagCode::IntegerOverflow) found.push_back(d.message);
+  }
+  ASSERT_EQ(found.size(), 2u) << o.rendered;
+  EXPECT_NE(found[0].find("M = 3000000000 at TIME = 0 in run 1"), std::string::npos) << found[0];
+  EXPECT_NE(found[1].find("K = 3000000000 at TIME = 3 in run 1"), std::string::npos) << found[1];
+}
+
 // TERMINAL runs once, at FINTIM (TIME = 4 here), after the last row.
 std::string WithTerminal(const std::string& terminal) {
   return "DYNAMIC\nY = INTGRL(0.0, 1.0)\nTERMINAL\n" + terminal +
