@@ -109,6 +109,24 @@ std::string FormatStats(const RunStats& s) {
 
 namespace {
 
+// The fixed-step Runge-Kutta method whose whole step the JIT can make
+// natively, or nullptr.
+const Tableau* NativeStepOf(const MethodInfo& method) {
+  const bool fixed_rk = method.kind == MethodKind::RungeKutta && !method.variable_step && method.tableau != nullptr;
+  return fixed_rk ? method.tableau : nullptr;
+}
+
+// Tier::Jit compiles when the model is made, before the first run: the
+// first run's native step is compiled then too, beside the phases
+// (JitOptions::step), instead of after them at the first step.
+JitOptions JitOptionsFor(const RunRequest& request, const std::vector<RunSpec>& specs) {
+  JitOptions jit = request.jit;
+  if (request.tier == Tier::Jit && jit.step == nullptr && !specs.empty() && specs.front().method != nullptr) {
+    jit.step = NativeStepOf(*specs.front().method);
+  }
+  return jit;
+}
+
 // CALL RERUN can repeat a run without end (a search whose TERMINAL never
 // stops asking): this many repeats of one planned run end the job.
 constexpr int kMaxReruns = 1000;
@@ -120,7 +138,8 @@ class RunSequence {
   RunSequence(const Program& program, const std::vector<RunSpec>& specs, const RunRequest& request,
               Observer& observer, lang::DiagnosticSink& diags)
       : program_(program), specs_(specs), request_(request), observer_(observer), diags_(diags),
-        budget_(request.limits), model_(program, request.tier, request.jit, request.native, request.lanes),
+        budget_(request.limits), model_(program, request.tier, JitOptionsFor(request, specs), request.native,
+                                        request.lanes),
         rerun_slot_(program.find(lang::kRerunFlag)) {}
 
   RunStatus RunAll(RunStats* stats_out);
@@ -208,9 +227,9 @@ void RunSequence::ReportKeptGoing(const RunSpec& spec) {
 // DERIVATIVE evaluation per stage of each DELT; for the others DELT is the
 // planned output spacing and one evaluation per DELT is a floor.
 void RunSequence::ExpectEvaluations(const MethodInfo& method, const TimerPlan& plan) {
-  const bool fixed_rk = method.kind == MethodKind::RungeKutta && !method.variable_step && method.tableau != nullptr;
-  const long long per_step = fixed_rk ? method.tableau->stages() : 1;
-  model_.ExpectRun(plan.steps * per_step, fixed_rk ? method.tableau : nullptr);
+  const Tableau* step = NativeStepOf(method);
+  const long long per_step = step != nullptr ? step->stages() : 1;
+  model_.ExpectRun(plan.steps * per_step, step);
 }
 
 // W1085: in a DSL/VS deck DYNAMIC (outside DERIVATIVE) runs once per step,

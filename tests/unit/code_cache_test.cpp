@@ -242,7 +242,11 @@ TEST(JitCodeCache, AWholeEntryLlvmCannotLinkIsReplaced) {
     ASSERT_TRUE(cache->Store(entry.stem().string(), "not an ELF object"));
   }
   const JitRun broken = RunListing(kSine, runtime::Tier::Jit);
-  EXPECT_EQ(broken.stats.jit_objects_loaded, 0);
+  // The phases are compiled again; the step, compiling on its own thread,
+  // may have been stored again before the phases failed to link, and then
+  // loads in the second attempt.
+  EXPECT_GE(broken.stats.jit_objects_compiled, 1);
+  EXPECT_EQ(broken.stats.jit_objects_loaded + broken.stats.jit_objects_compiled, 2);
   EXPECT_EQ(broken.stats.native_phases, 3);
   EXPECT_EQ(broken.stats.native_steps, std::vector<std::string>{"RK5"});
   ExpectSameBits(interp, broken);
