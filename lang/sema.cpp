@@ -146,6 +146,7 @@ class Checker {
 
   // STORAGE arrays, then the arrays the INTGRL array form makes by itself.
   void DeclareArrays() {
+    ReserveElementSymbols();
     for (const ArrayDecl& a : listing_.storage) DeclareArray(a.name, a.length, a.span);
     const Segment& seg = listing_.segment(DerivativeSegment());
     for (const Section& section : seg.sections) {
@@ -154,6 +155,25 @@ class Checker {
       }
     }
     for (const MemoryDecl& m : listing_.memory) DeclareMemory(m);
+  }
+
+  // The symbols of every element the cards declare, allocated at once: a
+  // vector grown by doubling writes each element two times over (and a
+  // large model's page faults cost as much as its setup's instructions).
+  // An estimate: an array INTGRL counts three arrays, IC maybe a scalar, and
+  // capacity never written is never touched.
+  void ReserveElementSymbols() {
+    std::size_t elements = 0;
+    for (const ArrayDecl& a : listing_.storage) elements += static_cast<std::size_t>(std::max(a.length, 0));
+    for (const MemoryDecl& m : listing_.memory) elements += static_cast<std::size_t>(std::max(m.item.length, 0));
+    for (const Section& section : listing_.segment(DerivativeSegment()).sections) {
+      for (const StmtPtr& st : section.statements) {
+        if (!IsArrayIntgrl(*st)) continue;
+        std::optional<long> n = ConstantSubscript(*st->value->args[2]);
+        if (n && *n > 0) elements += 3 * std::min(static_cast<std::size_t>(*n), kMaxArrayElements);
+      }
+    }
+    model_.symbols.reserve(model_.symbols.size() + std::min(elements, kMaxTotalArrayElements));
   }
 
   bool DeclareArray(const std::string& name, int length, SourceSpan span) {
@@ -179,13 +199,7 @@ class Checker {
     }
     array_elements_ += static_cast<std::size_t>(length);
     ArrayInfo a{name, length, static_cast<int>(model_.symbols.size()), span};
-    // A large array at once: one allocation of the symbols rather than
-    // several (only when it at least doubles them, so that many small arrays
-    // still grow the vector geometrically). The elements are not interned:
-    // FindElement resolves their names.
-    if (static_cast<std::size_t>(length) > model_.symbols.size()) {
-      model_.symbols.reserve(model_.symbols.size() + static_cast<std::size_t>(length));
-    }
+    // The elements are not interned: FindElement resolves their names.
     for (int k = 1; k <= length; ++k) {
       model_.symbols.push_back(Symbol{ElementName(name, k), SymbolKind::Variable, false, false, {}, {}});
     }

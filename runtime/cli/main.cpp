@@ -10,6 +10,7 @@
 #include "runtime/cli/check_command.h"
 #include "runtime/cli/exit_codes.h"
 #include "runtime/cli/graph_command.h"
+#include "runtime/cli/huge_pages.h"
 #include "runtime/cli/linearize_command.h"
 #include "runtime/cli/run_command.h"
 #include "runtime/cli/test_command.h"
@@ -19,6 +20,7 @@
 
 int main(int argc, char** argv) {
   using namespace intgrl::cli;
+  UseHugePagesForTheHeap();
   CLI::App app{"intgrl: an interpreter for IBM CSMP III and DSL/VS simulation listings"};
   app.set_version_flag("--version", "intgrl 0.1");
   app.require_subcommand(1);

@@ -135,6 +135,13 @@ class Compiler {
     const std::vector<char> element = ElementSymbols();
     symbol_slot_.assign(model_.symbols.size(), kNoSlot);
     p_.state_count = static_cast<std::uint32_t>(model_.integrators.size());
+    // The slots allocated at once, with room for the constants and
+    // temporaries that follow: doubling would write a large model's 500,000
+    // slots two times over, and each new page is a fault (capacity never
+    // written is never touched).
+    const std::size_t laid_out = 3 * model_.integrators.size() + model_.system_names.size() + model_.symbols.size();
+    p_.slots.reserve(laid_out + laid_out / 4 + 64);
+    p_.initial_values.reserve(laid_out + laid_out / 4 + 64);
     for (const lang::Integrator& in : model_.integrators) {
       symbol_slot_[in.state] =
           AddSlot(model_.symbols[in.state].name, lang::SymbolKind::State, 0.0, !element[in.state]);
@@ -239,6 +246,17 @@ class Compiler {
   }
 
   // ---- emission ----
+
+  // Room for `more` instructions at once, where a statement makes one per
+  // array element (a vector doubled to 100,000 writes them twice over);
+  // still at least doubling, so that many small arrays grow geometrically.
+  void ReserveCode(std::size_t more) {
+    const std::size_t needed = code_->instrs.size() + more;
+    if (needed <= code_->instrs.capacity()) return;
+    const std::size_t capacity = std::max(needed, 2 * code_->instrs.capacity());
+    code_->instrs.reserve(capacity);
+    code_->statement_of.reserve(capacity);
+  }
 
   void Emit(Instr in) {
     code_->instrs.push_back(in);
@@ -631,6 +649,8 @@ class Compiler {
 
   // Y=INTGRL(IC,X,N): each derivative slot of Y(k) receives X(k).
   void CompileArrayIntegrator(const Stmt& s) {
+    ReserveCode(static_cast<std::size_t>(std::count_if(model_.integrators.begin(), model_.integrators.end(),
+                                                       [&](const lang::Integrator& in) { return in.stmt == &s; })));
     for (const lang::Integrator& in : model_.integrators) {
       if (in.stmt != &s) continue;
       Emit(Instr{Op::Mov, 0, p_.derivative_slot(SlotOfSymbol(in.state)), SlotOfSymbol(in.rate_symbol), 0});
@@ -824,6 +844,8 @@ class Compiler {
 
   void CompileInitialConditions() {
     code_ = &p_.ic;
+    ReserveCode(model_.integrators.size());
+    p_.state_statements.reserve(model_.integrators.size());
     for (std::size_t i = 0; i < model_.integrators.size(); ++i) {
       const lang::Integrator& in = model_.integrators[i];
       // The elements of an array INTGRL share its statement's line, as
