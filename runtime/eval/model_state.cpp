@@ -2,6 +2,7 @@
 #include "runtime/eval/model_state.h"
 
 #include <algorithm>
+#include <thread>
 
 #include "runtime/common/ibm_float.h"
 
@@ -18,6 +19,17 @@ namespace {
 long long AutoCompileAt(std::uint32_t states) {
   const long long per_evaluation = std::max<long long>(1, states / 64);
   return std::max<long long>(1, kJitAfterEvaluations / per_evaluation);
+}
+
+// A run planned long enough to compile at once: the phases and the native
+// step compile on two threads, so on a machine of one or two cores an
+// interpreter going on meanwhile only takes a core from LLVM, and its
+// steps (1.74x the native ones for Appendix B) add CPU time for little
+// wall time (docs/performance.md, "Which tier runs"): the run waits. With
+// three cores or more it interprets meanwhile. A test that sets where the
+// switch falls (wait_for_background_at) gets the background compile.
+bool WaitsForAPlannedCompile(const JitOptions& options) {
+  return options.wait_for_background_at < 0 && std::thread::hardware_concurrency() < 3;
 }
 
 }  // namespace
@@ -54,7 +66,10 @@ void ModelState::Adopt(std::unique_ptr<NativeCode> native) {
 
 void ModelState::ExpectRun(long long evaluations, const Tableau* step) {
   expected_step_ = step;
-  if (compile_at_ > evaluations_ && evaluations >= AutoCompileAt(program_.state_count)) StartBackgroundCompile();
+  if (compile_at_ > evaluations_ && evaluations >= AutoCompileAt(program_.state_count)) {
+    StartBackgroundCompile();
+    if (background_ != nullptr && WaitsForAPlannedCompile(jit_options_)) background_->Wait();
+  }
 }
 
 // Without LLVM there is nothing to wait for: the empty NativeCode is made

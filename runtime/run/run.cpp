@@ -96,9 +96,13 @@ std::string FormatStats(const RunStats& s) {
                          s.jit_objects_loaded, s.jit_objects_loaded == 1 ? "" : "s", s.jit_objects_compiled);
     }
     if (s.jit_native_from > 0) {
-      out += fmt::format("JIT: {}; native from evaluation {} of {}\n",
-                         hit ? "loaded from the code cache" : "compiled in the background",
-                         s.jit_native_from, s.evaluations);
+      // Compiled code adopted at the first accepted point without a cache
+      // hit was compiled while the run waited: a compile in the background
+      // is never ready by then (ModelState::ExpectRun).
+      const char* how = hit                       ? "loaded from the code cache"
+                        : s.jit_native_from == 1 ? "compiled while the run waited (the phases and the step on two threads)"
+                                                 : "compiled in the background";
+      out += fmt::format("JIT: {}; native from evaluation {} of {}\n", how, s.jit_native_from, s.evaluations);
     }
     for (const std::string& m : s.native_steps) out += "JIT: native step of METHOD " + m + "\n";
     for (const std::string& f : s.jit_fallbacks) out += "JIT: interpreted: " + f + "\n";

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -822,6 +823,27 @@ TEST(JitTier, AutoAgreesWhereverTheSwitchFalls) {
   const Output automatic = RunProgram(in, in.program(), "", runtime::Tier::Auto);
   ExpectSame(ref, automatic);
   EXPECT_NE(automatic.stats.jit_compiled, automatic.stats.jit_unfinished);
+}
+
+// A run planned long, without the test knob: on one or two cores the run
+// waits while the phases and the step compile on two threads, and is
+// native from its first accepted point (the evaluation at TIME 0); with
+// three or more it interprets meanwhile and switches later. Either way the
+// bits are the interpreter's.
+TEST(JitTier, AutoWaitsForAPlannedCompileOnTwoCoresOrFewer) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  Interpreter in;
+  ASSERT_TRUE(in.LoadString("long.csmp", kLongRun));
+  const Output ref = RunProgram(in, in.program(), "");
+  const Output automatic = RunProgram(in, in.program(), "", runtime::Tier::Auto);
+  ExpectSame(ref, automatic);
+  EXPECT_TRUE(automatic.stats.jit_compiled);
+  EXPECT_EQ(automatic.stats.native_steps, std::vector<std::string>{"RK5"});
+  if (std::thread::hardware_concurrency() < 3) {
+    EXPECT_EQ(automatic.stats.jit_native_from, 1);
+  } else {
+    EXPECT_GE(automatic.stats.jit_native_from, 1);
+  }
 }
 
 // A short run never compiles: Tier::Auto is the Interpreter's default.
