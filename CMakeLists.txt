@@ -89,7 +89,12 @@ set(INTGRL_INCLUDE_DIRS
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime/include>)
 set(INTGRL_FOLDERS)
 # The sources of the optional modules (below): not in their folder's library.
-set(INTGRL_MODULE_SOURCES ${PROJECT_SOURCE_DIR}/runtime/plot/plplot_render.cpp)
+set(INTGRL_JIT_SOURCES)
+foreach(f jit.cpp jit_codegen.cpp jit_do_loops.cpp jit_instr.cpp jit_loops.cpp jit_step.cpp jit_object_cache.cpp
+          lane_codegen.cpp lane_step.cpp)
+  list(APPEND INTGRL_JIT_SOURCES ${PROJECT_SOURCE_DIR}/runtime/eval/${f})
+endforeach()
+set(INTGRL_MODULE_SOURCES ${PROJECT_SOURCE_DIR}/runtime/plot/plplot_render.cpp ${INTGRL_JIT_SOURCES})
 function(intgrl_folder name)
   set(sources)
   foreach(dir IN LISTS ARGN)
@@ -98,12 +103,13 @@ function(intgrl_folder name)
   endforeach()
   list(REMOVE_ITEM sources ${INTGRL_MODULE_SOURCES})
   add_library(intgrl_${name} OBJECT ${sources})
-  # The Python module is a shared object, so the engine's objects are
-  # compiled position-independent for it; the executables still link
-  # without PIE, so that costs them no start-up relocations
-  # (docs/performance.md has the measurement). No semantic interposition:
-  # -fPIC must not stop GCC inlining and cloning the engine's functions.
-  if(INTGRL_PYTHON)
+  # The Python module and the JIT's module are shared objects that link the
+  # engine's objects, so those are compiled position-independent; the
+  # executables still link without PIE, so that costs them no start-up
+  # relocations (docs/performance.md has the measurement). No semantic
+  # interposition: -fPIC must not stop GCC inlining and cloning the
+  # engine's functions.
+  if(INTGRL_PYTHON OR INTGRL_JIT)
     set_target_properties(intgrl_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
     target_compile_options(intgrl_${name} PRIVATE -fno-semantic-interposition)
   endif()
@@ -127,20 +133,6 @@ intgrl_folder(sweep runtime/sweep)
 # The analysis commands (docs/analysis.md): linearize, bode, trim, graph.
 intgrl_folder(analysis runtime/analysis)
 
-# The JIT tier (runtime/eval/jit.h, docs/performance.md): LLVM ORC from Debian's
-# llvm-14-dev, linked statically (component libraries): a binary linked to
-# libLLVM-14.so spends ~70 ms at every start in the library's relocations
-# and constructors, the static components ~13 ms. Without it, jit_none.cpp.
-if(INTGRL_JIT)
-  set_source_files_properties(${PROJECT_SOURCE_DIR}/runtime/eval/jit_none.cpp PROPERTIES HEADER_FILE_ONLY ON)
-  llvm_map_components_to_libnames(INTGRL_LLVM_LIBS orcjit native passes)
-  target_include_directories(intgrl_eval SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
-else()
-  foreach(f jit.cpp jit_codegen.cpp jit_do_loops.cpp jit_instr.cpp jit_loops.cpp jit_step.cpp
-            jit_object_cache.cpp lane_codegen.cpp lane_step.cpp)
-    set_source_files_properties(${PROJECT_SOURCE_DIR}/runtime/eval/${f} PROPERTIES HEADER_FILE_ONLY ON)
-  endforeach()
-endif()
 # Integration methods (docs/methods.md): STIFF solves its Newton systems with
 # Eigen; CVODE and CVODEADAMS are SUNDIALS CVODE (Debian libeigen3-dev,
 # libsundials-dev).
@@ -163,7 +155,7 @@ target_link_libraries(intgrl_core
   PUBLIC fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband
-          SUNDIALS::sunnonlinsolfixedpoint Boost::context ${INTGRL_LLVM_LIBS})
+          SUNDIALS::sunnonlinsolfixedpoint Boost::context)
 # The lanes' vector math (runtime/eval/vector_math.h): SLEEF (Debian
 # libsleef-dev), whose functions the JIT's lane code calls.
 pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
@@ -187,8 +179,13 @@ add_library(intgrl::intgrl ALIAS intgrl_core)
 # Each module exports its entry point alone (a version script), and resolves
 # everything else in the libraries it links (-z defs checks that it does;
 # not under the sanitizers, whose runtime the executable provides).
+include(CheckLinkerFlag)
+check_linker_flag(CXX -Wl,-z,pack-relative-relocs INTGRL_LINKER_PACKS_RELOCS)
 function(intgrl_module target file entry)
-  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # Hidden, but for the entry point, also where the objects are linked in
+  # (the Python module keeps its symbols to itself).
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
+                                             VISIBILITY_INLINES_HIDDEN ON)
   target_include_directories(${target} PUBLIC ${INTGRL_INCLUDE_DIRS})
   add_library(${target}_module MODULE $<TARGET_OBJECTS:${target}>)
   set(script ${PROJECT_BINARY_DIR}/${target}.map)
@@ -196,6 +193,13 @@ function(intgrl_module target file entry)
   target_link_options(${target}_module PRIVATE -Wl,--version-script=${script})
   if(NOT (INTGRL_SANITIZE OR INTGRL_FUZZ))
     target_link_options(${target}_module PRIVATE -Wl,-z,defs)
+  endif()
+  # The JIT's module carries about 105,000 relative relocations (LLVM's
+  # vtables and tables of pointers), applied at every load: packed (DT_RELR,
+  # glibc 2.36 and binutils 2.38, Debian 12) their table is 30 KB instead
+  # of 2.5 MB, and the load about 1.5 ms of CPU shorter.
+  if(INTGRL_LINKER_PACKS_RELOCS)
+    target_link_options(${target}_module PRIVATE -Wl,-z,pack-relative-relocs)
   endif()
   set_target_properties(${target}_module PROPERTIES PREFIX "" OUTPUT_NAME ${file}
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} LINK_DEPENDS ${script})
@@ -209,11 +213,46 @@ target_link_libraries(intgrl_plplot PUBLIC PkgConfig::PLPLOT fmt::fmt)
 intgrl_module(intgrl_plplot intgrl_plot intgrl_plot_render_v1)
 target_link_libraries(intgrl_plplot_module PRIVATE PkgConfig::PLPLOT)
 
+# The JIT tier (runtime/eval/jit.h, docs/performance.md): LLVM ORC from
+# Debian's llvm-14-dev, linked statically (component libraries) into
+# intgrl_jit.so, loaded at the first compile: a binary linked to
+# libLLVM-14.so spends ~70 ms at every start in the library's relocations
+# and constructors, the static components ~13 ms, which a process that
+# never compiles no longer pays. The module links what it calls of the
+# engine (the code cache, the blocks' table, ...) from intgrl_core, its
+# symbols kept inside (--exclude-libs), so it depends on no symbol of the
+# executable. Without LLVM, native_code.cpp interprets every phase.
+if(INTGRL_JIT)
+  llvm_map_components_to_libnames(INTGRL_LLVM_LIBS orcjit native passes)
+  add_library(intgrl_jit OBJECT ${INTGRL_JIT_SOURCES})
+  target_include_directories(intgrl_jit SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
+  target_link_libraries(intgrl_jit PUBLIC fmt::fmt nlohmann_json::nlohmann_json ${INTGRL_LLVM_LIBS})
+  intgrl_module(intgrl_jit intgrl_jit intgrl_jit_compile_v1)
+  target_link_libraries(intgrl_jit_module PRIVATE intgrl_core ${INTGRL_LLVM_LIBS})
+  target_link_options(intgrl_jit_module PRIVATE -Wl,--exclude-libs,ALL)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/runtime/eval/native_code.cpp PROPERTIES COMPILE_DEFINITIONS
+                              INTGRL_JIT_MODULE)
+endif()
+
+# Every program of the build but the intgrl executable (the tests, the
+# benchmarks, the Python module) links the modules' objects in: the tests
+# and benchmarks call the JIT's insides, and none of them sits beside the
+# modules to load them.
+function(intgrl_link_modules target)
+  target_link_libraries(${target} PRIVATE intgrl_plplot)
+  if(INTGRL_JIT)
+    target_link_libraries(${target} PRIVATE intgrl_jit)
+  endif()
+endfunction()
+
 # The command line: every .cpp of runtime/cli, on the public interface alone.
 file(GLOB INTGRL_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/cli/*.cpp)
 add_executable(intgrl ${INTGRL_CLI_SOURCES})
 target_link_libraries(intgrl PRIVATE intgrl_core CLI11::CLI11 Eigen3::Eigen)
 add_dependencies(intgrl intgrl_plplot_module)
+if(INTGRL_JIT)
+  add_dependencies(intgrl intgrl_jit_module)
+endif()
 
 if(INTGRL_FUZZ)
   add_subdirectory(tests/fuzz)
@@ -250,10 +289,6 @@ find_dependency(SUNDIALS COMPONENTS cvode nvecserial sunmatrixdense sunlinsolden
                 sunnonlinsolfixedpoint)
 find_dependency(Boost 1.74 COMPONENTS context)
 find_dependency(PkgConfig)
-if(@INTGRL_JIT@)
-  enable_language(C)
-  find_dependency(LLVM 14 CONFIG HINTS /usr/lib/llvm-14/lib/cmake/llvm)
-endif()
 pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 include("${CMAKE_CURRENT_LIST_DIR}/intgrlTargets.cmake")
 ]])

@@ -15,9 +15,10 @@ find_package(pybind11 2.6 CONFIG REQUIRED)
 set(INTGRL_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/intgrl)
 file(GLOB INTGRL_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(_intgrl MODULE ${INTGRL_PYTHON_SOURCES})
-# The PLplot renderer linked in, not loaded as the executable loads it: the
-# extension would have to find intgrl_plot.so beside itself.
-target_link_libraries(_intgrl PRIVATE intgrl_core intgrl_plplot)
+# The PLplot renderer and the JIT linked in, not loaded as the executable
+# loads them: the extension would have to find the modules beside itself.
+target_link_libraries(_intgrl PRIVATE intgrl_core)
+intgrl_link_modules(_intgrl)
 # The static libraries' symbols (intgrl's, LLVM's) stay inside the module,
 # so that another extension with its own LLVM (numba's llvmlite) does not
 # bind to them.

@@ -21,8 +21,9 @@ target_compile_definitions(intgrl_test_paths PRIVATE
   INTGRL_BINARY="$<TARGET_FILE:intgrl>")
 
 add_executable(intgrl_tests ${INTGRL_TEST_SOURCES})
-# The PLplot renderer linked in (the intgrl executable loads it as a module).
-target_link_libraries(intgrl_tests PRIVATE intgrl_core intgrl_plplot intgrl_reference intgrl_test_paths EXPAT::EXPAT GTest::gtest_main Eigen3::Eigen)
+target_link_libraries(intgrl_tests PRIVATE intgrl_core intgrl_reference intgrl_test_paths EXPAT::EXPAT GTest::gtest_main Eigen3::Eigen)
+# The PLplot renderer and the JIT linked in (the intgrl executable loads them as modules).
+intgrl_link_modules(intgrl_tests)
 add_dependencies(intgrl_tests intgrl)
 # Under the sanitizers, the leaks of the font and driver caches of the
 # libraries PLplot draws with are not intgrl's (sanitizer/lsan.supp says
@@ -68,6 +69,7 @@ endif()
 # global operator new with a counting one.
 add_executable(intgrl_alloc_test alloc/alloc_test.cpp)
 target_link_libraries(intgrl_alloc_test PRIVATE intgrl_core GTest::gtest_main)
+intgrl_link_modules(intgrl_alloc_test)
 target_compile_definitions(intgrl_alloc_test PRIVATE INTGRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME alloc_test COMMAND intgrl_alloc_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 if(INTGRL_TEST_PROPERTIES)

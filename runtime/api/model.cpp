@@ -92,6 +92,7 @@ LoadResult LoadString(const std::string& name, const std::string& text, const Lo
 }
 
 bool JitAvailable() { return runtime::JitAvailable(); }
+std::string JitUnavailableReason() { return runtime::JitUnavailableReason(); }
 
 std::string MethodNames() { return runtime::KnownMethods(); }
 std::string MethodNameProblem(const std::string& name) {

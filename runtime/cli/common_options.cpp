@@ -119,10 +119,12 @@ LoadOptions MakeLoadOptions(const CommonArgs& args) {
   o.ibm_float = args.ibm_float;
   o.float32 = args.float32;
   o.nstar = args.nstar == "repeat" ? NStar::Repeat : NStar::Increment;
-  if (ParseTier(args.tier) == Tier::Jit && !JitAvailable()) {
-    std::cerr << "intgrl: --tier jit: this build has no JIT (INTGRL_JIT=OFF); interpreting\n";
-  }
   return o;
+}
+
+std::string TierUnavailable(const CommonArgs& args) {
+  if (ParseTier(args.tier) != Tier::Jit || JitAvailable()) return "";
+  return "--tier jit: the JIT cannot be used: " + JitUnavailableReason();
 }
 
 bool ParseSetting(const std::string& text, std::string& name, double& value) {

@@ -40,6 +40,10 @@ CLI::Validator ZeroOrAbove();
 
 LoadOptions MakeLoadOptions(const CommonArgs& args);
 Tier ParseTier(const std::string& text);
+// --tier jit asks for the JIT: "" when this process has it (loading its
+// module, intgrl_jit.so), else the message to print, with why not. The
+// other tiers interpret without it.
+std::string TierUnavailable(const CommonArgs& args);
 
 // The options of `intgrl run` that change what its runs compute, beyond the
 // listing options: --set, --method and the limits. `intgrl run` and the

@@ -109,6 +109,10 @@ int RunListing(const CommonArgs& args, const std::vector<std::string>& settings,
   RunOptions options;
   options.keep_going = keep_going;
   options.tier = ParseTier(args.tier);
+  if (std::string why = TierUnavailable(args); !why.empty()) {
+    std::cerr << "intgrl: " << why << "\n";
+    return kExitUnavailable;
+  }
   options.code_cache = !args.no_cache;
   options.limits = limits;
   options.limits.interrupted = InstallInterruptHandler();

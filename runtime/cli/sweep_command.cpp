@@ -324,6 +324,10 @@ int RunSweepCommand(const CLI::App& cmd, SweepArgs& a) {
   settings.per_run.interrupted = settings.interrupted;
   RunOptions base;
   base.tier = ParseTier(a.common.tier);
+  if (std::string why = TierUnavailable(a.common); !why.empty()) {
+    std::cerr << "intgrl: " << why << "\n";
+    return kExitUnavailable;
+  }
   base.code_cache = !a.common.no_cache;
   int lanes = 0;
   if (!ParseLanes(a.lanes, lanes)) return Usage("--lanes " + a.lanes + ": give auto or a number of lanes from 1 to 16");

@@ -62,6 +62,10 @@ bool FillCaseOptions(const RunArgs& a, golden::CaseInput& input) {
   input.load = MakeLoadOptions(a.common);
   input.load.method = Upper(a.compute.method);
   input.run.tier = ParseTier(a.common.tier);
+  if (std::string why = TierUnavailable(a.common); !why.empty()) {
+    input.input_error = why;
+    return false;
+  }
   input.run.code_cache = !a.common.no_cache;
   input.run.limits = a.compute.limits;
   for (const std::string& s : a.compute.settings) {

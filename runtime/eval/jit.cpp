@@ -29,12 +29,15 @@
 #include <llvm/Target/TargetMachine.h>
 
 #include "runtime/eval/jit_codegen.h"
+#include "runtime/eval/jit_entry.h"
 #include "runtime/eval/jit_object_cache.h"
 #include "runtime/methods/tableau.h"
 
 namespace intgrl::runtime {
 
-struct NativeCode::Engine {
+namespace {
+
+struct Engine {
   std::unique_ptr<JitObjectCache> cache;  // before jit: the JIT's compiler holds it
   std::unique_ptr<llvm::orc::LLJIT> jit;
   llvm::orc::JITTargetMachineBuilder machine;
@@ -42,8 +45,6 @@ struct NativeCode::Engine {
   // before the module is compiled, so that a step can be compiled meanwhile.
   bool has_derivative = false;
 };
-
-namespace {
 
 struct Phase {
   const char* symbol;
@@ -53,7 +54,7 @@ struct Phase {
   bool once_a_run;
 };
 
-// In the order of NativeCode::fns_.
+// In the order of LlvmNativeCode::fns_.
 constexpr Phase kPhaseTable[] = {
     {"intgrl_initial", "INITIAL", &Program::initial, true},
     {"intgrl_ic", "initial conditions", &Program::ic, true},
@@ -233,18 +234,44 @@ std::thread StartStepCompile(NativeCode& native, const Tableau* step) {
   }
 }
 
-}  // namespace
+constexpr int kPhases = sizeof kPhaseTable / sizeof kPhaseTable[0];
 
-NativeCode::~NativeCode() = default;
+// NativeCode's implementation: the native functions and the LLVM JIT that
+// owns them.
+class LlvmNativeCode final : public NativeCode {
+ public:
+  static std::unique_ptr<LlvmNativeCode> Compile(const Program& program, const JitOptions& options,
+                                                 bool read_cache);
+  NativeFn For(const Code& code) const override;
+  NativeStepFn StepFor(const Tableau& tableau) override;
+  const LaneStep& LaneStepFor(const Tableau& tableau, int width) override;
+  int native_phases() const override;
+  std::vector<std::string> native_steps() const override;
 
-NativeFn NativeCode::For(const Code& code) const {
+ private:
+  LlvmNativeCode() = default;
+  NativeStepFn CompileStep(const Tableau& tableau);
+  LaneStep CompileLaneStep(const Tableau& tableau, int width);
+  const Program* program_ = nullptr;
+  std::array<NativeFn, kPhases> fns_{};
+  std::vector<std::pair<const Tableau*, NativeStepFn>> steps_;
+  struct LaneEntry {
+    const Tableau* tableau;
+    std::unique_ptr<LaneStep> step;
+  };
+  std::vector<LaneEntry> lane_steps_;
+  std::mutex steps_mutex_;  // steps_ and lane_steps_: a sweep's threads share one NativeCode
+  std::unique_ptr<Engine> engine_;
+};
+
+NativeFn LlvmNativeCode::For(const Code& code) const {
   for (int p = 0; p < kPhases; ++p) {
     if (&(program_->*kPhaseTable[p].code) == &code) return fns_[p];
   }
   return nullptr;
 }
 
-NativeStepFn NativeCode::StepFor(const Tableau& tableau) {
+NativeStepFn LlvmNativeCode::StepFor(const Tableau& tableau) {
   std::lock_guard lock(steps_mutex_);
   for (const auto& [t, fn] : steps_) {
     if (t == &tableau) return fn;
@@ -260,7 +287,7 @@ NativeStepFn NativeCode::StepFor(const Tableau& tableau) {
 // that calls the DERIVATIVE already in the JIT: a program is mostly run
 // with one method, and the straight-line step code of all six would cost
 // several times the phases' compile time.
-NativeStepFn NativeCode::CompileStep(const Tableau& tableau) {
+NativeStepFn LlvmNativeCode::CompileStep(const Tableau& tableau) {
   if (engine_ == nullptr || !engine_->has_derivative) return nullptr;
   const std::string method(tableau.name);
   const std::string symbol = "intgrl_step_" + method;
@@ -288,7 +315,7 @@ NativeStepFn NativeCode::CompileStep(const Tableau& tableau) {
   return reinterpret_cast<NativeStepFn>(linked.address);
 }
 
-const LaneStep& NativeCode::LaneStepFor(const Tableau& tableau, int width) {
+const LaneStep& LlvmNativeCode::LaneStepFor(const Tableau& tableau, int width) {
   std::lock_guard lock(steps_mutex_);
   for (const LaneEntry& e : lane_steps_) {
     if (e.tableau == &tableau && e.step->width == width) return *e.step;
@@ -303,7 +330,7 @@ const LaneStep& NativeCode::LaneStepFor(const Tableau& tableau, int width) {
 // The lane step's module holds its own DERIVATIVE over vectors (it calls
 // nothing of the phases' module) and goes through O1: the masks of IF
 // branches are simplified there (lane_codegen.cpp).
-LaneStep NativeCode::CompileLaneStep(const Tableau& tableau, int width) {
+LaneStep LlvmNativeCode::CompileLaneStep(const Tableau& tableau, int width) {
   LaneStep step;
   step.width = width;
   if (engine_ == nullptr) {
@@ -331,7 +358,7 @@ LaneStep NativeCode::CompileLaneStep(const Tableau& tableau, int width) {
   return step;
 }
 
-std::vector<std::string> NativeCode::native_steps() const {
+std::vector<std::string> LlvmNativeCode::native_steps() const {
   std::vector<std::string> names;
   for (const auto& [tableau, fn] : steps_) {
     if (fn != nullptr) names.emplace_back(tableau->name);
@@ -339,14 +366,10 @@ std::vector<std::string> NativeCode::native_steps() const {
   return names;
 }
 
-int NativeCode::native_phases() const {
+int LlvmNativeCode::native_phases() const {
   int n = 0;
   for (NativeFn f : fns_) n += f != nullptr ? 1 : 0;
   return n;
-}
-
-std::unique_ptr<NativeCode> NativeCode::Compile(const Program& program, const JitOptions& options) {
-  return CompileWith(program, options, true);
 }
 
 // `read_cache` false: a cached object of these phases failed to link, so
@@ -358,10 +381,10 @@ std::unique_ptr<NativeCode> NativeCode::Compile(const Program& program, const Ji
 // step's module only needs DERIVATIVE's symbol, which the phases' module
 // defines as soon as it is added; ORC links the step once DERIVATIVE is
 // compiled.
-std::unique_ptr<NativeCode> NativeCode::CompileWith(const Program& program, const JitOptions& options,
-                                                    bool read_cache) {
+std::unique_ptr<LlvmNativeCode> LlvmNativeCode::Compile(const Program& program, const JitOptions& options,
+                                                        bool read_cache) {
   auto start = std::chrono::steady_clock::now();
-  std::unique_ptr<NativeCode> native(new NativeCode);
+  std::unique_ptr<LlvmNativeCode> native(new LlvmNativeCode);
   native->program_ = &program;
   auto fail = [&](std::string why) {
     native->fns_ = {};
@@ -398,7 +421,7 @@ std::unique_ptr<NativeCode> NativeCode::CompileWith(const Program& program, cons
     if (!cached) return fail(Message(std::move(error)));
     llvm::consumeError(std::move(error));
     cache->Remove(key);
-    return CompileWith(program, options, false);
+    return Compile(program, options, false);
   }
   llvm::orc::LLJIT& engine_jit = **jit;
   native->engine_ = std::make_unique<Engine>(Engine{std::move(cache), std::move(*jit), std::move(*machine),
@@ -418,13 +441,18 @@ std::unique_ptr<NativeCode> NativeCode::CompileWith(const Program& program, cons
     // which waited for them) again, in a JIT of their own.
     llvm::consumeError(std::move(error));
     native->engine_->cache->Remove(key);
-    return CompileWith(program, options, false);
+    return Compile(program, options, false);
   }
   (cached ? native->objects_loaded_ : native->objects_compiled_) += 1;
   native->compile_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return native;
 }
 
-bool JitAvailable() { return true; }
+}  // namespace
 
 }  // namespace intgrl::runtime
+
+extern "C" intgrl::runtime::NativeCode* intgrl_jit_compile_v1(const intgrl::runtime::Program& program,
+                                                             const intgrl::runtime::JitOptions& options) {
+  return intgrl::runtime::LlvmNativeCode::Compile(program, options, true).release();
+}

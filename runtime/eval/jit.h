@@ -116,31 +116,37 @@ struct JitOptions {
   const Tableau* step = nullptr;
 };
 
-// The native functions of one program's phases and the JIT that owns them.
+// The native functions of one program's phases and the JIT that owns them:
+// an interface, whose implementation is the LLVM side (jit.cpp), linked
+// into the program or loaded as the module intgrl_jit.so at the first
+// Compile (native_code.cpp, jit_entry.h), so that a process that never
+// compiles never maps LLVM.
 class NativeCode {
  public:
   // Compiles every phase of `program` it can. Never fails: a phase that
-  // cannot be compiled is interpreted (see fallbacks()).
+  // cannot be compiled is interpreted (see fallbacks()); without the JIT
+  // (INTGRL_JIT=OFF, or the module cannot be loaded) every phase is, and
+  // fallbacks() says why.
   static std::unique_ptr<NativeCode> Compile(const Program& program, const JitOptions& options = {});
-  ~NativeCode();
+  virtual ~NativeCode() = default;
   NativeCode(const NativeCode&) = delete;
   NativeCode& operator=(const NativeCode&) = delete;
 
   // The native function of `code`, one of the program's phases, or nullptr
   // if it is interpreted.
-  NativeFn For(const Code& code) const;
+  virtual NativeFn For(const Code& code) const = 0;
 
   // The native step of the fixed-step method `tableau`, compiled at the
   // first call, or nullptr (no native DERIVATIVE, or too many states).
-  NativeStepFn StepFor(const Tableau& tableau);
+  virtual NativeStepFn StepFor(const Tableau& tableau) = 0;
 
   // The lane step of `tableau` for `width` lanes, compiled at the first
   // call. Safe to call from several threads (as StepFor is).
-  const LaneStep& LaneStepFor(const Tableau& tableau, int width);
+  virtual const LaneStep& LaneStepFor(const Tableau& tableau, int width) = 0;
 
-  int native_phases() const;
+  virtual int native_phases() const = 0;
   // The fixed-step methods whose step has been compiled, by name.
-  std::vector<std::string> native_steps() const;
+  virtual std::vector<std::string> native_steps() const = 0;
   // Why each interpreted phase is: "DERIVATIVE: opcode Xyz", or LLVM's error.
   const std::vector<std::string>& fallbacks() const { return fallbacks_; }
   // Compiling and loading together: LLVM's work, or the cache's.
@@ -151,33 +157,21 @@ class NativeCode {
   int objects_compiled() const { return objects_compiled_; }
   const std::string& cache_directory() const { return cache_directory_; }
 
-  struct Engine;  // the LLVM side (jit.cpp)
-
- private:
+ protected:
   NativeCode() = default;
-  NativeStepFn CompileStep(const Tableau& tableau);
-  LaneStep CompileLaneStep(const Tableau& tableau, int width);
-  static std::unique_ptr<NativeCode> CompileWith(const Program& program, const JitOptions& options,
-                                                 bool read_cache);
-  static constexpr int kPhases = 6;
-  const Program* program_ = nullptr;
-  std::array<NativeFn, kPhases> fns_{};
-  std::vector<std::pair<const Tableau*, NativeStepFn>> steps_;
-  struct LaneEntry {
-    const Tableau* tableau;
-    std::unique_ptr<LaneStep> step;
-  };
-  std::vector<LaneEntry> lane_steps_;
-  std::mutex steps_mutex_;  // steps_ and lane_steps_: a sweep's threads share one NativeCode
   std::vector<std::string> fallbacks_;
   double compile_seconds_ = 0.0;
   int objects_loaded_ = 0;
   int objects_compiled_ = 0;
   std::string cache_directory_;
-  std::unique_ptr<Engine> engine_;
 };
 
-// Whether this build has the JIT tier.
+// Whether this process has the JIT tier: linked in, or the module
+// intgrl_jit.so loaded (the first call loads it).
 bool JitAvailable();
+// Why not, when JitAvailable() is false: "this build has no JIT
+// (INTGRL_JIT=OFF)", or the paths tried to load the module and why each
+// failed.
+const std::string& JitUnavailableReason();
 
 }  // namespace intgrl::runtime

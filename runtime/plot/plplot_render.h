@@ -15,7 +15,7 @@
 
 // Draws `plot` into `path` (which RenderPlot has checked it can write),
 // recording what it handed to PLplot in `log`.
-extern "C" void intgrl_plot_render_v1(const intgrl::runtime::PlotSpec& plot, intgrl::PlotFormat format,
+extern "C" __attribute__((visibility("default"))) void intgrl_plot_render_v1(const intgrl::runtime::PlotSpec& plot, intgrl::PlotFormat format,
                                       const std::string& path, intgrl::runtime::RenderLog& log);
 
 namespace intgrl::runtime {

@@ -80,7 +80,12 @@ std::string FormatStats(const RunStats& s) {
                        m.cvode_root_evaluations, m.cvode_last_order);
   }
   if (!m.cvode_linear_solver.empty()) out += "CVODE: linear solver " + m.cvode_linear_solver + "\n";
-  if (s.jit_compiled) {
+  // Nothing compiled nor loaded (no JIT in this process, or LLVM failed):
+  // only why, once.
+  const bool nothing_native = s.native_phases == 0 && s.jit_objects_loaded + s.jit_objects_compiled == 0;
+  if (s.jit_compiled && nothing_native) {
+    for (const std::string& f : s.jit_fallbacks) out += "JIT: interpreted: " + f + "\n";
+  } else if (s.jit_compiled) {
     const bool hit = s.jit_objects_loaded > 0 && s.jit_objects_compiled == 0;
     out += fmt::format("JIT: {} of 6 phases native, {} in {:.1f} ms\n", s.native_phases,
                        hit ? "cache hit, loaded" : "compiled", s.jit_seconds * 1e3);

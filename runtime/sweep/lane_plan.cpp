@@ -51,7 +51,7 @@ LanePlanner::LanePlanner(const Model& model, const RunOptions& base, int request
     return;
   }
   if (!runtime::JitAvailable()) {
-    why_not_ = "this build has no JIT (INTGRL_JIT=OFF)";
+    why_not_ = runtime::JitUnavailableReason();
     return;
   }
   lang::DiagnosticSink sink;

@@ -6,6 +6,7 @@ find_package(benchmark REQUIRED)
 # reference) and the front end (parse + check + sort + compile).
 add_executable(intgrl_bench eval_bench.cpp frontend_bench.cpp run_setup_bench.cpp bench_main.cpp)
 target_link_libraries(intgrl_bench PRIVATE intgrl_core intgrl_reference benchmark::benchmark)
+intgrl_link_modules(intgrl_bench)
 target_compile_definitions(intgrl_bench PRIVATE INTGRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The hand-written whole run that `intgrl run` is timed against.
@@ -15,11 +16,13 @@ target_link_libraries(reference_run PRIVATE intgrl_reference)
 # Prints a stream before and after the optimizer.
 add_executable(code_dump code_dump.cpp)
 target_link_libraries(code_dump PRIVATE intgrl_core)
+intgrl_link_modules(code_dump)
 
 # intgrl sweep against the same runs written by hand, and -j 1 against -j 2
 # (docs/performance.md, "Sweeps"): sweep_bench SOURCE_DIR [REPS].
 add_executable(sweep_bench sweep_bench.cpp)
 target_link_libraries(sweep_bench PRIVATE intgrl_core intgrl_reference)
+intgrl_link_modules(sweep_bench)
 
 # The JIT's code cache, whole process: the first run of a listing (compile
 # and store) against the second (load), docs/performance.md, "The code
@@ -51,6 +54,7 @@ target_compile_options(intgrl_reference_native PRIVATE -O2 -march=native)
 # lanes_bench SOURCE_DIR [REPS].
 add_executable(lanes_bench lanes_bench.cpp)
 target_link_libraries(lanes_bench PRIVATE intgrl_core intgrl_reference_native)
+intgrl_link_modules(lanes_bench)
 
 # The 1-D heat equation of examples/heat/heat.csmp written by hand (RK5, and
 # CVODE BDF with the band solver), against which tests/bench/heat_bench.sh

@@ -16,6 +16,7 @@ test -x "$work/prefix/bin/intgrl"
 test -f "$work/prefix/include/intgrl/intgrl.h"
 test -f "$work/prefix/lib/cmake/intgrl/intgrlConfig.cmake"
 test -f "$work/prefix/lib/intgrl/intgrl_plot.so"
+if [ -f "$build/intgrl_jit.so" ]; then test -f "$work/prefix/lib/intgrl/intgrl_jit.so"; fi
 cmake -S "$root/examples/embed" -B "$work/embed" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$work/prefix" > "$work/configure.log"
 cmake --build "$work/embed" -j2 > "$work/build.log"

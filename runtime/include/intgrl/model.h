@@ -146,9 +146,13 @@ struct LoadResult {
 };
 
 LoadResult LoadFile(const std::string& path, const LoadOptions& options = {});
-// Whether this build has the LLVM JIT tier (INTGRL_JIT); without it
-// Tier::Jit interprets.
+// Whether this process has the LLVM JIT tier: built (INTGRL_JIT) and linked
+// in, or its module intgrl_jit.so loaded (the first call loads it); without
+// it every tier interprets. JitUnavailableReason() says why not: "this build
+// has no JIT (INTGRL_JIT=OFF)", or the paths the module was looked for at
+// and the loader's answer for each.
 bool JitAvailable();
+std::string JitUnavailableReason();
 // The METHOD names intgrl runs (docs/methods.md), the default (RKS) first:
 // "RKS, RECT, TRAPZ, ...".
 std::string MethodNames();
