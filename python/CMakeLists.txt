@@ -54,4 +54,7 @@ if(INTGRL_BUILD_TESTS)
       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;INTGRL_BUILD_DIR=${PROJECT_BINARY_DIR};INTGRL_BINARY=$<TARGET_FILE:intgrl>;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1"
       TIMEOUT 600)
   endforeach()
+  # It times two runs on two threads against one: with another test on the
+  # other core (ctest -j2) it sees no parallelism and fails.
+  set_tests_properties(python.test_threads PROPERTIES RUN_SERIAL TRUE)
 endif()
