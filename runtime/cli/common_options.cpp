@@ -66,9 +66,9 @@ void AddComputeOptions(CLI::App& cmd, ComputeArgs& args) {
 void AddTier(CLI::App& cmd, CommonArgs& args) {
   cmd.add_option("--tier", args.tier,
                  "the evaluator: auto (the default: interpret, and for a long run compile to native code "
-                 "with LLVM; with three cores or more on a second thread while it interprets, switching "
-                 "when it is ready, else before the run goes on), jit (compile before the run) or interp "
-                 "(never compile)")
+                 "with LLVM on a second thread, switching to it when it is ready; on one or two cores a "
+                 "long fixed-step run waits for the compile instead), jit (compile before the run) or "
+                 "interp (never compile)")
       ->check(CLI::IsMember({"auto", "jit", "interp"}));
   cmd.add_flag("--no-cache", args.no_cache,
                "do not load native code compiled by an earlier run from the code cache "

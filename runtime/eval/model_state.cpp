@@ -21,15 +21,17 @@ long long AutoCompileAt(std::uint32_t states) {
   return std::max<long long>(1, kJitAfterEvaluations / per_evaluation);
 }
 
-// A run planned long enough to compile at once: the phases and the native
-// step compile on two threads, so on a machine of one or two cores an
-// interpreter going on meanwhile only takes a core from LLVM, and its
-// steps (1.74x the native ones for Appendix B) add CPU time for little
+// A run planned long enough to compile at once with a native step: the
+// phases and the step compile on two threads, so on a machine of one or two
+// cores an interpreter going on meanwhile only takes a core from LLVM, and
+// its steps (1.74x the native ones for Appendix B) add CPU time for little
 // wall time (docs/performance.md, "Which tier runs"): the run waits. With
-// three cores or more it interprets meanwhile. A test that sets where the
-// switch falls (wait_for_background_at) gets the background compile.
-bool WaitsForAPlannedCompile(const JitOptions& options) {
-  return options.wait_for_background_at < 0 && std::thread::hardware_concurrency() < 3;
+// three cores or more, or with the phases alone to compile (a variable-step
+// method: one thread, so a core is free), it interprets meanwhile. A test
+// that sets where the switch falls (wait_for_background_at) gets the
+// background compile.
+bool WaitsForAPlannedCompile(const JitOptions& options, const Tableau* step) {
+  return step != nullptr && options.wait_for_background_at < 0 && std::thread::hardware_concurrency() < 3;
 }
 
 }  // namespace
@@ -68,7 +70,7 @@ void ModelState::ExpectRun(long long evaluations, const Tableau* step) {
   expected_step_ = step;
   if (compile_at_ > evaluations_ && evaluations >= AutoCompileAt(program_.state_count)) {
     StartBackgroundCompile();
-    if (background_ != nullptr && WaitsForAPlannedCompile(jit_options_)) background_->Wait();
+    if (background_ != nullptr && WaitsForAPlannedCompile(jit_options_, step)) background_->Wait();
   }
 }
 

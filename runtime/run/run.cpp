@@ -101,11 +101,12 @@ std::string FormatStats(const RunStats& s) {
                          s.jit_objects_loaded, s.jit_objects_loaded == 1 ? "" : "s", s.jit_objects_compiled);
     }
     if (s.jit_native_from > 0) {
-      // Compiled code adopted at the first accepted point without a cache
-      // hit was compiled while the run waited: a compile in the background
-      // is never ready by then (ModelState::ExpectRun).
+      // Compiled code adopted at the first accepted point without a whole
+      // cache hit was made while the run waited (the phases and the step
+      // on two threads, or the step after the phases' hit): a compile in
+      // the background is never ready by then (ModelState::ExpectRun).
       const char* how = hit                       ? "loaded from the code cache"
-                        : s.jit_native_from == 1 ? "compiled while the run waited (the phases and the step on two threads)"
+                        : s.jit_native_from == 1 ? "compiled while the run waited"
                                                  : "compiled in the background";
       out += fmt::format("JIT: {}; native from evaluation {} of {}\n", how, s.jit_native_from, s.evaluations);
     }
