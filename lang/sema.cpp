@@ -200,8 +200,9 @@ class Checker {
     array_elements_ += static_cast<std::size_t>(length);
     ArrayInfo a{name, length, static_cast<int>(model_.symbols.size()), span};
     // The elements are not interned: FindElement resolves their names.
+    ElementNames names(name);
     for (int k = 1; k <= length; ++k) {
-      model_.symbols.push_back(Symbol{ElementName(name, k), SymbolKind::Variable, false, false, {}, {}});
+      model_.symbols.push_back(Symbol{names.Next(), SymbolKind::Variable, false, false, {}, {}});
     }
     model_.arrays.push_back(a);
     return true;
@@ -303,7 +304,25 @@ class Checker {
       return;
     }
     UseExpr(*e.args[0], unit);
-    for (int k = 0; k < a.length; ++k) UseSymbol(a.first + k, e.span, unit);
+    UseElements(a.first, a.length, e.span, unit);
+  }
+
+  // Symbols first .. first + count - 1 read (a whole array). A unit that
+  // reads them all already is left as it is: every id in a unit's uses was
+  // added with its first use set (UseSymbol, UseName, or a PROCEDURE's
+  // inner unit), so reading them again changes nothing. The heat
+  // equation's PROCEDURE reads U five times over, 100,000 elements each.
+  void UseElements(int first, int count, SourceSpan span, SortUnit& unit) {
+    if (ContainsAll(unit.uses, first, count)) return;
+    for (int k = 0; k < count; ++k) UseSymbol(first + k, span, unit);
+  }
+
+  static bool ContainsAll(const IdList& list, int first, int count) {
+    if (list.size() < static_cast<std::size_t>(count)) return false;
+    for (int k = 0; k < count; ++k) {
+      if (!list.contains(first + k)) return false;
+    }
+    return true;
   }
 
   void UseSymbol(int id, SourceSpan span, SortUnit& unit) {
@@ -630,13 +649,22 @@ class Checker {
         if (id >= 0) inner.defs.erase(id);
       }
     }
-    for (int d : inner.defs) unit.defs.add(d);
+    // The same ids in the same order either way; a copy costs no probe per id.
+    if (unit.defs.empty()) {
+      unit.defs = inner.defs;
+    } else {
+      for (int d : inner.defs) unit.defs.add(d);
+    }
     for (int u : inner.uses) {
       if (!inner.defs.contains(u)) unit.uses.add(u);
     }
     // A header name that is an array (STORAGE, or made by an array INTGRL)
     // stands for all of its elements.
     for (const Target& t : s.targets) {
+      // An array the body sets whole already (UDOT(I) in a DO loop): each
+      // element is marked assigned with its first definition (DefinedAlready).
+      const ArrayInfo* a = model_.find_array(t.name);
+      if (a != nullptr && ContainsAll(unit.defs, a->first, a->length)) continue;
       for (int id : HeaderSymbols(t)) {
         Symbol& sym = model_.symbols[id];
         sym.assigned = true;
@@ -645,6 +673,10 @@ class Checker {
       }
     }
     for (const Target& t : s.inputs) {
+      if (const ArrayInfo* a = model_.find_array(t.name)) {
+        UseElements(a->first, a->length, t.span, unit);
+        continue;
+      }
       for (int id : HeaderSymbols(t)) UseSymbol(id, t.span, unit);
     }
     CheckLabelScope(s.body);
@@ -709,7 +741,9 @@ class Checker {
       if (!TargetIsInteger(s)) WarnIntegerDivisions(*s.value);
     }
     if (s.index) {
-      for (int id : ElementTargets(s, unit)) {
+      const std::vector<int> targets = ElementTargets(s, unit);
+      if (DefinedAlready(targets, unit)) return;
+      for (int id : targets) {
         if (!Define(id, target, unit)) break;
       }
       return;
@@ -805,6 +839,20 @@ class Checker {
                   "this division has integer operands, so its quotient is truncated to a whole "
                   "number in a REAL expression; write a REAL constant (2. for 2) if the fraction "
                   "is meant");
+  }
+
+  // Whether Define would change nothing for any of `ids` (the elements of
+  // `A(I) = ...`, set a second time in a unit, as the heat equation's
+  // PROCEDURE sets UDOT(I) and UDOT(NC)): every one is a plain variable,
+  // which Define reports nothing for, and in the unit's defs already, which
+  // only Define, a DO or a PROCEDURE's header put there, each with its
+  // symbol marked assigned and its first definition set.
+  bool DefinedAlready(const std::vector<int>& ids, const SortUnit& unit) const {
+    if (ids.size() < 2 || unit.defs.size() < ids.size()) return false;
+    for (int id : ids) {
+      if (model_.symbols[id].kind != SymbolKind::Variable || !unit.defs.contains(id)) return false;
+    }
+    return true;
   }
 
   // The statement sets symbol `id` (its target is `target`).
@@ -997,7 +1045,7 @@ class Checker {
       const ArrayInfo* x = model_.find_array(call.args[1]->name);
       if (x == nullptr) return;  // reported by DeclareIntgrlArrays
       if (call.args[0]->kind != ExprKind::Name) UseExpr(*call.args[0], ic_uses);
-      for (int k = 0; k < x->length; ++k) UseSymbol(x->first + k, call.args[1]->span, unit);
+      UseElements(x->first, x->length, call.args[1]->span, unit);
       return;
     }
     UseExpr(*call.args[0], ic_uses);

@@ -126,6 +126,7 @@ bool ArrayRead(const Instr& in, std::uint32_t slot_count, std::uint32_t& first,
 
 Nodes Decode(const Code& code) {
   Nodes nodes;
+  nodes.reserve(code.instrs.size());
   for (std::size_t i = 0; i < code.instrs.size(); ++i) {
     Node n{code.instrs[i], kNoTarget, static_cast<std::uint32_t>(i), false};
     if (n.in.op == Op::Jump) n.target = n.in.a;
@@ -136,7 +137,10 @@ Nodes Decode(const Code& code) {
 }
 
 // Drops removed nodes; a jump to a removed node goes to the next one kept.
+// Nothing to do when none is removed (the usual case for a large model's
+// 100,000 copies, which each pass of Simplify compacts).
 void Compact(Nodes& nodes) {
+  if (std::none_of(nodes.begin(), nodes.end(), [](const Node& n) { return n.removed; })) return;
   std::vector<std::uint32_t> index(nodes.size() + 1);
   std::uint32_t kept = 0;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -145,6 +149,7 @@ void Compact(Nodes& nodes) {
   }
   index[nodes.size()] = kept;
   Nodes out;
+  out.reserve(kept);
   for (Node n : nodes) {
     if (n.removed) continue;
     if (n.target != kNoTarget) n.target = index[n.target];
@@ -663,6 +668,8 @@ void Fuse(Nodes& nodes, const SlotSet& temps, std::uint32_t slot_count) {
 void Encode(const Nodes& nodes, Code& code) {
   code.run.clear();
   code.run_origin.clear();
+  code.run.reserve(nodes.size() + 1);
+  code.run_origin.reserve(nodes.size() + 1);
   for (const Node& n : nodes) {
     Instr in = n.in;
     if (in.op == Op::Jump) in.a = n.target;

@@ -460,6 +460,25 @@ ENDPRO
   EXPECT_TRUE(Has(d, "m.csmp:9:7: error[E1060]: subscript 100001 is outside A(1-100000)")) << d;
 }
 
+// The checker counts element names up in place (lang/array_cards.h,
+// ElementNames) instead of formatting each index: every name of the heat
+// listing's three arrays of 100,000, through every carry (9 -> 10, 99999 ->
+// 100000), is the name std::to_string makes, in its symbol and its slot.
+TEST(LargeArrays, EveryElementsNameIsItsIndexInDecimal) {
+  Interpreter heat;
+  ASSERT_TRUE(heat.LoadString("heat.csmp", HeatListing(100000))) << heat.RenderDiagnostics();
+  const lang::CheckedModel& m = heat.model();
+  ASSERT_EQ(m.arrays.size(), 3u);
+  for (const lang::ArrayInfo& a : m.arrays) {
+    ASSERT_EQ(a.length, 100000);
+    for (int k = 1; k <= a.length; ++k) {
+      const std::string name = a.name + "(" + std::to_string(k) + ")";
+      ASSERT_EQ(m.symbols[static_cast<std::size_t>(a.first + k - 1)].name, name);
+      ASSERT_EQ(heat.program().slots[heat.program().find(name)].name, name);
+    }
+  }
+}
+
 // The checker's symbol index and the program's slot table keep no entry for
 // most elements (lang/element_name.h): the name of each element still finds
 // its own symbol and its own slot, which carries the name, and a name that
