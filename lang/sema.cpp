@@ -1342,13 +1342,23 @@ class Checker {
   }
 
   void ReportUndefined() {
-    std::vector<bool> element(model_.symbols.size(), false);
+    // The arrays' elements, [first, end) each, are passed over a run at a
+    // time: a large model has hundreds of thousands and a few dozen others.
+    std::vector<std::pair<int, int>> elements;
     for (const ArrayInfo& a : model_.arrays) {
-      for (int k = 0; k < a.length; ++k) element[a.first + k] = true;
+      elements.emplace_back(a.first, a.first + a.length);
       ReportUndefinedArray(a);
     }
-    for (Symbol& s : model_.symbols) {
-      if (element[&s - model_.symbols.data()]) continue;
+    std::sort(elements.begin(), elements.end());
+    auto run = elements.begin();
+    const int count = static_cast<int>(model_.symbols.size());
+    for (int id = 0; id < count; ++id) {
+      while (run != elements.end() && run->second <= id) ++run;
+      if (run != elements.end() && run->first <= id) {
+        id = run->second - 1;
+        continue;
+      }
+      Symbol& s = model_.symbols[id];
       if (s.kind != SymbolKind::Variable || s.assigned) continue;
       if (s.name == "PI") {
         s.kind = SymbolKind::Predefined;

@@ -230,6 +230,16 @@ template <std::size_t W>
 void Liveness::Transfer(const Node& node, std::size_t i, const std::vector<Word>& in,
                         std::uint32_t slot_count, Word* live) {
   const std::size_t words = W != 0 ? W : words_;
+  const Word* next = in.data() + (i + 1) * words;
+  // A copy between slots that are not temporaries (a large model's 100,000
+  // copies of its elements) kills and adds nothing: its successor's set
+  // passes through, as the general case below would make it.
+  if (node.in.op == Op::Mov && node.target == kNoTarget && Number(node.in.d) == kNoTarget &&
+      Number(node.in.a) == kNoTarget) {
+    std::copy(next, next + words, live);
+    std::copy(next, next + words, out_.begin() + static_cast<std::ptrdiff_t>(i * words));
+    return;
+  }
   auto add = [&](std::uint32_t t) { live[t / 64] |= Word{1} << (t % 64); };
   std::fill(live, live + words, Word{0});
   if (node.in.op != Op::Jump) {
@@ -356,7 +366,7 @@ std::vector<bool> ExternalSlots(const Program& p) {
 
 // A temporary: an unnamed slot that only the code uses, that some stream
 // writes and that no stream reads before writing it.
-SlotSet FindTemporaries(Program& p) {
+SlotSet FindTemporaries(Program& p, const std::vector<Nodes>& streams) {
   std::vector<bool> ext = ExternalSlots(p);
   SlotSet temps(p.slot_count);
   for (Code* code : Streams(p)) {
@@ -367,8 +377,7 @@ SlotSet FindTemporaries(Program& p) {
       }
     }
   }
-  for (Code* code : Streams(p)) {
-    Nodes nodes = Decode(*code);
+  for (const Nodes& nodes : streams) {
     if (nodes.empty()) continue;
     // A candidate live on entry to a stream is read before it is written.
     const Liveness live(nodes, temps, p.slot_count);
@@ -414,7 +423,9 @@ void PropagateCopies(Nodes& nodes, const SlotSet& temps) {
     });
     if (in.op == Op::Block || in.op == Op::Store) copies.clear();  // it may write slots besides d
     if (!WritesDestination(in.op)) continue;
-    std::erase_if(copies, [&](const auto& c) { return c.first == in.d || c.second == in.d; });
+    if (!copies.empty()) {
+      std::erase_if(copies, [&](const auto& c) { return c.first == in.d || c.second == in.d; });
+    }
     if (in.op == Op::Mov && temps.has(in.d) && in.a != in.d) copies.emplace_back(in.d, in.a);
   }
 }
@@ -686,9 +697,9 @@ void Encode(const Nodes& nodes, Code& code) {
 
 void Optimize(Program& program, const OptimizeOptions& options) {
   std::vector<Code*> streams = Streams(program);
-  SlotSet temps = FindTemporaries(program);
   std::vector<Nodes> nodes;
   for (Code* code : streams) nodes.push_back(Decode(*code));
+  SlotSet temps = FindTemporaries(program, nodes);
   if (options.simplify) {
     for (Nodes& n : nodes) Simplify(n, program, temps);
     // Streams(): 0 initial, 2 step_start, 3 derivative.
