@@ -90,8 +90,8 @@ set(INTGRL_INCLUDE_DIRS
 set(INTGRL_FOLDERS)
 # The sources of the optional modules (below): not in their folder's library.
 set(INTGRL_JIT_SOURCES)
-foreach(f jit.cpp jit_codegen.cpp jit_do_loops.cpp jit_instr.cpp jit_loops.cpp jit_step.cpp jit_object_cache.cpp
-          lane_codegen.cpp lane_step.cpp)
+foreach(f jit.cpp jit_codegen.cpp jit_do_loops.cpp jit_instr.cpp jit_loops.cpp jit_pipeline.cpp jit_step.cpp
+          jit_object_cache.cpp lane_codegen.cpp lane_step.cpp)
   list(APPEND INTGRL_JIT_SOURCES ${PROJECT_SOURCE_DIR}/runtime/eval/${f})
 endforeach()
 set(INTGRL_MODULE_SOURCES ${PROJECT_SOURCE_DIR}/runtime/plot/plplot_render.cpp ${INTGRL_JIT_SOURCES})
@@ -201,6 +201,10 @@ function(intgrl_module target file entry)
   if(INTGRL_LINKER_PACKS_RELOCS)
     target_link_options(${target}_module PRIVATE -Wl,-z,pack-relative-relocs)
   endif()
+  # Only the sections the entry point reaches, and the static
+  # constructors: the JIT's module is 38 MB instead of 47 MB, and its
+  # load about 3 ms of CPU shorter.
+  target_link_options(${target}_module PRIVATE -Wl,--gc-sections)
   set_target_properties(${target}_module PROPERTIES PREFIX "" OUTPUT_NAME ${file}
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} LINK_DEPENDS ${script})
   install(TARGETS ${target}_module LIBRARY DESTINATION ${INTGRL_MODULE_INSTALL_DIR})
@@ -223,7 +227,7 @@ target_link_libraries(intgrl_plplot_module PRIVATE PkgConfig::PLPLOT)
 # symbols kept inside (--exclude-libs), so it depends on no symbol of the
 # executable. Without LLVM, native_code.cpp interprets every phase.
 if(INTGRL_JIT)
-  llvm_map_components_to_libnames(INTGRL_LLVM_LIBS orcjit native passes)
+  llvm_map_components_to_libnames(INTGRL_LLVM_LIBS orcjit native ipo instcombine scalaropts vectorize)
   add_library(intgrl_jit OBJECT ${INTGRL_JIT_SOURCES})
   target_include_directories(intgrl_jit SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
   target_link_libraries(intgrl_jit PUBLIC fmt::fmt nlohmann_json::nlohmann_json ${INTGRL_LLVM_LIBS})

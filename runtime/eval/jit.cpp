@@ -1,5 +1,6 @@
 // The JIT tier (jit.h): one LLVM module per program, a function per phase,
-// LLVM's O1 pipeline, ORC's LLJIT for the host CPU.
+// the passes of LLVM's O1 pipeline (jit_pipeline.h), ORC's LLJIT for the host
+// CPU.
 //
 // The target is set up so that no value changes against the interpreter:
 // FP operation fusion is Strict (no multiply-add is formed, even where the
@@ -24,13 +25,13 @@
 #include <llvm/ExecutionEngine/Orc/JITTargetMachineBuilder.h>
 #include <llvm/ExecutionEngine/Orc/LLJIT.h>
 #include <llvm/ExecutionEngine/Orc/ThreadSafeModule.h>
-#include <llvm/Passes/PassBuilder.h>
 #include <llvm/Support/TargetSelect.h>
 #include <llvm/Target/TargetMachine.h>
 
 #include "runtime/eval/jit_codegen.h"
 #include "runtime/eval/jit_entry.h"
 #include "runtime/eval/jit_object_cache.h"
+#include "runtime/eval/jit_pipeline.h"
 #include "runtime/methods/tableau.h"
 
 namespace intgrl::runtime {
@@ -87,38 +88,42 @@ llvm::Expected<llvm::orc::JITTargetMachineBuilder> HostMachine() {
   return machine;
 }
 
-// LLVM's O1 pipeline, for the host's cost model. It does what this code
-// needs (promotion to registers, store-to-load forwarding, dead stores,
-// branch folding); O2 took half as long again to compile Appendix B (26 ms
-// against 17 ms of CPU) and made no faster code (docs/performance.md).
-void OptimizeModule(llvm::Module& module, llvm::TargetMachine& machine) {
-  llvm::LoopAnalysisManager loops;
-  llvm::FunctionAnalysisManager functions;
-  llvm::CGSCCAnalysisManager sccs;
-  llvm::ModuleAnalysisManager modules;
-  llvm::PassBuilder builder(&machine);
-  builder.registerModuleAnalyses(modules);
-  builder.registerCGSCCAnalyses(sccs);
-  builder.registerFunctionAnalyses(functions);
-  builder.registerLoopAnalyses(loops);
-  builder.crossRegisterProxies(loops, functions, sccs, modules);
-  builder.buildPerModuleDefaultPipeline(llvm::OptimizationLevel::O1).run(module, modules);
-}
-
 std::string Message(llvm::Error error) { return llvm::toString(std::move(error)); }
 
-// The module flag that asks for LLVM's O1 pipeline (OptimizeModule) when the
+// The module flag that asks for the optimizing passes (OptimizeModule) when the
 // module is compiled: set after its cache key is taken, and only when the
 // code cache does not hold its object.
 constexpr const char* kOptimizeFlag = "intgrl.optimize";
 
 void AskToOptimize(llvm::Module& module) { module.addModuleFlag(llvm::Module::Warning, kOptimizeFlag, 1); }
 
-// An LLJIT whose compiler asks `cache` first and tells it what it compiled.
-// Modules are optimized and compiled by the thread that looks their symbols
-// up, so that the phases' module and a native step compile on two threads
-// at once: the compiler makes a target machine per module
-// (ConcurrentIRCompiler) and the optimizing transform one per call.
+// The JIT's compiler: a target machine per module, made on the thread that
+// compiles it, so that the phases' module and a native step compile on two
+// threads at once (as ORC's ConcurrentIRCompiler), and used both for the
+// module's optimizing passes, when it asks for them, and for its code: a
+// target machine and its subtarget cost about 2.7 M instructions to make,
+// a tenth of a step's compile. `cache` is asked first and told what was
+// compiled.
+class OptimizingCompiler : public llvm::orc::IRCompileLayer::IRCompiler {
+ public:
+  OptimizingCompiler(llvm::orc::JITTargetMachineBuilder machine, JitObjectCache* cache)
+      : IRCompiler(llvm::orc::irManglingOptionsFromTargetOptions(machine.getOptions())),
+        machine_(std::move(machine)),
+        cache_(cache) {}
+
+  llvm::Expected<std::unique_ptr<llvm::MemoryBuffer>> operator()(llvm::Module& module) override {
+    llvm::orc::JITTargetMachineBuilder builder = machine_;  // a copy per call: two threads may be here
+    auto target = builder.createTargetMachine();
+    if (!target) return target.takeError();
+    if (module.getModuleFlag(kOptimizeFlag) != nullptr) OptimizeModule(module, **target);
+    return llvm::orc::SimpleCompiler(**target, cache_)(module);
+  }
+
+ private:
+  const llvm::orc::JITTargetMachineBuilder machine_;
+  JitObjectCache* cache_;
+};
+
 llvm::Expected<std::unique_ptr<llvm::orc::LLJIT>> MakeJit(const llvm::orc::JITTargetMachineBuilder& machine,
                                                          JitObjectCache* cache) {
   using Compiler = llvm::orc::IRCompileLayer::IRCompiler;
@@ -126,27 +131,13 @@ llvm::Expected<std::unique_ptr<llvm::orc::LLJIT>> MakeJit(const llvm::orc::JITTa
       .setJITTargetMachineBuilder(machine)
       .setCompileFunctionCreator(
           [cache](llvm::orc::JITTargetMachineBuilder builder) -> llvm::Expected<std::unique_ptr<Compiler>> {
-            return std::make_unique<llvm::orc::ConcurrentIRCompiler>(std::move(builder), cache);
+            return std::make_unique<OptimizingCompiler>(std::move(builder), cache);
           })
       .create();
   if (!jit) return jit;
   // A module that fails to link (a cached object LLVM refuses) fails its
   // lookup, which says why; the session need not print it as well.
   (*jit)->getExecutionSession().setErrorReporter([](llvm::Error error) { llvm::consumeError(std::move(error)); });
-  (*jit)->getIRTransformLayer().setTransform(
-      [machine](llvm::orc::ThreadSafeModule module,
-                llvm::orc::MaterializationResponsibility&) -> llvm::Expected<llvm::orc::ThreadSafeModule> {
-        llvm::Error error = module.withModuleDo([&machine](llvm::Module& m) -> llvm::Error {
-          if (m.getModuleFlag(kOptimizeFlag) == nullptr) return llvm::Error::success();
-          llvm::orc::JITTargetMachineBuilder builder = machine;  // a copy per call: two threads may be here
-          auto target = builder.createTargetMachine();
-          if (!target) return target.takeError();
-          OptimizeModule(m, **target);
-          return llvm::Error::success();
-        });
-        if (error) return error;
-        return module;
-      });
   return jit;
 }
 
@@ -185,7 +176,7 @@ struct LinkedModule {
 
 // A module of its own (a native step, a lane step): made by `emit`, which
 // may refuse it; looked up in the code cache by its key; if not found, run
-// through `pipeline` ("O1" or "none") and compiled; added to `jit`, and
+// through `pipeline` (kOptimizingPipeline or "none") and compiled; added to `jit`, and
 // `symbol` looked up, which compiles it on this thread. A cached object
 // LLVM cannot link is removed, from the JIT and from the cache, and the
 // module made and compiled again.
@@ -203,7 +194,7 @@ LinkedModule EmitAndLink(llvm::orc::LLJIT& jit, JitObjectCache& cache, llvm::orc
     const std::string key = CacheKey(*module, machine, kind, pipeline);
     module->setModuleIdentifier(key);
     out.cached = read_cache && cache.Find(key);
-    if (!out.cached && pipeline == "O1") AskToOptimize(*module);
+    if (!out.cached && pipeline == kOptimizingPipeline) AskToOptimize(*module);
     llvm::orc::ResourceTrackerSP tracker = jit.getMainJITDylib().createResourceTracker();
     llvm::Error error = jit.addIRModule(tracker, llvm::orc::ThreadSafeModule(std::move(module), std::move(context)));
     if (!error) {
@@ -328,7 +319,7 @@ const LaneStep& LlvmNativeCode::LaneStepFor(const Tableau& tableau, int width) {
 }
 
 // The lane step's module holds its own DERIVATIVE over vectors (it calls
-// nothing of the phases' module) and goes through O1: the masks of IF
+// nothing of the phases' module) and goes through the optimizing passes: the masks of IF
 // branches are simplified there (lane_codegen.cpp).
 LaneStep LlvmNativeCode::CompileLaneStep(const Tableau& tableau, int width) {
   LaneStep step;
@@ -345,7 +336,7 @@ LaneStep LlvmNativeCode::CompileLaneStep(const Tableau& tableau, int width) {
     return EmitLaneStep(module, symbol, tableau, *program_, width, layout, step.why_not);
   };
   const LinkedModule linked = EmitAndLink(*engine_->jit, *engine_->cache, engine_->machine, "intgrl_lanes", symbol,
-                                          "lanes-" + method, "O1", emit);
+                                          "lanes-" + method, kOptimizingPipeline, emit);
   if (!linked.emitted) return step;
   if (linked.address == 0) {
     step.why_not = linked.why;
@@ -412,7 +403,7 @@ std::unique_ptr<LlvmNativeCode> LlvmNativeCode::Compile(const Program& program, 
     emitted[p] = EmitPhase(*module, kPhaseTable[p].symbol, program.*kPhaseTable[p].code, program, options, why);
     if (!emitted[p]) native->fallbacks_.push_back(std::string(kPhaseTable[p].name) + ": " + why);
   }
-  const std::string key = CacheKey(*module, *machine, "phases", "O1");
+  const std::string key = CacheKey(*module, *machine, "phases", kOptimizingPipeline);
   module->setModuleIdentifier(key);
   const bool cached = read_cache && cache->Find(key);
   if (options.on_cache_lookup) options.on_cache_lookup(cached);

@@ -28,7 +28,7 @@
 namespace intgrl::runtime {
 
 // `kind` names the module ("phases", "step-RK5"); `pipeline` what the JIT
-// does to it before code generation ("O1", "none").
+// does to it before code generation (kOptimizingPipeline, "none").
 std::string CacheKey(const llvm::Module& module, const llvm::orc::JITTargetMachineBuilder& machine,
                      const std::string& kind, const std::string& pipeline);
 
