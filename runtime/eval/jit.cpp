@@ -397,10 +397,12 @@ std::unique_ptr<LlvmNativeCode> LlvmNativeCode::Compile(const Program& program, 
   module->setDataLayout((*jit)->getDataLayout());
   module->setTargetTriple((*jit)->getTargetTriple().str());
   bool emitted[kPhases] = {};
+  const std::vector<bool> fixed_constants = FixedConstantSlots(program);
   for (int p = 0; p < kPhases; ++p) {
     if (kPhaseTable[p].once_a_run && !options.once_a_run_phases) continue;
     std::string why;
-    emitted[p] = EmitPhase(*module, kPhaseTable[p].symbol, program.*kPhaseTable[p].code, program, options, why);
+    emitted[p] = EmitPhase(*module, kPhaseTable[p].symbol, program.*kPhaseTable[p].code, program, fixed_constants,
+                           options, why);
     if (!emitted[p]) native->fallbacks_.push_back(std::string(kPhaseTable[p].name) + ": " + why);
   }
   const std::string key = CacheKey(*module, *machine, "phases", kOptimizingPipeline);

@@ -34,6 +34,7 @@
 #include "runtime/eval/jit_codegen.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
@@ -87,11 +88,13 @@ bool EndsBlock(const Instr& in) {
 
 class PhaseEmitter final : public InstrEmitter {
  public:
-  PhaseEmitter(llvm::Module& module, const Code& code, const Program& program)
+  PhaseEmitter(llvm::Module& module, const Code& code, const Program& program,
+               const std::vector<bool>& fixed_constants)
       : InstrEmitter(module, llvm::Type::getDoubleTy(module.getContext())),
         code_(code),
         program_(program),
-        stream_(code.run.empty() ? code.instrs : code.run) {}
+        stream_(code.run.empty() ? code.instrs : code.run),
+        fixed_(fixed_constants) {}
 
   bool Emit(const std::string& name, const JitOptions& options, std::string& why);
 
@@ -106,7 +109,14 @@ class PhaseEmitter final : public InstrEmitter {
   }
   llvm::Type* DoublePtr() { return llvm::Type::getDoublePtrTy(module_.getContext()); }
   llvm::Value* SlotPtr(std::uint32_t s) { return b_.CreateConstInBoundsGEP1_64(Double(), v_, s); }
-  llvm::Value* Load(std::uint32_t s) override { return b_.CreateLoad(Double(), Place(s)); }
+  llvm::Value* Load(std::uint32_t s) override {
+    if ((fold_all_ && Fixed(s)) || s == folded_[0] || s == folded_[1]) {
+      return llvm::ConstantFP::get(Double(), program_.initial_values[s]);
+    }
+    return b_.CreateLoad(Double(), Place(s));
+  }
+  bool Fixed(std::uint32_t s) const { return s < fixed_.size() && fixed_[s]; }
+  void ChooseFoldedConstants(const Instr& in);
   void Store(std::uint32_t s, llvm::Value* x) override {
     llvm::Value* place = Place(s);
     if (locals_.contains(s)) written_.insert(s);
@@ -152,6 +162,7 @@ class PhaseEmitter final : public InstrEmitter {
   std::vector<llvm::BasicBlock*> blocks_;  // blocks_[i]: the block instruction i starts, or null
   std::vector<bool> starts_block_;         // blocks_[i] != null
   std::unordered_map<std::size_t, DoLoop> do_loops_;  // by the body's first instruction
+  std::unordered_set<std::uint32_t> do_bounds_;      // their variables, limits and steps
   // While a DO loop's iterations are emitted unchecked: I as an integer,
   // and where each Load's or Store's element k = I + offset is, k - 1 +
   // the array's first slot - I.
@@ -174,6 +185,12 @@ class PhaseEmitter final : public InstrEmitter {
   std::unordered_map<std::uint32_t, llvm::AllocaInst*> locals_;
   std::vector<std::uint32_t> local_order_;  // the locals' slots, in the order they were made
   std::unordered_set<std::uint32_t> written_;  // the locals the code stores to
+  // FixedConstantSlots; those read as IR constants: every one while
+  // fold_all_ is set (a DO loop's check), else the instruction's folded_.
+  static constexpr std::uint32_t kNoSlot = UINT32_MAX;
+  const std::vector<bool>& fixed_;
+  bool fold_all_ = false;
+  std::array<std::uint32_t, 2> folded_ = {kNoSlot, kNoSlot};
 };
 
 // The slot ranges the stream reaches through the slot array, and whether it
@@ -335,7 +352,9 @@ void PhaseEmitter::FindDoLoops() {
   for (std::size_t i = 0; i < stream_.size(); ++i) {
     if (stream_[i].op != Op::Jump || stream_[i].a >= i) continue;
     DoLoop loop = FindDoLoop(stream_, i, starts_block_);
-    if (loop.found()) do_loops_.emplace(loop.body, std::move(loop));
+    if (!loop.found()) continue;
+    do_bounds_.insert({loop.var, loop.end, loop.step});
+    do_loops_.emplace(loop.body, std::move(loop));
   }
 }
 
@@ -389,6 +408,10 @@ std::uint32_t PhaseEmitter::StepSource(const DoLoop& loop) const {
 void PhaseEmitter::EmitUncheckedIterations(const DoLoop& loop) {
   llvm::Type* i64 = b_.getInt64Ty();
   llvm::Value* ok = b_.getTrue();
+  // The check reads the fixed constants (a start, a step, an offset) as IR
+  // constants: it is the JIT's own code, which raises no flag, and LLVM
+  // then folds what it can of it and sees the loop's first index.
+  fold_all_ = true;
   llvm::Value* start_value = Load(loop.var);
   llvm::Value* start = WholeNumber(start_value, ok);
   // I's first value is `start` bit for bit (not -0).
@@ -425,6 +448,7 @@ void PhaseEmitter::EmitUncheckedIterations(const DoLoop& loop) {
     const std::uint32_t first = in.op == Op::Load ? in.a : in.d;
     element_base_[access.instr] = b_.CreateAdd(offset, b_.getInt64(static_cast<std::uint64_t>(first) - 1));
   }
+  fold_all_ = false;
   llvm::LLVMContext& ctx = module_.getContext();
   llvm::BasicBlock* before = b_.GetInsertBlock();
   llvm::BasicBlock* body = llvm::BasicBlock::Create(ctx, "do_unchecked", fn_);
@@ -500,11 +524,34 @@ llvm::Value* PhaseEmitter::CallPow(llvm::Value* x, llvm::Value* y) {
 // phases have: a block's call and --ibm-float's rounding.
 bool PhaseEmitter::EmitInstr(std::size_t i) {
   const Instr& in = stream_[i];
+  ChooseFoldedConstants(in);
+  bool emitted = true;
   switch (in.op) {
-    case Op::HexRound: Store(in.d, CallHexFloatTruncate(Load(in.a))); return true;
-    case Op::Block: Store(in.d, CallBlockAt(i)); return true;
-    default: return EmitValue(in) || EmitControl(i);
+    case Op::HexRound: Store(in.d, CallHexFloatTruncate(Load(in.a))); break;
+    case Op::Block: Store(in.d, CallBlockAt(i)); break;
+    default: emitted = EmitValue(in) || EmitControl(i);
   }
+  folded_ = {kNoSlot, kNoSlot};
+  return emitted;
+}
+
+// Which fixed constants `in` reads as IR constants (folded_): the start,
+// limit or step a DO loop's variables are set to (DO 20 I=2,NM1 copies the
+// constant 2 into I), so that the loop's check (EmitUncheckedIterations)
+// folds and LLVM sees where the loop starts: at 10 cells it runs the heat
+// stencil's 8 iterations written out. Elsewhere a constant in the IR costs
+// as much as its slot's load or more (the JIT's code reaches its constant
+// pool through an absolute address), and an operation of constants alone
+// would be folded by LLVM at compile time, where the compiler leaves
+// 1.0/0.0 for run time to raise its flag. Measured and not kept: 2.0 as a
+// factor (LLVM makes X*2.0 into X+X), which was 5 % faster per RK5 step of
+// the heat equation at 10 cells with normal numbers and 20 % slower once
+// they are subnormal (docs/performance.md).
+void PhaseEmitter::ChooseFoldedConstants(const Instr& in) {
+  folded_ = {kNoSlot, kNoSlot};
+  if (in.op != Op::Mov && in.op != Op::Mov2) return;
+  if (do_bounds_.contains(in.d) && Fixed(in.a)) folded_[0] = in.a;
+  if (in.op == Op::Mov2 && do_bounds_.contains(in.b) && Fixed(in.aux)) folded_[1] = in.aux;
 }
 
 // Jumps, Halt, array elements, Fail and the comparisons with their IF jump.
@@ -621,9 +668,9 @@ std::vector<std::pair<std::string, const void*>> ExternalSymbols(const Program& 
   return symbols;
 }
 
-bool EmitPhase(llvm::Module& module, const std::string& name, const Code& code,
-               const Program& program, const JitOptions& options, std::string& why) {
-  PhaseEmitter emitter(module, code, program);
+bool EmitPhase(llvm::Module& module, const std::string& name, const Code& code, const Program& program,
+               const std::vector<bool>& fixed_constants, const JitOptions& options, std::string& why) {
+  PhaseEmitter emitter(module, code, program, fixed_constants);
   return emitter.Emit(name, options, why);
 }
 

@@ -7,6 +7,7 @@
 
 #include <llvm/IR/Module.h>
 
+#include "runtime/eval/fixed_constants.h"
 #include "runtime/eval/jit.h"
 #include "runtime/methods/tableau.h"
 
@@ -16,9 +17,11 @@ namespace intgrl::runtime {
 // i64 (double* noalias v, const ExecEnv* env) that does what Execute does
 // with `code` (its optimized stream Code::run, or Code::instrs if it has
 // none). Returns false, adding nothing, if the stream has an instruction the
-// generator does not know; `why` then names it.
-bool EmitPhase(llvm::Module& module, const std::string& name, const Code& code,
-               const Program& program, const JitOptions& options, std::string& why);
+// generator does not know; `why` then names it. `fixed_constants` is
+// FixedConstantSlots(program): the code uses those slots' values as IR
+// constants where that lets LLVM fold no operation at compile time.
+bool EmitPhase(llvm::Module& module, const std::string& name, const Code& code, const Program& program,
+               const std::vector<bool>& fixed_constants, const JitOptions& options, std::string& why);
 
 // The C++ functions the phases call, by the names the IR calls them, and
 // their addresses in this process: the intrinsics and blocks of `program`,

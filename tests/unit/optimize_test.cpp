@@ -20,6 +20,7 @@
 
 #include "runtime/compile/compile.h"
 #include "runtime/solve/integrator.h"
+#include "runtime/eval/fixed_constants.h"
 #include "runtime/eval/jit.h"
 #include "runtime/eval/jit_do_loops.h"
 #include "runtime/compile/optimize.h"
@@ -679,6 +680,72 @@ TEST(JitTier, StopsAsInterpreted) {
     ExpectSame(ref, jit);
     EXPECT_EQ(jit.stats.native_phases, 6);
   }
+}
+
+// The literals no code writes may be IR constants in the phases: the
+// JIT folds the start a DO loop's variable is set to (DO 10 I=2,NM1 and
+// DO 20 J=1,3,2 below) and its check, but no operation of constants alone,
+// which LLVM would fold at compile time: the compiler leaves 1.0/0.0 for
+// run time, whose division-by-zero flag the fault check reads (AMIN1 drops
+// the infinity), so native code must divide too and stop where the
+// interpreter stops. Without the fault the values agree bit for bit under
+// every fixed-step method.
+TEST(JitTier, ReadsTheFixedConstantsAsConstantsButDividesByAConstantZeroAtRunTime) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  const std::string model =
+      "TITLE FIXED CONSTANTS\nSTORAGE W(4)\nFIXED I, J, NM1\nPARAM A=3.0, NM1=3\n"
+      "X = INTGRL(1.0, XD)\nXD = -2.0*X + 0.5*(X - A) + W(2)\n"
+      "Y = INTGRL(0.0, YD)\nYD = AMIN1(X*2.0, 0.25) - (X + 1.5)/4.0 + W(3)\n"
+      "PROCEDURE W=SPREAD(X, Y)\n      W(1) = X\n      DO 10 I=2,NM1\n      W(I) = 0.5*(W(I-1) - Y)\n"
+      "   10 CONTINUE\n      DO 20 J=1,3,2\n      W(J+1) = W(J+1) + 0.25*W(J)\n   20 CONTINUE\nENDPRO\n";
+  const std::string tail = "TIMER FINTIM=1.0, DELT=0.125, PRDEL=0.25\nPRINT X, Y, W(1-4)\nEND\nSTOP\n";
+  for (const char* method : {"RK5", "RKSFX", "RECT", "SIMP", "TRAPZ"}) {
+    SCOPED_TRACE(method);
+    Interpreter in;
+    ASSERT_TRUE(in.LoadString("fixed.csmp", model + tail)) << in.RenderDiagnostics();
+    const Output ref = RunProgram(in, in.program(), method);
+    ASSERT_EQ(ref.status, runtime::RunStatus::Ok);
+    ExpectSame(ref, RunProgram(in, in.program(), method, runtime::Tier::Jit));
+  }
+  Interpreter in;
+  ASSERT_TRUE(in.LoadString("fixed.csmp", model + "Z = AMIN1(1.0, 1.0/0.0)\n" + tail)) << in.RenderDiagnostics();
+  const Output ref = RunProgram(in, in.program(), "RK5");
+  ASSERT_EQ(ref.status, runtime::RunStatus::RuntimeError);
+  ASSERT_FALSE(ref.messages.empty());
+  EXPECT_NE(ref.messages.front().find("1 / 0"), std::string::npos) << ref.messages.front();
+  const Output jit = RunProgram(in, in.program(), "RK5", runtime::Tier::Jit);
+  ExpectSame(ref, jit);
+  EXPECT_EQ(jit.stats.native_phases, 6);
+}
+
+// Which slots FixedConstantSlots calls fixed: the literals (2.0, 0.5)
+// that nothing writes, not a PARAM, a state, a variable or TIME; none in a
+// program that calls a block, which gets the whole slot array.
+TEST(JitTier, TheFixedConstantsAreTheLiteralsNoCodeWrites) {
+  Interpreter in;
+  ASSERT_TRUE(in.LoadString("fixed.csmp",
+                            "PARAM A=3.0\nX = INTGRL(1.0, XD)\nXD = -2.0*X + 0.5*A\n"
+                            "TIMER FINTIM=1.0, DELT=0.125\nPRINT X\nEND\nSTOP\n"))
+      << in.RenderDiagnostics();
+  const runtime::Program& p = in.program();
+  const std::vector<bool> fixed = runtime::FixedConstantSlots(p);
+  ASSERT_EQ(fixed.size(), p.slot_count);
+  int literals = 0;
+  for (std::uint32_t s = 0; s < p.slot_count; ++s) {
+    if (p.slots[s].name.empty() && (p.initial_values[s] == 2.0 || p.initial_values[s] == 0.5)) {
+      EXPECT_TRUE(fixed[s]) << "slot " << s;
+      ++literals;
+    }
+  }
+  EXPECT_EQ(literals, 2);
+  for (const char* name : {"A", "X", "XD", "TIME"}) EXPECT_FALSE(fixed[p.find(name)]) << name;
+  Interpreter with_block;
+  ASSERT_TRUE(with_block.LoadString("block.csmp",
+                                    "X = INTGRL(1.0, XD)\nXD = -2.0*X + XL\nXL = DELAY(10, 0.5, X)\n"
+                                    "TIMER FINTIM=1.0, DELT=0.125\nPRINT X\nEND\nSTOP\n"))
+      << with_block.RenderDiagnostics();
+  const std::vector<bool> none = runtime::FixedConstantSlots(with_block.program());
+  EXPECT_EQ(std::count(none.begin(), none.end(), true), 0);
 }
 
 // Opcodes the JIT does not know leave their phase to the interpreter, and
