@@ -173,7 +173,13 @@ class Checker {
         if (n && *n > 0) elements += 3 * std::min(static_cast<std::size_t>(*n), kMaxArrayElements);
       }
     }
-    model_.symbols.reserve(model_.symbols.size() + std::min(elements, kMaxTotalArrayElements));
+    if (elements == 0) return;
+    // And room for the names interned after the arrays (a few dozen in most
+    // listings): the first of them past the capacity doubled the vector,
+    // which wrote the 300,000 element symbols of a large model once more.
+    constexpr std::size_t kLaterNames = 4096;
+    const std::size_t capacity = std::min(elements, kMaxTotalArrayElements) + kLaterNames;
+    model_.symbols.reserve(model_.symbols.size() + capacity);
   }
 
   bool DeclareArray(const std::string& name, int length, SourceSpan span) {
@@ -417,6 +423,11 @@ class Checker {
     std::optional<long> n = ConstantSubscript(*call.args[2]);
     if (y == nullptr || x == nullptr || !n) return;  // reported by DeclareIntgrlArrays
     const ArrayInfo* ic = call.args[0]->kind == ExprKind::Name ? model_.find_array(call.args[0]->name) : nullptr;
+    // Room for the N at once (doubled up to 100,000 the vector wrote them
+    // twice over), still growing geometrically over many array INTGRLs.
+    std::vector<Integrator>& all = model_.integrators;
+    const std::size_t needed = all.size() + static_cast<std::size_t>(*n);
+    if (needed > all.capacity()) all.reserve(std::max(needed, 2 * all.capacity()));
     for (int k = 0; k < static_cast<int>(*n); ++k) {
       Symbol& sym = model_.symbols[y->first + k];
       if (sym.kind == SymbolKind::State) {
