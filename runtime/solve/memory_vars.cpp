@@ -1,8 +1,6 @@
 // Finding the memory slots of a program from its DERIVATIVE code.
 #include "runtime/solve/memory_vars.h"
 
-#include <algorithm>
-
 namespace intgrl::runtime {
 namespace {
 
@@ -18,12 +16,12 @@ bool IsDerivativeSlot(const Program& p, std::uint32_t slot) {
 }  // namespace
 
 MemorySet FindMemorySet(const Program& program) {
+  // The slots are marked, then listed in ascending order from the marks: a
+  // large model's DERIVATIVE writes 100,000 elements, which a sort of the
+  // list took 20 M instructions over at every run's start.
   std::vector<bool> seen(program.slot_count, false);
-  MemorySet set;
   auto add = [&](std::uint32_t slot) {
-    if (slot >= program.slot_count || seen[slot]) return;
-    seen[slot] = true;
-    set.slots.push_back(slot);
+    if (slot < program.slot_count) seen[slot] = true;
   };
   for (const Instr& in : program.derivative.instrs) {
     if (!WritesDestination(in.op) || IsDerivativeSlot(program, in.d)) continue;
@@ -38,7 +36,10 @@ MemorySet FindMemorySet(const Program& program) {
   for (const auto& [begin, end] : program.block_state) {
     for (std::uint32_t s = begin; s < end; ++s) add(s);
   }
-  std::sort(set.slots.begin(), set.slots.end());
+  MemorySet set;
+  for (std::uint32_t s = 0; s < program.slot_count; ++s) {
+    if (seen[s]) set.slots.push_back(s);
+  }
   return set;
 }
 
