@@ -456,6 +456,7 @@ class Compiler {
     if (it != function_index_.end()) return it->second;
     auto index = static_cast<std::uint32_t>(p_.functions.size());
     p_.functions.push_back(f->fn);
+    p_.function_names.emplace_back(f->name);
     function_index_.emplace(f, index);
     return index;
   }

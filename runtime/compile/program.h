@@ -46,6 +46,10 @@ struct Program {
   std::vector<StatementInfo> statements;
   std::vector<std::uint32_t> state_statements;  // the INTGRL statement of each state
   std::vector<stdlib::IntrinsicFn> functions;  // indexed by Instr::aux of Call
+  // Each one's name (SIN, ...): the JIT's module (intgrl_jit.so) has a copy
+  // of the stdlib of its own, whose functions are not at these addresses,
+  // so the JIT tells them apart by name (lane_codegen.cpp).
+  std::vector<std::string> function_names;
   std::vector<stdlib::BlockFn> blocks;         // indexed by Instr::aux of Block
   // Hidden slots of the memory blocks, [begin, end): reset at every run.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> block_state;

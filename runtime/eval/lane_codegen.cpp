@@ -280,9 +280,11 @@ llvm::Value* LaneEmitter::CallChunks(llvm::FunctionCallee callee, const std::vec
 llvm::Value* LaneEmitter::CallIntrinsic(std::uint32_t fn, std::uint32_t first, std::uint32_t count) {
   std::vector<llvm::Value*> operands;
   for (std::uint32_t k = 0; k < count; ++k) operands.push_back(Load(first + k));
-  const stdlib::IntrinsicFn f = program_.functions[fn];
-  if (f == stdlib::FindIntrinsic("SQRT")->fn) return Unary(llvm::Intrinsic::sqrt, operands[0]);
-  if (llvm::Value* v = CallVector(VectorMathFunction(f, vector_calls_.width), operands)) return v;
+  // By name: the functions' addresses are the executable's, not this
+  // module's (Program::function_names).
+  const std::string_view name = fn < program_.function_names.size() ? program_.function_names[fn] : "";
+  if (name == "SQRT") return Unary(llvm::Intrinsic::sqrt, operands[0]);
+  if (llvm::Value* v = CallVector(VectorMathFunction(name, vector_calls_.width), operands)) return v;
   auto* type = llvm::FunctionType::get(Double(), {llvm::Type::getDoublePtrTy(module_.getContext()), b_.getInt32Ty()},
                                        false);
   llvm::FunctionCallee callee = module_.getOrInsertFunction(FunctionSymbol(fn), type);

@@ -53,6 +53,7 @@ constexpr Mapping kMappings[] = {
     {"SIN", "sin", 1, true},      {"COS", "cos", 1, true},    {"EXP", "exp", 1, false},
     {"ALOG", "log", 1, false},    {"ALOG10", "log10", 1, false}, {"ATAN", "atan", 1, false},
     {"TANH", "tanh", 1, false},   {"ATAN2", "atan2", 2, false},
+    {"LOG", "log", 1, false},     {"LOG10", "log10", 1, false},  // ALOG's and ALOG10's other names
 };
 
 // SLEEF 3.5's TRIGRANGEMAX2 and TRIGRANGEMAX for doubles (sleefsimddp.c).
@@ -95,10 +96,9 @@ VectorCalls PlanVectorCalls(int lanes, const std::vector<int>& widths) {
   return {w, (lanes + w - 1) / w};
 }
 
-VectorFunction VectorMathFunction(stdlib::IntrinsicFn fn, int width) {
+VectorFunction VectorMathFunction(std::string_view intrinsic, int width) {
   for (const Mapping& m : kMappings) {
-    const stdlib::Intrinsic* intrinsic = stdlib::FindIntrinsic(m.intrinsic);
-    if (intrinsic != nullptr && intrinsic->fn == fn) return Named(m.sleef, m.arguments, width, m.trigonometric);
+    if (m.intrinsic == intrinsic) return Named(m.sleef, m.arguments, width, m.trigonometric);
   }
   return {};
 }

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -34,9 +35,11 @@ struct VectorCalls {
 };
 VectorCalls PlanVectorCalls(int lanes, const std::vector<int>& widths);
 
-// The SLEEF function of `width` values for the intrinsic `fn` (SIN, COS,
-// EXP, ALOG, ALOG10, ATAN, TANH, ATAN2), with its argument count, or an
-// empty name: it has none.
+// The SLEEF function of `width` values for the intrinsic of that name (SIN,
+// COS, EXP, ALOG, ALOG10, ATAN, TANH, ATAN2, and LOG and LOG10, ALOG's and
+// ALOG10's other names), with its argument count, or an empty name: it has
+// none. By name, not by function: the JIT's module has a copy of the stdlib
+// of its own (Program::function_names).
 //
 // SIN and COS choose their argument reduction once for the whole vector,
 // by its largest |x|: below 15, below 1e14, or beyond (SLEEF's
@@ -54,7 +57,7 @@ struct VectorFunction {
   int arguments = 0;
   std::vector<double> classes;
 };
-VectorFunction VectorMathFunction(stdlib::IntrinsicFn fn, int width);
+VectorFunction VectorMathFunction(std::string_view intrinsic, int width);
 // The same for X**Y with a real exponent (std::pow in the scalar code).
 VectorFunction VectorPowFunction(int width);
 
