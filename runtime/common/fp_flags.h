@@ -27,9 +27,13 @@ inline constexpr unsigned kAllFlags = 0x3fu;
 
 inline void Clear() { _mm_setcsr(_mm_getcsr() & ~kAllFlags); }
 inline bool Raised() { return (_mm_getcsr() & kWatched) != 0; }
+// Raises the invalid-operation flag (the exceptions stay masked): for a
+// check made after an evaluation that raised flags elsewhere (a lane group's).
+inline void RaiseInvalid() { _mm_setcsr(_mm_getcsr() | 0x01u); }
 #else
 inline void Clear() { std::feclearexcept(FE_ALL_EXCEPT); }
 inline bool Raised() { return std::fetestexcept(FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW) != 0; }
+inline void RaiseInvalid() { std::feraiseexcept(FE_INVALID); }
 #endif
 
 }  // namespace intgrl::runtime::fp_flags

@@ -346,6 +346,17 @@ LaneStep LlvmNativeCode::CompileLaneStep(const Tableau& tableau, int width) {
   step.fn = reinterpret_cast<LaneStepFn>(linked.address);
   step.slots = std::move(layout.slots);
   step.written = std::move(layout.written);
+  if (layout.keep) {
+    // In the module just linked: found, or the lanes make their breakpoint
+    // evaluations alone.
+    auto keep = Address(*engine_->jit, symbol + "_keep");
+    if (keep) {
+      step.keep = reinterpret_cast<LaneKeepFn>(*keep);
+      step.keep_written = std::move(layout.keep_written);
+    } else {
+      llvm::consumeError(keep.takeError());
+    }
+  }
   return step;
 }
 

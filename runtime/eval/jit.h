@@ -75,6 +75,12 @@ constexpr std::uint32_t kStraightLineStepStates = 64;
 // the run does not depend on SLEEF's functions. It cannot fault:
 // code that can (GO TO loops, arrays, blocks) has no lane step.
 using LaneStepFn = void (*)(double* vs, const double* t, const double* h, const double* lo, const double* hi);
+// What the run loop does at the breakpoint a lane's step ends at, for W
+// lanes at once on the same interleaved slots: TIME = t (W values), KEEP =
+// 1, DYNAMIC, DERIVATIVE (lane_step.cpp). The same arithmetic as the scalar
+// phases but for DERIVATIVE's vector math; DYNAMIC calls the scalar
+// functions (lane_codegen.h).
+using LaneKeepFn = void (*)(double* vs, const double* t);
 
 // The lane step of one method and width, or why there is none.
 struct LaneStep {
@@ -88,6 +94,10 @@ struct LaneStep {
   std::vector<std::uint32_t> slots;
   std::vector<std::uint32_t> written;
   std::string why_not;  // fn == nullptr: "DERIVATIVE has a GO TO loop", ...
+  // The breakpoint evaluation (null: DYNAMIC has no vector form, and the
+  // lanes make it alone), and what the step and it together write.
+  LaneKeepFn keep = nullptr;
+  std::vector<std::uint32_t> keep_written;
 };
 
 struct JitOptions {

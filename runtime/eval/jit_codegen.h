@@ -48,18 +48,25 @@ bool EmitRungeKuttaStep(llvm::Module& module, const std::string& name, const Tab
 std::vector<std::uint32_t> StageDerivativeSlots(const Program& program);
 
 // What a lane step touches (lane_codegen.cpp), ascending: the slots whose
-// values it needs (what its DERIVATIVE reads before writing it, the states,
-// the derivatives, TIME and KEEP), and those it writes.
+// values it needs (what its DERIVATIVE and DYNAMIC read before writing
+// them, the states, the derivatives, TIME and KEEP), those the step writes,
+// and those the step and its breakpoint evaluation together write (`keep`:
+// there is a breakpoint function, LaneKeepFn).
 struct LaneLayout {
   std::vector<std::uint32_t> slots;
   std::vector<std::uint32_t> written;
+  bool keep = false;
+  std::vector<std::uint32_t> keep_written;
 };
 
 // Adds to `module` the function `name` with the LaneStepFn signature
 // (jit.h): one step of the fixed-step method `tableau` for `width` lanes,
-// with a DERIVATIVE over vectors of its own. False, adding nothing, with
-// `why` saying why, for code the vector form cannot express (a GO TO loop,
-// arrays, blocks, --ibm-float) or more than kStraightLineStepStates states.
+// with a DERIVATIVE over vectors of its own; and, when DYNAMIC has a vector
+// form too, `name`_keep with the LaneKeepFn signature: DYNAMIC and the
+// KEEP = 1 evaluation at the breakpoint the step ends at. False, adding
+// nothing, with `why` saying why, for code the vector form cannot express
+// (a GO TO loop, arrays, blocks, --ibm-float) or more than
+// kStraightLineStepStates states.
 bool EmitLaneStep(llvm::Module& module, const std::string& name, const Tableau& tableau, const Program& program,
                   int width, LaneLayout& layout, std::string& why);
 

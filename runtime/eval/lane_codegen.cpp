@@ -47,16 +47,27 @@ std::string BlockName(stdlib::BlockFn fn) {
   return "a block";
 }
 
+// Which phase a LaneEmitter emits: its code, the function's name, the
+// phase's name in the reasons it gives, and whether its intrinsics are
+// SLEEF's vector functions (false: the scalar ones, per lane).
+struct LanePhase {
+  const Code& code;
+  const char* symbol;
+  const char* name;
+  bool vector_math;
+};
+
 class LaneEmitter final : public InstrEmitter {
  public:
-  LaneEmitter(llvm::Module& module, const Program& program, int width)
+  LaneEmitter(llvm::Module& module, const Program& program, int width, const LanePhase& phase)
       : InstrEmitter(module, llvm::FixedVectorType::get(llvm::Type::getDoubleTy(module.getContext()),
                                                         static_cast<unsigned>(width))),
         program_(program),
-        code_(program.derivative),
+        phase_(phase),
+        code_(phase.code),
         stream_(code_.run.empty() ? code_.instrs : code_.run),
         width_(static_cast<unsigned>(width)),
-        vector_calls_(PlanVectorCalls(width, VectorMathWidths())) {}
+        vector_calls_(phase.vector_math ? PlanVectorCalls(width, VectorMathWidths()) : VectorCalls{}) {}
 
   llvm::Function* Emit(LaneLayout& layout, std::string& why);
 
@@ -90,6 +101,7 @@ class LaneEmitter final : public InstrEmitter {
   llvm::Value* Or(llvm::Value* a, llvm::Value* b);
 
   const Program& program_;
+  const LanePhase phase_;
   const Code& code_;
   const std::vector<Instr>& stream_;
   const unsigned width_;
@@ -110,15 +122,15 @@ bool LaneEmitter::Check(std::string& why) const {
     const Instr& in = stream_[i];
     const std::uint32_t t = JumpTarget(in);
     if (t != kNoTarget && (t <= i || t > stream_.size())) {
-      why = "DERIVATIVE has a GO TO loop (a jump back)";
+      why = std::string(phase_.name) + " has a GO TO loop (a jump back)";
       return false;
     }
     switch (in.op) {
       case Op::Load: case Op::Store: case Op::Fail:
-        why = "DERIVATIVE uses an array element with a computed subscript";
+        why = std::string(phase_.name) + " uses an array element with a computed subscript";
         return false;
       case Op::Block:
-        why = "DERIVATIVE calls " +
+        why = std::string(phase_.name) + " calls " +
               (in.aux < program_.blocks.size() ? BlockName(program_.blocks[in.aux]) : std::string("a block")) +
               ", a block with memory of its own";
         return false;
@@ -139,7 +151,7 @@ llvm::Function* LaneEmitter::Emit(LaneLayout& layout, std::string& why) {
   if (!Check(why)) return nullptr;
   llvm::LLVMContext& ctx = module_.getContext();
   auto* type = llvm::FunctionType::get(b_.getVoidTy(), {llvm::Type::getDoublePtrTy(ctx)}, false);
-  fn_ = llvm::Function::Create(type, llvm::Function::InternalLinkage, "intgrl_lane_derivative", module_);
+  fn_ = llvm::Function::Create(type, llvm::Function::InternalLinkage, phase_.symbol, module_);
   fn_->addFnAttr(llvm::Attribute::NoUnwind);
   // Called at every stage: one copy, as the scalar step calls its DERIVATIVE.
   fn_->addFnAttr(llvm::Attribute::NoInline);
@@ -156,7 +168,7 @@ llvm::Function* LaneEmitter::Emit(LaneLayout& layout, std::string& why) {
     live_ = Or(live_, incoming_[i]);
     if (live_ == nullptr) continue;  // no lane reaches it
     if (!EmitValue(stream_[i]) && !EmitControl(i)) {
-      why = std::string("DERIVATIVE has opcode ") + OpName(stream_[i].op) + ", which lanes do not know";
+      why = std::string(phase_.name) + " has opcode " + OpName(stream_[i].op) + ", which lanes do not know";
       fn_->eraseFromParent();
       return nullptr;
     }
@@ -360,7 +372,13 @@ void LaneEmitter::CompareAndJump(std::size_t i, llvm::Value* condition) {
 
 llvm::Function* EmitLaneDerivative(llvm::Module& module, const Program& program, int width, LaneLayout& layout,
                                    std::string& why) {
-  LaneEmitter emitter(module, program, width);
+  LaneEmitter emitter(module, program, width, {program.derivative, "intgrl_lane_derivative", "DERIVATIVE", true});
+  return emitter.Emit(layout, why);
+}
+
+llvm::Function* EmitLaneDynamic(llvm::Module& module, const Program& program, int width, LaneLayout& layout,
+                                std::string& why) {
+  LaneEmitter emitter(module, program, width, {program.step_start, "intgrl_lane_dynamic", "DYNAMIC", false});
   return emitter.Emit(layout, why);
 }
 

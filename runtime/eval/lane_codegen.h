@@ -1,4 +1,5 @@
-// Internal to runtime/eval/lane_*.cpp: DERIVATIVE over vectors of W lanes.
+// Internal to runtime/eval/lane_*.cpp: DERIVATIVE (and DYNAMIC) over
+// vectors of W lanes.
 #pragma once
 
 #include <string>
@@ -17,5 +18,14 @@ namespace intgrl::runtime {
 // vector form cannot express.
 llvm::Function* EmitLaneDerivative(llvm::Module& module, const Program& program, int width, LaneLayout& layout,
                                    std::string& why);
+
+// The same for DYNAMIC (Program::step_start, the DSL/VS statements outside
+// DERIVATIVE), which a lane step runs at the breakpoint it ends at
+// (lane_step.cpp), as `intgrl_lane_dynamic`. Its intrinsics are the scalar
+// functions, called once per lane, not SLEEF's: DYNAMIC runs once per step,
+// so vector math would gain little there, and the values it computes (the
+// inputs, the commands) stay the scalar run's bits.
+llvm::Function* EmitLaneDynamic(llvm::Module& module, const Program& program, int width, LaneLayout& layout,
+                                std::string& why);
 
 }  // namespace intgrl::runtime

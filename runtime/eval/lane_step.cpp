@@ -7,6 +7,10 @@
 // (lane_codegen.cpp). t, h and the window are each lane's own, so lanes
 // whose steps were shortened to land on their own events still step
 // together. No fast-math flag: every lane's value is its scalar step's.
+// Beside it, the breakpoint the step ends at (LaneKeepFn): DYNAMIC and the
+// KEEP = 1 evaluation, which each lane's run loop would otherwise make
+// alone, with glibc's functions for DERIVATIVE's (docs/performance.md,
+// "Lanes: the sweep targets").
 #include <llvm/IR/IRBuilder.h>
 
 #include "runtime/eval/jit_instr.h"
@@ -23,6 +27,7 @@ class LaneStepEmitter {
         width_(static_cast<unsigned>(width)), derivative_(derivative), n_(program.state_count) {}
 
   bool Emit(const std::string& name);
+  bool EmitKeep(const std::string& name, llvm::Function* dynamic);
 
  private:
   llvm::Type* Double() { return b_.getDoubleTy(); }
@@ -83,6 +88,26 @@ bool LaneStepEmitter::Emit(const std::string& name) {
   return VerifyOrErase(*fn, why);
 }
 
+// `name`: TIME = t and KEEP = 1 in each lane, then DYNAMIC and DERIVATIVE,
+// as the run loop's Breakpoint() makes them after a step.
+bool LaneStepEmitter::EmitKeep(const std::string& name, llvm::Function* dynamic) {
+  llvm::LLVMContext& ctx = module_.getContext();
+  llvm::Type* dptr = llvm::Type::getDoublePtrTy(ctx);
+  auto* type = llvm::FunctionType::get(b_.getVoidTy(), {dptr, dptr}, false);
+  llvm::Function* fn = llvm::Function::Create(type, llvm::Function::ExternalLinkage, name, module_);
+  fn->addFnAttr(llvm::Attribute::NoUnwind);
+  fn->addParamAttr(0, llvm::Attribute::NoAlias);
+  vs_ = fn->getArg(0);
+  b_.SetInsertPoint(llvm::BasicBlock::Create(ctx, "entry", fn));
+  StoreSlot(program_.system_slot(SystemSlot::Time), LoadLanes(fn->getArg(1)));
+  StoreSlot(program_.system_slot(SystemSlot::Keep), Splat(1.0));
+  b_.CreateCall(dynamic, {vs_});
+  b_.CreateCall(derivative_, {vs_});
+  b_.CreateRetVoid();
+  std::string why;
+  return VerifyOrErase(*fn, why);
+}
+
 // The states y0 + h * sum_j w[j] k_j, each sum from zero in j order.
 void LaneStepEmitter::SetStates(const std::vector<double>& w) {
   for (std::uint32_t q = 0; q < n_; ++q) {
@@ -130,11 +155,26 @@ bool EmitLaneStep(llvm::Module& module, const std::string& name, const Tableau& 
   for (std::uint32_t s : layout.written) out[s] = 1;
   for (std::uint32_t s = 0; s < 2 * program.state_count; ++s) in[s] = out[s] = 1;
   for (SystemSlot s : {SystemSlot::Time, SystemSlot::Keep}) in[program.system_slot(s)] = out[program.system_slot(s)] = 1;
+  // The breakpoint evaluation, when DYNAMIC has a vector form (else the
+  // lanes make it alone, and why is not said: the steps are still shared).
+  LaneLayout dynamic_layout;
+  std::string dynamic_why;
+  llvm::Function* dynamic = EmitLaneDynamic(module, program, width, dynamic_layout, dynamic_why);
+  layout.keep = dynamic != nullptr && emitter.EmitKeep(name + "_keep", dynamic);
+  std::vector<char> keep_out = out;
+  if (layout.keep) {
+    for (std::uint32_t s : dynamic_layout.slots) in[s] = 1;
+    for (std::uint32_t s : dynamic_layout.written) keep_out[s] = 1;
+  } else if (dynamic != nullptr) {
+    dynamic->eraseFromParent();
+  }
   layout.slots.clear();
   layout.written.clear();
+  layout.keep_written.clear();
   for (std::uint32_t s = 0; s < program.slot_count; ++s) {
     if (in[s]) layout.slots.push_back(s);
     if (out[s]) layout.written.push_back(s);
+    if (layout.keep && keep_out[s]) layout.keep_written.push_back(s);
   }
   return true;
 }

@@ -26,7 +26,10 @@ class InterpretedCode final : public NativeCode {
     for (const auto& step : lane_steps_) {
       if (step->width == width) return *step;
     }
-    lane_steps_.push_back(std::make_unique<LaneStep>(LaneStep{nullptr, width, {}, {}, why_}));
+    auto step = std::make_unique<LaneStep>();
+    step->width = width;
+    step->why_not = why_;
+    lane_steps_.push_back(std::move(step));
     return *lane_steps_.back();
   }
   int native_phases() const override { return 0; }

@@ -3,10 +3,12 @@
 #include "runtime/run/lane_group.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <boost/context/fiber.hpp>
 #include <boost/context/protected_fixedsize_stack.hpp>
 
+#include "runtime/common/fp_flags.h"
 #include "runtime/methods/tableau.h"
 
 namespace intgrl::runtime {
@@ -27,8 +29,8 @@ struct LaneGroup::Lane {
   // The step handed over, and whether the group made it.
   ModelState* model = nullptr;
   const Tableau* tableau = nullptr;
-  double t = 0.0, h = 0.0, lo = 0.0, hi = 0.0;
-  bool stepped = false;
+  double t = 0.0, h = 0.0, lo = 0.0, hi = 0.0, keep_at = 0.0;
+  LaneHook::Done done;
 };
 
 int HostLaneWidth() {
@@ -48,7 +50,8 @@ LaneGroup::LaneGroup(NativeCode& native, int width)
       t_(static_cast<std::size_t>(width_)),
       h_(static_cast<std::size_t>(width_)),
       lo_(static_cast<std::size_t>(width_)),
-      hi_(static_cast<std::size_t>(width_)) {}
+      hi_(static_cast<std::size_t>(width_)),
+      keep_at_(static_cast<std::size_t>(width_)) {}
 
 LaneGroup::~LaneGroup() = default;
 
@@ -88,8 +91,9 @@ void LaneGroup::Run(const std::function<void(int lane)>& task) {
 
 // Called in lane current_'s fiber: hands the step over and waits for the
 // group to make it.
-bool LaneGroup::Step(ModelState& model, const Tableau& tableau, double t, double h, double lo, double hi) {
-  if (current_ < 0) return false;  // not in one of this group's lanes
+LaneHook::Done LaneGroup::Step(ModelState& model, const Tableau& tableau, double t, double h, double lo, double hi,
+                               double keep_at) {
+  if (current_ < 0) return {};  // not in one of this group's lanes
   Lane& lane = lanes_[static_cast<std::size_t>(current_)];
   lane.model = &model;
   lane.tableau = &tableau;
@@ -97,10 +101,11 @@ bool LaneGroup::Step(ModelState& model, const Tableau& tableau, double t, double
   lane.h = h;
   lane.lo = lo;
   lane.hi = hi;
-  lane.stepped = false;
+  lane.keep_at = keep_at;
+  lane.done = {};
   lane.state = Lane::State::Posted;
   lane.group = std::move(lane.group).resume();
-  return lane.stepped;
+  return lane.done;
 }
 
 const LaneStep& LaneGroup::StepOf(const Tableau& tableau) {
@@ -117,10 +122,10 @@ const LaneStep& LaneGroup::StepOf(const Tableau& tableau) {
 // together, then the lanes are Ready again.
 void LaneGroup::StepPosted() {
   for (Lane& lane : lanes_) {
-    if (lane.state != Lane::State::Posted || lane.stepped) continue;
+    if (lane.state != Lane::State::Posted || lane.done.stepped) continue;
     const LaneStep& step = StepOf(*lane.tableau);
     if (step.fn != nullptr) StepTogether(*lane.tableau, step);
-    lane.stepped = step.fn != nullptr;  // false: the lane steps alone
+    lane.done.stepped = step.fn != nullptr;  // false: the lane steps alone
   }
   for (Lane& lane : lanes_) {
     if (lane.state == Lane::State::Posted) lane.state = Lane::State::Ready;
@@ -128,15 +133,23 @@ void LaneGroup::StepPosted() {
 }
 
 // The steps of every posted lane of `tableau`: their slots into the
-// interleaved array, the lane step, the slots back.
+// interleaved array, the lane step, then the breakpoint evaluation if a
+// lane asked for it, the slots back.
 void LaneGroup::StepTogether(const Tableau& tableau, const LaneStep& step) {
   const std::size_t w = static_cast<std::size_t>(width_);
-  std::vector<int> members;
+  std::vector<int>& members = members_;
+  members.clear();
+  bool keep = false;  // some member asked for its breakpoint evaluation
   for (int i = 0; i < width_; ++i) {
     const Lane& lane = lanes_[static_cast<std::size_t>(i)];
-    if (lane.state == Lane::State::Posted && !lane.stepped && lane.tableau == &tableau) members.push_back(i);
+    if (lane.state == Lane::State::Posted && !lane.done.stepped && lane.tableau == &tableau) {
+      members.push_back(i);
+      keep = keep || !std::isnan(lane.keep_at);
+    }
   }
-  const std::size_t slots = members.empty() ? 0 : lanes_[members[0]].model->program().slot_count;
+  if (members.empty()) return;
+  keep = keep && step.keep != nullptr;
+  const std::size_t slots = lanes_[members[0]].model->program().slot_count;
   if (interleaved_.size() < slots * w) interleaved_.assign(slots * w, 0.0);
   double* vs = interleaved_.data();
   for (int i : members) {
@@ -147,18 +160,69 @@ void LaneGroup::StepTogether(const Tableau& tableau, const LaneStep& step) {
     h_[i] = lane.h;
     lo_[i] = lane.lo;
     hi_[i] = lane.hi;
+    keep_at_[i] = std::isnan(lane.keep_at) ? lane.t + lane.h : lane.keep_at;
   }
+  if (keep) FillIdleColumns(members, step.slots);
   step.fn(vs, t_.data(), h_.data(), lo_.data(), hi_.data());
+  bool flags = false;
+  if (keep) {
+    // A member that did not ask gets its step alone, before the evaluation.
+    for (int i : members) {
+      Lane& lane = lanes_[static_cast<std::size_t>(i)];
+      if (std::isnan(lane.keep_at)) CopyBack(i, step.written);
+    }
+    fp_flags::Clear();
+    step.keep(vs, keep_at_.data());
+    flags = fp_flags::Raised();
+  }
   const long long stage_evaluations = tableau.stages() - 1;
   for (int i : members) {
     Lane& lane = lanes_[static_cast<std::size_t>(i)];
-    double* v = lane.model->slots();
-    for (std::uint32_t s : step.written) v[s] = vs[s * w + static_cast<std::size_t>(i)];
-    lane.model->CountEvaluations(stage_evaluations);
-    lane.stepped = true;
+    const bool kept = keep && !std::isnan(lane.keep_at);
+    if (kept) {
+      CopyBack(i, step.keep_written);
+    } else if (!keep) {
+      CopyBack(i, step.written);
+    }
+    lane.model->CountEvaluations(stage_evaluations + (kept ? 1 : 0));
+    lane.done = {true, kept, kept && flags};
+    kept_steps_ += kept ? 1 : 0;
   }
   lane_steps_ += static_cast<long long>(members.size());
   ++group_steps_;
+}
+
+// The slots `written` of lane i's column back into its run's slots.
+void LaneGroup::CopyBack(int i, const std::vector<std::uint32_t>& written) {
+  const std::size_t w = static_cast<std::size_t>(width_);
+  const double* vs = interleaved_.data();
+  double* v = lanes_[static_cast<std::size_t>(i)].model->slots();
+  for (std::uint32_t s : written) v[s] = vs[s * w + static_cast<std::size_t>(i)];
+}
+
+// The columns of the lanes not stepping now (ended, or of another method)
+// hold what their last step left, or zeros: a breakpoint evaluation of those
+// may raise IEEE flags (0/0 where a branch the lane does not take divides)
+// that the members would then each replay. They get the first member's
+// column, which raises what that member raises.
+void LaneGroup::FillIdleColumns(const std::vector<int>& members, const std::vector<std::uint32_t>& slots) {
+  if (members.size() == static_cast<std::size_t>(width_)) return;
+  const std::size_t w = static_cast<std::size_t>(width_);
+  double* vs = interleaved_.data();
+  const std::size_t from = static_cast<std::size_t>(members[0]);
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < w; ++i) {
+    if (next < members.size() && static_cast<std::size_t>(members[next]) == i) {
+      ++next;
+      continue;
+    }
+    for (std::uint32_t s : slots) vs[s * w + i] = vs[s * w + from];
+    t_[i] = t_[from];
+    h_[i] = h_[from];
+    lo_[i] = lo_[from];
+    hi_[i] = hi_[from];
+    keep_at_[i] = keep_at_[from];
+  }
 }
 
 }  // namespace intgrl::runtime

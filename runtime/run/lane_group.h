@@ -10,7 +10,12 @@
 // their steps in one call of the lane step (NativeCode::LaneStepFor: the
 // phases and the step over <W x double>), copies the slots the step wrote
 // back and resumes the lanes. A lane whose task has ended (no run left) is masked
-// out: its column is not copied back, and the others go on.
+// out: its column is not copied back, and the others go on. A step that
+// ends at a plain grid point (no event there) asks for the breakpoint
+// evaluation too (StepRequest::keep_at): DYNAMIC and the KEEP = 1
+// evaluation are then one more call over the same array (LaneStep::keep),
+// and the lane's run loop only scans for faults, tests FINISH and writes
+// its output.
 //
 // Each lane's arithmetic is its scalar step's but for the vector math
 // (runtime/eval/vector_math.h), so every run gives the same bits whatever W
@@ -49,13 +54,16 @@ class LaneGroup final : public LaneHook {
   // ended.
   void Run(const std::function<void(int lane)>& task);
 
-  bool Step(ModelState& model, const Tableau& tableau, double t, double h, double lo, double hi) override;
+  Done Step(ModelState& model, const Tableau& tableau, double t, double h, double lo, double hi,
+            double keep_at) override;
 
   int width() const { return width_; }
   // Lane steps made, and the group steps they were made in (lane_steps /
   // group_steps / width is how full the lanes were).
   long long lane_steps() const { return lane_steps_; }
   long long group_steps() const { return group_steps_; }
+  // The lane steps that made the breakpoint evaluation at their end too.
+  long long kept_steps() const { return kept_steps_; }
   // Why a method's steps were made alone, once per method: "RK5: ...".
   const std::vector<std::string>& scalar_reasons() const { return scalar_reasons_; }
 
@@ -64,16 +72,20 @@ class LaneGroup final : public LaneHook {
   const LaneStep& StepOf(const Tableau& tableau);
   void StepPosted();
   void StepTogether(const Tableau& tableau, const LaneStep& step);
+  void CopyBack(int lane, const std::vector<std::uint32_t>& written);
+  void FillIdleColumns(const std::vector<int>& members, const std::vector<std::uint32_t>& slots);
 
   NativeCode& native_;
   const int width_;
   std::vector<Lane> lanes_;
   int current_ = -1;  // the lane whose fiber runs
   std::vector<double> interleaved_;  // slot s of lane l at [s*width + l]
-  std::vector<double> t_, h_, lo_, hi_;
+  std::vector<double> t_, h_, lo_, hi_, keep_at_;
   std::vector<std::pair<const Tableau*, const LaneStep*>> steps_;
   long long lane_steps_ = 0;
   long long group_steps_ = 0;
+  long long kept_steps_ = 0;
+  std::vector<int> members_;  // StepTogether's lanes (kept: no allocation per step)
   std::vector<std::string> scalar_reasons_;
 };
 

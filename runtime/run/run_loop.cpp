@@ -149,6 +149,7 @@ class Loop {
   bool Evaluate(double t, bool after_dynamic);
   void WatchFlags();
   bool Breakpoint(double t, double event_time);
+  bool KeptBreakpoint(double t, bool flags);
   bool AfterEvent();
   bool EvaluateAfterOutput();
   void NoteInputChange(bool watch_inputs);
@@ -162,7 +163,7 @@ class Loop {
   // Inline: the plain steps ask before every step (RunPlainSteps).
   [[gnu::always_inline]] Target NextTarget();
   StepRequest RequestFor(const Target& g) const;
-  bool Accept(double reached, const Target& g);
+  bool Accept(const StepResult& r, const Target& g);
   bool FinishInStep();
   bool TakeStep();
   bool PlainBreakpoint(double t);
@@ -206,6 +207,11 @@ class Loop {
   // scan looks at after them.
   std::array<const Code*, 2> breakpoint_phases_;
   const FaultCheck::Scan& breakpoint_scan_;
+  // A lane group may make the breakpoint evaluation at a step's end (a grid
+  // point without an event) with the step: the run's steps go to one, and
+  // the breakpoint has no work but DYNAMIC, the evaluation and the scan (no
+  // block may reset a state or switch, no method history to restart).
+  bool lanes_keep_ = false;
   // FINISH: all slots at the last accepted point, and the states and
   // derivatives at the current one while a crossing is located.
   std::vector<double> previous_;
@@ -270,6 +276,8 @@ Loop::Loop(ModelState& model, const RunSetup& setup, const RunHeader& header, Ob
     end_.resize(2 * static_cast<std::size_t>(model.state_count()));
     met_.resize(static_cast<std::size_t>(finish_->count()));
   }
+  lanes_keep_ = model.lanes_allowed() && plain_ != nullptr && step_model_.switches() == nullptr &&
+                !blocks_set_states_ && switching_outputs_.empty() && !integrator_->restarts_on_input_change();
 }
 
 double Loop::EventAt(double t) const {
@@ -346,6 +354,20 @@ bool Loop::Breakpoint(double t, double event_time) {
     NoteInputChange(watch_inputs);
   }
   return true;
+}
+
+// Breakpoint() at a grid point without an event, whose DYNAMIC and KEEP = 1
+// evaluation the lane group made with the step (StepResult::kept; lanes_keep_
+// says that there is nothing else to do there): the fault scan after them.
+// The IEEE flags are the thread's, which the lanes share, so `flags` (raised
+// in some lane of the group) raises them: the scan then replays this lane's
+// phases, which reports a fault only where this lane's values make one.
+bool Loop::KeptBreakpoint(double t, bool flags) {
+  after_event_ = t;
+  window_lo_ = -kInf;
+  fp_flags::Clear();
+  if (flags) fp_flags::RaiseInvalid();
+  return faults_.Check(model_, breakpoint_phases_, breakpoint_scan_, t, header_.run_number, diags_);
 }
 
 // DYNAMIC and the derivatives just after the event at the last breakpoint
@@ -551,13 +573,14 @@ StepRequest Loop::RequestFor(const Target& g) const {
 
 // The accepted point the step reached: a breakpoint (DYNAMIC, KEEP = 1) or
 // one of a variable-step method's own points (KEEP = 1 only).
-bool Loop::Accept(double reached, const Target& g) {
+bool Loop::Accept(const StepResult& r, const Target& g) {
+  const double reached = r.t;
   if (reached >= g.time) {
     t_ = g.time;
     at_tick_ = g.is_tick;
     if (g.is_tick) tick_ = g.tick;
     if (!std::isnan(g.event_time)) ++stats_.events;
-    return Breakpoint(g.time, g.event_time);
+    return r.kept ? KeptBreakpoint(g.time, r.kept_flags) : Breakpoint(g.time, g.event_time);
   }
   t_ = reached;
   at_tick_ = false;
@@ -625,7 +648,8 @@ bool Loop::ReportNoProgress(const StepResult& r) {
 // restart of the method after a discontinuity.
 bool Loop::TakeStep() {
   const Target g = NextTarget();
-  const StepRequest request = RequestFor(g);
+  StepRequest request = RequestFor(g);
+  if (lanes_keep_ && g.is_tick && std::isnan(g.event_time)) request.keep_at = g.time;
   if (finish_ != nullptr) SaveForFinish();
   if (step_model_.switches() != nullptr) switches_.BeginStep();
   StepResult r = integrator_->Step(step_model_, request);
@@ -638,7 +662,7 @@ bool Loop::TakeStep() {
     t_ = r.t;
     return StopAt(r.t, r.root >= 0 ? r.root : 0, false);
   }
-  if (!Accept(r.t, g)) {
+  if (!Accept(r, g)) {
     ReportFault(model_, header_.run_number, diags_);
     return false;
   }

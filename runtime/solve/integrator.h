@@ -87,6 +87,10 @@ struct StepRequest {
   double t_end = 0.0;    // the breakpoint the step must not pass
   double h_fixed = 0.0;  // fixed-step methods: the step (DELT, or shorter up to an event)
   EvalWindow window;
+  // A step made in a lane group (ModelState::lanes) may make the KEEP = 1
+  // evaluation at its end, DYNAMIC first, at this time (NaN: not asked);
+  // StepResult::kept says whether it did.
+  double keep_at = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct StepResult {
@@ -106,6 +110,8 @@ struct StepResult {
   double stiffness = 0.0;  // DelminReached: rho*DELMIN of the failing step, 0 if unknown
   int root = -1;           // Root: the FINISH condition found
   std::string message;
+  bool kept = false;        // the evaluation StepRequest::keep_at asked for was made
+  bool kept_flags = false;  // kept: it raised an IEEE flag in some lane (LaneHook::Done)
 };
 
 // The FINISH conditions as root functions g_i(t, y) = variable - limit, with

@@ -117,9 +117,14 @@ StepResult ExplicitRungeKutta::Step(StepModel& model, const StepRequest& request
   // A run in a lane group steps with the other lanes (lane_group.h); a
   // method watching switches sees every stage, so it is not handed over.
   ModelState& state = model.model();
-  if (state.lanes_allowed() && model.switches() == nullptr &&
-      state.lanes()->Step(state, tableau_, request.t, request.h_fixed, request.window.lo, request.window.hi)) {
-    return r;
+  if (state.lanes_allowed() && model.switches() == nullptr) {
+    const LaneHook::Done done = state.lanes()->Step(state, tableau_, request.t, request.h_fixed, request.window.lo,
+                                                    request.window.hi, request.keep_at);
+    if (done.stepped) {
+      r.kept = done.kept;
+      r.kept_flags = done.flags;
+      return r;
+    }
   }
   if (!Advance(model, request.t, request.h_fixed, request.window)) r.status = StepResult::Status::Fault;
   return r;

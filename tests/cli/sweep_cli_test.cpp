@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include "runtime/eval/jit.h"
+#include "runtime/eval/vector_math.h"
 #include "tests/support/cpu_lanes.h"
 #include "tests/support/process.h"
 
@@ -134,6 +135,53 @@ TEST(SweepCli, StatsNameTheLaneWidthChosenForTheThreads) {
   EXPECT_EQ(stats("-j 1 --lanes 2"), line(2, 1));
   EXPECT_EQ(stats("-j 8 --lanes auto"), line(std::min(widest, 4), 6));  // six points: six threads
   EXPECT_EQ(stats("-j 2 --lanes 1"), "intgrl sweep: lanes: not used: one lane asked for; runs are scalar, on 2 threads\n");
+}
+
+// The executable's lanes call SLEEF's vector functions (the JIT is a module
+// there, intgrl_jit.so, with a copy of the stdlib of its own: the lane code
+// finds SIN, COS and EXP by name, Program::function_names). S is computed
+// from them at every output point, by the lanes' KEEP = 1 evaluation: its
+// integral over the run differs from the scalar run's (--lanes 1, glibc) in
+// the last bits for some of the eight runs, within 1e-12 (issue 16's
+// bound); were the lanes calling glibc, every row would be the scalar bits.
+// (A state integrates a derivative's last-bit difference away: h times it
+// is below the state's own rounding, so the states here stay the same.)
+TEST(SweepCli, TheExecutablesLanesCallSleefsVectorFunctions) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT: no lanes";
+  if (runtime::VectorMathWidths().empty()) GTEST_SKIP() << "no AVX2 and FMA: the lanes call glibc";
+  TempDir dir;
+  std::string f = Write(dir, "pendulum.csmp", R"(TITLE PENDULUM
+PARAM A=2.0
+OM = INTGRL(0.0, -SIN(TH))
+TH = INTGRL(A, OM)
+S = SIN(7.0*TH) + COS(5.0*OM) + EXP(OM)
+METHOD RK5
+TIMER FINTIM=5.0, DELT=0.01, OUTDEL=0.01, PRDEL=0.5
+PRINT TH
+SAVE S
+END
+STOP
+)");
+  auto integrals = [&](const std::string& lanes) {
+    ProcessResult r =
+        RunIntgrl("sweep " + f + " --grid A=0.5:3:8 --metric 'SI=integral(S)' --quiet -j 1 --lanes " + lanes);
+    EXPECT_EQ(r.exit_status, 0) << r.err;
+    std::vector<double> values;
+    for (const std::string& line : Lines(r.out)) {
+      const std::vector<std::string> fields = Fields(line);
+      if (fields.size() == 3 && fields[0] != "RUN") values.push_back(std::stod(fields[2]));
+    }
+    return values;
+  };
+  const std::vector<double> scalar = integrals("1"), lanes = integrals("4");
+  ASSERT_EQ(scalar.size(), 8u);
+  ASSERT_EQ(lanes.size(), 8u);
+  int differing = 0;
+  for (std::size_t i = 0; i < scalar.size(); ++i) {
+    EXPECT_NEAR(lanes[i], scalar[i], 1e-12 * std::fabs(scalar[i])) << "A index " << i;
+    differing += lanes[i] != scalar[i] ? 1 : 0;
+  }
+  EXPECT_GT(differing, 0);
 }
 
 TEST(SweepCli, ThreadsShardsAndResumeGiveTheSameBytes) {

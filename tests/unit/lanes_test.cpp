@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "intgrl/sweep.h"
+#include "runtime/common/number_format.h"
 #include "runtime/eval/jit.h"
 #include "runtime/eval/vector_math.h"
 #include "runtime/run/lane_group.h"
@@ -74,6 +75,7 @@ struct LaneOutputs {
   std::vector<Output> outputs;
   long long lane_steps = 0;
   long long group_steps = 0;
+  long long kept_steps = 0;
   std::vector<std::string> scalar_reasons;
 };
 
@@ -92,6 +94,7 @@ LaneOutputs Lanes(const Interpreter& in, const std::vector<Job>& jobs, int width
   });
   out.lane_steps = group.lane_steps();
   out.group_steps = group.group_steps();
+  out.kept_steps = group.kept_steps();
   out.scalar_reasons = group.scalar_reasons();
   return out;
 }
@@ -295,6 +298,113 @@ TEST(Lanes, AppendixBGridIsTheScalarRunsForAnyWidthAndLane) {
   std::vector<Job> reversed(jobs.rbegin(), jobs.rend());
   ExpectLanesAreScalar(in, reversed, 4, "grid reversed");
   ExpectLanesAreScalar(in, reversed, 3, "grid reversed");
+}
+
+// DYNAMIC in the lanes: the DSL/VS statements outside DERIVATIVE run at
+// every breakpoint, made with the lanes' step (LaneStep::keep), each lane
+// taking its own branch of an IF on TIME. DYNAMIC's SIN and EXP are the
+// scalar functions there, so the rows are the scalar runs' bits; U at each
+// row is also computed here from its definition, U = A*SIN(3*TIME), plus
+// EXP(-TIME) once TIME passes C.
+TEST(Lanes, DynamicRunsInTheLanesWithEachLanesBranch) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  Interpreter in;
+  LoadText(in, R"(TITLE DYNAMIC IN LANES
+PARAM A=1.0, C=0.5
+INITIAL
+      X0 = 0.0
+DYNAMIC
+      U = A*SIN(3.0*TIME)
+      IF (TIME.GT.C) THEN
+         U = U+EXP(-TIME)
+      ENDIF
+DERIVATIVE
+      XDOT = U-X
+      X = INTGRL(X0,XDOT)
+METHOD RK5
+CONTRL FINTIM=1.0, DELT=0.01
+PRINT 0.1, X, U, XDOT
+END
+STOP
+)");
+  std::vector<Job> jobs;
+  for (auto [a, c] : {std::pair{1.0, 0.15}, {2.0, 0.35}, {0.5, 0.55}, {3.0, 0.75}, {1.5, 2.0}}) {
+    jobs.push_back(Job{{{"A", a}, {"C", c}}, ""});
+  }
+  for (int width : {4, 8}) {
+    LaneOutputs lanes = Lanes(in, jobs, width);
+    EXPECT_TRUE(lanes.scalar_reasons.empty());
+    // TIME.GT.C is a time event at C, on the DELT grid here: the step that
+    // ends there makes its breakpoint alone (Breakpoint with the event),
+    // every other step made its breakpoint evaluation in the lanes.
+    long long events = 0;
+    for (const Output& out : lanes.outputs) events += out.stats.events;
+    EXPECT_EQ(events, 4) << "W " << width;  // C = 2 is past FINTIM
+    EXPECT_EQ(lanes.kept_steps, lanes.lane_steps - events) << "W " << width;
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+      const double a = jobs[j].set["A"], c = jobs[j].set["C"];
+      ExpectSame(Scalar(in, jobs[j]), lanes.outputs[j], "A " + std::to_string(a) + ", W " + std::to_string(width));
+      const runtime::Series& s = lanes.outputs[j].runs.at(0);
+      ASSERT_EQ(s.names.at(1), "U");
+      for (std::size_t k = 0; k < s.times.size(); ++k) {
+        const double t = s.times[k];
+        const double u = a * std::sin(3.0 * t) + (t > c ? std::exp(-t) : 0.0);
+        EXPECT_EQ(s.rows[k][1], u) << "A " << a << " at TIME " << t;
+      }
+    }
+  }
+}
+
+// A fault at a breakpoint in one lane: SQRT(B-TIME) is NaN once TIME passes
+// B, and the NaN reaches only a comparison, so only the IEEE flag says so.
+// The lanes' breakpoint evaluation raises it for the group; each lane's
+// fault scan then replays its own phases: the lanes with B = 0.255 and 0.555
+// stop at the first grid point past B (26*DELT and 56*DELT) with the scalar run's
+// message, the others run on to FINTIM. A lane with D = 0 divides by D in
+// an IF branch it does not take: the vector code divides in every lane, the
+// flag is raised at every step, and the replay finds no fault, as the
+// scalar run, which never divides, reports none.
+TEST(Lanes, AFaultAtABreakpointStopsItsLaneAlone) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  Interpreter in;
+  LoadText(in, R"(TITLE A FAULT IN ONE LANE
+PARAM B=2.0, D=1.0
+DERIVATIVE
+NOSORT
+      IF (SQRT(B-TIME).GT.100.0) Z = 1.0
+      Y = 0.0
+      IF (D.NE.0.0) Y = 1.0/D
+      X = INTGRL(0.0,Y)
+METHOD RK5
+TIMER FINTIM=1.0, DELT=0.01, PRDEL=0.1
+PRINT X, Y
+END
+STOP
+)");
+  std::vector<Job> jobs = {Job{{{"B", 2.0}, {"D", 1.0}}, ""}, Job{{{"B", 0.255}, {"D", 2.0}}, ""},
+                           Job{{{"B", 3.0}, {"D", 0.0}}, ""}, Job{{{"B", 0.555}, {"D", 4.0}}, ""}};
+  LaneOutputs lanes = Lanes(in, jobs, 4);
+  EXPECT_TRUE(lanes.scalar_reasons.empty());
+  EXPECT_GT(lanes.kept_steps, 0);
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    const double b = jobs[j].set["B"], d = jobs[j].set["D"];
+    ExpectSame(Scalar(in, jobs[j]), lanes.outputs[j], "B " + std::to_string(b));
+    const Output& out = lanes.outputs[j];
+    if (b < 1.0) {
+      EXPECT_EQ(out.status, runtime::RunStatus::RuntimeError) << "B " << b;
+      ASSERT_EQ(out.messages.size(), 1u) << "B " << b;
+      EXPECT_NE(out.messages[0].find("SQRT"), std::string::npos) << out.messages[0];
+      // The first grid point past B: TIME = k*DELT, k = 26 or 56.
+      const std::string at = runtime::FormatRoundTrip((b < 0.5 ? 26 : 56) * 0.01);
+      EXPECT_NE(out.messages[0].find("TIME = " + at + " "), std::string::npos) << out.messages[0];
+    } else {
+      EXPECT_EQ(out.status, runtime::RunStatus::Ok) << "B " << b;
+      EXPECT_TRUE(out.messages.empty()) << "B " << b << ": " << out.messages.front();
+      // X = Y*TIME, Y = 1/D (0 for D = 0).
+      const runtime::Series& s = out.runs.at(0);
+      EXPECT_NEAR(s.rows.back().at(0), (d == 0.0 ? 0.0 : 1.0 / d) * 1.0, 1e-12) << "B " << b;
+    }
+  }
 }
 
 // FINISH at a different time in each lane: X = R*TIME reaches 0.5 at TIME
