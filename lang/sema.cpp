@@ -208,7 +208,7 @@ class Checker {
     // The elements are not interned: FindElement resolves their names.
     ElementNames names(name);
     for (int k = 1; k <= length; ++k) {
-      model_.symbols.push_back(Symbol{names.Next(), SymbolKind::Variable, false, false, {}, {}});
+      model_.symbols.emplace_back(names.Next());  // in place: a plain variable, unset
     }
     model_.arrays.push_back(a);
     return true;
@@ -1343,23 +1343,23 @@ class Checker {
                     "SYMBOLIC NAME EXCEEDS 6 CHARACTERS: " + a.name + " has " +
                         std::to_string(a.name.size()) + " (CSMP message 138)");
     }
-    for (const Symbol& s : model_.symbols) {
-      if (s.name.size() <= kMaxNameLength || s.name.back() == ')') continue;
+    ForEachNonElement([&](const Symbol& s) {
+      if (s.name.size() <= kMaxNameLength || s.name.back() == ')') return;
       SourceSpan at = s.first_def.loc.valid() ? s.first_def : s.first_use;
       diags_.report(DiagCode::NameTooLong, at,
                     "SYMBOLIC NAME EXCEEDS 6 CHARACTERS: " + s.name + " has " +
                         std::to_string(s.name.size()) + " (CSMP message 138)");
-    }
+    });
   }
 
-  void ReportUndefined() {
-    // The arrays' elements, [first, end) each, are passed over a run at a
-    // time: a large model has hundreds of thousands and a few dozen others.
+  // Calls f(symbol) for every symbol that is not an array element, in id
+  // order. The elements, [first, first + length) of each array, are passed
+  // over a run at a time: a large model has hundreds of thousands of them
+  // and a few dozen other names.
+  template <typename F>
+  void ForEachNonElement(F f) {
     std::vector<std::pair<int, int>> elements;
-    for (const ArrayInfo& a : model_.arrays) {
-      elements.emplace_back(a.first, a.first + a.length);
-      ReportUndefinedArray(a);
-    }
+    for (const ArrayInfo& a : model_.arrays) elements.emplace_back(a.first, a.first + a.length);
     std::sort(elements.begin(), elements.end());
     auto run = elements.begin();
     const int count = static_cast<int>(model_.symbols.size());
@@ -1369,16 +1369,22 @@ class Checker {
         id = run->second - 1;
         continue;
       }
-      Symbol& s = model_.symbols[id];
-      if (s.kind != SymbolKind::Variable || s.assigned) continue;
+      f(model_.symbols[id]);
+    }
+  }
+
+  void ReportUndefined() {
+    for (const ArrayInfo& a : model_.arrays) ReportUndefinedArray(a);
+    ForEachNonElement([&](Symbol& s) {
+      if (s.kind != SymbolKind::Variable || s.assigned) return;
       if (s.name == "PI") {
         s.kind = SymbolKind::Predefined;
-        continue;
+        return;
       }
       diags_.report(DiagCode::UndefinedName, s.first_use,
                     s.name + " is used but never set; it is zero (CSMP message 130)" +
                         DidYouMean(s.name, KnownNames()));
-    }
+    });
   }
 
   // The names a listing gives values to: what a misspelt name may have meant.
