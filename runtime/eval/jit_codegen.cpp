@@ -544,9 +544,9 @@ bool PhaseEmitter::EmitInstr(std::size_t i) {
 // pool through an absolute address), and an operation of constants alone
 // would be folded by LLVM at compile time, where the compiler leaves
 // 1.0/0.0 for run time to raise its flag. Measured and not kept: 2.0 as a
-// factor (LLVM makes X*2.0 into X+X), which was 5 % faster per RK5 step of
-// the heat equation at 10 cells with normal numbers and 20 % slower once
-// they are subnormal (docs/performance.md).
+// factor (LLVM makes X*2.0 into X+X), no faster for RK5 on the heat
+// equation at 10 cells with normal numbers and 20 % slower once they are
+// subnormal (docs/performance.md).
 void PhaseEmitter::ChooseFoldedConstants(const Instr& in) {
   folded_ = {kNoSlot, kNoSlot};
   if (in.op != Op::Mov && in.op != Op::Mov2) return;
