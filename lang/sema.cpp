@@ -208,7 +208,7 @@ class Checker {
     // The elements are not interned: FindElement resolves their names.
     ElementNames names(name);
     for (int k = 1; k <= length; ++k) {
-      model_.symbols.emplace_back(names.Next());  // in place: a plain variable, unset
+      model_.symbols.push_back(Symbol{names.Next()});  // a plain variable, unset
     }
     model_.arrays.push_back(a);
     return true;

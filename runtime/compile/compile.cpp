@@ -125,7 +125,7 @@ class Compiler {
   std::uint32_t AddSlot(const std::string& name, lang::SymbolKind kind, double value = 0.0,
                         bool indexed = true) {
     auto slot = static_cast<std::uint32_t>(p_.slots.size());
-    p_.slots.emplace_back(name, kind);  // in place: one copy of the name
+    p_.slots.push_back(SlotInfo{name, kind});  // one copy of the name, moved in
     p_.initial_values.push_back(value);
     if (indexed && !name.empty()) p_.slot_of.emplace(name, slot);
     return slot;
@@ -169,7 +169,7 @@ class Compiler {
         }
       }
       symbol_slot_[id] = slot;
-      p_.slots.emplace_back(s.name, s.kind, s.is_integer);
+      p_.slots.push_back(SlotInfo{s.name, s.kind, s.is_integer});
       p_.initial_values.push_back(s.kind == lang::SymbolKind::Predefined ? RealValue(kPi) : 0.0);
     }
     NameElementSlots();
