@@ -345,6 +345,7 @@ LaneStep LlvmNativeCode::CompileLaneStep(const Tableau& tableau, int width) {
   (linked.cached ? objects_loaded_ : objects_compiled_) += 1;
   step.fn = reinterpret_cast<LaneStepFn>(linked.address);
   step.slots = std::move(layout.slots);
+  step.varying = std::move(layout.varying);
   step.written = std::move(layout.written);
   if (layout.keep) {
     // In the module just linked: found, or the lanes make their breakpoint

@@ -94,6 +94,13 @@ struct LaneStep {
   std::vector<std::uint32_t> slots;
   std::vector<std::uint32_t> written;
   std::string why_not;  // fn == nullptr: "DERIVATIVE has a GO TO loop", ...
+  // Of `slots`, those that may change within a run: the states, the
+  // derivatives, the system variables and what DYNAMIC or DERIVATIVE
+  // writes. The others (PARAM and CONST values, constants, what INITIAL
+  // sets) keep their values from a run's first step to its last, so a lane
+  // group copies them in at a lane's first step of each run only
+  // (LaneHook::RunStarts).
+  std::vector<std::uint32_t> varying;
   // The breakpoint evaluation (null: DYNAMIC has no vector form, and the
   // lanes make it alone), and what the step and it together write.
   LaneKeepFn keep = nullptr;

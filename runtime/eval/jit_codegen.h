@@ -54,6 +54,7 @@ std::vector<std::uint32_t> StageDerivativeSlots(const Program& program);
 // there is a breakpoint function, LaneKeepFn).
 struct LaneLayout {
   std::vector<std::uint32_t> slots;
+  std::vector<std::uint32_t> varying;  // of slots, those that may change within a run (LaneStep::varying)
   std::vector<std::uint32_t> written;
   bool keep = false;
   std::vector<std::uint32_t> keep_written;

@@ -168,11 +168,27 @@ bool EmitLaneStep(llvm::Module& module, const std::string& name, const Tableau& 
   } else if (dynamic != nullptr) {
     dynamic->eraseFromParent();
   }
+  // What may change within a run: the system slots and those before them,
+  // and whatever DYNAMIC or DERIVATIVE writes (either of their streams).
+  std::vector<char> varies(program.slot_count, 0);
+  const std::uint32_t first_variable = program.system_slot(SystemSlot::Count);
+  for (std::uint32_t s = 0; s < first_variable && s < program.slot_count; ++s) varies[s] = 1;
+  for (const Code* code : {&program.step_start, &program.derivative}) {
+    for (const std::vector<Instr>* stream : {&code->instrs, &code->run}) {
+      for (const Instr& instr : *stream) {
+        std::uint32_t first = 0, end = 0;
+        WrittenSlots(instr, first, end);
+        for (std::uint32_t s = first; s < end && s < program.slot_count; ++s) varies[s] = 1;
+      }
+    }
+  }
   layout.slots.clear();
+  layout.varying.clear();
   layout.written.clear();
   layout.keep_written.clear();
   for (std::uint32_t s = 0; s < program.slot_count; ++s) {
     if (in[s]) layout.slots.push_back(s);
+    if (in[s] && varies[s]) layout.varying.push_back(s);
     if (out[s]) layout.written.push_back(s);
     if (layout.keep && keep_out[s]) layout.keep_written.push_back(s);
   }

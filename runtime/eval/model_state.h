@@ -40,6 +40,9 @@ class LaneHook {
   // the evaluations are counted.
   virtual Done Step(ModelState& model, const Tableau& tableau, double t, double h, double lo, double hi,
                     double keep_at) = 0;
+  // A run begins its steps in this lane (its INITIAL done, its PARAM values
+  // set): what the group holds of the lane's last run is stale.
+  virtual void RunStarts() = 0;
 };
 
 // The model's slots and its derivative evaluation.

@@ -31,6 +31,9 @@ struct LaneGroup::Lane {
   const Tableau* tableau = nullptr;
   double t = 0.0, h = 0.0, lo = 0.0, hi = 0.0, keep_at = 0.0;
   LaneHook::Done done;
+  // The lane's column of the interleaved array holds its run's values of
+  // the slots that do not vary within a run (LaneStep::varying).
+  bool column_current = false;
 };
 
 int HostLaneWidth() {
@@ -108,6 +111,10 @@ LaneHook::Done LaneGroup::Step(ModelState& model, const Tableau& tableau, double
   return lane.done;
 }
 
+void LaneGroup::RunStarts() {
+  if (current_ >= 0) lanes_[static_cast<std::size_t>(current_)].column_current = false;
+}
+
 const LaneStep& LaneGroup::StepOf(const Tableau& tableau) {
   for (const auto& [t, step] : steps_) {
     if (t == &tableau) return *step;
@@ -150,12 +157,19 @@ void LaneGroup::StepTogether(const Tableau& tableau, const LaneStep& step) {
   if (members.empty()) return;
   keep = keep && step.keep != nullptr;
   const std::size_t slots = lanes_[members[0]].model->program().slot_count;
-  if (interleaved_.size() < slots * w) interleaved_.assign(slots * w, 0.0);
+  if (interleaved_.size() < slots * w) {
+    interleaved_.assign(slots * w, 0.0);
+    for (Lane& lane : lanes_) lane.column_current = false;
+  }
   double* vs = interleaved_.data();
   for (int i : members) {
-    const Lane& lane = lanes_[static_cast<std::size_t>(i)];
+    Lane& lane = lanes_[static_cast<std::size_t>(i)];
     const double* v = lane.model->slots();
-    for (std::uint32_t s : step.slots) vs[s * w + static_cast<std::size_t>(i)] = v[s];
+    // The slots that do not vary within the run once per run, the others
+    // at every step.
+    const std::vector<std::uint32_t>& copied = lane.column_current ? step.varying : step.slots;
+    for (std::uint32_t s : copied) vs[s * w + static_cast<std::size_t>(i)] = v[s];
+    lane.column_current = true;
     t_[i] = lane.t;
     h_[i] = lane.h;
     lo_[i] = lane.lo;
@@ -217,6 +231,7 @@ void LaneGroup::FillIdleColumns(const std::vector<int>& members, const std::vect
       continue;
     }
     for (std::uint32_t s : slots) vs[s * w + i] = vs[s * w + from];
+    lanes_[i].column_current = false;  // now another lane's values
     t_[i] = t_[from];
     h_[i] = h_[from];
     lo_[i] = lo_[from];

@@ -56,6 +56,7 @@ class LaneGroup final : public LaneHook {
 
   Done Step(ModelState& model, const Tableau& tableau, double t, double h, double lo, double hi,
             double keep_at) override;
+  void RunStarts() override;
 
   int width() const { return width_; }
   // Lane steps made, and the group steps they were made in (lane_steps /

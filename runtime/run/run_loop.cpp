@@ -741,6 +741,7 @@ bool Loop::RunPlainSteps() {
 }
 
 bool Loop::Run() {
+  if (model_.lanes_allowed()) model_.lanes()->RunStarts();
   const double t0 = TickTime(0);
   t_ = t0;
   if (!Breakpoint(t0, EventAt(t0))) {

@@ -25,6 +25,7 @@
 #include "runtime/common/number_format.h"
 #include "runtime/eval/jit.h"
 #include "runtime/eval/vector_math.h"
+#include "runtime/methods/method_table.h"
 #include "runtime/run/lane_group.h"
 #include "runtime/run/run.h"
 #include "runtime/run/run_specs.h"
@@ -405,6 +406,37 @@ STOP
       EXPECT_NEAR(s.rows.back().at(0), (d == 0.0 ? 0.0 : 1.0 / d) * 1.0, 1e-12) << "B " << b;
     }
   }
+}
+
+// What a lane group copies into the interleaved array at every step, and
+// what only at a lane's first step of a run (LaneStep::varying): in
+// Appendix B the PARAMs K1, MU and G1, and K2, which INITIAL sets, keep
+// their values through a run; the states, TIME, THCOM (DYNAMIC sets it)
+// and the friction slider THS (a memory variable DERIVATIVE sets) may change
+// at any step. (That a lane's next run gets its own values is what the
+// tests of several runs and of the grid check.)
+TEST(Lanes, WhatDoesNotVaryWithinARunIsCopiedOncePerRun) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  Interpreter in;
+  ASSERT_TRUE(in.LoadFile(SourcePath("examples/thesis/appendix_b_sine.csmp")));
+  std::shared_ptr<runtime::NativeCode> native = runtime::NativeCode::Compile(in.program());
+  const runtime::LaneStep& step = native->LaneStepFor(*runtime::FindMethod("RK5")->tableau, 4);
+  ASSERT_NE(step.fn, nullptr) << step.why_not;
+  auto holds = [](const std::vector<std::uint32_t>& list, std::uint32_t s) {
+    return std::find(list.begin(), list.end(), s) != list.end();
+  };
+  const runtime::Program& p = in.program();
+  for (const char* name : {"K1", "MU", "G1", "K2"}) {
+    const std::uint32_t s = p.slot_of.at(name);
+    EXPECT_TRUE(holds(step.slots, s)) << name;
+    EXPECT_FALSE(holds(step.varying, s)) << name;
+  }
+  for (const char* name : {"TH", "XDOT", "THCOM", "THS"}) {
+    EXPECT_TRUE(holds(step.varying, p.slot_of.at(name))) << name;
+  }
+  EXPECT_TRUE(holds(step.varying, p.system_slot(runtime::SystemSlot::Time)));
+  for (std::uint32_t s : step.varying) EXPECT_TRUE(holds(step.slots, s)) << "slot " << s;
+  EXPECT_LT(step.varying.size(), step.slots.size());
 }
 
 // FINISH at a different time in each lane: X = R*TIME reaches 0.5 at TIME
