@@ -294,7 +294,10 @@ llvm::Value* LaneEmitter::CallIntrinsic(std::uint32_t fn, std::uint32_t first, s
   for (std::uint32_t k = 0; k < count; ++k) operands.push_back(Load(first + k));
   // By name: the functions' addresses are the executable's, not this
   // module's (Program::function_names).
-  const std::string_view name = fn < program_.function_names.size() ? program_.function_names[fn] : "";
+  // Both arms string_views: with a std::string and "" the conditional would
+  // be a temporary std::string, gone before `name` is read.
+  const std::string_view name =
+      fn < program_.function_names.size() ? std::string_view(program_.function_names[fn]) : std::string_view();
   if (name == "SQRT") return Unary(llvm::Intrinsic::sqrt, operands[0]);
   if (llvm::Value* v = CallVector(VectorMathFunction(name, vector_calls_.width), operands)) return v;
   auto* type = llvm::FunctionType::get(Double(), {llvm::Type::getDoublePtrTy(module_.getContext()), b_.getInt32Ty()},
