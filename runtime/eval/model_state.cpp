@@ -69,9 +69,27 @@ void ModelState::Adopt(std::unique_ptr<NativeCode> native) {
 void ModelState::ExpectRun(long long evaluations, const Tableau* step) {
   expected_step_ = step;
   if (compile_at_ > evaluations_ && evaluations >= AutoCompileAt(program_.state_count)) {
-    StartBackgroundCompile();
-    if (background_ != nullptr && WaitsForAPlannedCompile(jit_options_, step)) background_->Wait();
+    if (WaitsForAPlannedCompile(jit_options_, step)) {
+      CompileBeforeTheRun(step);
+    } else {
+      StartBackgroundCompile();
+    }
   }
+}
+
+// The run would only wait for a compile on a thread of its own: the phases
+// compile on this one, as under Tier::Jit, and the step beside them. This
+// thread's heap is the one in huge pages (runtime/cli/huge_pages.cpp): on a
+// thread of their own LLVM's allocations came from a heap of 4 KB pages
+// (about 400 more page faults for Appendix B, 1.05x the CPU time of
+// Tier::Jit; docs/performance.md, "Which tier runs").
+void ModelState::CompileBeforeTheRun(const Tableau* step) {
+  compile_at_ = -1;
+  if (native_ != nullptr || background_ != nullptr) return;
+  JitOptions options = jit_options_;
+  options.step = step;
+  Adopt(NativeCode::Compile(program_, options));
+  native_from_ = evaluations_ + 1;  // the next evaluation is native: --stats says the run waited
 }
 
 // Without LLVM there is nothing to wait for: the empty NativeCode is made

@@ -180,6 +180,7 @@ class ModelState {
   std::unique_ptr<BackgroundCompile> background_;
 
   void CompileNative();
+  void CompileBeforeTheRun(const Tableau* step);
   void StartBackgroundCompile();
   void AdoptIfReady();
   void Adopt(std::unique_ptr<NativeCode> native);
