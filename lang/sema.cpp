@@ -208,7 +208,9 @@ class Checker {
     // The elements are not interned: FindElement resolves their names.
     ElementNames names(name);
     for (int k = 1; k <= length; ++k) {
-      model_.symbols.push_back(Symbol{names.Next()});  // a plain variable, unset
+      Symbol element;  // a plain variable, unset
+      element.name = names.Next();
+      model_.symbols.push_back(std::move(element));
     }
     model_.arrays.push_back(a);
     return true;
@@ -1318,14 +1320,17 @@ class Checker {
   // '_' in names is FORTRAN 90 and DSL/VS (lang/lexer.cpp); a CSMP III deck
   // has letters and digits only (message 111), unless it is one of intgrl's
   // own files (it has an INCLUDE card) and the dialect was not forced.
+  // An array is named once, where it is declared, not at each element
+  // (most of which no statement names).
   void RefuseUnderscores() {
-    for (const Symbol& s : model_.symbols) {
-      if (s.name.find('_') == std::string::npos) continue;
-      SourceSpan at = s.first_def.loc.valid() ? s.first_def : s.first_use;
+    auto refuse = [this](const std::string& name, const SourceSpan& at) {
+      if (name.find('_') == std::string::npos) return;
       diags_.report(DiagCode::IllegalCharacter, at,
-                    "'_' in the name " + s.name + " is a DSL/VS extension; CSMP III names are "
+                    "'_' in the name " + name + " is a DSL/VS extension; CSMP III names are "
                     "letters and digits (CSMP message 111)");
-    }
+    };
+    for (const ArrayInfo& a : model_.arrays) refuse(a.name, a.span);
+    ForEachNonElement([&](const Symbol& s) { refuse(s.name, s.first_def.loc.valid() ? s.first_def : s.first_use); });
   }
 
   // Message 130: names read but never set are zero. PI is predefined.

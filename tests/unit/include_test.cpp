@@ -145,5 +145,20 @@ TEST(Underscores, AreRefusedInACsmp3DeckWithMessage111) {
   EXPECT_TRUE(Has(in.RenderDiagnostics(), "DSL/VS extension")) << in.RenderDiagnostics();
 }
 
+// An array is refused once, where STORAGE declares it, not at each of its
+// elements (which had no location but the first's).
+TEST(Underscores, InAnArrayAreRefusedOnceWhereItIsDeclared) {
+  Interpreter in;
+  EXPECT_FALSE(in.LoadString("model.csmp",
+                             "STORAGE A_B(3)\nINITIAL\n      A_B(1) = 1.0\nDYNAMIC\n"
+                             "      X = INTGRL(0.0, A_B(1))\nTIMER FINTIM=1.0\nPRINT X\nEND\n"));
+  const std::string text = in.RenderDiagnostics();
+  ExpectDiagnosticAt(in, DiagCode::IllegalCharacter, Severity::Error, 1, 9);
+  EXPECT_TRUE(Has(text, "'_' in the name A_B is a DSL/VS extension")) << text;
+  int refusals = 0;
+  for (const auto& d : in.diagnostics().all()) refusals += d.code == DiagCode::IllegalCharacter ? 1 : 0;
+  EXPECT_EQ(refusals, 1) << text;
+}
+
 }  // namespace
 }  // namespace intgrl
