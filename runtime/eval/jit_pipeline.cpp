@@ -1,11 +1,14 @@
 // The JIT's optimizing passes (jit_pipeline.h).
 //
-// The order is that of LLVM 14's O1 pipeline (PassBuilder's
-// buildO1FunctionSimplificationPipeline and module optimization, as
-// `opt -passes='default<O1>' -print-pipeline-passes` lists them), less
-// the passes for what intgrl's IR never has: coroutines, OpenMP, profiles,
-// lookup tables of relative pointers, remarks. Run on the thesis
-// listings' modules, the IR it leaves is O1's but for a few attributes.
+// A subset of LLVM 14's O1 pipeline (`opt -passes='default<O1>'
+// -print-pipeline-passes` lists it), in its order: the passes that change
+// intgrl's IR. Run by `opt` on the modules of the six thesis listings, the
+// heat equation and two lane steps, the IR left differs from O1's only in
+// function attributes and in the operand order of some commutative
+// multiplies (O1's Reassociate ranks them; either order is the same
+// product), but for the heat stencil's DO loop, which `opt`'s O1 left
+// scalar and the unforced loop vectorizer here vectorizes (the same
+// operations on each element).
 #include "runtime/eval/jit_pipeline.h"
 
 #include <llvm/ADT/Triple.h>
@@ -15,11 +18,8 @@
 #include <llvm/IR/Module.h>
 #include <llvm/Target/TargetMachine.h>
 #include <llvm/Transforms/IPO.h>
-#include <llvm/Transforms/IPO/FunctionAttrs.h>
 #include <llvm/Transforms/InstCombine/InstCombine.h>
 #include <llvm/Transforms/Scalar.h>
-#include <llvm/Transforms/Scalar/SimpleLoopUnswitch.h>
-#include <llvm/Transforms/Utils.h>
 #include <llvm/Transforms/Vectorize.h>
 
 namespace intgrl::runtime {
