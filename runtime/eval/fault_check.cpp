@@ -224,6 +224,16 @@ lang::Diagnostic& ReportAtStatement(lang::DiagnosticSink& diags, lang::DiagCode 
   return d;
 }
 
+// A run [first, end) of slots is [first * width, end * width) of the
+// interleaved array: one loop over consecutive values, as FirstNonFinite's.
+bool LanesFinite(const double* v, std::size_t width, std::span<const std::pair<std::uint32_t, std::uint32_t>> runs) {
+  std::uint64_t carries = 0;
+  for (const auto& [first, end] : runs) {
+    for (std::size_t i = first * width; i < end * width; ++i) carries |= NonFiniteCarry(v[i]);
+  }
+  return (carries >> 63) == 0;
+}
+
 FaultCheck::FaultCheck(const Program& program)
     : program_(program),
       phases_{&program.initial, &program.ic, &program.step_start, &program.derivative, &program.terminal} {

@@ -34,6 +34,11 @@ namespace intgrl::runtime {
 lang::Diagnostic& ReportAtStatement(lang::DiagnosticSink& diags, lang::DiagCode code,
                                     const StatementInfo& s, std::string message);
 
+// Whether the slots `runs` (FaultCheck::Scan::runs) hold finite values in
+// every lane of a lane-interleaved array (slot s of lane l at
+// v[s * width + l]): the scan Check makes, for a lane group's lanes at once.
+bool LanesFinite(const double* v, std::size_t width, std::span<const std::pair<std::uint32_t, std::uint32_t>> runs);
+
 class FaultCheck {
  public:
   // What Check scans after a set of phases: the slots, as ascending runs

@@ -11,39 +11,11 @@
 #include "runtime/eval/background_compile.h"
 #include "runtime/eval/eval.h"
 #include "runtime/eval/jit.h"
+#include "runtime/eval/lane_hook.h"
 #include "runtime/compile/program.h"
 #include "stdlib/functions.h"
 
 namespace intgrl::runtime {
-
-class ModelState;
-
-// A lane group's side of a run's fixed steps (runtime/run/lane_group.h): a
-// run made in a lane hands each step of a fixed-step Runge-Kutta method to
-// it, to be made together with the other lanes' steps.
-class LaneHook {
- public:
-  // What the group made of a step handed to it.
-  struct Done {
-    bool stepped = false;  // false: the caller steps alone
-    // The step's end too: TIME = keep_at, KEEP = 1, DYNAMIC and DERIVATIVE,
-    // as the run loop's breakpoint makes them (not its fault scan) ...
-    bool kept = false;
-    // ... and whether that evaluation raised an IEEE flag (fp_flags.h) in
-    // any lane of the group: the flags are the thread's, not a lane's.
-    bool flags = false;
-  };
-  virtual ~LaneHook() = default;
-  // One step of `tableau` from TIME t over h, the stage times clamped to
-  // [lo, hi], as the native step makes it, and, unless keep_at is NaN, the
-  // breakpoint evaluation at keep_at after it where the group can make it;
-  // the evaluations are counted.
-  virtual Done Step(ModelState& model, const Tableau& tableau, double t, double h, double lo, double hi,
-                    double keep_at) = 0;
-  // A run begins its steps in this lane (its INITIAL done, its PARAM values
-  // set): what the group holds of the lane's last run is stale.
-  virtual void RunStarts() = 0;
-};
 
 // The model's slots and its derivative evaluation.
 class ModelState {

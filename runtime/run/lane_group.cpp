@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <boost/context/fiber.hpp>
 #include <boost/context/protected_fixedsize_stack.hpp>
 
 #include "runtime/common/fp_flags.h"
+#include "runtime/eval/fault_check.h"
 #include "runtime/methods/tableau.h"
 
 namespace intgrl::runtime {
@@ -29,11 +31,15 @@ struct LaneGroup::Lane {
   // The step handed over, and whether the group made it.
   ModelState* model = nullptr;
   const Tableau* tableau = nullptr;
-  double t = 0.0, h = 0.0, lo = 0.0, hi = 0.0, keep_at = 0.0;
+  double t = 0.0, h = 0.0, lo = 0.0, hi = 0.0;
+  LaneHook::Ask ask;
   LaneHook::Done done;
   // The lane's column of the interleaved array holds its run's values of
-  // the slots that do not vary within a run (LaneStep::varying).
+  // the slots that do not vary within a run (LaneStep::varying) ...
   bool column_current = false;
+  // ... and of all the slots the step reads, as the group last copied them
+  // back to the run (no step went on over the column since).
+  bool column_mirrors = false;
 };
 
 int HostLaneWidth() {
@@ -95,7 +101,7 @@ void LaneGroup::Run(const std::function<void(int lane)>& task) {
 // Called in lane current_'s fiber: hands the step over and waits for the
 // group to make it.
 LaneHook::Done LaneGroup::Step(ModelState& model, const Tableau& tableau, double t, double h, double lo, double hi,
-                               double keep_at) {
+                               const Ask& ask) {
   if (current_ < 0) return {};  // not in one of this group's lanes
   Lane& lane = lanes_[static_cast<std::size_t>(current_)];
   lane.model = &model;
@@ -104,7 +110,7 @@ LaneHook::Done LaneGroup::Step(ModelState& model, const Tableau& tableau, double
   lane.h = h;
   lane.lo = lo;
   lane.hi = hi;
-  lane.keep_at = keep_at;
+  lane.ask = ask;
   lane.done = {};
   lane.state = Lane::State::Posted;
   lane.group = std::move(lane.group).resume();
@@ -141,21 +147,31 @@ void LaneGroup::StepPosted() {
 
 // The steps of every posted lane of `tableau`: their slots into the
 // interleaved array, the lane step, then the breakpoint evaluation if a
-// lane asked for it, the slots back.
+// lane asked for it, the further steps every lane asked for while the
+// scan finds nothing, the slots back.
 void LaneGroup::StepTogether(const Tableau& tableau, const LaneStep& step) {
   const std::size_t w = static_cast<std::size_t>(width_);
   std::vector<int>& members = members_;
   members.clear();
-  bool keep = false;  // some member asked for its breakpoint evaluation
+  bool keep = false;      // some member asked for its breakpoint evaluation
+  bool scan = true;       // every member did, and gave its fault scan
+  std::size_t further = SIZE_MAX;  // the further steps every member asked for
   for (int i = 0; i < width_; ++i) {
-    const Lane& lane = lanes_[static_cast<std::size_t>(i)];
+    Lane& lane = lanes_[static_cast<std::size_t>(i)];
     if (lane.state == Lane::State::Posted && !lane.done.stepped && lane.tableau == &tableau) {
       members.push_back(i);
-      keep = keep || !std::isnan(lane.keep_at);
+      const bool asks = !std::isnan(lane.ask.keep_at);
+      keep = keep || asks;
+      scan = scan && asks && !lane.ask.scan.empty();
+      further = std::min(further, lane.ask.further.size());
+    } else {
+      lane.column_mirrors = false;  // the steps below go on over its column
     }
   }
   if (members.empty()) return;
   keep = keep && step.keep != nullptr;
+  scan = scan && keep;
+  const std::size_t steps = scan ? 1 + further : 1;
   const std::size_t slots = lanes_[members[0]].model->program().slot_count;
   if (interleaved_.size() < slots * w) {
     interleaved_.assign(slots * w, 0.0);
@@ -164,46 +180,84 @@ void LaneGroup::StepTogether(const Tableau& tableau, const LaneStep& step) {
   double* vs = interleaved_.data();
   for (int i : members) {
     Lane& lane = lanes_[static_cast<std::size_t>(i)];
-    const double* v = lane.model->slots();
-    // The slots that do not vary within the run once per run, the others
-    // at every step.
-    const std::vector<std::uint32_t>& copied = lane.column_current ? step.varying : step.slots;
-    for (std::uint32_t s : copied) vs[s * w + static_cast<std::size_t>(i)] = v[s];
-    lane.column_current = true;
+    CopyIn(i, step);
     t_[i] = lane.t;
     h_[i] = lane.h;
     lo_[i] = lane.lo;
     hi_[i] = lane.hi;
-    keep_at_[i] = std::isnan(lane.keep_at) ? lane.t + lane.h : lane.keep_at;
+    keep_at_[i] = std::isnan(lane.ask.keep_at) ? lane.t + lane.h : lane.ask.keep_at;
   }
   if (keep) FillIdleColumns(members, step.slots);
-  step.fn(vs, t_.data(), h_.data(), lo_.data(), hi_.data());
+  // The lanes' runs are of one program (the group's native code), so they
+  // scan the same slots.
+  const auto scanned = lanes_[static_cast<std::size_t>(members[0])].ask.scan;
   bool flags = false;
-  if (keep) {
-    // A member that did not ask gets its step alone, before the evaluation.
-    for (int i : members) {
-      Lane& lane = lanes_[static_cast<std::size_t>(i)];
-      if (std::isnan(lane.keep_at)) CopyBack(i, step.written);
+  bool clean = false;  // the last evaluation raised no flag and left every scanned value finite
+  std::size_t made = 0;
+  while (made < steps) {
+    if (made > 0) NextFurtherStep(members, made);
+    step.fn(vs, t_.data(), h_.data(), lo_.data(), hi_.data());
+    if (keep) {
+      // A member that did not ask gets its step alone, before the evaluation.
+      for (int i : members) {
+        Lane& lane = lanes_[static_cast<std::size_t>(i)];
+        if (std::isnan(lane.ask.keep_at)) CopyBack(i, step.written);
+      }
+      fp_flags::Clear();
+      step.keep(vs, keep_at_.data());
+      flags = fp_flags::Raised();
     }
-    fp_flags::Clear();
-    step.keep(vs, keep_at_.data());
-    flags = fp_flags::Raised();
+    ++made;
+    clean = scan && !flags && LanesFinite(vs, w, scanned);
+    if (!clean) break;
   }
   const long long stage_evaluations = tableau.stages() - 1;
+  const int made_steps = static_cast<int>(made);
   for (int i : members) {
     Lane& lane = lanes_[static_cast<std::size_t>(i)];
-    const bool kept = keep && !std::isnan(lane.keep_at);
+    const bool kept = keep && !std::isnan(lane.ask.keep_at);
     if (kept) {
       CopyBack(i, step.keep_written);
     } else if (!keep) {
       CopyBack(i, step.written);
     }
-    lane.model->CountEvaluations(stage_evaluations + (kept ? 1 : 0));
-    lane.done = {true, kept, kept && flags};
-    kept_steps_ += kept ? 1 : 0;
+    // Copied back before the evaluation, which then went on over its column.
+    lane.column_mirrors = kept || !keep;
+    lane.model->CountEvaluations((stage_evaluations + (kept ? 1 : 0)) * made_steps);
+    lane.done = {true, kept, kept && flags, made_steps, kept && clean};
+    kept_steps_ += kept ? made_steps : 0;
   }
-  lane_steps_ += static_cast<long long>(members.size());
-  ++group_steps_;
+  lane_steps_ += static_cast<long long>(members.size()) * made_steps;
+  group_steps_ += made_steps;
+  ++group_calls_;
+}
+
+// Lane i's slots into its column: none when the column holds what the
+// group last copied back and the run has not changed them since, else
+// those that do not vary within a run once per run and the others at
+// every step.
+void LaneGroup::CopyIn(int i, const LaneStep& step) {
+  Lane& lane = lanes_[static_cast<std::size_t>(i)];
+  if (lane.column_current && lane.column_mirrors && lane.ask.slots_unchanged) return;
+  const std::size_t w = static_cast<std::size_t>(width_);
+  double* vs = interleaved_.data();
+  const double* v = lane.model->slots();
+  const std::vector<std::uint32_t>& copied = lane.column_current ? step.varying : step.slots;
+  for (std::uint32_t s : copied) vs[s * w + static_cast<std::size_t>(i)] = v[s];
+  lane.column_current = true;
+}
+
+// The members' k-th step of Ask::further: from where the last one ended,
+// its stage times unclamped.
+void LaneGroup::NextFurtherStep(const std::vector<int>& members, std::size_t k) {
+  for (int i : members) {
+    const Lane& lane = lanes_[static_cast<std::size_t>(i)];
+    t_[i] = keep_at_[i];
+    lo_[i] = -std::numeric_limits<double>::infinity();
+    hi_[i] = std::numeric_limits<double>::infinity();
+    keep_at_[i] = lane.ask.further[k - 1];
+  }
+  FillIdleTimes(members);
 }
 
 // The slots `written` of lane i's column back into its run's slots.
@@ -232,6 +286,20 @@ void LaneGroup::FillIdleColumns(const std::vector<int>& members, const std::vect
     }
     for (std::uint32_t s : slots) vs[s * w + i] = vs[s * w + from];
     lanes_[i].column_current = false;  // now another lane's values
+  }
+  FillIdleTimes(members);
+}
+
+// The columns not stepping now step as the first member does.
+void LaneGroup::FillIdleTimes(const std::vector<int>& members) {
+  if (members.size() == static_cast<std::size_t>(width_)) return;
+  const std::size_t from = static_cast<std::size_t>(members[0]);
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(width_); ++i) {
+    if (next < members.size() && static_cast<std::size_t>(members[next]) == i) {
+      ++next;
+      continue;
+    }
     t_[i] = t_[from];
     h_[i] = h_[from];
     lo_[i] = lo_[from];

@@ -12,10 +12,17 @@
 // back and resumes the lanes. A lane whose task has ended (no run left) is masked
 // out: its column is not copied back, and the others go on. A step that
 // ends at a plain grid point (no event there) asks for the breakpoint
-// evaluation too (StepRequest::keep_at): DYNAMIC and the KEEP = 1
+// evaluation too (LaneHook::Ask::keep_at): DYNAMIC and the KEEP = 1
 // evaluation are then one more call over the same array (LaneStep::keep),
 // and the lane's run loop only scans for faults, tests FINISH and writes
-// its output.
+// its output. When the grid points after it have nothing for the run loop
+// to do (no output row, event or FINISH test: Ask::further), the group
+// makes those steps too in the same call, scanning the lanes' columns for
+// faults after each evaluation as the run loops would (LanesFinite), and
+// stops at the first that raises a flag or leaves a value not finite, or
+// at the fewest steps any lane asked for; the slots stay in the array
+// between them. A lane whose slots are as the group last left them (no
+// evaluation since: Ask::slots_unchanged) is not copied in again.
 //
 // Each lane's arithmetic is its scalar step's but for the vector math
 // (runtime/eval/vector_math.h), so every run gives the same bits whatever W
@@ -55,7 +62,7 @@ class LaneGroup final : public LaneHook {
   void Run(const std::function<void(int lane)>& task);
 
   Done Step(ModelState& model, const Tableau& tableau, double t, double h, double lo, double hi,
-            double keep_at) override;
+            const Ask& ask) override;
   void RunStarts() override;
 
   int width() const { return width_; }
@@ -65,6 +72,9 @@ class LaneGroup final : public LaneHook {
   long long group_steps() const { return group_steps_; }
   // The lane steps that made the breakpoint evaluation at their end too.
   long long kept_steps() const { return kept_steps_; }
+  // The calls of the lane step's function that made the group steps: fewer
+  // when a call makes the steps up to the next output point (Ask::further).
+  long long group_calls() const { return group_calls_; }
   // Why a method's steps were made alone, once per method: "RK5: ...".
   const std::vector<std::string>& scalar_reasons() const { return scalar_reasons_; }
 
@@ -73,19 +83,23 @@ class LaneGroup final : public LaneHook {
   const LaneStep& StepOf(const Tableau& tableau);
   void StepPosted();
   void StepTogether(const Tableau& tableau, const LaneStep& step);
+  void CopyIn(int lane, const LaneStep& step);
   void CopyBack(int lane, const std::vector<std::uint32_t>& written);
   void FillIdleColumns(const std::vector<int>& members, const std::vector<std::uint32_t>& slots);
+  void FillIdleTimes(const std::vector<int>& members);
+  void NextFurtherStep(const std::vector<int>& members, std::size_t k);
 
   NativeCode& native_;
   const int width_;
   std::vector<Lane> lanes_;
   int current_ = -1;  // the lane whose fiber runs
   std::vector<double> interleaved_;  // slot s of lane l at [s*width + l]
-  std::vector<double> t_, h_, lo_, hi_, keep_at_;
+  std::vector<double> t_, h_, lo_, hi_, keep_at_;  // the step of each column
   std::vector<std::pair<const Tableau*, const LaneStep*>> steps_;
   long long lane_steps_ = 0;
   long long group_steps_ = 0;
   long long kept_steps_ = 0;
+  long long group_calls_ = 0;
   std::vector<int> members_;  // StepTogether's lanes (kept: no allocation per step)
   std::vector<std::string> scalar_reasons_;
 };

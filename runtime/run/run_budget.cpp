@@ -1,6 +1,9 @@
 // Run limits: counters compared every step, the clock read every few steps.
 #include "runtime/run/run_budget.h"
 
+#include <algorithm>
+#include <limits>
+
 #include <fmt/format.h>
 
 #include "runtime/common/number_format.h"
@@ -28,6 +31,17 @@ RunStatus RunBudget::Check(long long steps, long long evaluations) {
     if (spent.count() >= limits_.timeout_seconds) return RunStatus::Timeout;
   }
   return RunStatus::Ok;
+}
+
+long long RunBudget::StepsLeft(long long steps, long long evaluations, long long evaluations_per_step) const {
+  long long left = std::numeric_limits<long long>::max();
+  if (limits_.max_steps > 0) left = std::min(left, std::max(0LL, limits_.max_steps - steps));
+  if (limits_.max_evaluations > 0 && evaluations_per_step > 0) {
+    // A step is made while the evaluations before it are below the limit.
+    const long long room = std::max(0LL, limits_.max_evaluations - evaluations);
+    left = std::min(left, (room + evaluations_per_step - 1) / evaluations_per_step);
+  }
+  return left;
 }
 
 std::string RunBudget::Message(RunStatus why, double time, int run, const std::string& time_name) const {

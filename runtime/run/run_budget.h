@@ -24,6 +24,11 @@ class RunBudget {
 
   // Ok, or why the runs must stop now, given the totals so far.
   RunStatus Check(long long steps, long long evaluations);
+  // How many steps of `evaluations_per_step` evaluations each the step and
+  // evaluation limits allow from these totals (checked before each step, as
+  // Check does), or LLONG_MAX: a caller that makes several steps between two
+  // Checks makes no more (the clock and the interrupt are read at each Check).
+  long long StepsLeft(long long steps, long long evaluations, long long evaluations_per_step) const;
   // The message for a reason Check returned.
   std::string Message(RunStatus why, double time, int run, const std::string& time_name) const;
 

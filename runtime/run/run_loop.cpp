@@ -89,6 +89,28 @@ std::vector<std::uint32_t> StepStartWrites(const Program& p) {
   return out;
 }
 
+// Whether the time events read only slots that keep their values through a
+// run (none that DYNAMIC or DERIVATIVE writes), so that the next event from
+// any time can be known before the run gets there.
+bool EventsFixedWithinRun(const Program& p) {
+  std::vector<char> read(p.slot_count, 0);
+  for (std::uint32_t s : p.event_slots) {
+    if (s < p.slot_count) read[s] = 1;
+  }
+  for (const Code* code : {&p.step_start, &p.derivative}) {
+    for (const std::vector<Instr>* stream : {&code->instrs, &code->run}) {
+      for (const Instr& in : *stream) {
+        std::uint32_t first = 0, end = 0;
+        WrittenSlots(in, first, end);
+        for (std::uint32_t s = first; s < end && s < p.slot_count; ++s) {
+          if (read[s]) return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
 // Whether a block may set a state itself (MODINT's reset).
 bool BlocksSetStates(const Program& p) {
   for (const Instr& in : p.derivative.instrs) {
@@ -149,7 +171,7 @@ class Loop {
   bool Evaluate(double t, bool after_dynamic);
   void WatchFlags();
   bool Breakpoint(double t, double event_time);
-  bool KeptBreakpoint(double t, bool flags);
+  bool KeptBreakpoint(double t, const StepResult& r);
   bool AfterEvent();
   bool EvaluateAfterOutput();
   void NoteInputChange(bool watch_inputs);
@@ -161,7 +183,10 @@ class Loop {
     double event_time = kNoEvent;  // the event at time, if any
   };
   // Inline: the plain steps ask before every step (RunPlainSteps).
-  [[gnu::always_inline]] Target NextTarget();
+  [[gnu::always_inline]] Target NextTarget() { return TargetAt(NextTick(), t_); }
+  // The end of a step from `from` towards grid point `tick`.
+  [[gnu::always_inline]] Target TargetAt(long long tick, double from);
+  std::span<const double> FurtherLaneSteps(const Target& g);
   StepRequest RequestFor(const Target& g) const;
   bool Accept(const StepResult& r, const Target& g);
   bool FinishInStep();
@@ -212,6 +237,17 @@ class Loop {
   // the breakpoint has no work but DYNAMIC, the evaluation and the scan (no
   // block may reset a state or switch, no method history to restart).
   bool lanes_keep_ = false;
+  // ... and the plain steps after it, up to the next output point
+  // (LaneHook::Ask::further: no FINISH, no event that a step could move, no
+  // FIXED variable to check at each point), their ends kept here ...
+  bool lanes_further_ = false;
+  std::array<double, 64> further_{};
+  long long evaluations_per_step_ = 0;
+  // ... with what the fault scan looks at (empty: FIXED variables, which
+  // only the run's own scan checks) ...
+  std::span<const std::pair<std::uint32_t, std::uint32_t>> lane_scan_;
+  // ... and whether the slots are as the group's last step left them.
+  bool lane_slots_current_ = false;
   // FINISH: all slots at the last accepted point, and the states and
   // derivatives at the current one while a crossing is located.
   std::vector<double> previous_;
@@ -278,6 +314,10 @@ Loop::Loop(ModelState& model, const RunSetup& setup, const RunHeader& header, Ob
   }
   lanes_keep_ = model.lanes_allowed() && plain_ != nullptr && step_model_.switches() == nullptr &&
                 !blocks_set_states_ && switching_outputs_.empty() && !integrator_->restarts_on_input_change();
+  if (lanes_keep_ && breakpoint_scan_.fixed.empty()) lane_scan_ = breakpoint_scan_.runs;
+  lanes_further_ = !lane_scan_.empty() && finish_ == nullptr && setup.method->tableau != nullptr &&
+                   EventsFixedWithinRun(program_);
+  if (lanes_further_) evaluations_per_step_ = setup.method->tableau->stages();
 }
 
 double Loop::EventAt(double t) const {
@@ -362,11 +402,14 @@ bool Loop::Breakpoint(double t, double event_time) {
 // The IEEE flags are the thread's, which the lanes share, so `flags` (raised
 // in some lane of the group) raises them: the scan then replays this lane's
 // phases, which reports a fault only where this lane's values make one.
-bool Loop::KeptBreakpoint(double t, bool flags) {
+// When the group's own scan of the lanes found nothing (r.kept_scanned),
+// neither would this one.
+bool Loop::KeptBreakpoint(double t, const StepResult& r) {
   after_event_ = t;
   window_lo_ = -kInf;
   fp_flags::Clear();
-  if (flags) fp_flags::RaiseInvalid();
+  if (r.kept_scanned) return true;
+  if (r.kept_flags) fp_flags::RaiseInvalid();
   return faults_.Check(model_, breakpoint_phases_, breakpoint_scan_, t, header_.run_number, diags_);
 }
 
@@ -379,6 +422,7 @@ bool Loop::AfterEvent() {
   const bool watch_inputs = integrator_->restarts_on_input_change() && !held_.empty();
   model_.system(SystemSlot::Time) = after_event_;
   model_.system(SystemSlot::Keep) = 0.0;
+  lane_slots_current_ = false;
   if (!model_.Run(program_.step_start) || !model_.Evaluate(after_event_, false)) return false;
   window_lo_ = after_event_;
   NoteInputChange(watch_inputs);
@@ -392,6 +436,7 @@ bool Loop::AfterEvent() {
 // again, with KEEP = 0 (RKSFX: 1 + 4 evaluations per step).
 bool Loop::EvaluateAfterOutput() {
   if (!setup_.output_evaluation || !at_tick_ || !(PrintTick(tick_) || SaveTick(tick_))) return true;
+  lane_slots_current_ = false;
   return model_.Evaluate(t_, false);
 }
 
@@ -543,14 +588,14 @@ bool Loop::Fail(const StepResult& r) {
   return false;
 }
 
-// The end of the next step: the next grid point that matters, or an event
-// before it (one within the merge tolerance of the grid point is taken to
-// be at it).
-inline Loop::Target Loop::NextTarget() {
+// The end of a step from `from` towards grid point `tick`: that point, or
+// an event before it (one within the merge tolerance of the grid point is
+// taken to be at it). NextTarget(): the next grid point that matters.
+inline Loop::Target Loop::TargetAt(long long tick, double from) {
   Target g;
-  g.tick = NextTick();
+  g.tick = tick;
   g.time = TickTime(g.tick);
-  const double te = next_event_.Next(model_.slots(), t_, control_.event_merge_tolerance);
+  const double te = next_event_.Next(model_.slots(), from, control_.event_merge_tolerance);
   if (te < g.time - Tolerance(g.time)) {
     g.time = te;
     g.is_tick = false;
@@ -580,7 +625,7 @@ bool Loop::Accept(const StepResult& r, const Target& g) {
     at_tick_ = g.is_tick;
     if (g.is_tick) tick_ = g.tick;
     if (!std::isnan(g.event_time)) ++stats_.events;
-    return r.kept ? KeptBreakpoint(g.time, r.kept_flags) : Breakpoint(g.time, g.event_time);
+    return r.kept ? KeptBreakpoint(g.time, r) : Breakpoint(g.time, g.event_time);
   }
   t_ = reached;
   at_tick_ = false;
@@ -644,19 +689,56 @@ bool Loop::ReportNoProgress(const StepResult& r) {
   return false;
 }
 
+// The ends of the steps a lane group may make after the step to g in the
+// same call (LaneHook::Ask::further): the grid points after g up to the
+// next output point or FINTIM, each reached with no event and nothing for
+// the loop to do at the one before but what TakeStep() does for a kept
+// step there (the fault scan, which the group makes), within --max-steps
+// and --max-evaluations. The time events read no slot a step changes, so
+// TargetAt() finds now what it would find at each of those points.
+std::span<const double> Loop::FurtherLaneSteps(const Target& g) {
+  if (!lanes_further_ || !at_tick_ || g.tick != tick_ + 1 || PrintTick(g.tick) || SaveTick(g.tick)) return {};
+  long long most = static_cast<long long>(further_.size());
+  if (setup_.budget != nullptr) {
+    most = std::min(most, setup_.budget->StepsLeft(stats_.steps, model_.evaluations(), evaluations_per_step_) - 1);
+  }
+  std::size_t n = 0;
+  double from = g.time;
+  for (long long tick = g.tick; static_cast<long long>(n) < most && tick < last_tick_; ++tick) {
+    const Target next = TargetAt(tick + 1, from);
+    if (!next.is_tick || !std::isnan(next.event_time) || !(next.time > from)) break;
+    further_[n++] = next.time;
+    from = next.time;
+    if (PrintTick(tick + 1) || SaveTick(tick + 1)) break;
+  }
+  return {further_.data(), n};
+}
+
 // One step of the method, the evaluation at its end, FINISH, output, and a
 // restart of the method after a discontinuity.
 bool Loop::TakeStep() {
-  const Target g = NextTarget();
+  Target g = NextTarget();
   StepRequest request = RequestFor(g);
-  if (lanes_keep_ && g.is_tick && std::isnan(g.event_time)) request.keep_at = g.time;
+  if (lanes_keep_ && g.is_tick && std::isnan(g.event_time)) {
+    request.lane.keep_at = g.time;
+    request.lane.further = FurtherLaneSteps(g);
+    request.lane.scan = lane_scan_;
+    request.lane.slots_unchanged = lane_slots_current_;
+  }
+  lane_slots_current_ = false;
   if (finish_ != nullptr) SaveForFinish();
   if (step_model_.switches() != nullptr) switches_.BeginStep();
   StepResult r = integrator_->Step(step_model_, request);
   if (r.status != StepResult::Status::Ok && r.status != StepResult::Status::Root) return Fail(r);
   if (r.status == StepResult::Status::Ok && !(r.t > t_)) return ReportNoProgress(r);
-  ++stats_.steps;
+  stats_.steps += r.steps;
   step_window_ = request.window;
+  if (r.steps > 1) {
+    // The group made further steps (FurtherLaneSteps): g is the last one's.
+    g.tick += r.steps - 1;
+    g.time = r.t;
+    step_window_ = EvalWindow{-kInf, kInf};
+  }
   if (!model_.block_events().empty()) ReportBlockEvents(model_, diags_);
   if (r.status == StepResult::Status::Root) {
     t_ = r.t;
@@ -666,6 +748,7 @@ bool Loop::TakeStep() {
     ReportFault(model_, header_.run_number, diags_);
     return false;
   }
+  lane_slots_current_ = r.kept;
   if (step_model_.switches() != nullptr && switches_.StepAccepted(r.h, setup_.integrator.delmax)) {
     int steps = 0;
     return ReportChattering(switches_.BusiestInWindow(steps), steps, true, r.h);
@@ -683,8 +766,10 @@ bool Loop::TakeStep() {
   const bool event = t_ == g.time && !std::isnan(g.event_time);
   if (event || state_reset_) {
     integrator_->Start(step_model_, t_, false);
+    lane_slots_current_ = false;
   } else if (input_changed_) {
     integrator_->Start(step_model_, t_, true);
+    lane_slots_current_ = false;
   }
   input_changed_ = false;
   state_reset_ = false;

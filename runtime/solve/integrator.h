@@ -88,9 +88,10 @@ struct StepRequest {
   double h_fixed = 0.0;  // fixed-step methods: the step (DELT, or shorter up to an event)
   EvalWindow window;
   // A step made in a lane group (ModelState::lanes) may make the KEEP = 1
-  // evaluation at its end, DYNAMIC first, at this time (NaN: not asked);
-  // StepResult::kept says whether it did.
-  double keep_at = std::numeric_limits<double>::quiet_NaN();
+  // evaluation at its end, DYNAMIC first (lane.keep_at; NaN: not asked),
+  // and further steps after it (lane.further); StepResult::kept and steps
+  // say what it did.
+  LaneHook::Ask lane;
 };
 
 struct StepResult {
@@ -110,8 +111,14 @@ struct StepResult {
   double stiffness = 0.0;  // DelminReached: rho*DELMIN of the failing step, 0 if unknown
   int root = -1;           // Root: the FINISH condition found
   std::string message;
-  bool kept = false;        // the evaluation StepRequest::keep_at asked for was made
-  bool kept_flags = false;  // kept: it raised an IEEE flag in some lane (LaneHook::Done)
+  // A step made in a lane group (LaneHook::Done): the evaluation
+  // StepRequest::lane.keep_at asked for was made, it raised an IEEE flag in
+  // some lane, the group's scan found nothing, and how many steps were made
+  // (t is the last one's end).
+  bool kept = false;
+  bool kept_flags = false;
+  bool kept_scanned = false;
+  int steps = 1;
 };
 
 // The FINISH conditions as root functions g_i(t, y) = variable - limit, with

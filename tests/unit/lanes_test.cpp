@@ -62,10 +62,11 @@ Output RunJob(const Interpreter& in, const Job& job, const runtime::RunRequest& 
   return out;
 }
 
-// The job alone, interpreted.
-Output Scalar(const Interpreter& in, const Job& job) {
+// The job alone, interpreted, within `limits`.
+Output Scalar(const Interpreter& in, const Job& job, const runtime::RunLimits& limits = {}) {
   runtime::RunRequest request = in.MakeRequest();
   request.tier = runtime::Tier::Interp;
+  request.limits = limits;
   return RunJob(in, job, request);
 }
 
@@ -77,10 +78,12 @@ struct LaneOutputs {
   long long lane_steps = 0;
   long long group_steps = 0;
   long long kept_steps = 0;
+  long long group_calls = 0;
   std::vector<std::string> scalar_reasons;
 };
 
-LaneOutputs Lanes(const Interpreter& in, const std::vector<Job>& jobs, int width) {
+LaneOutputs Lanes(const Interpreter& in, const std::vector<Job>& jobs, int width,
+                  const runtime::RunLimits& limits = {}) {
   std::shared_ptr<runtime::NativeCode> native = runtime::NativeCode::Compile(in.program());
   runtime::LaneGroup group(*native, width);
   LaneOutputs out;
@@ -89,6 +92,7 @@ LaneOutputs Lanes(const Interpreter& in, const std::vector<Job>& jobs, int width
     runtime::RunRequest request = in.MakeRequest();
     request.native = native;
     request.lanes = &group;
+    request.limits = limits;
     for (std::size_t j = static_cast<std::size_t>(lane); j < jobs.size(); j += static_cast<std::size_t>(width)) {
       out.outputs[j] = RunJob(in, jobs[j], request);
     }
@@ -96,6 +100,7 @@ LaneOutputs Lanes(const Interpreter& in, const std::vector<Job>& jobs, int width
   out.lane_steps = group.lane_steps();
   out.group_steps = group.group_steps();
   out.kept_steps = group.kept_steps();
+  out.group_calls = group.group_calls();
   out.scalar_reasons = group.scalar_reasons();
   return out;
 }
@@ -437,6 +442,100 @@ TEST(Lanes, WhatDoesNotVaryWithinARunIsCopiedOncePerRun) {
   EXPECT_TRUE(holds(step.varying, p.system_slot(runtime::SystemSlot::Time)));
   for (std::uint32_t s : step.varying) EXPECT_TRUE(holds(step.slots, s)) << "slot " << s;
   EXPECT_LT(step.varying.size(), step.slots.size());
+}
+
+// The steps between two output points are one call of the group
+// (LaneHook::Ask::further): Appendix B to FINTIM = 0.3 is 3,000 steps of
+// DELT = 1e-4, with a SAVE row every 0.001, that is every 10 steps; the four
+// lanes, whose runs are as long, make them in 300 calls of 10 steps each,
+// and every step's breakpoint evaluation in the lanes, but for one more
+// call: the first step keeps X = XS = TH = THS = 0 (DYNAMIC set THCOM = 0
+// at TIME 0 for all its stages), so its breakpoint evaluation divides 0/0
+// in FM/ABS(FM), an IF branch no lane takes but the vector code computes:
+// the flag stops the group after that step, and steps 2 to 10 are a call
+// of their own.
+TEST(Lanes, TheStepsBetweenOutputPointsAreOneCallOfTheGroup) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  Interpreter in;
+  ASSERT_TRUE(in.LoadFile(SourcePath("examples/thesis/appendix_b_sine.csmp")));
+  std::vector<Job> jobs;
+  for (double k1 : {10.0, 20.0, 30.0, 40.0}) jobs.push_back(Job{{{"K1", k1}, {"FINTIM", 0.3}}, "RK5"});
+  const LaneOutputs lanes = Lanes(in, jobs, 4);
+  for (std::size_t j = 0; j < jobs.size(); ++j) ExpectSame(Scalar(in, jobs[j]), lanes.outputs[j], "K1 " + std::to_string(j));
+  EXPECT_EQ(lanes.group_steps, 3000);
+  EXPECT_EQ(lanes.group_calls, 301);
+  EXPECT_EQ(lanes.lane_steps, 4 * 3000);
+  EXPECT_EQ(lanes.kept_steps, 4 * 3000);
+}
+
+// A value that is not finite between two output points (every 100 steps),
+// where the lanes make several steps in one call: X' = A*X**2 from X = 1 is
+// X = 1/(1 - A*t), with a pole at t = 1/A (step 125, 250 and 333 for A =
+// 8, 4 and 3; A = 0.5 has none before FINTIM), which RK5's steps of 0.001
+// pass within a few steps before X overflows. The group stops its steps at
+// the breakpoint where that lane's values first fail its scan, and that
+// lane's own scan reports it as the scalar run does, at the same step,
+// while the others go on.
+TEST(Lanes, AValueThatIsNotFiniteStopsItsLaneBetweenOutputPoints) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  Interpreter in;
+  LoadText(in, R"(TITLE BLOW-UP BETWEEN OUTPUT POINTS
+PARAM A=1.0
+DERIVATIVE
+      XDOT = A*X*X
+      X = INTGRL(1.0,XDOT)
+METHOD RK5
+TIMER FINTIM=1.0, DELT=0.001, PRDEL=0.1
+PRINT X
+END
+STOP
+)");
+  std::vector<Job> jobs;
+  for (double a : {8.0, 4.0, 0.5, 3.0}) jobs.push_back(Job{{{"A", a}}, ""});
+  const LaneOutputs lanes = Lanes(in, jobs, 4);
+  EXPECT_LT(lanes.group_calls, lanes.group_steps);
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    const double a = jobs[j].set["A"];
+    const Output& out = lanes.outputs[j];
+    ExpectSame(Scalar(in, jobs[j]), out, "A " + std::to_string(a));
+    if (a < 1.0) {
+      EXPECT_EQ(out.status, runtime::RunStatus::Ok);
+      continue;
+    }
+    EXPECT_EQ(out.status, runtime::RunStatus::RuntimeError) << "A " << a;
+    ASSERT_EQ(out.messages.size(), 1u) << "A " << a;
+    // Stopped within a few steps of the pole, between two rows.
+    EXPECT_LE(out.stats.steps, static_cast<long long>(1000 / a) + 5) << "A " << a;
+    EXPECT_GE(out.stats.steps, static_cast<long long>(1000 / a) - 5) << "A " << a;
+    EXPECT_NE(out.stats.steps % 100, 0) << "A " << a;
+  }
+}
+
+// --max-steps and --max-evaluations end a lane's run at the step the scalar
+// run ends at, between two output points (every 10th step): 25 steps, and
+// 101 evaluations: the run's first point makes one, each RK5 step six (five
+// stages and its breakpoint), so the 17th step starts after 97, below the
+// limit, and the 18th would start after 103.
+TEST(Lanes, StepLimitsStopALaneWhereTheScalarRunStops) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  Interpreter in;
+  ASSERT_TRUE(in.LoadFile(SourcePath("examples/thesis/appendix_a_pd_step.csmp")));
+  std::vector<Job> jobs;
+  for (double k1 : {10.0, 20.0, 30.0}) jobs.push_back(Job{{{"K1", k1}, {"DELT", 0.0001}}, "RK5"});
+  runtime::RunLimits steps;
+  steps.max_steps = 25;
+  runtime::RunLimits evaluations;
+  evaluations.max_evaluations = 101;
+  for (const runtime::RunLimits& limits : {steps, evaluations}) {
+    const LaneOutputs lanes = Lanes(in, jobs, 4, limits);
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+      const Output& out = lanes.outputs[j];
+      ExpectSame(Scalar(in, jobs[j], limits), out, "K1 " + std::to_string(jobs[j].set["K1"]));
+      EXPECT_EQ(out.status, runtime::RunStatus::StepLimit);
+      EXPECT_EQ(out.stats.steps, limits.max_steps > 0 ? 25 : 17);
+      EXPECT_EQ(out.stats.evaluations, 1 + 6 * out.stats.steps);
+    }
+  }
 }
 
 // FINISH at a different time in each lane: X = R*TIME reaches 0.5 at TIME
