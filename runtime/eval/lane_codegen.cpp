@@ -24,7 +24,9 @@
 // root, exact as std::sqrt is. The other C++ functions (the other
 // intrinsics, stdlib::PowInteger, and all of them on a CPU without AVX2 and
 // FMA) are called once per lane, by the names the scalar code calls them
-// (ExternalSymbols): there each lane's value is the scalar run's.
+// (ExternalSymbols): there each lane's value is the scalar run's. When
+// every lane's arguments are the same bits (lanes at one TIME), they are
+// called once for all (EachLane), which gives each lane the same value.
 #include "runtime/eval/lane_codegen.h"
 
 #include <algorithm>
@@ -90,6 +92,9 @@ class LaneEmitter final : public InstrEmitter {
   llvm::Value* CallChunks(llvm::FunctionCallee callee, const std::vector<llvm::Value*>& operands);
   llvm::Value* Lanes(llvm::Value* x, unsigned first, unsigned count);
   llvm::Value* CallPowInteger(llvm::Value* base, llvm::Value* exponent) override;
+  template <typename Call>
+  llvm::Value* EachLane(const std::vector<llvm::Value*>& operands, Call call);
+  llvm::Value* SameInEveryLane(const std::vector<llvm::Value*>& operands);
   void CompareAndJump(std::size_t i, llvm::Value* condition);
   void JumpIf(std::uint32_t target, llvm::Value* condition);
 
@@ -287,8 +292,53 @@ llvm::Value* LaneEmitter::CallChunks(llvm::FunctionCallee callee, const std::vec
   return result;
 }
 
+// `call(l)`, a scalar function's call with lane l's operands, for every
+// lane; or one call for all, when every lane's `operands` hold the same
+// bits (lanes stepping together, at one TIME and with the same PARAMs:
+// DYNAMIC's SIN(2*PI*TIME/PERIOD), a constant's R**2), whose value is then
+// each lane's: the same function of the same arguments.
+template <typename Call>
+llvm::Value* LaneEmitter::EachLane(const std::vector<llvm::Value*>& operands, Call call) {
+  llvm::Value* each = llvm::UndefValue::get(Vector());
+  if (width_ == 1) return b_.CreateInsertElement(each, call(0u), std::uint64_t{0});
+  llvm::LLVMContext& ctx = module_.getContext();
+  llvm::BasicBlock* once_block = llvm::BasicBlock::Create(ctx, "same_arguments", fn_);
+  llvm::BasicBlock* each_block = llvm::BasicBlock::Create(ctx, "each_lane", fn_);
+  llvm::BasicBlock* joined = llvm::BasicBlock::Create(ctx, "lanes_called", fn_);
+  b_.CreateCondBr(SameInEveryLane(operands), once_block, each_block);
+  b_.SetInsertPoint(once_block);
+  llvm::Value* once = b_.CreateVectorSplat(width_, call(0u));
+  once_block = b_.GetInsertBlock();
+  b_.CreateBr(joined);
+  b_.SetInsertPoint(each_block);
+  for (unsigned l = 0; l < width_; ++l) each = b_.CreateInsertElement(each, call(l), std::uint64_t{l});
+  each_block = b_.GetInsertBlock();
+  b_.CreateBr(joined);
+  b_.SetInsertPoint(joined);
+  llvm::PHINode* result = b_.CreatePHI(Vector(), 2);
+  result->addIncoming(once, once_block);
+  result->addIncoming(each, each_block);
+  return result;
+}
+
+// An i1: every lane of each of `operands` (vectors of W doubles or
+// integers) holds lane 0's bits.
+llvm::Value* LaneEmitter::SameInEveryLane(const std::vector<llvm::Value*>& operands) {
+  llvm::Value* same = b_.getTrue();
+  llvm::Type* mask = b_.getIntNTy(width_);
+  for (llvm::Value* x : operands) {
+    llvm::Type* bits = llvm::FixedVectorType::get(b_.getIntNTy(x->getType()->getScalarSizeInBits()), width_);
+    llvm::Value* lanes = b_.CreateBitCast(x, bits);
+    llvm::Value* first = b_.CreateShuffleVector(lanes, std::vector<int>(width_, 0));
+    llvm::Value* equal = b_.CreateBitCast(b_.CreateICmpEQ(lanes, first), mask);
+    same = b_.CreateAnd(same, b_.CreateICmpEQ(equal, llvm::Constant::getAllOnesValue(mask)));
+  }
+  return same;
+}
+
 // The intrinsic of each lane, with that lane's arguments: SLEEF's vector
-// function where there is one, else the scalar function once per lane.
+// function where there is one, else the scalar function once per lane
+// (EachLane).
 llvm::Value* LaneEmitter::CallIntrinsic(std::uint32_t fn, std::uint32_t first, std::uint32_t count) {
   std::vector<llvm::Value*> operands;
   for (std::uint32_t k = 0; k < count; ++k) operands.push_back(Load(first + k));
@@ -303,41 +353,32 @@ llvm::Value* LaneEmitter::CallIntrinsic(std::uint32_t fn, std::uint32_t first, s
   auto* type = llvm::FunctionType::get(Double(), {llvm::Type::getDoublePtrTy(module_.getContext()), b_.getInt32Ty()},
                                        false);
   llvm::FunctionCallee callee = module_.getOrInsertFunction(FunctionSymbol(fn), type);
-  llvm::Value* result = llvm::UndefValue::get(Vector());
-  for (unsigned l = 0; l < width_; ++l) {
+  return EachLane(operands, [&](unsigned l) {
     for (std::uint32_t k = 0; k < count; ++k) {
       b_.CreateStore(b_.CreateExtractElement(operands[k], l), b_.CreateConstInBoundsGEP1_64(Double(), args_, k));
     }
-    llvm::Value* r = b_.CreateCall(callee, {args_, b_.getInt32(count)});
-    result = b_.CreateInsertElement(result, r, l);
-  }
-  return result;
+    return b_.CreateCall(callee, {args_, b_.getInt32(count)});
+  });
 }
 
 llvm::Value* LaneEmitter::CallPow(llvm::Value* x, llvm::Value* y) {
   if (llvm::Value* v = CallVector(VectorPowFunction(vector_calls_.width), {x, y})) return v;
   auto* type = llvm::FunctionType::get(Double(), {Double(), Double()}, false);
   llvm::FunctionCallee callee = module_.getOrInsertFunction(kPowSymbol, type);
-  llvm::Value* result = llvm::UndefValue::get(Vector());
-  for (unsigned l = 0; l < width_; ++l) {
-    llvm::Value* r = b_.CreateCall(callee, {b_.CreateExtractElement(x, l), b_.CreateExtractElement(y, l)});
-    result = b_.CreateInsertElement(result, r, l);
-  }
-  return result;
+  return EachLane({x, y}, [&](unsigned l) {
+    return b_.CreateCall(callee, {b_.CreateExtractElement(x, l), b_.CreateExtractElement(y, l)});
+  });
 }
 
 // `exponent`: W i64 values.
 llvm::Value* LaneEmitter::CallPowInteger(llvm::Value* base, llvm::Value* exponent) {
   auto* type = llvm::FunctionType::get(Double(), {Double(), b_.getInt64Ty()}, false);
   llvm::FunctionCallee callee = module_.getOrInsertFunction(kPowIntegerSymbol, type);
-  llvm::Value* result = llvm::UndefValue::get(Vector());
-  for (unsigned l = 0; l < width_; ++l) {
-    llvm::Value* r =
-        b_.CreateCall(callee, {b_.CreateExtractElement(base, l), b_.CreateExtractElement(exponent, l)});
-    result = b_.CreateInsertElement(result, r, l);
-  }
-  return result;
+  return EachLane({base, exponent}, [&](unsigned l) {
+    return b_.CreateCall(callee, {b_.CreateExtractElement(base, l), b_.CreateExtractElement(exponent, l)});
+  });
 }
+
 
 // The lanes at this instruction for which `condition` holds go to `target`;
 // the others go on.

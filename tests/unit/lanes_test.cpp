@@ -361,6 +361,53 @@ STOP
   }
 }
 
+// DYNAMIC's intrinsics in the lanes are the scalar functions, called once
+// for all lanes when every lane's arguments are the same bits (EachLane,
+// lane_codegen.cpp) and once per lane otherwise. The four runs step
+// together, so COS(TIME) and EXP(-TIME) have one argument in every lane,
+// SIN(A*TIME) one per lane (A differs), and (1+TIME)**C two (C = 0.5 or
+// 1.5): each lane's U and V are still glibc's values of its own arguments,
+// computed here, and every row is the scalar run's (with eight lanes, the
+// four idle ones hold copies of the first).
+TEST(Lanes, ScalarFunctionsAreCalledOnceForLanesWithTheSameArguments) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  Interpreter in;
+  LoadText(in, R"(TITLE ONE CALL FOR THE SAME ARGUMENTS
+PARAM A=1.0, C=0.5
+DYNAMIC
+      U = SIN(A*TIME)
+      V = COS(TIME)+EXP(-TIME)
+      P = (1.0+TIME)**C
+DERIVATIVE
+      XDOT = U+V+P-X
+      X = INTGRL(0.0,XDOT)
+METHOD RK5
+TIMER FINTIM=1.0, DELT=0.01, PRDEL=0.1
+PRINT U, V, P, X
+END
+STOP
+)");
+  std::vector<Job> jobs;
+  for (auto [a, c] : {std::pair{1.0, 0.5}, {2.0, 1.5}, {3.0, 0.5}, {4.0, 1.5}}) jobs.push_back(Job{{{"A", a}, {"C", c}}, ""});
+  for (int width : {4, 8}) {
+    const LaneOutputs lanes = Lanes(in, jobs, width);
+    EXPECT_TRUE(lanes.scalar_reasons.empty());
+    EXPECT_EQ(lanes.kept_steps, lanes.lane_steps) << "W " << width;
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+      const double a = jobs[j].set["A"];
+      ExpectSame(Scalar(in, jobs[j]), lanes.outputs[j], "A " + std::to_string(a) + ", W " + std::to_string(width));
+      const runtime::Series& s = lanes.outputs[j].runs.at(0);
+      ASSERT_EQ(s.names.at(0), "U");
+      ASSERT_EQ(s.names.at(1), "V");
+      for (std::size_t k = 0; k < s.times.size(); ++k) {
+        const double t = s.times[k];
+        EXPECT_EQ(s.rows[k][0], std::sin(a * t)) << "A " << a << " at TIME " << t;
+        EXPECT_EQ(s.rows[k][1], std::cos(t) + std::exp(-t)) << "A " << a << " at TIME " << t;
+      }
+    }
+  }
+}
+
 // A fault at a breakpoint in one lane: SQRT(B-TIME) is NaN once TIME passes
 // B, and the NaN reaches only a comparison, so only the IEEE flag says so.
 // The lanes' breakpoint evaluation raises it for the group; each lane's
