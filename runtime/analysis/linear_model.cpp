@@ -89,7 +89,7 @@ bool Linearize(const Interpreter& in, const OperatingPoint& point, const Lineari
   const std::size_t n = program.state_count;
   model.time = point.time;
   model.states.clear();
-  for (std::uint32_t i = 0; i < n; ++i) model.states.push_back(program.slots[i].name);
+  for (std::uint32_t i = 0; i < n; ++i) model.states.push_back(program.slot_name(i));
   model.inputs = request.inputs;
   model.outputs = request.outputs;
   PointEvaluator evaluator(program, point, SlotsOf(program, request.inputs));

@@ -78,8 +78,8 @@ bool PointEvaluator::Evaluate(std::span<const double> variables, std::span<const
   for (std::uint32_t s : output_slots) out.push_back(model_.slots()[s]);
   for (std::size_t i = 0; i < out.size(); ++i) {
     if (std::isfinite(out[i])) continue;
-    message_ = i < n ? fmt::format("the derivative of {} is {}", program_.slots[i].name, out[i])
-                     : fmt::format("{} is {}", program_.slots[output_slots[i - n]].name, out[i]);
+    message_ = i < n ? fmt::format("the derivative of {} is {}", program_.slot_name(i), out[i])
+                     : fmt::format("{} is {}", program_.slot_name(output_slots[i - n]), out[i]);
     return false;
   }
   return true;

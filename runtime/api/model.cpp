@@ -116,8 +116,9 @@ std::uint32_t Model::slot_count() const { return impl_->in.program().slot_count;
 
 std::vector<std::string> Model::variable_names() const {
   std::vector<std::string> names;
-  for (const auto& s : impl_->in.program().slots) {
-    if (!s.name.empty()) names.push_back(s.name);
+  const runtime::Program& program = impl_->in.program();
+  for (std::uint32_t s = 0; s < program.slots.size(); ++s) {
+    if (program.named(s)) names.push_back(program.slot_name(s));
   }
   return names;
 }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <unordered_map>
 
+#include "lang/array_cards.h"
 #include "lang/element_name.h"
 #include "runtime/common/ibm_float.h"
 #include "runtime/compile/time_events.h"
@@ -121,14 +122,22 @@ class Compiler {
   // ---- slots ----
 
   // A new slot; its name (if any) goes into the slot table unless `indexed`
-  // is false (an array element, named there by NameElementSlots).
+  // is false (an array element, named by NameElementSlots).
   std::uint32_t AddSlot(const std::string& name, lang::SymbolKind kind, double value = 0.0,
                         bool indexed = true) {
     auto slot = static_cast<std::uint32_t>(p_.slots.size());
-    p_.slots.push_back(SlotInfo{name, kind});  // one copy of the name, moved in
+    p_.slots.push_back(SlotInfo{kind});
     p_.initial_values.push_back(value);
-    if (indexed && !name.empty()) p_.slot_of.emplace(name, slot);
+    if (indexed && !name.empty()) {
+      p_.slots.back().name_ref = NewName(name);
+      p_.slot_of.emplace(name, slot);
+    }
     return slot;
+  }
+
+  std::uint32_t NewName(const std::string& name) {
+    p_.names.push_back(name);
+    return static_cast<std::uint32_t>(p_.names.size() - 1);
   }
 
   void LayOutSlots() {
@@ -169,7 +178,8 @@ class Compiler {
         }
       }
       symbol_slot_[id] = slot;
-      p_.slots.push_back(SlotInfo{s.name, s.kind, s.is_integer});
+      p_.slots.push_back(SlotInfo{s.kind, s.is_integer});
+      if (!element[id]) p_.slots.back().name_ref = NewName(s.name);
       p_.initial_values.push_back(s.kind == lang::SymbolKind::Predefined ? RealValue(kPi) : 0.0);
     }
     NameElementSlots();
@@ -191,13 +201,23 @@ class Compiler {
   // where their slot is not the first's plus k - 1: Program::find computes
   // those, which leaves nearly all of a large model's element names out of
   // the table (they took more time and memory than the rest of the layout).
+  // The slots name their elements by runs of consecutive slots
+  // (Program::element_runs), one a whole array as a rule.
   void NameElementSlots() {
     for (const lang::ArrayInfo& a : model_.arrays) {
       const std::uint32_t first = symbol_slot_[a.first];
       p_.slot_of.try_emplace(model_.symbols[a.first].name, first);
-      for (int k = 1; k < a.length; ++k) {
+      std::uint32_t run = 0;
+      for (int k = 0; k < a.length; ++k) {
         const std::uint32_t slot = symbol_slot_[a.first + k];
-        if (slot != first + static_cast<std::uint32_t>(k)) p_.slot_of.try_emplace(model_.symbols[a.first + k].name, slot);
+        if (k > 0 && slot != first + static_cast<std::uint32_t>(k)) {
+          p_.slot_of.try_emplace(model_.symbols[a.first + k].name, slot);
+        }
+        if (k == 0 || slot != symbol_slot_[a.first + k - 1] + 1) {
+          run = static_cast<std::uint32_t>(p_.element_runs.size());
+          p_.element_runs.push_back(ElementRun{a.name, slot, k + 1L});
+        }
+        p_.slots[slot].name_ref = SlotInfo::kElement | run;
       }
     }
   }
@@ -906,7 +926,15 @@ std::uint32_t Program::find(const std::string& name) const {
   auto first = slot_of.find(first_name);
   if (first == slot_of.end()) return kNone;
   const std::uint64_t slot = std::uint64_t{first->second} + static_cast<std::uint64_t>(e.index - 1);
-  return slot < slots.size() && slots[slot].name == name ? static_cast<std::uint32_t>(slot) : kNone;
+  return slot < slots.size() && slot_name(static_cast<std::uint32_t>(slot)) == name ? static_cast<std::uint32_t>(slot) : kNone;
+}
+
+std::string Program::slot_name(std::uint32_t slot) const {
+  const std::uint32_t ref = slots[slot].name_ref;
+  if (ref == SlotInfo::kUnnamed) return {};
+  if ((ref & SlotInfo::kElement) == 0) return names[ref];
+  const ElementRun& run = element_runs[ref & ~SlotInfo::kElement];
+  return lang::ElementName(run.array, run.first_index + static_cast<long>(slot - run.slot));
 }
 
 const char* OpName(Op op) {

@@ -372,7 +372,7 @@ SlotSet FindTemporaries(Program& p, const std::vector<Nodes>& streams) {
   for (Code* code : Streams(p)) {
     for (const Instr& in : code->instrs) {
       if (WritesDestination(in.op) && in.d < p.slot_count && !ext[in.d] &&
-          p.slots[in.d].name.empty()) {
+          !p.named(in.d)) {
         temps.add(in.d);
       }
     }
@@ -500,7 +500,7 @@ std::vector<Change> ChangeOf(Program& p, const SlotSet& temps) {
 
 std::uint32_t AddHiddenSlot(Program& p, std::vector<Change>& change, Change c) {
   auto slot = static_cast<std::uint32_t>(p.slots.size());
-  p.slots.push_back(SlotInfo{"", lang::SymbolKind::Variable});
+  p.slots.push_back(SlotInfo{lang::SymbolKind::Variable});
   p.initial_values.push_back(0.0);
   p.slot_count = static_cast<std::uint32_t>(p.slots.size());
   change.push_back(c);

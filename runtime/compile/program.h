@@ -1,6 +1,7 @@
 // A Program: everything a run needs, produced by the compiler.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -15,10 +16,27 @@ enum class SystemSlot { Time, Delt, Delmin, Delmax, Fintim, Prdel, Outdel, Keep,
 static_assert(static_cast<std::size_t>(SystemSlot::Count) == lang::kSystemNames.size(),
               "SystemSlot follows lang::kSystemNames");
 
+// A slot's kind and where its name is, which Program::slot_name makes: 12
+// bytes a slot, where a large model has hundreds of thousands of element
+// slots (a std::string in each made it 40, 14 MB more at 100,000 cells).
 struct SlotInfo {
-  std::string name;          // empty for constants and temporaries
+  // Where the name is: kUnnamed (constants, temporaries, derivatives, ICs),
+  // an index into Program::names, or kElement | an index into
+  // Program::element_runs.
+  static constexpr std::uint32_t kUnnamed = 0xffffffffu;
+  static constexpr std::uint32_t kElement = 0x80000000u;
   lang::SymbolKind kind = lang::SymbolKind::Variable;
   bool integer = false;      // a FIXED variable
+  std::uint32_t name_ref = kUnnamed;
+  bool named() const { return name_ref != kUnnamed; }
+};
+
+// Array elements in consecutive slots: slot + j holds element first_index + j
+// of `array`, named "A(k)" (lang/array_cards.h's ElementName).
+struct ElementRun {
+  std::string array;
+  std::uint32_t slot = 0;
+  long first_index = 1;
 };
 
 struct Program {
@@ -26,6 +44,8 @@ struct Program {
   std::uint32_t state_count = 0;
   std::uint32_t slot_count = 0;
   std::vector<SlotInfo> slots;
+  std::vector<std::string> names;          // of the named slots that are not array elements
+  std::vector<ElementRun> element_runs;    // of those that are
   std::vector<double> initial_values;   // constants and PI; everything else starts at 0
   std::unordered_map<std::string, std::uint32_t> slot_of;  // by name
   // Compiled for --ibm-float (CompileOptions::hex_float): REALs are S/360
@@ -88,7 +108,7 @@ struct Program {
     return 2 * state_count + static_cast<std::uint32_t>(s);
   }
   // The name the listing gives a system variable (RENAME): its slot's.
-  const std::string& system_name(SystemSlot s) const { return slots[system_slot(s)].name; }
+  const std::string& system_name(SystemSlot s) const { return names[slots[system_slot(s)].name_ref]; }
   // All of them, in SystemSlot order.
   lang::SystemNames system_names() const {
     lang::SystemNames names;
@@ -98,6 +118,9 @@ struct Program {
   std::uint32_t derivative_slot(std::uint32_t state) const { return state_count + state; }
   // The slot of a name, or UINT32_MAX.
   std::uint32_t find(const std::string& name) const;
+  // A slot's name ("" for one without), made for an array element.
+  std::string slot_name(std::uint32_t slot) const;
+  bool named(std::uint32_t slot) const { return slots[slot].named(); }
 };
 
 }  // namespace intgrl::runtime

@@ -121,7 +121,7 @@ std::string VariableOf(const Program& p, const Code& code, std::uint32_t from) {
   for (std::size_t i = from; i < code.instrs.size() && code.statement_of[i] == statement; ++i) {
     const Instr& in = code.instrs[i];
     if (in.op == Op::Jump || in.op == Op::JumpIfZero || in.d >= p.slot_count) continue;
-    if (!p.slots[in.d].name.empty()) return p.slots[in.d].name;
+    if (p.named(in.d)) return p.slot_name(in.d);
   }
   return "";
 }
@@ -196,7 +196,7 @@ void MarkWrittenNamed(const Program& p, const Code& code, std::vector<char>& mar
     std::uint32_t first = 0, end = 0;
     WrittenSlots(in, first, end);
     for (std::uint32_t s = first; s < end && s < p.slot_count; ++s) {
-      if (!p.slots[s].name.empty()) marked[s] = 1;
+      if (p.named(s)) marked[s] = 1;
     }
   }
 }
@@ -239,7 +239,7 @@ FaultCheck::FaultCheck(const Program& program)
       phases_{&program.initial, &program.ic, &program.step_start, &program.derivative, &program.terminal} {
   named_.assign(program.slot_count, 0);
   for (std::uint32_t i = 0; i < program.slot_count; ++i) {
-    named_[i] = !program.slots[i].name.empty();
+    named_[i] = program.named(i);
     if (named_[i] && program.slots[i].integer) fixed_.push_back(i);
   }
   warned_.assign(fixed_.size(), 0);
@@ -324,7 +324,7 @@ bool FaultCheck::Locate(const ModelState& model, std::vector<double> start,
 void FaultCheck::ReportUnlocated(const ModelState& model, std::uint32_t slot, double time, int run,
                                  lang::DiagnosticSink& diags) const {
   diags.report(lang::DiagCode::NonFiniteValue, SpanOfSlot(program_, slot),
-               fmt::format("{} became {} at {} = {} in run {}; the run stops", program_.slots[slot].name,
+               fmt::format("{} became {} at {} = {} in run {}; the run stops", program_.slot_name(slot),
                            FormatRoundTrip(model.slots()[slot]), program_.system_name(SystemSlot::Time),
                            FormatRoundTrip(time), run));
 }
@@ -339,7 +339,7 @@ void FaultCheck::CheckIntegers(const ModelState& model, const std::vector<std::u
                  fmt::format("the FIXED variable {} = {} at {} = {} in run {} is beyond INTEGER*4 "
                              "(-2147483648 to 2147483647); S/360 FORTRAN would have wrapped it "
                              "around, intgrl keeps the exact value and goes on",
-                             program_.slots[fixed_[k]].name, FormatRoundTrip(x),
+                             program_.slot_name(fixed_[k]), FormatRoundTrip(x),
                              program_.system_name(SystemSlot::Time), FormatRoundTrip(time), run));
   }
 }

@@ -6,7 +6,7 @@ namespace intgrl::runtime {
 std::vector<bool> FixedConstantSlots(const Program& program) {
   std::vector<bool> fixed(program.slot_count, false);
   for (std::uint32_t s = program.system_slot(SystemSlot::Count); s < program.slot_count; ++s) {
-    fixed[s] = program.slots[s].name.empty();
+    fixed[s] = !program.named(s);
   }
   auto written = [&](std::uint32_t s) {
     if (s < program.slot_count) fixed[s] = false;

@@ -81,7 +81,7 @@ std::vector<std::uint32_t> StepStartWrites(const Program& p) {
     std::uint32_t first = 0, end = 0;
     WrittenSlots(in, first, end);
     for (std::uint32_t s = first; s < end && s < p.slot_count; ++s) {
-      if (seen[s] || p.slots[s].name.empty()) continue;
+      if (seen[s] || !p.named(s)) continue;
       seen[s] = true;
       out.push_back(s);
     }
@@ -530,7 +530,7 @@ bool Loop::StopAt(double t, int condition, bool interpolate, bool evaluate) {
                 fmt::format("SIMULATION HALTED FOR FINISH CONDITION {} at {} = {} in run {} "
                             "({} = {})",
                             c.text, header_.time_name(), FormatRoundTrip(t), header_.run_number,
-                            program_.slots[c.variable].name,
+                            program_.slot_name(c.variable),
                             FormatRoundTrip(model_.slots()[c.variable])));
   ++stats_.finish_stops;
   stopped_ = true;

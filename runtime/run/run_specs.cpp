@@ -122,7 +122,7 @@ void ReadTolerances(const std::vector<const lang::RunDeck*>& decks, const Progra
       // Point at the card that made the second bound zero: the ABSERR one
       // unless only RELERR came from a card.
       diags.report(lang::DiagCode::BadDataValue, set_by[1].loc.valid() ? set_by[1] : set_by[0],
-                   "RELERR and ABSERR of " + program.slots[i].name +
+                   "RELERR and ABSERR of " + program.slot_name(i) +
                        " are both zero: no step could be accepted");
     }
   }

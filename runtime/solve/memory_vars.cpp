@@ -28,7 +28,7 @@ MemorySet FindMemorySet(const Program& program) {
     std::uint32_t first = 0, end = 0;
     WrittenSlots(in, first, end);
     for (std::uint32_t s = first; s < end && s < program.slots.size(); ++s) {
-      if (!program.slots[s].name.empty()) add(s);
+      if (program.named(s)) add(s);
     }
     // MODINT writes the integrator's state itself (its b operand).
     if (in.op == Op::Block && in.b < program.state_count) add(in.b);
@@ -55,9 +55,9 @@ std::vector<std::string> MemoryVariableNames(const Program& program) {
   std::vector<std::string> names;
   auto read = [&](std::uint32_t slot) {
     if (slot >= program.slot_count || written[slot] || reported[slot] || !assigned[slot]) return;
-    if (program.slots[slot].name.empty() || IsDerivativeSlot(program, slot)) return;
+    if (!program.named(slot) || IsDerivativeSlot(program, slot)) return;
     reported[slot] = true;
-    names.push_back(program.slots[slot].name);
+    names.push_back(program.slot_name(slot));
   };
   // Code order is a good reading of "before": a NOSORT section runs in
   // written order, a sorted one in the sorted order the code was made in.

@@ -18,8 +18,10 @@ std::vector<std::string> VariableNames(const runtime::Program& program) {
   std::vector<std::string> names;
   // The slots' names, not the slot table's, which leaves most array
   // elements out (Program::find).
-  for (const runtime::SlotInfo& slot : program.slots) {
-    if (!slot.name.empty() && slot.name.rfind("ZZ", 0) != 0) names.push_back(slot.name);
+  for (std::uint32_t slot = 0; slot < program.slots.size(); ++slot) {
+    if (!program.named(slot)) continue;
+    std::string name = program.slot_name(slot);
+    if (name.rfind("ZZ", 0) != 0) names.push_back(std::move(name));
   }
   std::sort(names.begin(), names.end());
   return names;

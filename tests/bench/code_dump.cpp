@@ -16,7 +16,7 @@ using intgrl::runtime::Program;
 
 std::string SlotName(const Program& p, std::uint32_t s) {
   if (s >= p.slot_count) return "#" + std::to_string(s);
-  if (!p.slots[s].name.empty()) return p.slots[s].name;
+  if (p.named(s)) return p.slot_name(s);
   if (p.initial_values[s] != 0.0) return std::to_string(p.initial_values[s]);
   return "s" + std::to_string(s);
 }

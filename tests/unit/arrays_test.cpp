@@ -474,7 +474,7 @@ TEST(LargeArrays, EveryElementsNameIsItsIndexInDecimal) {
     for (int k = 1; k <= a.length; ++k) {
       const std::string name = a.name + "(" + std::to_string(k) + ")";
       ASSERT_EQ(m.symbols[static_cast<std::size_t>(a.first + k - 1)].name, name);
-      ASSERT_EQ(heat.program().slots[heat.program().find(name)].name, name);
+      ASSERT_EQ(heat.program().slot_name(heat.program().find(name)), name);
     }
   }
 }
@@ -496,7 +496,7 @@ TEST(LargeArrays, EveryElementIsFoundByItsNameWithoutAnEntryPerElement) {
       const std::string name = std::string(array) + "(" + std::to_string(k) + ")";
       const std::uint32_t slot = p.find(name);
       ASSERT_LT(slot, p.slots.size()) << name;
-      EXPECT_EQ(p.slots[slot].name, name);
+      EXPECT_EQ(p.slot_name(slot), name);
       const int id = m.find(name);
       ASSERT_GE(id, 0) << name;
       EXPECT_EQ(m.symbols[static_cast<std::size_t>(id)].name, name);
@@ -509,6 +509,12 @@ TEST(LargeArrays, EveryElementIsFoundByItsNameWithoutAnEntryPerElement) {
     EXPECT_EQ(m.find(none), -1) << none;
   }
   EXPECT_LT(p.slot_of.size(), 100u);  // not 300,000 names
+  // Nor do the slots keep their names (Program::slot_name makes them): the
+  // three arrays are three runs of consecutive slots, and a slot is 12
+  // bytes, not 40.
+  EXPECT_LT(p.names.size(), 100u);
+  EXPECT_EQ(p.element_runs.size(), 3u);
+  EXPECT_LE(sizeof(runtime::SlotInfo), 12u);
   EXPECT_LT(m.symbol_index.size(), 100u);
 
   const std::string listing = R"(STORAGE Y(5)
@@ -530,7 +536,7 @@ END
     const std::string name = "Y(" + std::to_string(k) + ")";
     const std::uint32_t slot = q.find(name);
     ASSERT_LT(slot, q.slots.size()) << name;
-    EXPECT_EQ(q.slots[slot].name, name);
+    EXPECT_EQ(q.slot_name(slot), name);
     if (k <= 3) EXPECT_EQ(slot, k - 1);
   }
   EXPECT_NE(q.find("Y(4)"), q.find("Y(1)") + 3);

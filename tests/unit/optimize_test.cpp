@@ -456,7 +456,7 @@ TEST(JitTier, ThePhasesLeaveTheInterpretersSlotsAlsoAfterAFault) {
     EXPECT_EQ(interpreted_fault.kind == runtime::FaultKind::None, !past_the_end);
     for (std::size_t s = 0; s < slots.size(); ++s) {
       ASSERT_TRUE(SameBits(slots[s], interpreted[s]))
-          << "slot " << s << " '" << p.slots[s].name << "': " << slots[s] << " vs " << interpreted[s];
+          << "slot " << s << " '" << p.slot_name(static_cast<std::uint32_t>(s)) << "': " << slots[s] << " vs " << interpreted[s];
     }
   }
 }
@@ -568,7 +568,7 @@ TEST(JitTier, DoLoopsAgreeBitForBitWhetherTheirIterationsRunCheckedOrNot) {
   EXPECT_EQ(native->For(p.derivative)(slots.data(), &env), -1);
   for (std::size_t s = 0; s < slots.size(); ++s) {
     ASSERT_TRUE(SameBits(slots[s], interpreted[s]))
-        << "slot " << s << " '" << p.slots[s].name << "': " << slots[s] << " vs " << interpreted[s];
+        << "slot " << s << " '" << p.slot_name(static_cast<std::uint32_t>(s)) << "': " << slots[s] << " vs " << interpreted[s];
   }
 }
 
@@ -732,7 +732,7 @@ TEST(JitTier, TheFixedConstantsAreTheLiteralsNoCodeWrites) {
   ASSERT_EQ(fixed.size(), p.slot_count);
   int literals = 0;
   for (std::uint32_t s = 0; s < p.slot_count; ++s) {
-    if (p.slots[s].name.empty() && (p.initial_values[s] == 2.0 || p.initial_values[s] == 0.5)) {
+    if (!p.named(s) && (p.initial_values[s] == 2.0 || p.initial_values[s] == 0.5)) {
       EXPECT_TRUE(fixed[s]) << "slot " << s;
       ++literals;
     }
