@@ -3,6 +3,7 @@
 // it, to be made together with the other lanes' steps.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -15,6 +16,15 @@ struct Tableau;
 
 class LaneHook {
  public:
+  // A run's output rows at the ends of steps the group makes for it in one
+  // call (Ask::rows).
+  class Rows {
+   public:
+    virtual ~Rows() = default;
+    // The row at the end of step k of the call (0: the step asked for, k:
+    // Ask::further[k - 1]), the run's slots as the group left them there.
+    virtual void Row(std::size_t k) = 0;
+  };
   // What a run asks of the group besides the step itself.
   struct Ask {
     // The breakpoint evaluation at the step's end too, at this time (NaN:
@@ -24,11 +34,18 @@ class LaneHook {
     // With keep_at: the ends of further steps of the same h, each from the
     // end of the one before, with its stage times unclamped and its
     // breakpoint evaluation at its end, that the group may make in the same
-    // call, in order: grid points with no event, no output row and no
-    // FINISH test, at which the run loop would do nothing but the fault
-    // scan. The group makes them while no lane's evaluation raises an IEEE
-    // flag or leaves a value that is not finite in the slots of `scan`.
+    // call, in order: grid points with no event and no FINISH test, at
+    // which the run loop would do nothing but the fault scan and maybe
+    // write a row (`rows`). The group makes them while no lane's evaluation
+    // raises an IEEE flag or leaves a value that is not finite in the slots
+    // of `scan`.
     std::span<const double> further;
+    // Which of the call's steps (1 + further.size()) end at an output row,
+    // and who writes it: the group has `writer` write the row of each step
+    // but the call's last, whose row is the run's own after the call.
+    // Empty: no step but the last ends at a row.
+    std::span<const std::uint8_t> rows;
+    Rows* writer = nullptr;
     // What the run's fault scan looks at after a breakpoint evaluation
     // (FaultCheck::Scan::runs): the group scans the same slots of every
     // lane (empty: the run scans alone, and makes no further steps).

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <boost/context/fiber.hpp>
 #include <boost/context/protected_fixedsize_stack.hpp>
@@ -40,6 +41,9 @@ struct LaneGroup::Lane {
   // ... and of all the slots the step reads, as the group last copied them
   // back to the run (no step went on over the column since).
   bool column_mirrors = false;
+  // What a row the group had the run write threw (Ask::writer): the lane
+  // rethrows it once resumed, and writes no more rows meanwhile.
+  std::exception_ptr row_error;
 };
 
 int HostLaneWidth() {
@@ -114,6 +118,7 @@ LaneHook::Done LaneGroup::Step(ModelState& model, const Tableau& tableau, double
   lane.done = {};
   lane.state = Lane::State::Posted;
   lane.group = std::move(lane.group).resume();
+  if (lane.row_error) std::rethrow_exception(std::exchange(lane.row_error, nullptr));
   return lane.done;
 }
 
@@ -210,6 +215,8 @@ void LaneGroup::StepTogether(const Tableau& tableau, const LaneStep& step) {
     ++made;
     clean = scan && !flags && LanesFinite(vs, w, scanned);
     if (!clean) break;
+    // A step is made after this one: its row, if it has one, is the group's.
+    if (made < steps) WriteRows(members, step, made - 1);
   }
   const long long stage_evaluations = tableau.stages() - 1;
   const int made_steps = static_cast<int>(made);
@@ -245,6 +252,21 @@ void LaneGroup::CopyIn(int i, const LaneStep& step) {
   const std::vector<std::uint32_t>& copied = lane.column_current ? step.varying : step.slots;
   for (std::uint32_t s : copied) vs[s * w + static_cast<std::size_t>(i)] = v[s];
   lane.column_current = true;
+}
+
+// The rows at the end of step k of the call, for the members that have one
+// there: their slots back, then the run writes it (Ask::writer).
+void LaneGroup::WriteRows(const std::vector<int>& members, const LaneStep& step, std::size_t k) {
+  for (int i : members) {
+    Lane& lane = lanes_[static_cast<std::size_t>(i)];
+    if (k >= lane.ask.rows.size() || lane.ask.rows[k] == 0 || lane.row_error) continue;
+    CopyBack(i, step.keep_written);
+    try {
+      lane.ask.writer->Row(k);
+    } catch (...) {
+      lane.row_error = std::current_exception();
+    }
+  }
 }
 
 // The members' k-th step of Ask::further: from where the last one ended,

@@ -16,13 +16,16 @@
 // evaluation are then one more call over the same array (LaneStep::keep),
 // and the lane's run loop only scans for faults, tests FINISH and writes
 // its output. When the grid points after it have nothing for the run loop
-// to do (no output row, event or FINISH test: Ask::further), the group
-// makes those steps too in the same call, scanning the lanes' columns for
-// faults after each evaluation as the run loops would (LanesFinite), and
-// stops at the first that raises a flag or leaves a value not finite, or
-// at the fewest steps any lane asked for; the slots stay in the array
-// between them. A lane whose slots are as the group last left them (no
-// evaluation since: Ask::slots_unchanged) is not copied in again.
+// to do but the scan and maybe a row (no event or FINISH test:
+// Ask::further), the group makes those steps too in the same call,
+// scanning the lanes' columns for faults after each evaluation as the run
+// loops would (LanesFinite), and stops at the first that raises a flag or
+// leaves a value not finite, or at the fewest steps any lane asked for; the
+// slots stay in the array between them. A step that ends at a lane's output
+// row, but for the call's last, has its row written then (Ask::rows: the
+// slots copied back, the run's observer called from the group). A lane
+// whose slots are as the group last left them (no evaluation since:
+// Ask::slots_unchanged) is not copied in again.
 //
 // Each lane's arithmetic is its scalar step's but for the vector math
 // (runtime/eval/vector_math.h), so every run gives the same bits whatever W
@@ -73,7 +76,7 @@ class LaneGroup final : public LaneHook {
   // The lane steps that made the breakpoint evaluation at their end too.
   long long kept_steps() const { return kept_steps_; }
   // The calls of the lane step's function that made the group steps: fewer
-  // when a call makes the steps up to the next output point (Ask::further).
+  // when a call makes several steps (Ask::further).
   long long group_calls() const { return group_calls_; }
   // Why a method's steps were made alone, once per method: "RK5: ...".
   const std::vector<std::string>& scalar_reasons() const { return scalar_reasons_; }
@@ -88,6 +91,7 @@ class LaneGroup final : public LaneHook {
   void FillIdleColumns(const std::vector<int>& members, const std::vector<std::uint32_t>& slots);
   void FillIdleTimes(const std::vector<int>& members);
   void NextFurtherStep(const std::vector<int>& members, std::size_t k);
+  void WriteRows(const std::vector<int>& members, const LaneStep& step, std::size_t k);
 
   NativeCode& native_;
   const int width_;

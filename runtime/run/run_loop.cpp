@@ -139,7 +139,7 @@ std::vector<std::uint32_t> SwitchingBlockOutputs(const Program& p) {
   return out;
 }
 
-class Loop {
+class Loop final : public LaneHook::Rows {
  public:
   Loop(ModelState& model, const RunSetup& setup, const RunHeader& header, Observer& observer,
        lang::DiagnosticSink& diags, RunStats& stats);
@@ -186,7 +186,10 @@ class Loop {
   [[gnu::always_inline]] Target NextTarget() { return TargetAt(NextTick(), t_); }
   // The end of a step from `from` towards grid point `tick`.
   [[gnu::always_inline]] Target TargetAt(long long tick, double from);
-  std::span<const double> FurtherLaneSteps(const Target& g);
+  void AskLanes(const Target& g, StepRequest& request);
+  std::size_t FurtherLaneSteps(const Target& g);
+  std::uint8_t RowAt(long long tick) const { return (PrintTick(tick) ? 1 : 0) | (SaveTick(tick) ? 2 : 0); }
+  void Row(std::size_t k) override;
   StepRequest RequestFor(const Target& g) const;
   bool Accept(const StepResult& r, const Target& g);
   bool FinishInStep();
@@ -237,11 +240,14 @@ class Loop {
   // the breakpoint has no work but DYNAMIC, the evaluation and the scan (no
   // block may reset a state or switch, no method history to restart).
   bool lanes_keep_ = false;
-  // ... and the plain steps after it, up to the next output point
-  // (LaneHook::Ask::further: no FINISH, no event that a step could move, no
-  // FIXED variable to check at each point), their ends kept here ...
+  // ... and the plain steps after it (LaneHook::Ask::further: no FINISH, no
+  // event that a step could move, no FIXED variable to check at each
+  // point), past output rows too unless CSMP III evaluates after each row,
+  // with the ends of the call's steps and their rows kept here ...
   bool lanes_further_ = false;
-  std::array<double, 64> further_{};
+  bool lanes_rows_ = false;
+  std::array<double, 65> ends_{};
+  std::array<std::uint8_t, 65> rows_{};  // bit 0: a PRINT row, bit 1: a SAVE row
   long long evaluations_per_step_ = 0;
   // ... with what the fault scan looks at (empty: FIXED variables, which
   // only the run's own scan checks) ...
@@ -318,6 +324,7 @@ Loop::Loop(ModelState& model, const RunSetup& setup, const RunHeader& header, Ob
   lanes_further_ = !lane_scan_.empty() && finish_ == nullptr && setup.method->tableau != nullptr &&
                    EventsFixedWithinRun(program_);
   if (lanes_further_) evaluations_per_step_ = setup.method->tableau->stages();
+  lanes_rows_ = lanes_further_ && !setup.output_evaluation;
 }
 
 double Loop::EventAt(double t) const {
@@ -689,29 +696,57 @@ bool Loop::ReportNoProgress(const StepResult& r) {
   return false;
 }
 
-// The ends of the steps a lane group may make after the step to g in the
-// same call (LaneHook::Ask::further): the grid points after g up to the
-// next output point or FINTIM, each reached with no event and nothing for
-// the loop to do at the one before but what TakeStep() does for a kept
-// step there (the fault scan, which the group makes), within --max-steps
-// and --max-evaluations. The time events read no slot a step changes, so
+// What a lane group is asked besides the step to g, a grid point with no
+// event (LaneHook::Ask): the breakpoint evaluation there, and the steps
+// after it that it may make in the same call, with the rows at their ends.
+void Loop::AskLanes(const Target& g, StepRequest& request) {
+  request.lane.keep_at = g.time;
+  request.lane.scan = lane_scan_;
+  request.lane.slots_unchanged = lane_slots_current_;
+  const std::size_t further = FurtherLaneSteps(g);
+  request.lane.further = std::span<const double>(ends_.data() + 1, further);
+  if (lanes_rows_ && further > 0) {
+    request.lane.rows = std::span<const std::uint8_t>(rows_.data(), further + 1);
+    request.lane.writer = this;
+  }
+}
+
+// How many steps a lane group may make after the step to g in the same call
+// (LaneHook::Ask::further), their ends after g's in ends_, each one's row
+// in rows_: the grid points after g up to FINTIM, at most 64, each reached
+// with no event and nothing for the loop to do at the one before but what
+// TakeStep() does for a kept step there (the fault scan, which the group
+// makes, and the row, which the group has Row() write; without
+// lanes_rows_, up to the first row), within --max-steps and
+// --max-evaluations. The time events read no slot a step changes, so
 // TargetAt() finds now what it would find at each of those points.
-std::span<const double> Loop::FurtherLaneSteps(const Target& g) {
-  if (!lanes_further_ || !at_tick_ || g.tick != tick_ + 1 || PrintTick(g.tick) || SaveTick(g.tick)) return {};
-  long long most = static_cast<long long>(further_.size());
+std::size_t Loop::FurtherLaneSteps(const Target& g) {
+  if (!lanes_further_ || !at_tick_ || g.tick != tick_ + 1) return 0;
+  ends_[0] = g.time;
+  rows_[0] = RowAt(g.tick);
+  if (rows_[0] != 0 && !lanes_rows_) return 0;
+  long long most = static_cast<long long>(ends_.size()) - 1;
   if (setup_.budget != nullptr) {
     most = std::min(most, setup_.budget->StepsLeft(stats_.steps, model_.evaluations(), evaluations_per_step_) - 1);
   }
   std::size_t n = 0;
-  double from = g.time;
   for (long long tick = g.tick; static_cast<long long>(n) < most && tick < last_tick_; ++tick) {
-    const Target next = TargetAt(tick + 1, from);
-    if (!next.is_tick || !std::isnan(next.event_time) || !(next.time > from)) break;
-    further_[n++] = next.time;
-    from = next.time;
-    if (PrintTick(tick + 1) || SaveTick(tick + 1)) break;
+    const Target next = TargetAt(tick + 1, ends_[n]);
+    if (!next.is_tick || !std::isnan(next.event_time) || !(next.time > ends_[n])) break;
+    ++n;
+    ends_[n] = next.time;
+    rows_[n] = RowAt(tick + 1);
+    if (rows_[n] != 0 && !lanes_rows_) break;
   }
-  return {further_.data(), n};
+  return n;
+}
+
+// The row at the end of step k of a lane group's call (LaneHook::Rows), as
+// TakeStep() writes it after a step.
+void Loop::Row(std::size_t k) {
+  const bool print = (rows_[k] & 1) != 0, save = (rows_[k] & 2) != 0;
+  observer_.Sample(header_, ends_[k], model_.slots(), print, save);
+  if (print && save) last_row_t_ = ends_[k];
 }
 
 // One step of the method, the evaluation at its end, FINISH, output, and a
@@ -719,12 +754,7 @@ std::span<const double> Loop::FurtherLaneSteps(const Target& g) {
 bool Loop::TakeStep() {
   Target g = NextTarget();
   StepRequest request = RequestFor(g);
-  if (lanes_keep_ && g.is_tick && std::isnan(g.event_time)) {
-    request.lane.keep_at = g.time;
-    request.lane.further = FurtherLaneSteps(g);
-    request.lane.scan = lane_scan_;
-    request.lane.slots_unchanged = lane_slots_current_;
-  }
+  if (lanes_keep_ && g.is_tick && std::isnan(g.event_time)) AskLanes(g, request);
   lane_slots_current_ = false;
   if (finish_ != nullptr) SaveForFinish();
   if (step_model_.switches() != nullptr) switches_.BeginStep();
@@ -734,7 +764,8 @@ bool Loop::TakeStep() {
   stats_.steps += r.steps;
   step_window_ = request.window;
   if (r.steps > 1) {
-    // The group made further steps (FurtherLaneSteps): g is the last one's.
+    // The group made further steps (FurtherLaneSteps), and wrote the rows
+    // before the last: g is the last one's.
     g.tick += r.steps - 1;
     g.time = r.t;
     step_window_ = EvalWindow{-kInf, kInf};

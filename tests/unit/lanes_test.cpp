@@ -491,17 +491,17 @@ TEST(Lanes, WhatDoesNotVaryWithinARunIsCopiedOncePerRun) {
   EXPECT_LT(step.varying.size(), step.slots.size());
 }
 
-// The steps between two output points are one call of the group
-// (LaneHook::Ask::further): Appendix B to FINTIM = 0.3 is 3,000 steps of
-// DELT = 1e-4, with a SAVE row every 0.001, that is every 10 steps; the four
-// lanes, whose runs are as long, make them in 300 calls of 10 steps each,
-// and every step's breakpoint evaluation in the lanes, but for one more
-// call: the first step keeps X = XS = TH = THS = 0 (DYNAMIC set THCOM = 0
-// at TIME 0 for all its stages), so its breakpoint evaluation divides 0/0
-// in FM/ABS(FM), an IF branch no lane takes but the vector code computes:
-// the flag stops the group after that step, and steps 2 to 10 are a call
-// of their own.
-TEST(Lanes, TheStepsBetweenOutputPointsAreOneCallOfTheGroup) {
+// The group makes up to 64 steps in one call (LaneHook::Ask::further),
+// past output rows, which it has each run write (Ask::rows): Appendix B to
+// FINTIM = 0.3 is 3,000 steps of DELT = 1e-4 (a SAVE row every 10th); the
+// four lanes, whose runs are as long, make them in 48 calls: one for the
+// first step, whose breakpoint evaluation divides 0/0 in FM/ABS(FM) (X =
+// XS = TH = THS = 0 still: DYNAMIC set THCOM = 0 at TIME 0 for all its
+// stages), an IF branch no lane takes but the vector code computes, so
+// that its flag stops the group there; then the other 2,999 in 46 calls of
+// 64 and one of 55. Every step's breakpoint evaluation is the lanes', and
+// every row the scalar run's.
+TEST(Lanes, UpTo64StepsACallWithTheRowsBetween) {
   if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
   Interpreter in;
   ASSERT_TRUE(in.LoadFile(SourcePath("examples/thesis/appendix_b_sine.csmp")));
@@ -510,9 +510,30 @@ TEST(Lanes, TheStepsBetweenOutputPointsAreOneCallOfTheGroup) {
   const LaneOutputs lanes = Lanes(in, jobs, 4);
   for (std::size_t j = 0; j < jobs.size(); ++j) ExpectSame(Scalar(in, jobs[j]), lanes.outputs[j], "K1 " + std::to_string(j));
   EXPECT_EQ(lanes.group_steps, 3000);
-  EXPECT_EQ(lanes.group_calls, 301);
+  EXPECT_EQ(lanes.group_calls, 48);
   EXPECT_EQ(lanes.lane_steps, 4 * 3000);
   EXPECT_EQ(lanes.kept_steps, 4 * 3000);
+}
+
+// CSMP III evaluates the model again after each output row (KEEP = 0, the
+// row's evaluation not being the next step's first stage), which the group
+// does not do: a CSMP III run asks for the steps up to its next row only.
+// X' = -A*X to FINTIM = 1 in steps of 0.01 with a row every 0.1: 100 steps,
+// in 10 calls as CSMP III (no DERIVATIVE card) and in 2 (64 and 36) as
+// DSL/VS (the same model under DERIVATIVE); the scalar rows either way.
+TEST(Lanes, CsmpIIIRunsStopAtEachRowForItsEvaluation) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT";
+  for (bool dslvs : {false, true}) {
+    Interpreter in;
+    LoadText(in, std::string("TITLE DECAY\nPARAM A=1.0\n") + (dslvs ? "DERIVATIVE\n" : "") +
+                     "      X = INTGRL(1.0,-A*X)\nMETHOD RK5\nTIMER FINTIM=1.0, DELT=0.01, PRDEL=0.1\nPRINT X\nEND\nSTOP\n");
+    std::vector<Job> jobs;
+    for (double a : {0.5, 1.0, 2.0, 4.0}) jobs.push_back(Job{{{"A", a}}, ""});
+    const LaneOutputs lanes = Lanes(in, jobs, 4);
+    for (std::size_t j = 0; j < jobs.size(); ++j) ExpectSame(Scalar(in, jobs[j]), lanes.outputs[j], "A " + std::to_string(j));
+    EXPECT_EQ(lanes.group_steps, 100) << (dslvs ? "DSL/VS" : "CSMP III");
+    EXPECT_EQ(lanes.group_calls, dslvs ? 2 : 10) << (dslvs ? "DSL/VS" : "CSMP III");
+  }
 }
 
 // A value that is not finite between two output points (every 100 steps),
