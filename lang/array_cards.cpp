@@ -102,19 +102,6 @@ std::string ElementName(const std::string& array, long index) {
   return std::string(text, static_cast<std::size_t>(end - text));
 }
 
-const std::string& ElementNames::Next() {
-  // The last digit up by one, carrying into the digits before it; a carry
-  // out of the first digit makes a new first digit (C(99) -> C(100)).
-  std::size_t at = text_.size() - 2;
-  while (at > open_ && text_[at] == '9') text_[at--] = '0';
-  if (at == open_) {
-    text_.insert(open_ + 1, 1, '1');
-  } else {
-    ++text_[at];
-  }
-  return text_;
-}
-
 // element-suffix -> '(' k ')' | '(' k1 '-' k2 ')'
 bool ParseElementSuffix(TokenCursor& cur, const std::string& name, SourceSpan name_span,
                         std::vector<NameRef>& out) {

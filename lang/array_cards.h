@@ -19,20 +19,6 @@ namespace intgrl::lang {
 // The name of element `index` (1-based) of `array`: "C(3)".
 std::string ElementName(const std::string& array, long index);
 
-// The names ElementName gives elements 1, 2, 3, ... of an array, one after
-// another: the index is counted up in decimal in place, where ElementName
-// formats each anew (about 140 instructions a name; a large model's
-// arrays have hundreds of thousands of elements).
-class ElementNames {
- public:
-  explicit ElementNames(const std::string& array) : text_(array + "(0)"), open_(array.size()) {}
-  // The next element's name, "C(1)" first.
-  const std::string& Next();
-
- private:
-  std::string text_;  // the name last given ("C(0)" before the first)
-  std::size_t open_;  // where its '(' is
-};
 
 // After NAME, at '(': reads `(k)` or `(k1-k2)` and appends one NameRef per
 // element, in order. False (with an error) on bad syntax.

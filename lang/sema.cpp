@@ -74,9 +74,17 @@ class Checker {
   int Intern(const std::string& name, SymbolKind kind) {
     if (int element = FindElement(model_, name); element >= 0) return element;
     auto [it, added] = model_.symbol_index.try_emplace(name, static_cast<int>(model_.symbols.size()));
-    if (added) model_.symbols.push_back(Symbol{name, kind, false, false, {}, {}});
+    if (added) {
+      model_.names.push_back(name);
+      Symbol& s = model_.symbols.emplace_back();
+      s.name_ref = static_cast<std::uint32_t>(model_.names.size() - 1);
+      s.kind = kind;
+    }
     return it->second;
   }
+
+  // The name of a symbol that is no array element (ForEachNonElement's).
+  const std::string& NonElementName(const Symbol& s) const { return model_.names[s.name_ref]; }
 
   void DeclareFixedSymbols() {
     ApplyRenames();
@@ -205,13 +213,11 @@ class Checker {
     }
     array_elements_ += static_cast<std::size_t>(length);
     ArrayInfo a{name, length, static_cast<int>(model_.symbols.size()), span};
-    // The elements are not interned: FindElement resolves their names.
-    ElementNames names(name);
-    for (int k = 1; k <= length; ++k) {
-      Symbol element;  // a plain variable, unset
-      element.name = names.Next();
-      model_.symbols.push_back(std::move(element));
-    }
+    // The elements are not interned: FindElement resolves their names, and
+    // CheckedModel::symbol_name makes them.
+    Symbol element;  // a plain variable, unset
+    element.name_ref = Symbol::kElement | static_cast<std::uint32_t>(model_.arrays.size());
+    model_.symbols.insert(model_.symbols.end(), static_cast<std::size_t>(length), element);
     model_.arrays.push_back(a);
     return true;
   }
@@ -434,7 +440,7 @@ class Checker {
       Symbol& sym = model_.symbols[y->first + k];
       if (sym.kind == SymbolKind::State) {
         diags_.report(DiagCode::StateRedefined, s.targets[0].span,
-                      sym.name + " is the output of two INTGRL statements");
+                      model_.symbol_name(y->first + k) + " is the output of two INTGRL statements");
         return;
       }
       sym.kind = SymbolKind::State;
@@ -873,12 +879,12 @@ class Checker {
     Symbol& sym = model_.symbols[id];
     if (sym.kind == SymbolKind::System) {
       diags_.report(DiagCode::MisplacedStatement, target.span,
-                    sym.name + " is a system variable and cannot be assigned");
+                    model_.symbol_name(id) + " is a system variable and cannot be assigned");
       return false;
     }
     if (sym.kind == SymbolKind::State && segment_ != SegmentKind::Initial) {
       diags_.report(DiagCode::StateRedefined, target.span,
-                    sym.name + " is an integrator output; only its INTGRL may set it here")
+                    model_.symbol_name(id) + " is an integrator output; only its INTGRL may set it here")
           .notes.push_back(DiagNote{sym.first_def, "the INTGRL that sets it"});
       return false;
     }
@@ -906,12 +912,13 @@ class Checker {
     if (std::find(data_assigned_.begin(), data_assigned_.end(), id) != data_assigned_.end()) return;
     data_assigned_.push_back(id);
     const Symbol& sym = model_.symbols[id];
-    const char* card = DataCardOf(sym.name);
+    const std::string name = model_.symbol_name(id);
+    const char* card = DataCardOf(name);
     if (std::string_view(card) == "TABLE") return;
     diags_.report(DiagCode::DataNameAssigned, target.span,
-                  sym.name + " is given on a " + card + " card and also set by this statement, "
-                  "which replaces the card's value (and any --set " + sym.name + ") when it runs")
-        .notes.push_back(DiagNote{sym.first_def, std::string("the ") + card + " card that gives " + sym.name});
+                  name + " is given on a " + card + " card and also set by this statement, "
+                  "which replaces the card's value (and any --set " + name + ") when it runs")
+        .notes.push_back(DiagNote{sym.first_def, std::string("the ") + card + " card that gives " + name});
   }
 
   // The kind of the first data card naming `name`.
@@ -1165,7 +1172,7 @@ class Checker {
         if (u.uses.contains(d)) {
           // Message 115 is about the input: point at where the name is read.
           diags_.report(DiagCode::InputSameAsOutput, UseSpan(u, d),
-                        model_.symbols[d].name +
+                        model_.symbol_name(d) +
                             " is both set and read by this statement in a sorted section; "
                             "put it in a NOSORT section if it is meant to keep its old value");
         }
@@ -1330,7 +1337,7 @@ class Checker {
                     "letters and digits (CSMP message 111)");
     };
     for (const ArrayInfo& a : model_.arrays) refuse(a.name, a.span);
-    ForEachNonElement([&](const Symbol& s) { refuse(s.name, s.first_def.loc.valid() ? s.first_def : s.first_use); });
+    ForEachNonElement([&](const Symbol& s) { refuse(NonElementName(s), s.first_def.loc.valid() ? s.first_def : s.first_use); });
   }
 
   // Message 130: names read but never set are zero. PI is predefined.
@@ -1349,11 +1356,12 @@ class Checker {
                         std::to_string(a.name.size()) + " (CSMP message 138)");
     }
     ForEachNonElement([&](const Symbol& s) {
-      if (s.name.size() <= kMaxNameLength || s.name.back() == ')') return;
+      const std::string& name = NonElementName(s);
+      if (name.size() <= kMaxNameLength || name.back() == ')') return;
       SourceSpan at = s.first_def.loc.valid() ? s.first_def : s.first_use;
       diags_.report(DiagCode::NameTooLong, at,
-                    "SYMBOLIC NAME EXCEEDS 6 CHARACTERS: " + s.name + " has " +
-                        std::to_string(s.name.size()) + " (CSMP message 138)");
+                    "SYMBOLIC NAME EXCEEDS 6 CHARACTERS: " + name + " has " +
+                        std::to_string(name.size()) + " (CSMP message 138)");
     });
   }
 
@@ -1382,13 +1390,14 @@ class Checker {
     for (const ArrayInfo& a : model_.arrays) ReportUndefinedArray(a);
     ForEachNonElement([&](Symbol& s) {
       if (s.kind != SymbolKind::Variable || s.assigned) return;
-      if (s.name == "PI") {
+      const std::string& name = NonElementName(s);
+      if (name == "PI") {
         s.kind = SymbolKind::Predefined;
         return;
       }
       diags_.report(DiagCode::UndefinedName, s.first_use,
-                    s.name + " is used but never set; it is zero (CSMP message 130)" +
-                        DidYouMean(s.name, KnownNames()));
+                    name + " is used but never set; it is zero (CSMP message 130)" +
+                        DidYouMean(name, KnownNames()));
     });
   }
 
@@ -1396,8 +1405,10 @@ class Checker {
   std::vector<std::string> KnownNames() const {
     std::vector<std::string> names;
     for (const Symbol& s : model_.symbols) {
-      if (s.name.back() == ')' || s.name.starts_with("ZZ")) continue;  // elements, generated names
-      if (s.kind != SymbolKind::Variable || s.assigned) names.push_back(s.name);
+      if (s.element()) continue;
+      const std::string& name = NonElementName(s);
+      if (name.back() == ')' || name.starts_with("ZZ")) continue;  // elements, generated names
+      if (s.kind != SymbolKind::Variable || s.assigned) names.push_back(name);
     }
     for (const ArrayInfo& a : model_.arrays) names.push_back(a.name);
     names.push_back("PI");  // predefined unless the listing sets it
@@ -1459,6 +1470,13 @@ std::optional<long> ConstantSubscript(const Expr& e) {
     return k;
   }
   return std::nullopt;
+}
+
+std::string CheckedModel::symbol_name(int id) const {
+  const Symbol& s = symbols[static_cast<std::size_t>(id)];
+  if (!s.element()) return names[s.name_ref];
+  const ArrayInfo& a = arrays[s.name_ref & ~Symbol::kElement];
+  return ElementName(a.name, id - a.first + 1);
 }
 
 int CheckedModel::find(const std::string& name) const {

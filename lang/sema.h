@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -27,7 +28,7 @@ enum class Dialect {
   Fst,     // FST (lang/fst/): sorted like CSMP III; a CALL may change its inputs
 };
 
-enum class SymbolKind {
+enum class SymbolKind : std::uint8_t {
   Variable,    // set by a statement (or never set: then zero, message 130)
   State,       // the output of an INTGRL
   Data,        // named on a CONST, PARAM or INCON card
@@ -35,13 +36,19 @@ enum class SymbolKind {
   Predefined,  // PI
 };
 
+// 40 bytes, where a large model has hundreds of thousands of element
+// symbols: the name is not kept in it (CheckedModel::symbol_name makes it).
 struct Symbol {
-  std::string name;
+  // Where the name is: an index into CheckedModel::names, or kElement | the
+  // index of the symbol's array in CheckedModel::arrays.
+  static constexpr std::uint32_t kElement = 0x80000000u;
+  std::uint32_t name_ref = 0;
   SymbolKind kind = SymbolKind::Variable;
   bool assigned = false;      // some statement sets it
   bool is_integer = false;
   SourceSpan first_def;
   SourceSpan first_use;
+  bool element() const { return (name_ref & kElement) != 0; }
 };
 
 // One integrator: `output = INTGRL(ic, derivative)`, or MODINT (whose
@@ -101,6 +108,7 @@ struct CheckedModel {
   SystemNames system_names = OwnSystemNames();
   Dialect dialect = Dialect::DslVs;
   std::vector<Symbol> symbols;
+  std::vector<std::string> names;  // of the symbols that are not array elements
   std::unordered_map<std::string, int> symbol_index;
   std::vector<Integrator> integrators;
   std::vector<CheckedSection> phases[kPhaseCount];
@@ -108,6 +116,8 @@ struct CheckedModel {
   std::vector<ArrayInfo> arrays;
 
   int find(const std::string& name) const;
+  // A symbol's name, "A(3)" for an array element (lang/array_cards.h).
+  std::string symbol_name(int id) const;
   const std::string& system_name(SystemName n) const { return system_names[static_cast<int>(n)]; }
   bool is_system_name(const std::string& name) const;
   const ArrayInfo* find_array(const std::string& name) const;

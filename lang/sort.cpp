@@ -62,7 +62,7 @@ Graph BuildGraph(const std::vector<SortUnit>& units, const CheckedModel& model,
     const std::vector<int>& who = shared[symbol];
     for (std::size_t k = 1; k < who.size(); ++k) {
       diags.report(DiagCode::DuplicateOutput, units[who[k]].span,
-                   model.symbols[symbol].name + " is set by more than one statement of a sorted section")
+                   model.symbol_name(symbol) + " is set by more than one statement of a sorted section")
           .notes.push_back(DiagNote{units[who[0]].span, "it is first set here"});
       AddEdge(g, who[k - 1], who[k]);
     }
@@ -139,10 +139,10 @@ void ReportCycle(const std::vector<int>& cycle, const std::vector<SortUnit>& uni
     const SortUnit& to = units[cycle[(k + 1) % cycle.size()]];
     int symbol = LinkingSymbol(from, to);
     if (k == 0) {
-      chain = symbol >= 0 ? model.symbols[symbol].name : from.label;
+      chain = symbol >= 0 ? model.symbol_name(symbol) : from.label;
     }
     int next_symbol = LinkingSymbol(to, units[cycle[(k + 2) % cycle.size()]]);
-    chain += " -> " + (next_symbol >= 0 ? model.symbols[next_symbol].name : to.label);
+    chain += " -> " + (next_symbol >= 0 ? model.symbol_name(next_symbol) : to.label);
   }
   Diagnostic& d = diags.report(DiagCode::AlgebraicLoop, units[cycle.front()].span,
                                "algebraic loop: " + chain +

@@ -109,8 +109,8 @@ class Builder {
     if (added) {
       GraphNode v;
       v.kind = GraphNode::Kind::Variable;
-      v.id = "v:" + model_.symbols[symbol].name;
-      v.label = model_.symbols[symbol].name;
+      v.label = model_.symbol_name(symbol);
+      v.id = "v:" + v.label;
       v.variable_kind = VariableKind(model_.symbols[symbol].kind);
       graph_.nodes.push_back(v);
     }

@@ -12,8 +12,8 @@ bool Settable(const lang::Symbol& s) {
   return s.kind == lang::SymbolKind::Data || (s.kind == lang::SymbolKind::Variable && !s.assigned);
 }
 
-bool Fits(const lang::Symbol& s, NameRole role) {
-  if (IsTranslatorName(s.name)) return false;
+bool Fits(const lang::Symbol& s, const std::string& name, NameRole role) {
+  if (IsTranslatorName(name)) return false;
   return role == NameRole::Output ? true : Settable(s);
 }
 
@@ -36,15 +36,16 @@ std::string DidYouMean(const std::string& name, const std::vector<std::string>& 
 
 std::vector<std::string> NamesFor(const lang::CheckedModel& model, NameRole role) {
   std::vector<std::string> names;
-  for (const lang::Symbol& s : model.symbols) {
-    if (Fits(s, role)) names.push_back(s.name);
+  for (int id = 0; id < static_cast<int>(model.symbols.size()); ++id) {
+    std::string name = model.symbol_name(id);
+    if (Fits(model.symbols[static_cast<std::size_t>(id)], name, role)) names.push_back(std::move(name));
   }
   return names;
 }
 
 std::string CheckName(const lang::CheckedModel& model, const std::string& name, NameRole role) {
   const int id = model.find(name);
-  if (id >= 0 && Fits(model.symbols[id], role)) return "";
+  if (id >= 0 && Fits(model.symbols[id], model.symbol_name(id), role)) return "";
   const std::string suggestion = lang::DidYouMean(name, NamesFor(model, role));
   if (id < 0 || IsTranslatorName(name)) return "the listing has no variable " + name + suggestion;
   return name + " is " + WhatItIs(model.symbols[id]) +

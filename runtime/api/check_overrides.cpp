@@ -19,8 +19,8 @@ const lang::RenameItem* RenameOf(const lang::Listing& listing, const std::string
 // listing's names, RELERR and ABSERR.
 std::vector<std::string> SettableNames(const lang::CheckedModel& model) {
   std::vector<std::string> names;
-  for (const lang::Symbol& s : model.symbols) {
-    if (s.kind == lang::SymbolKind::Data) names.push_back(s.name);
+  for (int id = 0; id < static_cast<int>(model.symbols.size()); ++id) {
+    if (model.symbols[static_cast<std::size_t>(id)].kind == lang::SymbolKind::Data) names.push_back(model.symbol_name(id));
   }
   for (const std::string& n : model.system_names) {
     if (IsTimerName(n, model.system_names)) names.push_back(n);

@@ -153,7 +153,8 @@ class Compiler {
     p_.initial_values.reserve(laid_out + laid_out / 4 + 64);
     for (const lang::Integrator& in : model_.integrators) {
       symbol_slot_[in.state] =
-          AddSlot(model_.symbols[in.state].name, lang::SymbolKind::State, 0.0, !element[in.state]);
+          AddSlot(element[in.state] ? std::string() : model_.symbol_name(in.state), lang::SymbolKind::State, 0.0,
+                  !element[in.state]);
     }
     for (const lang::Integrator& in : model_.integrators) {
       AddSlot("", lang::SymbolKind::Variable);  // d(state)/dt
@@ -171,7 +172,7 @@ class Compiler {
       const lang::Symbol& s = model_.symbols[id];
       const auto slot = static_cast<std::uint32_t>(p_.slots.size());
       if (!element[id]) {
-        auto [it, added] = p_.slot_of.try_emplace(s.name, slot);
+        auto [it, added] = p_.slot_of.try_emplace(model_.names[s.name_ref], slot);
         if (!added) {
           symbol_slot_[id] = it->second;
           continue;
@@ -179,7 +180,7 @@ class Compiler {
       }
       symbol_slot_[id] = slot;
       p_.slots.push_back(SlotInfo{s.kind, s.is_integer});
-      if (!element[id]) p_.slots.back().name_ref = NewName(s.name);
+      if (!element[id]) p_.slots.back().name_ref = NewName(model_.names[s.name_ref]);
       p_.initial_values.push_back(s.kind == lang::SymbolKind::Predefined ? RealValue(kPi) : 0.0);
     }
     NameElementSlots();
@@ -206,12 +207,12 @@ class Compiler {
   void NameElementSlots() {
     for (const lang::ArrayInfo& a : model_.arrays) {
       const std::uint32_t first = symbol_slot_[a.first];
-      p_.slot_of.try_emplace(model_.symbols[a.first].name, first);
+      p_.slot_of.try_emplace(model_.symbol_name(a.first), first);
       std::uint32_t run = 0;
       for (int k = 0; k < a.length; ++k) {
         const std::uint32_t slot = symbol_slot_[a.first + k];
         if (k > 0 && slot != first + static_cast<std::uint32_t>(k)) {
-          p_.slot_of.try_emplace(model_.symbols[a.first + k].name, slot);
+          p_.slot_of.try_emplace(model_.symbol_name(a.first + k), slot);
         }
         if (k == 0 || slot != symbol_slot_[a.first + k - 1] + 1) {
           run = static_cast<std::uint32_t>(p_.element_runs.size());

@@ -16,9 +16,9 @@ enum class SystemSlot { Time, Delt, Delmin, Delmax, Fintim, Prdel, Outdel, Keep,
 static_assert(static_cast<std::size_t>(SystemSlot::Count) == lang::kSystemNames.size(),
               "SystemSlot follows lang::kSystemNames");
 
-// A slot's kind and where its name is, which Program::slot_name makes: 12
+// A slot's kind and where its name is, which Program::slot_name makes: 8
 // bytes a slot, where a large model has hundreds of thousands of element
-// slots (a std::string in each made it 40, 14 MB more at 100,000 cells).
+// slots (a std::string in each made it 40, 16 MB more at 100,000 cells).
 struct SlotInfo {
   // Where the name is: kUnnamed (constants, temporaries, derivatives, ICs),
   // an index into Program::names, or kElement | an index into

@@ -94,13 +94,13 @@ DebugIntegrator IntegratorEntry(const lang::CheckedModel& model, const Program& 
                                 std::uint32_t i, GeneratedNames& names) {
   const lang::Integrator& in = model.integrators[i];
   DebugIntegrator out;
-  out.output = Named(model.symbols[in.state].name, program);
-  std::string rate = in.rate_symbol >= 0 ? model.symbols[in.rate_symbol].name
+  out.output = Named(model.symbol_name(in.state), program);
+  std::string rate = in.rate_symbol >= 0 ? model.symbol_name(in.rate_symbol)
                      : in.derivative != nullptr && in.derivative->kind == lang::ExprKind::Name
                          ? in.derivative->name
                          : names.Next();
   out.derivative = DebugEntry{rate, program.derivative_slot(i)};
-  std::string ic = in.ic_symbol >= 0 ? model.symbols[in.ic_symbol].name
+  std::string ic = in.ic_symbol >= 0 ? model.symbol_name(in.ic_symbol)
                    : in.ic != nullptr && in.ic->kind == lang::ExprKind::Name ? in.ic->name
                                                                               : names.Next();
   out.ic = DebugEntry{ic, program.ic_slots[i]};
@@ -114,9 +114,9 @@ bool IsParameter(const lang::Symbol& s) {
          (s.kind == lang::SymbolKind::Variable && !s.assigned);
 }
 
-bool IsOutput(const lang::Symbol& s) {
-  return s.kind == lang::SymbolKind::Variable && s.assigned && s.name != lang::kDebugFlag &&
-         s.name != lang::kWriteFlag && s.name != lang::kRerunFlag && s.name != lang::kStopFlag;
+bool IsOutput(const lang::Symbol& s, const std::string& name) {
+  return s.kind == lang::SymbolKind::Variable && s.assigned && name != lang::kDebugFlag &&
+         name != lang::kWriteFlag && name != lang::kRerunFlag && name != lang::kStopFlag;
 }
 
 // The value as the PRINT table prints it, in a pair: name in 6, value
@@ -173,11 +173,13 @@ DebugLayout MakeDebugLayout(const lang::CheckedModel& model, const Program& prog
   for (std::uint32_t i = 0; i < model.integrators.size(); ++i) {
     layout.integrators.push_back(IntegratorEntry(model, program, i, names));
   }
-  for (const lang::Symbol& s : model.symbols) {
-    std::uint32_t slot = program.find(s.name);
+  for (int id = 0; id < static_cast<int>(model.symbols.size()); ++id) {
+    const lang::Symbol& s = model.symbols[static_cast<std::size_t>(id)];
+    const std::string name = model.symbol_name(id);
+    std::uint32_t slot = program.find(name);
     if (slot >= program.slot_count) continue;
-    if (IsParameter(s)) layout.parameters.push_back({s.name, slot});
-    if (IsOutput(s)) layout.outputs.push_back({s.name, slot});
+    if (IsParameter(s)) layout.parameters.push_back({name, slot});
+    if (IsOutput(s, name)) layout.outputs.push_back({name, slot});
   }
   SortEntries(layout.parameters);
   SortEntries(layout.outputs);

@@ -460,10 +460,11 @@ ENDPRO
   EXPECT_TRUE(Has(d, "m.csmp:9:7: error[E1060]: subscript 100001 is outside A(1-100000)")) << d;
 }
 
-// The checker counts element names up in place (lang/array_cards.h,
-// ElementNames) instead of formatting each index: every name of the heat
-// listing's three arrays of 100,000, through every carry (9 -> 10, 99999 ->
-// 100000), is the name std::to_string makes, in its symbol and its slot.
+// Neither the symbols nor the slots keep an element's name: they make it
+// from the array and the index (CheckedModel::symbol_name,
+// Program::slot_name). Every name of the heat listing's three arrays of
+// 100,000, through every carry (9 -> 10, 99999 -> 100000), is the name
+// std::to_string makes, in its symbol and its slot.
 TEST(LargeArrays, EveryElementsNameIsItsIndexInDecimal) {
   Interpreter heat;
   ASSERT_TRUE(heat.LoadString("heat.csmp", HeatListing(100000))) << heat.RenderDiagnostics();
@@ -473,7 +474,7 @@ TEST(LargeArrays, EveryElementsNameIsItsIndexInDecimal) {
     ASSERT_EQ(a.length, 100000);
     for (int k = 1; k <= a.length; ++k) {
       const std::string name = a.name + "(" + std::to_string(k) + ")";
-      ASSERT_EQ(m.symbols[static_cast<std::size_t>(a.first + k - 1)].name, name);
+      ASSERT_EQ(m.symbol_name(a.first + k - 1), name);
       ASSERT_EQ(heat.program().slot_name(heat.program().find(name)), name);
     }
   }
@@ -499,7 +500,7 @@ TEST(LargeArrays, EveryElementIsFoundByItsNameWithoutAnEntryPerElement) {
       EXPECT_EQ(p.slot_name(slot), name);
       const int id = m.find(name);
       ASSERT_GE(id, 0) << name;
-      EXPECT_EQ(m.symbols[static_cast<std::size_t>(id)].name, name);
+      EXPECT_EQ(m.symbol_name(id), name);
     }
   }
   // U(k) is state k - 1 (the array INTGRL's integrators in order).
@@ -509,12 +510,15 @@ TEST(LargeArrays, EveryElementIsFoundByItsNameWithoutAnEntryPerElement) {
     EXPECT_EQ(m.find(none), -1) << none;
   }
   EXPECT_LT(p.slot_of.size(), 100u);  // not 300,000 names
-  // Nor do the slots keep their names (Program::slot_name makes them): the
-  // three arrays are three runs of consecutive slots, and a slot is 12
-  // bytes, not 40.
+  // Nor do the slots and symbols keep their names (Program::slot_name and
+  // CheckedModel::symbol_name make them): the three arrays are three runs of
+  // consecutive slots, a slot is 8 bytes (40 with a std::string) and a
+  // symbol 40 (72).
   EXPECT_LT(p.names.size(), 100u);
   EXPECT_EQ(p.element_runs.size(), 3u);
-  EXPECT_LE(sizeof(runtime::SlotInfo), 12u);
+  EXPECT_LE(sizeof(runtime::SlotInfo), 8u);
+  EXPECT_LT(m.names.size(), 100u);
+  EXPECT_LE(sizeof(lang::Symbol), 40u);
   EXPECT_LT(m.symbol_index.size(), 100u);
 
   const std::string listing = R"(STORAGE Y(5)
