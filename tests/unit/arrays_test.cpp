@@ -541,7 +541,9 @@ END
     const std::uint32_t slot = q.find(name);
     ASSERT_LT(slot, q.slots.size()) << name;
     EXPECT_EQ(q.slot_name(slot), name);
-    if (k <= 3) EXPECT_EQ(slot, k - 1);
+    if (k <= 3) {
+      EXPECT_EQ(slot, k - 1);
+    }
   }
   EXPECT_NE(q.find("Y(4)"), q.find("Y(1)") + 3);
   // The run prints them by those names: Y(k) = 1 + k t, Y(5) = Y(1) + 2.

@@ -41,7 +41,9 @@ TEST(FuzzHarness, BoundsTheWorkOfLargeModels) {
     Options options = fuzz::FuzzOptions(slots);
     long long evaluations = options.limits.max_evaluations;
     EXPECT_GE(evaluations, fuzz::kFuzzMinEvaluations);
-    if (evaluations > fuzz::kFuzzMinEvaluations) EXPECT_LE(evaluations * slots, full_work);
+    if (evaluations > fuzz::kFuzzMinEvaluations) {
+      EXPECT_LE(evaluations * slots, full_work);
+    }
     EXPECT_LE(options.limits.max_steps, fuzz::kFuzzMaxSteps);
   }
   EXPECT_EQ(fuzz::FuzzOptions(100).limits.max_evaluations, fuzz::kFuzzMaxEvaluations);

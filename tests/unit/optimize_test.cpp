@@ -307,7 +307,9 @@ TEST(JitTier, ArraysAndDoLoopsOfALargeModelAgreeBitForBit) {
       ExpectSame(ref, jit);
       EXPECT_EQ(jit.stats.native_phases, 6);
       EXPECT_EQ(jit.stats.jit_fallbacks, std::vector<std::string>{});
-      if (method != "CVODE") EXPECT_EQ(jit.stats.native_steps, std::vector<std::string>{method});
+      if (method != "CVODE") {
+        EXPECT_EQ(jit.stats.native_steps, std::vector<std::string>{method});
+      }
     }
   }
 }
@@ -603,7 +605,9 @@ TEST(JitTier, FindsTheDoLoopsWhoseSubscriptsFollowTheirVariable) {
   ASSERT_EQ(first.accesses.size(), 4u);
   EXPECT_EQ(first.var, p.slot_of.at("I"));
   for (const runtime::DoLoopAccess& a : first.accesses) {
-    if (a.offset != runtime::DoLoopAccess::kNoOffset) EXPECT_EQ(std::abs(p.initial_values[a.offset]), 1.0);
+    if (a.offset != runtime::DoLoopAccess::kNoOffset) {
+      EXPECT_EQ(std::abs(p.initial_values[a.offset]), 1.0);
+    }
   }
 }
 

@@ -89,8 +89,12 @@ TEST(SeekerExamples, SliderFrictionIsTheThesisStickSlipLoop) {
   const int th = s.column("TH"), f = s.column("F");
   for (std::size_t k = 0; k < s.rows.size(); ++k) {
     const double t = s.times[k], angle = s.rows[k][th], torque = s.rows[k][f];
-    if (t < 0.25 && angle < 0.0499) EXPECT_NEAR(torque, 6.0 * angle, 1e-12) << t;
-    if (t > 0.25 && t < 0.5 && 0.2 - angle < 0.0999) EXPECT_NEAR(torque, 0.3 - 6.0 * (0.2 - angle), 1e-6) << t;
+    if (t < 0.25 && angle < 0.0499) {
+      EXPECT_NEAR(torque, 6.0 * angle, 1e-12) << t;
+    }
+    if (t > 0.25 && t < 0.5 && 0.2 - angle < 0.0999) {
+      EXPECT_NEAR(torque, 0.3 - 6.0 * (0.2 - angle), 1e-6) << t;
+    }
     EXPECT_LE(std::abs(torque), 0.3 + 7.5e-4) << t;
   }
   const double work = ValueAt(s, "W", 1.25) - ValueAt(s, "W", 0.25);
