@@ -290,44 +290,51 @@ void LaneGroup::CopyBack(int i, const std::vector<std::uint32_t>& written) {
   for (std::uint32_t s : written) v[s] = vs[s * w + static_cast<std::size_t>(i)];
 }
 
+namespace {
+
+// Calls idle(i) for each column i of the `width` that is not one of
+// `members` (ascending): the lanes not stepping now.
+template <typename Idle>
+void ForEachIdleColumn(const std::vector<int>& members, int width, Idle idle) {
+  if (members.size() == static_cast<std::size_t>(width)) return;
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(width); ++i) {
+    if (next < members.size() && static_cast<std::size_t>(members[next]) == i) {
+      ++next;
+    } else {
+      idle(i);
+    }
+  }
+}
+
+}  // namespace
+
 // The columns of the lanes not stepping now (ended, or of another method)
 // hold what their last step left, or zeros: a breakpoint evaluation of those
 // may raise IEEE flags (0/0 where a branch the lane does not take divides)
 // that the members would then each replay. They get the first member's
 // column, which raises what that member raises.
 void LaneGroup::FillIdleColumns(const std::vector<int>& members, const std::vector<std::uint32_t>& slots) {
-  if (members.size() == static_cast<std::size_t>(width_)) return;
   const std::size_t w = static_cast<std::size_t>(width_);
   double* vs = interleaved_.data();
   const std::size_t from = static_cast<std::size_t>(members[0]);
-  std::size_t next = 0;
-  for (std::size_t i = 0; i < w; ++i) {
-    if (next < members.size() && static_cast<std::size_t>(members[next]) == i) {
-      ++next;
-      continue;
-    }
+  ForEachIdleColumn(members, width_, [&](std::size_t i) {
     for (std::uint32_t s : slots) vs[s * w + i] = vs[s * w + from];
     lanes_[i].column_current = false;  // now another lane's values
-  }
+  });
   FillIdleTimes(members);
 }
 
 // The columns not stepping now step as the first member does.
 void LaneGroup::FillIdleTimes(const std::vector<int>& members) {
-  if (members.size() == static_cast<std::size_t>(width_)) return;
   const std::size_t from = static_cast<std::size_t>(members[0]);
-  std::size_t next = 0;
-  for (std::size_t i = 0; i < static_cast<std::size_t>(width_); ++i) {
-    if (next < members.size() && static_cast<std::size_t>(members[next]) == i) {
-      ++next;
-      continue;
-    }
+  ForEachIdleColumn(members, width_, [&](std::size_t i) {
     t_[i] = t_[from];
     h_[i] = h_[from];
     lo_[i] = lo_[from];
     hi_[i] = hi_[from];
     keep_at_[i] = keep_at_[from];
-  }
+  });
 }
 
 }  // namespace intgrl::runtime

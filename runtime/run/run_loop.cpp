@@ -404,19 +404,19 @@ bool Loop::Breakpoint(double t, double event_time) {
 }
 
 // Breakpoint() at a grid point without an event, whose DYNAMIC and KEEP = 1
-// evaluation the lane group made with the step (StepResult::kept; lanes_keep_
-// says that there is nothing else to do there): the fault scan after them.
-// The IEEE flags are the thread's, which the lanes share, so `flags` (raised
+// evaluation the lane group made with the step (StepResult::lane.kept;
+// lanes_keep_ says that there is nothing else to do there): the fault scan
+// after them. The IEEE flags are the thread's, which the lanes share, so `flags` (raised
 // in some lane of the group) raises them: the scan then replays this lane's
 // phases, which reports a fault only where this lane's values make one.
-// When the group's own scan of the lanes found nothing (r.kept_scanned),
+// When the group's own scan of the lanes found nothing (r.lane.scanned),
 // neither would this one.
 bool Loop::KeptBreakpoint(double t, const StepResult& r) {
   after_event_ = t;
   window_lo_ = -kInf;
   fp_flags::Clear();
-  if (r.kept_scanned) return true;
-  if (r.kept_flags) fp_flags::RaiseInvalid();
+  if (r.lane.scanned) return true;
+  if (r.lane.flags) fp_flags::RaiseInvalid();
   return faults_.Check(model_, breakpoint_phases_, breakpoint_scan_, t, header_.run_number, diags_);
 }
 
@@ -632,7 +632,7 @@ bool Loop::Accept(const StepResult& r, const Target& g) {
     at_tick_ = g.is_tick;
     if (g.is_tick) tick_ = g.tick;
     if (!std::isnan(g.event_time)) ++stats_.events;
-    return r.kept ? KeptBreakpoint(g.time, r) : Breakpoint(g.time, g.event_time);
+    return r.lane.kept ? KeptBreakpoint(g.time, r) : Breakpoint(g.time, g.event_time);
   }
   t_ = reached;
   at_tick_ = false;
@@ -761,12 +761,12 @@ bool Loop::TakeStep() {
   StepResult r = integrator_->Step(step_model_, request);
   if (r.status != StepResult::Status::Ok && r.status != StepResult::Status::Root) return Fail(r);
   if (r.status == StepResult::Status::Ok && !(r.t > t_)) return ReportNoProgress(r);
-  stats_.steps += r.steps;
+  stats_.steps += r.lane.steps;
   step_window_ = request.window;
-  if (r.steps > 1) {
+  if (r.lane.steps > 1) {
     // The group made further steps (FurtherLaneSteps), and wrote the rows
     // before the last: g is the last one's.
-    g.tick += r.steps - 1;
+    g.tick += r.lane.steps - 1;
     g.time = r.t;
     step_window_ = EvalWindow{-kInf, kInf};
   }
@@ -779,7 +779,7 @@ bool Loop::TakeStep() {
     ReportFault(model_, header_.run_number, diags_);
     return false;
   }
-  lane_slots_current_ = r.kept;
+  lane_slots_current_ = r.lane.kept;
   if (step_model_.switches() != nullptr && switches_.StepAccepted(r.h, setup_.integrator.delmax)) {
     int steps = 0;
     return ReportChattering(switches_.BusiestInWindow(steps), steps, true, r.h);

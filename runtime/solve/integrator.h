@@ -89,8 +89,8 @@ struct StepRequest {
   EvalWindow window;
   // A step made in a lane group (ModelState::lanes) may make the KEEP = 1
   // evaluation at its end, DYNAMIC first (lane.keep_at; NaN: not asked),
-  // and further steps after it (lane.further); StepResult::kept and steps
-  // say what it did.
+  // and further steps after it (lane.further); StepResult::lane says what
+  // it did.
   LaneHook::Ask lane;
 };
 
@@ -111,14 +111,11 @@ struct StepResult {
   double stiffness = 0.0;  // DelminReached: rho*DELMIN of the failing step, 0 if unknown
   int root = -1;           // Root: the FINISH condition found
   std::string message;
-  // A step made in a lane group (LaneHook::Done): the evaluation
-  // StepRequest::lane.keep_at asked for was made, it raised an IEEE flag in
-  // some lane, the group's scan found nothing, and how many steps were made
-  // (t is the last one's end).
-  bool kept = false;
-  bool kept_flags = false;
-  bool kept_scanned = false;
-  int steps = 1;
+  // What a lane group made of the step (LaneHook::Done: the evaluation
+  // StepRequest::lane.keep_at asked for, its flags, the group's scan, the
+  // steps made; t is the last one's end). A step made alone leaves it at
+  // one step, nothing kept.
+  LaneHook::Done lane;
 };
 
 // The FINISH conditions as root functions g_i(t, y) = variable - limit, with

@@ -121,10 +121,7 @@ StepResult ExplicitRungeKutta::Step(StepModel& model, const StepRequest& request
     const LaneHook::Done done = state.lanes()->Step(state, tableau_, request.t, request.h_fixed, request.window.lo,
                                                     request.window.hi, request.lane);
     if (done.stepped) {
-      r.kept = done.kept;
-      r.kept_flags = done.flags;
-      r.kept_scanned = done.scanned;
-      r.steps = done.steps;
+      r.lane = done;
       if (done.steps > 1) r.t = request.lane.further[static_cast<std::size_t>(done.steps) - 2];
       return r;
     }
