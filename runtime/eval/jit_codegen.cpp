@@ -116,6 +116,9 @@ class PhaseEmitter final : public InstrEmitter {
     return b_.CreateLoad(Double(), Place(s));
   }
   bool Fixed(std::uint32_t s) const { return s < fixed_.size() && fixed_[s]; }
+  bool CopiesIntoDerivatives(const Instr& in) const;
+  void EmitDerivativeCopy(const Instr& in);
+  llvm::Value* LoadOnItsOwn(std::uint32_t s);
   void ChooseFoldedConstants(const Instr& in);
   void Store(std::uint32_t s, llvm::Value* x) override {
     llvm::Value* place = Place(s);
@@ -529,10 +532,54 @@ bool PhaseEmitter::EmitInstr(std::size_t i) {
   switch (in.op) {
     case Op::HexRound: Store(in.d, CallHexFloatTruncate(Load(in.a))); break;
     case Op::Block: Store(in.d, CallBlockAt(i)); break;
+    case Op::Mov:
+    case Op::Mov2:
+      if (CopiesIntoDerivatives(in)) {
+        EmitDerivativeCopy(in);
+        break;
+      }
+      emitted = EmitValue(in);
+      break;
     default: emitted = EmitValue(in) || EmitControl(i);
   }
   folded_ = {kNoSlot, kNoSlot};
   return emitted;
+}
+
+// Whether `in` copies a value into a derivative slot: an INTGRL's input
+// (in DERIVATIVE, after the statements that set it).
+bool PhaseEmitter::CopiesIntoDerivatives(const Instr& in) const {
+  const auto is_derivative = [&](std::uint32_t s) {
+    return s >= program_.state_count && s < 2 * std::uint64_t{program_.state_count};
+  };
+  return is_derivative(in.d) || (in.op == Op::Mov2 && is_derivative(in.b));
+}
+
+// The copies into the derivative slots, each value loaded on its own. LLVM
+// merges the loads of consecutive slots into 32-byte ones (and the stores
+// likewise), and a 32-byte load cannot take its data from the four 8-byte
+// stores just before it (an array INTGRL's copy of UDOT right after the DO
+// loop set UDOT's elements): it waits until those stores reach the cache,
+// and the store after it too, where it crosses a 4,096-byte boundary. The
+// heat equation at 10 cells took 0.16-0.20 s for 10^6 RK5 steps, by where
+// the heap placed the slots, and takes 0.14-0.15 s with the loads on their
+// own (docs/performance.md, "The array INTGRL's copy, again").
+void PhaseEmitter::EmitDerivativeCopy(const Instr& in) {
+  Store(in.d, LoadOnItsOwn(in.a));
+  if (in.op == Op::Mov2) Store(in.b, LoadOnItsOwn(in.aux));
+}
+
+// A load LLVM keeps as it is, 8 bytes: an unordered atomic one, which it
+// may forward from a store or drop, but not widen or merge with another. A
+// local (an alloca) is loaded plainly, so that it still becomes a register.
+llvm::Value* PhaseEmitter::LoadOnItsOwn(std::uint32_t s) {
+  llvm::Value* value = Load(s);
+  auto* load = llvm::dyn_cast<llvm::LoadInst>(value);
+  if (load != nullptr && !llvm::isa<llvm::AllocaInst>(load->getPointerOperand())) {
+    load->setAlignment(llvm::Align(8));
+    load->setAtomic(llvm::AtomicOrdering::Unordered);
+  }
+  return value;
 }
 
 // Which fixed constants `in` reads as IR constants (folded_): the start,
