@@ -23,9 +23,14 @@ namespace intgrl::runtime::fp_flags {
 // MXCSR's sticky exception bits: IE (invalid), ZE (divide by zero), OE
 // (overflow); DE, UE and PE (denormal, underflow, inexact) are harmless.
 inline constexpr unsigned kWatched = 0x01u | 0x04u | 0x08u;
-inline constexpr unsigned kAllFlags = 0x3fu;
 
-inline void Clear() { _mm_setcsr(_mm_getcsr() & ~kAllFlags); }
+// Clears the watched flags, and writes MXCSR only when one is raised:
+// a write (LDMXCSR) costs about 9 ns, and it comes once a step; the
+// harmless flags stay as they are, as nothing reads them.
+inline void Clear() {
+  const unsigned csr = _mm_getcsr();
+  if ((csr & kWatched) != 0) _mm_setcsr(csr & ~kWatched);
+}
 inline bool Raised() { return (_mm_getcsr() & kWatched) != 0; }
 // Raises the invalid-operation flag (the exceptions stay masked): for a
 // check made after an evaluation that raised flags elsewhere (a lane group's).
