@@ -225,6 +225,9 @@ struct FinishItem {
   NameRef variable;
   double value = 0.0;
   NameRef limit_name;  // an empty name: the limit is `value`
+  // The condition as the listing wrote it, where the item stands for one
+  // (FST's FINISH DVS > 2., the item ZZFINk=0.5); empty for NAME=limit.
+  std::string condition;
 };
 
 struct FinishCard {

@@ -435,6 +435,7 @@ class Rewriter {
       AppendText(st, s.substr(at + rel->op.size()));
       AppendLiteral(st, std::string("),") + rel->values + ")", loc);
       out_.finish_statements.push_back(MakeCard(std::move(st)));
+      out_.finish_conditions.emplace_back(name, Trim(item).text);
       LocatedText limit;
       AppendLiteral(limit, name + "=0.5", loc);
       items.push_back(limit);

@@ -14,6 +14,8 @@
 // Every other card is passed on unchanged.
 #pragma once
 
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "lang/card_reader.h"
@@ -40,6 +42,9 @@ struct RewrittenCards {
   // FINISH DVS > 2.: the statement ZZFINk = FCNSW(...) (1 when the condition
   // holds, else 0) for DYNAMIC, whose FINISH ZZFINk=0.5 card is passed on.
   std::vector<Card> finish_statements;
+  // Each ZZFINk with its condition as written ("DVS > 2."), for the message
+  // of the halt (FinishItem::condition).
+  std::vector<std::pair<std::string, std::string>> finish_conditions;
 };
 
 // The keyword a card starts with, underscores included, upper-cased.

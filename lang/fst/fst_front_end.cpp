@@ -54,6 +54,19 @@ void AddFinishStatements(Listing& listing, const RewrittenCards& cards, Diagnost
   }
 }
 
+// FINISH ZZFINk=0.5 says, in the halt's message, the condition it stands for.
+void NameFinishConditions(Listing& listing, const RewrittenCards& cards) {
+  for (RunDeck& run : listing.runs) {
+    for (FinishCard& card : run.finishes) {
+      for (FinishItem& item : card.items) {
+        for (const auto& [name, condition] : cards.finish_conditions) {
+          if (item.variable.name == name) item.condition = condition;
+        }
+      }
+    }
+  }
+}
+
 void AddArrays(Listing& listing, const RewrittenCards& cards) {
   for (const ArrayDecl& a : cards.arrays) listing.storage.push_back(a);
   if (cards.array_sizes.empty()) return;
@@ -108,6 +121,7 @@ Listing ParseFst(SourceManager& sources, std::uint32_t file_id, const ParseOptio
   }
   AddArrays(listing, rewritten);
   AddFinishStatements(listing, rewritten, diags);
+  NameFinishConditions(listing, rewritten);
   InlineCalls(listing, setup, rewritten.calls, diags);
   AddMethod(listing, setup);
   SupplyWeather(listing, setup, sources, diags);

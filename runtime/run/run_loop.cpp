@@ -533,12 +533,13 @@ bool Loop::StopAt(double t, int condition, bool interpolate, bool evaluate) {
                         std::fabs(t - last_row_t_) <=
                             kSameRowTolerance * control_.finish_time_tolerance * std::max(1.0, std::fabs(t));
   if (!same_row) observer_.Sample(header_, t, model_.slots(), true, true);
+  // A condition as written (FST's DVS > 2.) is met, and its 0/1 variable
+  // would say nothing more.
+  const std::string value = c.written ? "" : fmt::format(" ({} = {})", program_.slot_name(c.variable),
+                                                           FormatRoundTrip(model_.slots()[c.variable]));
   diags_.report(lang::DiagCode::FinishHalt, c.span,
-                fmt::format("SIMULATION HALTED FOR FINISH CONDITION {} at {} = {} in run {} "
-                            "({} = {})",
-                            c.text, header_.time_name(), FormatRoundTrip(t), header_.run_number,
-                            program_.slot_name(c.variable),
-                            FormatRoundTrip(model_.slots()[c.variable])));
+                fmt::format("SIMULATION HALTED FOR FINISH CONDITION {} at {} = {} in run {}{}", c.text,
+                            header_.time_name(), FormatRoundTrip(t), header_.run_number, value));
   ++stats_.finish_stops;
   stopped_ = true;
   return true;

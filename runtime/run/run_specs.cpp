@@ -196,8 +196,10 @@ std::vector<FinishCondition> ReadFinish(const std::vector<const lang::RunDeck*>&
         c.limit_slot = limit;
         c.limit = item.value;
         c.span = item.variable.span;
-        c.text = item.variable.name + "=" +
-                 (item.limit_name.name.empty() ? FormatRoundTrip(item.value) : item.limit_name.name);
+        c.written = !item.condition.empty();
+        c.text = c.written ? item.condition
+                           : item.variable.name + "=" +
+                                 (item.limit_name.name.empty() ? FormatRoundTrip(item.value) : item.limit_name.name);
         auto [it, inserted] = index.emplace(item.variable.name, conditions.size());
         if (inserted) {
           conditions.push_back(c);

@@ -28,7 +28,8 @@ double EventTimeAt(const Program& program, const double* slots, double t, double
 // ---- FINISH ----
 
 struct FinishCondition {
-  std::string text;          // "X=5.0", for the message
+  std::string text;          // "X=5.0" or FST's "DVS > 2.", for the message
+  bool written = false;      // text is the condition as written, not NAME=limit
   lang::SourceSpan span;     // the condition on its FINISH card
   std::uint32_t variable = 0;
   std::uint32_t limit_slot = UINT32_MAX;  // when the limit is a variable

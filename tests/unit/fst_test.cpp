@@ -44,6 +44,23 @@ TEST(Fst, EudrivIsEulerFromSttime) {
   EXPECT_DOUBLE_EQ(At(s, "SUMX", 4), 1.75);
 }
 
+// FINISH X < 0.2: FST tests its conditions at the step points, so the run
+// ends at TIME 4, the first point with X below 0.2 (X(3) = 0.25, X(4) =
+// 0.125), and the message names the condition as written, not the 0/1
+// variable ZZFINk the front end makes for it.
+TEST(Fst, FinishConditionIsNamedAsWritten) {
+  std::string text = kDecay;
+  text.replace(text.find("END\n"), 4, "FINISH X < 0.2\nEND\n");
+  FstRun r = RunFst(text);
+  ASSERT_TRUE(r.loaded) << r.diagnostics;
+  ASSERT_EQ(r.status, runtime::RunStatus::Ok) << r.diagnostics;
+  EXPECT_DOUBLE_EQ(r.runs[0].times.back(), 4.0);
+  EXPECT_NE(r.diagnostics.find("SIMULATION HALTED FOR FINISH CONDITION X < 0.2 at TIME = 4 in run 1"),
+            std::string::npos)
+      << r.diagnostics;
+  EXPECT_EQ(r.diagnostics.find("ZZFIN"), std::string::npos) << r.diagnostics;
+}
+
 // --float32: every REAL operation and store rounded to an IEEE single. The
 // expected values come from the same recurrence in C++ float arithmetic:
 // RATE = -0.1*X (0.1 itself a float), X(t+1) = X(t) + 1*RATE.
