@@ -512,7 +512,7 @@ class Compiler {
     std::uint32_t args = CompileBlockArguments(e, true);
     std::uint32_t state = AllocateBlockState(block, e);
     std::uint32_t d = Target(dest);
-    Emit(Instr{Op::Block, static_cast<std::uint32_t>(BlockIndex(block.fn)), d, args, state});
+    Emit(Instr{Op::Block, static_cast<std::uint32_t>(BlockIndex(block)), d, args, state});
     return Rounded(Operand{d, Type::Real});
   }
 
@@ -633,12 +633,13 @@ class Compiler {
     CompileExpr(*s.value, target);
   }
 
-  std::uint32_t BlockIndex(stdlib::BlockFn fn) {
-    auto it = block_index_.find(fn);
+  std::uint32_t BlockIndex(const stdlib::Block& block) {
+    auto it = block_index_.find(block.fn);
     if (it != block_index_.end()) return it->second;
     auto index = static_cast<std::uint32_t>(p_.blocks.size());
-    p_.blocks.push_back(fn);
-    block_index_.emplace(fn, index);
+    p_.blocks.push_back(block.fn);
+    p_.block_names.emplace_back(block.name);
+    block_index_.emplace(block.fn, index);
     return index;
   }
 
@@ -693,7 +694,7 @@ class Compiler {
       case stdlib::BlockKind::ModeIntegrator: {
         // MODINT computes Y's derivative and may reset Y itself.
         std::uint32_t args = CompileBlockArguments(call, false);
-        Emit(Instr{Op::Block, static_cast<std::uint32_t>(BlockIndex(block.fn)),
+        Emit(Instr{Op::Block, static_cast<std::uint32_t>(BlockIndex(block)),
                    p_.derivative_slot(target), args, target});
         Rounded(Operand{p_.derivative_slot(target), Type::Real});
         return;
@@ -704,7 +705,7 @@ class Compiler {
         bool table = block.kind == stdlib::BlockKind::Table;
         std::uint32_t args = CompileBlockArguments(call, table);
         std::uint32_t state = AllocateBlockState(block, call);
-        Emit(Instr{Op::Block, static_cast<std::uint32_t>(BlockIndex(block.fn)), target, args, state});
+        Emit(Instr{Op::Block, static_cast<std::uint32_t>(BlockIndex(block)), target, args, state});
         Rounded(Operand{target, TypeOfSymbol(s.targets[0].name)});
         return;
       }

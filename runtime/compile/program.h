@@ -71,6 +71,8 @@ struct Program {
   // so the JIT tells them apart by name (lane_codegen.cpp).
   std::vector<std::string> function_names;
   std::vector<stdlib::BlockFn> blocks;         // indexed by Instr::aux of Block
+  // Each one's name (DELAY, ...), for the JIT's module as function_names.
+  std::vector<std::string> block_names;
   // Hidden slots of the memory blocks, [begin, end): reset at every run.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> block_state;
   // The FUNCTION tables the listing uses; a table's index is its position.

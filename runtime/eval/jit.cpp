@@ -457,7 +457,7 @@ std::unique_ptr<LlvmNativeCode> LlvmNativeCode::Compile(const Program& program, 
 
 }  // namespace intgrl::runtime
 
-extern "C" intgrl::runtime::NativeCode* intgrl_jit_compile_v3(const intgrl::runtime::Program& program,
+extern "C" intgrl::runtime::NativeCode* intgrl_jit_compile_v4(const intgrl::runtime::Program& program,
                                                              const intgrl::runtime::JitOptions& options) {
   return intgrl::runtime::LlvmNativeCode::Compile(program, options, true).release();
 }

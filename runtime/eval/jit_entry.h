@@ -7,22 +7,23 @@
 // sources by the same compiler, so the C++ types cross the boundary as they
 // are. The version suffix changes with the signature, NativeCode's virtual
 // functions or the layout of a type that crosses (Program, JitOptions,
-// LaneStep, ...), so that a stale module is refused by name: v3 since
-// SlotInfo's name made on demand (Program::slot_name; v2: since
-// Program::function_names and LaneStep's run-constant slots).
+// LaneStep, ...), so that a stale module is refused by name: v4 since
+// Program::block_names (v3: SlotInfo's name made on demand,
+// Program::slot_name; v2: Program::function_names and LaneStep's
+// run-constant slots).
 #pragma once
 
 #include "runtime/eval/jit.h"
 
 // Compiles what it can of `program` (NativeCode::Compile's contract); the
 // caller owns the result.
-extern "C" __attribute__((visibility("default"))) intgrl::runtime::NativeCode* intgrl_jit_compile_v3(const intgrl::runtime::Program& program,
+extern "C" __attribute__((visibility("default"))) intgrl::runtime::NativeCode* intgrl_jit_compile_v4(const intgrl::runtime::Program& program,
                                                              const intgrl::runtime::JitOptions& options);
 
 namespace intgrl::runtime {
 
 // The module's file name and its entry point's name.
 inline constexpr const char* kJitModuleFile = "intgrl_jit.so";
-inline constexpr const char* kJitModuleEntry = "intgrl_jit_compile_v3";
+inline constexpr const char* kJitModuleEntry = "intgrl_jit_compile_v4";
 
 }  // namespace intgrl::runtime

@@ -41,14 +41,6 @@
 namespace intgrl::runtime {
 namespace {
 
-// The name of a block function, for the reason a model has no lane step.
-std::string BlockName(stdlib::BlockFn fn) {
-  for (const stdlib::Block& b : stdlib::AllBlocks()) {
-    if (b.fn == fn) return std::string(b.name);
-  }
-  return "a block";
-}
-
 // Which phase a LaneEmitter emits: its code, the function's name, the
 // phase's name in the reasons it gives, and whether its intrinsics are
 // SLEEF's vector functions (false: the scalar ones, per lane).
@@ -136,7 +128,7 @@ bool LaneEmitter::Check(std::string& why) const {
         return false;
       case Op::Block:
         why = std::string(phase_.name) + " calls " +
-              (in.aux < program_.blocks.size() ? BlockName(program_.blocks[in.aux]) : std::string("a block")) +
+              (in.aux < program_.block_names.size() ? program_.block_names[in.aux] : std::string("a block")) +
               ", a block with memory of its own";
         return false;
       case Op::HexRound:

@@ -10,7 +10,7 @@
 #include "runtime/eval/jit_entry.h"
 
 // Defined when the program links the JIT's objects itself.
-#pragma weak intgrl_jit_compile_v3
+#pragma weak intgrl_jit_compile_v4
 
 namespace intgrl::runtime {
 namespace {
@@ -41,7 +41,7 @@ class InterpretedCode final : public NativeCode {
   std::vector<std::unique_ptr<LaneStep>> lane_steps_;  // one per width asked for, none with a function
 };
 
-using CompileEntry = decltype(&intgrl_jit_compile_v3);
+using CompileEntry = decltype(&intgrl_jit_compile_v4);
 
 struct Jit {
   CompileEntry compile = nullptr;
@@ -49,7 +49,7 @@ struct Jit {
 };
 
 Jit FindJit() {
-  if (&intgrl_jit_compile_v3 != nullptr) return {&intgrl_jit_compile_v3, ""};
+  if (&intgrl_jit_compile_v4 != nullptr) return {&intgrl_jit_compile_v4, ""};
 #ifdef INTGRL_JIT_MODULE
   ModuleSymbol entry = LoadModuleSymbol(kJitModuleFile, kJitModuleEntry);
   return {reinterpret_cast<CompileEntry>(entry.address), entry.error};

@@ -137,6 +137,31 @@ TEST(SweepCli, StatsNameTheLaneWidthChosenForTheThreads) {
   EXPECT_EQ(stats("-j 2 --lanes 1"), "intgrl sweep: lanes: not used: one lane asked for; runs are scalar, on 2 threads\n");
 }
 
+// A block with memory of its own keeps a sweep's runs scalar, and --stats
+// names it: the executable's JIT is a module with a stdlib of its own, so
+// the reason finds the block's name in the program (Program::block_names),
+// not by its function's address.
+TEST(SweepCli, StatsNameTheBlockThatKeepsRunsScalar) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "this build has no JIT: no lanes";
+  TempDir dir;
+  std::string f = Write(dir, "delay.csmp", R"(TITLE A DELAY IN DYNAMIC
+PARAM K=1.0
+DYNAMIC
+      X = INTGRL(0.0, K)
+      Y = DELAY(10, 0.5, X)
+TIMER FINTIM=1.0, DELT=0.01, PRDEL=0.5
+METHOD RK5
+PRINT X, Y
+END
+STOP
+)");
+  ProcessResult r = RunIntgrl("sweep " + f + " --list K=1,2 --metric 'YF=final(Y)' --quiet --stats -j 1");
+  EXPECT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_EQ(r.err,
+            "intgrl sweep: lanes: not used: DERIVATIVE calls DELAY, a block with memory of its own; runs are "
+            "scalar, on 1 thread\n");
+}
+
 // The executable's lanes call SLEEF's vector functions (the JIT is a module
 // there, intgrl_jit.so, with a copy of the stdlib of its own: the lane code
 // finds SIN, COS and EXP by name, Program::function_names). S is computed
