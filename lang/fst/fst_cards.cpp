@@ -101,6 +101,8 @@ std::optional<std::string> StringValue(const LocatedText& value) {
     if (line_start && IsBlank(value.text[i])) continue;
     line_start = false;
     out += value.text[i];
+    // A quote inside the string is written twice, as in FORTRAN: 'O''BRIEN'.
+    if (value.text[i] == '\'' && i + 2 < value.text.size() && value.text[i + 1] == '\'') ++i;
   }
   return out;
 }

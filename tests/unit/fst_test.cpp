@@ -374,6 +374,21 @@ TEST_F(FstWeatherRun, SuppliesTheDayOfTime) {
   EXPECT_DOUBLE_EQ(At(s, "YEAR", 2), 1990.0);
 }
 
+// A quote inside a string value is written twice, and read as one (the
+// value's continuation, ..., joins its two lines).
+TEST_F(FstWeatherRun, ADoubledQuoteInAStringIsOneQuote) {
+  std::string listing = kWeatherListing;
+  listing.replace(listing.find("C:\\NOWHERE"), 10, "C:\\O''BRIEN");
+  Write("model.fst", listing);
+  std::string file = kWeatherFile;
+  file.replace(file.find("-99."), 4, "3.0 ");
+  Write("TST1.990", file);
+  FstRun r = Load("model.fst");
+  ASSERT_TRUE(r.loaded) << r.diagnostics;
+  EXPECT_NE(r.diagnostics.find("WTRDIR 'C:\\O'BRIEN\\WEATHER\\' does not hold TST1.990"), std::string::npos)
+      << r.diagnostics;
+}
+
 TEST_F(FstWeatherRun, MissingValueReadByTheListingIsAnError) {
   Write("model.fst", kWeatherListing);
   Write("TST1.990", kWeatherFile);
