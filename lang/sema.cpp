@@ -19,6 +19,16 @@
 namespace intgrl::lang {
 namespace {
 
+// A name as its author wrote it: the FST front end stores a FORTRAN
+// subprogram's local as SUB.NAME (SUB#2.NAME for the second CALL's copy),
+// which is NAME in SUB. A CSMP name has no dot.
+std::string AsWritten(const std::string& name) {
+  const std::size_t dot = name.find('.');
+  if (dot == std::string::npos) return name;
+  const std::string sub = name.substr(0, std::min(dot, name.find('#')));
+  return name.substr(dot + 1) + " in " + sub;
+}
+
 // Y = IMPL(IC, P, FOFY). Its sort unit holds its loop too and says so
 // (SortUnit::implicit_loop), for the compiler.
 bool IsImplStatement(const Stmt& s) {
@@ -1396,7 +1406,7 @@ class Checker {
         return;
       }
       diags_.report(DiagCode::UndefinedName, s.first_use,
-                    name + " is used but never set; it is zero (CSMP message 130)" +
+                    AsWritten(name) + " is used but never set; it is zero (CSMP message 130)" +
                         DidYouMean(name, KnownNames()));
     });
   }
@@ -1426,7 +1436,7 @@ class Checker {
     }
     if (used.loc.valid()) {
       diags_.report(DiagCode::UndefinedName, used,
-                    "no element of the array " + a.name + " is ever set; they are zero (CSMP message 130)");
+                    "no element of the array " + AsWritten(a.name) + " is ever set; they are zero (CSMP message 130)");
     }
   }
 

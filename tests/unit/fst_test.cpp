@@ -303,6 +303,17 @@ TEST(FstFortran, AStatementFunctionIsNamed) {
   EXPECT_DOUBLE_EQ(YOf(OneCall("      REAL F(3)\n      F(1) = X\n      Y = F(1)\n")), 7.0);
 }
 
+// A subprogram's local read but never set is named as its author wrote it,
+// NAME in SUB, not by the name the front end stores it under (SUB.NAME).
+TEST(FstFortran, ALocalNeverSetIsNamedInItsSubprogram) {
+  FstRun r = RunFst(OneCall("      CHARACTER*4 NAME\n      Y = X + Z\n      IF (NAME .EQ. 'ABCD') Y = 0.\n"));
+  ASSERT_TRUE(r.loaded) << r.diagnostics;
+  EXPECT_NE(r.diagnostics.find("Z in SUB is used but never set; it is zero"), std::string::npos) << r.diagnostics;
+  EXPECT_NE(r.diagnostics.find("no element of the array NAME in SUB is ever set"), std::string::npos)
+      << r.diagnostics;
+  EXPECT_EQ(r.diagnostics.find("SUB."), std::string::npos) << r.diagnostics;
+}
+
 TEST(FstFortran, DataVariablesMayNotBeAssigned) {
   FstRun r = RunFst(OneCall("      DATA C /1./\n      C = C + 1.\n      Y = C\n"));
   EXPECT_FALSE(r.loaded);
