@@ -1,10 +1,7 @@
 // FST's RES.DAT table (res_dat_writer.h).
 #include "runtime/output/res_dat_writer.h"
 
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
+#include "runtime/run/fortran_write.h"
 
 namespace intgrl::runtime {
 namespace {
@@ -13,30 +10,10 @@ constexpr int kValueWidth = 12, kValueDigits = 5;  // 1PG12.5
 constexpr int kTimeWidth = 14, kTimeDigits = 6;    // 1PG14.6
 const char* const kMissing = "       -    ";
 
-}  // namespace
+// FST writes RES.DAT's numbers with 1PGw.d (fortran_write.h).
+std::string Fortran1PG(double x, int width, int digits) { return EditG(x, width, digits, 1); }
 
-std::string FormatFortranG(double x, int width, int digits) {
-  char buf[64];
-  const double m = std::fabs(x);
-  // The decade of x after rounding to `digits` significant digits decides
-  // F or E (FORTRAN 90 and later; 99999.7 prints as 1.00000E+05).
-  if (x == 0.0) {
-    std::snprintf(buf, sizeof buf, "%*.*f%s", width - 4, digits - 1, 0.0, "    ");
-    return buf;
-  }
-  if (std::isfinite(x)) {
-    char e[64];
-    std::snprintf(e, sizeof e, "%.*e", digits - 1, m);
-    int exponent = std::atoi(std::strchr(e, 'e') + 1);  // m rounded is d.dddd * 10^exponent
-    if (exponent >= -1 && exponent < digits) {
-      int decimals = digits - 1 - exponent;
-      std::snprintf(buf, sizeof buf, "%#*.*f%s", width - 4, decimals, x, "    ");
-      return buf;
-    }
-  }
-  std::snprintf(buf, sizeof buf, "%*.*E", width, digits, x);
-  return buf;
-}
+}  // namespace
 
 void ResDatWriter::BeginRun(const RunHeader& run) {
   columns_.clear();
@@ -78,7 +55,7 @@ void ResDatWriter::WriteRow(double time, const std::vector<std::string>& fields)
     rows_.push_back(fields);
     return;
   }
-  out_ << FormatFortranG(time, kTimeWidth, kTimeDigits);
+  out_ << Fortran1PG(time, kTimeWidth, kTimeDigits);
   for (const std::string& f : fields) out_ << Separator() << f;
   out_ << "\n";
 }
@@ -89,13 +66,13 @@ void ResDatWriter::Sample(const RunHeader&, double time, const double* slots, bo
   if (first_row_) {
     first_row_ = false;
     for (const OutputVariable& v : columns_) {
-      fields.push_back(known_.contains(v.name) ? FormatFortranG(slots[v.slot], kValueWidth, kValueDigits) : kMissing);
+      fields.push_back(known_.contains(v.name) ? Fortran1PG(slots[v.slot], kValueWidth, kValueDigits) : kMissing);
     }
     WriteRow(time, fields);
     fields.clear();
   }
   for (const OutputVariable& v : columns_) {
-    fields.push_back(known_.contains(v.name) ? kMissing : FormatFortranG(slots[v.slot], kValueWidth, kValueDigits));
+    fields.push_back(known_.contains(v.name) ? kMissing : Fortran1PG(slots[v.slot], kValueWidth, kValueDigits));
   }
   WriteRow(time, fields);
 }
@@ -105,7 +82,7 @@ void ResDatWriter::EndRun(const RunHeader&) {
     for (std::size_t j = 0; j < columns_.size(); ++j) {
       out_ << "TIME\t" << columns_[j].name << "\n \n";
       for (std::size_t k = 0; k < times_.size(); ++k) {
-        out_ << FormatFortranG(times_[k], kTimeWidth, kTimeDigits) << "\t" << rows_[k][j] << "\n";
+        out_ << Fortran1PG(times_[k], kTimeWidth, kTimeDigits) << "\t" << rows_[k][j] << "\n";
       }
       out_ << "\n";
     }

@@ -22,10 +22,6 @@
 
 namespace intgrl::runtime {
 
-// FORTRAN's 1PGw.d of `x`: F editing for 0.1 <= |x| < 10^d (four blanks
-// after), else E editing with one digit before the point.
-std::string FormatFortranG(double x, int width, int digits);
-
 class ResDatWriter : public Observer {
  public:
   // `known`: the names FST prints in the first row.

@@ -120,19 +120,21 @@ std::string EditF(double x, int width, int decimals) {
   return RightJustify(s, width);
 }
 
-std::string EditE(double x, int width, int digits, char letter) {
+std::string EditE(double x, int width, int digits, char letter, int scale) {
   if (!std::isfinite(x)) return NonFinite(x, width);
-  // 0.d1d2...dd times 10**exponent
-  std::string mantissa(static_cast<std::size_t>(std::max(digits, 0)), '0');
+  // 0.d1d2...dd times 10**exponent; with 1P, d1.d2...d(d+1) times
+  // 10**(exponent - 1): one more significant digit.
+  const int significant = std::max(digits, 0) + scale;
+  std::string mantissa(static_cast<std::size_t>(significant), '0');
   int exponent = 0;
   if (x != 0.0) {
-    std::string e = Printf("%.*e", std::max(digits - 1, 0), std::fabs(x));
+    std::string e = Printf("%.*e", std::max(significant - 1, 0), std::fabs(x));
     std::string all;
     for (char c : e.substr(0, e.find('e'))) {
       if (c != '.') all += c;
     }
-    mantissa = all.substr(0, static_cast<std::size_t>(std::max(digits, 0)));
-    exponent = std::atoi(e.c_str() + e.find('e') + 1) + 1;
+    mantissa = all.substr(0, static_cast<std::size_t>(significant));
+    exponent = std::atoi(e.c_str() + e.find('e') + 1) + 1 - scale;
   }
   char exp[16];
   const int magnitude = std::abs(exponent);
@@ -143,7 +145,8 @@ std::string EditE(double x, int width, int digits, char letter) {
   } else {
     return Stars(width);
   }
-  std::string s = std::string(std::signbit(x) ? "-" : "") + "0." + mantissa + exp;
+  const std::string digits_written = scale == 0 ? "0." + mantissa : mantissa.substr(0, 1) + "." + mantissa.substr(1);
+  std::string s = std::string(std::signbit(x) ? "-" : "") + digits_written + exp;
   if (static_cast<int>(s.size()) > width) {
     if (s.starts_with("0.")) s.erase(0, 1);
     else if (s.starts_with("-0.")) s.erase(1, 1);
@@ -151,7 +154,7 @@ std::string EditE(double x, int width, int digits, char letter) {
   return RightJustify(s, width);
 }
 
-std::string EditG(double x, int width, int digits) {
+std::string EditG(double x, int width, int digits, int scale) {
   if (!std::isfinite(x)) return NonFinite(x, width);
   // F editing when 0.1 <= |x| < 10**d after rounding to d digits (and for
   // zero), with the four blanks an exponent would take; E editing otherwise.
@@ -162,7 +165,7 @@ std::string EditG(double x, int width, int digits) {
     if (f.find('*') != std::string::npos) return Stars(width);
     return f + "    ";
   }
-  return EditE(x, width, digits);
+  return EditE(x, width, digits, 'E', scale);
 }
 
 std::string ListReal(double x) {

@@ -14,12 +14,14 @@ namespace intgrl::runtime {
 // numbers, LOGICAL values are nonzero for .TRUE.
 std::string RenderOutputStatement(const lang::fst::OutputStatement& statement, const std::vector<double>& values);
 
-// The edit descriptors, for the tests: Iw.m (m -1: none), Fw.d, Ew.d (or
-// Dw.d with letter D), Gw.d, and the list-directed REAL and INTEGER.
+// The edit descriptors: Iw.m (m -1: none), Fw.d, Ew.d (or Dw.d with letter
+// D), Gw.d, and the list-directed REAL and INTEGER. `scale` is 0 or 1: 1P
+// (FST's RES.DAT, 1PG12.5) writes E editing's mantissa as d.ddddd, one
+// digit more; F editing, which G chooses for 0.1 <= |x| < 10**d, has none.
 std::string EditI(double v, int width, int min_digits);
 std::string EditF(double x, int width, int decimals);
-std::string EditE(double x, int width, int digits, char letter = 'E');
-std::string EditG(double x, int width, int digits);
+std::string EditE(double x, int width, int digits, char letter = 'E', int scale = 0);
+std::string EditG(double x, int width, int digits, int scale = 0);
 std::string ListReal(double x);
 std::string ListInteger(double v);
 
