@@ -330,6 +330,8 @@ class FstWeatherRun : public ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   void Write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
+  // kWeatherFile with day 3's missing TMMN given (3.0): no value missing.
+  void WriteWeatherWithoutGaps(const std::string& name);
   FstRun Load(const std::string& name) {
     Interpreter in;
     FstRun out;
@@ -365,11 +367,15 @@ constexpr const char* kWeatherFile =
     "  1 1990  2  2000.  2.0  4.0  0.5  1.0  0.0\n"
     "  1 1990  3  3500.  -99.  6.0  0.5  1.0  -99\n";
 
-TEST_F(FstWeatherRun, SuppliesTheDayOfTime) {
-  Write("model.fst", kWeatherListing);
+void FstWeatherRun::WriteWeatherWithoutGaps(const std::string& name) {
   std::string file = kWeatherFile;
   file.replace(file.find("-99."), 4, "3.0 ");
-  Write("tst1.990", file);  // found without regard to case
+  Write(name, file);
+}
+
+TEST_F(FstWeatherRun, SuppliesTheDayOfTime) {
+  Write("model.fst", kWeatherListing);
+  WriteWeatherWithoutGaps("tst1.990");  // found without regard to case
   FstRun r = Load("model.fst");
   ASSERT_TRUE(r.loaded) << r.diagnostics;
   ASSERT_EQ(r.status, runtime::RunStatus::Ok) << r.diagnostics;
@@ -391,9 +397,7 @@ TEST_F(FstWeatherRun, ADoubledQuoteInAStringIsOneQuote) {
   std::string listing = kWeatherListing;
   listing.replace(listing.find("C:\\NOWHERE"), 10, "C:\\O''BRIEN");
   Write("model.fst", listing);
-  std::string file = kWeatherFile;
-  file.replace(file.find("-99."), 4, "3.0 ");
-  Write("TST1.990", file);
+  WriteWeatherWithoutGaps("TST1.990");
   FstRun r = Load("model.fst");
   ASSERT_TRUE(r.loaded) << r.diagnostics;
   EXPECT_NE(r.diagnostics.find("WTRDIR 'C:\\O'BRIEN\\WEATHER\\' does not hold TST1.990"), std::string::npos)
@@ -415,9 +419,7 @@ TEST_F(FstWeatherRun, DayOutsideTheFileIsAnError) {
   std::string listing = kWeatherListing;
   listing.replace(listing.find("FINTIM = 3."), 11, "FINTIM = 4.");
   Write("model.fst", listing);
-  std::string file = kWeatherFile;
-  file.replace(file.find("-99."), 4, "3.0 ");
-  Write("TST1.990", file);
+  WriteWeatherWithoutGaps("TST1.990");
   FstRun r = Load("model.fst");
   EXPECT_FALSE(r.loaded);
   EXPECT_NE(r.diagnostics.find("has no day 4"), std::string::npos) << r.diagnostics;
