@@ -29,6 +29,20 @@ std::string AsWritten(const std::string& name) {
   return name.substr(dot + 1) + " in " + sub;
 }
 
+// The names to suggest for `name`, as written: for a subprogram's local the
+// other locals of the same copy (SUB.ZETA for SUB.ZETB: ZETA), else the
+// listing's own names.
+std::vector<std::string> NamesBeside(const std::string& name, const std::vector<std::string>& known) {
+  const std::size_t dot = name.find('.');
+  const std::string prefix = dot == std::string::npos ? "" : name.substr(0, dot + 1);
+  std::vector<std::string> out;
+  for (const std::string& k : known) {
+    const std::size_t k_dot = k.find('.');
+    if (prefix.empty() ? k_dot == std::string::npos : k.starts_with(prefix)) out.push_back(k.substr(prefix.size()));
+  }
+  return out;
+}
+
 // Y = IMPL(IC, P, FOFY). Its sort unit holds its loop too and says so
 // (SortUnit::implicit_loop), for the compiler.
 bool IsImplStatement(const Stmt& s) {
@@ -1407,7 +1421,7 @@ class Checker {
       }
       diags_.report(DiagCode::UndefinedName, s.first_use,
                     AsWritten(name) + " is used but never set; it is zero (CSMP message 130)" +
-                        DidYouMean(name, KnownNames()));
+                        DidYouMean(name.substr(name.find('.') + 1), NamesBeside(name, KnownNames())));
     });
   }
 

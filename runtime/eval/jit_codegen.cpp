@@ -561,9 +561,9 @@ bool PhaseEmitter::CopiesIntoDerivatives(const Instr& in) const {
 // stores just before it (an array INTGRL's copy of UDOT right after the DO
 // loop set UDOT's elements): it waits until those stores reach the cache,
 // and the store after it too, where it crosses a 4,096-byte boundary. The
-// heat equation at 10 cells took 0.16-0.20 s for 10^6 RK5 steps, by where
-// the heap placed the slots, and takes 0.14-0.15 s with the loads on their
-// own (docs/performance.md, "The array INTGRL's copy, again").
+// heat equation at 10 cells took 0.173-0.217 s for 10^6 RK5 steps, by where
+// the heap placed the slots, and takes 0.165 s with the loads on their own
+// (docs/performance.md, "The array INTGRL's copy, again").
 void PhaseEmitter::EmitDerivativeCopy(const Instr& in) {
   Store(in.d, LoadOnItsOwn(in.a));
   if (in.op == Op::Mov2) Store(in.b, LoadOnItsOwn(in.aux));

@@ -306,9 +306,13 @@ TEST(FstFortran, AStatementFunctionIsNamed) {
 // A subprogram's local read but never set is named as its author wrote it,
 // NAME in SUB, not by the name the front end stores it under (SUB.NAME).
 TEST(FstFortran, ALocalNeverSetIsNamedInItsSubprogram) {
-  FstRun r = RunFst(OneCall("      CHARACTER*4 NAME\n      Y = X + Z\n      IF (NAME .EQ. 'ABCD') Y = 0.\n"));
+  FstRun r = RunFst(
+      OneCall("      CHARACTER*4 NAME\n      ZETA = 2.\n      Y = X + ZETB\n      IF (NAME .EQ. 'ABCD') Y = ZETA\n"));
   ASSERT_TRUE(r.loaded) << r.diagnostics;
-  EXPECT_NE(r.diagnostics.find("Z in SUB is used but never set; it is zero"), std::string::npos) << r.diagnostics;
+  // The suggestion is the subprogram's own ZETA, as written.
+  EXPECT_NE(r.diagnostics.find("ZETB in SUB is used but never set; it is zero (CSMP message 130); did you mean ZETA?"),
+            std::string::npos)
+      << r.diagnostics;
   EXPECT_NE(r.diagnostics.find("no element of the array NAME in SUB is ever set"), std::string::npos)
       << r.diagnostics;
   EXPECT_EQ(r.diagnostics.find("SUB."), std::string::npos) << r.diagnostics;
