@@ -231,7 +231,7 @@ if(INTGRL_JIT)
   add_library(intgrl_jit OBJECT ${INTGRL_JIT_SOURCES})
   target_include_directories(intgrl_jit SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
   target_link_libraries(intgrl_jit PUBLIC fmt::fmt nlohmann_json::nlohmann_json ${INTGRL_LLVM_LIBS})
-  intgrl_module(intgrl_jit intgrl_jit intgrl_jit_compile_v4)
+  intgrl_module(intgrl_jit intgrl_jit intgrl_jit_compile_v5)
   target_link_libraries(intgrl_jit_module PRIVATE intgrl_core ${INTGRL_LLVM_LIBS})
   target_link_options(intgrl_jit_module PRIVATE -Wl,--exclude-libs,ALL)
   set_source_files_properties(${PROJECT_SOURCE_DIR}/runtime/eval/native_code.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -15,6 +15,7 @@
 #include "runtime/eval/jit.h"
 
 #include <chrono>
+#include <cmath>
 #include <functional>
 #include <mutex>
 #include <system_error>
@@ -219,7 +220,7 @@ LinkedModule EmitAndLink(llvm::orc::LLJIT& jit, JitObjectCache& cache, llvm::orc
 std::thread StartStepCompile(NativeCode& native, const Tableau* step) {
   if (step == nullptr) return {};
   try {
-    return std::thread([&native, step] { native.StepFor(*step); });
+    return std::thread([&native, step] { native.StepFor(*step, nullptr); });
   } catch (const std::system_error&) {
     return {};
   }
@@ -234,18 +235,27 @@ class LlvmNativeCode final : public NativeCode {
   static std::unique_ptr<LlvmNativeCode> Compile(const Program& program, const JitOptions& options,
                                                  bool read_cache);
   NativeFn For(const Code& code) const override;
-  NativeStepFn StepFor(const Tableau& tableau) override;
+  NativeStepFn StepFor(const Tableau& tableau, const double* slots) override;
+  NativeFn StepDerivative(const Tableau& tableau) override;
   const LaneStep& LaneStepFor(const Tableau& tableau, int width) override;
   int native_phases() const override;
   std::vector<std::string> native_steps() const override;
 
  private:
   LlvmNativeCode() = default;
-  NativeStepFn CompileStep(const Tableau& tableau);
+  // A native step and the DERIVATIVE it calls.
+  struct StepEntry {
+    const Tableau* tableau;
+    NativeStepFn step;
+    NativeFn derivative;
+  };
+  StepEntry CompileStep(const Tableau& tableau, const double* slots);
+  std::pair<std::string, NativeFn> CompileRunDerivative(const std::string& method, const double* slots);
   LaneStep CompileLaneStep(const Tableau& tableau, int width);
   const Program* program_ = nullptr;
+  JitOptions options_;  // the phases': a run's DERIVATIVE is made with the same
   std::array<NativeFn, kPhases> fns_{};
-  std::vector<std::pair<const Tableau*, NativeStepFn>> steps_;
+  std::vector<StepEntry> steps_;
   struct LaneEntry {
     const Tableau* tableau;
     std::unique_ptr<LaneStep> step;
@@ -262,26 +272,71 @@ NativeFn LlvmNativeCode::For(const Code& code) const {
   return nullptr;
 }
 
-NativeStepFn LlvmNativeCode::StepFor(const Tableau& tableau) {
+NativeStepFn LlvmNativeCode::StepFor(const Tableau& tableau, const double* slots) {
   std::lock_guard lock(steps_mutex_);
-  for (const auto& [t, fn] : steps_) {
-    if (t == &tableau) return fn;
+  for (const StepEntry& e : steps_) {
+    if (e.tableau == &tableau) return e.step;
   }
   auto start = std::chrono::steady_clock::now();
-  NativeStepFn fn = CompileStep(tableau);
-  steps_.emplace_back(&tableau, fn);
+  steps_.push_back(CompileStep(tableau, slots));
   compile_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return fn;
+  return steps_.back().step;
+}
+
+NativeFn LlvmNativeCode::StepDerivative(const Tableau& tableau) {
+  std::lock_guard lock(steps_mutex_);
+  for (const StepEntry& e : steps_) {
+    if (e.tableau == &tableau) return e.step != nullptr ? e.derivative : nullptr;
+  }
+  return nullptr;
 }
 
 // A step is compiled when a run first asks for it, in a module of its own
 // that calls the DERIVATIVE already in the JIT: a program is mostly run
 // with one method, and the straight-line step code of all six would cost
 // several times the phases' compile time.
-NativeStepFn LlvmNativeCode::CompileStep(const Tableau& tableau) {
-  if (engine_ == nullptr || !engine_->has_derivative) return nullptr;
+// The DERIVATIVE the step of `method` calls, made for the run constants'
+// values in `slots` (jit_codegen.h's RunConstants), in a module of its own
+// through the phases' passes; its symbol, or DERIVATIVE's if the program
+// has no run constant, no values were given or the module could not be
+// made. The values are in the IR, so the code cache keeps one object per
+// set of values. The function is returned with its symbol, nullptr for
+// DERIVATIVE's own.
+std::pair<std::string, NativeFn> LlvmNativeCode::CompileRunDerivative(const std::string& method,
+                                                                      const double* slots) {
+  const std::string any_run = kPhaseTable[kDerivativePhase].symbol;
+  const std::pair<std::string, NativeFn> generic(any_run, nullptr);
+  if (slots == nullptr) return generic;
+  RunConstants run;
+  run.fallback = any_run;
+  // A value not finite stays a load: a comparison with a NaN raises the
+  // invalid flag at run time, which LLVM's folding would not.
+  for (std::uint32_t s : RunConstantSlots(*program_)) {
+    if (std::isfinite(slots[s])) run.values.emplace_back(s, slots[s]);
+  }
+  if (run.values.empty()) return generic;
+  const std::string symbol = any_run + "_run_" + method;
+  const std::vector<bool> fixed_constants = FixedConstantSlots(*program_);
+  std::string why;
+  auto emit = [&](llvm::Module& module) {
+    return EmitPhaseForRun(module, symbol, program_->derivative, *program_, fixed_constants, options_, run, why);
+  };
+  const LinkedModule linked = EmitAndLink(*engine_->jit, *engine_->cache, engine_->machine, "intgrl_derivative_run",
+                                          symbol, "derivative-run-" + method, kOptimizingPipeline, emit);
+  if (!linked.emitted || linked.address == 0) {
+    fallbacks_.push_back("DERIVATIVE for this run's values: " + (linked.emitted ? linked.why : why));
+    return generic;
+  }
+  (linked.cached ? objects_loaded_ : objects_compiled_) += 1;
+  return {symbol, reinterpret_cast<NativeFn>(linked.address)};
+}
+
+LlvmNativeCode::StepEntry LlvmNativeCode::CompileStep(const Tableau& tableau, const double* slots) {
+  if (engine_ == nullptr || !engine_->has_derivative) return {&tableau, nullptr, nullptr};
   const std::string method(tableau.name);
   const std::string symbol = "intgrl_step_" + method;
+  const std::pair<std::string, NativeFn> run_derivative = CompileRunDerivative(method, slots);
+  const std::string& callee = run_derivative.first;
   // No IR pipeline: the emitter writes SSA values with no memory traffic
   // but the slots', which is what the pipeline would make of it, and it
   // costs more than a quarter of the step's compile time. A large
@@ -291,19 +346,18 @@ NativeStepFn LlvmNativeCode::CompileStep(const Tableau& tableau) {
     auto* derivative_type = llvm::FunctionType::get(
         llvm::Type::getInt64Ty(context), {llvm::Type::getDoublePtrTy(context), llvm::Type::getInt8PtrTy(context)},
         false);
-    auto* derivative = llvm::Function::Create(derivative_type, llvm::Function::ExternalLinkage,
-                                              kPhaseTable[kDerivativePhase].symbol, module);
+    auto* derivative = llvm::Function::Create(derivative_type, llvm::Function::ExternalLinkage, callee, module);
     return EmitRungeKuttaStep(module, symbol, tableau, *program_, derivative);
   };
   const LinkedModule linked = EmitAndLink(*engine_->jit, *engine_->cache, engine_->machine, "intgrl_step", symbol,
                                           "step-" + method, "none", emit);
-  if (!linked.emitted) return nullptr;
+  if (!linked.emitted) return {&tableau, nullptr, nullptr};
   if (linked.address == 0) {
     fallbacks_.push_back("step of METHOD " + method + ": " + linked.why);
-    return nullptr;
+    return {&tableau, nullptr, nullptr};
   }
   (linked.cached ? objects_loaded_ : objects_compiled_) += 1;
-  return reinterpret_cast<NativeStepFn>(linked.address);
+  return {&tableau, reinterpret_cast<NativeStepFn>(linked.address), run_derivative.second};
 }
 
 const LaneStep& LlvmNativeCode::LaneStepFor(const Tableau& tableau, int width) {
@@ -363,8 +417,8 @@ LaneStep LlvmNativeCode::CompileLaneStep(const Tableau& tableau, int width) {
 
 std::vector<std::string> LlvmNativeCode::native_steps() const {
   std::vector<std::string> names;
-  for (const auto& [tableau, fn] : steps_) {
-    if (fn != nullptr) names.emplace_back(tableau->name);
+  for (const StepEntry& e : steps_) {
+    if (e.step != nullptr) names.emplace_back(e.tableau->name);
   }
   return names;
 }
@@ -389,6 +443,8 @@ std::unique_ptr<LlvmNativeCode> LlvmNativeCode::Compile(const Program& program, 
   auto start = std::chrono::steady_clock::now();
   std::unique_ptr<LlvmNativeCode> native(new LlvmNativeCode);
   native->program_ = &program;
+  native->options_ = options;
+  native->options_.on_cache_lookup = nullptr;  // the compile's caller's, called during it only
   auto fail = [&](std::string why) {
     native->fns_ = {};
     native->fallbacks_.push_back("every phase: " + why);
@@ -431,7 +487,9 @@ std::unique_ptr<LlvmNativeCode> LlvmNativeCode::Compile(const Program& program, 
   llvm::orc::LLJIT& engine_jit = **jit;
   native->engine_ = std::make_unique<Engine>(Engine{std::move(cache), std::move(*jit), std::move(*machine),
                                                     emitted[kDerivativePhase]});
-  std::thread step_compile = StartStepCompile(*native, options.step);
+  // A program with run constants has its step made after INITIAL, at its
+  // first use, for the run's values (CompileRunDerivative).
+  std::thread step_compile = StartStepCompile(*native, RunConstantSlots(program).empty() ? options.step : nullptr);
   llvm::Error error = llvm::Error::success();
   for (int p = 0; p < kPhases && !error; ++p) {
     if (!emitted[p]) continue;
@@ -457,7 +515,7 @@ std::unique_ptr<LlvmNativeCode> LlvmNativeCode::Compile(const Program& program, 
 
 }  // namespace intgrl::runtime
 
-extern "C" intgrl::runtime::NativeCode* intgrl_jit_compile_v4(const intgrl::runtime::Program& program,
+extern "C" intgrl::runtime::NativeCode* intgrl_jit_compile_v5(const intgrl::runtime::Program& program,
                                                              const intgrl::runtime::JitOptions& options) {
   return intgrl::runtime::LlvmNativeCode::Compile(program, options, true).release();
 }

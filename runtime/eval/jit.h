@@ -155,7 +155,15 @@ class NativeCode {
 
   // The native step of the fixed-step method `tableau`, compiled at the
   // first call, or nullptr (no native DERIVATIVE, or too many states).
-  virtual NativeStepFn StepFor(const Tableau& tableau) = 0;
+  // `slots`, the run's slot array after INITIAL (or nullptr), gives the
+  // values of the run constants the step's DERIVATIVE is made for
+  // (fixed_constants.h's RunConstantSlots); it is read during the call only.
+  virtual NativeStepFn StepFor(const Tableau& tableau, const double* slots) = 0;
+  // The DERIVATIVE the native step of `tableau` calls where it is not the
+  // phases' own (For(program.derivative)): one made for the run constants'
+  // values of the run that asked for the step first, which checks them at
+  // each call. nullptr if the step calls the phases' own, or there is none.
+  virtual NativeFn StepDerivative(const Tableau& tableau) = 0;
 
   // The lane step of `tableau` for `width` lanes, compiled at the first
   // call. Safe to call from several threads (as StepFor is).

@@ -36,6 +36,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <bit>
 #include <cstdint>
 #include <unordered_map>
 #include <unordered_set>
@@ -43,6 +44,7 @@
 
 #include <llvm/IR/IRBuilder.h>
 #include <llvm/IR/Intrinsics.h>
+#include <llvm/IR/MDBuilder.h>
 
 #include "runtime/common/ibm_float.h"
 #include "runtime/eval/jit_do_loops.h"
@@ -89,12 +91,13 @@ bool EndsBlock(const Instr& in) {
 class PhaseEmitter final : public InstrEmitter {
  public:
   PhaseEmitter(llvm::Module& module, const Code& code, const Program& program,
-               const std::vector<bool>& fixed_constants)
+               const std::vector<bool>& fixed_constants, const RunConstants* run = nullptr)
       : InstrEmitter(module, llvm::Type::getDoubleTy(module.getContext())),
         code_(code),
         program_(program),
         stream_(code.run.empty() ? code.instrs : code.run),
-        fixed_(fixed_constants) {}
+        fixed_(fixed_constants),
+        run_(run) {}
 
   bool Emit(const std::string& name, const JitOptions& options, std::string& why);
 
@@ -110,12 +113,21 @@ class PhaseEmitter final : public InstrEmitter {
   llvm::Type* DoublePtr() { return llvm::Type::getDoublePtrTy(module_.getContext()); }
   llvm::Value* SlotPtr(std::uint32_t s) { return b_.CreateConstInBoundsGEP1_64(Double(), v_, s); }
   llvm::Value* Load(std::uint32_t s) override {
-    if ((fold_all_ && Fixed(s)) || s == folded_[0] || s == folded_[1]) {
-      return llvm::ConstantFP::get(Double(), program_.initial_values[s]);
+    if ((fold_all_ && Foldable(s)) || s == folded_[0] || s == folded_[1]) {
+      return llvm::ConstantFP::get(Double(), FoldedValue(s));
     }
     return b_.CreateLoad(Double(), Place(s));
   }
   bool Fixed(std::uint32_t s) const { return s < fixed_.size() && fixed_[s]; }
+  // A literal no code writes, or one of the run constants this function is
+  // made for, and its value.
+  bool Foldable(std::uint32_t s) const { return Fixed(s) || RunValue(s) != nullptr; }
+  double FoldedValue(std::uint32_t s) const {
+    const double* run = RunValue(s);
+    return run != nullptr ? *run : program_.initial_values[s];
+  }
+  const double* RunValue(std::uint32_t s) const;
+  void EmitRunCheck();
   bool CopiesIntoDerivatives(const Instr& in) const;
   void EmitDerivativeCopy(const Instr& in);
   llvm::Value* LoadOnItsOwn(std::uint32_t s);
@@ -192,6 +204,7 @@ class PhaseEmitter final : public InstrEmitter {
   // fold_all_ is set (a DO loop's check), else the instruction's folded_.
   static constexpr std::uint32_t kNoSlot = UINT32_MAX;
   const std::vector<bool>& fixed_;
+  const RunConstants* run_ = nullptr;
   bool fold_all_ = false;
   std::array<std::uint32_t, 2> folded_ = {kNoSlot, kNoSlot};
 };
@@ -299,6 +312,7 @@ bool PhaseEmitter::Emit(const std::string& name, const JitOptions& options, std:
   args_ = b_.CreateAlloca(Double(), b_.getInt32(MaxCallArguments(stream_)));
   jumps_ = b_.CreateAlloca(b_.getInt64Ty());
   b_.CreateStore(b_.getInt64(0), jumps_);
+  if (run_ != nullptr) EmitRunCheck();
   MakeBlocks();
   FindSlotsInMemory();
   FindDoLoops();
@@ -586,7 +600,10 @@ llvm::Value* PhaseEmitter::LoadOnItsOwn(std::uint32_t s) {
 // limit or step a DO loop's variables are set to (DO 20 I=2,NM1 copies the
 // constant 2 into I), so that the loop's check (EmitUncheckedIterations)
 // folds and LLVM sees where the loop starts: at 10 cells it runs the heat
-// stencil's 8 iterations written out. Elsewhere a constant in the IR costs
+// stencil's 8 iterations written out. In a DERIVATIVE made for a run's
+// values (RunConstants) also a run constant there, and one that subscripts
+// an array (U(NM1)): the subscript's check folds and the element's address
+// is a constant. Neither raises a flag the code would have raised. Elsewhere a constant in the IR costs
 // as much as its slot's load or more (the JIT's code reaches its constant
 // pool through an absolute address), and an operation of constants alone
 // would be folded by LLVM at compile time, where the compiler leaves
@@ -596,9 +613,40 @@ llvm::Value* PhaseEmitter::LoadOnItsOwn(std::uint32_t s) {
 // subnormal (docs/performance.md).
 void PhaseEmitter::ChooseFoldedConstants(const Instr& in) {
   folded_ = {kNoSlot, kNoSlot};
+  if ((in.op == Op::Load || in.op == Op::Store) && RunValue(in.b) != nullptr) folded_[0] = in.b;
   if (in.op != Op::Mov && in.op != Op::Mov2) return;
-  if (do_bounds_.contains(in.d) && Fixed(in.a)) folded_[0] = in.a;
-  if (in.op == Op::Mov2 && do_bounds_.contains(in.b) && Fixed(in.aux)) folded_[1] = in.aux;
+  if (do_bounds_.contains(in.d) && Foldable(in.a)) folded_[0] = in.a;
+  if (in.op == Op::Mov2 && do_bounds_.contains(in.b) && Foldable(in.aux)) folded_[1] = in.aux;
+}
+
+const double* PhaseEmitter::RunValue(std::uint32_t s) const {
+  if (run_ == nullptr) return nullptr;
+  for (const auto& [slot, value] : run_->values) {
+    if (slot == s) return &value;
+  }
+  return nullptr;
+}
+
+// The entry's check that the run constants hold the values this function
+// was made for, bit for bit; if one does not, the function made for any
+// values does the call.
+void PhaseEmitter::EmitRunCheck() {
+  llvm::LLVMContext& ctx = module_.getContext();
+  llvm::Type* i64 = b_.getInt64Ty();
+  llvm::Value* same = b_.getTrue();
+  for (const auto& [slot, value] : run_->values) {
+    llvm::Value* bits = b_.CreateLoad(i64, b_.CreateBitCast(SlotPtr(slot), i64->getPointerTo()));
+    same = b_.CreateAnd(same, b_.CreateICmpEQ(bits, b_.getInt64(std::bit_cast<std::uint64_t>(value))));
+  }
+  auto* other = llvm::BasicBlock::Create(ctx, "other_run", fn_);
+  auto* made_for = llvm::BasicBlock::Create(ctx, "run", fn_);
+  b_.CreateCondBr(same, made_for, other, llvm::MDBuilder(ctx).createBranchWeights(1000, 1));
+  b_.SetInsertPoint(other);
+  llvm::FunctionCallee fallback = module_.getOrInsertFunction(run_->fallback, fn_->getFunctionType());
+  llvm::CallInst* call = b_.CreateCall(fallback, {v_, env_});
+  call->setTailCall();
+  b_.CreateRet(call);
+  b_.SetInsertPoint(made_for);
 }
 
 // Jumps, Halt, array elements, Fail and the comparisons with their IF jump.
@@ -718,6 +766,13 @@ std::vector<std::pair<std::string, const void*>> ExternalSymbols(const Program& 
 bool EmitPhase(llvm::Module& module, const std::string& name, const Code& code, const Program& program,
                const std::vector<bool>& fixed_constants, const JitOptions& options, std::string& why) {
   PhaseEmitter emitter(module, code, program, fixed_constants);
+  return emitter.Emit(name, options, why);
+}
+
+bool EmitPhaseForRun(llvm::Module& module, const std::string& name, const Code& code, const Program& program,
+                     const std::vector<bool>& fixed_constants, const JitOptions& options, const RunConstants& run,
+                     std::string& why) {
+  PhaseEmitter emitter(module, code, program, fixed_constants, &run);
   return emitter.Emit(name, options, why);
 }
 

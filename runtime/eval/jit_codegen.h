@@ -23,6 +23,25 @@ namespace intgrl::runtime {
 bool EmitPhase(llvm::Module& module, const std::string& name, const Code& code, const Program& program,
                const std::vector<bool>& fixed_constants, const JitOptions& options, std::string& why);
 
+// One run's values of the run constants (RunConstantSlots) a DERIVATIVE is
+// made for, and the function made for any values. Where that DERIVATIVE
+// subscripts an array with one of them, or sets a DO loop's start, limit or
+// step from one, it uses the value as an IR constant, as it does a literal
+// (FixedConstantSlots): the subscript's check and the loop's are then
+// folded, and at 10 cells of the heat equation the stencil's loads and
+// stores have constant addresses. At each call it first compares the slots
+// with the values, bit for bit, and returns what `fallback` returns if one
+// differs (a later run of a sweep with another NC): the same bits either way.
+struct RunConstants {
+  std::vector<std::pair<std::uint32_t, double>> values;
+  std::string fallback;
+};
+
+// EmitPhase for `code` made for `run`'s values.
+bool EmitPhaseForRun(llvm::Module& module, const std::string& name, const Code& code, const Program& program,
+                     const std::vector<bool>& fixed_constants, const JitOptions& options, const RunConstants& run,
+                     std::string& why);
+
 // The C++ functions the phases call, by the names the IR calls them, and
 // their addresses in this process: the intrinsics and blocks of `program`,
 // std::pow, the interpreter's helpers and SLEEF's functions for the lanes

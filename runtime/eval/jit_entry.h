@@ -17,13 +17,13 @@
 
 // Compiles what it can of `program` (NativeCode::Compile's contract); the
 // caller owns the result.
-extern "C" __attribute__((visibility("default"))) intgrl::runtime::NativeCode* intgrl_jit_compile_v4(const intgrl::runtime::Program& program,
+extern "C" __attribute__((visibility("default"))) intgrl::runtime::NativeCode* intgrl_jit_compile_v5(const intgrl::runtime::Program& program,
                                                              const intgrl::runtime::JitOptions& options);
 
 namespace intgrl::runtime {
 
 // The module's file name and its entry point's name.
 inline constexpr const char* kJitModuleFile = "intgrl_jit.so";
-inline constexpr const char* kJitModuleEntry = "intgrl_jit_compile_v4";
+inline constexpr const char* kJitModuleEntry = "intgrl_jit_compile_v5";
 
 }  // namespace intgrl::runtime

@@ -76,8 +76,13 @@ class ModelState {
   // compiled, or nullptr: before that, under --ibm-float (the states are
   // truncated at every evaluation, which the native step does not do), or
   // for a model the JIT made no step for.
+  // The step's DERIVATIVE, if one was made for the run's values, then does
+  // the evaluations at the accepted points too (the same bits; faster).
   NativeStepFn NativeStepFor(const Tableau& tableau) {
-    return native_ != nullptr && !truncate_states_ ? native_->StepFor(tableau) : nullptr;
+    if (native_ == nullptr || truncate_states_) return nullptr;
+    NativeStepFn step = native_->StepFor(tableau, slots_.data());
+    if (NativeFn derivative = native_->StepDerivative(tableau)) native_derivative_ = derivative;
+    return step;
   }
   // Runs a native step from TIME t over h (see NativeStepFn); false if the
   // model faulted.

@@ -10,7 +10,7 @@
 #include "runtime/eval/jit_entry.h"
 
 // Defined when the program links the JIT's objects itself.
-#pragma weak intgrl_jit_compile_v4
+#pragma weak intgrl_jit_compile_v5
 
 namespace intgrl::runtime {
 namespace {
@@ -20,7 +20,8 @@ class InterpretedCode final : public NativeCode {
  public:
   explicit InterpretedCode(const std::string& why) : why_(why) { fallbacks_.push_back("every phase: " + why); }
   NativeFn For(const Code&) const override { return nullptr; }
-  NativeStepFn StepFor(const Tableau&) override { return nullptr; }
+  NativeStepFn StepFor(const Tableau&, const double*) override { return nullptr; }
+  NativeFn StepDerivative(const Tableau&) override { return nullptr; }
   const LaneStep& LaneStepFor(const Tableau&, int width) override {
     std::lock_guard lock(mutex_);
     for (const auto& step : lane_steps_) {
@@ -41,7 +42,7 @@ class InterpretedCode final : public NativeCode {
   std::vector<std::unique_ptr<LaneStep>> lane_steps_;  // one per width asked for, none with a function
 };
 
-using CompileEntry = decltype(&intgrl_jit_compile_v4);
+using CompileEntry = decltype(&intgrl_jit_compile_v5);
 
 struct Jit {
   CompileEntry compile = nullptr;
@@ -49,7 +50,7 @@ struct Jit {
 };
 
 Jit FindJit() {
-  if (&intgrl_jit_compile_v4 != nullptr) return {&intgrl_jit_compile_v4, ""};
+  if (&intgrl_jit_compile_v5 != nullptr) return {&intgrl_jit_compile_v5, ""};
 #ifdef INTGRL_JIT_MODULE
   ModuleSymbol entry = LoadModuleSymbol(kJitModuleFile, kJitModuleEntry);
   return {reinterpret_cast<CompileEntry>(entry.address), entry.error};

@@ -323,7 +323,7 @@ TEST(JitCodeCache, TheStepCompilesBesideThePhases) {
   expect_whole(*first);
   EXPECT_EQ(first->objects_compiled(), 2);
   EXPECT_EQ(first->objects_loaded(), 0);
-  EXPECT_NE(first->StepFor(*rk5->tableau), nullptr);
+  EXPECT_NE(first->StepFor(*rk5->tableau, nullptr), nullptr);
   EXPECT_EQ(first->objects_compiled(), 2);  // found, not compiled again
   ASSERT_EQ(home.Entries().size(), 2u);
 
@@ -358,6 +358,33 @@ TEST(JitCodeCache, OffNeitherReadsNorWrites) {
   EXPECT_TRUE(home.Entries().empty());
   ::unsetenv("INTGRL_NO_CACHE");
   ExpectSameBits(off, env_off);
+}
+
+// The step's DERIVATIVE made for a run's values (run_constants_test.cpp) is
+// an object of its own, keyed by the values it was made for: the heat
+// listing run again with another NC loads the phases and the step and
+// compiles only that DERIVATIVE, and gives the bits of a run without the
+// cache; a third run with that NC loads all three.
+TEST(JitCodeCache, TheStepsDerivativeIsKeptPerRunValues) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "no JIT in this build";
+  CacheHome home;
+  const std::string heat = "examples/heat/heat.csmp";
+  const std::map<std::string, double> short_run = {{"FINTIM", 0.002}, {"PRDEL", 0.001}};
+  std::map<std::string, double> ninety = short_run;
+  ninety["NC"] = 90;
+  const JitRun first = RunListing(heat, runtime::Tier::Jit, "RK5", true, short_run);
+  ASSERT_EQ(first.status, runtime::RunStatus::Ok);
+  EXPECT_EQ(first.stats.jit_objects_compiled, 3);
+  EXPECT_EQ(first.stats.jit_objects_loaded, 0);
+  const JitRun other = RunListing(heat, runtime::Tier::Jit, "RK5", true, ninety);
+  EXPECT_EQ(other.stats.jit_objects_loaded, 2);
+  EXPECT_EQ(other.stats.jit_objects_compiled, 1);
+  EXPECT_EQ(home.Entries().size(), 4u);
+  ExpectSameBits(other, RunListing(heat, runtime::Tier::Jit, "RK5", false, ninety));
+  const JitRun again = RunListing(heat, runtime::Tier::Jit, "RK5", true, ninety);
+  EXPECT_EQ(again.stats.jit_objects_loaded, 3);
+  EXPECT_EQ(again.stats.jit_objects_compiled, 0);
+  ExpectSameBits(again, other);
 }
 
 }  // namespace
