@@ -16,6 +16,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <mutex>
 #include <system_error>
@@ -328,6 +329,13 @@ std::pair<std::string, NativeFn> LlvmNativeCode::CompileRunDerivative(const std:
     return generic;
   }
   (linked.cached ? objects_loaded_ : objects_compiled_) += 1;
+  if (step_made_for_.empty()) {
+    for (const auto& [slot, value] : run.values) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.17g", value);  // a FIXED value: 10, not 10.000
+      step_made_for_ += (step_made_for_.empty() ? "" : ", ") + program_->slot_name(slot) + " = " + text;
+    }
+  }
   return {symbol, reinterpret_cast<NativeFn>(linked.address)};
 }
 

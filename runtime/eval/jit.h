@@ -181,6 +181,9 @@ class NativeCode {
   int objects_loaded() const { return objects_loaded_; }
   int objects_compiled() const { return objects_compiled_; }
   const std::string& cache_directory() const { return cache_directory_; }
+  // The run values the DERIVATIVE of a native step was made for (StepDerivative),
+  // as "NC = 10, NM1 = 9"; "" if no step has one.
+  const std::string& step_made_for() const { return step_made_for_; }
 
  protected:
   NativeCode() = default;
@@ -189,6 +192,7 @@ class NativeCode {
   int objects_loaded_ = 0;
   int objects_compiled_ = 0;
   std::string cache_directory_;
+  std::string step_made_for_;
 };
 
 // Whether this process has the JIT tier: linked in, or the module

@@ -111,6 +111,10 @@ std::string FormatStats(const RunStats& s) {
       out += fmt::format("JIT: {}; native from evaluation {} of {}\n", how, s.jit_native_from, s.evaluations);
     }
     for (const std::string& m : s.native_steps) out += "JIT: native step of METHOD " + m + "\n";
+    if (!s.jit_step_made_for.empty()) {
+      out += "JIT: the step's DERIVATIVE is made for " + s.jit_step_made_for +
+             "; a run with other values calls the one made for any values\n";
+    }
     for (const std::string& f : s.jit_fallbacks) out += "JIT: interpreted: " + f + "\n";
   }
   if (s.jit_unfinished) out += "JIT: the job ended before it switched to the code compiled in the background; it was interpreted\n";
@@ -211,6 +215,7 @@ RunStatus RunSequence::RunAll(RunStats* stats_out) {
     stats_.jit_native_from = model_.native_from();
     stats_.native_phases = native->native_phases();
     stats_.native_steps = native->native_steps();
+    stats_.jit_step_made_for = native->step_made_for();
     stats_.jit_seconds = native->compile_seconds();
     stats_.jit_fallbacks = native->fallbacks();
     stats_.jit_objects_loaded = native->objects_loaded();

@@ -94,6 +94,7 @@ TEST(RunConstants, TheStepsDerivativeForTheRunGivesTheInterpretersBits) {
   ExpectSameBits(native.out, interpreted.out);
   EXPECT_EQ(native.stats.jit_objects_compiled, 3);
   EXPECT_EQ(native.stats.jit_fallbacks, std::vector<std::string>{});
+  EXPECT_EQ(native.stats.jit_step_made_for, "NC = 10, NM1 = 9");
 }
 
 // Two runs (PARAM NC=(10, 8)): the step is made in the first for NC = 10,

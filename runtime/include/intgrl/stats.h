@@ -56,6 +56,9 @@ struct RunStats {
   bool jit_compiled = false;
   int native_phases = 0;
   std::vector<std::string> native_steps;  // the fixed-step methods stepped natively
+  // The run values the native step's DERIVATIVE was made for ("NC = 10,
+  // NM1 = 9", docs/performance.md): a run with others calls the general one.
+  std::string jit_step_made_for;
   double jit_seconds = 0.0;  // compiling, or loading from the code cache
   std::vector<std::string> jit_fallbacks;
   // The code cache (docs/performance.md): objects (the phases, each native
