@@ -254,7 +254,7 @@ class LlvmNativeCode final : public NativeCode {
   std::pair<std::string, NativeFn> CompileRunDerivative(const std::string& method, const double* slots);
   LaneStep CompileLaneStep(const Tableau& tableau, int width);
   const Program* program_ = nullptr;
-  JitOptions options_;  // the phases': a run's DERIVATIVE is made with the same
+  JitOptions options_;  // the phases' options, which a run's DERIVATIVE is made with too
   std::array<NativeFn, kPhases> fns_{};
   std::vector<StepEntry> steps_;
   struct LaneEntry {
@@ -292,10 +292,6 @@ NativeFn LlvmNativeCode::StepDerivative(const Tableau& tableau) {
   return nullptr;
 }
 
-// A step is compiled when a run first asks for it, in a module of its own
-// that calls the DERIVATIVE already in the JIT: a program is mostly run
-// with one method, and the straight-line step code of all six would cost
-// several times the phases' compile time.
 // The DERIVATIVE the step of `method` calls, made for the run constants'
 // values in `slots` (jit_codegen.h's RunConstants), in a module of its own
 // through the phases' passes; its symbol, or DERIVATIVE's if the program
@@ -339,6 +335,10 @@ std::pair<std::string, NativeFn> LlvmNativeCode::CompileRunDerivative(const std:
   return {symbol, reinterpret_cast<NativeFn>(linked.address)};
 }
 
+// A step is compiled when a run first asks for it, in a module of its own
+// that calls the DERIVATIVE already in the JIT (or one made for the run's
+// values): a program is mostly run with one method, and the straight-line
+// step code of all six would cost several times the phases' compile time.
 LlvmNativeCode::StepEntry LlvmNativeCode::CompileStep(const Tableau& tableau, const double* slots) {
   if (engine_ == nullptr || !engine_->has_derivative) return {&tableau, nullptr, nullptr};
   const std::string method(tableau.name);
