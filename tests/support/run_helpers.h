@@ -22,12 +22,14 @@ struct RunOutput {
   std::string diagnostics;
 };
 
-inline RunOutput RunInterpreter(Interpreter& in, bool loaded) {
+// Runs a loaded listing (if `loaded`) into a RunOutput; its RunStats into
+// `stats` if given.
+inline RunOutput RunInterpreter(Interpreter& in, bool loaded, runtime::RunStats* stats = nullptr) {
   RunOutput out;
   out.loaded = loaded;
   if (loaded) {
     runtime::SeriesRecorder recorder;
-    out.status = in.Run(recorder);
+    out.status = in.Run(recorder, stats);
     out.runs = std::move(recorder.runs());
   }
   out.diagnostics = in.RenderDiagnostics();

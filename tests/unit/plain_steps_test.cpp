@@ -39,13 +39,8 @@ Outcome Run(const std::string& text, const Setting& setting, double outdel, RunL
   options.overrides = {{"OUTDEL", outdel}};
   Interpreter in(options);
   Outcome o;
-  o.out.loaded = in.LoadString("test.csmp", text);
-  if (o.out.loaded) {
-    runtime::SeriesRecorder recorder;
-    o.out.status = in.Run(recorder, &o.stats);
-    o.out.runs = std::move(recorder.runs());
-  }
-  o.out.diagnostics = in.RenderDiagnostics();
+  const bool loaded = in.LoadString("test.csmp", text);
+  o.out = RunInterpreter(in, loaded, &o.stats);
   return o;
 }
 

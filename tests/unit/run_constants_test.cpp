@@ -35,13 +35,8 @@ TierRun RunWithTier(const std::string& listing, runtime::Tier tier) {
   options.method = "RK5";
   Interpreter in(options);
   TierRun run;
-  run.out.loaded = in.LoadString("test.csmp", listing);
-  if (run.out.loaded) {
-    runtime::SeriesRecorder recorder;
-    run.out.status = in.Run(recorder, &run.stats);
-    run.out.runs = std::move(recorder.runs());
-  }
-  run.out.diagnostics = in.RenderDiagnostics();
+  const bool loaded = in.LoadString("test.csmp", listing);
+  run.out = RunInterpreter(in, loaded, &run.stats);
   return run;
 }
 
