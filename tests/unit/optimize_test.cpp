@@ -766,7 +766,9 @@ TEST(JitTier, FallsBackToTheInterpreterForUnknownOpcodes) {
     const Output ref = RunProgram(in, in.program(), "");
     for (const std::vector<runtime::Op>& refuse : refusals) {
       SCOPED_TRACE(runtime::OpName(refuse[0]));
-      const Output jit = RunProgram(in, in.program(), "", runtime::Tier::Jit, {refuse});
+      runtime::JitOptions refusing;
+      refusing.refuse = refuse;
+      const Output jit = RunProgram(in, in.program(), "", runtime::Tier::Jit, refusing);
       ExpectSame(ref, jit);
       int refused_phases = 0;
       for (const runtime::Code* c : {&in.program().initial, &in.program().ic, &in.program().step_start,

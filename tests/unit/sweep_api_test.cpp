@@ -34,13 +34,22 @@ std::shared_ptr<const Model> Decay() {
 
 using Kind = SweepAxisOption::Kind;
 
+// An axis as the command line gives it (messages name --grid, --list, ...).
+SweepAxisOption Axis(Kind kind, std::string text, bool together = false) {
+  SweepAxisOption axis;
+  axis.kind = kind;
+  axis.text = std::move(text);
+  axis.together = together;
+  return axis;
+}
+
 std::unique_ptr<Sweep> Prepare(const SweepOptions& o, SweepProblem& problem) {
   return Sweep::Prepare(Decay(), o, problem);
 }
 
 TEST(SweepApi, RowsInRunOrderWithClosedFormMetrics) {
   SweepOptions o;
-  o.axes = {{Kind::Grid, "K=1:3:3"}, {Kind::List, "FINTIM=0.5,1"}};
+  o.axes = {Axis(Kind::Grid, "K=1:3:3"), Axis(Kind::List, "FINTIM=0.5,1")};
   o.metrics = {"YF=final(Y)", "NEVER=cross(Y, 2)"};
   SweepProblem problem;
   std::unique_ptr<Sweep> s = Prepare(o, problem);
@@ -63,7 +72,7 @@ TEST(SweepApi, RowsInRunOrderWithClosedFormMetrics) {
 
 TEST(SweepApi, PairedListsAndASubsetOfPoints) {
   SweepOptions o;
-  o.axes = {{Kind::List, "K=1,2,3"}, {Kind::List, "FINTIM=0.5,1,2", true}};
+  o.axes = {Axis(Kind::List, "K=1,2,3"), Axis(Kind::List, "FINTIM=0.5,1,2", true)};
   o.metrics = {"YF=final(Y)"};
   SweepProblem problem;
   std::unique_ptr<Sweep> s = Prepare(o, problem);
@@ -82,7 +91,7 @@ TEST(SweepApi, PairedListsAndASubsetOfPoints) {
 
 TEST(SweepApi, RandomDrawsDoNotDependOnThreads) {
   SweepOptions o;
-  o.axes = {{Kind::Random, "K=uniform(1,2)"}};
+  o.axes = {Axis(Kind::Random, "K=uniform(1,2)")};
   o.samples = 8;
   o.seed = 12345;
   o.metrics = {"YF=final(Y)"};
@@ -103,7 +112,7 @@ TEST(SweepApi, RandomDrawsDoNotDependOnThreads) {
 
 TEST(SweepApi, KeepGoingRecordsTheFailureAndStoppingReportsIt) {
   SweepOptions o;
-  o.axes = {{Kind::List, "K=1,0.25,2"}};  // SQRT(K - 0.5) fails at K = 0.25
+  o.axes = {Axis(Kind::List, "K=1,0.25,2")};  // SQRT(K - 0.5) fails at K = 0.25
   o.metrics = {"YF=final(Y)"};
   SweepProblem problem;
   std::unique_ptr<Sweep> stop = Prepare(o, problem);
@@ -132,21 +141,21 @@ TEST(SweepApi, ProblemsAreRefusedBeforeAnyRun) {
   SweepOptions o;
   o.metrics = {"YF=final(Y)"};
   EXPECT_EQ(problem_of(o).kind, SweepProblem::Kind::Option);  // nothing to sweep
-  o.axes = {{Kind::Random, "K=uniform(1,2)"}};
+  o.axes = {Axis(Kind::Random, "K=uniform(1,2)")};
   EXPECT_NE(problem_of(o).message.find("samples"), std::string::npos);
-  o.axes = {{Kind::List, "K=1,2"}, {Kind::List, "FINTIM=1", true}};
+  o.axes = {Axis(Kind::List, "K=1,2"), Axis(Kind::List, "FINTIM=1", true)};
   EXPECT_NE(problem_of(o).message.find("2 and 1 values"), std::string::npos);
-  o.axes = {{Kind::List, "K=1"}, {Kind::Grid, "k=1:2:2"}};
+  o.axes = {Axis(Kind::List, "K=1"), Axis(Kind::Grid, "k=1:2:2")};
   EXPECT_NE(problem_of(o).message.find("swept twice"), std::string::npos);
-  o.axes = {{Kind::List, "K=1"}};
+  o.axes = {Axis(Kind::List, "K=1")};
   o.run.set["K"] = 2.0;
   EXPECT_NE(problem_of(o).message.find("both set and swept"), std::string::npos);
   o.run.set.clear();
-  o.axes = {{Kind::List, "Y=1"}};  // computed by the listing
+  o.axes = {Axis(Kind::List, "Y=1")};  // computed by the listing
   SweepProblem listing = problem_of(o);
   EXPECT_EQ(listing.kind, SweepProblem::Kind::Listing);
   EXPECT_TRUE(HasErrors(listing.diagnostics));
-  o.axes = {{Kind::List, "K=1"}};
+  o.axes = {Axis(Kind::List, "K=1")};
   o.metrics = {"YF=final(YY)"};
   SweepProblem metric = problem_of(o);
   EXPECT_EQ(metric.kind, SweepProblem::Kind::Metric);
