@@ -318,6 +318,9 @@ struct ArrayDecl {
   std::string name;
   int length = 0;
   SourceSpan span;
+  // A FORTRAN CHARACTER variable's codes, one a slot (FST's front end,
+  // lang/fst/fortran_characters.cpp): named so in messages.
+  bool characters = false;
 };
 
 // MEMORY RHO(9), GADGET / HISTORY PARI(4): storage for user-written memory

@@ -179,7 +179,7 @@ class Checker {
   // STORAGE arrays, then the arrays the INTGRL array form makes by itself.
   void DeclareArrays() {
     ReserveElementSymbols();
-    for (const ArrayDecl& a : listing_.storage) DeclareArray(a.name, a.length, a.span);
+    for (const ArrayDecl& a : listing_.storage) DeclareArray(a.name, a.length, a.span, a.characters);
     const Segment& seg = listing_.segment(DerivativeSegment());
     for (const Section& section : seg.sections) {
       for (const StmtPtr& st : section.statements) {
@@ -214,7 +214,7 @@ class Checker {
     model_.symbols.reserve(model_.symbols.size() + capacity);
   }
 
-  bool DeclareArray(const std::string& name, int length, SourceSpan span) {
+  bool DeclareArray(const std::string& name, int length, SourceSpan span, bool characters = false) {
     if (const ArrayInfo* old = model_.find_array(name)) {
       if (old->length >= length) return true;
       diags_.report(DiagCode::BadStorage, span,
@@ -236,7 +236,7 @@ class Checker {
       return false;
     }
     array_elements_ += static_cast<std::size_t>(length);
-    ArrayInfo a{name, length, static_cast<int>(model_.symbols.size()), span};
+    ArrayInfo a{name, length, static_cast<int>(model_.symbols.size()), span, characters};
     // The elements are not interned: FindElement resolves their names, and
     // CheckedModel::symbol_name makes them.
     Symbol element;  // a plain variable, unset
@@ -1448,10 +1448,16 @@ class Checker {
       if (s.kind != SymbolKind::Variable || s.assigned) return;
       if (!used.loc.valid()) used = s.first_use;
     }
-    if (used.loc.valid()) {
+    if (!used.loc.valid()) return;
+    if (a.characters) {
+      // Codes 0, which compare unequal to a blank-padded constant.
       diags_.report(DiagCode::UndefinedName, used,
-                    "no element of the array " + AsWritten(a.name) + " is ever set; they are zero (CSMP message 130)");
+                    "the CHARACTER variable " + AsWritten(a.name) +
+                        " is used but never set; its characters are code 0, not blanks (CSMP message 130)");
+      return;
     }
+    diags_.report(DiagCode::UndefinedName, used,
+                  "no element of the array " + AsWritten(a.name) + " is ever set; they are zero (CSMP message 130)");
   }
 
   const Listing& listing_;

@@ -73,6 +73,7 @@ struct ArrayInfo {
   int length = 0;
   int first = -1;
   SourceSpan span;
+  bool characters = false;  // ArrayDecl::characters
 };
 
 // A unit of the sort: one statement of a sorted section (a block IF moves as

@@ -144,7 +144,7 @@ void Inliner::DeclareCharacter(Copy& c, const std::string& name) {
   std::string local = c.prefix + name;
   c.names[name] = local;
   c.char_lengths[name] = *length;
-  listing_.storage.push_back(ArrayDecl{local, static_cast<int>(slots), at});
+  listing_.storage.push_back(ArrayDecl{local, static_cast<int>(slots), at, true});
 }
 
 void Inliner::BindCharacterDummy(Copy& c, const std::string& dummy, long actual_length, SourceSpan at) {

@@ -39,6 +39,18 @@ LocatedText Trim(const LocatedText& t) {
   return t.substr(b, e);
 }
 
+// `text` with each run of blanks one space: a condition as a message quotes
+// it, without the card's alignment (FINISH DVS       > 2.).
+std::string OneSpaced(const std::string& text) {
+  std::string out;
+  for (char ch : text) {
+    if (IsBlank(ch) && (out.empty() || out.back() == ' ')) continue;
+    out += IsBlank(ch) ? ' ' : ch;
+  }
+  if (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
+
 Card MakeCard(LocatedText raw) {
   Card card;
   card.raw = std::move(raw);
@@ -437,7 +449,7 @@ class Rewriter {
       AppendText(st, s.substr(at + rel->op.size()));
       AppendLiteral(st, std::string("),") + rel->values + ")", loc);
       out_.finish_statements.push_back(MakeCard(std::move(st)));
-      out_.finish_conditions.emplace_back(name, Trim(item).text);
+      out_.finish_conditions.emplace_back(name, OneSpaced(item.text));
       LocatedText limit;
       AppendLiteral(limit, name + "=0.5", loc);
       items.push_back(limit);

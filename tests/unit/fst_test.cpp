@@ -59,6 +59,12 @@ TEST(Fst, FinishConditionIsNamedAsWritten) {
             std::string::npos)
       << r.diagnostics;
   EXPECT_EQ(r.diagnostics.find("ZZFIN"), std::string::npos) << r.diagnostics;
+  // The card's alignment is not quoted: FINISH X     <   0.2 reads X < 0.2.
+  std::string aligned = kDecay;
+  aligned.replace(aligned.find("END\n"), 4, "FINISH X     <   0.2\nEND\n");
+  FstRun spaced = RunFst(aligned);
+  EXPECT_NE(spaced.diagnostics.find("FINISH CONDITION X < 0.2 at TIME = 4 in run 1"), std::string::npos)
+      << spaced.diagnostics;
 }
 
 // --float32: every REAL operation and store rounded to an IEEE single. The
@@ -313,8 +319,15 @@ TEST(FstFortran, ALocalNeverSetIsNamedInItsSubprogram) {
   EXPECT_NE(r.diagnostics.find("ZETB in SUB is used but never set; it is zero (CSMP message 130); did you mean ZETA?"),
             std::string::npos)
       << r.diagnostics;
-  EXPECT_NE(r.diagnostics.find("no element of the array NAME in SUB is ever set"), std::string::npos)
+  // NAME is a CHARACTER variable, not an array of numbers.
+  EXPECT_NE(r.diagnostics.find("the CHARACTER variable NAME in SUB is used but never set; its characters are code 0, "
+                               "not blanks (CSMP message 130)"),
+            std::string::npos)
       << r.diagnostics;
+  // A REAL array's message is as before.
+  FstRun real = RunFst(OneCall("      REAL A(3)\n      Y = A(2)\n"));
+  EXPECT_NE(real.diagnostics.find("no element of the array A in SUB is ever set; they are zero"), std::string::npos)
+      << real.diagnostics;
   EXPECT_EQ(r.diagnostics.find("SUB."), std::string::npos) << r.diagnostics;
 }
 
