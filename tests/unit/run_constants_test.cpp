@@ -92,6 +92,24 @@ TEST(RunConstants, TheStepsDerivativeForTheRunGivesTheInterpretersBits) {
   EXPECT_EQ(native.stats.jit_step_made_for, "NC = 10, NM1 = 9");
 }
 
+// The default tier on a run planned long (60,000 steps, 360,000
+// evaluations): the phases compile before the run or beside it, the step
+// at its first use after INITIAL, for NC = 10 and NM1 = 9.
+TEST(RunConstants, TheDefaultTierMakesTheStepsDerivativeForTheRun) {
+  if (!runtime::JitAvailable()) GTEST_SKIP() << "no JIT in this build";
+  std::string listing = TenCells();
+  const std::string timer = "TIMER FINTIM=0.02,";
+  listing.replace(listing.find(timer), timer.size(), "TIMER FINTIM=1.2,");
+  const TierRun automatic = RunWithTier(listing, runtime::Tier::Auto);
+  ExpectSameBits(automatic.out, RunWithTier(listing, runtime::Tier::Interp).out);
+  ASSERT_GT(automatic.stats.evaluations, runtime::kJitAfterEvaluations);
+  EXPECT_TRUE(automatic.stats.jit_compiled);
+  // Unless the job ended before a compile in the background was ready.
+  if (!automatic.stats.native_steps.empty()) {
+    EXPECT_EQ(automatic.stats.jit_step_made_for, "NC = 10, NM1 = 9");
+  }
+}
+
 // Two runs (PARAM NC=(10, 8)): the step is made in the first for NC = 10,
 // NM1 = 9; the second run, with 8 and 7, is stepped by the same code, whose
 // check hands each call to the DERIVATIVE made for any values. Without the
