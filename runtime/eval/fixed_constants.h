@@ -17,8 +17,9 @@ namespace intgrl::runtime {
 // variables and named data. All false for a program with a block.
 std::vector<bool> FixedConstantSlots(const Program& program);
 
-// The FIXED variables DERIVATIVE reads that keep their value while a run
-// steps: named, after the system variables, in no block's hidden state,
+// The FIXED variables DERIVATIVE subscripts with or copies (a DO loop's
+// bounds are copies) that keep their value while a run steps: named, after
+// the system variables, in no block's hidden state,
 // and written by no instruction of DERIVATIVE, of the step's start or of
 // the time events (either stream), in a program that calls no block. INITIAL
 // sets them (NM1 = NC - 1) and a PARAM or --set may change them between

@@ -7,9 +7,11 @@
 // sources by the same compiler, so the C++ types cross the boundary as they
 // are. The version suffix changes with the signature, NativeCode's virtual
 // functions or the layout of a type that crosses (Program, JitOptions,
-// LaneStep, ...), so that a stale module is refused by name: v4 since
-// Program::block_names (v3: SlotInfo's name made on demand,
-// Program::slot_name; v2: Program::function_names and LaneStep's
+// LaneStep, ...), so that a stale module is refused by name: v5 since
+// NativeCode::StepFor takes the run's slots and StepDerivative (a step's
+// DERIVATIVE made for a run's values; v4: Program::block_names; v3:
+// SlotInfo's name made on demand, Program::slot_name; v2:
+// Program::function_names and LaneStep's
 // run-constant slots).
 #pragma once
 

@@ -75,9 +75,9 @@ class ModelState {
   // The native step of a fixed-step method (jit.h), once the phases are
   // compiled, or nullptr: before that, under --ibm-float (the states are
   // truncated at every evaluation, which the native step does not do), or
-  // for a model the JIT made no step for.
-  // The step's DERIVATIVE, if one was made for the run's values, then does
-  // the evaluations at the accepted points too (the same bits; faster).
+  // for a model the JIT made no step for. The step's DERIVATIVE, if one was
+  // made for the run's values, then does the evaluations at the accepted
+  // points too (the same bits; faster).
   NativeStepFn NativeStepFor(const Tableau& tableau) {
     if (native_ == nullptr || truncate_states_) return nullptr;
     NativeStepFn step = native_->StepFor(tableau, slots_.data());
